@@ -1,0 +1,83 @@
+// The element-spring at a contact (paper Sec. 2): a linear normal spring and dashpot
+// acting while the elements overlap, and an incremental tangential spring and dashpot
+// limited by a Coulomb slider (Cundall-Strack).
+#pragma once
+
+#include <cmath>
+
+#include "edem/energy.hpp"
+#include "edem/geometry.hpp"
+#include "edem/scene.hpp"
+
+namespace edem {
+
+struct ContactLaw {
+  double kn = 0, ks = 0, eta_n = 0, eta_s = 0, mu = 0;
+
+  // Two parameter sets in contact: the arithmetic mean of each coefficient (equal sets
+  // give that set's values exactly). A documented choice; the paper uses one set a pair.
+  static ContactLaw between(const Material& a, const Material& b) {
+    return {0.5 * (a.k_en + b.k_en), 0.5 * (a.k_es + b.k_es), 0.5 * (a.eta_en + b.eta_en),
+            0.5 * (a.eta_es + b.eta_es), 0.5 * (a.mu + b.mu)};
+  }
+};
+
+// Relative motion of a pair at its common point c, which lies on the line of centres
+// midway across the overlap (or gap). Both forces act at c, so the pair's moments
+// balance exactly: angular momentum is conserved to round-off.
+template <int D>
+struct PairFrame {
+  Vec<D> n;       // unit normal from element i to element j (or from the wall to i)
+  double d;       // centre distance
+  double li, lj;  // lever arms |c - x_i|, |c - x_j|; li + lj = d
+  double vn;      // normal relative velocity, > 0 when separating
+  Vec<D> vt;      // tangential velocity of j's material point at c relative to i's
+};
+
+template <int D>
+inline PairFrame<D> pair_frame(const Vec<D>& xi, const Vec<D>& xj, const Vec<D>& vi,
+                               const Vec<D>& vj, const Spin<D>& wi, const Spin<D>& wj, double ri,
+                               double rj) {
+  PairFrame<D> f;
+  const Vec<D> dx = xj - xi;
+  f.d = dx.norm();
+  f.n = dx / f.d;
+  f.li = 0.5 * (f.d + ri - rj);
+  f.lj = f.d - f.li;
+  const Vec<D> vrel = (vj + cross(wj, Vec<D>(-f.lj * f.n))) - (vi + cross(wi, Vec<D>(f.li * f.n)));
+  f.vn = vrel.dot(f.n);
+  f.vt = vrel - f.vn * f.n;
+  return f;
+}
+
+// Force on element i from the element-spring; `ft` is the tangential spring's history
+// (force on i), updated in place. Adds stored energy and this step's dissipation.
+template <int D>
+inline Vec<D> element_spring_force(const ContactLaw& law, double overlap, const PairFrame<D>& f,
+                                   double dt, Vec<D>& ft, SpringTally& tally) {
+  // Normal: compression positive. The dashpot acts for as long as the elements overlap,
+  // which gives the exact linear-oscillator contact time and restitution.
+  const double fn = law.kn * overlap - law.eta_n * f.vn;
+  tally.elastic_element += 0.5 * law.kn * overlap * overlap;
+  tally.dissipated += law.eta_n * f.vn * f.vn * dt;
+
+  ft = rotate_into_tangent_plane(ft, f.n);
+  ft += law.ks * dt * f.vt;
+  const double limit = law.mu * std::max(fn, 0.0);
+  const double ft_norm = ft.norm();
+  Vec<D> tangential;
+  if (ft_norm > limit) {
+    // Slip: the slider holds the spring at the Coulomb limit; no dashpot while sliding.
+    const Vec<D> capped = ft_norm > 0 ? Vec<D>(ft * (limit / ft_norm)) : Vec<D>::Zero();
+    if (law.ks > 0) tally.dissipated += 0.5 * (ft_norm * ft_norm - limit * limit) / law.ks;
+    ft = capped;
+    tangential = ft;
+  } else {
+    tangential = ft + law.eta_s * f.vt;
+    tally.dissipated += law.eta_s * f.vt.squaredNorm() * dt;
+  }
+  if (law.ks > 0) tally.elastic_element += 0.5 * ft.squaredNorm() / law.ks;
+  return -fn * f.n + tangential;
+}
+
+}  // namespace edem

@@ -1,0 +1,40 @@
+// The two ways a run can fail that the user must tell apart: bad input (exit 2) and a
+// numerically unstable run (exit 3). Both carry one line saying where and why.
+#pragma once
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "edem/scene.hpp"
+
+namespace edem {
+
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitUnstable = 3;
+
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(const std::string& file, SourceMark mark, const std::string& key,
+              const std::string& message)
+      : std::runtime_error(format(file, mark, key, message)) {}
+
+ private:
+  static std::string format(const std::string& file, SourceMark mark, const std::string& key,
+                            const std::string& message) {
+    std::ostringstream out;
+    out << file;
+    if (mark.line > 0) out << ':' << mark.line << ':' << mark.column;
+    out << ": ";
+    if (!key.empty()) out << "key '" << key << "': ";
+    out << message;
+    return out.str();
+  }
+};
+
+class StabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace edem

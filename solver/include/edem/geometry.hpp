@@ -1,0 +1,74 @@
+// Dimension traits: everything in the core is templated on D so that 3-D spheres
+// (quaternion rotation, vector spin) can be added without touching the step loop.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <numbers>
+
+namespace edem {
+
+template <int D>
+struct Dim;
+
+// 2-D: circular elements of unit thickness; rotation and spin are scalars (out of plane).
+template <>
+struct Dim<2> {
+  using Vec = Eigen::Vector2d;
+  using Spin = double;
+  using Rotation = double;
+  static double mass(double rho, double r) { return rho * std::numbers::pi * r * r; }
+  static double inertia(double m, double r) { return 0.5 * m * r * r; }
+};
+
+// 3-D: spheres. Declared so that the generic code states its needs; not built yet.
+template <>
+struct Dim<3> {
+  using Vec = Eigen::Vector3d;
+  using Spin = Eigen::Vector3d;
+  using Rotation = Eigen::Quaterniond;
+  static double mass(double rho, double r) {
+    return rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  }
+  static double inertia(double m, double r) { return 0.4 * m * r * r; }
+};
+
+template <int D>
+using Vec = typename Dim<D>::Vec;
+template <int D>
+using Spin = typename Dim<D>::Spin;
+
+// r x f: a scalar moment in 2-D.
+inline double cross(const Eigen::Vector2d& r, const Eigen::Vector2d& f) {
+  return r.x() * f.y() - r.y() * f.x();
+}
+// w x r: velocity of a point at offset r on a body spinning at w (2-D).
+inline Eigen::Vector2d cross(double w, const Eigen::Vector2d& r) { return {-w * r.y(), w * r.x()}; }
+inline Eigen::Vector3d cross(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return a.cross(b);
+}
+
+inline double spin_dot(double a, double b) { return a * b; }
+inline double spin_dot(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.dot(b); }
+
+template <int D>
+Spin<D> zero_spin() {
+  if constexpr (D == 2)
+    return 0.0;
+  else
+    return Spin<D>::Zero();
+}
+
+// Keep an incremental tangential force in the current tangent plane (the pair has
+// rotated since the last step): drop its normal part and keep its magnitude.
+template <class V>
+V rotate_into_tangent_plane(const V& ft, const V& n) {
+  const double before = ft.squaredNorm();
+  if (before == 0.0) return ft;
+  V projected = ft - ft.dot(n) * n;
+  const double after = projected.squaredNorm();
+  if (after == 0.0) return V::Zero();
+  return projected * std::sqrt(before / after);
+}
+
+}  // namespace edem

@@ -1,0 +1,42 @@
+// Neighbour search: a uniform cell grid gives every pair closer than r_i + r_j + reach
+// in time linear in the element count; a Verlet list with a skin is rebuilt from it only
+// when some element has moved more than half the skin.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "edem/state.hpp"
+
+namespace edem {
+
+// All pairs (i < j) with |x_i - x_j| < r_i + r_j + reach, sorted; wall-wall pairs
+// (which never interact) are left out.
+template <int D>
+std::vector<std::pair<int, int>> pairs_within(const State<D>& s, double reach);
+
+template <int D>
+class NeighborList {
+ public:
+  struct Entry {
+    int i, j;
+    Vec<D> ft;  // element-spring tangential history; zero while not in contact
+  };
+
+  // Rebuild the list, keeping the history of pairs that stay in it.
+  void build(const State<D>& s, double skin);
+  // Squared displacement since the last build beyond which the list may miss a contact.
+  double rebuild_threshold2() const { return 0.25 * skin_ * skin_; }
+  const std::vector<Vec<D>>& positions_at_build() const { return x_at_build_; }
+  std::vector<Entry>& entries() { return entries_; }
+  const std::vector<Entry>& entries() const { return entries_; }
+  int builds() const { return builds_; }
+
+ private:
+  std::vector<Entry> entries_;
+  std::vector<Vec<D>> x_at_build_;
+  double skin_ = 0;
+  int builds_ = 0;
+};
+
+}  // namespace edem

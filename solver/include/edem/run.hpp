@@ -1,0 +1,33 @@
+// Runs a simulation to its end time and writes its outputs into a directory:
+// series.csv, frames.csv, breaks.csv and summary.json (see README, "Outputs").
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "edem/simulation.hpp"
+
+namespace edem {
+
+struct RunOptions {
+  std::filesystem::path out_dir;
+  std::string scene_path;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+struct RunResult {
+  std::int64_t steps = 0;
+  double wall_seconds = 0;
+  double max_balance_error = 0;
+  int bodies = 0;
+  std::size_t breaks = 0;
+};
+
+// Throws StabilityError (and leaves no new outputs) when the run goes unstable.
+RunResult run_to_directory(Simulation<2>& sim, const RunOptions& options, std::ostream& log);
+
+}  // namespace edem

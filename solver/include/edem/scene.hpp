@@ -1,0 +1,116 @@
+// The plain scene description: what a YAML file says, after validation and after the
+// generators have been expanded into elements. No behaviour lives here.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "edem/geometry.hpp"
+
+namespace edem {
+
+// Where in the scene file a value came from, for error messages (1-based; 0 = unknown).
+struct SourceMark {
+  int line = 0;
+  int column = 0;
+};
+
+// Element and element-spring parameters of one parameter set (paper Tables 1, 3, 4).
+struct Material {
+  std::string name;
+  double rho = 0;     // density, kg/m^3 (2-D: per metre of thickness)
+  double k_en = 0;    // element-spring normal stiffness, N/m
+  double k_es = 0;    // element-spring tangential stiffness, N/m
+  double eta_en = 0;  // element-spring normal dashpot, Ns/m
+  double eta_es = 0;  // element-spring tangential dashpot, Ns/m
+  double mu = 0;      // contact friction coefficient
+};
+
+// Pore-spring parameters of one parameter set (Table 4: inside and between CDEs).
+struct PoreSpringSet {
+  std::string name;
+  double k_pn = 0, k_ps = 0;      // N/m
+  double eta_pn = 0, eta_ps = 0;  // Ns/m
+  double beta = 1.5;              // breaks when d / d0 > beta
+  double cohesion = 0;            // C_EDEM, N: shear breaks when |F_s| > C + mu F_n
+  double mu = 0;
+};
+
+template <int D>
+struct ElementSpec {
+  std::int64_t id = 0;
+  Vec<D> x = Vec<D>::Zero();
+  Vec<D> v = Vec<D>::Zero();
+  Spin<D> omega = zero_spin<D>();
+  double r = 0;
+  int material = 0;
+  int group = -1;  // index into Scene::groups, -1 = none
+  int cde = -1;    // CDE label, -1 = independent element
+  bool wall = false;
+  SourceMark mark;
+};
+
+// How pore-springs are created at set-up. Candidate pairs are those whose surface gap
+// is at most `gap`; a pair takes the first rule that matches it.
+struct PoreSpringRule {
+  enum class Pairs { SameCde, DifferentCde, Any, List };
+  Pairs pairs = Pairs::SameCde;
+  int group_a = -1, group_b = -1;  // optional filter: one element in each (-1 = any)
+  double gap = 0;
+  int set = 0;
+  std::vector<std::pair<std::int64_t, std::int64_t>> list;  // Pairs::List only
+  SourceMark mark;
+};
+
+// A planar wall: a half-plane boundary (point + outward normal) or, in 2-D, a segment.
+template <int D>
+struct PlanarWall {
+  enum class Kind { Plane, Segment };
+  Kind kind = Kind::Plane;
+  Vec<D> a = Vec<D>::Zero();       // plane: a point on it; segment: first end
+  Vec<D> b = Vec<D>::Zero();       // segment: second end
+  Vec<D> normal = Vec<D>::Zero();  // plane: unit normal pointing into the model
+  int material = 0;
+};
+
+// An external acceleration a(t) on every element of a group (paper eq. 3): constant
+// when t0 = 0 and t1 = inf, a pulse on [t0, t1) otherwise.
+template <int D>
+struct Load {
+  int group = -1;
+  Vec<D> acceleration = Vec<D>::Zero();
+  double t0 = 0;
+  double t1 = std::numeric_limits<double>::infinity();
+  bool active(double t) const { return t >= t0 && t < t1; }
+};
+
+template <int D>
+struct Scene {
+  std::string source;  // file it was read from
+  std::vector<Material> materials;
+  std::vector<PoreSpringSet> pore_spring_sets;
+  std::vector<std::string> groups;
+  std::vector<ElementSpec<D>> elements;
+  std::vector<PoreSpringRule> pore_spring_rules;
+  std::vector<PlanarWall<D>> planar_walls;
+  std::vector<Load<D>> loads;
+
+  Vec<D> gravity = Vec<D>::Zero();
+  double damping_translational = 0;  // C / m, 1/s (eq. 1, mass-proportional)
+  double damping_rotational = 0;     // D / I, 1/s (eq. 2)
+
+  double dt = 0;
+  double t_end = 0;
+  double dt_safety = 1.0;  // refuse dt > dt_safety * critical dt ...
+  bool force_dt = false;   // ... unless the scene forces it
+  double series_interval = 0;
+  double frame_interval = 0;
+  double skin = 0;                  // neighbour-list skin, m (0 = automatic)
+  double overlap_tolerance = 0.01;  // initial overlap allowed, fraction of the smaller radius
+  double energy_growth = 0.5;       // stop when created energy exceeds this fraction of the budget
+};
+
+}  // namespace edem

@@ -1,0 +1,634 @@
+#include "edem/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unordered_set>
+
+#include "edem/builders.hpp"
+#include "edem/errors.hpp"
+#include "edem/integrator.hpp"
+#include "edem/neighbor_grid.hpp"
+#include "edem/state.hpp"
+
+namespace edem {
+
+namespace {
+
+SourceMark mark_of(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.is_null()) return {};
+  return {m.line + 1, m.column + 1};
+}
+
+// Reads typed values out of the tree; every failure names file, line, column and key.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
+                         const std::string& msg) const {
+    throw ConfigError(file_, mark_of(n), key, msg);
+  }
+  [[noreturn]] void fail(SourceMark m, const std::string& key, const std::string& msg) const {
+    throw ConfigError(file_, m, key, msg);
+  }
+
+  void expect_map(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsMap()) fail(n, key, "must be a mapping");
+  }
+  void expect_list(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence()) fail(n, key, "must be a list");
+  }
+  // Unknown keys are errors: a typo must not silently fall back to a default.
+  void only_keys(const YAML::Node& map, const std::string& key,
+                 std::initializer_list<const char*> allowed) const {
+    expect_map(map, key);
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        fail(kv.first, join(key, k), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+  static std::string join(const std::string& a, const std::string& b) {
+    return a.empty() ? b : a + "." + b;
+  }
+
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be a number");
+    double v;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "must be a number (got '" + n.Scalar() + "')");
+    }
+    if (!std::isfinite(v)) fail(n, key, "must be finite (got '" + n.Scalar() + "')");
+    return v;
+  }
+  double number(const YAML::Node& map, const std::string& parent, const char* k) const {
+    const YAML::Node n = map[k];
+    if (!n) fail(map, join(parent, k), "is required");
+    return number(n, join(parent, k));
+  }
+  double number_or(const YAML::Node& map, const std::string& parent, const char* k,
+                   double fallback) const {
+    const YAML::Node n = map[k];
+    return n ? number(n, join(parent, k)) : fallback;
+  }
+  double positive(const YAML::Node& map, const std::string& parent, const char* k) const {
+    const double v = number(map, parent, k);
+    if (v <= 0) fail(map[k], join(parent, k), "must be > 0 (got " + map[k].Scalar() + ")");
+    return v;
+  }
+  double non_negative_or(const YAML::Node& map, const std::string& parent, const char* k,
+                         double fallback) const {
+    const double v = number_or(map, parent, k, fallback);
+    if (v < 0) fail(map[k], join(parent, k), "must be >= 0 (got " + map[k].Scalar() + ")");
+    return v;
+  }
+  std::int64_t integer(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be an integer");
+    try {
+      return n.as<std::int64_t>();
+    } catch (const YAML::Exception&) {
+      fail(n, key, "must be an integer (got '" + n.Scalar() + "')");
+    }
+  }
+  bool boolean(const YAML::Node& map, const std::string& parent, const char* k,
+               bool fallback) const {
+    const YAML::Node n = map[k];
+    if (!n) return fallback;
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, join(parent, k), "must be true or false (got '" + n.Scalar() + "')");
+    }
+  }
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be a string");
+    return n.Scalar();
+  }
+  Eigen::Vector2d vec2(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence() || n.size() != 2) fail(n, key, "must be a list of 2 numbers [x, y]");
+    return {number(n[0], key + "[0]"), number(n[1], key + "[1]")};
+  }
+
+ private:
+  std::string file_;
+};
+
+// Apply "a.b.0.c=value" to the tree; missing map keys are created (validation then
+// rejects the unknown ones), list indices must exist.
+void apply_override(YAML::Node root, const std::string& item, const std::string& file) {
+  const auto eq = item.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError(file, {}, "--set " + item, "expected key.path=value");
+  const std::string path = item.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(item.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, {}, "--set " + path, "value is not valid YAML: " + e.msg);
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  YAML::Node cur = root;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const std::string& p = parts[k];
+    const bool last = k + 1 == parts.size();
+    if (p.empty()) throw ConfigError(file, {}, "--set " + path, "empty key in path");
+    if (cur.IsSequence()) {
+      std::size_t idx = 0;
+      try {
+        std::size_t used = 0;
+        idx = std::stoul(p, &used);
+        if (used != p.size()) throw std::invalid_argument(p);
+      } catch (const std::exception&) {
+        throw ConfigError(file, mark_of(cur), "--set " + path, "'" + p + "' is not a list index");
+      }
+      if (idx >= cur.size())
+        throw ConfigError(file, mark_of(cur), "--set " + path,
+                          "index " + p + " is past the end of the list");
+      if (last) {
+        cur[idx] = value;
+        return;
+      }
+      YAML::Node next = cur[idx];
+      cur.reset(next);
+    } else {
+      if (!cur.IsMap() && !cur.IsNull())
+        throw ConfigError(file, mark_of(cur), "--set " + path,
+                          "'" + p + "' is not inside a mapping");
+      if (last) {
+        cur[p] = value;
+        return;
+      }
+      if (!cur[p]) cur[p] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = cur[p];
+      cur.reset(next);
+    }
+  }
+}
+
+template <class T>
+int index_by_name(const std::vector<T>& items, const std::string& name) {
+  for (std::size_t k = 0; k < items.size(); ++k)
+    if (items[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+class SceneBuilder {
+ public:
+  SceneBuilder(const YAML::Node& root, const std::string& file) : root_(root), in_(file) {
+    scene_.source = file;
+  }
+
+  Scene<2> build() {
+    in_.only_keys(root_, "",
+                  {"description", "dimension", "time", "output", "gravity", "damping", "materials",
+                   "pore_spring_sets", "elements", "generators", "planar_walls", "pore_springs",
+                   "loads", "neighbor", "stability"});
+    if (const auto d = root_["dimension"]) {
+      const auto dim = in_.integer(d, "dimension");
+      if (dim == 3) in_.fail(d, "dimension", "3-D spheres are not built yet; use 2");
+      if (dim != 2) in_.fail(d, "dimension", "must be 2");
+    }
+    if (const auto d = root_["description"]) in_.text(d, "description");
+    read_materials();
+    read_pore_spring_sets();
+    read_elements();
+    read_generators();
+    if (scene_.elements.empty()) in_.fail(root_, "elements", "the scene has no elements");
+    check_ids();
+    read_planar_walls();
+    read_pore_spring_rules();
+    read_loads();
+    read_gravity_and_damping();
+    read_numerics();
+    check_overlaps();
+    check_time_step();
+    return std::move(scene_);
+  }
+
+ private:
+  int material_ref(const YAML::Node& map, const std::string& parent) {
+    const YAML::Node n = map["material"];
+    if (!n) in_.fail(map, Reader::join(parent, "material"), "is required");
+    const std::string name = in_.text(n, Reader::join(parent, "material"));
+    const int k = index_by_name(scene_.materials, name);
+    if (k < 0) in_.fail(n, Reader::join(parent, "material"), "no material named '" + name + "'");
+    return k;
+  }
+  int group_def(const YAML::Node& map, const std::string& parent) {
+    const YAML::Node n = map["group"];
+    if (!n) return -1;
+    const std::string name = in_.text(n, Reader::join(parent, "group"));
+    const auto it = std::find(scene_.groups.begin(), scene_.groups.end(), name);
+    if (it != scene_.groups.end()) return static_cast<int>(it - scene_.groups.begin());
+    scene_.groups.push_back(name);
+    return static_cast<int>(scene_.groups.size()) - 1;
+  }
+  int group_ref(const YAML::Node& n, const std::string& key) {
+    const std::string name = in_.text(n, key);
+    const auto it = std::find(scene_.groups.begin(), scene_.groups.end(), name);
+    if (it == scene_.groups.end())
+      in_.fail(n, key, "no element is in a group named '" + name + "'");
+    return static_cast<int>(it - scene_.groups.begin());
+  }
+
+  void read_materials() {
+    const YAML::Node m = root_["materials"];
+    if (!m) in_.fail(root_, "materials", "is required (at least one parameter set)");
+    in_.expect_map(m, "materials");
+    if (m.size() == 0) in_.fail(m, "materials", "must name at least one parameter set");
+    for (const auto& kv : m) {
+      const std::string key = "materials." + kv.first.as<std::string>();
+      const YAML::Node n = kv.second;
+      in_.only_keys(n, key, {"rho", "k_en", "k_es", "eta_en", "eta_es", "mu"});
+      Material mat;
+      mat.name = kv.first.as<std::string>();
+      mat.rho = in_.positive(n, key, "rho");
+      mat.k_en = in_.positive(n, key, "k_en");
+      mat.k_es = in_.non_negative_or(n, key, "k_es", 0);
+      mat.eta_en = in_.non_negative_or(n, key, "eta_en", 0);
+      mat.eta_es = in_.non_negative_or(n, key, "eta_es", 0);
+      mat.mu = in_.non_negative_or(n, key, "mu", 0);
+      scene_.materials.push_back(mat);
+    }
+  }
+
+  void read_pore_spring_sets() {
+    const YAML::Node m = root_["pore_spring_sets"];
+    if (!m) return;
+    in_.expect_map(m, "pore_spring_sets");
+    for (const auto& kv : m) {
+      const std::string key = "pore_spring_sets." + kv.first.as<std::string>();
+      const YAML::Node n = kv.second;
+      in_.only_keys(n, key, {"k_pn", "k_ps", "eta_pn", "eta_ps", "beta", "cohesion", "mu"});
+      PoreSpringSet p;
+      p.name = kv.first.as<std::string>();
+      p.k_pn = in_.positive(n, key, "k_pn");
+      p.k_ps = in_.non_negative_or(n, key, "k_ps", 0);
+      p.eta_pn = in_.non_negative_or(n, key, "eta_pn", 0);
+      p.eta_ps = in_.non_negative_or(n, key, "eta_ps", 0);
+      p.beta = in_.number(n, key, "beta");
+      if (p.beta < 1) in_.fail(n["beta"], key + ".beta", "must be >= 1 (a ratio of distances)");
+      p.cohesion = in_.non_negative_or(n, key, "cohesion", 0);
+      if (!n["cohesion"]) in_.fail(n, key + ".cohesion", "is required");
+      p.mu = in_.non_negative_or(n, key, "mu", 0);
+      scene_.pore_spring_sets.push_back(p);
+    }
+  }
+
+  ElementTemplate element_template(const YAML::Node& n, const std::string& key) {
+    ElementTemplate t;
+    t.r = in_.positive(n, key, "r");
+    t.material = material_ref(n, key);
+    t.group = group_def(n, key);
+    t.wall = in_.boolean(n, key, "wall", false);
+    if (n["v"]) t.v = in_.vec2(n["v"], key + ".v");
+    t.mark = mark_of(n);
+    return t;
+  }
+
+  void read_elements() {
+    const YAML::Node list = root_["elements"];
+    if (!list) return;
+    in_.expect_list(list, "elements");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string key = "elements[" + std::to_string(k) + "]";
+      const YAML::Node n = list[k];
+      in_.only_keys(n, key, {"id", "x", "r", "material", "group", "cde", "wall", "v", "omega"});
+      ElementSpec<2> e;
+      if (!n["id"]) in_.fail(n, key + ".id", "is required");
+      e.id = in_.integer(n["id"], key + ".id");
+      if (!n["x"]) in_.fail(n, key + ".x", "is required");
+      e.x = in_.vec2(n["x"], key + ".x");
+      const ElementTemplate t = element_template(n, key);
+      e.r = t.r;
+      e.material = t.material;
+      e.group = t.group;
+      e.wall = t.wall;
+      e.v = t.v;
+      e.omega = in_.number_or(n, key, "omega", 0);
+      if (n["cde"]) {
+        e.cde = static_cast<int>(in_.integer(n["cde"], key + ".cde"));
+        if (e.cde < 0) in_.fail(n["cde"], key + ".cde", "must be >= 0");
+        next_cde_ = std::max(next_cde_, e.cde + 1);
+      }
+      e.mark = mark_of(n);
+      next_id_ = std::max(next_id_, e.id + 1);
+      scene_.elements.push_back(e);
+    }
+  }
+
+  void read_generators() {
+    const YAML::Node list = root_["generators"];
+    if (!list) return;
+    in_.expect_list(list, "generators");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string key = "generators[" + std::to_string(k) + "]";
+      const YAML::Node item = list[k];
+      in_.only_keys(item, key, {"lattice", "element_line"});
+      if (item.size() != 1) in_.fail(item, key, "must name exactly one generator");
+      if (const auto n = item["lattice"]) lattice(n, key + ".lattice");
+      if (const auto n = item["element_line"]) line(n, key + ".element_line");
+    }
+  }
+
+  std::int64_t first_id(const YAML::Node& n, const std::string& key) {
+    return n["first_id"] ? in_.integer(n["first_id"], key + ".first_id") : next_id_;
+  }
+  void append(std::vector<ElementSpec<2>> made) {
+    for (const auto& e : made) next_id_ = std::max(next_id_, e.id + 1);
+    scene_.elements.insert(scene_.elements.end(), made.begin(), made.end());
+  }
+
+  void lattice(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key,
+                  {"origin", "nx", "ny", "r", "spacing", "pattern", "material", "group", "cde",
+                   "wall", "v", "first_id"});
+    ElementTemplate t = element_template(n, key);
+    if (in_.boolean(n, key, "cde", false)) t.cde = next_cde_++;
+    if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
+    const Eigen::Vector2d origin = in_.vec2(n["origin"], key + ".origin");
+    auto count = [&](const char* k) {
+      if (!n[k]) in_.fail(n, key + "." + k, "is required");
+      const auto v = in_.integer(n[k], key + "." + k);
+      if (v < 1 || v > 100000000) in_.fail(n[k], key + "." + k, "must be between 1 and 1e8");
+      return static_cast<int>(v);
+    };
+    const int nx = count("nx"), ny = count("ny");
+    if (static_cast<double>(nx) * ny > 5e7) in_.fail(n, key, "more than 5e7 elements");
+    const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
+    bool hex = false;
+    if (const auto p = n["pattern"]) {
+      const std::string s = in_.text(p, key + ".pattern");
+      if (s != "square" && s != "hexagonal")
+        in_.fail(p, key + ".pattern", "must be 'square' or 'hexagonal' (got '" + s + "')");
+      hex = s == "hexagonal";
+    }
+    append(rectangle_lattice(origin, nx, ny, spacing, hex, t, first_id(n, key)));
+  }
+
+  void line(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key,
+                  {"from", "to", "r", "spacing", "material", "group", "cde", "wall", "first_id"});
+    ElementTemplate t = element_template(n, key);
+    t.wall = in_.boolean(n, key, "wall", true);
+    if (in_.boolean(n, key, "cde", false)) t.cde = next_cde_++;
+    if (!n["from"] || !n["to"]) in_.fail(n, key, "'from' and 'to' are required");
+    const auto a = in_.vec2(n["from"], key + ".from"), b = in_.vec2(n["to"], key + ".to");
+    if ((b - a).norm() == 0) in_.fail(n, key, "'from' and 'to' are the same point");
+    const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
+    if ((b - a).norm() / spacing > 5e7) in_.fail(n, key, "more than 5e7 elements");
+    append(element_line(a, b, spacing, t, first_id(n, key)));
+  }
+
+  void check_ids() {
+    std::unordered_set<std::int64_t> seen;
+    seen.reserve(scene_.elements.size());
+    for (const auto& e : scene_.elements)
+      if (!seen.insert(e.id).second)
+        in_.fail(e.mark, "id", "duplicate element id " + std::to_string(e.id));
+  }
+
+  void read_planar_walls() {
+    const YAML::Node list = root_["planar_walls"];
+    if (!list) return;
+    in_.expect_list(list, "planar_walls");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string key = "planar_walls[" + std::to_string(k) + "]";
+      const YAML::Node n = list[k];
+      in_.only_keys(n, key, {"type", "point", "normal", "from", "to", "material"});
+      PlanarWall<2> w;
+      w.material = material_ref(n, key);
+      const std::string type = n["type"] ? in_.text(n["type"], key + ".type") : "";
+      if (type == "plane") {
+        if (!n["point"] || !n["normal"]) in_.fail(n, key, "a plane needs 'point' and 'normal'");
+        w.kind = PlanarWall<2>::Kind::Plane;
+        w.a = in_.vec2(n["point"], key + ".point");
+        const auto normal = in_.vec2(n["normal"], key + ".normal");
+        if (normal.norm() == 0) in_.fail(n["normal"], key + ".normal", "must not be zero");
+        w.normal = normal.normalized();
+      } else if (type == "segment") {
+        if (!n["from"] || !n["to"]) in_.fail(n, key, "a segment needs 'from' and 'to'");
+        w.kind = PlanarWall<2>::Kind::Segment;
+        w.a = in_.vec2(n["from"], key + ".from");
+        w.b = in_.vec2(n["to"], key + ".to");
+        if ((w.b - w.a).norm() == 0) in_.fail(n, key, "'from' and 'to' are the same point");
+      } else {
+        in_.fail(n["type"] ? n["type"] : n, key + ".type", "must be 'plane' or 'segment'");
+      }
+      scene_.planar_walls.push_back(w);
+    }
+  }
+
+  void read_pore_spring_rules() {
+    const YAML::Node list = root_["pore_springs"];
+    if (!list) return;
+    in_.expect_list(list, "pore_springs");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string key = "pore_springs[" + std::to_string(k) + "]";
+      const YAML::Node n = list[k];
+      in_.only_keys(n, key, {"pairs", "groups", "gap", "set", "list"});
+      PoreSpringRule rule;
+      rule.mark = mark_of(n);
+      if (!n["set"]) in_.fail(n, key + ".set", "is required");
+      const std::string set = in_.text(n["set"], key + ".set");
+      rule.set = index_by_name(scene_.pore_spring_sets, set);
+      if (rule.set < 0)
+        in_.fail(n["set"], key + ".set", "no pore_spring_sets entry named '" + set + "'");
+      if (const auto l = n["list"]) {
+        if (n["pairs"] || n["groups"] || n["gap"])
+          in_.fail(n, key, "'list' cannot be combined with pairs, groups or gap");
+        in_.expect_list(l, key + ".list");
+        rule.pairs = PoreSpringRule::Pairs::List;
+        for (std::size_t q = 0; q < l.size(); ++q) {
+          const std::string pk = key + ".list[" + std::to_string(q) + "]";
+          if (!l[q].IsSequence() || l[q].size() != 2) in_.fail(l[q], pk, "must be [id, id]");
+          rule.list.emplace_back(in_.integer(l[q][0], pk), in_.integer(l[q][1], pk));
+        }
+      } else {
+        const std::string pairs = n["pairs"] ? in_.text(n["pairs"], key + ".pairs") : "same_cde";
+        if (pairs == "same_cde")
+          rule.pairs = PoreSpringRule::Pairs::SameCde;
+        else if (pairs == "different_cde")
+          rule.pairs = PoreSpringRule::Pairs::DifferentCde;
+        else if (pairs == "any")
+          rule.pairs = PoreSpringRule::Pairs::Any;
+        else
+          in_.fail(n["pairs"], key + ".pairs", "must be same_cde, different_cde or any");
+        rule.gap = in_.non_negative_or(n, key, "gap", 0);
+        if (const auto g = n["groups"]) {
+          if (!g.IsSequence() || g.size() < 1 || g.size() > 2)
+            in_.fail(g, key + ".groups", "must be a list of one or two group names");
+          rule.group_a = group_ref(g[0], key + ".groups[0]");
+          rule.group_b = g.size() == 2 ? group_ref(g[1], key + ".groups[1]") : rule.group_a;
+        }
+        // Touching within round-off counts as touching.
+        rule.gap += 1e-9 * min_radius();
+      }
+      scene_.pore_spring_rules.push_back(rule);
+    }
+  }
+
+  double min_radius() const {
+    double r = std::numeric_limits<double>::infinity();
+    for (const auto& e : scene_.elements) r = std::min(r, e.r);
+    return r;
+  }
+
+  void read_loads() {
+    const YAML::Node list = root_["loads"];
+    if (!list) return;
+    in_.expect_list(list, "loads");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string key = "loads[" + std::to_string(k) + "]";
+      const YAML::Node n = list[k];
+      in_.only_keys(n, key, {"group", "acceleration", "from", "until"});
+      Load<2> load;
+      if (!n["group"]) in_.fail(n, key + ".group", "is required");
+      load.group = group_ref(n["group"], key + ".group");
+      if (!n["acceleration"]) in_.fail(n, key + ".acceleration", "is required");
+      load.acceleration = in_.vec2(n["acceleration"], key + ".acceleration");
+      load.t0 = in_.non_negative_or(n, key, "from", 0);
+      if (n["until"]) {
+        load.t1 = in_.number(n["until"], key + ".until");
+        if (load.t1 <= load.t0) in_.fail(n["until"], key + ".until", "must be later than 'from'");
+      }
+      scene_.loads.push_back(load);
+    }
+  }
+
+  void read_gravity_and_damping() {
+    if (const auto g = root_["gravity"]) {
+      in_.only_keys(g, "gravity", {"vector", "magnitude", "slope_deg"});
+      if (g["vector"]) {
+        if (g["magnitude"] || g["slope_deg"])
+          in_.fail(g, "gravity", "give either 'vector' or 'magnitude' with 'slope_deg'");
+        scene_.gravity = in_.vec2(g["vector"], "gravity.vector");
+      } else {
+        // A level model under gravity tilted by the slope angle: downslope is +x.
+        const double mag = in_.non_negative_or(g, "gravity", "magnitude", 9.81);
+        const double slope = in_.number_or(g, "gravity", "slope_deg", 0);
+        if (slope < -90 || slope > 90)
+          in_.fail(g["slope_deg"], "gravity.slope_deg", "must be in [-90, 90]");
+        const double a = slope * std::numbers::pi / 180;
+        scene_.gravity = {mag * std::sin(a), -mag * std::cos(a)};
+      }
+    }
+    if (const auto d = root_["damping"]) {
+      in_.only_keys(d, "damping", {"translational", "rotational"});
+      scene_.damping_translational = in_.non_negative_or(d, "damping", "translational", 0);
+      scene_.damping_rotational = in_.non_negative_or(d, "damping", "rotational", 0);
+    }
+  }
+
+  void read_numerics() {
+    const YAML::Node t = root_["time"];
+    if (!t) in_.fail(root_, "time", "is required (time.dt and time.end)");
+    in_.only_keys(t, "time", {"dt", "end", "safety", "force_dt"});
+    scene_.dt = in_.positive(t, "time", "dt");
+    scene_.t_end = in_.positive(t, "time", "end");
+    if (scene_.t_end / scene_.dt > 1e12) in_.fail(t["end"], "time.end", "more than 1e12 steps");
+    if (t["safety"]) scene_.dt_safety = in_.positive(t, "time", "safety");
+    scene_.force_dt = in_.boolean(t, "time", "force_dt", false);
+
+    scene_.series_interval = scene_.t_end / 100;
+    scene_.frame_interval = scene_.t_end / 10;
+    if (const auto o = root_["output"]) {
+      in_.only_keys(o, "output", {"series_interval", "frame_interval"});
+      if (o["series_interval"])
+        scene_.series_interval = in_.positive(o, "output", "series_interval");
+      if (o["frame_interval"]) scene_.frame_interval = in_.positive(o, "output", "frame_interval");
+    }
+    if (const auto nb = root_["neighbor"]) {
+      in_.only_keys(nb, "neighbor", {"skin"});
+      scene_.skin = in_.positive(nb, "neighbor", "skin");
+    }
+    if (const auto s = root_["stability"]) {
+      in_.only_keys(s, "stability", {"energy_growth", "overlap_tolerance"});
+      scene_.energy_growth = in_.number_or(s, "stability", "energy_growth", scene_.energy_growth);
+      if (scene_.energy_growth <= 0)
+        in_.fail(s["energy_growth"], "stability.energy_growth", "must be > 0");
+      scene_.overlap_tolerance =
+          in_.non_negative_or(s, "stability", "overlap_tolerance", scene_.overlap_tolerance);
+    }
+  }
+
+  void check_overlaps() {
+    const auto state = State<2>::from_scene(scene_);
+    for (const auto& [i, j] : pairs_within(state, 0.0)) {
+      const auto& a = scene_.elements[i];
+      const auto& b = scene_.elements[j];
+      const double d = (b.x - a.x).norm();
+      const double overlap = a.r + b.r - d;
+      if (overlap > scene_.overlap_tolerance * std::min(a.r, b.r)) {
+        std::ostringstream msg;
+        msg << "elements " << a.id << " and " << b.id << " overlap by " << overlap
+            << " m at the start (more than stability.overlap_tolerance = "
+            << scene_.overlap_tolerance << " of the smaller radius)";
+        in_.fail(b.mark, "elements", msg.str());
+      }
+    }
+  }
+
+  void check_time_step() {
+    const auto crit = critical_time_step(scene_);
+    if (scene_.force_dt || !std::isfinite(crit.dt)) return;
+    if (scene_.dt > scene_.dt_safety * crit.dt) {
+      std::ostringstream msg;
+      msg << "dt = " << scene_.dt << " s is above the critical time step " << crit.dt
+          << " s x safety " << scene_.dt_safety << " (" << crit.limited_by << ", lightest element "
+          << crit.lightest_mass << " kg); lower it or set time.force_dt: true";
+      in_.fail(root_["time"]["dt"], "time.dt", msg.str());
+    }
+  }
+
+  YAML::Node root_;
+  Reader in_;
+  Scene<2> scene_;
+  std::int64_t next_id_ = 0;
+  int next_cde_ = 0;
+};
+
+}  // namespace
+
+Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
+                     const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(name, {e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(name, mark_of(root), "", "a scene must be a YAML mapping");
+  for (const auto& o : overrides) apply_override(root, o, name);
+  try {
+    return SceneBuilder(root, name).build();
+  } catch (const YAML::Exception& e) {
+    // Anything yaml-cpp rejects that the checks above did not name.
+    throw ConfigError(name, {e.mark.line + 1, e.mark.column + 1}, "", e.msg);
+  }
+}
+
+Scene<2> load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, {}, "", "cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path, overrides);
+}
+
+}  // namespace edem

@@ -1,0 +1,86 @@
+#include "edem/pore_spring.hpp"
+
+#include <algorithm>
+#include <tuple>
+#include <unordered_map>
+
+#include "edem/errors.hpp"
+#include "edem/neighbor_grid.hpp"
+
+namespace edem {
+
+namespace {
+
+bool in_group(int g, int want) { return want < 0 || g == want; }
+
+template <int D>
+bool rule_matches(const PoreSpringRule& rule, const State<D>& s, int i, int j) {
+  using P = PoreSpringRule::Pairs;
+  const double gap = (s.x[j] - s.x[i]).norm() - s.radius[i] - s.radius[j];
+  if (gap > rule.gap) return false;
+  const bool cdes = s.cde[i] >= 0 && s.cde[j] >= 0;
+  if (rule.pairs == P::SameCde && !(cdes && s.cde[i] == s.cde[j])) return false;
+  if (rule.pairs == P::DifferentCde && !(cdes && s.cde[i] != s.cde[j])) return false;
+  const int gi = s.group[i], gj = s.group[j];
+  return (in_group(gi, rule.group_a) && in_group(gj, rule.group_b)) ||
+         (in_group(gj, rule.group_a) && in_group(gi, rule.group_b));
+}
+
+}  // namespace
+
+template <int D>
+std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<D>& s) {
+  using P = PoreSpringRule::Pairs;
+  const auto& rules = scene.pore_spring_rules;
+  if (rules.empty()) return {};
+
+  double reach = 0;
+  bool any_gap_rule = false;
+  for (const auto& r : rules)
+    if (r.pairs != P::List) reach = std::max(reach, r.gap), any_gap_rule = true;
+  std::vector<std::pair<int, int>> candidates;
+  if (any_gap_rule) candidates = pairs_within(s, reach);
+
+  std::unordered_map<std::int64_t, int> index_of;
+  for (std::size_t k = 0; k < s.size(); ++k) index_of.emplace(s.id[k], static_cast<int>(k));
+
+  std::vector<std::tuple<int, int, int>> chosen;  // (i, j, rule)
+  for (std::size_t r = 0; r < rules.size(); ++r) {
+    const auto& rule = rules[r];
+    if (rule.pairs == P::List) {
+      for (const auto& [a, b] : rule.list) {
+        const auto ia = index_of.find(a), ib = index_of.find(b);
+        if (ia == index_of.end() || ib == index_of.end())
+          throw ConfigError(scene.source, rule.mark, "pore_springs.list",
+                            "no element with id " + std::to_string(ia == index_of.end() ? a : b));
+        int i = ia->second, j = ib->second;
+        if (i == j || (s.wall[i] && s.wall[j]))
+          throw ConfigError(scene.source, rule.mark, "pore_springs.list",
+                            "pair (" + std::to_string(a) + ", " + std::to_string(b) +
+                                ") cannot be bonded (same element or two wall elements)");
+        chosen.emplace_back(std::min(i, j), std::max(i, j), static_cast<int>(r));
+      }
+    } else {
+      for (const auto& [i, j] : candidates)
+        if (rule_matches(rule, s, i, j)) chosen.emplace_back(i, j, static_cast<int>(r));
+    }
+  }
+  // One spring a pair, from the first rule that names it.
+  std::sort(chosen.begin(), chosen.end());
+  std::vector<PoreSpring<D>> springs;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    const auto [i, j, r] = chosen[k];
+    if (k > 0 && std::get<0>(chosen[k - 1]) == i && std::get<1>(chosen[k - 1]) == j) continue;
+    PoreSpring<D> p;
+    p.i = i;
+    p.j = j;
+    p.set = rules[r].set;
+    p.d0 = (s.x[j] - s.x[i]).norm();
+    springs.push_back(p);
+  }
+  return springs;
+}
+
+template std::vector<PoreSpring<2>> make_pore_springs<2>(const Scene<2>&, const State<2>&);
+
+}  // namespace edem

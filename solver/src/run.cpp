@@ -1,0 +1,140 @@
+#include "edem/run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+
+#include "edem/bodies.hpp"
+#include "edem/integrator.hpp"
+#include "edem/output.hpp"
+
+namespace edem {
+
+namespace {
+
+struct SpringCounts {
+  std::vector<long> intact, broken;
+};
+
+SpringCounts count_springs(const Simulation<2>& sim) {
+  const std::size_t n = sim.scene().pore_spring_sets.size();
+  SpringCounts c{std::vector<long>(n, 0), std::vector<long>(n, 0)};
+  for (const auto& p : sim.pore_springs()) ++(p.intact ? c.intact : c.broken)[p.set];
+  return c;
+}
+
+void write_series_header(std::ostream& o, const Scene<2>& scene) {
+  o << "time,step,ke_translational,ke_rotational,pe_gravity,elastic_element,elastic_pore,"
+       "external_work,dissipated,energy_error";
+  for (const auto& s : scene.pore_spring_sets) o << ",intact_" << s.name;
+  for (const auto& s : scene.pore_spring_sets) o << ",broken_" << s.name;
+  o << ",bodies,max_speed\n";
+}
+
+void write_series_row(std::ostream& o, const Simulation<2>& sim, const Bodies& bodies) {
+  const auto& e = sim.energy();
+  o << num(sim.time()) << ',' << sim.steps() << ',' << num(e.kinetic_translational) << ','
+    << num(e.kinetic_rotational) << ',' << num(e.gravitational) << ',' << num(e.elastic_element)
+    << ',' << num(e.elastic_pore) << ',' << num(e.external_work) << ',' << num(e.dissipated) << ','
+    << num(sim.balance_error());
+  const auto c = count_springs(sim);
+  for (long k : c.intact) o << ',' << k;
+  for (long k : c.broken) o << ',' << k;
+  o << ',' << bodies.count << ',' << num(sim.max_speed()) << '\n';
+}
+
+void write_frame(std::ostream& o, const Simulation<2>& sim, const Bodies& bodies) {
+  const auto& s = sim.state();
+  const std::string t = num(sim.time());
+  for (std::size_t i = 0; i < s.size(); ++i)
+    o << t << ',' << s.id[i] << ',' << num(s.x[i].x()) << ',' << num(s.x[i].y()) << ','
+      << num(s.rotation[i]) << ',' << num(s.v[i].x()) << ',' << num(s.v[i].y()) << ','
+      << num(s.omega[i]) << ',' << bodies.body_of[i] << '\n';
+}
+
+}  // namespace
+
+RunResult run_to_directory(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
+  namespace fs = std::filesystem;
+  fs::create_directories(opt.out_dir);
+  const auto& scene = sim.scene();
+  const auto crit = critical_time_step(scene);
+  const std::int64_t n_steps = std::llround(scene.t_end / scene.dt);
+  const std::int64_t series_every =
+      std::max<std::int64_t>(1, std::llround(scene.series_interval / scene.dt));
+  const std::int64_t frame_every =
+      std::max<std::int64_t>(1, std::llround(scene.frame_interval / scene.dt));
+
+  AtomicFile series(opt.out_dir / "series.csv"), frames(opt.out_dir / "frames.csv"),
+      breaks(opt.out_dir / "breaks.csv"), summary(opt.out_dir / "summary.json");
+  write_series_header(series.out(), scene);
+  frames.out() << "time,id,x,y,rotation,vx,vy,omega,body\n";
+
+  RunResult result;
+  auto record = [&](bool frame) {
+    const Bodies b = find_bodies(sim.state(), sim.pore_springs());
+    write_series_row(series.out(), sim, b);
+    if (frame) write_frame(frames.out(), sim, b);
+    result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
+    result.bodies = b.count;
+  };
+
+  const auto start = std::chrono::steady_clock::now();
+  record(true);
+  while (sim.steps() < n_steps) {
+    sim.step();
+    const bool last = sim.steps() == n_steps;
+    const bool frame = last || sim.steps() % frame_every == 0;
+    if (frame || sim.steps() % series_every == 0) record(frame);
+  }
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.steps = sim.steps();
+  result.breaks = sim.breaks().size();
+
+  auto& bo = breaks.out();
+  bo << "time,step,id_i,id_j,set,mode,ratio,fn,fs\n";
+  for (const auto& e : sim.breaks())
+    bo << num(e.time) << ',' << e.step << ',' << sim.state().id[e.i] << ',' << sim.state().id[e.j]
+       << ',' << scene.pore_spring_sets[e.set].name << ',' << to_string(e.mode) << ','
+       << num(e.ratio) << ',' << num(e.fn) << ',' << num(e.fs) << '\n';
+
+  const auto counts = count_springs(sim);
+  std::size_t walls = 0;
+  for (auto w : sim.state().wall) walls += w;
+  auto& js = summary.out();
+  js << "{\n  \"solver\": \"edem\",\n  \"version\": " << json_string(EDEM_VERSION)
+     << ",\n  \"scene\": " << json_string(opt.scene_path) << ",\n  \"overrides\": [";
+  for (std::size_t k = 0; k < opt.overrides.size(); ++k)
+    js << (k ? ", " : "") << json_string(opt.overrides[k]);
+  js << "],\n  \"dimension\": 2,\n  \"elements\": " << sim.state().size()
+     << ",\n  \"wall_elements\": " << walls
+     << ",\n  \"planar_walls\": " << scene.planar_walls.size()
+     << ",\n  \"pore_springs\": " << sim.pore_springs().size() << ",\n  \"dt\": " << num(scene.dt)
+     << ",\n  \"critical_dt\": " << num(crit.dt)
+     << ",\n  \"critical_dt_limited_by\": " << json_string(crit.limited_by)
+     << ",\n  \"t_end\": " << num(sim.time()) << ",\n  \"steps\": " << result.steps
+     << ",\n  \"neighbor_list_builds\": " << sim.neighbors().builds() << ",\n  \"final\": {"
+     << "\n    \"bodies\": " << result.bodies << ",\n    \"breaks\": " << result.breaks
+     << ",\n    \"max_energy_error\": " << num(result.max_balance_error);
+  for (std::size_t k = 0; k < scene.pore_spring_sets.size(); ++k)
+    js << ",\n    \"intact_" << scene.pore_spring_sets[k].name << "\": " << counts.intact[k]
+       << ",\n    \"broken_" << scene.pore_spring_sets[k].name << "\": " << counts.broken[k];
+  const double element_steps = static_cast<double>(sim.state().size()) * result.steps;
+  js << "\n  },\n  \"timing\": {\n    \"wall_time_s\": " << num(result.wall_seconds)
+     << ",\n    \"element_steps_per_second\": "
+     << num(result.wall_seconds > 0 ? element_steps / result.wall_seconds : 0.0) << "\n  }\n}\n";
+
+  // summary.json last: its presence marks a complete run.
+  series.commit();
+  frames.commit();
+  breaks.commit();
+  summary.commit();
+  if (!opt.quiet)
+    log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "
+        << result.bodies << " bodies, " << result.breaks << " breaks, max energy error "
+        << result.max_balance_error << "\n";
+  return result;
+}
+
+}  // namespace edem

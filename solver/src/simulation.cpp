@@ -1,0 +1,257 @@
+#include "edem/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "edem/errors.hpp"
+#include "edem/planar_wall.hpp"
+
+namespace edem {
+
+template <int D>
+Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
+  state_ = State<D>::from_scene(scene_);
+  const std::size_t nm = scene_.materials.size();
+  laws_.resize(nm * nm);
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b)
+      laws_[a * nm + b] = ContactLaw::between(scene_.materials[a], scene_.materials[b]);
+  for (const auto& w : scene_.planar_walls) {
+    for (std::size_t b = 0; b < nm; ++b)
+      wall_laws_.push_back(ContactLaw::between(scene_.materials[w.material], scene_.materials[b]));
+    wall_history_.emplace_back(state_.size(), Vec<D>::Zero());
+  }
+  for (const auto& load : scene_.loads) {
+    std::vector<int> members;
+    for (std::size_t i = 0; i < state_.size(); ++i)
+      if (state_.group[i] == load.group && !state_.wall[i]) members.push_back(static_cast<int>(i));
+    load_members_.push_back(std::move(members));
+  }
+  for (std::size_t i = 0; i < state_.size(); ++i)
+    if (!state_.wall[i]) mobile_.push_back(static_cast<int>(i));
+
+  springs_ = make_pore_springs(scene_, state_);
+
+  skin_ = scene_.skin;
+  if (skin_ <= 0) {
+    double r_sum = 0;
+    for (double r : state_.radius) r_sum += r;
+    skin_ = state_.size() ? 0.25 * r_sum / static_cast<double>(state_.size()) : 0.0;
+  }
+  neighbors_.build(state_, skin_);
+  compute_forces();
+  update_energy_totals();
+  initial_gravitational_ = energy_.gravitational;
+  initial_stored_ = energy_.kinetic_translational + energy_.kinetic_rotational +
+                    energy_.elastic_element + energy_.elastic_pore;
+  initial_balance_ = energy_.balance();
+  budget_ = initial_stored_;
+}
+
+template <int D>
+void Simulation<D>::apply_pair(int i, int j, const PairFrame<D>& f, const Vec<D>& force_on_i) {
+  auto& s = state_;
+  s.force[i] += force_on_i;
+  s.force[j] -= force_on_i;
+  s.moment[i] += cross(Vec<D>(f.li * f.n), force_on_i);
+  s.moment[j] += cross(Vec<D>(f.lj * f.n), force_on_i);
+}
+
+template <int D>
+void Simulation<D>::compute_forces() {
+  auto& s = state_;
+  const double dt = scene_.dt;
+  tally_ = SpringTally{};
+  std::fill(s.force.begin(), s.force.end(), Vec<D>::Zero());
+  std::fill(s.moment.begin(), s.moment.end(), zero_spin<D>());
+
+  // Element-springs at contacts (every pair in reach, bonded or not: both kinds of
+  // spring act on a pair at once, eq. 3).
+  const std::size_t nm = scene_.materials.size();
+  for (auto& e : neighbors_.entries()) {
+    const int i = e.i, j = e.j;
+    const double reach = s.radius[i] + s.radius[j];
+    const Vec<D> dx = s.x[j] - s.x[i];
+    const double d2 = dx.squaredNorm();
+    if (d2 >= reach * reach) {
+      if (!e.ft.isZero(0)) {
+        // Contact lost: the tangential spring's stored energy is released.
+        const double ks = laws_[s.material[i] * nm + s.material[j]].ks;
+        if (ks > 0) tally_.dissipated += 0.5 * e.ft.squaredNorm() / ks;
+        e.ft.setZero();
+      }
+      continue;
+    }
+    const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
+                                 s.radius[i], s.radius[j]);
+    const auto& law = laws_[s.material[i] * nm + s.material[j]];
+    apply_pair(i, j, f, element_spring_force<D>(law, reach - f.d, f, dt, e.ft, tally_));
+  }
+
+  // Planar walls: only scenes that name them pay for this loop.
+  for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
+    const auto& wall = scene_.planar_walls[w];
+    auto& hist = wall_history_[w];
+    for (int i : mobile_) {
+      const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i]);
+      const auto& law = wall_laws_[w * nm + s.material[i]];
+      if (!hit) {
+        if (!hist[i].isZero(0)) {
+          if (law.ks > 0) tally_.dissipated += 0.5 * hist[i].squaredNorm() / law.ks;
+          hist[i].setZero();
+        }
+        continue;
+      }
+      const auto& [f, overlap] = *hit;
+      const Vec<D> on_wall = element_spring_force<D>(law, overlap, f, dt, hist[i], tally_);
+      s.force[i] -= on_wall;
+      s.moment[i] += cross(Vec<D>(f.lj * f.n), on_wall);
+    }
+  }
+
+  // Pore-springs, with their fracture checks.
+  for (std::size_t k = 0; k < springs_.size(); ++k) {
+    auto& p = springs_[k];
+    if (!p.intact) continue;
+    const int i = p.i, j = p.j;
+    const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
+                                 s.radius[i], s.radius[j]);
+    auto out = pore_spring_force<D>(scene_.pore_spring_sets[p.set], p, f, dt, tally_);
+    if (out.broke) {
+      out.broke->time = time_;
+      out.broke->step = steps_;
+      out.broke->spring = k;
+      breaks_.push_back(*out.broke);
+      continue;
+    }
+    apply_pair(i, j, f, out.force_on_i);
+  }
+
+  // Body forces of eq. (3) and the mass-proportional damping of eqs. (1), (2).
+  const double c = scene_.damping_translational, dd = scene_.damping_rotational;
+  const bool gravity = !scene_.gravity.isZero(0);
+  if (gravity || c > 0 || dd > 0) {
+    for (int i : mobile_) {
+      const double m = s.mass[i];
+      if (gravity) s.force[i] += m * scene_.gravity;
+      if (c > 0) {
+        s.force[i] -= c * m * s.v[i];
+        tally_.dissipated += c * m * s.v[i].squaredNorm() * dt;
+      }
+      if (dd > 0) {
+        const double inertia = 1 / s.inv_inertia[i];
+        s.moment[i] -= dd * inertia * s.omega[i];
+        tally_.dissipated += dd * inertia * spin_dot(s.omega[i], s.omega[i]) * dt;
+      }
+    }
+  }
+  for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
+    const auto& load = scene_.loads[l];
+    if (!load.active(time_)) continue;
+    for (int i : load_members_[l]) s.force[i] += s.mass[i] * load.acceleration;
+  }
+}
+
+template <int D>
+void Simulation<D>::step() {
+  auto& s = state_;
+  const double dt = scene_.dt, half = 0.5 * dt;
+  const auto& x_build = neighbors_.positions_at_build();
+
+  // Work of the external loads by the trapezoid rule over this step's displacement.
+  std::vector<Vec<D>> load_before;
+  for (const auto& load : scene_.loads)
+    load_before.push_back(load.active(time_) ? load.acceleration : Vec<D>::Zero());
+
+  // Kick and drift.
+  for (int i : mobile_) {
+    s.v[i] += half * s.inv_mass[i] * s.force[i];
+    s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
+    s.x[i] += dt * s.v[i];
+    s.rotation[i] += dt * s.omega[i];
+    max_disp2_ = std::max(max_disp2_, (s.x[i] - x_build[i]).squaredNorm());
+  }
+  time_ = static_cast<double>(steps_ + 1) * dt;
+  ++steps_;
+
+  for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
+    const auto& load = scene_.loads[l];
+    const Vec<D> a_after = load.active(time_) ? load.acceleration : Vec<D>::Zero();
+    Vec<D> m_dx = Vec<D>::Zero();
+    for (int i : load_members_[l]) m_dx += s.mass[i] * dt * s.v[i];
+    energy_.external_work += 0.5 * (load_before[l] + a_after).dot(m_dx);
+  }
+
+  if (max_disp2_ > neighbors_.rebuild_threshold2()) {
+    neighbors_.build(s, skin_);
+    max_disp2_ = 0;
+  }
+  compute_forces();
+  energy_.dissipated += tally_.dissipated;
+
+  // Kick.
+  for (int i : mobile_) {
+    s.v[i] += half * s.inv_mass[i] * s.force[i];
+    s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
+  }
+  update_energy_totals();
+  check_stability();
+}
+
+template <int D>
+void Simulation<D>::update_energy_totals() {
+  const auto& s = state_;
+  double kt = 0, kr = 0, pg = 0;
+  for (int i : mobile_) {
+    const double m = s.mass[i];
+    kt += 0.5 * m * s.v[i].squaredNorm();
+    kr += 0.5 / s.inv_inertia[i] * spin_dot(s.omega[i], s.omega[i]);
+    pg -= m * scene_.gravity.dot(s.x[i]);
+  }
+  energy_.kinetic_translational = kt;
+  energy_.kinetic_rotational = kr;
+  energy_.gravitational = pg;
+  energy_.elastic_element = tally_.elastic_element;
+  energy_.elastic_pore = tally_.elastic_pore;
+}
+
+template <int D>
+double Simulation<D>::balance_error() const {
+  const double residual = energy_.balance() - initial_balance_;
+  return budget_ > 0 ? std::abs(residual) / budget_ : std::abs(residual);
+}
+
+template <int D>
+void Simulation<D>::check_stability() {
+  const double stored = energy_.kinetic_translational + energy_.kinetic_rotational;
+  if (!std::isfinite(stored) || !std::isfinite(energy_.elastic_element) ||
+      !std::isfinite(energy_.elastic_pore)) {
+    std::ostringstream msg;
+    msg << "unstable: non-finite state at t = " << time_ << " s (step " << steps_
+        << "); reduce time.dt";
+    throw StabilityError(msg.str());
+  }
+  budget_ = std::max(budget_, initial_stored_ + std::abs(energy_.external_work) +
+                                  std::abs(energy_.gravitational - initial_gravitational_) +
+                                  energy_.dissipated);
+  const double created = energy_.balance() - initial_balance_;
+  if (created > scene_.energy_growth * budget_ && created > 0) {
+    std::ostringstream msg;
+    msg << "unstable: energy grew by " << created << " J, more than " << scene_.energy_growth
+        << " of the run's energy budget (" << budget_ << " J), at t = " << time_ << " s (step "
+        << steps_ << "); reduce time.dt";
+    throw StabilityError(msg.str());
+  }
+}
+
+template <int D>
+double Simulation<D>::max_speed() const {
+  double v2 = 0;
+  for (int i : mobile_) v2 = std::max(v2, state_.v[i].squaredNorm());
+  return std::sqrt(v2);
+}
+
+template class Simulation<2>;
+
+}  // namespace edem

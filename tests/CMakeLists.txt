@@ -1,0 +1,8 @@
+add_executable(edem_tests
+  test_contact.cpp)
+target_link_libraries(edem_tests PRIVATE edem_core GTest::gtest_main)
+target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
+                                              EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(edem_tests edem)
+include(GoogleTest)
+gtest_discover_tests(edem_tests)
