@@ -1,5 +1,11 @@
 add_executable(edem_tests
-  test_contact.cpp)
+  test_contact.cpp
+  test_pore_spring.cpp
+  test_rigid_body.cpp
+  test_energy.cpp
+  test_config_errors.cpp
+  test_cli.cpp
+  test_neighbors.cpp)
 target_link_libraries(edem_tests PRIVATE edem_core GTest::gtest_main)
 target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

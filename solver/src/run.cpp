@@ -54,9 +54,9 @@ void write_frame(std::ostream& o, const Simulation<2>& sim, const Bodies& bodies
 
 }  // namespace
 
-RunResult run_to_directory(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
-  namespace fs = std::filesystem;
-  fs::create_directories(opt.out_dir);
+namespace {
+
+RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
   const auto& scene = sim.scene();
   const auto crit = critical_time_step(scene);
   const std::int64_t n_steps = std::llround(scene.t_end / scene.dt);
@@ -135,6 +135,21 @@ RunResult run_to_directory(Simulation<2>& sim, const RunOptions& opt, std::ostre
         << result.bodies << " bodies, " << result.breaks << " breaks, max energy error "
         << result.max_balance_error << "\n";
   return result;
+}
+
+}  // namespace
+
+RunResult run_to_directory(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
+  namespace fs = std::filesystem;
+  const bool created = fs::create_directories(opt.out_dir);
+  try {
+    return run_into(sim, opt, log);
+  } catch (...) {
+    // The partial files are gone with their AtomicFiles; a directory this run made goes too.
+    std::error_code ec;
+    if (created && fs::is_empty(opt.out_dir, ec)) fs::remove(opt.out_dir, ec);
+    throw;
+  }
 }
 
 }  // namespace edem

@@ -30,7 +30,9 @@ struct CriticalStep {
 
 // The critical time step of the stiffest spring on the lightest mobile element, for a
 // pair of such elements: normal modes see 1/m + 1/m, tangential modes also the two
-// rotations, r^2/I each. A lattice can be stiffer than one pair: dt_safety covers that.
+// rotations, r^2/I each. A bonded pair in contact has its element-spring and its
+// pore-spring in parallel, so their stiffnesses (and dashpots) add. A lattice can be
+// stiffer than one pair: dt_safety covers that.
 template <int D>
 CriticalStep critical_time_step(const Scene<D>& scene) {
   CriticalStep out;
@@ -42,23 +44,34 @@ CriticalStep critical_time_step(const Scene<D>& scene) {
   }
   if (!std::isfinite(m)) return out;
   out.lightest_mass = m;
-  const double inv_normal = 2 / m;
-  const double inv_tangential = 2 / m + 2 * r * r / Dim<D>::inertia(m, r);
-  auto consider = [&](double k, double inv, double eta, const std::string& what) {
-    const double dt = oscillator_critical_dt(k, inv, eta);
-    if (dt < out.dt) out.dt = dt, out.limited_by = what;
+
+  struct Stiffest {
+    double k = 0, eta = 0;
+    std::string name;
+  } contact_n, contact_t, pore_n, pore_t;
+  auto keep = [](Stiffest& s, double k, double eta, const std::string& name) {
+    if (k > s.k || (k == s.k && eta > s.eta)) s = {k, eta, name};
   };
   for (const auto& a : scene.materials)
     for (const auto& b : scene.materials) {
       const auto law = ContactLaw::between(a, b);
-      consider(law.kn, inv_normal, law.eta_n, "element-spring normal (" + a.name + ")");
-      consider(law.ks, inv_tangential, law.eta_s, "element-spring tangential (" + a.name + ")");
+      const std::string name = a.name == b.name ? a.name : a.name + "/" + b.name;
+      keep(contact_n, law.kn, law.eta_n, "element-spring " + name);
+      keep(contact_t, law.ks, law.eta_s, "element-spring " + name);
     }
   if (!scene.pore_spring_rules.empty())
     for (const auto& p : scene.pore_spring_sets) {
-      consider(p.k_pn, inv_normal, p.eta_pn, "pore-spring normal (" + p.name + ")");
-      consider(p.k_ps, inv_tangential, p.eta_ps, "pore-spring tangential (" + p.name + ")");
+      keep(pore_n, p.k_pn, p.eta_pn, "pore-spring " + p.name);
+      keep(pore_t, p.k_ps, p.eta_ps, "pore-spring " + p.name);
     }
+  auto consider = [&](const Stiffest& c, const Stiffest& p, double inv, const char* mode) {
+    const double dt = oscillator_critical_dt(c.k + p.k, inv, c.eta + p.eta);
+    if (dt < out.dt)
+      out.dt = dt,
+      out.limited_by = std::string(mode) + ": " + c.name + (p.k > 0 ? " + " + p.name : "");
+  };
+  consider(contact_n, pore_n, 2 / m, "normal");
+  consider(contact_t, pore_t, 2 / m + 2 * r * r / Dim<D>::inertia(m, r), "tangential");
   return out;
 }
 

@@ -1,0 +1,51 @@
+// Helpers shared by the tests: scenes from inline YAML, and running the edem binary.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "edem/config.hpp"
+#include "edem/simulation.hpp"
+
+namespace edem::test {
+
+inline Scene<2> scene_from(const std::string& yaml, const std::vector<std::string>& set = {}) {
+  return parse_scene(yaml, "test.yaml", set);
+}
+
+struct Cli {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+inline Cli run_edem(const std::string& args) {
+  Cli r;
+  const std::string cmd = std::string(EDEM_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// Total linear and angular momentum (about the origin) of the mobile elements.
+struct Momentum {
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();
+  double l = 0;
+};
+inline Momentum momentum(const State<2>& s) {
+  Momentum m;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.wall[i]) continue;
+    m.p += s.mass[i] * s.v[i];
+    m.l += s.mass[i] * cross(s.x[i], s.v[i]) + s.omega[i] / s.inv_inertia[i];
+  }
+  return m;
+}
+
+}  // namespace edem::test

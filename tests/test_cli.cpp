@@ -1,0 +1,88 @@
+// The edem binary: exit codes, one-line errors, no half-written output, determinism.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+
+namespace edem {
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("edem_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+const std::string kData = EDEM_TEST_DATA;
+
+TEST(Cli, CheckPrintsCountsAndCriticalStep) {
+  const auto r = test::run_edem("check " + kData + "/two_disks.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("elements: 3 (3 mobile, 0 wall elements)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("pore-springs: 1"), std::string::npos);
+  EXPECT_NE(r.output.find(
+                "critical time step: 0.012882 s (tangential: element-spring m + pore-spring bond)"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
+  const auto out = fresh_dir("bad");
+  const auto r = test::run_edem("run " + kData + "/bad_rho.yaml --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output, "error: " + kData +
+                          "/bad_rho.yaml:3:12: key 'materials.m.rho': must be > 0 (got -5)\n");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(test::run_edem("check " + kData + "/missing.yaml").exit_code, 2);
+  EXPECT_EQ(test::run_edem("run " + kData + "/two_disks.yaml --out " + out.string() +
+                           " --set materials.m.rho=0")
+                .exit_code,
+            2);
+}
+
+TEST(Cli, UnstableRunExitsThreeAndLeavesNoOutputs) {
+  const auto out = fresh_dir("unstable");
+  const auto r = test::run_edem("run " + kData + "/two_disks.yaml --out " + out.string() +
+                                " --set time.dt=0.05 --set time.force_dt=true --set time.end=100");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("unstable"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "series.csv"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out));  // not even the directory it would have made
+}
+
+TEST(Cli, SameSceneGivesByteIdenticalOutputs) {
+  const auto a = fresh_dir("det_a"), b = fresh_dir("det_b");
+  ASSERT_EQ(test::run_edem("run -q " + kData + "/two_disks.yaml --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(test::run_edem("run -q " + kData + "/two_disks.yaml --out " + b.string()).exit_code, 0);
+  for (const char* f : {"series.csv", "frames.csv", "breaks.csv"}) {
+    EXPECT_FALSE(slurp(a / f).empty()) << f;
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+  // summary.json differs only in its timing block.
+  auto strip = [](std::string s) { return s.substr(0, s.find("\"timing\"")); };
+  EXPECT_EQ(strip(slurp(a / "summary.json")), strip(slurp(b / "summary.json")));
+  const auto series = slurp(a / "series.csv");
+  EXPECT_EQ(series.substr(0, series.find('\n')),
+            "time,step,ke_translational,ke_rotational,pe_gravity,elastic_element,elastic_pore,"
+            "external_work,dissipated,energy_error,intact_bond,broken_bond,bodies,max_speed");
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+}  // namespace
+}  // namespace edem

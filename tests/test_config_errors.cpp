@@ -1,0 +1,149 @@
+// Bad input: every error names the file, line, column and key, and nothing is computed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "edem/errors.hpp"
+#include "support.hpp"
+
+namespace edem {
+namespace {
+
+const char* kGood = R"(time: {dt: 1.0e-4, end: 0.1}
+materials:
+  m: {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}
+pore_spring_sets:
+  bond: {k_pn: 3.0e5, k_ps: 1.5e5, beta: 1.5, cohesion: 7.0e6}
+elements:
+  - {id: 0, x: [0, 0], r: 0.5, material: m}
+  - {id: 1, x: [1, 0], r: 0.5, material: m}
+pore_springs:
+  - {pairs: any, set: bond}
+)";
+
+// The message of the ConfigError that `yaml` (kGood with edits) raises.
+std::string error_of(const std::string& yaml, const std::vector<std::string>& set = {}) {
+  try {
+    test::scene_from(yaml, set);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(ConfigErrors, GoodSceneLoads) { EXPECT_EQ(error_of(kGood), "(no error)"); }
+
+TEST(ConfigErrors, UnknownKeyNamesLineColumnAndKey) {
+  EXPECT_EQ(error_of(replaced(kGood, "k_es: 1.5e5,", "k_ess: 1.5e5,")),
+            "test.yaml:3:30: key 'materials.m.k_ess': unknown key (expected one of: rho, "
+            "k_en, k_es, eta_en, eta_es, mu)");
+  EXPECT_EQ(error_of(std::string(kGood) + "gravty: {magnitude: 9.81}\n"),
+            "test.yaml:11:1: key 'gravty': unknown key (expected one of: description, dimension, "
+            "time, output, gravity, damping, materials, pore_spring_sets, elements, generators, "
+            "planar_walls, pore_springs, loads, neighbor, stability)");
+}
+
+TEST(ConfigErrors, WrongTypeIsNamed) {
+  EXPECT_EQ(error_of(replaced(kGood, "rho: 100", "rho: heavy")),
+            "test.yaml:3:12: key 'materials.m.rho': must be a number (got 'heavy')");
+  EXPECT_EQ(error_of(replaced(kGood, "x: [1, 0]", "x: [1, 0, 2]")),
+            "test.yaml:8:16: key 'elements[1].x': must be a list of 2 numbers [x, y]");
+  EXPECT_EQ(error_of(replaced(kGood, "rho: 100", "rho: .nan")),
+            "test.yaml:3:12: key 'materials.m.rho': must be finite (got '.nan')");
+}
+
+TEST(ConfigErrors, ImpossibleValuesAreRefused) {
+  EXPECT_EQ(error_of(replaced(kGood, "r: 0.5, material: m}\n  - {id: 1",
+                              "r: 0, material: m}\n  - {id: 1")),
+            "test.yaml:7:27: key 'elements[0].r': must be > 0 (got 0)");
+  EXPECT_EQ(error_of(replaced(kGood, "rho: 100", "rho: -1")),
+            "test.yaml:3:12: key 'materials.m.rho': must be > 0 (got -1)");
+  EXPECT_EQ(error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0")),
+            "test.yaml:1:12: key 'time.dt': must be > 0 (got 0)");
+  EXPECT_EQ(
+      error_of(replaced(kGood, "beta: 1.5", "beta: 0.9")),
+      "test.yaml:5:42: key 'pore_spring_sets.bond.beta': must be >= 1 (a ratio of distances)");
+}
+
+TEST(ConfigErrors, DuplicateIdsAndOverlapsAreRefused) {
+  EXPECT_EQ(error_of(replaced(kGood, "{id: 1,", "{id: 0,")),
+            "test.yaml:8:5: key 'id': duplicate element id 0");
+  const auto overlap = error_of(replaced(kGood, "x: [1, 0]", "x: [0.9, 0]"));
+  EXPECT_EQ(overlap.rfind("test.yaml:8:5: key 'elements': elements 0 and 1 overlap by 0.1", 0), 0u)
+      << overlap;
+}
+
+TEST(ConfigErrors, ReferencesAndSyntax) {
+  EXPECT_EQ(error_of(replaced(kGood, "r: 0.5, material: m}\n  - {id: 1",
+                              "r: 0.5, material: x}\n  - {id: 1")),
+            "test.yaml:7:42: key 'elements[0].material': no material named 'x'");
+  EXPECT_EQ(error_of(replaced(kGood, "set: bond", "set: glue")),
+            "test.yaml:10:23: key 'pore_springs[0].set': no pore_spring_sets entry named 'glue'");
+  EXPECT_EQ(error_of(replaced(kGood, "time: {dt", "time: {dt: [")).rfind("test.yaml:1:", 0), 0u);
+}
+
+TEST(ConfigErrors, TimeStepAboveCriticalIsRefusedUnlessForced) {
+  // Critical: tangential mode of the bonded pair, 2 / sqrt(6 (k_es + k_ps) / m) = 0.01321 s.
+  const auto msg = error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.02"));
+  EXPECT_EQ(
+      msg.rfind(
+          "test.yaml:1:12: key 'time.dt': dt = 0.02 s is above the critical time step 0.01321", 0),
+      0u)
+      << msg;
+  EXPECT_EQ(error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.02, force_dt: true")), "(no error)");
+  EXPECT_EQ(error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.0132")), "(no error)");
+}
+
+TEST(ConfigErrors, OverridesApplyAndAreChecked) {
+  const auto scene =
+      test::scene_from(kGood, {"pore_spring_sets.bond.beta=1.2", "elements.1.r=0.4"});
+  EXPECT_DOUBLE_EQ(scene.pore_spring_sets[0].beta, 1.2);
+  EXPECT_DOUBLE_EQ(scene.elements[1].r, 0.4);
+  EXPECT_EQ(error_of(kGood, {"elements.5.r=1"}),
+            "test.yaml:7:3: key '--set elements.5.r': index 5 is past the end of the list");
+  EXPECT_EQ(error_of(kGood, {"time.dtt=1"}).rfind("test.yaml: key 'time.dtt': unknown key", 0), 0u);
+  EXPECT_EQ(error_of(kGood, {"beta"}), "test.yaml: key '--set beta': expected key.path=value");
+}
+
+// The stability guard: a forced dt far above critical blows up and is stopped.
+TEST(StabilityGuard, ForcedUnstableStepIsStopped) {
+  auto scene = test::scene_from(
+      replaced(kGood, "dt: 1.0e-4, end: 0.1", "dt: 0.03, end: 100, force_dt: true"));
+  scene.elements[0].v = {1, 0.3};
+  Simulation<2> sim(scene);
+  EXPECT_THROW(
+      {
+        while (sim.steps() < 2000) sim.step();
+      },
+      StabilityError);
+  EXPECT_LT(sim.steps(), 2000);
+}
+
+// Below the critical step the run is bounded; velocity Verlet's whole-step energy then
+// oscillates by about (omega dt / 2)^2 / (1 - (omega dt / 2)^2): measured on this bonded
+// pair, max balance error 0.0036 at 0.1x, 0.030 at 0.3x, 0.11 at 0.5x, 1.1 at 0.9x.
+TEST(StabilityGuard, StepBelowCriticalStaysBoundedAndAccurate) {
+  auto scene = test::scene_from(replaced(kGood, "end: 0.1", "end: 100"));
+  scene.dt = 0.3 * 0.013211;
+  scene.elements[0].v = {1, 0.3};
+  Simulation<2> sim(scene);
+  double worst = 0;
+  EXPECT_NO_THROW({
+    while (sim.steps() < 5000) {
+      sim.step();
+      worst = std::max(worst, sim.balance_error());
+    }
+  });
+  EXPECT_LT(worst, 0.05);
+  EXPECT_GT(sim.energy().elastic_pore, 0);
+}
+
+}  // namespace
+}  // namespace edem
