@@ -14,6 +14,12 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(solver)
 
+# Throughput benchmarks (Google Benchmark); not tests, never timed in ctest.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

@@ -5,7 +5,8 @@ add_executable(edem_tests
   test_energy.cpp
   test_config_errors.cpp
   test_cli.cpp
-  test_neighbors.cpp)
+  test_neighbors.cpp
+  test_loads.cpp)
 target_link_libraries(edem_tests PRIVATE edem_core GTest::gtest_main)
 target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -128,24 +128,9 @@ void Simulation<D>::compute_forces() {
     apply_pair(i, j, f, out.force_on_i);
   }
 
-  // Body forces of eq. (3) and the mass-proportional damping of eqs. (1), (2).
-  const double c = scene_.damping_translational, dd = scene_.damping_rotational;
-  const bool gravity = !scene_.gravity.isZero(0);
-  if (gravity || c > 0 || dd > 0) {
-    for (int i : mobile_) {
-      const double m = s.mass[i];
-      if (gravity) s.force[i] += m * scene_.gravity;
-      if (c > 0) {
-        s.force[i] -= c * m * s.v[i];
-        tally_.dissipated += c * m * s.v[i].squaredNorm() * dt;
-      }
-      if (dd > 0) {
-        const double inertia = 1 / s.inv_inertia[i];
-        s.moment[i] -= dd * inertia * s.omega[i];
-        tally_.dissipated += dd * inertia * spin_dot(s.omega[i], s.omega[i]) * dt;
-      }
-    }
-  }
+  // Body forces of eq. (3).
+  if (!scene_.gravity.isZero(0))
+    for (int i : mobile_) s.force[i] += s.mass[i] * scene_.gravity;
   for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
     const auto& load = scene_.loads[l];
     if (!load.active(time_)) continue;
@@ -164,8 +149,23 @@ void Simulation<D>::step() {
   for (const auto& load : scene_.loads)
     load_before.push_back(load.active(time_) ? load.acceleration : Vec<D>::Zero());
 
+  // The mass-proportional damping of eqs. (1), (2) is applied as its exact solution,
+  // v *= exp(-C/m dt/2), around the velocity-Verlet step (Strang splitting: second
+  // order); the kinetic energy it removes is what it dissipates.
+  const bool damped = scene_.damping_translational > 0 || scene_.damping_rotational > 0;
+  const double fv = std::exp(-scene_.damping_translational * half);
+  const double fw = std::exp(-scene_.damping_rotational * half);
+  auto damp = [&](int i) {
+    const double ke_v = s.mass[i] * s.v[i].squaredNorm();
+    const double ke_w = spin_dot(s.omega[i], s.omega[i]) / s.inv_inertia[i];
+    s.v[i] *= fv;
+    s.omega[i] *= fw;
+    energy_.dissipated += 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
+  };
+
   // Kick and drift.
   for (int i : mobile_) {
+    if (damped) damp(i);
     s.v[i] += half * s.inv_mass[i] * s.force[i];
     s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
     s.x[i] += dt * s.v[i];
@@ -194,6 +194,7 @@ void Simulation<D>::step() {
   for (int i : mobile_) {
     s.v[i] += half * s.inv_mass[i] * s.force[i];
     s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
+    if (damped) damp(i);
   }
   update_energy_totals();
   check_stability();

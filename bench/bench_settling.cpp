@@ -1,0 +1,65 @@
+// Throughput: element-steps per second of a dense hexagonal lattice settling under
+// gravity on a planar floor (Table 3 element-springs), with and without pore-springs
+// between all touching elements, 0.2 s into the settling (2000 steps), 500 steps
+// timed. Run: build/release/bench/edem_bench
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+#include "edem/config.hpp"
+#include "edem/simulation.hpp"
+
+namespace {
+
+edem::Simulation<2> settling_lattice(int n, bool bonded) {
+  const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
+  std::string yaml = R"(
+time: {dt: 1.0e-4, end: 1.0}
+gravity: {magnitude: 9.81}
+materials:
+  rock: {rho: 2500, k_en: 6.0e7, k_es: 1.5e7, eta_en: 3.0e3, eta_es: 7.0e2, mu: 1.0}
+pore_spring_sets:
+  bond: {k_pn: 1.2e7, k_ps: 3.0e6, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
+generators:
+  - lattice: {origin: [0.1, 0.1], nx: )" +
+                     std::to_string(side) + ", ny: " + std::to_string(side) +
+                     R"(, r: 0.1, spacing: 0.2002,
+               pattern: hexagonal, material: rock, cde: true}
+planar_walls:
+  - {type: plane, point: [0, 0], normal: [0, 1], material: rock}
+)";
+  if (bonded) yaml += "pore_springs:\n  - {pairs: same_cde, gap: 0.001, set: bond}\n";
+  return edem::Simulation<2>(edem::parse_scene(yaml, "bench"));
+}
+
+void run(benchmark::State& state, bool bonded) {
+  auto sim = settling_lattice(static_cast<int>(state.range(0)), bonded);
+  const auto n = static_cast<double>(sim.state().size());
+  // Every size is timed in the same physical state: 0.2 s into the settling, when the
+  // contacts have formed.
+  while (sim.steps() < 2000) sim.step();
+  for (auto _ : state) sim.step();
+  state.counters["elements"] = n;
+  state.counters["pore_springs"] = static_cast<double>(sim.pore_springs().size());
+  state.counters["element_steps_per_s"] =
+      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_Settling(benchmark::State& state) { run(state, false); }
+void BM_SettlingBonded(benchmark::State& state) { run(state, true); }
+
+BENCHMARK(BM_Settling)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Iterations(500)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SettlingBonded)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Iterations(500)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
