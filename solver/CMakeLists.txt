@@ -6,6 +6,7 @@ add_library(edem_core
   src/bodies.cpp
   src/simulation.cpp
   src/output.cpp
+  src/metrics.cpp
   src/run.cpp)
 target_include_directories(edem_core PUBLIC include)
 target_link_libraries(edem_core PUBLIC Eigen3::Eigen yaml-cpp)

@@ -77,7 +77,8 @@ TEST(ElementSpring, CoulombSliderSticksBelowMuFnAndSlidesAbove) {
   // k_es * vt * dt * n > 400  <=>  n > 2000
   for (int n = 1; n <= 2500; ++n) {
     SpringTally tally;
-    const Eigen::Vector2d force = element_spring_force<2>(law, overlap, f, dt, ft, tally);
+    Eigen::Vector2d dashpot;
+    const Eigen::Vector2d force = element_spring_force<2>(law, overlap, f, dt, ft, tally, dashpot);
     const double expected = std::min(law.ks * vt * dt * n, limit);
     ASSERT_NEAR(force.x(), expected, 1e-9 * limit) << "step " << n;
     ASSERT_NEAR(force.y(), -law.kn * overlap, 1e-9);
@@ -89,9 +90,10 @@ TEST(ElementSpring, CoulombSliderSticksBelowMuFnAndSlidesAbove) {
 // A disk on a 30-degree slope rolls without slip (a = g sin(theta) / 1.5) when
 // mu >= tan(theta) / 3, and slides otherwise (a = g (sin - mu cos), spin 2 mu g cos / r).
 struct SlopeRun {
-  double a = 0;      // downslope acceleration of the centre, m/s^2
-  double slip = 0;   // slip speed at the contact / centre speed, at the end
-  double alpha = 0;  // angular acceleration, rad/s^2 (clockwise positive)
+  double a = 0;        // downslope acceleration of the centre, m/s^2
+  double slip = 0;     // slip speed at the contact / centre speed, at the end
+  double alpha = 0;    // angular acceleration, rad/s^2 (clockwise positive)
+  double balance = 0;  // energy balance error at the end
 };
 
 SlopeRun disk_on_slope(double mu) {
@@ -120,6 +122,7 @@ planar_walls:
   out.a = (v2 - v1) / (t2 - t1);
   out.alpha = -(w2 - w1) / (t2 - t1);
   out.slip = (v2 + w2 * r) / v2;
+  out.balance = sim.balance_error();
   return out;
 }
 
@@ -131,6 +134,7 @@ TEST(ElementSpring, DiskRollsWithoutSlipAboveTheFrictionThreshold) {
   EXPECT_NEAR(r.a, a, 0.005 * a);
   EXPECT_LT(std::abs(r.slip), 0.005);
   EXPECT_NEAR(r.alpha, a / 0.5, 0.005 * a / 0.5);
+  EXPECT_LT(r.balance, 1e-4);
 }
 
 TEST(ElementSpring, DiskSlidesBelowTheFrictionThreshold) {
@@ -142,6 +146,9 @@ TEST(ElementSpring, DiskSlidesBelowTheFrictionThreshold) {
   EXPECT_NEAR(r.a, a, 0.005 * a);
   EXPECT_NEAR(r.alpha, alpha, 0.005 * alpha);
   EXPECT_GT(r.slip, 0.02);  // really sliding: the contact point moves
+  // The slider's dissipation is booked as the integrator applies the force: the balance
+  // closes (booking the trial spring's energy instead leaves an O(dt) error of ~1e-3).
+  EXPECT_LT(r.balance, 1e-4);
 }
 
 }  // namespace

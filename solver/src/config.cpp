@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unordered_set>
@@ -339,11 +340,31 @@ class SceneBuilder {
     for (std::size_t k = 0; k < list.size(); ++k) {
       const std::string key = "generators[" + std::to_string(k) + "]";
       const YAML::Node item = list[k];
-      in_.only_keys(item, key, {"lattice", "element_line"});
+      in_.only_keys(item, key,
+                    {"lattice", "element_line", "element_polyline", "hollow_square", "polygon",
+                     "assembly", "irregular_blocks"});
       if (item.size() != 1) in_.fail(item, key, "must name exactly one generator");
       if (const auto n = item["lattice"]) lattice(n, key + ".lattice");
       if (const auto n = item["element_line"]) line(n, key + ".element_line");
+      if (const auto n = item["element_polyline"]) polyline(n, key + ".element_polyline");
+      if (const auto n = item["hollow_square"]) hollow(n, key + ".hollow_square");
+      if (const auto n = item["polygon"]) polygon(n, key + ".polygon");
+      if (const auto n = item["assembly"]) assembly(n, key + ".assembly");
+      if (const auto n = item["irregular_blocks"]) irregular(n, key + ".irregular_blocks");
     }
+  }
+
+  // A generator's `cde`: true (a new CDE), false (independent elements) or an integer
+  // label shared with other elements.
+  int cde_of(const YAML::Node& n, const std::string& key) {
+    const YAML::Node c = n["cde"];
+    if (!c) return -1;
+    bool flag;
+    if (YAML::convert<bool>::decode(c, flag)) return flag ? next_cde_++ : -1;
+    const auto label = in_.integer(c, key + ".cde");
+    if (label < 0) in_.fail(c, key + ".cde", "must be true, false or a label >= 0");
+    next_cde_ = std::max(next_cde_, static_cast<int>(label) + 1);
+    return static_cast<int>(label);
   }
 
   std::int64_t first_id(const YAML::Node& n, const std::string& key) {
@@ -359,7 +380,7 @@ class SceneBuilder {
                   {"origin", "nx", "ny", "r", "spacing", "pattern", "material", "group", "cde",
                    "wall", "v", "first_id"});
     ElementTemplate t = element_template(n, key);
-    if (in_.boolean(n, key, "cde", false)) t.cde = next_cde_++;
+    t.cde = cde_of(n, key);
     if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
     const Eigen::Vector2d origin = in_.vec2(n["origin"], key + ".origin");
     auto count = [&](const char* k) {
@@ -386,13 +407,162 @@ class SceneBuilder {
                   {"from", "to", "r", "spacing", "material", "group", "cde", "wall", "first_id"});
     ElementTemplate t = element_template(n, key);
     t.wall = in_.boolean(n, key, "wall", true);
-    if (in_.boolean(n, key, "cde", false)) t.cde = next_cde_++;
+    t.cde = cde_of(n, key);
     if (!n["from"] || !n["to"]) in_.fail(n, key, "'from' and 'to' are required");
     const auto a = in_.vec2(n["from"], key + ".from"), b = in_.vec2(n["to"], key + ".to");
     if ((b - a).norm() == 0) in_.fail(n, key, "'from' and 'to' are the same point");
     const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
     if ((b - a).norm() / spacing > 5e7) in_.fail(n, key, "more than 5e7 elements");
     append(element_line(a, b, spacing, t, first_id(n, key)));
+  }
+
+  int count(const YAML::Node& n, const std::string& key, const char* k, int lo, int hi,
+            std::optional<int> fallback = std::nullopt) {
+    if (!n[k]) {
+      if (fallback) return *fallback;
+      in_.fail(n, key + "." + k, "is required");
+    }
+    const auto v = in_.integer(n[k], key + "." + k);
+    if (v < lo || v > hi)
+      in_.fail(n[k], key + "." + k,
+               "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+    return static_cast<int>(v);
+  }
+  std::vector<Eigen::Vector2d> points(const YAML::Node& n, const std::string& key,
+                                      std::size_t min) {
+    if (!n) in_.fail(n, key, "is required");
+    if (!n.IsSequence() || n.size() < min)
+      in_.fail(n, key, "must be a list of at least " + std::to_string(min) + " points [x, y]");
+    std::vector<Eigen::Vector2d> out;
+    for (std::size_t k = 0; k < n.size(); ++k)
+      out.push_back(in_.vec2(n[k], key + "[" + std::to_string(k) + "]"));
+    return out;
+  }
+  // Shift a generator's local CDE labels (0, 1, ...) past every label used so far.
+  void append_cdes(std::vector<ElementSpec<2>> made) {
+    int top = -1;
+    for (auto& e : made)
+      if (e.cde >= 0) top = std::max(top, e.cde), e.cde += next_cde_;
+    next_cde_ += top + 1;
+    append(std::move(made));
+  }
+
+  void polyline(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key, {"points", "r", "spacing", "material", "group", "wall", "first_id"});
+    ElementTemplate t = element_template(n, key);
+    t.wall = in_.boolean(n, key, "wall", true);
+    const auto pts = points(n["points"], key + ".points", 2);
+    const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
+    for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+      if ((pts[k + 1] - pts[k]).norm() == 0)
+        in_.fail(n["points"], key + ".points", "repeats a point");
+    append(element_polyline(pts, spacing, t, first_id(n, key)));
+  }
+
+  void hollow(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key, {"origin", "n", "r", "spacing", "material", "group", "v", "first_id"});
+    ElementTemplate t = element_template(n, key);
+    t.cde = next_cde_++;
+    if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
+    const int side = count(n, key, "n", 2, 10000, 3);
+    const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
+    append(
+        hollow_square(in_.vec2(n["origin"], key + ".origin"), side, spacing, t, first_id(n, key)));
+  }
+
+  void polygon(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(
+        n, key,
+        {"vertices", "radii", "bond_reach", "material", "group", "cde", "wall", "v", "first_id"});
+    if (!n["radii"] || !n["radii"].IsSequence() || n["radii"].size() == 0)
+      in_.fail(n, key + ".radii", "must be a list of radii, largest first");
+    std::vector<double> radii;
+    for (std::size_t k = 0; k < n["radii"].size(); ++k) {
+      const std::string rk = key + ".radii[" + std::to_string(k) + "]";
+      radii.push_back(in_.number(n["radii"][k], rk));
+      if (radii.back() <= 0) in_.fail(n["radii"][k], rk, "must be > 0");
+      if (k > 0 && radii[k] >= radii[k - 1]) in_.fail(n["radii"][k], rk, "radii must decrease");
+    }
+    ElementTemplate t;
+    t.r = radii[0];
+    t.material = material_ref(n, key);
+    t.group = group_def(n, key);
+    t.wall = in_.boolean(n, key, "wall", false);
+    if (n["v"]) t.v = in_.vec2(n["v"], key + ".v");
+    t.mark = mark_of(n);
+    t.cde = n["cde"] ? cde_of(n, key) : next_cde_++;
+    const auto vertices = points(n["vertices"], key + ".vertices", 3);
+    const double reach = in_.non_negative_or(n, key, "bond_reach", 0.25 * radii.back());
+    auto made = polygon_fill(vertices, radii, reach, t, first_id(n, key));
+    if (made.empty())
+      in_.fail(n, key, "no circle of radius " + std::to_string(radii[0]) + " fits in the polygon");
+    append(std::move(made));
+  }
+
+  BlockShape block_shape(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key, {"shape", "nx", "ny", "n"});
+    BlockShape b;
+    const std::string shape = n["shape"] ? in_.text(n["shape"], key + ".shape") : "rectangle";
+    if (shape == "hollow_square") {
+      b.kind = BlockShape::Kind::HollowSquare;
+      b.nx = count(n, key, "n", 2, 1000, 3);
+    } else if (shape == "rectangle") {
+      b.nx = count(n, key, "nx", 1, 1000);
+      b.ny = count(n, key, "ny", 1, 1000);
+    } else {
+      in_.fail(n["shape"], key + ".shape", "must be 'rectangle' or 'hollow_square'");
+    }
+    return b;
+  }
+
+  void assembly(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key,
+                  {"pattern", "origin", "rows", "columns", "block", "r", "spacing", "block_gap",
+                   "material", "group", "first_id"});
+    const ElementTemplate t = element_template(n, key);
+    const std::string pattern = n["pattern"] ? in_.text(n["pattern"], key + ".pattern") : "stacked";
+    if (pattern != "stacked" && pattern != "running_bond")
+      in_.fail(n["pattern"], key + ".pattern", "must be 'stacked' or 'running_bond'");
+    if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
+    if (!n["block"]) in_.fail(n, key + ".block", "is required");
+    const int rows = count(n, key, "rows", 1, 100000), cols = count(n, key, "columns", 1, 100000);
+    const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
+    const double gap = in_.non_negative_or(n, key, "block_gap", 0);
+    append_cdes(block_assembly(in_.vec2(n["origin"], key + ".origin"), rows, cols,
+                               block_shape(n["block"], key + ".block"), spacing, gap,
+                               pattern == "running_bond", t, first_id(n, key)));
+  }
+
+  void irregular(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key,
+                  {"origin", "nx", "ny", "r", "spacing", "pattern", "cdes", "sizes", "singles",
+                   "seed", "material", "group", "first_id"});
+    const ElementTemplate t = element_template(n, key);
+    if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
+    const int nx = count(n, key, "nx", 1, 100000), ny = count(n, key, "ny", 1, 100000);
+    const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
+    bool hex = true;
+    if (const auto pt = n["pattern"]) {
+      const std::string s = in_.text(pt, key + ".pattern");
+      if (s != "square" && s != "hexagonal")
+        in_.fail(pt, key + ".pattern", "must be 'square' or 'hexagonal'");
+      hex = s == "hexagonal";
+    }
+    IrregularPartition p;
+    p.cdes = count(n, key, "cdes", 1, 1000000);
+    p.singles = count(n, key, "singles", 0, 100000000, 0);
+    if (const auto sz = n["sizes"]) {
+      if (!sz.IsSequence() || sz.size() != 2) in_.fail(sz, key + ".sizes", "must be [min, max]");
+      p.min_size = static_cast<int>(in_.integer(sz[0], key + ".sizes[0]"));
+      p.max_size = static_cast<int>(in_.integer(sz[1], key + ".sizes[1]"));
+    }
+    p.seed = n["seed"] ? static_cast<std::uint64_t>(in_.integer(n["seed"], key + ".seed")) : 1;
+    try {
+      append_cdes(irregular_blocks(in_.vec2(n["origin"], key + ".origin"), nx, ny, spacing, hex, p,
+                                   t, first_id(n, key)));
+    } catch (const std::invalid_argument& e) {
+      in_.fail(n, key, e.what());
+    }
   }
 
   void check_ids() {

@@ -6,6 +6,7 @@
 
 #include "edem/bodies.hpp"
 #include "edem/integrator.hpp"
+#include "edem/metrics.hpp"
 #include "edem/output.hpp"
 
 namespace edem {
@@ -66,8 +67,11 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
       std::max<std::int64_t>(1, std::llround(scene.frame_interval / scene.dt));
 
   AtomicFile series(opt.out_dir / "series.csv"), frames(opt.out_dir / "frames.csv"),
-      breaks(opt.out_dir / "breaks.csv"), summary(opt.out_dir / "summary.json");
+      breaks(opt.out_dir / "breaks.csv"), summary(opt.out_dir / "summary.json"),
+      metrics_csv(opt.out_dir / "metrics.csv"), cdes_csv(opt.out_dir / "cdes.csv");
   write_series_header(series.out(), scene);
+  FractureMetrics metrics(sim);
+  FractureMetrics::write_header(metrics_csv.out(), cdes_csv.out());
   frames.out() << "time,id,x,y,rotation,vx,vy,omega,body\n";
 
   RunResult result;
@@ -75,6 +79,7 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
     write_series_row(series.out(), sim, b);
     if (frame) write_frame(frames.out(), sim, b);
+    metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
     result.bodies = b.count;
   };
@@ -121,7 +126,9 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     js << ",\n    \"intact_" << scene.pore_spring_sets[k].name << "\": " << counts.intact[k]
        << ",\n    \"broken_" << scene.pore_spring_sets[k].name << "\": " << counts.broken[k];
   const double element_steps = static_cast<double>(sim.state().size()) * result.steps;
-  js << "\n  },\n  \"timing\": {\n    \"wall_time_s\": " << num(result.wall_seconds)
+  js << "\n  },\n  \"metrics\": ";
+  metrics.write_json(js, sim);
+  js << ",\n  \"timing\": {\n    \"wall_time_s\": " << num(result.wall_seconds)
      << ",\n    \"element_steps_per_second\": "
      << num(result.wall_seconds > 0 ? element_steps / result.wall_seconds : 0.0) << "\n  }\n}\n";
 
@@ -129,6 +136,8 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   series.commit();
   frames.commit();
   breaks.commit();
+  metrics_csv.commit();
+  cdes_csv.commit();
   summary.commit();
   if (!opt.quiet)
     log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "

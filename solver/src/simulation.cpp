@@ -32,6 +32,13 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     if (!state_.wall[i]) mobile_.push_back(static_cast<int>(i));
 
   springs_ = make_pore_springs(scene_, state_);
+  for (const auto& m : scene_.materials) dashpots_ |= m.eta_en > 0 || m.eta_es > 0;
+  if (!springs_.empty())
+    for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.eta_pn > 0 || p.eta_ps > 0;
+  if (dashpots_) {
+    dashpot_force_.assign(state_.size(), Vec<D>::Zero());
+    dashpot_moment_.assign(state_.size(), zero_spin<D>());
+  }
 
   skin_ = scene_.skin;
   if (skin_ <= 0) {
@@ -59,12 +66,46 @@ void Simulation<D>::apply_pair(int i, int j, const PairFrame<D>& f, const Vec<D>
 }
 
 template <int D>
+void Simulation<D>::apply_dashpot(int i, int j, const PairFrame<D>& f, const Vec<D>& on_i) {
+  dashpot_force_[i] += on_i;
+  dashpot_force_[j] -= on_i;
+  dashpot_moment_[i] += cross(Vec<D>(f.li * f.n), on_i);
+  dashpot_moment_[j] += cross(Vec<D>(f.lj * f.n), on_i);
+}
+
+// A load's share of the time cell that the force sampled now stands for in the kicks:
+// [t - dt/2, t + dt/2] (only [0, dt/2] at t = 0). Weighting by it makes the impulse of a
+// pulse exactly m a (t1 - t0), wherever its ends fall.
+template <int D>
+double Simulation<D>::load_weight(const Load<D>& load) const {
+  const double dt = scene_.dt;
+  const double lo = std::max(0.0, time_ - 0.5 * dt), hi = time_ + 0.5 * dt;
+  const double overlap = std::min(hi, load.t1) - std::max(lo, load.t0);
+  return overlap <= 0 ? 0.0 : std::min(1.0, overlap / (hi - lo));
+}
+
+// The kinetic energy a half-kick takes out through the dashpot forces: velocity Verlet
+// changes KE by (dt/2) F . (v_before + v_after) / 2 in each half-kick, exactly.
+template <int D>
+void Simulation<D>::book_dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before) {
+  const auto& s = state_;
+  energy_.dissipated -= 0.25 * scene_.dt *
+                        (dashpot_force_[i].dot(v_before + s.v[i]) +
+                         spin_dot(dashpot_moment_[i], w_before + s.omega[i]));
+}
+
+template <int D>
 void Simulation<D>::compute_forces() {
   auto& s = state_;
   const double dt = scene_.dt;
   tally_ = SpringTally{};
   std::fill(s.force.begin(), s.force.end(), Vec<D>::Zero());
   std::fill(s.moment.begin(), s.moment.end(), zero_spin<D>());
+  if (dashpots_) {
+    std::fill(dashpot_force_.begin(), dashpot_force_.end(), Vec<D>::Zero());
+    std::fill(dashpot_moment_.begin(), dashpot_moment_.end(), zero_spin<D>());
+  }
+  Vec<D> dashpot;
 
   // Element-springs at contacts (every pair in reach, bonded or not: both kinds of
   // spring act on a pair at once, eq. 3).
@@ -86,7 +127,8 @@ void Simulation<D>::compute_forces() {
     const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
                                  s.radius[i], s.radius[j]);
     const auto& law = laws_[s.material[i] * nm + s.material[j]];
-    apply_pair(i, j, f, element_spring_force<D>(law, reach - f.d, f, dt, e.ft, tally_));
+    apply_pair(i, j, f, element_spring_force<D>(law, reach - f.d, f, dt, e.ft, tally_, dashpot));
+    if (dashpots_) apply_dashpot(i, j, f, dashpot);
   }
 
   // Planar walls: only scenes that name them pay for this loop.
@@ -104,9 +146,13 @@ void Simulation<D>::compute_forces() {
         continue;
       }
       const auto& [f, overlap] = *hit;
-      const Vec<D> on_wall = element_spring_force<D>(law, overlap, f, dt, hist[i], tally_);
+      const Vec<D> on_wall = element_spring_force<D>(law, overlap, f, dt, hist[i], tally_, dashpot);
       s.force[i] -= on_wall;
       s.moment[i] += cross(Vec<D>(f.lj * f.n), on_wall);
+      if (dashpots_) {
+        dashpot_force_[i] -= dashpot;
+        dashpot_moment_[i] += cross(Vec<D>(f.lj * f.n), dashpot);
+      }
     }
   }
 
@@ -126,15 +172,17 @@ void Simulation<D>::compute_forces() {
       continue;
     }
     apply_pair(i, j, f, out.force_on_i);
+    if (dashpots_) apply_dashpot(i, j, f, out.dashpot_on_i);
   }
 
   // Body forces of eq. (3).
   if (!scene_.gravity.isZero(0))
     for (int i : mobile_) s.force[i] += s.mass[i] * scene_.gravity;
   for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
-    const auto& load = scene_.loads[l];
-    if (!load.active(time_)) continue;
-    for (int i : load_members_[l]) s.force[i] += s.mass[i] * load.acceleration;
+    const double w = load_weight(scene_.loads[l]);
+    if (w == 0) continue;
+    const Vec<D> a = w * scene_.loads[l].acceleration;
+    for (int i : load_members_[l]) s.force[i] += s.mass[i] * a;
   }
 }
 
@@ -147,7 +195,7 @@ void Simulation<D>::step() {
   // Work of the external loads by the trapezoid rule over this step's displacement.
   std::vector<Vec<D>> load_before;
   for (const auto& load : scene_.loads)
-    load_before.push_back(load.active(time_) ? load.acceleration : Vec<D>::Zero());
+    load_before.push_back(load_weight(load) * load.acceleration);
 
   // The mass-proportional damping of eqs. (1), (2) is applied as its exact solution,
   // v *= exp(-C/m dt/2), around the velocity-Verlet step (Strang splitting: second
@@ -166,8 +214,11 @@ void Simulation<D>::step() {
   // Kick and drift.
   for (int i : mobile_) {
     if (damped) damp(i);
+    const Vec<D> v0 = s.v[i];
+    const Spin<D> w0 = s.omega[i];
     s.v[i] += half * s.inv_mass[i] * s.force[i];
     s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
+    if (dashpots_) book_dashpot_work(i, v0, w0);
     s.x[i] += dt * s.v[i];
     s.rotation[i] += dt * s.omega[i];
     max_disp2_ = std::max(max_disp2_, (s.x[i] - x_build[i]).squaredNorm());
@@ -177,7 +228,7 @@ void Simulation<D>::step() {
 
   for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
     const auto& load = scene_.loads[l];
-    const Vec<D> a_after = load.active(time_) ? load.acceleration : Vec<D>::Zero();
+    const Vec<D> a_after = load_weight(load) * load.acceleration;
     Vec<D> m_dx = Vec<D>::Zero();
     for (int i : load_members_[l]) m_dx += s.mass[i] * dt * s.v[i];
     energy_.external_work += 0.5 * (load_before[l] + a_after).dot(m_dx);
@@ -192,8 +243,11 @@ void Simulation<D>::step() {
 
   // Kick.
   for (int i : mobile_) {
+    const Vec<D> v0 = s.v[i];
+    const Spin<D> w0 = s.omega[i];
     s.v[i] += half * s.inv_mass[i] * s.force[i];
     s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
+    if (dashpots_) book_dashpot_work(i, v0, w0);
     if (damped) damp(i);
   }
   update_energy_totals();

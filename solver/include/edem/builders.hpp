@@ -31,4 +31,49 @@ std::vector<ElementSpec<2>> element_line(const Eigen::Vector2d& a, const Eigen::
                                          double spacing, const ElementTemplate& t,
                                          std::int64_t first_id);
 
+// The n x n square ring (4 (n - 1) elements; n = 3 gives the paper's 8-element square
+// CDE), lower-left centre at `origin`.
+std::vector<ElementSpec<2>> hollow_square(const Eigen::Vector2d& origin, int n, double spacing,
+                                          const ElementTemplate& t, std::int64_t first_id);
+
+// Circles inside a polygon (counter-clockwise or clockwise vertices): a hexagonal lattice
+// of the first (largest) radius, then each smaller radius placed greedily, in a fixed
+// order, wherever it fits without overlap within `bond_reach` of a circle already there.
+// Every circle lies wholly inside the polygon.
+std::vector<ElementSpec<2>> polygon_fill(const std::vector<Eigen::Vector2d>& polygon,
+                                         const std::vector<double>& radii, double bond_reach,
+                                         const ElementTemplate& t, std::int64_t first_id);
+
+// Equal blocks laid in rows: `running_bond` shifts every other row by half a block (a
+// masonry wall), otherwise blocks stand in columns. Each block is its own CDE: element
+// `cde` labels are 0, 1, ... in block order (the caller offsets them).
+struct BlockShape {
+  enum class Kind { Rectangle, HollowSquare };
+  Kind kind = Kind::Rectangle;
+  int nx = 2, ny = 2;  // HollowSquare: nx = side count
+};
+std::vector<ElementSpec<2>> block_assembly(const Eigen::Vector2d& origin, int rows, int columns,
+                                           const BlockShape& block, double spacing,
+                                           double block_gap, bool running_bond,
+                                           const ElementTemplate& t, std::int64_t first_id);
+
+// A lattice region cut into irregular CDEs by seeded region growing from scattered seeds
+// (a discrete Voronoi-like partition): `cdes` blocks with sizes drawn in
+// [min_size, max_size] that add up to nx * ny - singles; the rest are single elements
+// (cde -1). Same seed, same partition. Throws std::invalid_argument when the counts
+// cannot be met.
+struct IrregularPartition {
+  int cdes = 0, min_size = 3, max_size = 11, singles = 0;
+  std::uint64_t seed = 1;
+};
+std::vector<ElementSpec<2>> irregular_blocks(const Eigen::Vector2d& origin, int nx, int ny,
+                                             double spacing, bool hexagonal,
+                                             const IrregularPartition& p, const ElementTemplate& t,
+                                             std::int64_t first_id);
+
+// Elements along a polyline, each segment as element_line, shared corners once.
+std::vector<ElementSpec<2>> element_polyline(const std::vector<Eigen::Vector2d>& points,
+                                             double spacing, const ElementTemplate& t,
+                                             std::int64_t first_id);
+
 }  // namespace edem

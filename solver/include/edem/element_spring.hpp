@@ -51,17 +51,19 @@ inline PairFrame<D> pair_frame(const Vec<D>& xi, const Vec<D>& xj, const Vec<D>&
 }
 
 // Force on element i from the element-spring; `ft` is the tangential spring's history
-// (force on i), updated in place. Adds stored energy and this step's dissipation.
+// (force on i), updated in place. Adds stored energy and slip dissipation to `tally`, and
+// the dashpots' part of the force to `dashpot` (their work is booked by the integrator).
 template <int D>
 inline Vec<D> element_spring_force(const ContactLaw& law, double overlap, const PairFrame<D>& f,
-                                   double dt, Vec<D>& ft, SpringTally& tally) {
+                                   double dt, Vec<D>& ft, SpringTally& tally, Vec<D>& dashpot) {
   // Normal: compression positive. The dashpot acts for as long as the elements overlap,
   // which gives the exact linear-oscillator contact time and restitution.
   const double fn = law.kn * overlap - law.eta_n * f.vn;
   tally.elastic_element += 0.5 * law.kn * overlap * overlap;
-  tally.dissipated += law.eta_n * f.vn * f.vn * dt;
+  dashpot = law.eta_n * f.vn * f.n;
 
   ft = rotate_into_tangent_plane(ft, f.n);
+  const Vec<D> before = ft;  // the history this step starts from
   ft += law.ks * dt * f.vt;
   const double limit = law.mu * std::max(fn, 0.0);
   const double ft_norm = ft.norm();
@@ -69,12 +71,15 @@ inline Vec<D> element_spring_force(const ContactLaw& law, double overlap, const 
   if (ft_norm > limit) {
     // Slip: the slider holds the spring at the Coulomb limit; no dashpot while sliding.
     const Vec<D> capped = ft_norm > 0 ? Vec<D>(ft * (limit / ft_norm)) : Vec<D>::Zero();
-    if (law.ks > 0) tally.dissipated += 0.5 * (ft_norm * ft_norm - limit * limit) / law.ks;
+    // The slider dissipates the work put into the tangential spring over the step (by the
+    // trapezoid rule, as the integrator applies it) less the change of its stored energy:
+    // (F_cap + F_before) . (F_trial - F_cap) / (2 k_es); zero while sticking.
+    if (law.ks > 0) tally.dissipated += 0.5 * (capped + before).dot(ft - capped) / law.ks;
     ft = capped;
     tangential = ft;
   } else {
     tangential = ft + law.eta_s * f.vt;
-    tally.dissipated += law.eta_s * f.vt.squaredNorm() * dt;
+    dashpot += law.eta_s * f.vt;
   }
   if (law.ks > 0) tally.elastic_element += 0.5 * ft.squaredNorm() / law.ks;
   return -fn * f.n + tangential;

@@ -44,6 +44,7 @@ struct BreakEvent {
 template <int D>
 struct PoreSpringOutcome {
   Vec<D> force_on_i = Vec<D>::Zero();
+  Vec<D> dashpot_on_i = Vec<D>::Zero();  // the dashpots' part of force_on_i
   std::optional<BreakEvent> broke;
 };
 
@@ -66,8 +67,13 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
   else if (tangential.norm() > p.cohesion + p.mu * fn)
     mode = BreakMode::Shear;
   if (mode) {
-    // Its stored energy is released: count it as dissipated by fracture.
-    tally.dissipated += elastic;
+    // Its stored energy is released: count it as dissipated by fracture. The spring
+    // carried its previous force through half of this step, so what it releases is the
+    // mean of the energy stored before the step and the energy it would store now.
+    const double stretch_before = stretch - f.vn * dt;
+    const double before = 0.5 * p.k_pn * stretch_before * stretch_before +
+                          (p.k_ps > 0 ? 0.5 * s.ft.squaredNorm() / p.k_ps : 0.0);
+    tally.dissipated += 0.5 * (before + elastic);
     s.intact = false;
     s.ft.setZero();
     BreakEvent e;
@@ -83,8 +89,8 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
   }
   s.ft = ft;
   tally.elastic_pore += elastic;
-  tally.dissipated += (p.eta_pn * f.vn * f.vn + p.eta_ps * f.vt.squaredNorm()) * dt;
   out.force_on_i = -fn * f.n + tangential;
+  out.dashpot_on_i = p.eta_pn * f.vn * f.n + p.eta_ps * f.vt;
   return out;
 }
 

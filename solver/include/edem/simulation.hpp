@@ -41,6 +41,9 @@ class Simulation {
  private:
   void compute_forces();
   void apply_pair(int i, int j, const PairFrame<D>& f, const Vec<D>& force_on_i);
+  void apply_dashpot(int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
+  double load_weight(const Load<D>& load) const;
+  void book_dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before);
   void update_energy_totals();
   void check_stability();
 
@@ -54,6 +57,11 @@ class Simulation {
   std::vector<std::vector<Vec<D>>> wall_history_;  // per planar wall, per element
   std::vector<std::vector<int>> load_members_;
   std::vector<int> mobile_;  // indices of the elements that move
+  // The dashpots' share of each element's force and moment, kept only in scenes with
+  // dashpots: their work is booked exactly in the kicks (see step()).
+  bool dashpots_ = false;
+  std::vector<Vec<D>> dashpot_force_;
+  std::vector<Spin<D>> dashpot_moment_;
   double skin_ = 0;
   double max_disp2_ = 0;  // since the last neighbour-list build
 
