@@ -6,10 +6,12 @@ add_executable(edem_tests
   test_config_errors.cpp
   test_cli.cpp
   test_neighbors.cpp
-  test_loads.cpp)
+  test_loads.cpp
+  test_scenes.cpp)
 target_link_libraries(edem_tests PRIVATE edem_core GTest::gtest_main)
 target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
-                                              EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                                              EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                              EDEM_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(edem_tests edem)
 include(GoogleTest)
 gtest_discover_tests(edem_tests)

@@ -3,8 +3,9 @@ description: >-
   horizontal acceleration on the single top element (m = 78.5 kg), gravity on.
 # Choices the paper leaves open (READING.md):
 # - r = 0.5 m so that rho = 100 kg/m^3 gives the top element's m = 78.5 kg;
-# - the column: 2 elements wide, 8 high (square packing), plus one top element resting
-#   on the two top ones; all 17 are one CDE (label 0);
+# - the column: 3 elements wide, 6 high (square packing), plus one top element resting
+#   on the middle one; all 19 are one CDE (label 0). (2 x 8 is too slender for Table 1's
+#   springs: under 5 G its base bonds give ~0.2 rad a level and it folds over);
 # - the ground: a line of wall elements under it, bonded to the column's base;
 # - the 5 G load is constant from t = 0; the run lasts 3 s.
 time: {dt: 5.0e-4, end: 3.0}
@@ -15,10 +16,10 @@ materials:
 pore_spring_sets:
   table1: {k_pn: 3.0e5, k_ps: 1.5e5, eta_pn: 0, eta_ps: 0, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
 elements:
-  - {id: 1000, x: [0.5, 8.866025403784438], r: 0.5, material: table1, group: top, cde: 0}
+  - {id: 1000, x: [1, 7], r: 0.5, material: table1, group: top, cde: 0}
 generators:
   - element_line: {from: [-4, 0], to: [5, 0], r: 0.5, material: table1, group: ground}
-  - lattice: {origin: [0, 1], nx: 2, ny: 8, r: 0.5, material: table1, group: column, cde: 0}
+  - lattice: {origin: [0, 1], nx: 3, ny: 6, r: 0.5, material: table1, group: column, cde: 0}
 pore_springs:
   - {pairs: same_cde, set: table1}
   - {pairs: any, groups: [column, ground], set: table1}

@@ -11,11 +11,11 @@ materials:
 pore_spring_sets:
   table1: {k_pn: 3.0e5, k_ps: 1.5e5, eta_pn: 0, eta_ps: 0, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
 elements:
-  - {id: 1000, x: [0.5, 8.866025403784438], r: 0.5, material: table1, group: top, cde: 0}
+  - {id: 1000, x: [1, 7], r: 0.5, material: table1, group: top, cde: 0}
 generators:
   - element_line: {from: [-4, 0], to: [14, 0], r: 0.5, material: table1, group: ground}
-  - lattice: {origin: [0, 1], nx: 2, ny: 8, r: 0.5, material: table1, group: column, cde: 0}
+  - lattice: {origin: [0, 1], nx: 3, ny: 6, r: 0.5, material: table1, group: column, cde: 0}
 pore_springs:
   - {pairs: same_cde, set: table1}
 loads:
-  - {group: top, acceleration: [98.1, 0], from: 0, until: 0.1}
+  - {group: top, acceleration: [98.1, 0], from: 0, until: 0.25}
