@@ -161,7 +161,7 @@ TEST(Scenes, EveryScenesEnergyBalanceStaysBelowOnePercent) {
     EXPECT_GT(sim.energy().kinetic_translational + sim.energy().elastic_element, 0)
         << f.path().filename() << " did not move";
   }
-  EXPECT_EQ(scenes, 7);
+  EXPECT_EQ(scenes, 9);
 }
 
 }  // namespace

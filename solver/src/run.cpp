@@ -53,9 +53,25 @@ void write_frame(std::ostream& o, const Simulation<2>& sim, const Bodies& bodies
       << num(s.omega[i]) << ',' << bodies.body_of[i] << '\n';
 }
 
-}  // namespace
-
-namespace {
+// What does not change during a run: each element's size and labels, each pore-spring's
+// pair and set (its break time, if any, is in breaks.csv).
+void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<2>& sim) {
+  const auto& s = sim.state();
+  const auto& scene = sim.scene();
+  el << "id,r,mass,material,group,cde,wall\n";
+  for (std::size_t i = 0; i < s.size(); ++i)
+    el << s.id[i] << ',' << num(s.radius[i]) << ',' << num(s.mass[i]) << ','
+       << scene.materials[s.material[i]].name << ','
+       << (s.group[i] >= 0 ? scene.groups[s.group[i]] : std::string()) << ',' << s.cde[i] << ','
+       << int(s.wall[i]) << '\n';
+  ps << "spring,id_i,id_j,set,inside_cde,d0\n";
+  const auto& springs = sim.pore_springs();
+  for (std::size_t k = 0; k < springs.size(); ++k) {
+    const auto& p = springs[k];
+    ps << k << ',' << s.id[p.i] << ',' << s.id[p.j] << ',' << scene.pore_spring_sets[p.set].name
+       << ',' << int(s.cde[p.i] >= 0 && s.cde[p.i] == s.cde[p.j]) << ',' << num(p.d0) << '\n';
+  }
+}
 
 RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
   const auto& scene = sim.scene();
@@ -68,7 +84,9 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
 
   AtomicFile series(opt.out_dir / "series.csv"), frames(opt.out_dir / "frames.csv"),
       breaks(opt.out_dir / "breaks.csv"), summary(opt.out_dir / "summary.json"),
-      metrics_csv(opt.out_dir / "metrics.csv"), cdes_csv(opt.out_dir / "cdes.csv");
+      metrics_csv(opt.out_dir / "metrics.csv"), cdes_csv(opt.out_dir / "cdes.csv"),
+      elements_csv(opt.out_dir / "elements.csv"), springs_csv(opt.out_dir / "pore_springs.csv");
+  write_static_tables(elements_csv.out(), springs_csv.out(), sim);
   write_series_header(series.out(), scene);
   FractureMetrics metrics(sim);
   FractureMetrics::write_header(metrics_csv.out(), cdes_csv.out());
@@ -115,8 +133,9 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   js << "],\n  \"dimension\": 2,\n  \"elements\": " << sim.state().size()
      << ",\n  \"wall_elements\": " << walls
      << ",\n  \"planar_walls\": " << scene.planar_walls.size()
-     << ",\n  \"pore_springs\": " << sim.pore_springs().size() << ",\n  \"dt\": " << num(scene.dt)
-     << ",\n  \"critical_dt\": " << num(crit.dt)
+     << ",\n  \"pore_springs\": " << sim.pore_springs().size() << ",\n  \"gravity\": ["
+     << num(scene.gravity.x()) << ", " << num(scene.gravity.y())
+     << "],\n  \"dt\": " << num(scene.dt) << ",\n  \"critical_dt\": " << num(crit.dt)
      << ",\n  \"critical_dt_limited_by\": " << json_string(crit.limited_by)
      << ",\n  \"t_end\": " << num(sim.time()) << ",\n  \"steps\": " << result.steps
      << ",\n  \"neighbor_list_builds\": " << sim.neighbors().builds() << ",\n  \"final\": {"
@@ -137,6 +156,8 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   frames.commit();
   breaks.commit();
   metrics_csv.commit();
+  elements_csv.commit();
+  springs_csv.commit();
   cdes_csv.commit();
   summary.commit();
   if (!opt.quiet)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "edem/errors.hpp"
+#include "edem/integrator.hpp"
 #include "edem/planar_wall.hpp"
 
 namespace edem {
@@ -54,6 +55,15 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
                     energy_.elastic_element + energy_.elastic_pore;
   initial_balance_ = energy_.balance();
   budget_ = initial_stored_;
+  // A model at rest has a budget of round-off only: energies are judged against the
+  // kinetic energy of every element moving one mean radius per critical time step.
+  const auto crit = critical_time_step(scene_);
+  double mass = 0, r_sum = 0;
+  for (int i : mobile_) mass += state_.mass[i], r_sum += state_.radius[i];
+  if (!mobile_.empty() && std::isfinite(crit.dt)) {
+    const double speed = r_sum / static_cast<double>(mobile_.size()) / crit.dt;
+    energy_scale_ = 0.5 * mass * speed * speed;
+  }
 }
 
 template <int D>
@@ -274,7 +284,8 @@ void Simulation<D>::update_energy_totals() {
 template <int D>
 double Simulation<D>::balance_error() const {
   const double residual = energy_.balance() - initial_balance_;
-  return budget_ > 0 ? std::abs(residual) / budget_ : std::abs(residual);
+  const double reference = std::max(budget_, 1e-6 * energy_scale_);
+  return reference > 0 ? std::abs(residual) / reference : 0.0;
 }
 
 template <int D>
@@ -291,7 +302,7 @@ void Simulation<D>::check_stability() {
                                   std::abs(energy_.gravitational - initial_gravitational_) +
                                   energy_.dissipated);
   const double created = energy_.balance() - initial_balance_;
-  if (created > scene_.energy_growth * budget_ && created > 0) {
+  if (created > scene_.energy_growth * budget_ && created > 1e-12 * energy_scale_) {
     std::ostringstream msg;
     msg << "unstable: energy grew by " << created << " J, more than " << scene_.energy_growth
         << " of the run's energy budget (" << budget_ << " J), at t = " << time_ << " s (step "

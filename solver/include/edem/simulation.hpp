@@ -73,6 +73,9 @@ class Simulation {
   double budget_ = 0;  // largest energy scale seen: initial + work + released + dissipated
   double initial_gravitational_ = 0;
   double initial_stored_ = 0;
+  // Kinetic energy of every element moving one mean radius per critical step: the scale
+  // below which energies are round-off (1e-12 of it) or too small to normalise by (1e-6).
+  double energy_scale_ = 0;
 };
 
 }  // namespace edem
