@@ -133,7 +133,17 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   js << "],\n  \"dimension\": 2,\n  \"elements\": " << sim.state().size()
      << ",\n  \"wall_elements\": " << walls
      << ",\n  \"planar_walls\": " << scene.planar_walls.size()
-     << ",\n  \"pore_springs\": " << sim.pore_springs().size() << ",\n  \"gravity\": ["
+     << ",\n  \"planar_wall_geometry\": [";
+  for (std::size_t k = 0; k < scene.planar_walls.size(); ++k) {
+    const auto& w = scene.planar_walls[k];
+    const bool plane = w.kind == PlanarWall<2>::Kind::Plane;
+    const auto& second = plane ? w.normal : w.b;
+    js << (k ? ", " : "") << "{\"type\": \"" << (plane ? "plane" : "segment") << "\", \""
+       << (plane ? "point" : "from") << "\": [" << num(w.a.x()) << ", " << num(w.a.y()) << "], \""
+       << (plane ? "normal" : "to") << "\": [" << num(second.x()) << ", " << num(second.y())
+       << "]}";
+  }
+  js << "],\n  \"pore_springs\": " << sim.pore_springs().size() << ",\n  \"gravity\": ["
      << num(scene.gravity.x()) << ", " << num(scene.gravity.y())
      << "],\n  \"dt\": " << num(scene.dt) << ",\n  \"critical_dt\": " << num(crit.dt)
      << ",\n  \"critical_dt_limited_by\": " << json_string(crit.limited_by)

@@ -1,0 +1,33 @@
+# The quick variant for CI and the test suite: every scene shortened, one two-point
+# sweep, outputs under results-quick/ so the committed paper-figures/ stay untouched.
+results: results-quick
+figures: results-quick/paper-figures
+solver: build/release/solver/edem
+
+scenes:
+  - fig2_continuous_to_discrete
+  - fig3_case1
+  - fig3_case2
+  - fig3_case3
+  - fig4_shapes
+  - fig5_medium
+  - fig8_model1
+  - fig9_model2
+  - fig10_irregular
+
+scene_overrides:
+  fig2_continuous_to_discrete: [time.end=0.8, output.frame_interval=0.2]
+  fig3_case1: [time.end=0.5, output.frame_interval=0.1]
+  fig3_case2: [time.end=0.5, output.frame_interval=0.1]
+  fig3_case3: [time.end=0.5, output.frame_interval=0.1]
+  fig5_medium: [time.end=0.2, output.frame_interval=0.1]
+  fig8_model1: [time.end=0.5, output.frame_interval=0.1]
+  fig9_model2: [time.end=0.5, output.frame_interval=0.1]
+  fig10_irregular: [time.end=0.5, output.frame_interval=0.1]
+
+sweeps:
+  table4_beta_between:
+    scene: fig10_irregular
+    parameters:
+      pore_spring_sets.between.beta: [1.001, 1.1]
+    metrics: [broken_between, bodies]

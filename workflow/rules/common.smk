@@ -1,0 +1,52 @@
+# Names and paths shared by the rules, and the expansion of sweeps into runs.
+import itertools
+from pathlib import Path
+
+RESULTS = config["results"]
+FIGURES = config["figures"]
+SOLVER = config["solver"]
+SCENES = config["scenes"]
+SWEEPS = list(config["sweeps"])
+SCRIPTS = str(Path(workflow.basedir) / "scripts")
+
+
+def scene_file(scene):
+    return f"configs/scenes/{scene}.yaml"
+
+
+def overrides(scene):
+    """--set arguments a scene takes from the config (the quick variant shortens)."""
+    return " ".join(f"--set {o}" for o in config.get("scene_overrides", {}).get(scene, []))
+
+
+def sweep_values(spec):
+    """A parameter's values: a list, or {range: [lo, hi], num, scale: linear|log}."""
+    if isinstance(spec, list):
+        return spec
+    lo, hi = spec["range"]
+    n = spec["num"]
+    if spec.get("scale", "linear") == "log":
+        return [lo * (hi / lo) ** (k / (n - 1)) for k in range(n)]
+    return [lo + (hi - lo) * k / (n - 1) for k in range(n)]
+
+
+def format_value(v):
+    return f"{v:.6g}" if isinstance(v, float) else str(v)
+
+
+def sweep_points(sweep):
+    """Run directories of a sweep, one per point of the product of its parameters:
+    key=value[/key=value...]."""
+    params = config["sweeps"][sweep]["parameters"]
+    keys = list(params)
+    for combo in itertools.product(*(sweep_values(params[k]) for k in keys)):
+        yield "/".join(f"{k}={format_value(v)}" for k, v in zip(keys, combo))
+
+
+def point_overrides(sweep, point):
+    sets = " ".join(f"--set {item}" for item in point.split("/"))
+    return f"{overrides(config['sweeps'][sweep]['scene'])} {sets}"
+
+
+RUN_FILES = ["summary.json", "series.csv", "frames.csv", "breaks.csv", "metrics.csv",
+             "cdes.csv", "elements.csv", "pore_springs.csv"]

@@ -1,0 +1,96 @@
+# The paper's figures, redrawn from the runs (PNG and PDF in the figures directory).
+# Each snapshot figure: which runs, how many stages, colouring and pore-springs drawn.
+SNAPSHOT_FIGURES = {
+    "fig03_cases": dict(
+        runs=["fig3_case1", "fig3_case2", "fig3_case3"],
+        labels=["case 1: 5 G, base bonded", "case 2: 10 G pulse, no gravity",
+                "case 3: 10 G pulse, gravity"],
+        stages=5, wrap=5, colour_by="cde", springs="kinds", at="start", width=15, height=3.4,
+        title="Fig. 3: a bonded column (one CDE) under acceleration of its top element (Table 1)"),
+    "fig04_shapes": dict(
+        runs=["fig4_shapes"], labels=["CDEs"], stages=1, wrap=1, colour_by="cde",
+        springs="inside", at="start", width=13, height=3.6,
+        title="Fig. 4: CDEs made of circular elements of one, two and three radii"),
+    "fig05_medium": dict(
+        runs=["fig5_medium"], labels=["medium"], stages=1, wrap=1, colour_by="cde",
+        springs="kinds", at="start", width=9, height=4.5,
+        title="Fig. 5: a medium of CDEs; pore-springs inside CDEs (black) and between CDEs (red, dashed)"),
+    "fig07_models": dict(
+        runs=["fig8_model1", "fig9_model2"], labels=["Model 1", "Model 2"], stages=1, wrap=1,
+        colour_by="cde", springs="inside", at="start", width=7, height=4.5,
+        title="Fig. 7: the two models of square CDEs (4 and 8 elements) on a 30-degree slope"),
+    "fig08_model1": dict(
+        runs=["fig8_model1"], labels=["Model 1"], stages=6, wrap=3, colour_by="cde",
+        springs="inside", at="start", width=14, height=4.2,
+        title="Fig. 8: fracture process of Model 1 (stacked 4-element CDEs, Table 3)"),
+    "fig09_model2": dict(
+        runs=["fig9_model2"], labels=["Model 2"], stages=6, wrap=3, colour_by="cde",
+        springs="inside", at="start", width=14, height=4.2,
+        title="Fig. 9: fracture process of Model 2 (8-element CDEs in running bond, Table 3)"),
+    "fig10_irregular": dict(
+        runs=["fig10_irregular"], labels=["model"], stages=1, wrap=1, colour_by="cde",
+        springs="kinds", at="start", width=10, height=4.5,
+        title="Fig. 10: 130 elements and 48 wall elements: 22 irregular CDEs and 19 single elements"),
+    "fig11a_elements": dict(
+        runs=["fig10_irregular"], labels=["elements"], stages=8, wrap=4, colour_by="cde",
+        springs="none", at="start", width=16, height=3.4,
+        title="Fig. 11 (a): fracture process of the irregular medium: elements (each CDE its colour)"),
+    "fig11b_velocity": dict(
+        runs=["fig10_irregular"], labels=["velocity"], stages=8, wrap=4, colour_by="speed",
+        springs="none", at="start", width=16, height=3.4,
+        title="Fig. 11 (b): distribution of velocity"),
+    "fig11c_pore_springs": dict(
+        runs=["fig10_irregular"], labels=["pore-springs"], stages=8, wrap=4, colour_by="body",
+        springs="inside", at="start", width=16, height=3.4,
+        title="Fig. 11 (c): elements (coloured by body) and the intact pore-springs inside CDEs"),
+}
+
+FIGURE_FILES = [
+    f"{FIGURES}/{name}.{ext}"
+    for name in ["fig02_continuous_to_discrete", *SNAPSHOT_FIGURES]
+    + [f"sweep_{s}" for s in SWEEPS]
+    for ext in ("png", "pdf")
+]
+
+
+def run_inputs(runs):
+    return [f"{RESULTS}/{run}/{name}" for run in runs for name in RUN_FILES]
+
+
+rule snapshot_figure:
+    input:
+        lambda w: run_inputs(SNAPSHOT_FIGURES[w.figure]["runs"]),
+    output:
+        [f"{FIGURES}/{{figure}}.{ext}" for ext in ("png", "pdf")],
+    params:
+        scripts=SCRIPTS,
+        runs=lambda w: [f"{RESULTS}/{r}" for r in SNAPSHOT_FIGURES[w.figure]["runs"]],
+        labels=lambda w: SNAPSHOT_FIGURES[w.figure]["labels"],
+        stages=lambda w: SNAPSHOT_FIGURES[w.figure]["stages"],
+        wrap=lambda w: SNAPSHOT_FIGURES[w.figure]["wrap"],
+        colour_by=lambda w: SNAPSHOT_FIGURES[w.figure]["colour_by"],
+        springs=lambda w: SNAPSHOT_FIGURES[w.figure]["springs"],
+        at=lambda w: SNAPSHOT_FIGURES[w.figure]["at"],
+        width=lambda w: SNAPSHOT_FIGURES[w.figure]["width"],
+        height=lambda w: SNAPSHOT_FIGURES[w.figure]["height"],
+        title=lambda w: SNAPSHOT_FIGURES[w.figure]["title"],
+    log:
+        f"{RESULTS}/logs/figures/{{figure}}.log",
+    wildcard_constraints:
+        figure="|".join(SNAPSHOT_FIGURES),
+    script:
+        "../scripts/snapshots.py"
+
+
+rule fig2_figure:
+    input:
+        run_inputs(["fig2_continuous_to_discrete"]),
+    output:
+        [f"{FIGURES}/fig02_continuous_to_discrete.{ext}" for ext in ("png", "pdf")],
+    params:
+        scripts=SCRIPTS,
+        run=f"{RESULTS}/fig2_continuous_to_discrete",
+    log:
+        f"{RESULTS}/logs/figures/fig02_continuous_to_discrete.log",
+    script:
+        "../scripts/fig2_continuous_to_discrete.py"

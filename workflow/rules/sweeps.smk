@@ -1,0 +1,54 @@
+# Sweeps: every point of a sweep block in the config is one run with --set overrides
+# in results/sweeps/<sweep>/<key=value>[/<key=value>...]/, merged into one table.
+rule run_sweep_point:
+    input:
+        solver=SOLVER,
+        scene=lambda w: scene_file(config["sweeps"][w.sweep]["scene"]),
+    output:
+        [f"{RESULTS}/sweeps/{{sweep}}/{{point}}/{name}" for name in ("summary.json", "metrics.csv")],
+    params:
+        out=lambda w: f"{RESULTS}/sweeps/{w.sweep}/{w.point}",
+        sets=lambda w: point_overrides(w.sweep, w.point),
+    log:
+        f"{RESULTS}/logs/sweeps/{{sweep}}/{{point}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/sweeps/{{sweep}}/{{point}}.tsv"
+    wildcard_constraints:
+        sweep="[A-Za-z0-9_]+",
+        point=".+=.+",
+    shell:
+        "{input.solver} run {input.scene} --out {params.out} {params.sets} > {log} 2>&1"
+
+
+rule collect_sweep:
+    input:
+        summaries=lambda w: [f"{RESULTS}/sweeps/{w.sweep}/{p}/summary.json" for p in sweep_points(w.sweep)],
+    output:
+        f"{RESULTS}/sweeps/{{sweep}}.csv",
+    params:
+        points=lambda w: list(sweep_points(w.sweep)),
+        scene=lambda w: config["sweeps"][w.sweep]["scene"],
+    log:
+        f"{RESULTS}/logs/collect_sweep/{{sweep}}.log",
+    wildcard_constraints:
+        sweep="[A-Za-z0-9_]+",
+    script:
+        "../scripts/collect_sweep.py"
+
+
+rule plot_sweep:
+    input:
+        f"{RESULTS}/sweeps/{{sweep}}.csv",
+    output:
+        [f"{FIGURES}/sweep_{{sweep}}.{ext}" for ext in ("png", "pdf")],
+    params:
+        scripts=SCRIPTS,
+        parameters=lambda w: list(config["sweeps"][w.sweep]["parameters"]),
+        metrics=lambda w: config["sweeps"][w.sweep]["metrics"],
+        scene=lambda w: config["sweeps"][w.sweep]["scene"],
+    log:
+        f"{RESULTS}/logs/plot_sweep/{{sweep}}.log",
+    wildcard_constraints:
+        sweep="[A-Za-z0-9_]+",
+    script:
+        "../scripts/plot_sweep.py"

@@ -1,0 +1,57 @@
+$schema: "http://json-schema.org/draft-07/schema#"
+description: The study's workflow configuration (configs/workflow.yaml).
+type: object
+additionalProperties: false
+required: [results, figures, solver, scenes, sweeps]
+properties:
+  results:
+    type: string
+    description: directory for the runs' CSVs
+  figures:
+    type: string
+    description: directory for the figures
+  solver:
+    type: string
+    description: path of the edem binary the build rule makes
+  scenes:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+  scene_overrides:
+    type: object
+    default: {}
+    additionalProperties:
+      type: array
+      items: {type: string, pattern: "^[^=]+=.+$"}
+  sweeps:
+    type: object
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [scene, parameters, metrics]
+      properties:
+        scene: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+        parameters:
+          type: object
+          minProperties: 1
+          additionalProperties:
+            oneOf:
+              - type: array
+                minItems: 1
+                items: {type: [number, string, boolean]}
+              - type: object
+                additionalProperties: false
+                required: [range, num]
+                properties:
+                  range:
+                    type: array
+                    minItems: 2
+                    maxItems: 2
+                    items: {type: number}
+                  num: {type: integer, minimum: 2}
+                  scale: {enum: [linear, log], default: linear}
+        metrics:
+          type: array
+          minItems: 1
+          items: {type: string}

@@ -1,0 +1,35 @@
+"""One figure per sweep: each metric against the first swept parameter, one line per
+value of the others (a product sweep)."""
+
+import itertools
+import sys
+
+sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+import edem_plot  # noqa: E402
+
+table = pd.read_csv(snakemake.input[0])  # noqa: F821
+params = snakemake.params.parameters  # noqa: F821
+metrics = snakemake.params.metrics  # noqa: F821
+x, others = params[0], params[1:]
+fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 3.4), squeeze=False)
+groups = table.groupby(others) if others else [((), table)]
+for ax, metric in zip(axes[0], metrics):
+    for key, part in groups:
+        key = key if isinstance(key, tuple) else (key,)
+        label = ", ".join(f"{k} = {v:g}" for k, v in zip(others, key)) or None
+        part = part.sort_values(x)
+        ax.plot(part[x], part[metric], marker="o", label=label)
+    values = table[x]
+    if values.min() > 0 and values.max() / values.min() > 20:
+        ax.set_xscale("log")
+    ax.set_xlabel(x)
+    ax.set_ylabel(metric)
+    ax.grid(alpha=0.3)
+    if others:
+        ax.legend(fontsize=7)
+fig.suptitle(f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}", fontsize=10)  # noqa: F821
+fig.tight_layout()
+edem_plot.save(fig, snakemake.output)  # noqa: F821

@@ -1,0 +1,40 @@
+"""Stages of one or more runs (Figs. 3, 4, 5, 7, 8, 9, 10, 11): one row of stages per
+run, or one run's stages wrapped onto rows of `wrap` panels. Every stage of a run shares
+one scale and carries its time."""
+
+import math
+import sys
+
+sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import edem_plot  # noqa: E402
+
+p = snakemake.params  # noqa: F821
+runs = [edem_plot.Run(d) for d in p.runs]
+wrap = p.wrap
+rows_per_run = math.ceil(p.stages / wrap)
+fig, axes = plt.subplots(len(runs) * rows_per_run, wrap,
+                         figsize=(p.width, p.height * len(runs) * rows_per_run), squeeze=False)
+for k, (run, label) in enumerate(zip(runs, p.labels)):
+    if p.stages > 1:
+        times = run.stages(p.stages)
+    else:
+        times = [run.times()[0] if p.at == "start" else run.times()[-1]]
+    panels = [axes[k * rows_per_run + q // wrap][q % wrap] for q in range(rows_per_run * wrap)]
+    speed_range = None
+    if p.colour_by == "speed":
+        top = max(np.hypot(run.state(t)["vx"], run.state(t)["vy"]).max() for t in times)
+        speed_range = (0.0, max(float(top), 1e-9))
+    mappable = None
+    for ax, t in zip(panels, times):
+        mappable = edem_plot.draw(ax, run, t, p.colour_by, p.springs, speed_range) or mappable
+    for ax in panels[len(times):]:
+        ax.axis("off")
+    edem_plot.common_extent(panels[: len(times)])
+    panels[0].set_ylabel(label, fontsize=9)
+    if mappable is not None:
+        fig.colorbar(mappable, ax=panels, shrink=0.8, label="speed (m/s)")
+fig.suptitle(p.title, fontsize=11)
+edem_plot.save(fig, snakemake.output)  # noqa: F821
