@@ -15,3 +15,20 @@ target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
 add_dependencies(edem_tests edem)
 include(GoogleTest)
 gtest_discover_tests(edem_tests)
+
+# The workflow's own tests, with Debian's Python (where Snakemake, pandas and
+# matplotlib live), from the repository root.
+find_program(DEBIAN_PYTHON /usr/bin/python3 NO_DEFAULT_PATH)
+find_program(SNAKEMAKE snakemake)
+if(DEBIAN_PYTHON AND SNAKEMAKE)
+  add_test(NAME workflow.dry_run
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py DryRun
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME workflow.quick
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py QuickRun
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The quick run rebuilds nothing but reads the binary: run it after the unit tests.
+  set_tests_properties(workflow.quick PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+else()
+  message(WARNING "snakemake or /usr/bin/python3 not found: workflow tests skipped")
+endif()

@@ -1,5 +1,6 @@
 # Names and paths shared by the rules, and the expansion of sweeps into runs.
 import itertools
+import posixpath
 from pathlib import Path
 
 RESULTS = config["results"]
@@ -40,7 +41,7 @@ def sweep_points(sweep):
     params = config["sweeps"][sweep]["parameters"]
     keys = list(params)
     for combo in itertools.product(*(sweep_values(params[k]) for k in keys)):
-        yield "/".join(f"{k}={format_value(v)}" for k, v in zip(keys, combo))
+        yield posixpath.join(*(f"{k}={format_value(v)}" for k, v in zip(keys, combo)))
 
 
 def point_overrides(sweep, point):
@@ -50,3 +51,8 @@ def point_overrides(sweep, point):
 
 RUN_FILES = ["summary.json", "series.csv", "frames.csv", "breaks.csv", "metrics.csv",
              "cdes.csv", "elements.csv", "pore_springs.csv"]
+
+
+def run_inputs(runs):
+    """Every output file of the named scene runs (what a figure reads)."""
+    return [f"{RESULTS}/{run}/{name}" for run in runs for name in RUN_FILES]

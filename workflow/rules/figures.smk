@@ -53,10 +53,6 @@ FIGURE_FILES = [
 ]
 
 
-def run_inputs(runs):
-    return [f"{RESULTS}/{run}/{name}" for run in runs for name in RUN_FILES]
-
-
 rule snapshot_figure:
     input:
         lambda w: run_inputs(SNAPSHOT_FIGURES[w.figure]["runs"]),
@@ -89,7 +85,6 @@ rule fig2_figure:
         [f"{FIGURES}/fig02_continuous_to_discrete.{ext}" for ext in ("png", "pdf")],
     params:
         scripts=SCRIPTS,
-        run=f"{RESULTS}/fig2_continuous_to_discrete",
     log:
         f"{RESULTS}/logs/figures/fig02_continuous_to_discrete.log",
     script:

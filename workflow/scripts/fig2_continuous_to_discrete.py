@@ -2,13 +2,14 @@
 time, above snapshots of the model at the same times."""
 
 import sys
+from pathlib import Path
 
 sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
 import matplotlib.pyplot as plt  # noqa: E402
 
 import edem_plot  # noqa: E402
 
-run = edem_plot.Run(snakemake.params.run)  # noqa: F821
+run = edem_plot.Run(Path(snakemake.input[0]).parent)  # noqa: F821
 series = run.series
 intact = series.filter(like="intact_").sum(axis=1)
 total = intact.iloc[0] if intact.iloc[0] > 0 else 1

@@ -1,0 +1,96 @@
+"""The workflow's own tests (run by ctest with Debian's /usr/bin/python3):
+a dry run of the full study, and a real run of the quick variant that checks every
+figure and every table it must make."""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import unittest
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+QUICK = ROOT / "configs" / "workflow-quick.yaml"
+
+
+def snakemake(*args):
+    return subprocess.run(["snakemake", *args], cwd=ROOT, capture_output=True, text=True)
+
+
+def job_counts(text):
+    return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)\s+\d+\s+\d+\s*$", text, re.M)}
+
+
+class DryRun(unittest.TestCase):
+    def test_full_study_plans_every_scene_sweep_point_and_figure(self):
+        config = yaml.safe_load((ROOT / "configs" / "workflow.yaml").read_text())
+        r = snakemake("-n", "--forceall", "-c2")
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        jobs = job_counts(r.stdout)
+        self.assertEqual(jobs["run_scene"], len(config["scenes"]))
+        points = 0
+        for sweep in config["sweeps"].values():
+            n = 1
+            for spec in sweep["parameters"].values():
+                n *= len(spec) if isinstance(spec, list) else spec["num"]
+            points += n
+        self.assertEqual(jobs["run_sweep_point"], points)
+        self.assertEqual(jobs["collect_sweep"], len(config["sweeps"]))
+        self.assertEqual(jobs["plot_sweep"], len(config["sweeps"]))
+        self.assertEqual(jobs["snapshot_figure"] + jobs["fig2_figure"], 11)
+
+
+class QuickRun(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.config = yaml.safe_load(QUICK.read_text())
+        cls.results = ROOT / cls.config["results"]
+        shutil.rmtree(cls.results, ignore_errors=True)
+        cls.outcome = snakemake("-c2", "--configfile", str(QUICK))
+
+    def test_runs(self):
+        self.assertEqual(self.outcome.returncode, 0, self.outcome.stderr[-3000:])
+
+    def test_every_figure_is_made(self):
+        figures = ROOT / self.config["figures"]
+        names = ["fig02_continuous_to_discrete", "fig03_cases", "fig04_shapes", "fig05_medium",
+                 "fig07_models", "fig08_model1", "fig09_model2", "fig10_irregular",
+                 "fig11a_elements", "fig11b_velocity", "fig11c_pore_springs"]
+        names += [f"sweep_{s}" for s in self.config["sweeps"]]
+        for name in names:
+            for ext in ("png", "pdf"):
+                path = figures / f"{name}.{ext}"
+                self.assertTrue(path.is_file() and path.stat().st_size > 1000, path)
+
+    def test_every_table_has_its_columns(self):
+        scenes = pd.read_csv(self.results / "scenes.csv")
+        self.assertEqual(list(scenes["scene"]), self.config["scenes"])
+        for col in ("elements", "steps", "wall_time_s", "max_energy_error", "bodies", "broken_inside",
+                    "max_runout"):
+            self.assertIn(col, scenes.columns)
+        self.assertTrue((scenes["max_energy_error"] < 0.01).all(), scenes[["scene", "max_energy_error"]])
+        for sweep, spec in self.config["sweeps"].items():
+            table = pd.read_csv(self.results / "sweeps" / f"{sweep}.csv")
+            for col in [*spec["parameters"], *spec["metrics"], "wall_time_s"]:
+                self.assertIn(col, table.columns)
+            self.assertEqual(len(table), 2)
+        for scene in self.config["scenes"]:
+            run = self.results / scene
+            self.assertEqual(pd.read_csv(run / "frames.csv").columns.tolist(),
+                             ["time", "id", "x", "y", "rotation", "vx", "vy", "omega", "body"])
+            self.assertEqual(pd.read_csv(run / "metrics.csv").columns[:3].tolist(),
+                             ["time", "bodies", "broken_inside_tension"])
+            self.assertTrue((self.results / "benchmarks" / "run_scene" / f"{scene}.tsv").is_file())
+
+    def test_second_run_does_nothing(self):
+        r = snakemake("-n", "-c2", "--configfile", str(QUICK))
+        self.assertEqual(r.returncode, 0)
+        self.assertIn("Nothing to be done", r.stdout + r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
