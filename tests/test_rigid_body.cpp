@@ -9,6 +9,26 @@
 namespace edem {
 namespace {
 
+// Rigid-body initial motion of every element: v = V + Omega x (x - x_cm), omega = Omega.
+void push_and_spin(Scene<2>& scene, const Eigen::Vector2d& V, double Omega) {
+  Eigen::Vector2d cm = Eigen::Vector2d::Zero();
+  for (const auto& e : scene.elements) cm += e.x / static_cast<double>(scene.elements.size());
+  for (auto& e : scene.elements) {
+    e.v = V + cross(Omega, Eigen::Vector2d(e.x - cm));
+    e.omega = Omega;
+  }
+}
+
+// Largest relative change of any pairwise distance: 0 for a rigid motion.
+double worst_shape_change(const std::vector<Eigen::Vector2d>& x0,
+                          const std::vector<Eigen::Vector2d>& x) {
+  double worst = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = i + 1; j < x.size(); ++j)
+      worst = std::max(worst, std::abs((x[i] - x[j]).norm() / (x0[i] - x0[j]).norm() - 1));
+  return worst;
+}
+
 TEST(RigidBody, SpunAndPushedCdeKeepsShapeAndConservesMomentum) {
   auto scene = test::scene_from(R"(
 time: {dt: 5.0e-5, end: 1.0}
@@ -21,15 +41,11 @@ generators:
 pore_springs:
   - {pairs: same_cde, set: inside}
 )");
-  // Rigid-body initial motion: v = V + Omega x (x - x_cm), omega = Omega.
   Eigen::Vector2d cm = Eigen::Vector2d::Zero();
   for (const auto& e : scene.elements) cm += e.x / static_cast<double>(scene.elements.size());
   const Eigen::Vector2d V(1.5, -0.4);
   const double Omega = 2.0;
-  for (auto& e : scene.elements) {
-    e.v = V + cross(Omega, Eigen::Vector2d(e.x - cm));
-    e.omega = Omega;
-  }
+  push_and_spin(scene, V, Omega);
   Simulation<2> sim(scene);
   ASSERT_EQ(sim.pore_springs().size(), 9u);  // 4 along the rows, 5 across
   const auto m0 = test::momentum(sim.state());
@@ -43,11 +59,7 @@ pore_springs:
   // Shape: every pairwise distance within 1 % of the initial one (centrifugal stretch
   // of the springs is ~ m Omega^2 R / k ~ 1e-3 here).
   const auto& x = sim.state().x;
-  double worst = 0;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    for (std::size_t j = i + 1; j < x.size(); ++j)
-      worst = std::max(worst, std::abs((x[i] - x[j]).norm() / (x0[i] - x0[j]).norm() - 1));
-  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(worst_shape_change(x0, x), 0.01);
   // One body: every element has turned with the cluster, by Omega * t.
   for (std::size_t i = 0; i < x.size(); ++i)
     EXPECT_NEAR(sim.state().rotation[i], Omega * sim.time(), 0.01 * Omega * sim.time());
@@ -68,21 +80,11 @@ materials:
 generators:
   - lattice: {origin: [0, 0], nx: 3, ny: 2, r: 0.5, pattern: hexagonal, material: m, cde: true}
 )");
-  Eigen::Vector2d cm = Eigen::Vector2d::Zero();
-  for (const auto& e : scene.elements) cm += e.x / static_cast<double>(scene.elements.size());
-  for (auto& e : scene.elements) {
-    e.v = Eigen::Vector2d(1.5, -0.4) + cross(2.0, Eigen::Vector2d(e.x - cm));
-    e.omega = 2.0;
-  }
+  push_and_spin(scene, {1.5, -0.4}, 2.0);
   Simulation<2> sim(scene);
   const auto x0 = sim.state().x;
   while (sim.steps() < 20000) sim.step();
-  const auto& x = sim.state().x;
-  double worst = 0;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    for (std::size_t j = i + 1; j < x.size(); ++j)
-      worst = std::max(worst, std::abs((x[i] - x[j]).norm() / (x0[i] - x0[j]).norm() - 1));
-  EXPECT_GT(worst, 0.2);
+  EXPECT_GT(worst_shape_change(x0, sim.state().x), 0.2);
 }
 
 }  // namespace

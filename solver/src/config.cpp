@@ -222,6 +222,16 @@ class SceneBuilder {
   }
 
  private:
+  // Call f(item, key) for each item of the top-level list `name` (absent: nothing).
+  template <class F>
+  void each_item(const char* name, F f) {
+    const YAML::Node list = root_[name];
+    if (!list) return;
+    in_.expect_list(list, name);
+    for (std::size_t k = 0; k < list.size(); ++k)
+      f(list[k], std::string(name) + "[" + std::to_string(k) + "]");
+  }
+
   int material_ref(const YAML::Node& map, const std::string& parent) {
     const YAML::Node n = map["material"];
     if (!n) in_.fail(map, Reader::join(parent, "material"), "is required");
@@ -303,12 +313,7 @@ class SceneBuilder {
   }
 
   void read_elements() {
-    const YAML::Node list = root_["elements"];
-    if (!list) return;
-    in_.expect_list(list, "elements");
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string key = "elements[" + std::to_string(k) + "]";
-      const YAML::Node n = list[k];
+    each_item("elements", [&](const YAML::Node& n, const std::string& key) {
       in_.only_keys(n, key, {"id", "x", "r", "material", "group", "cde", "wall", "v", "omega"});
       ElementSpec<2> e;
       if (!n["id"]) in_.fail(n, key + ".id", "is required");
@@ -330,16 +335,11 @@ class SceneBuilder {
       e.mark = mark_of(n);
       next_id_ = std::max(next_id_, e.id + 1);
       scene_.elements.push_back(e);
-    }
+    });
   }
 
   void read_generators() {
-    const YAML::Node list = root_["generators"];
-    if (!list) return;
-    in_.expect_list(list, "generators");
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string key = "generators[" + std::to_string(k) + "]";
-      const YAML::Node item = list[k];
+    each_item("generators", [&](const YAML::Node& item, const std::string& key) {
       in_.only_keys(item, key,
                     {"lattice", "element_line", "element_polyline", "hollow_square", "polygon",
                      "assembly", "irregular_blocks"});
@@ -351,7 +351,7 @@ class SceneBuilder {
       if (const auto n = item["polygon"]) polygon(n, key + ".polygon");
       if (const auto n = item["assembly"]) assembly(n, key + ".assembly");
       if (const auto n = item["irregular_blocks"]) irregular(n, key + ".irregular_blocks");
-    }
+    });
   }
 
   // A generator's `cde`: true (a new CDE), false (independent elements) or an integer
@@ -574,12 +574,7 @@ class SceneBuilder {
   }
 
   void read_planar_walls() {
-    const YAML::Node list = root_["planar_walls"];
-    if (!list) return;
-    in_.expect_list(list, "planar_walls");
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string key = "planar_walls[" + std::to_string(k) + "]";
-      const YAML::Node n = list[k];
+    each_item("planar_walls", [&](const YAML::Node& n, const std::string& key) {
       in_.only_keys(n, key, {"type", "point", "normal", "from", "to", "material"});
       PlanarWall<2> w;
       w.material = material_ref(n, key);
@@ -601,16 +596,11 @@ class SceneBuilder {
         in_.fail(n["type"] ? n["type"] : n, key + ".type", "must be 'plane' or 'segment'");
       }
       scene_.planar_walls.push_back(w);
-    }
+    });
   }
 
   void read_pore_spring_rules() {
-    const YAML::Node list = root_["pore_springs"];
-    if (!list) return;
-    in_.expect_list(list, "pore_springs");
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string key = "pore_springs[" + std::to_string(k) + "]";
-      const YAML::Node n = list[k];
+    each_item("pore_springs", [&](const YAML::Node& n, const std::string& key) {
       in_.only_keys(n, key, {"pairs", "groups", "gap", "set", "list"});
       PoreSpringRule rule;
       rule.mark = mark_of(n);
@@ -650,7 +640,7 @@ class SceneBuilder {
         rule.gap += 1e-9 * min_radius();
       }
       scene_.pore_spring_rules.push_back(rule);
-    }
+    });
   }
 
   double min_radius() const {
@@ -660,12 +650,7 @@ class SceneBuilder {
   }
 
   void read_loads() {
-    const YAML::Node list = root_["loads"];
-    if (!list) return;
-    in_.expect_list(list, "loads");
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      const std::string key = "loads[" + std::to_string(k) + "]";
-      const YAML::Node n = list[k];
+    each_item("loads", [&](const YAML::Node& n, const std::string& key) {
       in_.only_keys(n, key, {"group", "acceleration", "from", "until"});
       Load<2> load;
       if (!n["group"]) in_.fail(n, key + ".group", "is required");
@@ -678,7 +663,7 @@ class SceneBuilder {
         if (load.t1 <= load.t0) in_.fail(n["until"], key + ".until", "must be later than 'from'");
       }
       scene_.loads.push_back(load);
-    }
+    });
   }
 
   void read_gravity_and_damping() {
