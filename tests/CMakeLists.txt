@@ -7,7 +7,8 @@ add_executable(edem_tests
   test_cli.cpp
   test_neighbors.cpp
   test_loads.cpp
-  test_scenes.cpp)
+  test_scenes.cpp
+  test_extremes.cpp)
 target_link_libraries(edem_tests PRIVATE edem_core GTest::gtest_main)
 target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -14,19 +14,26 @@ PairFrame<2> frame_at(double d, Eigen::Vector2d vt = Eigen::Vector2d::Zero()) {
   return {{1, 0}, d, 0.5 * d, 0.5 * d, 0.0, vt};
 }
 
+// A spring made between two equal elements one metre apart along x.
+PoreSpring<2> made_at_unit_distance() {
+  PoreSpring<2> s;
+  s.d0 = 1.0;
+  s.li0 = s.lj0 = 0.5;
+  s.n0 = {1, 0};
+  return s;
+}
+
 TEST(PoreSpring, HoldsAtBetaAndBreaksJustPastIt) {
   PoreSpringSet set{"s", 1e5, 5e4, 0, 0, 1.5, 1e9, 0.5};
-  PoreSpring<2> at;
-  at.d0 = 1.0;
+  auto at = made_at_unit_distance();
   SpringTally tally;
-  auto out = pore_spring_force<2>(set, at, frame_at(1.5), 1e-4, tally);
+  auto out = pore_spring_force<2>(set, at, frame_at(1.5), 0.0, 0.0, 1e-4, tally);
   EXPECT_FALSE(out.broke);
   EXPECT_TRUE(at.intact);
   EXPECT_NEAR(out.force_on_i.x(), 1e5 * 0.5, 1e-6);  // tension pulls i towards j
 
-  PoreSpring<2> past;
-  past.d0 = 1.0;
-  out = pore_spring_force<2>(set, past, frame_at(1.5 * (1 + 1e-12)), 1e-4, tally);
+  auto past = made_at_unit_distance();
+  out = pore_spring_force<2>(set, past, frame_at(1.5 * (1 + 1e-12)), 0.0, 0.0, 1e-4, tally);
   ASSERT_TRUE(out.broke);
   EXPECT_EQ(out.broke->mode, BreakMode::Tension);
   EXPECT_FALSE(past.intact);
@@ -36,19 +43,24 @@ TEST(PoreSpring, HoldsAtBetaAndBreaksJustPastIt) {
 TEST(PoreSpring, BreaksInShearInTheStepItPassesTheCoulombLimit) {
   // Compressed by 1 mm: F_n = 100 N, limit = C + mu F_n = 50 + 0.5 * 100 = 100 N.
   PoreSpringSet set{"s", 1e5, 1e5, 0, 0, 1.5, 50, 0.5};
-  PoreSpring<2> p;
-  p.d0 = 1.0;
-  const double dt = 1e-3, vt = 0.0123;  // F_s = 1e5 * 0.0123 * 1e-3 * n = 1.23 n
-  const int expected = static_cast<int>(std::floor(100 / 1.23)) + 1;  // first n with F_s > 100
+  auto p = made_at_unit_distance();
+  // Element i turns by -w dt each step with the line of centres fixed: the common
+  // point's tangential displacement is u = li0 w t, the force k_ps u d0 / d.
+  const double dt = 1e-3, w = 0.0246, d = 0.999;
+  const double per_step = 1e5 * 0.5 * w * dt / d;  // 1.2312... N a step
+  const int expected = static_cast<int>(std::floor(100 / per_step)) + 1;
   int broke_at = -1;
   for (int n = 1; n <= 200 && broke_at < 0; ++n) {
     SpringTally tally;
-    const auto out = pore_spring_force<2>(set, p, frame_at(0.999, {0, vt}), dt, tally);
+    const auto out = pore_spring_force<2>(set, p, frame_at(d), -w * dt * n, 0.0, dt, tally);
     if (out.broke) {
       broke_at = n;
       EXPECT_EQ(out.broke->mode, BreakMode::Shear);
       EXPECT_NEAR(out.broke->fn, 100.0, 1e-9);
       EXPECT_GT(out.broke->fs, 100.0);
+    } else {
+      EXPECT_NEAR(out.force_on_i.y(), per_step * n, 1e-9);
+      EXPECT_NEAR(out.moment_i, 1e5 * 0.5 * w * dt * n * 0.5, 1e-9);  // k u li0
     }
   }
   EXPECT_EQ(broke_at, expected);
@@ -57,13 +69,14 @@ TEST(PoreSpring, BreaksInShearInTheStepItPassesTheCoulombLimit) {
 TEST(PoreSpring, TensionLowersTheShearStrength) {
   // Stretched by 1 mm: F_n = -100 N, limit = 150 - 0.5 * 100 = 100 N.
   PoreSpringSet set{"s", 1e5, 1e5, 0, 0, 1.5, 150, 0.5};
-  PoreSpring<2> p;
-  p.d0 = 1.0;
-  p.ft = {0, 99.9};
+  auto p = made_at_unit_distance();
   SpringTally tally;
-  EXPECT_FALSE(pore_spring_force<2>(set, p, frame_at(1.001), 1e-3, tally).broke);
-  p.ft = {0, 100.1};
-  EXPECT_TRUE(pore_spring_force<2>(set, p, frame_at(1.001), 1e-3, tally).broke);
+  // Turn element i so that the tangential force k u d0 / d is 99.9 N, then 100.1 N.
+  auto turn_for = [](double force) { return -force * 1.001 / (1e5 * 0.5); };
+  EXPECT_FALSE(
+      pore_spring_force<2>(set, p, frame_at(1.001), turn_for(99.9), 0.0, 1e-3, tally).broke);
+  EXPECT_TRUE(
+      pore_spring_force<2>(set, p, frame_at(1.001), turn_for(100.1), 0.0, 1e-3, tally).broke);
 }
 
 // A bonded pair flying apart in a full simulation: the spring breaks in the first step

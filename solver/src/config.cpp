@@ -713,7 +713,10 @@ class SceneBuilder {
       scene_.skin = in_.positive(nb, "neighbor", "skin");
     }
     if (const auto s = root_["stability"]) {
-      in_.only_keys(s, "stability", {"energy_growth", "overlap_tolerance"});
+      in_.only_keys(s, "stability", {"energy_growth", "overlap_tolerance", "max_overlap"});
+      scene_.max_overlap = in_.number_or(s, "stability", "max_overlap", scene_.max_overlap);
+      if (scene_.max_overlap <= 0 || scene_.max_overlap > 1)
+        in_.fail(s["max_overlap"], "stability.max_overlap", "must be in (0, 1]");
       scene_.energy_growth = in_.number_or(s, "stability", "energy_growth", scene_.energy_growth);
       if (scene_.energy_growth <= 0)
         in_.fail(s["energy_growth"], "stability.energy_growth", "must be > 0");

@@ -75,7 +75,13 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
     p.i = i;
     p.j = j;
     p.set = rules[r].set;
-    p.d0 = (s.x[j] - s.x[i]).norm();
+    const Vec<D> dx = s.x[j] - s.x[i];
+    p.d0 = dx.norm();
+    p.n0 = dx / p.d0;
+    p.li0 = 0.5 * (p.d0 + s.radius[i] - s.radius[j]);
+    p.lj0 = p.d0 - p.li0;
+    p.rot_i0 = s.rotation[i];
+    p.rot_j0 = s.rotation[j];
     springs.push_back(p);
   }
   return springs;

@@ -41,6 +41,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     dashpot_moment_.assign(state_.size(), zero_spin<D>());
   }
 
+  r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
   skin_ = scene_.skin;
   if (skin_ <= 0) {
     double r_sum = 0;
@@ -137,7 +138,10 @@ void Simulation<D>::compute_forces() {
     const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
                                  s.radius[i], s.radius[j]);
     const auto& law = laws_[s.material[i] * nm + s.material[j]];
-    apply_pair(i, j, f, element_spring_force<D>(law, reach - f.d, f, dt, e.ft, tally_, dashpot));
+    const double overlap = reach - f.d;
+    if (overlap > scene_.max_overlap * std::min(s.radius[i], s.radius[j]))
+      stop_deep_overlap(i, j, overlap);
+    apply_pair(i, j, f, element_spring_force<D>(law, overlap, f, dt, e.ft, tally_, dashpot));
     if (dashpots_) apply_dashpot(i, j, f, dashpot);
   }
 
@@ -156,6 +160,7 @@ void Simulation<D>::compute_forces() {
         continue;
       }
       const auto& [f, overlap] = *hit;
+      if (overlap > scene_.max_overlap * s.radius[i]) stop_deep_overlap(i, -1, overlap);
       const Vec<D> on_wall = element_spring_force<D>(law, overlap, f, dt, hist[i], tally_, dashpot);
       s.force[i] -= on_wall;
       s.moment[i] += cross(Vec<D>(f.lj * f.n), on_wall);
@@ -173,7 +178,8 @@ void Simulation<D>::compute_forces() {
     const int i = p.i, j = p.j;
     const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
                                  s.radius[i], s.radius[j]);
-    auto out = pore_spring_force<D>(scene_.pore_spring_sets[p.set], p, f, dt, tally_);
+    auto out = pore_spring_force<D>(scene_.pore_spring_sets[p.set], p, f, s.rotation[i],
+                                    s.rotation[j], dt, tally_);
     if (out.broke) {
       out.broke->time = time_;
       out.broke->step = steps_;
@@ -181,7 +187,11 @@ void Simulation<D>::compute_forces() {
       breaks_.push_back(*out.broke);
       continue;
     }
-    apply_pair(i, j, f, out.force_on_i);
+    s.force[i] += out.force_on_i;
+    s.force[j] -= out.force_on_i;
+    s.moment[i] += out.moment_i;
+    s.moment[j] += out.moment_j;
+    apply_pair(i, j, f, out.dashpot_on_i);
     if (dashpots_) apply_dashpot(i, j, f, out.dashpot_on_i);
   }
 
@@ -222,6 +232,7 @@ void Simulation<D>::step() {
   };
 
   // Kick and drift.
+  double step2 = 0;  // largest displacement this step, squared
   for (int i : mobile_) {
     if (damped) damp(i);
     const Vec<D> v0 = s.v[i];
@@ -230,11 +241,21 @@ void Simulation<D>::step() {
     s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
     if (dashpots_) book_dashpot_work(i, v0, w0);
     s.x[i] += dt * s.v[i];
+    step2 = std::max(step2, (dt * s.v[i]).squaredNorm());
     s.rotation[i] += dt * s.omega[i];
     max_disp2_ = std::max(max_disp2_, (s.x[i] - x_build[i]).squaredNorm());
   }
   time_ = static_cast<double>(steps_ + 1) * dt;
   ++steps_;
+  // An element that moves more than half the smallest radius in one step can pass
+  // through another without ever overlapping it (tunnelling): stop rather than miss it.
+  if (step2 > 0.25 * r_min_ * r_min_) {
+    std::ostringstream msg;
+    msg << "unstable: an element moved " << std::sqrt(step2) << " m in one step at t = " << time_
+        << " s (step " << steps_ << "), more than half the smallest radius " << r_min_
+        << " m: contacts could be missed; reduce time.dt";
+    throw StabilityError(msg.str());
+  }
 
   for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
     const auto& load = scene_.loads[l];
@@ -309,6 +330,18 @@ void Simulation<D>::check_stability() {
         << steps_ << "); reduce time.dt";
     throw StabilityError(msg.str());
   }
+}
+
+template <int D>
+void Simulation<D>::stop_deep_overlap(int i, int j, double overlap) const {
+  const auto& s = state_;
+  std::ostringstream msg;
+  msg << "unstable: element " << s.id[i] << " overlaps "
+      << (j >= 0 ? "element " + std::to_string(s.id[j]) : std::string("a planar wall")) << " by "
+      << overlap << " m at t = " << time_ << " s (step " << steps_ << "), more than "
+      << scene_.max_overlap << " of the smaller radius (stability.max_overlap): the impact is "
+      << "too fast for the element-spring; reduce time.dt or raise k_en";
+  throw StabilityError(msg.str());
 }
 
 template <int D>

@@ -6,7 +6,9 @@
 // Coulomb's |F_s| > C_EDEM + mu F_n (compression positive). A broken spring is gone.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -22,7 +24,10 @@ struct PoreSpring {
   int i = 0, j = 0;
   int set = 0;
   double d0 = 0;               // centre distance when the spring was made
-  Vec<D> ft = Vec<D>::Zero();  // tangential spring force on i (history)
+  double li0 = 0, lj0 = 0;     // lever arms of the common point then (li0 + lj0 = d0)
+  Vec<D> n0 = Vec<D>::Zero();  // direction from i to j then
+  Spin<D> rot_i0 = zero_spin<D>(), rot_j0 = zero_spin<D>();  // element rotations then
+  Spin<D> turn = zero_spin<D>();  // turn of the line of centres since then, unwrapped
   bool intact = true;
 };
 
@@ -40,26 +45,46 @@ struct BreakEvent {
   double fs = 0;     // tangential force magnitude, N
 };
 
-// Outcome of one pore-spring evaluation: the force on i, or a break (no force).
+// Outcome of one pore-spring evaluation: the springs' force on i and the moments on i
+// and j, the dashpots' force on i (it acts at the common point), or a break.
 template <int D>
 struct PoreSpringOutcome {
-  Vec<D> force_on_i = Vec<D>::Zero();
-  Vec<D> dashpot_on_i = Vec<D>::Zero();  // the dashpots' part of force_on_i
+  Vec<D> force_on_i = Vec<D>::Zero();  // springs only
+  Spin<D> moment_i = zero_spin<D>(), moment_j = zero_spin<D>();
+  Vec<D> dashpot_on_i = Vec<D>::Zero();
   std::optional<BreakEvent> broke;
 };
 
+inline double wrap_angle(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+
+// The tangential spring is elastic, not incremental: in 2-D the tangential displacement
+// of the common point is a function of the state,
+//   u = li0 (dphi - dtheta_i) + lj0 (dphi - dtheta_j),
+// with dphi the (unwrapped) turn of the line of centres and dtheta the elements' turns
+// since the spring was made. Forces and moments are the derivatives of U = k_ps u^2 / 2: force
+// k_ps u d0 / d along the tangent, moments k_ps u li0 and k_ps u lj0. A rigid turn of the
+// pair leaves u unchanged, so momentum and angular momentum are exact and, undamped, the
+// energy has no drift (an incremental spring, rotated into the tangent plane each step,
+// drifts). 3-D needs its own form (rotation vectors); it is not built yet.
 template <int D>
 inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring<D>& s,
-                                              const PairFrame<D>& f, double dt,
-                                              SpringTally& tally) {
+                                              const PairFrame<D>& f, const Spin<D>& rot_i,
+                                              const Spin<D>& rot_j, double dt, SpringTally& tally) {
+  static_assert(D == 2, "pore-spring tangential law is 2-D only so far");
   PoreSpringOutcome<D> out;
   const double ratio = f.d / s.d0;
   const double stretch = f.d - s.d0;
-  Vec<D> ft = rotate_into_tangent_plane(s.ft, f.n) + p.k_ps * dt * f.vt;
+  const Vec<D> t(-f.n.y(), f.n.x());
+  // Unwrapped: a step turns the line of centres by far less than pi, so adding each
+  // step's wrapped increment keeps whole turns (an element turned by more than pi against
+  // its spring must not see the spring relax).
+  s.turn += wrap_angle(std::atan2(cross(s.n0, f.n), s.n0.dot(f.n)) - s.turn);
+  const double u = s.li0 * (s.turn - (rot_i - s.rot_i0)) + s.lj0 * (s.turn - (rot_j - s.rot_j0));
   const double fn = -p.k_pn * stretch - p.eta_pn * f.vn;  // compression positive
-  const Vec<D> tangential = ft + p.eta_ps * f.vt;
-  const double elastic =
-      0.5 * p.k_pn * stretch * stretch + (p.k_ps > 0 ? 0.5 * ft.squaredNorm() / p.k_ps : 0.0);
+  const double fs_spring = p.k_ps * u;
+  const Vec<D> dashpot = p.eta_pn * f.vn * f.n + p.eta_ps * f.vt;
+  const Vec<D> tangential = fs_spring * (s.d0 / f.d) * t + p.eta_ps * f.vt;
+  const double elastic = 0.5 * p.k_pn * stretch * stretch + 0.5 * p.k_ps * u * u;
 
   std::optional<BreakMode> mode;
   if (ratio > p.beta)
@@ -71,11 +96,11 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
     // carried its previous force through half of this step, so what it releases is the
     // mean of the energy stored before the step and the energy it would store now.
     const double stretch_before = stretch - f.vn * dt;
-    const double before = 0.5 * p.k_pn * stretch_before * stretch_before +
-                          (p.k_ps > 0 ? 0.5 * s.ft.squaredNorm() / p.k_ps : 0.0);
+    const double u_before = u - f.vt.dot(t) * dt;
+    const double before =
+        0.5 * p.k_pn * stretch_before * stretch_before + 0.5 * p.k_ps * u_before * u_before;
     tally.dissipated += 0.5 * (before + elastic);
     s.intact = false;
-    s.ft.setZero();
     BreakEvent e;
     e.i = s.i;
     e.j = s.j;
@@ -87,10 +112,11 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
     out.broke = e;
     return out;
   }
-  s.ft = ft;
   tally.elastic_pore += elastic;
-  out.force_on_i = -fn * f.n + tangential;
-  out.dashpot_on_i = p.eta_pn * f.vn * f.n + p.eta_ps * f.vt;
+  out.force_on_i = p.k_pn * stretch * f.n + fs_spring * (s.d0 / f.d) * t;
+  out.moment_i = fs_spring * s.li0;
+  out.moment_j = fs_spring * s.lj0;
+  out.dashpot_on_i = dashpot;
   return out;
 }
 

@@ -111,6 +111,7 @@ struct Scene {
   double skin = 0;                  // neighbour-list skin, m (0 = automatic)
   double overlap_tolerance = 0.01;  // initial overlap allowed, fraction of the smaller radius
   double energy_growth = 0.5;       // stop when created energy exceeds this fraction of the budget
+  double max_overlap = 0.5;         // stop when two elements overlap by more than this x smaller r
 };
 
 }  // namespace edem

@@ -46,6 +46,7 @@ class Simulation {
   void book_dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before);
   void update_energy_totals();
   void check_stability();
+  [[noreturn]] void stop_deep_overlap(int i, int j, double overlap) const;
 
   Scene<D> scene_;
   State<D> state_;
@@ -64,6 +65,7 @@ class Simulation {
   std::vector<Spin<D>> dashpot_moment_;
   double skin_ = 0;
   double max_disp2_ = 0;  // since the last neighbour-list build
+  double r_min_ = 0;      // smallest element radius: the tunnelling and overlap scale
 
   double time_ = 0;
   std::int64_t steps_ = 0;
