@@ -14,11 +14,9 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(solver)
 
-# Throughput benchmarks (Google Benchmark); not tests, never timed in ctest.
+# Studies and throughput benchmarks (Google Benchmark, when found).
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)
 
 include(CTest)
 if(BUILD_TESTING)

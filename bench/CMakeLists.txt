@@ -1,2 +1,9 @@
-add_executable(edem_bench bench_settling.cpp)
-target_link_libraries(edem_bench PRIVATE edem_core benchmark::benchmark)
+# The speed/accuracy study (a workflow rule runs it; not a test).
+add_executable(edem_accuracy accuracy_study.cpp)
+target_link_libraries(edem_accuracy PRIVATE edem_core)
+
+# Throughput benchmarks (Google Benchmark); not tests, never timed in ctest.
+if(benchmark_FOUND)
+  add_executable(edem_bench bench_settling.cpp)
+  target_link_libraries(edem_bench PRIVATE edem_core benchmark::benchmark)
+endif()

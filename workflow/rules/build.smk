@@ -1,17 +1,23 @@
 import glob
 
-# The solver, built with CMake (Release) from the sources.
+
+# The solver and the study tools, built with CMake (Release) from the sources, in one
+# job so that two builds never share the build tree at once.
 rule build_solver:
     input:
         "CMakeLists.txt",
         "CMakePresets.json",
         "solver/CMakeLists.txt",
+        "bench/CMakeLists.txt",
         sorted(glob.glob("solver/include/edem/*.hpp") + glob.glob("solver/src/*.cpp")),
         "solver/app/main.cpp",
+        sorted(glob.glob("bench/*.cpp")),
     output:
         SOLVER,
+        ACCURACY_TOOL,
     log:
         f"{RESULTS}/logs/build_solver.log",
     threads: 2
     shell:
-        "(cmake --preset release && cmake --build --preset release --target edem -j {threads}) > {log} 2>&1"
+        "(cmake --preset release && cmake --build --preset release --target edem edem_accuracy"
+        " -j {threads}) > {log} 2>&1"

@@ -6,6 +6,7 @@ from pathlib import Path
 RESULTS = config["results"]
 FIGURES = config["figures"]
 SOLVER = config["solver"]
+ACCURACY_TOOL = str(Path(SOLVER).parent.parent / "bench" / "edem_accuracy")
 SCENES = config["scenes"]
 SWEEPS = list(config["sweeps"])
 SCRIPTS = str(Path(workflow.basedir) / "scripts")
