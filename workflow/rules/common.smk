@@ -37,12 +37,26 @@ def format_value(v):
 
 
 def sweep_points(sweep):
-    """Run directories of a sweep, one per point of the product of its parameters:
+    """Run directories of a sweep: one per point of the product of its `parameters`,
+    times each position of its `linked` lists (which vary together):
     key=value[/key=value...]."""
-    params = config["sweeps"][sweep]["parameters"]
+    spec = config["sweeps"][sweep]
+    params = spec.get("parameters", {})
+    linked = spec.get("linked", {})
+    lengths = {len(v) for v in linked.values()}
+    if len(lengths) > 1:
+        raise ValueError(f"sweep {sweep}: the linked lists differ in length")
     keys = list(params)
+    rows = list(zip(*linked.values())) if linked else [()]
     for combo in itertools.product(*(sweep_values(params[k]) for k in keys)):
-        yield posixpath.join(*(f"{k}={format_value(v)}" for k, v in zip(keys, combo)))
+        for row in rows:
+            items = list(zip(keys, combo)) + list(zip(linked, row))
+            yield posixpath.join(*(f"{k}={format_value(v)}" for k, v in items))
+
+
+def sweep_columns(sweep):
+    spec = config["sweeps"][sweep]
+    return list(spec.get("parameters", {})) + list(spec.get("linked", {}))
 
 
 def point_overrides(sweep, point):

@@ -5,7 +5,7 @@ rule run_sweep_point:
         solver=SOLVER,
         scene=lambda w: scene_file(config["sweeps"][w.sweep]["scene"]),
     output:
-        [f"{RESULTS}/sweeps/{{sweep}}/{{point}}/{name}" for name in ("summary.json", "metrics.csv")],
+        f"{RESULTS}/sweeps/{{sweep}}/{{point}}/summary.json",
     params:
         out=lambda w: f"{RESULTS}/sweeps/{w.sweep}/{w.point}",
         sets=lambda w: point_overrides(w.sweep, w.point),
@@ -16,8 +16,12 @@ rule run_sweep_point:
     wildcard_constraints:
         sweep="[A-Za-z0-9_]+",
         point=".+=.+",
+    # A point that edem stops as unstable (exit 3) is recorded as such, with no results,
+    # so that the sweep shows where the numerics give out instead of failing the study.
     shell:
-        "{input.solver} run {input.scene} --out {params.out} {params.sets} > {log} 2>&1"
+        "rc=0; {input.solver} run {input.scene} --out {params.out} {params.sets} > {log} 2>&1 || rc=$?; "
+        "if [ $rc -eq 3 ]; then mkdir -p {params.out} && "
+        "printf '{{\"status\": \"unstable\"}}\\n' > {output}; elif [ $rc -ne 0 ]; then exit $rc; fi"
 
 
 rule collect_sweep:
@@ -43,7 +47,9 @@ rule plot_sweep:
         [f"{FIGURES}/sweep_{{sweep}}.{ext}" for ext in ("png", "pdf")],
     params:
         scripts=SCRIPTS,
-        parameters=lambda w: list(config["sweeps"][w.sweep]["parameters"]),
+        parameters=lambda w: sweep_columns(w.sweep),
+        x=lambda w: config["sweeps"][w.sweep].get("x", sweep_columns(w.sweep)[0]),
+        linked=lambda w: list(config["sweeps"][w.sweep].get("linked", {})),
         metrics=lambda w: config["sweeps"][w.sweep]["metrics"],
         scene=lambda w: config["sweeps"][w.sweep]["scene"],
     log:

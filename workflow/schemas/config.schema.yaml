@@ -29,9 +29,23 @@ properties:
     additionalProperties:
       type: object
       additionalProperties: false
-      required: [scene, parameters, metrics]
+      required: [scene, metrics]
+      anyOf:
+        - required: [parameters]
+        - required: [linked]
       properties:
         scene: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+        x:
+          type: string
+          description: the column to plot the metrics against (default the first parameter)
+        linked:
+          type: object
+          description: keys whose value lists (of one length) vary together, not as a product
+          minProperties: 1
+          additionalProperties:
+            type: array
+            minItems: 1
+            items: {type: [number, string, boolean]}
         parameters:
           type: object
           minProperties: 1

@@ -1,5 +1,6 @@
-"""Merge the runs of one sweep into a tidy table: one row per run, its parameter values
-and every scalar of its summary.json (final state, fracture metrics, timing)."""
+"""Merge the runs of one sweep into a tidy table: one row per run, its parameter values,
+its status (ok, or unstable: stopped by the solver, no results) and every scalar of its
+summary.json (final state, fracture metrics, timing)."""
 
 import json
 
@@ -12,6 +13,10 @@ for point, path in zip(snakemake.params.points, snakemake.input.summaries):  # n
     for item in point.split("/"):
         key, value = item.split("=", 1)
         row[key] = float(value)
+    row["status"] = summary.get("status", "ok")
+    if row["status"] != "ok":  # stopped as unstable: no results, only the fact
+        rows.append(row)
+        continue
     row.update({"steps": summary["steps"], "dt": summary["dt"], "critical_dt": summary["critical_dt"]})
     row.update(summary["final"])
     row.update({k: v for k, v in summary["metrics"].items() if k not in summary["final"]})

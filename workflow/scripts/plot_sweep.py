@@ -1,7 +1,7 @@
-"""One figure per sweep: each metric against the first swept parameter, one line per
-value of the others (a product sweep)."""
+"""One figure per sweep: each metric against the sweep's x column (the first swept
+parameter unless the sweep names another, e.g. wall_time_s), one line per value of the
+other product parameters; points stopped as unstable are listed under the plot."""
 
-import itertools
 import sys
 
 sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
@@ -13,7 +13,11 @@ import edem_plot  # noqa: E402
 table = pd.read_csv(snakemake.input[0])  # noqa: F821
 params = snakemake.params.parameters  # noqa: F821
 metrics = snakemake.params.metrics  # noqa: F821
-x, others = params[0], params[1:]
+x = snakemake.params.x  # noqa: F821
+linked = set(snakemake.params.linked)  # noqa: F821
+others = [p for p in params if p != x and p not in linked]
+unstable = table[table["status"] != "ok"] if "status" in table else table.iloc[0:0]
+table = table[table["status"] == "ok"] if "status" in table else table
 fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 3.4), squeeze=False)
 groups = table.groupby(others) if others else [((), table)]
 for ax, metric in zip(axes[0], metrics):
@@ -30,6 +34,10 @@ for ax, metric in zip(axes[0], metrics):
     ax.grid(alpha=0.3)
     if others:
         ax.legend(fontsize=7)
-fig.suptitle(f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}", fontsize=10)  # noqa: F821
+title = f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}"  # noqa: F821
+if len(unstable):
+    title += "; stopped as unstable: " + "; ".join(
+        ", ".join(f"{p} = {r[p]:g}" for p in params) for _, r in unstable.iterrows())
+fig.suptitle(title, fontsize=9)
 fig.tight_layout()
 edem_plot.save(fig, snakemake.output)  # noqa: F821
