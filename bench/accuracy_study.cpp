@@ -140,9 +140,7 @@ int main(int argc, char** argv) {
       {"impact_contact_time", [] { return edem::parse_scene(kImpact, "impact"); },
        impact_time_error},
       {"free_column_momentum",
-       [&] {
-         return edem::load_scene(scenes + "/fig3_case2.yaml", {"time.force_dt=true"});
-       },
+       [&] { return edem::load_scene(scenes + "/fig3_case2.yaml", {"time.force_dt=true"}); },
        column_momentum_error},
       {"lattice_energy",
        [] {

@@ -1,7 +1,7 @@
-// Throughput: element-steps per second of a dense hexagonal lattice settling under
+// Throughput: element-steps per second of a dense hexagonal lattice (touching) settling under
 // gravity on a planar floor (Table 3 element-springs), with and without pore-springs
-// between all touching elements, 0.2 s into the settling (2000 steps), 500 steps
-// timed. Run: build/release/bench/edem_bench
+// between all touching elements, 300 steps into the settling, 200 steps timed; N = 1e3
+// to 1e6, on 1 and 2 threads. Run: build/release/bench/edem_bench
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -24,7 +24,7 @@ pore_spring_sets:
 generators:
   - lattice: {origin: [0.1, 0.1], nx: )" +
                      std::to_string(side) + ", ny: " + std::to_string(side) +
-                     R"(, r: 0.1, spacing: 0.2002,
+                     R"(, r: 0.1, spacing: 0.2,
                pattern: hexagonal, material: rock, cde: true}
 planar_walls:
   - {type: plane, point: [0, 0], normal: [0, 1], material: rock}
@@ -35,13 +35,17 @@ planar_walls:
 
 void run(benchmark::State& state, bool bonded) {
   auto sim = settling_lattice(static_cast<int>(state.range(0)), bonded);
+  sim.set_threads(static_cast<int>(state.range(1)));
   const auto n = static_cast<double>(sim.state().size());
-  // Every size is timed in the same physical state: 0.2 s into the settling, when the
-  // contacts have formed.
-  while (sim.steps() < 2000) sim.step();
+  // The lattice starts touching (spacing 2r), so every contact is loaded by gravity
+  // within the first steps; every size is timed in the same state, 300 steps in.
+  while (sim.steps() < 300) sim.step();
   for (auto _ : state) sim.step();
   state.counters["elements"] = n;
+  state.counters["threads"] = static_cast<double>(sim.threads());
   state.counters["pore_springs"] = static_cast<double>(sim.pore_springs().size());
+  state.counters["bytes_per_element"] = static_cast<double>(sim.memory_bytes()) / n;
+  state.counters["neighbor_pairs"] = static_cast<double>(sim.neighbors().entries().size());
   state.counters["element_steps_per_s"] =
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
@@ -50,14 +54,12 @@ void BM_Settling(benchmark::State& state) { run(state, false); }
 void BM_SettlingBonded(benchmark::State& state) { run(state, true); }
 
 BENCHMARK(BM_Settling)
-    ->RangeMultiplier(10)
-    ->Range(1000, 100000)
-    ->Iterations(500)
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}})
+    ->Iterations(200)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SettlingBonded)
-    ->RangeMultiplier(10)
-    ->Range(1000, 100000)
-    ->Iterations(500)
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}})
+    ->Iterations(200)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

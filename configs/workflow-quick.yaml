@@ -3,6 +3,8 @@
 results: results-quick
 figures: results-quick/paper-figures
 solver: build/release/solver/edem
+# The throughput benchmark runs lattices of 1e3, 1e4, ... elements up to this.
+throughput_max_elements: 10000
 
 scenes:
   - fig2_continuous_to_discrete

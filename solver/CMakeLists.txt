@@ -9,7 +9,7 @@ add_library(edem_core
   src/metrics.cpp
   src/run.cpp)
 target_include_directories(edem_core PUBLIC include)
-target_link_libraries(edem_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(edem_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(edem_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(edem_core PUBLIC EDEM_VERSION="${PROJECT_VERSION}")
 

@@ -84,5 +84,23 @@ TEST(Cli, SameSceneGivesByteIdenticalOutputs) {
   fs::remove_all(b);
 }
 
+// Threads: the same count gives the same bytes (static chunks, sums in thread order).
+TEST(Cli, TwoThreadsGiveByteIdenticalOutputsRunToRun) {
+  const auto a = fresh_dir("thr_a"), b = fresh_dir("thr_b");
+  const std::string scene = std::string(EDEM_CONFIGS) + "/scenes/fig10_irregular.yaml";
+  for (const auto& d : {a, b})
+    ASSERT_EQ(test::run_edem("run -q " + scene + " --out " + d.string() +
+                             " --threads 2 --set time.end=0.5")
+                  .exit_code,
+              0);
+  for (const char* f : {"series.csv", "frames.csv", "breaks.csv", "metrics.csv"}) {
+    EXPECT_FALSE(slurp(a / f).empty()) << f;
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+  EXPECT_NE(slurp(a / "summary.json").find("\"threads\": 2"), std::string::npos);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 }  // namespace
 }  // namespace edem

@@ -43,9 +43,10 @@ int check(const std::string& path, const std::vector<std::string>& overrides) {
 }
 
 int run(const std::string& path, const std::string& out, const std::vector<std::string>& overrides,
-        bool quiet) {
+        bool quiet, int threads) {
   auto scene = edem::load_scene(path, overrides);
   edem::Simulation<2> sim(std::move(scene));
+  sim.set_threads(threads);
   if (!quiet) {
     const auto crit = edem::critical_time_step(sim.scene());
     std::cerr << "edem: critical time step " << crit.dt << " s (" << crit.limited_by << "), dt "
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
   std::string scene_path, out_dir;
   std::vector<std::string> overrides;
   bool quiet = false;
+  int threads = 1;
 
   auto* check_cmd = app.add_subcommand(
       "check",
@@ -86,11 +88,16 @@ int main(int argc, char** argv) {
                       "Override a scene value: key.path=value, value in YAML, e.g. "
                       "--set pore_spring_sets.inside.beta=1.2 (repeatable)");
   run_cmd->add_flag("--quiet,-q", quiet, "Print nothing but errors");
+  run_cmd
+      ->add_option("--threads,-t", threads,
+                   "Threads for the force and integration loops (outputs are identical for a "
+                   "given count; they differ in the last bits between counts)")
+      ->check(CLI::Range(1, 256));
 
   CLI11_PARSE(app, argc, argv);
   try {
     if (*check_cmd) return check(scene_path, overrides);
-    return run(scene_path, out_dir, overrides, quiet);
+    return run(scene_path, out_dir, overrides, quiet, threads);
   } catch (const edem::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return edem::kExitBadInput;

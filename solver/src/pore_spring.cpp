@@ -84,6 +84,7 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
     p.rot_j0 = s.rotation[j];
     springs.push_back(p);
   }
+  springs.shrink_to_fit();
   return springs;
 }
 

@@ -130,7 +130,8 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
      << ",\n  \"scene\": " << json_string(opt.scene_path) << ",\n  \"overrides\": [";
   for (std::size_t k = 0; k < opt.overrides.size(); ++k)
     js << (k ? ", " : "") << json_string(opt.overrides[k]);
-  js << "],\n  \"dimension\": 2,\n  \"elements\": " << sim.state().size()
+  js << "],\n  \"threads\": " << sim.threads()
+     << ",\n  \"dimension\": 2,\n  \"elements\": " << sim.state().size()
      << ",\n  \"wall_elements\": " << walls
      << ",\n  \"planar_walls\": " << scene.planar_walls.size()
      << ",\n  \"planar_wall_geometry\": [";

@@ -1,6 +1,9 @@
 #include "edem/simulation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -68,20 +71,53 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
 }
 
 template <int D>
-void Simulation<D>::apply_pair(int i, int j, const PairFrame<D>& f, const Vec<D>& force_on_i) {
-  auto& s = state_;
-  s.force[i] += force_on_i;
-  s.force[j] -= force_on_i;
-  s.moment[i] += cross(Vec<D>(f.li * f.n), force_on_i);
-  s.moment[j] += cross(Vec<D>(f.lj * f.n), force_on_i);
+void Simulation<D>::set_threads(int n) {
+  threads_ = std::max(1, n);
+  sinks_.clear();
+  if (threads_ == 1) return;
+  sinks_.resize(threads_);
+  for (auto& k : sinks_) {
+    k.force.assign(state_.size(), Vec<D>::Zero());
+    k.moment.assign(state_.size(), zero_spin<D>());
+    if (dashpots_) {
+      k.dashpot_force.assign(state_.size(), Vec<D>::Zero());
+      k.dashpot_moment.assign(state_.size(), zero_spin<D>());
+    }
+  }
+}
+
+// f(lo, hi, thread) over [0, n) in static chunks, one per thread, in parallel.
+template <int D>
+template <class F>
+void Simulation<D>::in_chunks(std::size_t n, F&& f) {
+  if (threads_ == 1) {
+    f(std::size_t{0}, n, 0);
+    return;
+  }
+  const auto T = static_cast<std::size_t>(threads_);
+#pragma omp parallel num_threads(threads_)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    f(n * t / T, n * (t + 1) / T, static_cast<int>(t));
+  }
 }
 
 template <int D>
-void Simulation<D>::apply_dashpot(int i, int j, const PairFrame<D>& f, const Vec<D>& on_i) {
-  dashpot_force_[i] += on_i;
-  dashpot_force_[j] -= on_i;
-  dashpot_moment_[i] += cross(Vec<D>(f.li * f.n), on_i);
-  dashpot_moment_[j] += cross(Vec<D>(f.lj * f.n), on_i);
+void Simulation<D>::apply_pair(const Target& t, int i, int j, const PairFrame<D>& f,
+                               const Vec<D>& on_i) {
+  t.force[i] += on_i;
+  t.force[j] -= on_i;
+  t.moment[i] += cross(Vec<D>(f.li * f.n), on_i);
+  t.moment[j] += cross(Vec<D>(f.lj * f.n), on_i);
+}
+
+template <int D>
+void Simulation<D>::apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f,
+                                  const Vec<D>& on_i) {
+  t.dashpot_force[i] += on_i;
+  t.dashpot_force[j] -= on_i;
+  t.dashpot_moment[i] += cross(Vec<D>(f.li * f.n), on_i);
+  t.dashpot_moment[j] += cross(Vec<D>(f.lj * f.n), on_i);
 }
 
 // A load's share of the time cell that the force sampled now stands for in the kicks:
@@ -98,39 +134,32 @@ double Simulation<D>::load_weight(const Load<D>& load) const {
 // The kinetic energy a half-kick takes out through the dashpot forces: velocity Verlet
 // changes KE by (dt/2) F . (v_before + v_after) / 2 in each half-kick, exactly.
 template <int D>
-void Simulation<D>::book_dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before) {
+double Simulation<D>::dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before) const {
   const auto& s = state_;
-  energy_.dissipated -= 0.25 * scene_.dt *
-                        (dashpot_force_[i].dot(v_before + s.v[i]) +
-                         spin_dot(dashpot_moment_[i], w_before + s.omega[i]));
+  return -0.25 * scene_.dt *
+         (dashpot_force_[i].dot(v_before + s.v[i]) +
+          spin_dot(dashpot_moment_[i], w_before + s.omega[i]));
 }
 
+// Element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
+// act on a pair at once, eq. 3), for neighbour-list entries [lo, hi).
 template <int D>
-void Simulation<D>::compute_forces() {
+void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   auto& s = state_;
   const double dt = scene_.dt;
-  tally_ = SpringTally{};
-  std::fill(s.force.begin(), s.force.end(), Vec<D>::Zero());
-  std::fill(s.moment.begin(), s.moment.end(), zero_spin<D>());
-  if (dashpots_) {
-    std::fill(dashpot_force_.begin(), dashpot_force_.end(), Vec<D>::Zero());
-    std::fill(dashpot_moment_.begin(), dashpot_moment_.end(), zero_spin<D>());
-  }
-  Vec<D> dashpot;
-
-  // Element-springs at contacts (every pair in reach, bonded or not: both kinds of
-  // spring act on a pair at once, eq. 3).
   const std::size_t nm = scene_.materials.size();
-  for (auto& e : neighbors_.entries()) {
+  auto& entries = neighbors_.entries();
+  Vec<D> dashpot;
+  for (std::size_t k = lo; k < hi; ++k) {
+    auto& e = entries[k];
     const int i = e.i, j = e.j;
     const double reach = s.radius[i] + s.radius[j];
-    const Vec<D> dx = s.x[j] - s.x[i];
-    const double d2 = dx.squaredNorm();
+    const double d2 = (s.x[j] - s.x[i]).squaredNorm();
     if (d2 >= reach * reach) {
       if (!e.ft.isZero(0)) {
         // Contact lost: the tangential spring's stored energy is released.
         const double ks = laws_[s.material[i] * nm + s.material[j]].ks;
-        if (ks > 0) tally_.dissipated += 0.5 * e.ft.squaredNorm() / ks;
+        if (ks > 0) t.tally->dissipated += 0.5 * e.ft.squaredNorm() / ks;
         e.ft.setZero();
       }
       continue;
@@ -139,61 +168,159 @@ void Simulation<D>::compute_forces() {
                                  s.radius[i], s.radius[j]);
     const auto& law = laws_[s.material[i] * nm + s.material[j]];
     const double overlap = reach - f.d;
-    if (overlap > scene_.max_overlap * std::min(s.radius[i], s.radius[j]))
-      stop_deep_overlap(i, j, overlap);
-    apply_pair(i, j, f, element_spring_force<D>(law, overlap, f, dt, e.ft, tally_, dashpot));
-    if (dashpots_) apply_dashpot(i, j, f, dashpot);
+    if (overlap > scene_.max_overlap * std::min(s.radius[i], s.radius[j]) && !t.deep->hit)
+      *t.deep = {true, i, j, overlap};
+    apply_pair(t, i, j, f, element_spring_force<D>(law, overlap, f, dt, e.ft, *t.tally, dashpot));
+    if (dashpots_) apply_dashpot(t, i, j, f, dashpot);
   }
+}
 
-  // Planar walls: only scenes that name them pay for this loop.
+// Planar walls, for mobile elements [lo, hi): only scenes that name walls pay for this.
+template <int D>
+void Simulation<D>::wall_contacts(std::size_t lo, std::size_t hi, const Target& t) {
+  auto& s = state_;
+  const double dt = scene_.dt;
+  const std::size_t nm = scene_.materials.size();
+  Vec<D> dashpot;
   for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
     const auto& wall = scene_.planar_walls[w];
     auto& hist = wall_history_[w];
-    for (int i : mobile_) {
+    for (std::size_t q = lo; q < hi; ++q) {
+      const int i = mobile_[q];
       const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i]);
       const auto& law = wall_laws_[w * nm + s.material[i]];
       if (!hit) {
         if (!hist[i].isZero(0)) {
-          if (law.ks > 0) tally_.dissipated += 0.5 * hist[i].squaredNorm() / law.ks;
+          if (law.ks > 0) t.tally->dissipated += 0.5 * hist[i].squaredNorm() / law.ks;
           hist[i].setZero();
         }
         continue;
       }
       const auto& [f, overlap] = *hit;
-      if (overlap > scene_.max_overlap * s.radius[i]) stop_deep_overlap(i, -1, overlap);
-      const Vec<D> on_wall = element_spring_force<D>(law, overlap, f, dt, hist[i], tally_, dashpot);
-      s.force[i] -= on_wall;
-      s.moment[i] += cross(Vec<D>(f.lj * f.n), on_wall);
+      if (overlap > scene_.max_overlap * s.radius[i] && !t.deep->hit)
+        *t.deep = {true, i, -1, overlap};
+      const Vec<D> on_wall =
+          element_spring_force<D>(law, overlap, f, dt, hist[i], *t.tally, dashpot);
+      t.force[i] -= on_wall;
+      t.moment[i] += cross(Vec<D>(f.lj * f.n), on_wall);
       if (dashpots_) {
-        dashpot_force_[i] -= dashpot;
-        dashpot_moment_[i] += cross(Vec<D>(f.lj * f.n), dashpot);
+        t.dashpot_force[i] -= dashpot;
+        t.dashpot_moment[i] += cross(Vec<D>(f.lj * f.n), dashpot);
       }
     }
   }
+}
 
-  // Pore-springs, with their fracture checks.
-  for (std::size_t k = 0; k < springs_.size(); ++k) {
+// Pore-springs [lo, hi), with their fracture checks.
+template <int D>
+void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t) {
+  auto& s = state_;
+  for (std::size_t k = lo; k < hi; ++k) {
     auto& p = springs_[k];
     if (!p.intact) continue;
     const int i = p.i, j = p.j;
     const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
                                  s.radius[i], s.radius[j]);
     auto out = pore_spring_force<D>(scene_.pore_spring_sets[p.set], p, f, s.rotation[i],
-                                    s.rotation[j], dt, tally_);
+                                    s.rotation[j], scene_.dt, *t.tally);
     if (out.broke) {
       out.broke->time = time_;
       out.broke->step = steps_;
       out.broke->spring = k;
-      breaks_.push_back(*out.broke);
+      t.breaks->push_back(*out.broke);
       continue;
     }
-    s.force[i] += out.force_on_i;
-    s.force[j] -= out.force_on_i;
-    s.moment[i] += out.moment_i;
-    s.moment[j] += out.moment_j;
-    apply_pair(i, j, f, out.dashpot_on_i);
-    if (dashpots_) apply_dashpot(i, j, f, out.dashpot_on_i);
+    t.force[i] += out.force_on_i;
+    t.force[j] -= out.force_on_i;
+    t.moment[i] += out.moment_i;
+    t.moment[j] += out.moment_j;
+    apply_pair(t, i, j, f, out.dashpot_on_i);
+    if (dashpots_) apply_dashpot(t, i, j, f, out.dashpot_on_i);
   }
+}
+
+template <int D>
+void Simulation<D>::compute_forces() {
+  auto& s = state_;
+  tally_ = SpringTally{};
+  DeepOverlap deep;
+  const std::size_t n = s.size();
+  if (threads_ == 1) {
+    std::fill(s.force.begin(), s.force.end(), Vec<D>::Zero());
+    std::fill(s.moment.begin(), s.moment.end(), zero_spin<D>());
+    if (dashpots_) {
+      std::fill(dashpot_force_.begin(), dashpot_force_.end(), Vec<D>::Zero());
+      std::fill(dashpot_moment_.begin(), dashpot_moment_.end(), zero_spin<D>());
+    }
+    const Target t{s.force.data(),
+                   s.moment.data(),
+                   dashpot_force_.data(),
+                   dashpot_moment_.data(),
+                   &tally_,
+                   &breaks_,
+                   &deep};
+    contacts(0, neighbors_.entries().size(), t);
+    wall_contacts(0, mobile_.size(), t);
+    pore_springs(0, springs_.size(), t);
+  } else {
+    const auto T = static_cast<std::size_t>(threads_);
+#pragma omp parallel num_threads(threads_)
+    {
+      const auto id = static_cast<std::size_t>(omp_get_thread_num());
+      auto& k = sinks_[id];
+      std::fill(k.force.begin(), k.force.end(), Vec<D>::Zero());
+      std::fill(k.moment.begin(), k.moment.end(), zero_spin<D>());
+      if (dashpots_) {
+        std::fill(k.dashpot_force.begin(), k.dashpot_force.end(), Vec<D>::Zero());
+        std::fill(k.dashpot_moment.begin(), k.dashpot_moment.end(), zero_spin<D>());
+      }
+      k.tally = SpringTally{};
+      k.breaks.clear();
+      k.deep = DeepOverlap{};
+      const Target t{k.force.data(),
+                     k.moment.data(),
+                     k.dashpot_force.data(),
+                     k.dashpot_moment.data(),
+                     &k.tally,
+                     &k.breaks,
+                     &k.deep};
+      auto chunk = [&](std::size_t m) { return std::pair{m * id / T, m * (id + 1) / T}; };
+      const auto [c0, c1] = chunk(neighbors_.entries().size());
+      contacts(c0, c1, t);
+      const auto [w0, w1] = chunk(mobile_.size());
+      wall_contacts(w0, w1, t);
+      const auto [p0, p1] = chunk(springs_.size());
+      pore_springs(p0, p1, t);
+#pragma omp barrier
+      // Sum the threads' shares element by element, always in thread order.
+      const auto [e0, e1] = chunk(n);
+      for (std::size_t i = e0; i < e1; ++i) {
+        Vec<D> f = sinks_[0].force[i];
+        Spin<D> m = sinks_[0].moment[i];
+        for (std::size_t q = 1; q < T; ++q) f += sinks_[q].force[i], m += sinks_[q].moment[i];
+        s.force[i] = f;
+        s.moment[i] = m;
+        if (dashpots_) {
+          Vec<D> df = sinks_[0].dashpot_force[i];
+          Spin<D> dm = sinks_[0].dashpot_moment[i];
+          for (std::size_t q = 1; q < T; ++q)
+            df += sinks_[q].dashpot_force[i], dm += sinks_[q].dashpot_moment[i];
+          dashpot_force_[i] = df;
+          dashpot_moment_[i] = dm;
+        }
+      }
+    }
+    // Tallies and breaks in thread order: the breaks come out in spring order, as with
+    // one thread.
+    for (auto& k : sinks_) {
+      tally_.elastic_element += k.tally.elastic_element;
+      tally_.elastic_pore += k.tally.elastic_pore;
+      tally_.dissipated += k.tally.dissipated;
+      breaks_.insert(breaks_.end(), k.breaks.begin(), k.breaks.end());
+      if (k.deep.hit && !deep.hit) deep = k.deep;
+    }
+  }
+  if (deep.hit) stop_deep_overlap(deep.i, deep.j, deep.overlap);
 
   // Body forces of eq. (3).
   if (!scene_.gravity.isZero(0))
@@ -223,27 +350,40 @@ void Simulation<D>::step() {
   const bool damped = scene_.damping_translational > 0 || scene_.damping_rotational > 0;
   const double fv = std::exp(-scene_.damping_translational * half);
   const double fw = std::exp(-scene_.damping_rotational * half);
+  // Each loop below works on its own elements; sums and maxima go through per-thread
+  // slots combined in thread order, so results do not depend on scheduling.
   auto damp = [&](int i) {
     const double ke_v = s.mass[i] * s.v[i].squaredNorm();
     const double ke_w = spin_dot(s.omega[i], s.omega[i]) / s.inv_inertia[i];
     s.v[i] *= fv;
     s.omega[i] *= fw;
-    energy_.dissipated += 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
+    return 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
   };
+  std::vector<double> sums(threads_, 0.0), step2s(threads_, 0.0), disp2s(threads_, 0.0);
 
   // Kick and drift.
+  in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+    double lost = 0, step2 = 0, disp2 = 0;
+    for (std::size_t q = lo; q < hi; ++q) {
+      const int i = mobile_[q];
+      if (damped) lost += damp(i);
+      const Vec<D> v0 = s.v[i];
+      const Spin<D> w0 = s.omega[i];
+      s.v[i] += half * s.inv_mass[i] * s.force[i];
+      s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
+      if (dashpots_) lost += dashpot_work(i, v0, w0);
+      s.x[i] += dt * s.v[i];
+      step2 = std::max(step2, (dt * s.v[i]).squaredNorm());
+      s.rotation[i] += dt * s.omega[i];
+      disp2 = std::max(disp2, (s.x[i] - x_build[i]).squaredNorm());
+    }
+    sums[t] = lost, step2s[t] = step2, disp2s[t] = disp2;
+  });
   double step2 = 0;  // largest displacement this step, squared
-  for (int i : mobile_) {
-    if (damped) damp(i);
-    const Vec<D> v0 = s.v[i];
-    const Spin<D> w0 = s.omega[i];
-    s.v[i] += half * s.inv_mass[i] * s.force[i];
-    s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
-    if (dashpots_) book_dashpot_work(i, v0, w0);
-    s.x[i] += dt * s.v[i];
-    step2 = std::max(step2, (dt * s.v[i]).squaredNorm());
-    s.rotation[i] += dt * s.omega[i];
-    max_disp2_ = std::max(max_disp2_, (s.x[i] - x_build[i]).squaredNorm());
+  for (int t = 0; t < threads_; ++t) {
+    energy_.dissipated += sums[t];
+    step2 = std::max(step2, step2s[t]);
+    max_disp2_ = std::max(max_disp2_, disp2s[t]);
   }
   time_ = static_cast<double>(steps_ + 1) * dt;
   ++steps_;
@@ -273,14 +413,20 @@ void Simulation<D>::step() {
   energy_.dissipated += tally_.dissipated;
 
   // Kick.
-  for (int i : mobile_) {
-    const Vec<D> v0 = s.v[i];
-    const Spin<D> w0 = s.omega[i];
-    s.v[i] += half * s.inv_mass[i] * s.force[i];
-    s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
-    if (dashpots_) book_dashpot_work(i, v0, w0);
-    if (damped) damp(i);
-  }
+  in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+    double lost = 0;
+    for (std::size_t q = lo; q < hi; ++q) {
+      const int i = mobile_[q];
+      const Vec<D> v0 = s.v[i];
+      const Spin<D> w0 = s.omega[i];
+      s.v[i] += half * s.inv_mass[i] * s.force[i];
+      s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
+      if (dashpots_) lost += dashpot_work(i, v0, w0);
+      if (damped) lost += damp(i);
+    }
+    sums[t] = lost;
+  });
+  for (int t = 0; t < threads_; ++t) energy_.dissipated += sums[t];
   update_energy_totals();
   check_stability();
 }
@@ -288,13 +434,20 @@ void Simulation<D>::step() {
 template <int D>
 void Simulation<D>::update_energy_totals() {
   const auto& s = state_;
+  std::vector<std::array<double, 3>> part(threads_, {0.0, 0.0, 0.0});
+  in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+    double kt = 0, kr = 0, pg = 0;
+    for (std::size_t q = lo; q < hi; ++q) {
+      const int i = mobile_[q];
+      const double m = s.mass[i];
+      kt += 0.5 * m * s.v[i].squaredNorm();
+      kr += 0.5 / s.inv_inertia[i] * spin_dot(s.omega[i], s.omega[i]);
+      pg -= m * scene_.gravity.dot(s.x[i]);
+    }
+    part[t] = {kt, kr, pg};
+  });
   double kt = 0, kr = 0, pg = 0;
-  for (int i : mobile_) {
-    const double m = s.mass[i];
-    kt += 0.5 * m * s.v[i].squaredNorm();
-    kr += 0.5 / s.inv_inertia[i] * spin_dot(s.omega[i], s.omega[i]);
-    pg -= m * scene_.gravity.dot(s.x[i]);
-  }
+  for (const auto& p : part) kt += p[0], kr += p[1], pg += p[2];
   energy_.kinetic_translational = kt;
   energy_.kinetic_rotational = kr;
   energy_.gravitational = pg;
@@ -349,6 +502,28 @@ double Simulation<D>::max_speed() const {
   double v2 = 0;
   for (int i : mobile_) v2 = std::max(v2, state_.v[i].squaredNorm());
   return std::sqrt(v2);
+}
+
+namespace {
+template <class T>
+std::size_t bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+template <int D>
+std::size_t Simulation<D>::memory_bytes() const {
+  const auto& s = state_;
+  std::size_t b = bytes(s.x) + bytes(s.v) + bytes(s.force) + bytes(s.rotation) + bytes(s.omega) +
+                  bytes(s.moment) + bytes(s.radius) + bytes(s.mass) + bytes(s.inv_mass) +
+                  bytes(s.inv_inertia) + bytes(s.material) + bytes(s.group) + bytes(s.cde) +
+                  bytes(s.wall) + bytes(s.id);
+  b += bytes(neighbors_.entries()) + bytes(neighbors_.positions_at_build());
+  b += bytes(springs_) + bytes(breaks_) + bytes(mobile_) + bytes(dashpot_force_) +
+       bytes(dashpot_moment_);
+  for (const auto& h : wall_history_) b += bytes(h);
+  for (const auto& m : load_members_) b += bytes(m);
+  return b;
 }
 
 template class Simulation<2>;

@@ -15,9 +15,10 @@ rule build_solver:
     output:
         SOLVER,
         ACCURACY_TOOL,
+        BENCH_TOOL,
     log:
         f"{RESULTS}/logs/build_solver.log",
     threads: 2
     shell:
-        "(cmake --preset release && cmake --build --preset release --target edem edem_accuracy"
+        "(cmake --preset release && cmake --build --preset release --target edem edem_accuracy edem_bench"
         " -j {threads}) > {log} 2>&1"

@@ -7,6 +7,7 @@ RESULTS = config["results"]
 FIGURES = config["figures"]
 SOLVER = config["solver"]
 ACCURACY_TOOL = str(Path(SOLVER).parent.parent / "bench" / "edem_accuracy")
+BENCH_TOOL = str(Path(SOLVER).parent.parent / "bench" / "edem_bench")
 SCENES = config["scenes"]
 SWEEPS = list(config["sweeps"])
 SCRIPTS = str(Path(workflow.basedir) / "scripts")

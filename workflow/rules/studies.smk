@@ -25,3 +25,34 @@ rule accuracy_figure:
         f"{RESULTS}/logs/accuracy_figure.log",
     script:
         "../scripts/accuracy_figure.py"
+
+
+# Throughput: element-steps per second of a settling lattice against N, with and without
+# pore-springs, and the bytes each element holds (Google Benchmark, one job on its own).
+rule throughput:
+    input:
+        BENCH_TOOL,
+    output:
+        f"{RESULTS}/studies/throughput.json",
+    params:
+        sizes="|".join(str(10**k) for k in range(3, 8) if 10**k <= config.get("throughput_max_elements", 10**6)),
+    log:
+        f"{RESULTS}/logs/throughput.log",
+    threads: 2
+    shell:
+        "{input} --benchmark_filter='/({params.sizes})/' --benchmark_out={output}"
+        " --benchmark_out_format=json > {log} 2>&1"
+
+
+rule throughput_figure:
+    input:
+        f"{RESULTS}/studies/throughput.json",
+    output:
+        figures=[f"{FIGURES}/throughput.{ext}" for ext in ("png", "pdf")],
+        table=f"{RESULTS}/studies/throughput.csv",
+    params:
+        scripts=SCRIPTS,
+    log:
+        f"{RESULTS}/logs/throughput_figure.log",
+    script:
+        "../scripts/throughput_figure.py"

@@ -13,6 +13,11 @@ properties:
   solver:
     type: string
     description: path of the edem binary the build rule makes
+  throughput_max_elements:
+    type: integer
+    minimum: 1000
+    default: 1000000
+    description: largest lattice of the throughput benchmark (1e3, 1e4, ... up to it)
   scenes:
     type: array
     minItems: 1

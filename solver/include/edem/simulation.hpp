@@ -24,6 +24,12 @@ class Simulation {
   // non-finite or energy appears from nowhere.
   void step();
 
+  // Threads for the force and integration loops. Results are identical for a given
+  // count (static chunks, reductions in thread order); sums differ in their last bits
+  // between counts.
+  void set_threads(int n);
+  int threads() const { return threads_; }
+
   const Scene<D>& scene() const { return scene_; }
   const State<D>& state() const { return state_; }
   State<D>& state() { return state_; }
@@ -37,19 +43,52 @@ class Simulation {
   const NeighborList<D>& neighbors() const { return neighbors_; }
   double skin() const { return skin_; }
   double max_speed() const;
+  // Bytes the run holds: element arrays, neighbour list, pore-springs, histories.
+  std::size_t memory_bytes() const;
 
  private:
+  // Where a thread's pair loops put their forces (the state itself with one thread).
+  struct DeepOverlap {
+    bool hit = false;
+    int i = 0, j = 0;
+    double overlap = 0;
+  };
+  struct Target {
+    Vec<D>* force;
+    Spin<D>* moment;
+    Vec<D>* dashpot_force;
+    Spin<D>* dashpot_moment;
+    SpringTally* tally;
+    std::vector<BreakEvent>* breaks;
+    DeepOverlap* deep;
+  };
+  struct ThreadSink {
+    std::vector<Vec<D>> force, dashpot_force;
+    std::vector<Spin<D>> moment, dashpot_moment;
+    SpringTally tally;
+    std::vector<BreakEvent> breaks;
+    DeepOverlap deep;
+    double sum = 0, max = 0;  // scratch for the integration loops
+  };
+  template <class F>
+  void in_chunks(std::size_t n, F&& f);
+
   void compute_forces();
-  void apply_pair(int i, int j, const PairFrame<D>& f, const Vec<D>& force_on_i);
-  void apply_dashpot(int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
+  void contacts(std::size_t lo, std::size_t hi, const Target& t);
+  void wall_contacts(std::size_t lo, std::size_t hi, const Target& t);
+  void pore_springs(std::size_t lo, std::size_t hi, const Target& t);
+  void apply_pair(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
+  void apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
   double load_weight(const Load<D>& load) const;
-  void book_dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before);
+  double dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before) const;
   void update_energy_totals();
   void check_stability();
   [[noreturn]] void stop_deep_overlap(int i, int j, double overlap) const;
 
   Scene<D> scene_;
   State<D> state_;
+  int threads_ = 1;
+  std::vector<ThreadSink> sinks_;      // one per thread when threads_ > 1
   std::vector<ContactLaw> laws_;       // materials x materials
   std::vector<ContactLaw> wall_laws_;  // per planar wall x materials
   std::vector<PoreSpring<D>> springs_;
