@@ -156,7 +156,7 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
     const double reach = s.radius[i] + s.radius[j];
     const double d2 = (s.x[j] - s.x[i]).squaredNorm();
     if (d2 >= reach * reach) {
-      if (!e.ft.isZero(0)) {
+      if (e.ft.squaredNorm() != 0) {
         // Contact lost: the tangential spring's stored energy is released.
         const double ks = laws_[s.material[i] * nm + s.material[j]].ks;
         if (ks > 0) t.tally->dissipated += 0.5 * e.ft.squaredNorm() / ks;
@@ -190,7 +190,7 @@ void Simulation<D>::wall_contacts(std::size_t lo, std::size_t hi, const Target& 
       const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i]);
       const auto& law = wall_laws_[w * nm + s.material[i]];
       if (!hit) {
-        if (!hist[i].isZero(0)) {
+        if (hist[i].squaredNorm() != 0) {
           if (law.ks > 0) t.tally->dissipated += 0.5 * hist[i].squaredNorm() / law.ks;
           hist[i].setZero();
         }
@@ -323,7 +323,7 @@ void Simulation<D>::compute_forces() {
   if (deep.hit) stop_deep_overlap(deep.i, deep.j, deep.overlap);
 
   // Body forces of eq. (3).
-  if (!scene_.gravity.isZero(0))
+  if (scene_.gravity.squaredNorm() != 0)
     for (int i : mobile_) s.force[i] += s.mass[i] * scene_.gravity;
   for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
     const double w = load_weight(scene_.loads[l]);

@@ -56,3 +56,19 @@ rule throughput_figure:
         f"{RESULTS}/logs/throughput_figure.log",
     script:
         "../scripts/throughput_figure.py"
+
+
+# Optional: edem beside LAMMPS on the identical lattice (skipped where lmp is absent).
+rule lammps_compare:
+    input:
+        bench=BENCH_TOOL,
+        deck="configs/lammps/settling.in",
+    output:
+        f"{RESULTS}/studies/lammps.csv",
+    params:
+        sizes=[n for n in (10000, 100000) if n <= config.get("throughput_max_elements", 10**6)] or [1000],
+    log:
+        f"{RESULTS}/logs/lammps_compare.log",
+    threads: 2
+    script:
+        "../scripts/lammps_compare.py"

@@ -1,0 +1,42 @@
+"""edem beside LAMMPS (pair gran/hooke/history, fix enforce2d) on the identical settling
+lattice, run back to back on this machine: element-steps per second of each and their
+ratio, on 1 and 2 edem threads. Skipped, with a message, where `lmp` is absent."""
+
+import json
+import re
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import pandas as pd
+
+deck = Path(snakemake.input.deck).resolve()  # noqa: F821
+bench = Path(snakemake.input.bench).resolve()  # noqa: F821
+rows = []
+lmp = shutil.which("lmp")
+log = open(snakemake.log[0], "w")  # noqa: F821
+for n in snakemake.params.sizes:  # noqa: F821
+    side = round(n ** 0.5)
+    row = {"elements": side * side, "steps": 200}
+    if lmp is None:
+        row["status"] = "skipped: lmp not found (Debian package lammps)"
+        print(row["status"], file=log)
+        rows.append(row)
+        continue
+    with tempfile.TemporaryDirectory() as work:
+        out = subprocess.run([lmp, "-in", str(deck), "-var", "nx", str(side), "-var", "ny",
+                              str(side // 2), "-log", "none"], cwd=work, capture_output=True,
+                             text=True, check=True).stdout
+    print(out, file=log)
+    loop = float(re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for 200 steps", out)[-1])
+    row["lammps_element_steps_per_s"] = side * side * 200 / loop
+    for threads in (1, 2):
+        res = subprocess.run([str(bench), f"--benchmark_filter=BM_Settling/{n}/{threads}/",
+                              "--benchmark_format=json"], capture_output=True, text=True, check=True)
+        b = json.loads(res.stdout)["benchmarks"][0]
+        row[f"edem_{threads}_thread_element_steps_per_s"] = b["element_steps_per_s"]
+        row[f"ratio_{threads}_thread"] = b["element_steps_per_s"] / row["lammps_element_steps_per_s"]
+    row["status"] = "ok"
+    rows.append(row)
+pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821
