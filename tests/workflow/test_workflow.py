@@ -61,6 +61,7 @@ class QuickRun(unittest.TestCase):
                  "fig07_models", "fig08_model1", "fig09_model2", "fig10_irregular",
                  "fig11a_elements", "fig11b_velocity", "fig11c_pore_springs"]
         names += [f"sweep_{s}" for s in self.config["sweeps"]]
+        names += ["speed_accuracy", "throughput"]
         for name in names:
             for ext in ("png", "pdf"):
                 path = figures / f"{name}.{ext}"
@@ -85,6 +86,20 @@ class QuickRun(unittest.TestCase):
             self.assertEqual(pd.read_csv(run / "metrics.csv").columns[:3].tolist(),
                              ["time", "bodies", "broken_inside_tension"])
             self.assertTrue((self.results / "benchmarks" / "run_scene" / f"{scene}.tsv").is_file())
+
+    def test_studies_have_their_tables(self):
+        studies = self.results / "studies"
+        largest = pd.read_csv(studies / "largest_dt.csv")
+        self.assertEqual(set(largest["problem"]), {"impact_restitution", "impact_contact_time",
+                                                   "free_column_momentum", "lattice_energy",
+                                                   "rolling_acceleration"})
+        throughput = pd.read_csv(studies / "throughput.csv")
+        for col in ("elements", "threads", "element_steps_per_s", "bytes_per_element",
+                    "speedup_2_threads"):
+            self.assertIn(col, throughput.columns)
+        self.assertTrue((throughput["element_steps_per_s"] > 0).all())
+        lammps = pd.read_csv(studies / "lammps.csv")
+        self.assertIn("status", lammps.columns)  # ok, or skipped where lmp is absent
 
     def test_second_run_does_nothing(self):
         r = snakemake("-n", "-c2", "--configfile", str(QUICK))

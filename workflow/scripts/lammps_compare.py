@@ -3,6 +3,7 @@ lattice, run back to back on this machine: element-steps per second of each and 
 ratio, on 1 and 2 edem threads. Skipped, with a message, where `lmp` is absent."""
 
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -24,10 +25,12 @@ for n in snakemake.params.sizes:  # noqa: F821
         print(row["status"], file=log)
         rows.append(row)
         continue
+    # Serial LAMMPS: one MPI task, one OpenMP thread (Snakemake sets OMP_NUM_THREADS).
+    env = dict(os.environ, OMP_NUM_THREADS="1")
     with tempfile.TemporaryDirectory() as work:
         out = subprocess.run([lmp, "-in", str(deck), "-var", "nx", str(side), "-var", "ny",
                               str(side // 2), "-log", "none"], cwd=work, capture_output=True,
-                             text=True, check=True).stdout
+                             text=True, check=True, env=env).stdout
     print(out, file=log)
     loop = float(re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for 200 steps", out)[-1])
     row["lammps_element_steps_per_s"] = side * side * 200 / loop
