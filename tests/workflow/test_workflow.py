@@ -35,8 +35,13 @@ class DryRun(unittest.TestCase):
         points = 0
         for sweep in config["sweeps"].values():
             n = 1
-            for spec in sweep["parameters"].values():
+            for spec in sweep.get("parameters", {}).values():
                 n *= len(spec) if isinstance(spec, list) else spec["num"]
+            linked = sweep.get("linked", {})
+            if linked:  # lists of one length, varying together
+                lengths = {len(v) for v in linked.values()}
+                self.assertEqual(len(lengths), 1)
+                n *= lengths.pop()
             points += n
         self.assertEqual(jobs["run_sweep_point"], points)
         self.assertEqual(jobs["collect_sweep"], len(config["sweeps"]))
