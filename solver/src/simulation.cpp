@@ -412,9 +412,10 @@ void Simulation<D>::step() {
   compute_forces();
   energy_.dissipated += tally_.dissipated;
 
-  // Kick.
+  // Kick, and the energies at the new whole step in the same pass.
+  std::vector<std::array<double, 3>> part(threads_, {0.0, 0.0, 0.0});
   in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
-    double lost = 0;
+    double lost = 0, kt = 0, kr = 0, pg = 0;
     for (std::size_t q = lo; q < hi; ++q) {
       const int i = mobile_[q];
       const Vec<D> v0 = s.v[i];
@@ -423,11 +424,16 @@ void Simulation<D>::step() {
       s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
       if (dashpots_) lost += dashpot_work(i, v0, w0);
       if (damped) lost += damp(i);
+      const double m = s.mass[i];
+      kt += 0.5 * m * s.v[i].squaredNorm();
+      kr += 0.5 / s.inv_inertia[i] * spin_dot(s.omega[i], s.omega[i]);
+      pg -= m * scene_.gravity.dot(s.x[i]);
     }
     sums[t] = lost;
+    part[t] = {kt, kr, pg};
   });
   for (int t = 0; t < threads_; ++t) energy_.dissipated += sums[t];
-  update_energy_totals();
+  set_energy_totals(part);
   check_stability();
 }
 
@@ -446,6 +452,13 @@ void Simulation<D>::update_energy_totals() {
     }
     part[t] = {kt, kr, pg};
   });
+  set_energy_totals(part);
+}
+
+// Kinetic and gravitational energy from per-thread partial sums (in thread order), the
+// elastic energies from the last force evaluation.
+template <int D>
+void Simulation<D>::set_energy_totals(const std::vector<std::array<double, 3>>& part) {
   double kt = 0, kr = 0, pg = 0;
   for (const auto& p : part) kt += p[0], kr += p[1], pg += p[2];
   energy_.kinetic_translational = kt;

@@ -3,6 +3,7 @@
 // moments with gravity, loads and damping -> integrate.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -82,6 +83,7 @@ class Simulation {
   double load_weight(const Load<D>& load) const;
   double dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before) const;
   void update_energy_totals();
+  void set_energy_totals(const std::vector<std::array<double, 3>>& part);
   void check_stability();
   [[noreturn]] void stop_deep_overlap(int i, int j, double overlap) const;
 
