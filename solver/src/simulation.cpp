@@ -51,7 +51,8 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     for (double r : state_.radius) r_sum += r;
     skin_ = state_.size() ? 0.25 * r_sum / static_cast<double>(state_.size()) : 0.0;
   }
-  neighbors_.build(state_, skin_);
+  wall_near_.resize(scene_.planar_walls.size());
+  rebuild_neighbors();
   compute_forces();
   update_energy_totals();
   initial_gravitational_ = energy_.gravitational;
@@ -175,9 +176,30 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   }
 }
 
-// Planar walls, for mobile elements [lo, hi): only scenes that name walls pay for this.
+// The Verlet list, and each planar wall's list of elements that can reach it before the
+// next build (no element moves more than skin / 2 until then).
 template <int D>
-void Simulation<D>::wall_contacts(std::size_t lo, std::size_t hi, const Target& t) {
+void Simulation<D>::rebuild_neighbors() {
+  const auto& s = state_;
+  neighbors_.build(s, skin_);
+  for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
+    const auto& wall = scene_.planar_walls[w];
+    auto& near = wall_near_[w];
+    near.clear();
+    for (int i : mobile_) {
+      const double reach = s.radius[i] + skin_;
+      const double d = wall.kind == PlanarWall<D>::Kind::Plane
+                           ? (s.x[i] - wall.a).dot(wall.normal)
+                           : (s.x[i] - nearest_point(wall, s.x[i])).norm();
+      if (d < reach) near.push_back(i);
+    }
+  }
+}
+
+// Planar walls, for this thread's share (part of parts) of each wall's nearby elements:
+// only scenes that name walls pay for this.
+template <int D>
+void Simulation<D>::wall_contacts(std::size_t part, std::size_t parts, const Target& t) {
   auto& s = state_;
   const double dt = scene_.dt;
   const std::size_t nm = scene_.materials.size();
@@ -185,8 +207,10 @@ void Simulation<D>::wall_contacts(std::size_t lo, std::size_t hi, const Target& 
   for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
     const auto& wall = scene_.planar_walls[w];
     auto& hist = wall_history_[w];
+    const auto& near = wall_near_[w];
+    const std::size_t lo = near.size() * part / parts, hi = near.size() * (part + 1) / parts;
     for (std::size_t q = lo; q < hi; ++q) {
-      const int i = mobile_[q];
+      const int i = near[q];
       const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i]);
       const auto& law = wall_laws_[w * nm + s.material[i]];
       if (!hit) {
@@ -260,7 +284,7 @@ void Simulation<D>::compute_forces() {
                    &breaks_,
                    &deep};
     contacts(0, neighbors_.entries().size(), t);
-    wall_contacts(0, mobile_.size(), t);
+    wall_contacts(0, 1, t);
     pore_springs(0, springs_.size(), t);
   } else {
     const auto T = static_cast<std::size_t>(threads_);
@@ -287,8 +311,7 @@ void Simulation<D>::compute_forces() {
       auto chunk = [&](std::size_t m) { return std::pair{m * id / T, m * (id + 1) / T}; };
       const auto [c0, c1] = chunk(neighbors_.entries().size());
       contacts(c0, c1, t);
-      const auto [w0, w1] = chunk(mobile_.size());
-      wall_contacts(w0, w1, t);
+      wall_contacts(id, T, t);
       const auto [p0, p1] = chunk(springs_.size());
       pore_springs(p0, p1, t);
 #pragma omp barrier
@@ -406,7 +429,7 @@ void Simulation<D>::step() {
   }
 
   if (max_disp2_ > neighbors_.rebuild_threshold2()) {
-    neighbors_.build(s, skin_);
+    rebuild_neighbors();
     max_disp2_ = 0;
   }
   compute_forces();

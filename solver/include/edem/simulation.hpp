@@ -76,7 +76,8 @@ class Simulation {
 
   void compute_forces();
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
-  void wall_contacts(std::size_t lo, std::size_t hi, const Target& t);
+  void wall_contacts(std::size_t part, std::size_t parts, const Target& t);
+  void rebuild_neighbors();
   void pore_springs(std::size_t lo, std::size_t hi, const Target& t);
   void apply_pair(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
   void apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
@@ -97,6 +98,9 @@ class Simulation {
   std::vector<BreakEvent> breaks_;
   NeighborList<D> neighbors_;
   std::vector<std::vector<Vec<D>>> wall_history_;  // per planar wall, per element
+  // Per planar wall, the mobile elements within r + skin of it at the last neighbour-list
+  // build: until the next build nothing else can reach it.
+  std::vector<std::vector<int>> wall_near_;
   std::vector<std::vector<int>> load_members_;
   std::vector<int> mobile_;  // indices of the elements that move
   // The dashpots' share of each element's force and moment, kept only in scenes with
