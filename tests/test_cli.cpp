@@ -54,6 +54,16 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
             2);
 }
 
+TEST(Cli, BadCommandLineExitsTwoAndHelpExitsZero) {
+  EXPECT_EQ(test::run_edem("run " + kData + "/two_disks.yaml --out /tmp/x --threads 0").exit_code,
+            2);
+  EXPECT_EQ(test::run_edem("run " + kData + "/two_disks.yaml").exit_code, 2);  // no --out
+  EXPECT_EQ(test::run_edem("frobnicate").exit_code, 2);
+  const auto help = test::run_edem("run --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.output.find("Example: edem run"), std::string::npos) << help.output;
+}
+
 TEST(Cli, UnstableRunExitsThreeAndLeavesNoOutputs) {
   const auto out = fresh_dir("unstable");
   const auto r = test::run_edem("run " + kData + "/two_disks.yaml --out " + out.string() +

@@ -94,7 +94,12 @@ int main(int argc, char** argv) {
                    "given count; they differ in the last bits between counts)")
       ->check(CLI::Range(1, 256));
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is a ParseError that exits 0; every real one is bad input: exit 2.
+    return app.exit(e) == 0 ? 0 : edem::kExitBadInput;
+  }
   try {
     if (*check_cmd) return check(scene_path, overrides);
     return run(scene_path, out_dir, overrides, quiet, threads);
