@@ -52,6 +52,8 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     skin_ = state_.size() ? 0.25 * r_sum / static_cast<double>(state_.size()) : 0.0;
   }
   wall_near_.resize(scene_.planar_walls.size());
+  partial_.assign(threads_, StepPartial{});
+  load_before_.resize(scene_.loads.size());
   rebuild_neighbors();
   compute_forces();
   update_energy_totals();
@@ -74,6 +76,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
 template <int D>
 void Simulation<D>::set_threads(int n) {
   threads_ = std::max(1, n);
+  partial_.assign(threads_, StepPartial{});
   sinks_.clear();
   if (threads_ == 1) return;
   sinks_.resize(threads_);
@@ -363,9 +366,8 @@ void Simulation<D>::step() {
   const auto& x_build = neighbors_.positions_at_build();
 
   // Work of the external loads by the trapezoid rule over this step's displacement.
-  std::vector<Vec<D>> load_before;
-  for (const auto& load : scene_.loads)
-    load_before.push_back(load_weight(load) * load.acceleration);
+  for (std::size_t l = 0; l < scene_.loads.size(); ++l)
+    load_before_[l] = load_weight(scene_.loads[l]) * scene_.loads[l].acceleration;
 
   // The mass-proportional damping of eqs. (1), (2) is applied as its exact solution,
   // v *= exp(-C/m dt/2), around the velocity-Verlet step (Strang splitting: second
@@ -382,7 +384,6 @@ void Simulation<D>::step() {
     s.omega[i] *= fw;
     return 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
   };
-  std::vector<double> sums(threads_, 0.0), step2s(threads_, 0.0), disp2s(threads_, 0.0);
 
   // Kick and drift.
   in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
@@ -400,13 +401,13 @@ void Simulation<D>::step() {
       s.rotation[i] += dt * s.omega[i];
       disp2 = std::max(disp2, (s.x[i] - x_build[i]).squaredNorm());
     }
-    sums[t] = lost, step2s[t] = step2, disp2s[t] = disp2;
+    partial_[t].lost = lost, partial_[t].step2 = step2, partial_[t].disp2 = disp2;
   });
   double step2 = 0;  // largest displacement this step, squared
-  for (int t = 0; t < threads_; ++t) {
-    energy_.dissipated += sums[t];
-    step2 = std::max(step2, step2s[t]);
-    max_disp2_ = std::max(max_disp2_, disp2s[t]);
+  for (const auto& p : partial_) {
+    energy_.dissipated += p.lost;
+    step2 = std::max(step2, p.step2);
+    max_disp2_ = std::max(max_disp2_, p.disp2);
   }
   time_ = static_cast<double>(steps_ + 1) * dt;
   ++steps_;
@@ -425,7 +426,7 @@ void Simulation<D>::step() {
     const Vec<D> a_after = load_weight(load) * load.acceleration;
     Vec<D> m_dx = Vec<D>::Zero();
     for (int i : load_members_[l]) m_dx += s.mass[i] * dt * s.v[i];
-    energy_.external_work += 0.5 * (load_before[l] + a_after).dot(m_dx);
+    energy_.external_work += 0.5 * (load_before_[l] + a_after).dot(m_dx);
   }
 
   if (max_disp2_ > neighbors_.rebuild_threshold2()) {
@@ -436,7 +437,6 @@ void Simulation<D>::step() {
   energy_.dissipated += tally_.dissipated;
 
   // Kick, and the energies at the new whole step in the same pass.
-  std::vector<std::array<double, 3>> part(threads_, {0.0, 0.0, 0.0});
   in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
     double lost = 0, kt = 0, kr = 0, pg = 0;
     for (std::size_t q = lo; q < hi; ++q) {
@@ -452,18 +452,17 @@ void Simulation<D>::step() {
       kr += 0.5 / s.inv_inertia[i] * spin_dot(s.omega[i], s.omega[i]);
       pg -= m * scene_.gravity.dot(s.x[i]);
     }
-    sums[t] = lost;
-    part[t] = {kt, kr, pg};
+    partial_[t].lost = lost;
+    partial_[t].energy = {kt, kr, pg};
   });
-  for (int t = 0; t < threads_; ++t) energy_.dissipated += sums[t];
-  set_energy_totals(part);
+  for (const auto& p : partial_) energy_.dissipated += p.lost;
+  set_energy_totals();
   check_stability();
 }
 
 template <int D>
 void Simulation<D>::update_energy_totals() {
   const auto& s = state_;
-  std::vector<std::array<double, 3>> part(threads_, {0.0, 0.0, 0.0});
   in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
     double kt = 0, kr = 0, pg = 0;
     for (std::size_t q = lo; q < hi; ++q) {
@@ -473,17 +472,17 @@ void Simulation<D>::update_energy_totals() {
       kr += 0.5 / s.inv_inertia[i] * spin_dot(s.omega[i], s.omega[i]);
       pg -= m * scene_.gravity.dot(s.x[i]);
     }
-    part[t] = {kt, kr, pg};
+    partial_[t].energy = {kt, kr, pg};
   });
-  set_energy_totals(part);
+  set_energy_totals();
 }
 
 // Kinetic and gravitational energy from per-thread partial sums (in thread order), the
 // elastic energies from the last force evaluation.
 template <int D>
-void Simulation<D>::set_energy_totals(const std::vector<std::array<double, 3>>& part) {
+void Simulation<D>::set_energy_totals() {
   double kt = 0, kr = 0, pg = 0;
-  for (const auto& p : part) kt += p[0], kr += p[1], pg += p[2];
+  for (const auto& p : partial_) kt += p.energy[0], kr += p.energy[1], pg += p.energy[2];
   energy_.kinetic_translational = kt;
   energy_.kinetic_rotational = kr;
   energy_.gravitational = pg;

@@ -77,14 +77,14 @@ struct PlanarWall {
 };
 
 // An external acceleration a(t) on every element of a group (paper eq. 3): constant
-// when t0 = 0 and t1 = inf, a pulse on [t0, t1) otherwise.
+// when t0 = 0 and t1 = inf, a pulse on [t0, t1) otherwise (Simulation::load_weight
+// samples it exactly on the integrator's time cells).
 template <int D>
 struct Load {
   int group = -1;
   Vec<D> acceleration = Vec<D>::Zero();
   double t0 = 0;
   double t1 = std::numeric_limits<double>::infinity();
-  bool active(double t) const { return t >= t0 && t < t1; }
 };
 
 template <int D>

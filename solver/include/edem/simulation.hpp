@@ -69,7 +69,11 @@ class Simulation {
     SpringTally tally;
     std::vector<BreakEvent> breaks;
     DeepOverlap deep;
-    double sum = 0, max = 0;  // scratch for the integration loops
+  };
+  // Per-thread partial results of the integration loops, combined in thread order.
+  struct StepPartial {
+    double lost = 0, step2 = 0, disp2 = 0;  // dissipated; largest step and drift, squared
+    std::array<double, 3> energy{};         // kinetic (translational, rotational), gravity
   };
   template <class F>
   void in_chunks(std::size_t n, F&& f);
@@ -84,7 +88,7 @@ class Simulation {
   double load_weight(const Load<D>& load) const;
   double dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before) const;
   void update_energy_totals();
-  void set_energy_totals(const std::vector<std::array<double, 3>>& part);
+  void set_energy_totals();
   void check_stability();
   [[noreturn]] void stop_deep_overlap(int i, int j, double overlap) const;
 
@@ -92,6 +96,8 @@ class Simulation {
   State<D> state_;
   int threads_ = 1;
   std::vector<ThreadSink> sinks_;      // one per thread when threads_ > 1
+  std::vector<StepPartial> partial_;   // one per thread, reused every step
+  std::vector<Vec<D>> load_before_;    // each load's acceleration at the step's start
   std::vector<ContactLaw> laws_;       // materials x materials
   std::vector<ContactLaw> wall_laws_;  // per planar wall x materials
   std::vector<PoreSpring<D>> springs_;
