@@ -72,13 +72,14 @@ TEST(ElementSpring, CoulombSliderSticksBelowMuFnAndSlidesAbove) {
   ContactLaw law{1.0e6, 2.0e5, 0.0, 0.0, 0.4};
   const double overlap = 1.0e-3, dt = 1.0e-4, vt = 0.01;  // F_n = 1000 N, limit 400 N
   PairFrame<2> f{{0, 1}, 1.0, 0.5, 0.5, 0.0, {vt, 0}};
-  Eigen::Vector2d ft = Eigen::Vector2d::Zero();
+  double ft = 0;
   const double limit = law.mu * law.kn * overlap;
   // k_es * vt * dt * n > 400  <=>  n > 2000
   for (int n = 1; n <= 2500; ++n) {
     SpringTally tally;
     Eigen::Vector2d dashpot;
-    const Eigen::Vector2d force = element_spring_force<2>(law, overlap, f, dt, ft, tally, dashpot);
+    const Eigen::Vector2d force = element_spring_force<2>(
+        law, overlap, f, dt, ft, tally.elastic_element, tally.dissipated, dashpot);
     const double expected = std::min(law.ks * vt * dt * n, limit);
     ASSERT_NEAR(force.x(), expected, 1e-9 * limit) << "step " << n;
     ASSERT_NEAR(force.y(), -law.kn * overlap, 1e-9);

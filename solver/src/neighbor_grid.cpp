@@ -99,7 +99,7 @@ void NeighborList<D>::build(const State<D>& s, double skin) {
   for (const auto& [i, j] : pairs) {
     while (old != entries_.end() && (old->i < i || (old->i == i && old->j < j))) ++old;
     const bool kept = old != entries_.end() && old->i == i && old->j == j;
-    next.push_back({i, j, kept ? old->ft : Vec<D>::Zero()});
+    next.push_back({i, j, kept ? old->ft : zero_tangent<D>()});
   }
   entries_ = std::move(next);
   x_at_build_ = s.x;

@@ -24,7 +24,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   for (const auto& w : scene_.planar_walls) {
     for (std::size_t b = 0; b < nm; ++b)
       wall_laws_.push_back(ContactLaw::between(scene_.materials[w.material], scene_.materials[b]));
-    wall_history_.emplace_back(state_.size(), Vec<D>::Zero());
+    wall_history_.emplace_back(state_.size(), zero_tangent<D>());
   }
   for (const auto& load : scene_.loads) {
     std::vector<int> members;
@@ -135,48 +135,51 @@ double Simulation<D>::load_weight(const Load<D>& load) const {
   return overlap <= 0 ? 0.0 : std::min(1.0, overlap / (hi - lo));
 }
 
-// The kinetic energy a half-kick takes out through the dashpot forces: velocity Verlet
-// changes KE by (dt/2) F . (v_before + v_after) / 2 in each half-kick, exactly.
-template <int D>
-double Simulation<D>::dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before) const {
-  const auto& s = state_;
-  return -0.25 * scene_.dt *
-         (dashpot_force_[i].dot(v_before + s.v[i]) +
-          spin_dot(dashpot_moment_[i], w_before + s.omega[i]));
-}
-
 // Element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
-// act on a pair at once, eq. 3), for neighbour-list entries [lo, hi).
+// act on a pair at once, eq. 3), for neighbour-list entries [lo, hi). The hot loop: the
+// inputs are read through local pointers and the sums kept in locals, so that the
+// compiler need not reload them after every force write.
 template <int D>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
-  auto& s = state_;
-  const double dt = scene_.dt;
+  const auto& s = state_;
+  const double dt = scene_.dt, max_overlap = scene_.max_overlap;
   const std::size_t nm = scene_.materials.size();
-  auto& entries = neighbors_.entries();
+  const Vec<D>* x = s.x.data();
+  const Vec<D>* v = s.v.data();
+  const Spin<D>* omega = s.omega.data();
+  const double* radius = s.radius.data();
+  const int* material = s.material.data();
+  const ContactLaw* laws = laws_.data();
+  auto* entries = neighbors_.entries().data();
+  const Target out = t;  // a local copy: its pointers stay in registers
+  double elastic = 0, dissipated = 0;
+  DeepOverlap deep = *t.deep;
   Vec<D> dashpot;
   for (std::size_t k = lo; k < hi; ++k) {
     auto& e = entries[k];
     const int i = e.i, j = e.j;
-    const double reach = s.radius[i] + s.radius[j];
-    const double d2 = (s.x[j] - s.x[i]).squaredNorm();
+    const double reach = radius[i] + radius[j];
+    const double d2 = (x[j] - x[i]).squaredNorm();
+    const auto& law = laws[nm == 1 ? 0 : material[i] * nm + material[j]];
     if (d2 >= reach * reach) {
-      if (e.ft.squaredNorm() != 0) {
+      if (norm2(e.ft) != 0) {
         // Contact lost: the tangential spring's stored energy is released.
-        const double ks = laws_[s.material[i] * nm + s.material[j]].ks;
-        if (ks > 0) t.tally->dissipated += 0.5 * e.ft.squaredNorm() / ks;
-        e.ft.setZero();
+        dissipated += 0.5 * norm2(e.ft) * law.inv_ks;
+        e.ft = zero_tangent<D>();
       }
       continue;
     }
-    const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
-                                 s.radius[i], s.radius[j]);
-    const auto& law = laws_[s.material[i] * nm + s.material[j]];
+    const auto f = pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
     const double overlap = reach - f.d;
-    if (overlap > scene_.max_overlap * std::min(s.radius[i], s.radius[j]) && !t.deep->hit)
-      *t.deep = {true, i, j, overlap};
-    apply_pair(t, i, j, f, element_spring_force<D>(law, overlap, f, dt, e.ft, *t.tally, dashpot));
-    if (dashpots_) apply_dashpot(t, i, j, f, dashpot);
+    if (overlap > max_overlap * std::min(radius[i], radius[j]) && !deep.hit)
+      deep = {true, i, j, overlap};
+    apply_pair(out, i, j, f,
+               element_spring_force<D>(law, overlap, f, dt, e.ft, elastic, dissipated, dashpot));
+    if (dashpots_) apply_dashpot(out, i, j, f, dashpot);
   }
+  t.tally->elastic_element += elastic;
+  t.tally->dissipated += dissipated;
+  *t.deep = deep;
 }
 
 // The Verlet list, and each planar wall's list of elements that can reach it before the
@@ -217,17 +220,17 @@ void Simulation<D>::wall_contacts(std::size_t part, std::size_t parts, const Tar
       const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i]);
       const auto& law = wall_laws_[w * nm + s.material[i]];
       if (!hit) {
-        if (hist[i].squaredNorm() != 0) {
-          if (law.ks > 0) t.tally->dissipated += 0.5 * hist[i].squaredNorm() / law.ks;
-          hist[i].setZero();
+        if (norm2(hist[i]) != 0) {
+          t.tally->dissipated += 0.5 * norm2(hist[i]) * law.inv_ks;
+          hist[i] = zero_tangent<D>();
         }
         continue;
       }
       const auto& [f, overlap] = *hit;
       if (overlap > scene_.max_overlap * s.radius[i] && !t.deep->hit)
         *t.deep = {true, i, -1, overlap};
-      const Vec<D> on_wall =
-          element_spring_force<D>(law, overlap, f, dt, hist[i], *t.tally, dashpot);
+      const Vec<D> on_wall = element_spring_force<D>(
+          law, overlap, f, dt, hist[i], t.tally->elastic_element, t.tally->dissipated, dashpot);
       t.force[i] -= on_wall;
       t.moment[i] += cross(Vec<D>(f.lj * f.n), on_wall);
       if (dashpots_) {
@@ -376,30 +379,62 @@ void Simulation<D>::step() {
   const double fv = std::exp(-scene_.damping_translational * half);
   const double fw = std::exp(-scene_.damping_rotational * half);
   // Each loop below works on its own elements; sums and maxima go through per-thread
-  // slots combined in thread order, so results do not depend on scheduling.
-  auto damp = [&](int i) {
-    const double ke_v = s.mass[i] * s.v[i].squaredNorm();
-    const double ke_w = spin_dot(s.omega[i], s.omega[i]) / s.inv_inertia[i];
-    s.v[i] *= fv;
-    s.omega[i] *= fw;
+  // slots combined in thread order, so results do not depend on scheduling. The loops
+  // read and write through local pointers so that nothing is reloaded per element.
+  Vec<D>* x = s.x.data();
+  Vec<D>* v = s.v.data();
+  Spin<D>* omega = s.omega.data();
+  Spin<D>* rotation = s.rotation.data();
+  const Vec<D>* force = s.force.data();
+  const Spin<D>* moment = s.moment.data();
+  const double* mass = s.mass.data();
+  const double* inv_mass = s.inv_mass.data();
+  const double* inv_inertia = s.inv_inertia.data();
+  const Vec<D>* dashpot_force = dashpot_force_.data();
+  const Spin<D>* dashpot_moment = dashpot_moment_.data();
+  const int* mobile = mobile_.data();
+  const bool dashpots = dashpots_;
+  auto damp = [=](int i) {
+    const double ke_v = mass[i] * v[i].squaredNorm();
+    const double ke_w = spin_dot(omega[i], omega[i]) / inv_inertia[i];
+    v[i] *= fv;
+    omega[i] *= fw;
     return 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
+  };
+  // Half-kick of element i; returns the kinetic energy the dashpot forces take out,
+  // exactly: velocity Verlet changes KE by (dt/2) F . (v_before + v_after) / 2.
+  auto kick = [=](int i) {
+    const Vec<D> v0 = v[i];
+    const Spin<D> w0 = omega[i];
+    v[i] += half * inv_mass[i] * force[i];
+    omega[i] += half * inv_inertia[i] * moment[i];
+    if (!dashpots) return 0.0;
+    return -0.5 * half *
+           (dashpot_force[i].dot(v0 + v[i]) + spin_dot(dashpot_moment[i], w0 + omega[i]));
   };
 
   // Kick and drift.
   in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+    // Local copies of the helpers and pointers: their values stay in registers.
+    const auto kick_ = kick;
+    const auto damp_ = damp;
+    const Vec<D>* x0 = x_build.data();
+    Vec<D>* x_ = x;
+    Spin<D>* rotation_ = rotation;
+    const Vec<D>* v_ = v;
+    const Spin<D>* omega_ = omega;
+    const int* mobile_l = mobile;
+    const double dt_ = dt;
     double lost = 0, step2 = 0, disp2 = 0;
     for (std::size_t q = lo; q < hi; ++q) {
-      const int i = mobile_[q];
-      if (damped) lost += damp(i);
-      const Vec<D> v0 = s.v[i];
-      const Spin<D> w0 = s.omega[i];
-      s.v[i] += half * s.inv_mass[i] * s.force[i];
-      s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
-      if (dashpots_) lost += dashpot_work(i, v0, w0);
-      s.x[i] += dt * s.v[i];
-      step2 = std::max(step2, (dt * s.v[i]).squaredNorm());
-      s.rotation[i] += dt * s.omega[i];
-      disp2 = std::max(disp2, (s.x[i] - x_build[i]).squaredNorm());
+      const int i = mobile_l[q];
+      if (damped) lost += damp_(i);
+      lost += kick_(i);
+      const Vec<D> dx = dt_ * v_[i];
+      x_[i] += dx;
+      step2 = std::max(step2, dx.squaredNorm());
+      rotation_[i] += dt_ * omega_[i];
+      disp2 = std::max(disp2, (x_[i] - x0[i]).squaredNorm());
     }
     partial_[t].lost = lost, partial_[t].step2 = step2, partial_[t].disp2 = disp2;
   });
@@ -436,21 +471,19 @@ void Simulation<D>::step() {
   compute_forces();
   energy_.dissipated += tally_.dissipated;
 
-  // Kick, and the energies at the new whole step in the same pass.
+  // Kick, and the energies at the new whole step in the same pass (compute_forces
+  // writes the force arrays in place, so the pointers above still hold).
+  const Vec<D> g = scene_.gravity;
   in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
     double lost = 0, kt = 0, kr = 0, pg = 0;
     for (std::size_t q = lo; q < hi; ++q) {
-      const int i = mobile_[q];
-      const Vec<D> v0 = s.v[i];
-      const Spin<D> w0 = s.omega[i];
-      s.v[i] += half * s.inv_mass[i] * s.force[i];
-      s.omega[i] += half * s.inv_inertia[i] * s.moment[i];
-      if (dashpots_) lost += dashpot_work(i, v0, w0);
+      const int i = mobile[q];
+      lost += kick(i);
       if (damped) lost += damp(i);
-      const double m = s.mass[i];
-      kt += 0.5 * m * s.v[i].squaredNorm();
-      kr += 0.5 / s.inv_inertia[i] * spin_dot(s.omega[i], s.omega[i]);
-      pg -= m * scene_.gravity.dot(s.x[i]);
+      const double m = mass[i];
+      kt += 0.5 * m * v[i].squaredNorm();
+      kr += 0.5 / inv_inertia[i] * spin_dot(omega[i], omega[i]);
+      pg -= m * g.dot(x[i]);
     }
     partial_[t].lost = lost;
     partial_[t].energy = {kt, kr, pg};

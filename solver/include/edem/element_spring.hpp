@@ -13,6 +13,11 @@ namespace edem {
 
 struct ContactLaw {
   double kn = 0, ks = 0, eta_n = 0, eta_s = 0, mu = 0;
+  double inv_ks = 0;  // 1 / k_es (0 without a tangential spring): no division per contact
+
+  ContactLaw() = default;
+  ContactLaw(double kn_, double ks_, double eta_n_, double eta_s_, double mu_)
+      : kn(kn_), ks(ks_), eta_n(eta_n_), eta_s(eta_s_), mu(mu_), inv_ks(ks_ > 0 ? 1 / ks_ : 0) {}
 
   // Two parameter sets in contact: the arithmetic mean of each coefficient (equal sets
   // give that set's values exactly). A documented choice; the paper uses one set a pair.
@@ -51,38 +56,59 @@ inline PairFrame<D> pair_frame(const Vec<D>& xi, const Vec<D>& xj, const Vec<D>&
 }
 
 // Force on element i from the element-spring; `ft` is the tangential spring's history
-// (force on i), updated in place. Adds stored energy and slip dissipation to `tally`, and
-// the dashpots' part of the force to `dashpot` (their work is booked by the integrator).
+// (force on i), updated in place. Adds stored energy and slip dissipation to the tally
+// terms, and the dashpots' part of the force to `dashpot` (their work is booked by the
+// integrator).
 template <int D>
 inline Vec<D> element_spring_force(const ContactLaw& law, double overlap, const PairFrame<D>& f,
-                                   double dt, Vec<D>& ft, SpringTally& tally, Vec<D>& dashpot) {
+                                   double dt, Tangent<D>& ft, double& elastic, double& dissipated,
+                                   Vec<D>& dashpot) {
   // Normal: compression positive. The dashpot acts for as long as the elements overlap,
   // which gives the exact linear-oscillator contact time and restitution.
   const double fn = law.kn * overlap - law.eta_n * f.vn;
-  tally.elastic_element += 0.5 * law.kn * overlap * overlap;
+  elastic += 0.5 * law.kn * overlap * overlap;
   dashpot = law.eta_n * f.vn * f.n;
-
-  ft = rotate_into_tangent_plane(ft, f.n);
-  const Vec<D> before = ft;  // the history this step starts from
-  ft += law.ks * dt * f.vt;
   const double limit = law.mu * std::max(fn, 0.0);
-  const double ft_norm = ft.norm();
-  Vec<D> tangential;
-  if (ft_norm > limit) {
-    // Slip: the slider holds the spring at the Coulomb limit; no dashpot while sliding.
-    const Vec<D> capped = ft_norm > 0 ? Vec<D>(ft * (limit / ft_norm)) : Vec<D>::Zero();
-    // The slider dissipates the work put into the tangential spring over the step (by the
-    // trapezoid rule, as the integrator applies it) less the change of its stored energy:
-    // (F_cap + F_before) . (F_trial - F_cap) / (2 k_es); zero while sticking.
-    if (law.ks > 0) tally.dissipated += 0.5 * (capped + before).dot(ft - capped) / law.ks;
-    ft = capped;
-    tangential = ft;
+  if constexpr (D == 2) {
+    const Vec<D> t(-f.n.y(), f.n.x());
+    const double vt = f.vt.dot(t);
+    const double before = ft;  // the history this step starts from
+    ft += law.ks * dt * vt;
+    double tangential;
+    if (std::abs(ft) > limit) {
+      // Slip: the slider holds the spring at the Coulomb limit; no dashpot while sliding.
+      // It dissipates the work put into the tangential spring over the step (by the
+      // trapezoid rule, as the integrator applies it) less the change of its stored
+      // energy: (F_cap + F_before) (F_trial - F_cap) / (2 k_es); zero while sticking.
+      const double capped = std::copysign(limit, ft);
+      dissipated += 0.5 * (capped + before) * (ft - capped) * law.inv_ks;
+      ft = capped;
+      tangential = ft;
+    } else {
+      tangential = ft + law.eta_s * vt;
+      dashpot += law.eta_s * vt * t;
+    }
+    elastic += 0.5 * ft * ft * law.inv_ks;
+    return -fn * f.n + tangential * t;
   } else {
-    tangential = ft + law.eta_s * f.vt;
-    dashpot += law.eta_s * f.vt;
+    ft = rotate_into_tangent_plane(ft, f.n);
+    const Vec<D> before = ft;
+    ft += law.ks * dt * f.vt;
+    const double ft_norm2 = ft.squaredNorm();
+    Vec<D> tangential;
+    if (ft_norm2 > limit * limit) {
+      const double ft_norm = std::sqrt(ft_norm2);
+      const Vec<D> capped = ft_norm > 0 ? Vec<D>(ft * (limit / ft_norm)) : Vec<D>::Zero();
+      dissipated += 0.5 * (capped + before).dot(ft - capped) * law.inv_ks;
+      ft = capped;
+      tangential = ft;
+    } else {
+      tangential = ft + law.eta_s * f.vt;
+      dashpot += law.eta_s * f.vt;
+    }
+    elastic += 0.5 * ft.squaredNorm() * law.inv_ks;
+    return -fn * f.n + tangential;
   }
-  if (law.ks > 0) tally.elastic_element += 0.5 * ft.squaredNorm() / law.ks;
-  return -fn * f.n + tangential;
 }
 
 }  // namespace edem

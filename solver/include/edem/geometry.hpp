@@ -17,6 +17,9 @@ struct Dim<2> {
   using Vec = Eigen::Vector2d;
   using Spin = double;
   using Rotation = double;
+  // A contact's tangential spring: signed force along the tangent perp(n) = (-n_y, n_x),
+  // which turns with the pair, so its history needs no rotation step.
+  using Tangent = double;
   static double mass(double rho, double r) { return rho * std::numbers::pi * r * r; }
   static double inertia(double m, double r) { return 0.5 * m * r * r; }
 };
@@ -27,6 +30,7 @@ struct Dim<3> {
   using Vec = Eigen::Vector3d;
   using Spin = Eigen::Vector3d;
   using Rotation = Eigen::Quaterniond;
+  using Tangent = Eigen::Vector3d;  // rotated into each step's tangent plane
   static double mass(double rho, double r) {
     return rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   }
@@ -37,6 +41,8 @@ template <int D>
 using Vec = typename Dim<D>::Vec;
 template <int D>
 using Spin = typename Dim<D>::Spin;
+template <int D>
+using Tangent = typename Dim<D>::Tangent;
 
 // r x f: a scalar moment in 2-D.
 inline double cross(const Eigen::Vector2d& r, const Eigen::Vector2d& f) {
@@ -58,6 +64,16 @@ Spin<D> zero_spin() {
   else
     return Spin<D>::Zero();
 }
+
+template <int D>
+Tangent<D> zero_tangent() {
+  if constexpr (D == 2)
+    return 0.0;
+  else
+    return Tangent<D>::Zero();
+}
+inline double norm2(double a) { return a * a; }
+inline double norm2(const Eigen::Vector3d& a) { return a.squaredNorm(); }
 
 // Keep an incremental tangential force in the current tangent plane (the pair has
 // rotated since the last step): drop its normal part and keep its magnitude.

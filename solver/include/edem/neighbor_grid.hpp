@@ -20,7 +20,7 @@ class NeighborList {
  public:
   struct Entry {
     int i, j;
-    Vec<D> ft;  // element-spring tangential history; zero while not in contact
+    Tangent<D> ft;  // element-spring tangential history; zero while not in contact
   };
 
   // Rebuild the list, keeping the history of pairs that stay in it.

@@ -86,7 +86,6 @@ class Simulation {
   void apply_pair(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
   void apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
   double load_weight(const Load<D>& load) const;
-  double dashpot_work(int i, const Vec<D>& v_before, const Spin<D>& w_before) const;
   void update_energy_totals();
   void set_energy_totals();
   void check_stability();
@@ -103,7 +102,7 @@ class Simulation {
   std::vector<PoreSpring<D>> springs_;
   std::vector<BreakEvent> breaks_;
   NeighborList<D> neighbors_;
-  std::vector<std::vector<Vec<D>>> wall_history_;  // per planar wall, per element
+  std::vector<std::vector<Tangent<D>>> wall_history_;  // per planar wall, per element
   // Per planar wall, the mobile elements within r + skin of it at the last neighbour-list
   // build: until the next build nothing else can reach it.
   std::vector<std::vector<int>> wall_near_;
