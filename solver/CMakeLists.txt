@@ -1,4 +1,21 @@
+# Provenance: regenerated on every build (the target always runs; the file changes only
+# when the commit, the dirty flag, the compiler or the flags do).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+set(EDEM_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}")
+string(STRIP "${EDEM_CXX_FLAGS}" EDEM_CXX_FLAGS)
+set(build_info_cpp ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+add_custom_target(edem_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${build_info_cpp}
+          -DVERSION=${PROJECT_VERSION}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DFLAGS=${EDEM_CXX_FLAGS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${build_info_cpp}
+  COMMENT "Recording the git commit and compiler flags"
+  VERBATIM)
+
 add_library(edem_core
+  ${build_info_cpp}
   src/config.cpp
   src/builders.cpp
   src/neighbor_grid.cpp
@@ -7,7 +24,10 @@ add_library(edem_core
   src/simulation.cpp
   src/output.cpp
   src/metrics.cpp
+  src/progress.cpp
+  src/vtk_output.cpp
   src/run.cpp)
+add_dependencies(edem_core edem_build_info)
 target_include_directories(edem_core PUBLIC include)
 target_link_libraries(edem_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(edem_core PRIVATE -Wall -Wextra -Wpedantic)

@@ -8,7 +8,8 @@ add_executable(edem_tests
   test_neighbors.cpp
   test_loads.cpp
   test_scenes.cpp
-  test_extremes.cpp)
+  test_extremes.cpp
+  test_progress.cpp)
 target_link_libraries(edem_tests PRIVATE edem_core GTest::gtest_main)
 target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -21,6 +22,12 @@ gtest_discover_tests(edem_tests)
 # matplotlib live), from the repository root.
 find_program(DEBIAN_PYTHON /usr/bin/python3 NO_DEFAULT_PATH)
 find_program(SNAKEMAKE snakemake)
+if(DEBIAN_PYTHON)
+  # ParaView files read back with a real XML parser (and by pvpython where installed).
+  add_test(NAME vtk.read_back
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk/test_vtk_readback.py
+                   $<TARGET_FILE:edem>)
+endif()
 if(DEBIAN_PYTHON AND SNAKEMAKE)
   add_test(NAME workflow.dry_run
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py DryRun

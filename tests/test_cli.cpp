@@ -112,5 +112,57 @@ TEST(Cli, TwoThreadsGiveByteIdenticalOutputsRunToRun) {
   fs::remove_all(b);
 }
 
+// Provenance: the resolved scene (every default written out, overrides applied) reruns
+// to the same bytes without the overrides; summary.json names the build and the scene.
+TEST(Cli, ResolvedSceneReproducesTheRunAndSummaryHoldsProvenance) {
+  const auto a = fresh_dir("res_a"), b = fresh_dir("res_b");
+  const std::string scene = std::string(EDEM_CONFIGS) + "/scenes/fig5_medium.yaml";
+  ASSERT_EQ(test::run_edem("run -q " + scene + " --out " + a.string() +
+                           " --set time.end=0.3 --set pore_spring_sets.between.beta=1.001")
+                .exit_code,
+            0);
+  const std::string resolved = slurp(a / "scene.resolved.yaml");
+  // Defaults that fig5_medium.yaml does not write are there, and so is the override.
+  for (const char* key : {"safety:", "force_dt:", "energy_growth:", "max_overlap:", "skin:",
+                          "translational:", "vtk:", "beta: 1.001"})
+    EXPECT_NE(resolved.find(key), std::string::npos) << key << "\n" << resolved;
+  ASSERT_EQ(
+      test::run_edem("run -q " + (a / "scene.resolved.yaml").string() + " --out " + b.string())
+          .exit_code,
+      0);
+  for (const char* f : {"series.csv", "frames.csv", "breaks.csv", "metrics.csv", "cdes.csv"}) {
+    EXPECT_FALSE(slurp(a / f).empty()) << f;
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+  EXPECT_EQ(slurp(b / "scene.resolved.yaml")
+                .substr(slurp(b / "scene.resolved.yaml").find("\ndescription")),
+            resolved.substr(resolved.find("\ndescription")));
+  const std::string summary = slurp(a / "summary.json");
+  for (const char* key :
+       {"\"git_commit\": \"", "\"compiler\": \"", "\"cxx_flags\": \"", "\"scene_hash\": \"fnv1a64:",
+        "\"overrides\": [\"time.end=0.3\", \"pore_spring_sets.between.beta=1.001\"]",
+        "\"resolved_scene\": {", "\"threads\": 1"})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+// Progress: in a pipe one line every few seconds at most (none for a short run), and
+// --quiet prints nothing at all.
+TEST(Cli, ProgressInAPipeIsSparseAndQuietSilencesIt) {
+  const auto a = fresh_dir("prog");
+  const std::string scene = std::string(EDEM_CONFIGS) + "/scenes/fig10_irregular.yaml";
+  const auto quiet =
+      test::run_edem("run -q " + scene + " --out " + a.string() + " --set time.end=0.2");
+  ASSERT_EQ(quiet.exit_code, 0);
+  EXPECT_EQ(quiet.output, "");
+  const auto loud = test::run_edem("run " + scene + " --out " + a.string() + " --set time.end=0.2");
+  ASSERT_EQ(loud.exit_code, 0);
+  EXPECT_EQ(loud.output.find('\r'), std::string::npos) << "a pipe gets no carriage returns";
+  EXPECT_EQ(loud.output.find("% of"), std::string::npos) << "a run under 5 s prints no progress";
+  EXPECT_NE(loud.output.find("edem: 4000 steps"), std::string::npos) << loud.output;
+  fs::remove_all(a);
+}
+
 }  // namespace
 }  // namespace edem

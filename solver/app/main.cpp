@@ -2,6 +2,8 @@
 //   edem check SCENE.yaml
 //   edem run SCENE.yaml --out DIR [--set key.path=value ...]
 // Exit codes: 0 done, 1 other failure (I/O), 2 bad input, 3 unstable run.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -44,15 +46,22 @@ int check(const std::string& path, const std::vector<std::string>& overrides) {
 
 int run(const std::string& path, const std::string& out, const std::vector<std::string>& overrides,
         bool quiet, int threads) {
-  auto scene = edem::load_scene(path, overrides);
-  edem::Simulation<2> sim(std::move(scene));
+  auto resolved = edem::resolve_scene(path, overrides);
+  edem::Simulation<2> sim(std::move(resolved.scene));
   sim.set_threads(threads);
   if (!quiet) {
     const auto crit = edem::critical_time_step(sim.scene());
     std::cerr << "edem: critical time step " << crit.dt << " s (" << crit.limited_by << "), dt "
               << sim.scene().dt << " s\n";
   }
-  edem::RunOptions opt{out, path, overrides, quiet};
+  edem::RunOptions opt{out,
+                       path,
+                       overrides,
+                       quiet,
+                       ::isatty(STDERR_FILENO) == 1,
+                       resolved.source_hash,
+                       resolved.yaml,
+                       resolved.json};
   edem::run_to_directory(sim, opt, std::cerr);
   return 0;
 }

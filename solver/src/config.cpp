@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
 #include "edem/neighbor_grid.hpp"
+#include "edem/output.hpp"
 #include "edem/state.hpp"
 
 namespace edem {
@@ -701,7 +703,8 @@ class SceneBuilder {
     scene_.series_interval = scene_.t_end / 100;
     scene_.frame_interval = scene_.t_end / 10;
     if (const auto o = root_["output"]) {
-      in_.only_keys(o, "output", {"series_interval", "frame_interval"});
+      in_.only_keys(o, "output", {"series_interval", "frame_interval", "vtk"});
+      scene_.vtk = in_.boolean(o, "output", "vtk", false);
       if (o["series_interval"])
         scene_.series_interval = in_.positive(o, "output", "series_interval");
       if (o["frame_interval"]) scene_.frame_interval = in_.positive(o, "output", "frame_interval");
@@ -709,6 +712,8 @@ class SceneBuilder {
     if (const auto nb = root_["neighbor"]) {
       in_.only_keys(nb, "neighbor", {"skin"});
       scene_.skin = in_.positive(nb, "neighbor", "skin");
+    } else {
+      scene_.skin = automatic_skin(scene_);
     }
     if (const auto s = root_["stability"]) {
       in_.only_keys(s, "stability", {"energy_growth", "overlap_tolerance", "max_overlap"});
@@ -761,7 +766,9 @@ class SceneBuilder {
 
 }  // namespace
 
-Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
+namespace {
+
+YAML::Node load_tree(const std::string& yaml_text, const std::string& name,
                      const std::vector<std::string>& overrides) {
   YAML::Node root;
   try {
@@ -771,6 +778,10 @@ Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
   }
   if (!root.IsMap()) throw ConfigError(name, mark_of(root), "", "a scene must be a YAML mapping");
   for (const auto& o : overrides) apply_override(root, o, name);
+  return root;
+}
+
+Scene<2> build_scene(const YAML::Node& root, const std::string& name) {
   try {
     return SceneBuilder(root, name).build();
   } catch (const YAML::Exception& e) {
@@ -779,12 +790,148 @@ Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
   }
 }
 
-Scene<2> load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, {}, "", "cannot open the scene file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scene(text.str(), path, overrides);
+  return text.str();
+}
+
+// FNV-1a, 64 bit: a stable fingerprint of the scene file (not a security hash).
+std::string fnv1a64(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return std::string("fnv1a64:") + buf;
+}
+
+YAML::Node flow_pair(double a, double b) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  n.push_back(num(a));
+  n.push_back(num(b));
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+// The tree with every parameter the solver resolved written out, defaults included.
+// Geometry (elements, generators, walls, pore-spring rules, loads) is kept as written:
+// it is expanded by the same code, so it gives the same elements.
+YAML::Node resolved_tree(YAML::Node tree, const Scene<2>& s) {
+  tree["dimension"] = 2;
+  YAML::Node time = tree["time"];
+  time["dt"] = num(s.dt);
+  time["end"] = num(s.t_end);
+  time["safety"] = num(s.dt_safety);
+  time["force_dt"] = s.force_dt;
+  YAML::Node output = tree["output"];
+  output["series_interval"] = num(s.series_interval);
+  output["frame_interval"] = num(s.frame_interval);
+  output["vtk"] = s.vtk;
+  for (const auto& m : s.materials) {
+    YAML::Node n = tree["materials"][m.name];
+    n["rho"] = num(m.rho);
+    n["k_en"] = num(m.k_en);
+    n["k_es"] = num(m.k_es);
+    n["eta_en"] = num(m.eta_en);
+    n["eta_es"] = num(m.eta_es);
+    n["mu"] = num(m.mu);
+  }
+  for (const auto& p : s.pore_spring_sets) {
+    YAML::Node n = tree["pore_spring_sets"][p.name];
+    n["k_pn"] = num(p.k_pn);
+    n["k_ps"] = num(p.k_ps);
+    n["eta_pn"] = num(p.eta_pn);
+    n["eta_ps"] = num(p.eta_ps);
+    n["beta"] = num(p.beta);
+    n["cohesion"] = num(p.cohesion);
+    n["mu"] = num(p.mu);
+  }
+  // Gravity as the vector it resolved to (a slope becomes its components).
+  YAML::Node gravity(YAML::NodeType::Map);
+  gravity["vector"] = flow_pair(s.gravity.x(), s.gravity.y());
+  tree["gravity"] = gravity;
+  YAML::Node damping = tree["damping"];
+  damping["translational"] = num(s.damping_translational);
+  damping["rotational"] = num(s.damping_rotational);
+  tree["neighbor"]["skin"] = num(s.skin);
+  YAML::Node stability = tree["stability"];
+  stability["energy_growth"] = num(s.energy_growth);
+  stability["overlap_tolerance"] = num(s.overlap_tolerance);
+  stability["max_overlap"] = num(s.max_overlap);
+  return tree;
+}
+
+void to_json(std::ostream& o, const YAML::Node& n) {
+  if (n.IsMap()) {
+    o << '{';
+    bool first = true;
+    for (const auto& kv : n) {
+      o << (first ? "" : ", ") << json_string(kv.first.Scalar()) << ": ";
+      to_json(o, kv.second);
+      first = false;
+    }
+    o << '}';
+  } else if (n.IsSequence()) {
+    o << '[';
+    for (std::size_t k = 0; k < n.size(); ++k) {
+      if (k) o << ", ";
+      to_json(o, n[k]);
+    }
+    o << ']';
+  } else if (n.IsScalar()) {
+    const std::string& v = n.Scalar();
+    double d;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), d);
+    if (ec == std::errc() && end == v.data() + v.size() && std::isfinite(d))
+      o << num(d);
+    else if (v == "true" || v == "false")
+      o << v;
+    else
+      o << json_string(v);
+  } else {
+    o << "null";
+  }
+}
+
+ResolvedScene resolve(const std::string& text, const std::string& name,
+                      const std::vector<std::string>& overrides) {
+  const YAML::Node root = load_tree(text, name, overrides);
+  ResolvedScene r{build_scene(root, name), fnv1a64(text), {}, {}};
+  const YAML::Node tree = resolved_tree(YAML::Clone(root), r.scene);
+  YAML::Emitter e;
+  e.SetIndent(2);
+  e << tree;
+  std::string head = "# Resolved by edem from " + name;
+  for (const auto& o : overrides) head += " --set " + o;
+  r.yaml = head + "\n# (" + r.source_hash +
+           "). Every parameter is written out; `edem run` on this file repeats the run.\n" +
+           e.c_str() + "\n";
+  std::ostringstream js;
+  to_json(js, tree);
+  r.json = js.str();
+  return r;
+}
+
+}  // namespace
+
+Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
+                     const std::vector<std::string>& overrides) {
+  return build_scene(load_tree(yaml_text, name, overrides), name);
+}
+
+Scene<2> load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_scene(read_file(path), path, overrides);
+}
+
+ResolvedScene resolve_scene_text(const std::string& yaml_text, const std::string& name,
+                                 const std::vector<std::string>& overrides) {
+  return resolve(yaml_text, name, overrides);
+}
+
+ResolvedScene resolve_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  return resolve(read_file(path), path, overrides);
 }
 
 }  // namespace edem

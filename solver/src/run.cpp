@@ -2,12 +2,16 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <ostream>
 
 #include "edem/bodies.hpp"
+#include "edem/build_info.hpp"
 #include "edem/integrator.hpp"
 #include "edem/metrics.hpp"
 #include "edem/output.hpp"
+#include "edem/progress.hpp"
+#include "edem/vtk_output.hpp"
 
 namespace edem {
 
@@ -86,6 +90,13 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
       breaks(opt.out_dir / "breaks.csv"), summary(opt.out_dir / "summary.json"),
       metrics_csv(opt.out_dir / "metrics.csv"), cdes_csv(opt.out_dir / "cdes.csv"),
       elements_csv(opt.out_dir / "elements.csv"), springs_csv(opt.out_dir / "pore_springs.csv");
+  std::optional<AtomicFile> resolved;
+  if (!opt.resolved_yaml.empty()) {
+    resolved.emplace(opt.out_dir / "scene.resolved.yaml");
+    resolved->out() << opt.resolved_yaml;
+  }
+  std::optional<VtkSeries> vtk;
+  if (scene.vtk) vtk.emplace(opt.out_dir / "vtk");
   write_static_tables(elements_csv.out(), springs_csv.out(), sim);
   write_series_header(series.out(), scene);
   FractureMetrics metrics(sim);
@@ -97,19 +108,23 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
     write_series_row(series.out(), sim, b);
     if (frame) write_frame(frames.out(), sim, b);
+    if (frame && vtk) vtk->write_frame(sim, b);
     metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
     result.bodies = b.count;
   };
 
   const auto start = std::chrono::steady_clock::now();
+  Progress progress(log, opt.terminal && !opt.quiet, n_steps, scene.dt, opt.quiet ? 1e300 : 5.0);
   record(true);
   while (sim.steps() < n_steps) {
     sim.step();
+    progress.update(sim.steps());
     const bool last = sim.steps() == n_steps;
     const bool frame = last || sim.steps() % frame_every == 0;
     if (frame || sim.steps() % series_every == 0) record(frame);
   }
+  progress.finish(sim.steps());
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.steps = sim.steps();
@@ -126,11 +141,19 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   std::size_t walls = 0;
   for (auto w : sim.state().wall) walls += w;
   auto& js = summary.out();
-  js << "{\n  \"solver\": \"edem\",\n  \"version\": " << json_string(EDEM_VERSION)
-     << ",\n  \"scene\": " << json_string(opt.scene_path) << ",\n  \"overrides\": [";
+  const auto& b = kBuildInfo;
+  js << "{\n  \"solver\": \"edem\",\n  \"version\": " << json_string(b.version)
+     << ",\n  \"build\": {\"git_commit\": " << json_string(b.git_commit)
+     << ", \"git_dirty\": " << (b.git_dirty ? "true" : "false")
+     << ", \"compiler\": " << json_string(b.compiler)
+     << ", \"build_type\": " << json_string(b.build_type)
+     << ", \"cxx_flags\": " << json_string(b.cxx_flags)
+     << "},\n  \"scene\": " << json_string(opt.scene_path)
+     << ",\n  \"scene_hash\": " << json_string(opt.scene_hash) << ",\n  \"overrides\": [";
   for (std::size_t k = 0; k < opt.overrides.size(); ++k)
     js << (k ? ", " : "") << json_string(opt.overrides[k]);
-  js << "],\n  \"threads\": " << sim.threads()
+  js << "],\n  \"resolved_scene\": " << (opt.resolved_json.empty() ? "null" : opt.resolved_json)
+     << ",\n  \"threads\": " << sim.threads()
      << ",\n  \"dimension\": 2,\n  \"elements\": " << sim.state().size()
      << ",\n  \"wall_elements\": " << walls
      << ",\n  \"planar_walls\": " << scene.planar_walls.size()
@@ -170,6 +193,8 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   elements_csv.commit();
   springs_csv.commit();
   cdes_csv.commit();
+  if (resolved) resolved->commit();
+  if (vtk) vtk->commit();
   summary.commit();
   if (!opt.quiet)
     log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "

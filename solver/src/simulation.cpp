@@ -45,12 +45,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   }
 
   r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
-  skin_ = scene_.skin;
-  if (skin_ <= 0) {
-    double r_sum = 0;
-    for (double r : state_.radius) r_sum += r;
-    skin_ = state_.size() ? 0.25 * r_sum / static_cast<double>(state_.size()) : 0.0;
-  }
+  skin_ = scene_.skin > 0 ? scene_.skin : automatic_skin(scene_);
   wall_near_.resize(scene_.planar_walls.size());
   partial_.assign(threads_, StepPartial{});
   load_before_.resize(scene_.loads.size());

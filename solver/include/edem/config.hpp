@@ -17,4 +17,19 @@ Scene<2> load_scene(const std::string& path, const std::vector<std::string>& ove
 Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
                      const std::vector<std::string>& overrides = {});
 
+// A scene as it will run, with its provenance: the validated Scene; the scene file's
+// hash; and the fully resolved scene (overrides applied, every parameter's default written
+// out) as YAML, which `edem run` saves beside the outputs and which reproduces the run,
+// and as JSON for summary.json.
+struct ResolvedScene {
+  Scene<2> scene;
+  std::string source_hash;  // "fnv1a64:" + 16 hex digits of the file's bytes
+  std::string yaml;
+  std::string json;
+};
+
+ResolvedScene resolve_scene(const std::string& path, const std::vector<std::string>& overrides);
+ResolvedScene resolve_scene_text(const std::string& yaml_text, const std::string& name,
+                                 const std::vector<std::string>& overrides = {});
+
 }  // namespace edem

@@ -66,6 +66,30 @@ inline double wrap_angle(double a) { return std::remainder(a, 2 * std::numbers::
 // pair leaves u unchanged, so momentum and angular momentum are exact and, undamped, the
 // energy has no drift (an incremental spring, rotated into the tangent plane each step,
 // drifts). 3-D needs its own form (rotation vectors); it is not built yet.
+// The forces of an intact spring in its current state (s.turn as last updated).
+template <int D>
+struct PoreSpringLoad {
+  double stretch = 0, u = 0;           // normal stretch and tangential displacement, m
+  double fn = 0;                       // normal force, compression positive (spring + dashpot), N
+  double fs_spring = 0;                // tangential spring force k_ps u, N
+  Vec<D> tangential = Vec<D>::Zero();  // tangential force on i (spring + dashpot), N
+  Vec<D> t = Vec<D>::Zero();           // unit tangent
+};
+
+template <int D>
+inline PoreSpringLoad<D> pore_spring_load(const PoreSpringSet& p, const PoreSpring<D>& s,
+                                          const PairFrame<D>& f, const Spin<D>& rot_i,
+                                          const Spin<D>& rot_j) {
+  PoreSpringLoad<D> l;
+  l.stretch = f.d - s.d0;
+  l.t = Vec<D>(-f.n.y(), f.n.x());
+  l.u = s.li0 * (s.turn - (rot_i - s.rot_i0)) + s.lj0 * (s.turn - (rot_j - s.rot_j0));
+  l.fn = -p.k_pn * l.stretch - p.eta_pn * f.vn;
+  l.fs_spring = p.k_ps * l.u;
+  l.tangential = l.fs_spring * (s.d0 / f.d) * l.t + p.eta_ps * f.vt;
+  return l;
+}
+
 template <int D>
 inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring<D>& s,
                                               const PairFrame<D>& f, const Spin<D>& rot_i,
@@ -73,17 +97,15 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
   static_assert(D == 2, "pore-spring tangential law is 2-D only so far");
   PoreSpringOutcome<D> out;
   const double ratio = f.d / s.d0;
-  const double stretch = f.d - s.d0;
-  const Vec<D> t(-f.n.y(), f.n.x());
   // Unwrapped: a step turns the line of centres by far less than pi, so adding each
   // step's wrapped increment keeps whole turns (an element turned by more than pi against
   // its spring must not see the spring relax).
   s.turn += wrap_angle(std::atan2(cross(s.n0, f.n), s.n0.dot(f.n)) - s.turn);
-  const double u = s.li0 * (s.turn - (rot_i - s.rot_i0)) + s.lj0 * (s.turn - (rot_j - s.rot_j0));
-  const double fn = -p.k_pn * stretch - p.eta_pn * f.vn;  // compression positive
-  const double fs_spring = p.k_ps * u;
+  const auto load = pore_spring_load(p, s, f, rot_i, rot_j);
+  const double stretch = load.stretch, u = load.u, fn = load.fn, fs_spring = load.fs_spring;
+  const Vec<D>& t = load.t;
+  const Vec<D>& tangential = load.tangential;
   const Vec<D> dashpot = p.eta_pn * f.vn * f.n + p.eta_ps * f.vt;
-  const Vec<D> tangential = fs_spring * (s.d0 / f.d) * t + p.eta_ps * f.vt;
   const double elastic = 0.5 * p.k_pn * stretch * stretch + 0.5 * p.k_ps * u * u;
 
   std::optional<BreakMode> mode;

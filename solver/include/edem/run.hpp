@@ -1,5 +1,7 @@
 // Runs a simulation to its end time and writes its outputs into a directory:
-// series.csv, frames.csv, breaks.csv and summary.json (see README, "Outputs").
+// series.csv, frames.csv, breaks.csv, metrics.csv, cdes.csv, elements.csv,
+// pore_springs.csv, scene.resolved.yaml, vtk/ (when output.vtk is on) and, last,
+// summary.json (see README, "Outputs").
 #pragma once
 
 #include <cstdint>
@@ -17,6 +19,10 @@ struct RunOptions {
   std::string scene_path;
   std::vector<std::string> overrides;
   bool quiet = false;
+  bool terminal = false;      // the log is a terminal: a live progress line
+  std::string scene_hash;     // provenance (see ResolvedScene)
+  std::string resolved_yaml;  // written as scene.resolved.yaml when not empty
+  std::string resolved_json;  // written into summary.json when not empty
 };
 
 struct RunResult {

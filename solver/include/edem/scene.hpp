@@ -108,10 +108,20 @@ struct Scene {
   bool force_dt = false;   // ... unless the scene forces it
   double series_interval = 0;
   double frame_interval = 0;
-  double skin = 0;                  // neighbour-list skin, m (0 = automatic)
+  bool vtk = false;  // also write ParaView files (vtk/*.vtp, vtk/frames.pvd) at frame times
+  double skin = 0;   // neighbour-list skin, m (0: automatic_skin)
   double overlap_tolerance = 0.01;  // initial overlap allowed, fraction of the smaller radius
   double energy_growth = 0.5;       // stop when created energy exceeds this fraction of the budget
   double max_overlap = 0.5;         // stop when two elements overlap by more than this x smaller r
 };
+
+// The neighbour-list skin a scene gets unless it names one: a quarter of the mean radius.
+template <int D>
+double automatic_skin(const Scene<D>& scene) {
+  if (scene.elements.empty()) return 0;
+  double r_sum = 0;
+  for (const auto& e : scene.elements) r_sum += e.r;
+  return 0.25 * r_sum / static_cast<double>(scene.elements.size());
+}
 
 }  // namespace edem

@@ -1,0 +1,35 @@
+// ParaView output (VTK XML): one PolyData file (.vtp) per frame time, with the elements
+// as points and the pore-springs as lines, and a collection (frames.pvd) giving each
+// file's time. The files go into `<dir>.partial` and the directory is renamed into place
+// when the run completes, like every other output.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "edem/bodies.hpp"
+#include "edem/simulation.hpp"
+
+namespace edem {
+
+class VtkSeries {
+ public:
+  explicit VtkSeries(std::filesystem::path dir);
+  VtkSeries(const VtkSeries&) = delete;
+  VtkSeries& operator=(const VtkSeries&) = delete;
+  ~VtkSeries();
+
+  // Point data: radius, velocity, angular_velocity, rotation, body, material (parameter
+  // set index), cde, wall, id. Cell data of the lines (one per pore-spring, broken ones
+  // included): set, normal_force (compression positive), tangential_force, intact.
+  void write_frame(const Simulation<2>& sim, const Bodies& bodies);
+  void commit();
+
+ private:
+  std::filesystem::path final_, temp_;
+  std::vector<std::pair<double, std::string>> frames_;  // time, file name
+  bool committed_ = false;
+};
+
+}  // namespace edem
