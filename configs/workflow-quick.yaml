@@ -6,6 +6,9 @@ solver: build/release/solver/edem
 # The throughput benchmark runs lattices of 1e3, 1e4, ... elements up to this.
 throughput_max_elements: 10000
 
+# Each paper scene's fracture process as a GIF (workflow/rules/animations.smk).
+animation: {frames: 10, fps: 10, dpi: 50}
+
 scenes:
   - fig2_continuous_to_discrete
   - fig3_case1

@@ -8,6 +8,9 @@ solver: build/release/solver/edem
 # The throughput benchmark runs lattices of 1e3, 1e4, ... elements up to this.
 throughput_max_elements: 1000000
 
+# Each paper scene's fracture process as a GIF (workflow/rules/animations.smk).
+animation: {frames: 80, fps: 10, dpi: 80}
+
 scenes:
   - fig2_continuous_to_discrete
   - fig3_case1

@@ -32,6 +32,9 @@ if(DEBIAN_PYTHON AND SNAKEMAKE)
   add_test(NAME workflow.dry_run
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py DryRun
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME workflow.cluster_profile
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py ClusterProfile
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME workflow.quick
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py QuickRun
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

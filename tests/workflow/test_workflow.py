@@ -49,6 +49,21 @@ class DryRun(unittest.TestCase):
         self.assertEqual(jobs["snapshot_figure"] + jobs["fig2_figure"], 11)
 
 
+class ClusterProfile(unittest.TestCase):
+    def test_slurm_profile_dry_runs_with_every_run_rule_sized(self):
+        r = snakemake("-n", "--forceall", "--profile", "profiles/slurm")
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        out = r.stdout + r.stderr
+        # Each job of a run rule shows the resources sbatch will be asked for.
+        for rule in ("run_scene", "run_sweep_point", "run_animation_scene", "throughput",
+                     "build_solver"):
+            block = out[out.index(f"rule {rule}:"):]
+            block = block[: block.index("\n\n")]
+            if rule in ("throughput", "build_solver"):  # Snakemake shows threads > 1 only
+                self.assertIn("threads: 2", block, rule)
+            self.assertRegex(block, r"resources: .*mem_mb=\d+.*runtime=\d+", rule)
+
+
 class QuickRun(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -105,6 +120,29 @@ class QuickRun(unittest.TestCase):
         self.assertTrue((throughput["element_steps_per_s"] > 0).all())
         lammps = pd.read_csv(studies / "lammps.csv")
         self.assertIn("status", lammps.columns)  # ok, or skipped where lmp is absent
+
+    def test_every_scene_has_an_animation(self):
+        for scene in self.config["scenes"]:
+            gif = ROOT / self.config["figures"] / "animations" / f"{scene}.gif"
+            self.assertTrue(gif.is_file(), gif)
+            self.assertEqual(gif.read_bytes()[:6], b"GIF89a", gif)
+
+    def test_report_captions_every_figure(self):
+        report = self.results / "report.html"
+        # Snakemake's own --report, with its CDN downloads stubbed (no network here).
+        r = subprocess.run([sys.executable, str(ROOT / "tests/workflow/offline_report.py"),
+                            "--configfile", str(QUICK), "--report", str(report)],
+                           cwd=ROOT, capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+        html = report.read_text()
+        for name in ["fig03_cases.png", "fig10_irregular.png", "speed_accuracy.png",
+                     "throughput.png", f"sweep_{next(iter(self.config['sweeps']))}.png",
+                     "fig02_continuous_to_discrete.png", "fig10_irregular.gif"]:
+            self.assertIn(name, html)
+        # One caption per figure: 11 paper figures, the sweeps, 2 studies, the animations.
+        self.assertEqual(html.count('"caption": "<p>'),
+                         11 + len(self.config["sweeps"]) + 2 + len(self.config["scenes"]))
+        self.assertIn("workflow-quick.yaml", html)
 
     def test_second_run_does_nothing(self):
         r = snakemake("-n", "-c2", "--configfile", str(QUICK))

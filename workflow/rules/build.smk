@@ -8,6 +8,7 @@ rule build_solver:
         "CMakeLists.txt",
         "CMakePresets.json",
         "solver/CMakeLists.txt",
+        "solver/cmake/build_info.cmake",
         "bench/CMakeLists.txt",
         sorted(glob.glob("solver/include/edem/*.hpp") + glob.glob("solver/src/*.cpp")),
         "solver/app/main.cpp",
@@ -19,6 +20,9 @@ rule build_solver:
     log:
         f"{RESULTS}/logs/build_solver.log",
     threads: 2
+    resources:
+        mem_mb=4000,
+        runtime=30,
     shell:
         "(cmake --preset release && cmake --build --preset release --target edem edem_accuracy edem_bench"
         " -j {threads}) > {log} 2>&1"

@@ -3,6 +3,8 @@ import itertools
 import posixpath
 from pathlib import Path
 
+import yaml
+
 RESULTS = config["results"]
 FIGURES = config["figures"]
 SOLVER = config["solver"]
@@ -20,6 +22,18 @@ def scene_file(scene):
 def overrides(scene):
     """--set arguments a scene takes from the config (the quick variant shortens)."""
     return " ".join(f"--set {o}" for o in config.get("scene_overrides", {}).get(scene, []))
+
+
+def animation_frame_interval(scene):
+    """time.end (after the config's overrides) over the number of animation frames."""
+    end = None
+    for o in config.get("scene_overrides", {}).get(scene, []):
+        if o.startswith("time.end="):
+            end = float(o.split("=", 1)[1])
+    if end is None:
+        with open(scene_file(scene)) as f:
+            end = float(yaml.safe_load(f)["time"]["end"])
+    return f"{end / config['animation']['frames']:.6g}"
 
 
 def sweep_values(spec):

@@ -57,7 +57,12 @@ rule snapshot_figure:
     input:
         lambda w: run_inputs(SNAPSHOT_FIGURES[w.figure]["runs"]),
     output:
-        [f"{FIGURES}/{{figure}}.{ext}" for ext in ("png", "pdf")],
+        report(
+            f"{FIGURES}/{{figure}}.png",
+            caption="../report/snapshot_figure.rst",
+            category="Paper figures",
+        ),
+        f"{FIGURES}/{{figure}}.pdf",
     params:
         scripts=SCRIPTS,
         runs=lambda w: [f"{RESULTS}/{r}" for r in SNAPSHOT_FIGURES[w.figure]["runs"]],
@@ -82,7 +87,12 @@ rule fig2_figure:
     input:
         run_inputs(["fig2_continuous_to_discrete"]),
     output:
-        [f"{FIGURES}/fig02_continuous_to_discrete.{ext}" for ext in ("png", "pdf")],
+        report(
+            f"{FIGURES}/fig02_continuous_to_discrete.png",
+            caption="../report/fig2_figure.rst",
+            category="Paper figures",
+        ),
+        f"{FIGURES}/fig02_continuous_to_discrete.pdf",
     params:
         scripts=SCRIPTS,
     log:

@@ -12,6 +12,11 @@ rule run_scene:
         f"{RESULTS}/logs/run_scene/{{scene}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/run_scene/{{scene}}.tsv"
+    # What a cluster job asks for (profiles/slurm); ignored by a local -c2 run.
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,
     wildcard_constraints:
         scene="[A-Za-z0-9_]+",
     shell:

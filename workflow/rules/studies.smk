@@ -8,6 +8,10 @@ rule accuracy_study:
         f"{RESULTS}/studies/accuracy.csv",
     log:
         f"{RESULTS}/logs/accuracy_study.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
     shell:
         "{input.tool} {output} configs/scenes > {log} 2>&1"
 
@@ -16,7 +20,14 @@ rule accuracy_figure:
     input:
         f"{RESULTS}/studies/accuracy.csv",
     output:
-        figures=[f"{FIGURES}/speed_accuracy.{ext}" for ext in ("png", "pdf")],
+        figures=[
+            report(
+                f"{FIGURES}/speed_accuracy.png",
+                caption="../report/accuracy_figure.rst",
+                category="Speed and accuracy",
+            ),
+            f"{FIGURES}/speed_accuracy.pdf",
+        ],
         table=f"{RESULTS}/studies/largest_dt.csv",
     params:
         scripts=SCRIPTS,
@@ -39,6 +50,9 @@ rule throughput:
     log:
         f"{RESULTS}/logs/throughput.log",
     threads: 2
+    resources:
+        mem_mb=4000,
+        runtime=60,
     shell:
         "{input} --benchmark_filter='/({params.sizes})/' --benchmark_out={output}"
         " --benchmark_out_format=json > {log} 2>&1"
@@ -48,7 +62,14 @@ rule throughput_figure:
     input:
         f"{RESULTS}/studies/throughput.json",
     output:
-        figures=[f"{FIGURES}/throughput.{ext}" for ext in ("png", "pdf")],
+        figures=[
+            report(
+                f"{FIGURES}/throughput.png",
+                caption="../report/throughput_figure.rst",
+                category="Speed and accuracy",
+            ),
+            f"{FIGURES}/throughput.pdf",
+        ],
         table=f"{RESULTS}/studies/throughput.csv",
     params:
         scripts=SCRIPTS,
@@ -70,5 +91,8 @@ rule lammps_compare:
     log:
         f"{RESULTS}/logs/lammps_compare.log",
     threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=30,
     script:
         "../scripts/lammps_compare.py"

@@ -13,6 +13,10 @@ rule run_sweep_point:
         f"{RESULTS}/logs/sweeps/{{sweep}}/{{point}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/sweeps/{{sweep}}/{{point}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,
     wildcard_constraints:
         sweep="[A-Za-z0-9_]+",
         point=".+=.+",
@@ -44,7 +48,12 @@ rule plot_sweep:
     input:
         f"{RESULTS}/sweeps/{{sweep}}.csv",
     output:
-        [f"{FIGURES}/sweep_{{sweep}}.{ext}" for ext in ("png", "pdf")],
+        report(
+            f"{FIGURES}/sweep_{{sweep}}.png",
+            caption="../report/plot_sweep.rst",
+            category="Parameter sweeps",
+        ),
+        f"{FIGURES}/sweep_{{sweep}}.pdf",
     params:
         scripts=SCRIPTS,
         parameters=lambda w: sweep_columns(w.sweep),

@@ -2,7 +2,7 @@ $schema: "http://json-schema.org/draft-07/schema#"
 description: The study's workflow configuration (configs/workflow.yaml).
 type: object
 additionalProperties: false
-required: [results, figures, solver, scenes, sweeps]
+required: [results, figures, solver, scenes, sweeps, animation]
 properties:
   results:
     type: string
@@ -18,6 +18,15 @@ properties:
     minimum: 1000
     default: 1000000
     description: largest lattice of the throughput benchmark (1e3, 1e4, ... up to it)
+  animation:
+    type: object
+    additionalProperties: false
+    description: the GIF of each paper scene's fracture process
+    properties:
+      frames: {type: integer, minimum: 2, default: 80, description: frames in each film}
+      fps: {type: integer, minimum: 1, default: 10}
+      dpi: {type: integer, minimum: 30, default: 80}
+    required: [frames, fps, dpi]
   scenes:
     type: array
     minItems: 1
