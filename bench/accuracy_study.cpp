@@ -129,8 +129,17 @@ struct Problem {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const std::string usage =
+      "usage: edem_accuracy OUT.csv [SCENES_DIR]\n"
+      "Sweeps dt from 1/100 of the critical time step to the critical one on reference\n"
+      "problems with exact answers and writes problem, dt_ratio, error, wall_s per row.\n"
+      "Example: build/release/bench/edem_accuracy results/studies/accuracy.csv configs/scenes\n";
+  if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::fputs(usage.c_str(), stdout);
+    return 0;
+  }
   if (argc < 2) {
-    std::fprintf(stderr, "usage: edem_accuracy OUT.csv [SCENES_DIR]\n");
+    std::fputs(usage.c_str(), stderr);
     return 2;
   }
   const std::string scenes = argc > 2 ? argv[2] : "configs/scenes";

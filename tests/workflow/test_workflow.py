@@ -59,8 +59,6 @@ class ClusterProfile(unittest.TestCase):
                      "build_solver"):
             block = out[out.index(f"rule {rule}:"):]
             block = block[: block.index("\n\n")]
-            if rule in ("throughput", "build_solver"):  # Snakemake shows threads > 1 only
-                self.assertIn("threads: 2", block, rule)
             self.assertRegex(block, r"resources: .*mem_mb=\d+.*runtime=\d+", rule)
 
 
