@@ -1,11 +1,14 @@
 // edem: run or check an EDEM scene.
 //   edem check SCENE.yaml
-//   edem run SCENE.yaml --out DIR [--set key.path=value ...]
-// Exit codes: 0 done, 1 other failure (I/O), 2 bad input, 3 unstable run.
+//   edem run SCENE.yaml --out DIR [--set key.path=value ...] [--checkpoint-every T]
+//   edem run --resume DIR
+// Exit codes: 0 done, 1 other failure (I/O), 2 bad input, 3 unstable run,
+// 128 + signal when SIGINT or SIGTERM stopped it (a checkpoint was written).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <optional>
 
 #include "edem/config.hpp"
 #include "edem/errors.hpp"
@@ -44,25 +47,50 @@ int check(const std::string& path, const std::vector<std::string>& overrides) {
   return 0;
 }
 
-int run(const std::string& path, const std::string& out, const std::vector<std::string>& overrides,
-        bool quiet, int threads) {
-  auto resolved = edem::resolve_scene(path, overrides);
-  edem::Simulation<2> sim(std::move(resolved.scene));
-  sim.set_threads(threads);
-  if (!quiet) {
-    const auto crit = edem::critical_time_step(sim.scene());
-    std::cerr << "edem: critical time step " << crit.dt << " s (" << crit.limited_by << "), dt "
-              << sim.scene().dt << " s\n";
+struct RunArgs {
+  std::string scene, out, resume;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  int threads = 1;
+  double checkpoint_every = 0, stop_at = 0;
+};
+
+int run(const RunArgs& a, bool threads_given) {
+  std::optional<edem::Simulation<2>> sim;
+  edem::RunOptions opt;
+  if (!a.resume.empty()) {
+    auto c = edem::read_checkpoint_run(a.resume);
+    if (threads_given && a.threads != c.threads)
+      throw edem::ConfigError(a.resume, {}, "--threads",
+                              "the run was started on " + std::to_string(c.threads) +
+                                  " threads; resume on the same count (outputs depend on it)");
+    auto resolved = edem::resolve_scene_text(c.options.resolved_yaml, c.options.scene_path);
+    sim.emplace(std::move(resolved.scene));
+    sim->set_threads(c.threads);
+    opt = c.options;
+    if (a.checkpoint_every > 0) opt.checkpoint_every = a.checkpoint_every;
+  } else {
+    auto resolved = edem::resolve_scene(a.scene, a.overrides);
+    sim.emplace(std::move(resolved.scene));
+    sim->set_threads(a.threads);
+    opt.out_dir = a.out;
+    opt.scene_path = a.scene;
+    opt.overrides = a.overrides;
+    opt.scene_hash = resolved.source_hash;
+    opt.resolved_yaml = resolved.yaml;
+    opt.resolved_json = resolved.json;
+    opt.checkpoint_every = a.checkpoint_every;
   }
-  edem::RunOptions opt{out,
-                       path,
-                       overrides,
-                       quiet,
-                       ::isatty(STDERR_FILENO) == 1,
-                       resolved.source_hash,
-                       resolved.yaml,
-                       resolved.json};
-  edem::run_to_directory(sim, opt, std::cerr);
+  opt.quiet = a.quiet;
+  opt.terminal = ::isatty(STDERR_FILENO) == 1;
+  opt.stop_at = a.stop_at;
+  if (!a.quiet) {
+    const auto crit = edem::critical_time_step(sim->scene());
+    std::cerr << "edem: critical time step " << crit.dt << " s (" << crit.limited_by << "), dt "
+              << sim->scene().dt << " s" << (opt.resume ? ", resuming" : "") << "\n";
+  }
+  edem::install_stop_handlers();
+  edem::run_to_directory(*sim, opt, std::cerr);
   return 0;
 }
 
@@ -75,10 +103,8 @@ int main(int argc, char** argv) {
       "--set time.end=0.5"};
   app.require_subcommand(1);
 
-  std::string scene_path, out_dir;
+  std::string scene_path;
   std::vector<std::string> overrides;
-  bool quiet = false;
-  int threads = 1;
 
   auto* check_cmd = app.add_subcommand(
       "check",
@@ -87,21 +113,48 @@ int main(int argc, char** argv) {
   check_cmd->add_option("scene", scene_path, "Scene YAML file")->required();
   check_cmd->add_option("--set", overrides, "Override a scene value: key.path=value (YAML)");
 
-  auto* run_cmd =
-      app.add_subcommand("run",
-                         "Run a scene and write series.csv, frames.csv, breaks.csv, summary.json.\n"
-                         "Example: edem run configs/examples/settling.yaml --out results/settling");
-  run_cmd->add_option("scene", scene_path, "Scene YAML file")->required();
-  run_cmd->add_option("--out", out_dir, "Output directory (created if absent)")->required();
-  run_cmd->add_option("--set", overrides,
+  RunArgs ra;
+  auto* run_cmd = app.add_subcommand(
+      "run",
+      "Run a scene and write its outputs (series.csv, frames.csv, breaks.csv, metrics.csv,\n"
+      "cdes.csv, elements.csv, pore_springs.csv, scene.resolved.yaml, summary.json) into\n"
+      "--out. SIGINT/SIGTERM write a checkpoint and stop; --resume continues.\n"
+      "Examples:\n"
+      "  edem run configs/examples/settling.yaml --out results/settling\n"
+      "  edem run configs/scenes/fig10_irregular.yaml --out r/f10 --checkpoint-every 0.5\n"
+      "  edem run --resume r/f10");
+  run_cmd->add_option("scene", ra.scene, "Scene YAML file");
+  auto* out_opt = run_cmd->add_option("--out", ra.out, "Output directory (created if absent)");
+  run_cmd->add_option("--set", ra.overrides,
                       "Override a scene value: key.path=value, value in YAML, e.g. "
                       "--set pore_spring_sets.inside.beta=1.2 (repeatable)");
-  run_cmd->add_flag("--quiet,-q", quiet, "Print nothing but errors");
+  run_cmd->add_flag("--quiet,-q", ra.quiet, "Print nothing but errors");
+  auto* threads_opt =
+      run_cmd
+          ->add_option("--threads,-t", ra.threads,
+                       "Threads for the force and integration loops (outputs are identical for "
+                       "a given count; they differ in the last bits between counts)")
+          ->check(CLI::Range(1, 256));
   run_cmd
-      ->add_option("--threads,-t", threads,
-                   "Threads for the force and integration loops (outputs are identical for a "
-                   "given count; they differ in the last bits between counts)")
-      ->check(CLI::Range(1, 256));
+      ->add_option("--checkpoint-every", ra.checkpoint_every,
+                   "Write a checkpoint (DIR/checkpoint/) every this many simulated seconds")
+      ->check(CLI::PositiveNumber);
+  run_cmd
+      ->add_option("--stop-at", ra.stop_at,
+                   "Write a checkpoint at this simulated time and stop there (no outputs)")
+      ->check(CLI::PositiveNumber);
+  auto* resume_opt = run_cmd->add_option(
+      "--resume", ra.resume,
+      "Continue the run checkpointed in this output directory (scene, overrides and thread "
+      "count come from the checkpoint)");
+  resume_opt->excludes(out_opt);
+  run_cmd->callback([&] {
+    if (ra.resume.empty() && (ra.scene.empty() || ra.out.empty()))
+      throw CLI::ValidationError("run", "needs SCENE and --out DIR, or --resume DIR");
+    if (!ra.resume.empty() && (!ra.scene.empty() || !ra.overrides.empty()))
+      throw CLI::ValidationError("--resume",
+                                 "takes no SCENE or --set: they come from the checkpoint");
+  });
 
   try {
     app.parse(argc, argv);
@@ -111,10 +164,13 @@ int main(int argc, char** argv) {
   }
   try {
     if (*check_cmd) return check(scene_path, overrides);
-    return run(scene_path, out_dir, overrides, quiet, threads);
+    return run(ra, threads_opt->count() > 0);
   } catch (const edem::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return edem::kExitBadInput;
+  } catch (const edem::Interrupted& e) {
+    std::cerr << "edem: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const edem::StabilityError& e) {
     std::cerr << "error: " << e.what() << " (no outputs written)\n";
     return edem::kExitUnstable;

@@ -110,4 +110,22 @@ void FractureMetrics::write_json(std::ostream& js, const Simulation<2>& sim) con
      << ",\n    \"max_energy_error\": " << num(max_energy_error_) << "\n  }";
 }
 
+void FractureMetrics::save(CheckpointWriter& out) const {
+  out.pod(front0_);
+  out.pod(max_runout_);
+  out.pod(first_split_);
+  out.pod(max_split_cdes_);
+  out.pod(toppled_);
+  out.pod(max_energy_error_);
+}
+
+void FractureMetrics::restore(CheckpointReader& in) {
+  in.pod(front0_);
+  in.pod(max_runout_);
+  in.pod(first_split_);
+  in.pod(max_split_cdes_);
+  in.pod(toppled_);
+  in.pod(max_energy_error_);
+}
+
 }  // namespace edem

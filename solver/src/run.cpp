@@ -1,12 +1,19 @@
 #include "edem/run.hpp"
 
+#include <signal.h>
+
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <fstream>
 #include <optional>
 #include <ostream>
+#include <sstream>
 
 #include "edem/bodies.hpp"
 #include "edem/build_info.hpp"
+#include "edem/errors.hpp"
 #include "edem/integrator.hpp"
 #include "edem/metrics.hpp"
 #include "edem/output.hpp"
@@ -77,6 +84,86 @@ void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<2>
   }
 }
 
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+constexpr char kCheckpointTag[] = "edem-checkpoint-1";
+
+// The outputs that grow during a run, and what a checkpoint keeps of them.
+struct GrowingOutputs {
+  AtomicFile& series;
+  AtomicFile& frames;
+  AtomicFile& metrics;
+  AtomicFile& cdes;
+  static constexpr std::array<const char*, 4> names{"series.csv", "frames.csv", "metrics.csv",
+                                                    "cdes.csv"};
+  std::array<AtomicFile*, 4> all() { return {&series, &frames, &metrics, &cdes}; }
+};
+
+// DIR/checkpoint/ is replaced as a whole: written as checkpoint.partial/, then the old
+// one is moved aside and the new one renamed into place, so a kill at any moment leaves
+// a complete checkpoint (new, or the previous one as checkpoint.old).
+void write_checkpoint(const RunOptions& opt, const Simulation<2>& sim,
+                      const FractureMetrics& metrics, const RunResult& result,
+                      GrowingOutputs& outputs, const std::optional<VtkSeries>& vtk) {
+  namespace fs = std::filesystem;
+  const fs::path final_dir = opt.out_dir / "checkpoint", temp = opt.out_dir / "checkpoint.partial",
+                 old = opt.out_dir / "checkpoint.old";
+  fs::remove_all(temp);
+  fs::create_directories(temp);
+  {
+    std::ofstream meta(temp / "run.bin", std::ios::binary);
+    CheckpointWriter w(meta);
+    w.str(kCheckpointTag);
+    w.str(kBuildInfo.git_commit);
+    w.str(opt.scene_path);
+    w.pod(static_cast<std::uint64_t>(opt.overrides.size()));
+    for (const auto& o : opt.overrides) w.str(o);
+    w.str(opt.scene_hash);
+    w.str(opt.resolved_yaml);
+    w.str(opt.resolved_json);
+    w.pod(opt.checkpoint_every);
+    w.pod(sim.threads());
+    meta.close();
+    if (!meta) throw std::runtime_error("cannot write " + (temp / "run.bin").string());
+  }
+  {
+    std::ofstream state(temp / "state.bin", std::ios::binary);
+    CheckpointWriter w(state);
+    sim.save(w);
+    metrics.save(w);
+    w.pod(result.max_balance_error);
+    w.pod(result.bodies);
+    w.pod(static_cast<std::uint8_t>(vtk.has_value()));
+    if (vtk) vtk->save(w, temp / "vtk");
+    state.close();
+    if (!state) throw std::runtime_error("cannot write " + (temp / "state.bin").string());
+  }
+  auto files = outputs.all();
+  for (std::size_t k = 0; k < files.size(); ++k)
+    fs::copy_file(files[k]->flushed(), temp / GrowingOutputs::names[k]);
+  fs::remove_all(old);
+  if (fs::exists(final_dir)) fs::rename(final_dir, old);
+  fs::rename(temp, final_dir);
+  fs::remove_all(old);
+}
+
+std::filesystem::path checkpoint_dir(const std::filesystem::path& out_dir) {
+  namespace fs = std::filesystem;
+  // A kill between the two renames of write_checkpoint leaves only checkpoint.old.
+  if (fs::exists(out_dir / "checkpoint" / "state.bin")) return out_dir / "checkpoint";
+  if (fs::exists(out_dir / "checkpoint.old" / "state.bin")) return out_dir / "checkpoint.old";
+  throw std::runtime_error("no checkpoint in " + out_dir.string() +
+                           " (edem run --checkpoint-every writes one; so do SIGINT and SIGTERM)");
+}
+
+void append_file(std::ostream& out, const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("checkpoint is missing " + p.string());
+  out << in.rdbuf();
+}
+
 RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
   const auto& scene = sim.scene();
   const auto crit = critical_time_step(scene);
@@ -85,11 +172,17 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
       std::max<std::int64_t>(1, std::llround(scene.series_interval / scene.dt));
   const std::int64_t frame_every =
       std::max<std::int64_t>(1, std::llround(scene.frame_interval / scene.dt));
+  const std::int64_t checkpoint_every =
+      opt.checkpoint_every > 0
+          ? std::max<std::int64_t>(1, std::llround(opt.checkpoint_every / scene.dt))
+          : 0;
+  const std::int64_t stop_step = opt.stop_at > 0 ? std::llround(opt.stop_at / scene.dt) : -1;
 
   AtomicFile series(opt.out_dir / "series.csv"), frames(opt.out_dir / "frames.csv"),
       breaks(opt.out_dir / "breaks.csv"), summary(opt.out_dir / "summary.json"),
       metrics_csv(opt.out_dir / "metrics.csv"), cdes_csv(opt.out_dir / "cdes.csv"),
       elements_csv(opt.out_dir / "elements.csv"), springs_csv(opt.out_dir / "pore_springs.csv");
+  GrowingOutputs growing{series, frames, metrics_csv, cdes_csv};
   std::optional<AtomicFile> resolved;
   if (!opt.resolved_yaml.empty()) {
     resolved.emplace(opt.out_dir / "scene.resolved.yaml");
@@ -98,12 +191,29 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   std::optional<VtkSeries> vtk;
   if (scene.vtk) vtk.emplace(opt.out_dir / "vtk");
   write_static_tables(elements_csv.out(), springs_csv.out(), sim);
-  write_series_header(series.out(), scene);
   FractureMetrics metrics(sim);
-  FractureMetrics::write_header(metrics_csv.out(), cdes_csv.out());
-  frames.out() << "time,id,x,y,rotation,vx,vy,omega,body\n";
-
   RunResult result;
+  if (opt.resume) {
+    // The state goes back where it was; the growing outputs get their bytes so far.
+    const auto dir = checkpoint_dir(opt.out_dir);
+    std::ifstream state(dir / "state.bin", std::ios::binary);
+    CheckpointReader r(state);
+    sim.restore(r);
+    metrics.restore(r);
+    r.pod(result.max_balance_error);
+    r.pod(result.bodies);
+    if (r.pod<std::uint8_t>() != (vtk ? 1 : 0))
+      throw std::runtime_error("checkpoint does not match the scene (output.vtk)");
+    if (vtk) vtk->restore(r, dir / "vtk");
+    auto files = growing.all();
+    for (std::size_t k = 0; k < files.size(); ++k)
+      append_file(files[k]->out(), dir / GrowingOutputs::names[k]);
+  } else {
+    write_series_header(series.out(), scene);
+    FractureMetrics::write_header(metrics_csv.out(), cdes_csv.out());
+    frames.out() << "time,id,x,y,rotation,vx,vy,omega,body\n";
+  }
+
   auto record = [&](bool frame) {
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
     write_series_row(series.out(), sim, b);
@@ -113,16 +223,37 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
     result.bodies = b.count;
   };
+  auto checkpoint = [&] { write_checkpoint(opt, sim, metrics, result, growing, vtk); };
 
   const auto start = std::chrono::steady_clock::now();
   Progress progress(log, opt.terminal && !opt.quiet, n_steps, scene.dt, opt.quiet ? 1e300 : 5.0);
-  record(true);
+  if (!opt.resume) record(true);
   while (sim.steps() < n_steps) {
+    // A signal is acted on between whole steps, when the state and outputs agree.
+    if (const int sig = g_stop_signal) {
+      checkpoint();
+      std::ostringstream msg;
+      msg << (sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)")
+          << " at t = " << sim.time() << " s (step " << sim.steps() << "); checkpoint in "
+          << (opt.out_dir / "checkpoint").string() << "; continue with: edem run --resume "
+          << opt.out_dir.string();
+      throw Interrupted(sig, msg.str());
+    }
+    if (sim.steps() == stop_step) {
+      checkpoint();
+      result.stopped = true;
+      result.steps = sim.steps();
+      if (!opt.quiet)
+        log << "edem: stopped at t = " << sim.time() << " s (step " << sim.steps()
+            << "); continue with: edem run --resume " << opt.out_dir.string() << "\n";
+      return result;
+    }
     sim.step();
     progress.update(sim.steps());
     const bool last = sim.steps() == n_steps;
     const bool frame = last || sim.steps() % frame_every == 0;
     if (frame || sim.steps() % series_every == 0) record(frame);
+    if (checkpoint_every && !last && sim.steps() % checkpoint_every == 0) checkpoint();
   }
   progress.finish(sim.steps());
   result.wall_seconds =
@@ -185,7 +316,9 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
      << ",\n    \"element_steps_per_second\": "
      << num(result.wall_seconds > 0 ? element_steps / result.wall_seconds : 0.0) << "\n  }\n}\n";
 
-  // summary.json last: its presence marks a complete run.
+  // summary.json last: its presence marks a complete run. An older run's summary.json
+  // goes first, so that no mix of old and new files ever looks complete.
+  std::filesystem::remove(opt.out_dir / "summary.json");
   series.commit();
   frames.commit();
   breaks.commit();
@@ -196,6 +329,8 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   if (resolved) resolved->commit();
   if (vtk) vtk->commit();
   summary.commit();
+  std::filesystem::remove_all(opt.out_dir / "checkpoint");
+  std::filesystem::remove_all(opt.out_dir / "checkpoint.old");
   if (!opt.quiet)
     log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "
         << result.bodies << " bodies, " << result.breaks << " breaks, max energy error "
@@ -204,6 +339,41 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
 }
 
 }  // namespace
+
+CheckpointedRun read_checkpoint_run(const std::filesystem::path& out_dir) {
+  const auto dir = checkpoint_dir(out_dir);
+  std::ifstream meta(dir / "run.bin", std::ios::binary);
+  if (!meta) throw std::runtime_error("cannot read " + (dir / "run.bin").string());
+  CheckpointReader r(meta);
+  if (r.str(64) != kCheckpointTag)
+    throw std::runtime_error((dir / "run.bin").string() + " is not an edem checkpoint");
+  const std::string commit = r.str(64);
+  if (commit != kBuildInfo.git_commit)
+    throw std::runtime_error("the checkpoint in " + dir.string() + " was written by edem " +
+                             commit + ", this is " + kBuildInfo.git_commit +
+                             ": resume with the binary that started the run");
+  CheckpointedRun c;
+  c.options.out_dir = out_dir;
+  c.options.scene_path = r.str();
+  const auto n = r.pod<std::uint64_t>();
+  if (n > 100000) throw std::runtime_error("checkpoint is corrupt");
+  for (std::uint64_t k = 0; k < n; ++k) c.options.overrides.push_back(r.str());
+  c.options.scene_hash = r.str();
+  c.options.resolved_yaml = r.str();
+  c.options.resolved_json = r.str();
+  r.pod(c.options.checkpoint_every);
+  r.pod(c.threads);
+  c.options.resume = true;
+  return c;
+}
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 RunResult run_to_directory(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
   namespace fs = std::filesystem;

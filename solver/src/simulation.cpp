@@ -589,6 +589,70 @@ std::size_t Simulation<D>::memory_bytes() const {
   return b;
 }
 
+template <int D>
+void Simulation<D>::save(CheckpointWriter& out) const {
+  const auto& s = state_;
+  out.vec(s.x);
+  out.vec(s.v);
+  out.vec(s.force);
+  out.vec(s.rotation);
+  out.vec(s.omega);
+  out.vec(s.moment);
+  out.vec(springs_);
+  out.vec(breaks_);
+  neighbors_.save(out);
+  out.pod(static_cast<std::uint64_t>(wall_history_.size()));
+  for (const auto& h : wall_history_) out.vec(h);
+  for (const auto& near : wall_near_) out.vec(near);
+  out.vec(dashpot_force_);
+  out.vec(dashpot_moment_);
+  out.pod(max_disp2_);
+  out.pod(time_);
+  out.pod(steps_);
+  out.pod(energy_);
+  out.pod(tally_);
+  out.pod(initial_balance_);
+  out.pod(budget_);
+  out.pod(initial_gravitational_);
+  out.pod(initial_stored_);
+  out.pod(energy_scale_);
+}
+
+template <int D>
+void Simulation<D>::restore(CheckpointReader& in) {
+  auto& s = state_;
+  const std::size_t n = s.size();
+  auto exact = [&](auto& v, std::size_t size) {
+    in.vec(v, size);
+    if (v.size() != size) throw std::runtime_error("checkpoint does not match the scene");
+  };
+  exact(s.x, n);
+  exact(s.v, n);
+  exact(s.force, n);
+  exact(s.rotation, n);
+  exact(s.omega, n);
+  exact(s.moment, n);
+  exact(springs_, springs_.size());
+  in.vec(breaks_, springs_.size());
+  neighbors_.restore(in, n);
+  if (in.pod<std::uint64_t>() != wall_history_.size())
+    throw std::runtime_error("checkpoint does not match the scene");
+  for (auto& h : wall_history_) exact(h, n);
+  for (auto& near : wall_near_) in.vec(near, n);
+  exact(dashpot_force_, dashpot_force_.size());
+  exact(dashpot_moment_, dashpot_moment_.size());
+  in.pod(max_disp2_);
+  in.pod(time_);
+  in.pod(steps_);
+  in.pod(energy_);
+  in.pod(tally_);
+  in.pod(initial_balance_);
+  in.pod(budget_);
+  in.pod(initial_gravitational_);
+  in.pod(initial_stored_);
+  in.pod(energy_scale_);
+}
+
 template class Simulation<2>;
 
 }  // namespace edem

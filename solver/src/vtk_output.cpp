@@ -102,6 +102,28 @@ void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
   frames_.emplace_back(sim.time(), name);
 }
 
+void VtkSeries::save(CheckpointWriter& out, const fs::path& dir) const {
+  fs::create_directories(dir);
+  out.pod(static_cast<std::uint64_t>(frames_.size()));
+  for (const auto& [t, file] : frames_) {
+    out.pod(t);
+    out.str(file);
+    fs::copy_file(temp_ / file, dir / file, fs::copy_options::overwrite_existing);
+  }
+}
+
+void VtkSeries::restore(CheckpointReader& in, const fs::path& dir) {
+  const auto n = in.pod<std::uint64_t>();
+  frames_.clear();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const double t = in.pod<double>();
+    const std::string file = in.str(64);
+    if (file.find('/') != std::string::npos) throw std::runtime_error("checkpoint is corrupt");
+    fs::copy_file(dir / file, temp_ / file, fs::copy_options::overwrite_existing);
+    frames_.emplace_back(t, file);
+  }
+}
+
 void VtkSeries::commit() {
   {
     std::ofstream o(temp_ / "frames.pvd", std::ios::binary);

@@ -23,7 +23,12 @@ class ConfigError : public std::runtime_error {
   static std::string format(const std::string& file, SourceMark mark, const std::string& key,
                             const std::string& message) {
     std::ostringstream out;
-    out << file;
+    // A path of any length gives a message of one readable line.
+    if (file.size() > 240)
+      out << file.substr(0, 120) << "...(" << file.size() << " characters)..."
+          << file.substr(file.size() - 80);
+    else
+      out << file;
     if (mark.line > 0) out << ':' << mark.line << ':' << mark.column;
     out << ": ";
     if (!key.empty()) out << "key '" << key << "': ";
@@ -35,6 +40,17 @@ class ConfigError : public std::runtime_error {
 class StabilityError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// SIGINT or SIGTERM stopped a run; a checkpoint was written. Exit 128 + signal.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int signal, const std::string& message)
+      : std::runtime_error(message), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
 };
 
 }  // namespace edem

@@ -27,6 +27,10 @@ class FractureMetrics {
   // A pore-spring is inside a CDE when both its elements carry the same CDE label.
   bool inside(const Simulation<2>& sim, const PoreSpring<2>& p) const;
 
+  // What the metrics have gathered so far, for checkpoints.
+  void save(CheckpointWriter& out) const;
+  void restore(CheckpointReader& in);
+
  private:
   Eigen::Vector2d downslope_;
   double front0_ = 0;

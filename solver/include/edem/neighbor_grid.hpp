@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "edem/checkpoint.hpp"
 #include "edem/state.hpp"
 
 namespace edem {
@@ -31,6 +32,18 @@ class NeighborList {
   std::vector<Entry>& entries() { return entries_; }
   const std::vector<Entry>& entries() const { return entries_; }
   int builds() const { return builds_; }
+  void save(CheckpointWriter& out) const {
+    out.vec(entries_);
+    out.vec(x_at_build_);
+    out.pod(skin_);
+    out.pod(builds_);
+  }
+  void restore(CheckpointReader& in, std::size_t elements) {
+    in.vec(entries_, std::uint64_t{1} << 40);
+    in.vec(x_at_build_, elements);
+    in.pod(skin_);
+    in.pod(builds_);
+  }
 
  private:
   std::vector<Entry> entries_;

@@ -18,6 +18,11 @@ class AtomicFile {
   ~AtomicFile();
 
   std::ostream& out() { return stream_; }
+  // The bytes written so far, flushed to the temporary file (for checkpoints).
+  const std::filesystem::path& flushed() {
+    stream_.flush();
+    return temp_;
+  }
   void commit();
 
  private:

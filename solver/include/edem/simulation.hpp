@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "edem/checkpoint.hpp"
 #include "edem/element_spring.hpp"
 #include "edem/energy.hpp"
 #include "edem/neighbor_grid.hpp"
@@ -46,6 +47,11 @@ class Simulation {
   double max_speed() const;
   // Bytes the run holds: element arrays, neighbour list, pore-springs, histories.
   std::size_t memory_bytes() const;
+
+  // The dynamic state (everything step() reads that the scene does not fix), for
+  // checkpoints. restore() expects a Simulation made from the same scene.
+  void save(CheckpointWriter& out) const;
+  void restore(CheckpointReader& in);
 
  private:
   // Where a thread's pair loops put their forces (the state itself with one thread).

@@ -25,6 +25,9 @@ class VtkSeries {
   // included): set, normal_force (compression positive), tangential_force, intact.
   void write_frame(const Simulation<2>& sim, const Bodies& bodies);
   void commit();
+  // Checkpoints: the frames written so far are copied into / back from `dir`.
+  void save(CheckpointWriter& out, const std::filesystem::path& dir) const;
+  void restore(CheckpointReader& in, const std::filesystem::path& dir);
 
  private:
   std::filesystem::path final_, temp_;

@@ -1,0 +1,187 @@
+// Checkpoint and restart, and what a killed run leaves behind. Every test runs the real
+// edem binary (SIGINT, SIGTERM and SIGKILL sent to a live process).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "support.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace edem {
+namespace {
+
+const std::string kScene = std::string(EDEM_CONFIGS) + "/scenes/fig10_irregular.yaml";
+const char* kGrowing[] = {"series.csv", "frames.csv", "breaks.csv", "metrics.csv", "cdes.csv"};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("edem_restart_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+// summary.json without its timing block (the only part that differs run to run).
+std::string summary_of(const fs::path& dir) {
+  const std::string s = slurp(dir / "summary.json");
+  return s.substr(0, s.find("\"timing\""));
+}
+
+void expect_same_outputs(const fs::path& a, const fs::path& b) {
+  for (const char* f : kGrowing) {
+    ASSERT_TRUE(fs::exists(b / f)) << b / f;
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+  EXPECT_EQ(summary_of(a), summary_of(b));
+}
+
+// edem with its output silenced, as a child process we can signal.
+pid_t spawn_edem(const std::vector<std::string>& args) {
+  std::vector<std::string> argv{EDEM_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> raw;
+  for (auto& a : argv) raw.push_back(a.data());
+  raw.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, raw[0], &fa, nullptr, raw.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::vector<std::string> run_args(const fs::path& out, const std::string& end, int threads) {
+  return {"run",       kScene,
+          "--out",     out.string(),
+          "--set",     "time.end=" + end,
+          "--set",     "output.vtk=true",
+          "--threads", std::to_string(threads)};
+}
+
+// A run to T, and a run stopped at T/2 and resumed to T: the same bytes, on 1 and 2
+// threads (a resumed run keeps its thread count).
+TEST(Restart, StoppedAtHalfAndResumedGivesTheSameBytes) {
+  for (int threads : {1, 2}) {
+    const auto full = fresh_dir("full"), half = fresh_dir("half");
+    ASSERT_EQ(wait_exit(spawn_edem(run_args(full, "1.0", threads))), 0);
+    auto stop = run_args(half, "1.0", threads);
+    stop.insert(stop.end(), {"--stop-at", "0.5"});
+    ASSERT_EQ(wait_exit(spawn_edem(stop)), 0);
+    EXPECT_FALSE(fs::exists(half / "summary.json")) << "a stopped run has no outputs";
+    EXPECT_TRUE(fs::exists(half / "checkpoint" / "state.bin"));
+    ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", half.string()})), 0);
+    expect_same_outputs(full, half);
+    for (const auto& f : fs::directory_iterator(full / "vtk"))
+      EXPECT_EQ(slurp(f.path()), slurp(half / "vtk" / f.path().filename())) << f.path();
+    EXPECT_FALSE(fs::exists(half / "checkpoint")) << "a finished run drops its checkpoint";
+    fs::remove_all(full);
+    fs::remove_all(half);
+  }
+}
+
+// Periodic checkpoints do not change the outputs, and a resume from the last one
+// continues to the same end.
+TEST(Restart, PeriodicCheckpointsLeaveTheOutputsUnchanged) {
+  const auto plain = fresh_dir("plain"), ck = fresh_dir("ck");
+  ASSERT_EQ(wait_exit(spawn_edem(run_args(plain, "0.6", 1))), 0);
+  auto args = run_args(ck, "0.6", 1);
+  args.insert(args.end(), {"--checkpoint-every", "0.1"});
+  ASSERT_EQ(wait_exit(spawn_edem(args)), 0);
+  expect_same_outputs(plain, ck);
+  fs::remove_all(plain);
+  fs::remove_all(ck);
+}
+
+// SIGINT and SIGTERM: exit 130 / 143 with a checkpoint and no outputs; the resumed run
+// matches an uninterrupted one byte for byte.
+TEST(CrashSafety, SigintAndSigtermCheckpointExitNonZeroAndResumeExactly) {
+  const auto full = fresh_dir("sig_full");
+  ASSERT_EQ(wait_exit(spawn_edem(run_args(full, "10.0", 1))), 0);  // about 1 s of work
+  for (int sig : {SIGINT, SIGTERM}) {
+    const auto d = fresh_dir("sig");
+    const pid_t pid = spawn_edem(run_args(d, "10.0", 1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    kill(pid, sig);
+    const int code = wait_exit(pid);
+    EXPECT_EQ(code, 128 + sig);
+    EXPECT_FALSE(fs::exists(d / "summary.json"));
+    for (const char* f : kGrowing) EXPECT_FALSE(fs::exists(d / f)) << f;
+    ASSERT_TRUE(fs::exists(d / "checkpoint" / "state.bin"));
+    ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", d.string()})), 0);
+    expect_same_outputs(full, d);
+    fs::remove_all(d);
+  }
+  fs::remove_all(full);
+}
+
+// SIGKILL at any moment, into a directory holding an earlier complete run: what is left
+// is the earlier set (summary.json and all) or the new complete set; without summary.json
+// the set is marked incomplete, and every file under a final name is whole (the earlier
+// or the new version, never cut short).
+TEST(CrashSafety, SigkillLeavesTheEarlierOutputsOrAWholeNewSet) {
+  const auto old_run = fresh_dir("kill_old"), new_run = fresh_dir("kill_new");
+  auto old_args = run_args(old_run, "1.5", 1);
+  old_args.insert(old_args.end(), {"--set", "pore_spring_sets.between.beta=1.2"});
+  ASSERT_EQ(wait_exit(spawn_edem(old_args)), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(wait_exit(spawn_edem(run_args(new_run, "1.5", 1))), 0);
+  const double run_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  for (double fraction : {0.1, 0.5, 0.8, 0.9, 0.95, 1.0, 1.05}) {
+    const auto d = fresh_dir("kill");
+    fs::copy(old_run, d, fs::copy_options::recursive);
+    auto args = run_args(d, "1.5", 1);
+    args.insert(args.end(), {"--checkpoint-every", "0.3"});
+    const pid_t pid = spawn_edem(args);
+    std::this_thread::sleep_for(
+        std::chrono::microseconds(static_cast<long>(run_ms * fraction * 1e3)));
+    kill(pid, SIGKILL);
+    wait_exit(pid);
+    const bool complete = fs::exists(d / "summary.json");
+    if (complete) {
+      const bool is_old = summary_of(d) == summary_of(old_run);
+      const auto& ref = is_old ? old_run : new_run;
+      if (!is_old) EXPECT_EQ(summary_of(d), summary_of(new_run)) << fraction;
+      for (const char* f : kGrowing)
+        EXPECT_EQ(slurp(d / f), slurp(ref / f)) << f << " " << fraction;
+    }
+    for (const char* f : kGrowing) {
+      if (!fs::exists(d / f)) continue;
+      const std::string now = slurp(d / f);
+      EXPECT_TRUE(now == slurp(old_run / f) || now == slurp(new_run / f))
+          << f << " is cut short after a kill at " << fraction;
+    }
+    fs::remove_all(d);
+  }
+  fs::remove_all(old_run);
+  fs::remove_all(new_run);
+}
+
+}  // namespace
+}  // namespace edem
