@@ -61,7 +61,12 @@ TEST(Cli, BadCommandLineExitsTwoAndHelpExitsZero) {
   EXPECT_EQ(test::run_edem("frobnicate").exit_code, 2);
   const auto help = test::run_edem("run --help");
   EXPECT_EQ(help.exit_code, 0);
-  EXPECT_NE(help.output.find("Example: edem run"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("  edem run --resume"), std::string::npos) << help.output;
+  for (const char* cmd : {"--help", "check --help"})
+    EXPECT_NE(test::run_edem(cmd).output.find("Example: edem"), std::string::npos) << cmd;
+  // --resume takes nothing the checkpoint already fixes.
+  EXPECT_EQ(test::run_edem("run --resume /tmp/x --out /tmp/y").exit_code, 2);
+  EXPECT_EQ(test::run_edem("run " + kData + "/two_disks.yaml --resume /tmp/x").exit_code, 2);
 }
 
 TEST(Cli, UnstableRunExitsThreeAndLeavesNoOutputs) {
