@@ -8,8 +8,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(EDEM_FUZZ "Build only the libFuzzer target on the scene parser (clang; preset fuzz)" OFF)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+if(EDEM_FUZZ)
+  add_subdirectory(solver)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 

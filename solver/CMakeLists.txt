@@ -1,3 +1,18 @@
+# The scene library: YAML scene files to a validated Scene (config, generators, the
+# neighbour grid the overlap check uses, number formatting). No OpenMP: the fuzz build
+# uses it alone.
+add_library(edem_scene
+  src/config.cpp
+  src/builders.cpp
+  src/neighbor_grid.cpp
+  src/output.cpp)
+target_include_directories(edem_scene PUBLIC include)
+target_link_libraries(edem_scene PUBLIC Eigen3::Eigen yaml-cpp)
+target_compile_options(edem_scene PRIVATE -Wall -Wextra -Wpedantic)
+if(EDEM_FUZZ)
+  return()
+endif()
+
 # Provenance: regenerated on every build (the target always runs; the file changes only
 # when the commit, the dirty flag, the compiler or the flags do).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
@@ -14,24 +29,19 @@ add_custom_target(edem_build_info
   COMMENT "Recording the git commit and compiler flags"
   VERBATIM)
 
+# The solver: elements, contact law, pore-springs and fracture, integrator, outputs.
 add_library(edem_core
   ${build_info_cpp}
-  src/config.cpp
-  src/builders.cpp
-  src/neighbor_grid.cpp
   src/pore_spring.cpp
   src/bodies.cpp
   src/simulation.cpp
-  src/output.cpp
   src/metrics.cpp
   src/progress.cpp
   src/vtk_output.cpp
   src/run.cpp)
 add_dependencies(edem_core edem_build_info)
-target_include_directories(edem_core PUBLIC include)
-target_link_libraries(edem_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(edem_core PUBLIC edem_scene PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(edem_core PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(edem_core PUBLIC EDEM_VERSION="${PROJECT_VERSION}")
 
 add_executable(edem app/main.cpp)
 target_link_libraries(edem PRIVATE edem_core CLI11::CLI11)

@@ -10,11 +10,14 @@ add_executable(edem_tests
   test_scenes.cpp
   test_extremes.cpp
   test_progress.cpp
-  test_restart.cpp)
+  test_restart.cpp
+  test_fuzz_regressions.cpp)
 target_link_libraries(edem_tests PRIVATE edem_core GTest::gtest_main)
 target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-                                              EDEM_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
+                                              EDEM_CONFIGS="${PROJECT_SOURCE_DIR}/configs"
+                                              EDEM_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
+target_include_directories(edem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(edem_tests edem)
 include(GoogleTest)
 gtest_discover_tests(edem_tests)

@@ -190,7 +190,8 @@ int index_by_name(const std::vector<T>& items, const std::string& name) {
 
 class SceneBuilder {
  public:
-  SceneBuilder(const YAML::Node& root, const std::string& file) : root_(root), in_(file) {
+  SceneBuilder(const YAML::Node& root, const std::string& file, const SceneLimits& limits)
+      : root_(root), in_(file), limits_(limits) {
     scene_.source = file;
   }
 
@@ -210,7 +211,7 @@ class SceneBuilder {
     read_elements();
     read_generators();
     if (scene_.elements.empty()) in_.fail(root_, "elements", "the scene has no elements");
-    check_ids();
+    check_elements();
     read_planar_walls();
     read_pore_spring_rules();
     read_loads();
@@ -370,6 +371,15 @@ class SceneBuilder {
   std::int64_t first_id(const YAML::Node& n, const std::string& key) {
     return n["first_id"] ? in_.integer(n["first_id"], key + ".first_id") : next_id_;
   }
+  // Refuse a generator before it builds more elements than the scene may hold.
+  void budget(const YAML::Node& n, const std::string& key, double count) {
+    const double room =
+        static_cast<double>(limits_.max_elements) - static_cast<double>(scene_.elements.size());
+    if (!(count <= room))
+      in_.fail(n, key,
+               "would make the scene more than " + std::to_string(limits_.max_elements) +
+                   " elements (about " + num(std::round(count)) + " more)");
+  }
   void append(std::vector<ElementSpec<2>> made) {
     for (const auto& e : made) next_id_ = std::max(next_id_, e.id + 1);
     scene_.elements.insert(scene_.elements.end(), made.begin(), made.end());
@@ -390,7 +400,7 @@ class SceneBuilder {
       return static_cast<int>(v);
     };
     const int nx = count("nx"), ny = count("ny");
-    if (static_cast<double>(nx) * ny > 5e7) in_.fail(n, key, "more than 5e7 elements");
+    budget(n, key, static_cast<double>(nx) * ny);
     const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
     bool hex = false;
     if (const auto p = n["pattern"]) {
@@ -412,7 +422,7 @@ class SceneBuilder {
     const auto a = in_.vec2(n["from"], key + ".from"), b = in_.vec2(n["to"], key + ".to");
     if ((b - a).norm() == 0) in_.fail(n, key, "'from' and 'to' are the same point");
     const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
-    if ((b - a).norm() / spacing > 5e7) in_.fail(n, key, "more than 5e7 elements");
+    budget(n, key, (b - a).norm() / spacing + 1);
     append(element_line(a, b, spacing, t, first_id(n, key)));
   }
 
@@ -453,9 +463,13 @@ class SceneBuilder {
     t.wall = in_.boolean(n, key, "wall", true);
     const auto pts = points(n["points"], key + ".points", 2);
     const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
-    for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+    double length = 0;
+    for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
       if ((pts[k + 1] - pts[k]).norm() == 0)
         in_.fail(n["points"], key + ".points", "repeats a point");
+      length += (pts[k + 1] - pts[k]).norm();
+    }
+    budget(n, key, length / spacing + static_cast<double>(pts.size()));
     append(element_polyline(pts, spacing, t, first_id(n, key)));
   }
 
@@ -465,6 +479,7 @@ class SceneBuilder {
     t.cde = next_cde_++;
     if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
     const int side = count(n, key, "n", 2, 10000, 3);
+    budget(n, key, 4.0 * side);
     const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
     append(
         hollow_square(in_.vec2(n["origin"], key + ".origin"), side, spacing, t, first_id(n, key)));
@@ -492,6 +507,13 @@ class SceneBuilder {
     t.mark = mark_of(n);
     t.cde = n["cde"] ? cde_of(n, key) : next_cde_++;
     const auto vertices = points(n["vertices"], key + ".vertices", 3);
+    {
+      // No more circles of the smallest radius fit than cover the bounding box.
+      Eigen::Vector2d lo = vertices[0], hi = vertices[0];
+      for (const auto& v : vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+      const double rmin = radii.back();
+      budget(n, key, ((hi.x() - lo.x()) / rmin + 2) * ((hi.y() - lo.y()) / rmin + 2));
+    }
     const double reach = in_.non_negative_or(n, key, "bond_reach", 0.25 * radii.back());
     auto made = polygon_fill(vertices, radii, reach, t, first_id(n, key));
     if (made.empty())
@@ -526,11 +548,15 @@ class SceneBuilder {
     if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
     if (!n["block"]) in_.fail(n, key + ".block", "is required");
     const int rows = count(n, key, "rows", 1, 100000), cols = count(n, key, "columns", 1, 100000);
+    const BlockShape shape = block_shape(n["block"], key + ".block");
+    const double per_block = shape.kind == BlockShape::Kind::HollowSquare
+                                 ? 4.0 * shape.nx
+                                 : static_cast<double>(shape.nx) * shape.ny;
+    budget(n, key, static_cast<double>(rows) * cols * per_block);
     const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
     const double gap = in_.non_negative_or(n, key, "block_gap", 0);
-    append_cdes(block_assembly(in_.vec2(n["origin"], key + ".origin"), rows, cols,
-                               block_shape(n["block"], key + ".block"), spacing, gap,
-                               pattern == "running_bond", t, first_id(n, key)));
+    append_cdes(block_assembly(in_.vec2(n["origin"], key + ".origin"), rows, cols, shape, spacing,
+                               gap, pattern == "running_bond", t, first_id(n, key)));
   }
 
   void irregular(const YAML::Node& n, const std::string& key) {
@@ -540,6 +566,7 @@ class SceneBuilder {
     const ElementTemplate t = element_template(n, key);
     if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
     const int nx = count(n, key, "nx", 1, 100000), ny = count(n, key, "ny", 1, 100000);
+    budget(n, key, static_cast<double>(nx) * ny);
     const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
     bool hex = true;
     if (const auto pt = n["pattern"]) {
@@ -565,12 +592,26 @@ class SceneBuilder {
     }
   }
 
-  void check_ids() {
+  // Ids unique; sizes, places and masses in a range the arithmetic can carry (a radius of
+  // 1e-300 or a position of 1e300 validates as a number but breaks the grid and the
+  // masses).
+  void check_elements() {
     std::unordered_set<std::int64_t> seen;
     seen.reserve(scene_.elements.size());
-    for (const auto& e : scene_.elements)
+    for (const auto& e : scene_.elements) {
+      const std::string id = "element " + std::to_string(e.id);
       if (!seen.insert(e.id).second)
         in_.fail(e.mark, "id", "duplicate element id " + std::to_string(e.id));
+      if (!(e.r >= 1e-9 && e.r <= 1e9))
+        in_.fail(e.mark, "r", id + ": radius " + num(e.r) + " m is outside [1e-9, 1e9] m");
+      if (!(std::abs(e.x.x()) <= 1e12 && std::abs(e.x.y()) <= 1e12))
+        in_.fail(e.mark, "x", id + ": position is more than 1e12 m from the origin");
+      const double m = Dim<2>::mass(scene_.materials[e.material].rho, e.r);
+      if (!(m >= 1e-200 && m <= 1e200))
+        in_.fail(e.mark, "material", id + ": mass " + num(m) + " kg is out of range");
+      if (!(e.v.allFinite() && e.v.norm() <= 1e12 && std::abs(e.omega) <= 1e12))
+        in_.fail(e.mark, "v", id + ": velocity out of range");
+    }
   }
 
   void read_planar_walls() {
@@ -759,6 +800,7 @@ class SceneBuilder {
 
   YAML::Node root_;
   Reader in_;
+  SceneLimits limits_;
   Scene<2> scene_;
   std::int64_t next_id_ = 0;
   int next_cde_ = 0;
@@ -768,8 +810,38 @@ class SceneBuilder {
 
 namespace {
 
+// YAML text is Unicode: the first byte that does not continue valid UTF-8, as a line and
+// column, or none (a scene that is not UTF-8 could not be written back as it was read).
+std::optional<SourceMark> invalid_utf8(const std::string& s) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < s.size(); ++column) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t extra;  // continuation bytes of this character
+    if (c < 0x80)
+      extra = 0;
+    else if (c >= 0xC2 && c <= 0xDF)
+      extra = 1;
+    else if (c >= 0xE0 && c <= 0xEF)
+      extra = 2;
+    else if (c >= 0xF0 && c <= 0xF4)
+      extra = 3;
+    else
+      return SourceMark{line, column};
+    if (i + extra >= s.size() && extra > 0) return SourceMark{line, column};
+    for (std::size_t k = 1; k <= extra; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return SourceMark{line, column};
+    if (c == '\n') ++line, column = 0;
+    i += extra + 1;
+  }
+  return std::nullopt;
+}
+
 YAML::Node load_tree(const std::string& yaml_text, const std::string& name,
                      const std::vector<std::string>& overrides) {
+  if (const auto bad = invalid_utf8(yaml_text))
+    throw ConfigError(name, *bad, "", "the file is not valid UTF-8 text");
+  for (const auto& o : overrides)
+    if (invalid_utf8(o)) throw ConfigError(name, {}, "--set", "the override is not valid UTF-8");
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -781,9 +853,9 @@ YAML::Node load_tree(const std::string& yaml_text, const std::string& name,
   return root;
 }
 
-Scene<2> build_scene(const YAML::Node& root, const std::string& name) {
+Scene<2> build_scene(const YAML::Node& root, const std::string& name, const SceneLimits& limits) {
   try {
-    return SceneBuilder(root, name).build();
+    return SceneBuilder(root, name, limits).build();
   } catch (const YAML::Exception& e) {
     // Anything yaml-cpp rejects that the checks above did not name.
     throw ConfigError(name, {e.mark.line + 1, e.mark.column + 1}, "", e.msg);
@@ -896,9 +968,9 @@ void to_json(std::ostream& o, const YAML::Node& n) {
 }
 
 ResolvedScene resolve(const std::string& text, const std::string& name,
-                      const std::vector<std::string>& overrides) {
+                      const std::vector<std::string>& overrides, const SceneLimits& limits) {
   const YAML::Node root = load_tree(text, name, overrides);
-  ResolvedScene r{build_scene(root, name), fnv1a64(text), {}, {}};
+  ResolvedScene r{build_scene(root, name, limits), fnv1a64(text), {}, {}};
   const YAML::Node tree = resolved_tree(YAML::Clone(root), r.scene);
   YAML::Emitter e;
   e.SetIndent(2);
@@ -917,21 +989,24 @@ ResolvedScene resolve(const std::string& text, const std::string& name,
 }  // namespace
 
 Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
-                     const std::vector<std::string>& overrides) {
-  return build_scene(load_tree(yaml_text, name, overrides), name);
+                     const std::vector<std::string>& overrides, const SceneLimits& limits) {
+  return build_scene(load_tree(yaml_text, name, overrides), name, limits);
 }
 
-Scene<2> load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  return parse_scene(read_file(path), path, overrides);
+Scene<2> load_scene(const std::string& path, const std::vector<std::string>& overrides,
+                    const SceneLimits& limits) {
+  return parse_scene(read_file(path), path, overrides, limits);
 }
 
 ResolvedScene resolve_scene_text(const std::string& yaml_text, const std::string& name,
-                                 const std::vector<std::string>& overrides) {
-  return resolve(yaml_text, name, overrides);
+                                 const std::vector<std::string>& overrides,
+                                 const SceneLimits& limits) {
+  return resolve(yaml_text, name, overrides, limits);
 }
 
-ResolvedScene resolve_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  return resolve(read_file(path), path, overrides);
+ResolvedScene resolve_scene(const std::string& path, const std::vector<std::string>& overrides,
+                            const SceneLimits& limits) {
+  return resolve(read_file(path), path, overrides, limits);
 }
 
 }  // namespace edem

@@ -9,13 +9,21 @@
 
 namespace edem {
 
+// What a scene may ask for: checked before anything is built, so that no input makes the
+// parser allocate without bound.
+struct SceneLimits {
+  std::size_t max_elements = 20'000'000;  // about 6 GB of run state
+};
+
 // `overrides` are "key.path=value" strings (value in YAML syntax), applied to the file's
 // tree before validation: the way a sweep changes one parameter without a new file.
-Scene<2> load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene<2> load_scene(const std::string& path, const std::vector<std::string>& overrides = {},
+                    const SceneLimits& limits = {});
 
 // The same, from YAML text (`name` stands in for the file in messages).
 Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
-                     const std::vector<std::string>& overrides = {});
+                     const std::vector<std::string>& overrides = {},
+                     const SceneLimits& limits = {});
 
 // A scene as it will run, with its provenance: the validated Scene; the scene file's
 // hash; and the fully resolved scene (overrides applied, every parameter's default written
@@ -28,8 +36,10 @@ struct ResolvedScene {
   std::string json;
 };
 
-ResolvedScene resolve_scene(const std::string& path, const std::vector<std::string>& overrides);
+ResolvedScene resolve_scene(const std::string& path, const std::vector<std::string>& overrides,
+                            const SceneLimits& limits = {});
 ResolvedScene resolve_scene_text(const std::string& yaml_text, const std::string& name,
-                                 const std::vector<std::string>& overrides = {});
+                                 const std::vector<std::string>& overrides = {},
+                                 const SceneLimits& limits = {});
 
 }  // namespace edem

@@ -1,0 +1,33 @@
+// The property the fuzzer checks, shared with the regression test: for any bytes, the
+// scene parser either returns a scene whose resolved form parses back to the same scene,
+// or throws a ConfigError. Anything else (another exception, a crash, a sanitizer report)
+// is a bug. A first line "#set key=value" is passed as a --set override.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "edem/config.hpp"
+#include "edem/errors.hpp"
+
+namespace edem::fuzz {
+
+// Returns false when the resolved scene does not reproduce the scene.
+inline bool scene_input_is_handled(const std::string& text) {
+  std::vector<std::string> overrides;
+  if (text.rfind("#set ", 0) == 0) {
+    const auto end = text.find('\n');
+    overrides.push_back(text.substr(5, end == std::string::npos ? std::string::npos : end - 5));
+  }
+  SceneLimits limits;
+  limits.max_elements = 20000;  // larger scenes are refused, not built, while fuzzing
+  try {
+    const auto r = resolve_scene_text(text, "fuzz.yaml", overrides, limits);
+    const auto again = resolve_scene_text(r.yaml, "fuzz.resolved.yaml", {}, limits);
+    return again.scene.elements.size() == r.scene.elements.size() && again.json == r.json;
+  } catch (const ConfigError&) {
+    return true;  // the expected answer to bad input
+  }
+}
+
+}  // namespace edem::fuzz
