@@ -31,6 +31,11 @@ if(DEBIAN_PYTHON)
   add_test(NAME vtk.read_back
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk/test_vtk_readback.py
                    $<TARGET_FILE:edem>)
+  # A scene of 1e6 elements: loads, validates, runs three steps; prints its peak memory.
+  add_test(NAME large.million_elements
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/large/test_million_elements.py
+                   $<TARGET_FILE:edem>)
+  set_tests_properties(large.million_elements PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
 if(DEBIAN_PYTHON AND SNAKEMAKE)
   add_test(NAME workflow.dry_run

@@ -2,9 +2,13 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "edem/config.hpp"
@@ -14,6 +18,21 @@ namespace edem::test {
 
 inline Scene<2> scene_from(const std::string& yaml, const std::vector<std::string>& set = {}) {
   return parse_scene(yaml, "test.yaml", set);
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// An empty, not yet existing directory under the temporary directory, unique per process.
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("edem_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  return d;
 }
 
 struct Cli {

@@ -12,19 +12,8 @@ namespace fs = std::filesystem;
 namespace edem {
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("edem_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+using test::fresh_dir;
+using test::slurp;
 
 const std::string kData = EDEM_TEST_DATA;
 

@@ -22,22 +22,11 @@ namespace fs = std::filesystem;
 namespace edem {
 namespace {
 
+using test::fresh_dir;
+using test::slurp;
+
 const std::string kScene = std::string(EDEM_CONFIGS) + "/scenes/fig10_irregular.yaml";
 const char* kGrowing[] = {"series.csv", "frames.csv", "breaks.csv", "metrics.csv", "cdes.csv"};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("edem_restart_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
 
 // summary.json without its timing block (the only part that differs run to run).
 std::string summary_of(const fs::path& dir) {
@@ -122,11 +111,11 @@ TEST(Restart, PeriodicCheckpointsLeaveTheOutputsUnchanged) {
 // matches an uninterrupted one byte for byte.
 TEST(CrashSafety, SigintAndSigtermCheckpointExitNonZeroAndResumeExactly) {
   const auto full = fresh_dir("sig_full");
-  ASSERT_EQ(wait_exit(spawn_edem(run_args(full, "10.0", 1))), 0);  // about 1 s of work
+  ASSERT_EQ(wait_exit(spawn_edem(run_args(full, "5.0", 1))), 0);  // about 0.5 s of work
   for (int sig : {SIGINT, SIGTERM}) {
     const auto d = fresh_dir("sig");
-    const pid_t pid = spawn_edem(run_args(d, "10.0", 1));
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const pid_t pid = spawn_edem(run_args(d, "5.0", 1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
     kill(pid, sig);
     const int code = wait_exit(pid);
     EXPECT_EQ(code, 128 + sig);
