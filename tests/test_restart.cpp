@@ -115,7 +115,11 @@ TEST(CrashSafety, SigintAndSigtermCheckpointExitNonZeroAndResumeExactly) {
   for (int sig : {SIGINT, SIGTERM}) {
     const auto d = fresh_dir("sig");
     const pid_t pid = spawn_edem(run_args(d, "5.0", 1));
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // Signal it once the run loop has begun (its first output exists), whatever the
+    // machine's speed or the sanitizers' overhead.
+    for (int k = 0; k < 6000 && !fs::exists(d / "series.csv.partial"); ++k)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
     kill(pid, sig);
     const int code = wait_exit(pid);
     EXPECT_EQ(code, 128 + sig);

@@ -89,7 +89,6 @@ int run(const RunArgs& a, bool threads_given) {
     std::cerr << "edem: critical time step " << crit.dt << " s (" << crit.limited_by << "), dt "
               << sim->scene().dt << " s" << (opt.resume ? ", resuming" : "") << "\n";
   }
-  edem::install_stop_handlers();
   edem::run_to_directory(*sim, opt, std::cerr);
   return 0;
 }
@@ -97,6 +96,8 @@ int run(const RunArgs& a, bool threads_given) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // From the start: a signal during set-up is acted on at the run's first step.
+  edem::install_stop_handlers();
   CLI::App app{
       "edem: Extended Distinct Element Method with Combined Discrete Elements (2-D).\n"
       "Example: edem run configs/examples/settling.yaml --out results/settling "

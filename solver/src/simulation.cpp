@@ -149,7 +149,6 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   const Target out = t;  // a local copy: its pointers stay in registers
   double elastic = 0, dissipated = 0;
   DeepOverlap deep = *t.deep;
-  Vec<D> dashpot;
   for (std::size_t k = lo; k < hi; ++k) {
     auto& e = entries[k];
     const int i = e.i, j = e.j;
@@ -164,13 +163,44 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
       }
       continue;
     }
-    const auto f = pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
-    const double overlap = reach - f.d;
-    if (overlap > max_overlap * std::min(radius[i], radius[j]) && !deep.hit)
-      deep = {true, i, j, overlap};
-    apply_pair(out, i, j, f,
-               element_spring_force<D>(law, overlap, f, dt, e.ft, elastic, dissipated, dashpot));
-    if (dashpots_) apply_dashpot(out, i, j, f, dashpot);
+    if constexpr (D == 2) {
+      // The pair frame in scalars: t = perp(n); the relative velocity at the common point
+      // is (v_j - v_i) - (w_j l_j + w_i l_i) t, and a force -fn n + ft t on i at that
+      // point turns i by l_i ft and j by l_j ft (n x t = 1).
+      const double d = std::sqrt(d2);
+      const Vec<D> n = (x[j] - x[i]) / d;
+      const Vec<D> tan(-n.y(), n.x());
+      const double li = 0.5 * (d + radius[i] - radius[j]), lj = d - li;
+      const Vec<D> dv = v[j] - v[i];
+      const double vn = dv.dot(n);
+      const double vt = dv.dot(tan) - (omega[j] * lj + omega[i] * li);
+      const double overlap = reach - d;
+      if (overlap > max_overlap * std::min(radius[i], radius[j]) && !deep.hit)
+        deep = {true, i, j, overlap};
+      const auto f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
+      const Vec<D> on_i = f.ft * tan - f.fn * n;
+      out.force[i] += on_i;
+      out.force[j] -= on_i;
+      out.moment[i] += li * f.ft;
+      out.moment[j] += lj * f.ft;
+      if (dashpots_) {
+        const Vec<D> dash = f.dashpot_n * n + f.dashpot_t * tan;
+        out.dashpot_force[i] += dash;
+        out.dashpot_force[j] -= dash;
+        out.dashpot_moment[i] += li * f.dashpot_t;
+        out.dashpot_moment[j] += lj * f.dashpot_t;
+      }
+    } else {
+      Vec<D> dashpot;
+      const auto f =
+          pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
+      const double overlap = reach - f.d;
+      if (overlap > max_overlap * std::min(radius[i], radius[j]) && !deep.hit)
+        deep = {true, i, j, overlap};
+      apply_pair(out, i, j, f,
+                 element_spring_force<D>(law, overlap, f, dt, e.ft, elastic, dissipated, dashpot));
+      if (dashpots_) apply_dashpot(out, i, j, f, dashpot);
+    }
   }
   t.tally->elastic_element += elastic;
   t.tally->dissipated += dissipated;

@@ -55,42 +55,63 @@ inline PairFrame<D> pair_frame(const Vec<D>& xi, const Vec<D>& xj, const Vec<D>&
   return f;
 }
 
-// Force on element i from the element-spring; `ft` is the tangential spring's history
-// (force on i), updated in place. Adds stored energy and slip dissipation to the tally
-// terms, and the dashpots' part of the force to `dashpot` (their work is booked by the
-// integrator).
+// The element-spring in 2-D, in the pair's own frame (n from i to j, t = perp(n)):
+// `overlap`, the normal relative velocity `vn` (> 0 separating) and the tangential one
+// `vt`; `ft` is the tangential spring's history (signed, along t; force on i), updated in
+// place. Returns the force on i as its normal part (compression positive) and tangential
+// part, and the dashpots' shares of both (their work is booked by the integrator). Adds
+// stored energy and slip dissipation to `elastic` and `dissipated`.
+struct ElementSpring2D {
+  double fn, ft;                // force on i = -fn n + ft t
+  double dashpot_n, dashpot_t;  // dashpots' share: on i = dashpot_n n + dashpot_t t
+};
+
+inline ElementSpring2D element_spring_2d(const ContactLaw& law, double overlap, double vn,
+                                         double vt, double dt, double& ft, double& elastic,
+                                         double& dissipated) {
+  // Normal: compression positive. The dashpot acts for as long as the elements overlap,
+  // which gives the exact linear-oscillator contact time and restitution.
+  ElementSpring2D out;
+  out.fn = law.kn * overlap - law.eta_n * vn;
+  out.dashpot_n = law.eta_n * vn;
+  elastic += 0.5 * law.kn * overlap * overlap;
+  const double limit = law.mu * std::max(out.fn, 0.0);
+  const double before = ft;  // the history this step starts from
+  ft += law.ks * dt * vt;
+  if (std::abs(ft) > limit) {
+    // Slip: the slider holds the spring at the Coulomb limit; no dashpot while sliding.
+    // It dissipates the work put into the tangential spring over the step (by the
+    // trapezoid rule, as the integrator applies it) less the change of its stored
+    // energy: (F_cap + F_before) (F_trial - F_cap) / (2 k_es); zero while sticking.
+    const double capped = std::copysign(limit, ft);
+    dissipated += 0.5 * (capped + before) * (ft - capped) * law.inv_ks;
+    ft = capped;
+    out.ft = ft;
+    out.dashpot_t = 0;
+  } else {
+    out.dashpot_t = law.eta_s * vt;
+    out.ft = ft + out.dashpot_t;
+  }
+  elastic += 0.5 * ft * ft * law.inv_ks;
+  return out;
+}
+
+// The same law on a PairFrame, as vectors (walls, tests, and the 3-D form). `ft` is the
+// history: signed along t in 2-D, a vector kept in the tangent plane in 3-D.
 template <int D>
 inline Vec<D> element_spring_force(const ContactLaw& law, double overlap, const PairFrame<D>& f,
                                    double dt, Tangent<D>& ft, double& elastic, double& dissipated,
                                    Vec<D>& dashpot) {
-  // Normal: compression positive. The dashpot acts for as long as the elements overlap,
-  // which gives the exact linear-oscillator contact time and restitution.
-  const double fn = law.kn * overlap - law.eta_n * f.vn;
-  elastic += 0.5 * law.kn * overlap * overlap;
-  dashpot = law.eta_n * f.vn * f.n;
-  const double limit = law.mu * std::max(fn, 0.0);
   if constexpr (D == 2) {
     const Vec<D> t(-f.n.y(), f.n.x());
-    const double vt = f.vt.dot(t);
-    const double before = ft;  // the history this step starts from
-    ft += law.ks * dt * vt;
-    double tangential;
-    if (std::abs(ft) > limit) {
-      // Slip: the slider holds the spring at the Coulomb limit; no dashpot while sliding.
-      // It dissipates the work put into the tangential spring over the step (by the
-      // trapezoid rule, as the integrator applies it) less the change of its stored
-      // energy: (F_cap + F_before) (F_trial - F_cap) / (2 k_es); zero while sticking.
-      const double capped = std::copysign(limit, ft);
-      dissipated += 0.5 * (capped + before) * (ft - capped) * law.inv_ks;
-      ft = capped;
-      tangential = ft;
-    } else {
-      tangential = ft + law.eta_s * vt;
-      dashpot += law.eta_s * vt * t;
-    }
-    elastic += 0.5 * ft * ft * law.inv_ks;
-    return -fn * f.n + tangential * t;
+    const auto e = element_spring_2d(law, overlap, f.vn, f.vt.dot(t), dt, ft, elastic, dissipated);
+    dashpot = e.dashpot_n * f.n + e.dashpot_t * t;
+    return -e.fn * f.n + e.ft * t;
   } else {
+    const double fn = law.kn * overlap - law.eta_n * f.vn;
+    elastic += 0.5 * law.kn * overlap * overlap;
+    dashpot = law.eta_n * f.vn * f.n;
+    const double limit = law.mu * std::max(fn, 0.0);
     ft = rotate_into_tangent_plane(ft, f.n);
     const Vec<D> before = ft;
     ft += law.ks * dt * f.vt;
