@@ -34,6 +34,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   }
   for (std::size_t i = 0; i < state_.size(); ++i)
     if (!state_.wall[i]) mobile_.push_back(static_cast<int>(i));
+  all_mobile_ = mobile_.size() == state_.size();
 
   springs_ = make_pore_springs(scene_, state_);
   for (const auto& m : scene_.materials) dashpots_ |= m.eta_en > 0 || m.eta_es > 0;
@@ -98,6 +99,19 @@ void Simulation<D>::in_chunks(std::size_t n, F&& f) {
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     f(n * t / T, n * (t + 1) / T, static_cast<int>(t));
+  }
+}
+
+// f(i) for the mobile elements [lo, hi) of mobile_; a scene without wall elements (all
+// mobile) runs the plain index loop, which the compiler keeps tighter.
+template <int D>
+template <class F>
+void Simulation<D>::for_mobile(std::size_t lo, std::size_t hi, F&& f) const {
+  if (all_mobile_) {
+    for (std::size_t i = lo; i < hi; ++i) f(static_cast<int>(i));
+  } else {
+    const int* mobile = mobile_.data();
+    for (std::size_t q = lo; q < hi; ++q) f(mobile[q]);
   }
 }
 
@@ -376,9 +390,7 @@ void Simulation<D>::compute_forces() {
   }
   if (deep.hit) stop_deep_overlap(deep.i, deep.j, deep.overlap);
 
-  // Body forces of eq. (3).
-  if (scene_.gravity.squaredNorm() != 0)
-    for (int i : mobile_) s.force[i] += s.mass[i] * scene_.gravity;
+  // Body forces of eq. (3); gravity is added in the kicks, as an acceleration.
   for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
     const double w = load_weight(scene_.loads[l]);
     if (w == 0) continue;
@@ -417,21 +429,22 @@ void Simulation<D>::step() {
   const double* inv_inertia = s.inv_inertia.data();
   const Vec<D>* dashpot_force = dashpot_force_.data();
   const Spin<D>* dashpot_moment = dashpot_moment_.data();
-  const int* mobile = mobile_.data();
+  const double* radius = s.radius.data();
   const bool dashpots = dashpots_;
   auto damp = [=](int i) {
     const double ke_v = mass[i] * v[i].squaredNorm();
-    const double ke_w = spin_dot(omega[i], omega[i]) / inv_inertia[i];
+    const double ke_w = spin_dot(omega[i], omega[i]) * Dim<D>::inertia(mass[i], radius[i]);
     v[i] *= fv;
     omega[i] *= fw;
     return 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
   };
   // Half-kick of element i; returns the kinetic energy the dashpot forces take out,
   // exactly: velocity Verlet changes KE by (dt/2) F . (v_before + v_after) / 2.
+  const Vec<D> g = scene_.gravity;
   auto kick = [=](int i) {
     const Vec<D> v0 = v[i];
     const Spin<D> w0 = omega[i];
-    v[i] += half * inv_mass[i] * force[i];
+    v[i] += half * (inv_mass[i] * force[i] + g);
     omega[i] += half * inv_inertia[i] * moment[i];
     if (!dashpots) return 0.0;
     return -0.5 * half *
@@ -448,19 +461,18 @@ void Simulation<D>::step() {
     Spin<D>* rotation_ = rotation;
     const Vec<D>* v_ = v;
     const Spin<D>* omega_ = omega;
-    const int* mobile_l = mobile;
     const double dt_ = dt;
+    const bool damped_ = damped;
     double lost = 0, step2 = 0, disp2 = 0;
-    for (std::size_t q = lo; q < hi; ++q) {
-      const int i = mobile_l[q];
-      if (damped) lost += damp_(i);
+    for_mobile(lo, hi, [&](int i) {
+      if (damped_) lost += damp_(i);
       lost += kick_(i);
       const Vec<D> dx = dt_ * v_[i];
       x_[i] += dx;
       step2 = std::max(step2, dx.squaredNorm());
       rotation_[i] += dt_ * omega_[i];
       disp2 = std::max(disp2, (x_[i] - x0[i]).squaredNorm());
-    }
+    });
     partial_[t].lost = lost, partial_[t].step2 = step2, partial_[t].disp2 = disp2;
   });
   double step2 = 0;  // largest displacement this step, squared
@@ -498,18 +510,19 @@ void Simulation<D>::step() {
 
   // Kick, and the energies at the new whole step in the same pass (compute_forces
   // writes the force arrays in place, so the pointers above still hold).
-  const Vec<D> g = scene_.gravity;
   in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+    const auto kick_ = kick;
+    const auto damp_ = damp;
+    const bool damped_ = damped;
     double lost = 0, kt = 0, kr = 0, pg = 0;
-    for (std::size_t q = lo; q < hi; ++q) {
-      const int i = mobile[q];
-      lost += kick(i);
-      if (damped) lost += damp(i);
+    for_mobile(lo, hi, [&](int i) {
+      lost += kick_(i);
+      if (damped_) lost += damp_(i);
       const double m = mass[i];
       kt += 0.5 * m * v[i].squaredNorm();
-      kr += 0.5 / inv_inertia[i] * spin_dot(omega[i], omega[i]);
+      kr += 0.5 * Dim<D>::inertia(m, radius[i]) * spin_dot(omega[i], omega[i]);
       pg -= m * g.dot(x[i]);
-    }
+    });
     partial_[t].lost = lost;
     partial_[t].energy = {kt, kr, pg};
   });
@@ -527,7 +540,7 @@ void Simulation<D>::update_energy_totals() {
       const int i = mobile_[q];
       const double m = s.mass[i];
       kt += 0.5 * m * s.v[i].squaredNorm();
-      kr += 0.5 / s.inv_inertia[i] * spin_dot(s.omega[i], s.omega[i]);
+      kr += 0.5 * Dim<D>::inertia(m, s.radius[i]) * spin_dot(s.omega[i], s.omega[i]);
       pg -= m * scene_.gravity.dot(s.x[i]);
     }
     partial_[t].energy = {kt, kr, pg};

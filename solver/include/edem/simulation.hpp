@@ -83,6 +83,8 @@ class Simulation {
   };
   template <class F>
   void in_chunks(std::size_t n, F&& f);
+  template <class F>
+  void for_mobile(std::size_t lo, std::size_t hi, F&& f) const;
 
   void compute_forces();
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
@@ -114,6 +116,7 @@ class Simulation {
   std::vector<std::vector<int>> wall_near_;
   std::vector<std::vector<int>> load_members_;
   std::vector<int> mobile_;  // indices of the elements that move
+  bool all_mobile_ = false;  // no wall elements: mobile_[q] == q
   // The dashpots' share of each element's force and moment, kept only in scenes with
   // dashpots: their work is booked exactly in the kicks (see step()).
   bool dashpots_ = false;
