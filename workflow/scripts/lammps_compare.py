@@ -1,11 +1,14 @@
 """edem beside LAMMPS (pair gran/hooke/history, fix enforce2d) on the identical settling
 lattice, run back to back on this machine: element-steps per second of each and their
-ratio, on 1 and 2 edem threads. Skipped, with a message, where `lmp` is absent."""
+ratio, on 1 and 2 edem threads. Each size is run in `rounds` interleaved rounds (LAMMPS,
+edem 1 thread, edem 2 threads) and the medians are compared, since a shared machine's
+speed drifts from second to second. Skipped, with a message, where `lmp` is absent."""
 
 import json
 import os
 import re
 import shutil
+import statistics
 import subprocess
 import tempfile
 from pathlib import Path
@@ -27,19 +30,28 @@ for n in snakemake.params.sizes:  # noqa: F821
         continue
     # Serial LAMMPS: one MPI task, one OpenMP thread (Snakemake sets OMP_NUM_THREADS).
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    with tempfile.TemporaryDirectory() as work:
-        out = subprocess.run([lmp, "-in", str(deck), "-var", "nx", str(side), "-var", "ny",
-                              str(side // 2), "-log", "none"], cwd=work, capture_output=True,
-                             text=True, check=True, env=env).stdout
-    print(out, file=log)
-    loop = float(re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for 200 steps", out)[-1])
-    row["lammps_element_steps_per_s"] = side * side * 200 / loop
+    rates = {"lammps": [], 1: [], 2: []}
+    for _ in range(snakemake.params.rounds):  # noqa: F821
+        with tempfile.TemporaryDirectory() as work:
+            out = subprocess.run([lmp, "-in", str(deck), "-var", "nx", str(side), "-var", "ny",
+                                  str(side // 2), "-log", "none"], cwd=work, capture_output=True,
+                                 text=True, check=True, env=env).stdout
+        print(out, file=log)
+        loop = float(re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for 200 steps", out)[-1])
+        rates["lammps"].append(side * side * 200 / loop)
+        for threads in (1, 2):
+            res = subprocess.run([str(bench), f"--benchmark_filter=BM_Settling/{n}/{threads}/",
+                                  "--benchmark_format=json"], capture_output=True, text=True,
+                                 check=True)
+            rates[threads].append(json.loads(res.stdout)["benchmarks"][0]["element_steps_per_s"])
+    row["rounds"] = snakemake.params.rounds  # noqa: F821
+    row["lammps_element_steps_per_s"] = statistics.median(rates["lammps"])
     for threads in (1, 2):
-        res = subprocess.run([str(bench), f"--benchmark_filter=BM_Settling/{n}/{threads}/",
-                              "--benchmark_format=json"], capture_output=True, text=True, check=True)
-        b = json.loads(res.stdout)["benchmarks"][0]
-        row[f"edem_{threads}_thread_element_steps_per_s"] = b["element_steps_per_s"]
-        row[f"ratio_{threads}_thread"] = b["element_steps_per_s"] / row["lammps_element_steps_per_s"]
+        row[f"edem_{threads}_thread_element_steps_per_s"] = statistics.median(rates[threads])
+        row[f"ratio_{threads}_thread"] = (row[f"edem_{threads}_thread_element_steps_per_s"]
+                                          / row["lammps_element_steps_per_s"])
+        row[f"ratio_{threads}_thread_per_round"] = " ".join(
+            f"{e / l:.2f}" for e, l in zip(rates[threads], rates["lammps"]))
     row["status"] = "ok"
     rows.append(row)
 pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821
