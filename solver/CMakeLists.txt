@@ -41,7 +41,8 @@ add_library(edem_core
   src/run.cpp)
 add_dependencies(edem_core edem_build_info)
 target_link_libraries(edem_core PUBLIC edem_scene PRIVATE OpenMP::OpenMP_CXX)
-target_compile_options(edem_core PRIVATE -Wall -Wextra -Wpedantic)
+# sqrt without the errno branch: nothing here reads errno.
+target_compile_options(edem_core PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
 
 add_executable(edem app/main.cpp)
 target_link_libraries(edem PRIVATE edem_core CLI11::CLI11)
