@@ -159,6 +159,9 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   const double* radius = s.radius.data();
   const int* material = s.material.data();
   const ContactLaw* laws = laws_.data();
+  // One parameter set (the common case): its law in a local, which no force write can
+  // alias, so it stays in registers.
+  const ContactLaw law0 = laws_[0];
   auto* entries = neighbors_.entries().data();
   const Target out = t;  // a local copy: its pointers stay in registers
   double elastic = 0, dissipated = 0;
@@ -168,7 +171,7 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
     const int i = e.i, j = e.j;
     const double reach = radius[i] + radius[j];
     const double d2 = (x[j] - x[i]).squaredNorm();
-    const auto& law = laws[nm == 1 ? 0 : material[i] * nm + material[j]];
+    const ContactLaw& law = nm == 1 ? law0 : laws[material[i] * nm + material[j]];
     if (d2 >= reach * reach) {
       if (norm2(e.ft) != 0) {
         // Contact lost: the tangential spring's stored energy is released.
