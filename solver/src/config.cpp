@@ -850,6 +850,19 @@ YAML::Node load_tree(const std::string& yaml_text, const std::string& name,
   }
   if (!root.IsMap()) throw ConfigError(name, mark_of(root), "", "a scene must be a YAML mapping");
   for (const auto& o : overrides) apply_override(root, o, name);
+  // Escapes ("\xA0") can put bytes into a string that are not UTF-8 text; such a scene
+  // could not be written back as it was read. Walk the tree with a stack (no recursion).
+  std::vector<YAML::Node> todo{root};
+  while (!todo.empty()) {
+    const YAML::Node n = todo.back();
+    todo.pop_back();
+    if (n.IsScalar() && invalid_utf8(n.Scalar()))
+      throw ConfigError(name, mark_of(n), "", "a string is not valid UTF-8 (check its escapes)");
+    if (n.IsSequence())
+      for (const auto& item : n) todo.push_back(item);
+    if (n.IsMap())
+      for (const auto& kv : n) todo.push_back(kv.first), todo.push_back(kv.second);
+  }
   return root;
 }
 

@@ -40,10 +40,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   for (const auto& m : scene_.materials) dashpots_ |= m.eta_en > 0 || m.eta_es > 0;
   if (!springs_.empty())
     for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.eta_pn > 0 || p.eta_ps > 0;
-  if (dashpots_) {
-    dashpot_force_.assign(state_.size(), Vec<D>::Zero());
-    dashpot_moment_.assign(state_.size(), zero_spin<D>());
-  }
+  sum_.assign(state_.size(), ElementSum<D>::zero());
 
   r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
   skin_ = scene_.skin > 0 ? scene_.skin : automatic_skin(scene_);
@@ -76,14 +73,7 @@ void Simulation<D>::set_threads(int n) {
   sinks_.clear();
   if (threads_ == 1) return;
   sinks_.resize(threads_);
-  for (auto& k : sinks_) {
-    k.force.assign(state_.size(), Vec<D>::Zero());
-    k.moment.assign(state_.size(), zero_spin<D>());
-    if (dashpots_) {
-      k.dashpot_force.assign(state_.size(), Vec<D>::Zero());
-      k.dashpot_moment.assign(state_.size(), zero_spin<D>());
-    }
-  }
+  for (auto& k : sinks_) k.sum.assign(state_.size(), ElementSum<D>::zero());
 }
 
 // f(lo, hi, thread) over [0, n) in static chunks, one per thread, in parallel.
@@ -118,19 +108,19 @@ void Simulation<D>::for_mobile(std::size_t lo, std::size_t hi, F&& f) const {
 template <int D>
 void Simulation<D>::apply_pair(const Target& t, int i, int j, const PairFrame<D>& f,
                                const Vec<D>& on_i) {
-  t.force[i] += on_i;
-  t.force[j] -= on_i;
-  t.moment[i] += cross(Vec<D>(f.li * f.n), on_i);
-  t.moment[j] += cross(Vec<D>(f.lj * f.n), on_i);
+  t.sum[i].force += on_i;
+  t.sum[j].force -= on_i;
+  t.sum[i].moment += cross(Vec<D>(f.li * f.n), on_i);
+  t.sum[j].moment += cross(Vec<D>(f.lj * f.n), on_i);
 }
 
 template <int D>
 void Simulation<D>::apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f,
                                   const Vec<D>& on_i) {
-  t.dashpot_force[i] += on_i;
-  t.dashpot_force[j] -= on_i;
-  t.dashpot_moment[i] += cross(Vec<D>(f.li * f.n), on_i);
-  t.dashpot_moment[j] += cross(Vec<D>(f.lj * f.n), on_i);
+  t.sum[i].dashpot_force += on_i;
+  t.sum[j].dashpot_force -= on_i;
+  t.sum[i].dashpot_moment += cross(Vec<D>(f.li * f.n), on_i);
+  t.sum[j].dashpot_moment += cross(Vec<D>(f.lj * f.n), on_i);
 }
 
 // A load's share of the time cell that the force sampled now stands for in the kicks:
@@ -196,16 +186,18 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
         deep = {true, i, j, overlap};
       const auto f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
       const Vec<D> on_i = f.ft * tan - f.fn * n;
-      out.force[i] += on_i;
-      out.force[j] -= on_i;
-      out.moment[i] += li * f.ft;
-      out.moment[j] += lj * f.ft;
+      auto& si = out.sum[i];
+      auto& sj = out.sum[j];
+      si.force += on_i;
+      sj.force -= on_i;
+      si.moment += li * f.ft;
+      sj.moment += lj * f.ft;
       if (dashpots_) {
         const Vec<D> dash = f.dashpot_n * n + f.dashpot_t * tan;
-        out.dashpot_force[i] += dash;
-        out.dashpot_force[j] -= dash;
-        out.dashpot_moment[i] += li * f.dashpot_t;
-        out.dashpot_moment[j] += lj * f.dashpot_t;
+        si.dashpot_force += dash;
+        sj.dashpot_force -= dash;
+        si.dashpot_moment += li * f.dashpot_t;
+        sj.dashpot_moment += lj * f.dashpot_t;
       }
     } else {
       Vec<D> dashpot;
@@ -273,11 +265,11 @@ void Simulation<D>::wall_contacts(std::size_t part, std::size_t parts, const Tar
         *t.deep = {true, i, -1, overlap};
       const Vec<D> on_wall = element_spring_force<D>(
           law, overlap, f, dt, hist[i], t.tally->elastic_element, t.tally->dissipated, dashpot);
-      t.force[i] -= on_wall;
-      t.moment[i] += cross(Vec<D>(f.lj * f.n), on_wall);
+      t.sum[i].force -= on_wall;
+      t.sum[i].moment += cross(Vec<D>(f.lj * f.n), on_wall);
       if (dashpots_) {
-        t.dashpot_force[i] -= dashpot;
-        t.dashpot_moment[i] += cross(Vec<D>(f.lj * f.n), dashpot);
+        t.sum[i].dashpot_force -= dashpot;
+        t.sum[i].dashpot_moment += cross(Vec<D>(f.lj * f.n), dashpot);
       }
     }
   }
@@ -302,10 +294,10 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
       t.breaks->push_back(*out.broke);
       continue;
     }
-    t.force[i] += out.force_on_i;
-    t.force[j] -= out.force_on_i;
-    t.moment[i] += out.moment_i;
-    t.moment[j] += out.moment_j;
+    t.sum[i].force += out.force_on_i;
+    t.sum[j].force -= out.force_on_i;
+    t.sum[i].moment += out.moment_i;
+    t.sum[j].moment += out.moment_j;
     apply_pair(t, i, j, f, out.dashpot_on_i);
     if (dashpots_) apply_dashpot(t, i, j, f, out.dashpot_on_i);
   }
@@ -318,19 +310,8 @@ void Simulation<D>::compute_forces() {
   DeepOverlap deep;
   const std::size_t n = s.size();
   if (threads_ == 1) {
-    std::fill(s.force.begin(), s.force.end(), Vec<D>::Zero());
-    std::fill(s.moment.begin(), s.moment.end(), zero_spin<D>());
-    if (dashpots_) {
-      std::fill(dashpot_force_.begin(), dashpot_force_.end(), Vec<D>::Zero());
-      std::fill(dashpot_moment_.begin(), dashpot_moment_.end(), zero_spin<D>());
-    }
-    const Target t{s.force.data(),
-                   s.moment.data(),
-                   dashpot_force_.data(),
-                   dashpot_moment_.data(),
-                   &tally_,
-                   &breaks_,
-                   &deep};
+    std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
+    const Target t{sum_.data(), &tally_, &breaks_, &deep};
     contacts(0, neighbors_.entries().size(), t);
     wall_contacts(0, 1, t);
     pore_springs(0, springs_.size(), t);
@@ -340,22 +321,11 @@ void Simulation<D>::compute_forces() {
     {
       const auto id = static_cast<std::size_t>(omp_get_thread_num());
       auto& k = sinks_[id];
-      std::fill(k.force.begin(), k.force.end(), Vec<D>::Zero());
-      std::fill(k.moment.begin(), k.moment.end(), zero_spin<D>());
-      if (dashpots_) {
-        std::fill(k.dashpot_force.begin(), k.dashpot_force.end(), Vec<D>::Zero());
-        std::fill(k.dashpot_moment.begin(), k.dashpot_moment.end(), zero_spin<D>());
-      }
+      std::fill(k.sum.begin(), k.sum.end(), ElementSum<D>::zero());
       k.tally = SpringTally{};
       k.breaks.clear();
       k.deep = DeepOverlap{};
-      const Target t{k.force.data(),
-                     k.moment.data(),
-                     k.dashpot_force.data(),
-                     k.dashpot_moment.data(),
-                     &k.tally,
-                     &k.breaks,
-                     &k.deep};
+      const Target t{k.sum.data(), &k.tally, &k.breaks, &k.deep};
       auto chunk = [&](std::size_t m) { return std::pair{m * id / T, m * (id + 1) / T}; };
       const auto [c0, c1] = chunk(neighbors_.entries().size());
       contacts(c0, c1, t);
@@ -366,19 +336,15 @@ void Simulation<D>::compute_forces() {
       // Sum the threads' shares element by element, always in thread order.
       const auto [e0, e1] = chunk(n);
       for (std::size_t i = e0; i < e1; ++i) {
-        Vec<D> f = sinks_[0].force[i];
-        Spin<D> m = sinks_[0].moment[i];
-        for (std::size_t q = 1; q < T; ++q) f += sinks_[q].force[i], m += sinks_[q].moment[i];
-        s.force[i] = f;
-        s.moment[i] = m;
-        if (dashpots_) {
-          Vec<D> df = sinks_[0].dashpot_force[i];
-          Spin<D> dm = sinks_[0].dashpot_moment[i];
-          for (std::size_t q = 1; q < T; ++q)
-            df += sinks_[q].dashpot_force[i], dm += sinks_[q].dashpot_moment[i];
-          dashpot_force_[i] = df;
-          dashpot_moment_[i] = dm;
+        ElementSum<D> sum = sinks_[0].sum[i];
+        for (std::size_t q = 1; q < T; ++q) {
+          const auto& add = sinks_[q].sum[i];
+          sum.force += add.force;
+          sum.moment += add.moment;
+          sum.dashpot_force += add.dashpot_force;
+          sum.dashpot_moment += add.dashpot_moment;
         }
+        sum_[i] = sum;
       }
     }
     // Tallies and breaks in thread order: the breaks come out in spring order, as with
@@ -398,7 +364,7 @@ void Simulation<D>::compute_forces() {
     const double w = load_weight(scene_.loads[l]);
     if (w == 0) continue;
     const Vec<D> a = w * scene_.loads[l].acceleration;
-    for (int i : load_members_[l]) s.force[i] += s.mass[i] * a;
+    for (int i : load_members_[l]) sum_[i].force += s.mass[i] * a;
   }
 }
 
@@ -425,13 +391,10 @@ void Simulation<D>::step() {
   Vec<D>* v = s.v.data();
   Spin<D>* omega = s.omega.data();
   Spin<D>* rotation = s.rotation.data();
-  const Vec<D>* force = s.force.data();
-  const Spin<D>* moment = s.moment.data();
+  const ElementSum<D>* sum = sum_.data();
   const double* mass = s.mass.data();
   const double* inv_mass = s.inv_mass.data();
   const double* inv_inertia = s.inv_inertia.data();
-  const Vec<D>* dashpot_force = dashpot_force_.data();
-  const Spin<D>* dashpot_moment = dashpot_moment_.data();
   const double* radius = s.radius.data();
   const bool dashpots = dashpots_;
   auto damp = [=](int i) {
@@ -447,11 +410,12 @@ void Simulation<D>::step() {
   auto kick = [=](int i) {
     const Vec<D> v0 = v[i];
     const Spin<D> w0 = omega[i];
-    v[i] += half * (inv_mass[i] * force[i] + g);
-    omega[i] += half * inv_inertia[i] * moment[i];
+    const ElementSum<D>& f = sum[i];
+    v[i] += half * (inv_mass[i] * f.force + g);
+    omega[i] += half * inv_inertia[i] * f.moment;
     if (!dashpots) return 0.0;
     return -0.5 * half *
-           (dashpot_force[i].dot(v0 + v[i]) + spin_dot(dashpot_moment[i], w0 + omega[i]));
+           (f.dashpot_force.dot(v0 + v[i]) + spin_dot(f.dashpot_moment, w0 + omega[i]));
   };
 
   // Kick and drift.
@@ -623,13 +587,11 @@ std::size_t bytes(const std::vector<T>& v) {
 template <int D>
 std::size_t Simulation<D>::memory_bytes() const {
   const auto& s = state_;
-  std::size_t b = bytes(s.x) + bytes(s.v) + bytes(s.force) + bytes(s.rotation) + bytes(s.omega) +
-                  bytes(s.moment) + bytes(s.radius) + bytes(s.mass) + bytes(s.inv_mass) +
-                  bytes(s.inv_inertia) + bytes(s.material) + bytes(s.group) + bytes(s.cde) +
-                  bytes(s.wall) + bytes(s.id);
+  std::size_t b = bytes(s.x) + bytes(s.v) + bytes(sum_) + bytes(s.rotation) + bytes(s.omega) +
+                  bytes(s.radius) + bytes(s.mass) + bytes(s.inv_mass) + bytes(s.inv_inertia) +
+                  bytes(s.material) + bytes(s.group) + bytes(s.cde) + bytes(s.wall) + bytes(s.id);
   b += bytes(neighbors_.entries()) + bytes(neighbors_.positions_at_build());
-  b += bytes(springs_) + bytes(breaks_) + bytes(mobile_) + bytes(dashpot_force_) +
-       bytes(dashpot_moment_);
+  b += bytes(springs_) + bytes(breaks_) + bytes(mobile_);
   for (const auto& h : wall_history_) b += bytes(h);
   for (const auto& m : load_members_) b += bytes(m);
   return b;
@@ -640,18 +602,15 @@ void Simulation<D>::save(CheckpointWriter& out) const {
   const auto& s = state_;
   out.vec(s.x);
   out.vec(s.v);
-  out.vec(s.force);
   out.vec(s.rotation);
   out.vec(s.omega);
-  out.vec(s.moment);
   out.vec(springs_);
   out.vec(breaks_);
   neighbors_.save(out);
   out.pod(static_cast<std::uint64_t>(wall_history_.size()));
   for (const auto& h : wall_history_) out.vec(h);
   for (const auto& near : wall_near_) out.vec(near);
-  out.vec(dashpot_force_);
-  out.vec(dashpot_moment_);
+  out.vec(sum_);
   out.pod(max_disp2_);
   out.pod(time_);
   out.pod(steps_);
@@ -674,10 +633,8 @@ void Simulation<D>::restore(CheckpointReader& in) {
   };
   exact(s.x, n);
   exact(s.v, n);
-  exact(s.force, n);
   exact(s.rotation, n);
   exact(s.omega, n);
-  exact(s.moment, n);
   exact(springs_, springs_.size());
   in.vec(breaks_, springs_.size());
   neighbors_.restore(in, n);
@@ -685,8 +642,7 @@ void Simulation<D>::restore(CheckpointReader& in) {
     throw std::runtime_error("checkpoint does not match the scene");
   for (auto& h : wall_history_) exact(h, n);
   for (auto& near : wall_near_) in.vec(near, n);
-  exact(dashpot_force_, dashpot_force_.size());
-  exact(dashpot_moment_, dashpot_moment_.size());
+  exact(sum_, n);
   in.pod(max_disp2_);
   in.pod(time_);
   in.pod(steps_);

@@ -17,6 +17,21 @@
 
 namespace edem {
 
+// What the pair loops add up on one element: the force and moment (eq. 3), and the
+// dashpots' share of them, kept for their exact energy booking in the kicks. One record
+// per element, so that the hot loops reach all four through one pointer and one cache
+// line.
+template <int D>
+struct ElementSum {
+  Vec<D> force;
+  Vec<D> dashpot_force;
+  Spin<D> moment;
+  Spin<D> dashpot_moment;
+  static ElementSum zero() {
+    return {Vec<D>::Zero(), Vec<D>::Zero(), zero_spin<D>(), zero_spin<D>()};
+  }
+};
+
 template <int D>
 class Simulation {
  public:
@@ -61,17 +76,13 @@ class Simulation {
     double overlap = 0;
   };
   struct Target {
-    Vec<D>* force;
-    Spin<D>* moment;
-    Vec<D>* dashpot_force;
-    Spin<D>* dashpot_moment;
+    ElementSum<D>* sum;
     SpringTally* tally;
     std::vector<BreakEvent>* breaks;
     DeepOverlap* deep;
   };
   struct ThreadSink {
-    std::vector<Vec<D>> force, dashpot_force;
-    std::vector<Spin<D>> moment, dashpot_moment;
+    std::vector<ElementSum<D>> sum;
     SpringTally tally;
     std::vector<BreakEvent> breaks;
     DeepOverlap deep;
@@ -117,11 +128,10 @@ class Simulation {
   std::vector<std::vector<int>> load_members_;
   std::vector<int> mobile_;  // indices of the elements that move
   bool all_mobile_ = false;  // no wall elements: mobile_[q] == q
-  // The dashpots' share of each element's force and moment, kept only in scenes with
-  // dashpots: their work is booked exactly in the kicks (see step()).
+  // Scenes with dashpots book their work exactly in the kicks (see step()); without,
+  // the dashpot shares stay zero and are never read.
   bool dashpots_ = false;
-  std::vector<Vec<D>> dashpot_force_;
-  std::vector<Spin<D>> dashpot_moment_;
+  std::vector<ElementSum<D>> sum_;  // per element: force, moment and their dashpot shares
   double skin_ = 0;
   double max_disp2_ = 0;  // since the last neighbour-list build
   double r_min_ = 0;      // smallest element radius: the tunnelling and overlap scale

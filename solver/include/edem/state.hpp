@@ -11,8 +11,8 @@ namespace edem {
 
 template <int D>
 struct State {
-  std::vector<Vec<D>> x, v, force;
-  std::vector<Spin<D>> rotation, omega, moment;
+  std::vector<Vec<D>> x, v;
+  std::vector<Spin<D>> rotation, omega;
   std::vector<double> radius, mass, inv_mass, inv_inertia;
   std::vector<int> material, group, cde;
   std::vector<std::uint8_t> wall;  // wall elements are fixed: contacts only, never move
@@ -25,10 +25,8 @@ struct State {
     const std::size_t n = scene.elements.size();
     s.x.resize(n);
     s.v.resize(n);
-    s.force.assign(n, Vec<D>::Zero());
     s.rotation.assign(n, zero_spin<D>());
     s.omega.resize(n);
-    s.moment.assign(n, zero_spin<D>());
     s.radius.resize(n);
     s.mass.resize(n);
     s.inv_mass.resize(n);
