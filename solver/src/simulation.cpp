@@ -478,17 +478,24 @@ void Simulation<D>::step() {
   // Kick, and the energies at the new whole step in the same pass (compute_forces
   // writes the force arrays in place, so the pointers above still hold).
   in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+    // Local copies, as in the first loop.
     const auto kick_ = kick;
     const auto damp_ = damp;
     const bool damped_ = damped;
     double lost = 0, kt = 0, kr = 0, pg = 0;
+    const double* mass_ = mass;
+    const double* radius_ = radius;
+    const Vec<D>* x_ = x;
+    const Vec<D>* v_ = v;
+    const Spin<D>* omega_ = omega;
+    const Vec<D> g_ = g;
     for_mobile(lo, hi, [&](int i) {
       lost += kick_(i);
       if (damped_) lost += damp_(i);
-      const double m = mass[i];
-      kt += 0.5 * m * v[i].squaredNorm();
-      kr += 0.5 * Dim<D>::inertia(m, radius[i]) * spin_dot(omega[i], omega[i]);
-      pg -= m * g.dot(x[i]);
+      const double m = mass_[i];
+      kt += 0.5 * m * v_[i].squaredNorm();
+      kr += 0.5 * Dim<D>::inertia(m, radius_[i]) * spin_dot(omega_[i], omega_[i]);
+      pg -= m * g_.dot(x_[i]);
     });
     partial_[t].lost = lost;
     partial_[t].energy = {kt, kr, pg};
