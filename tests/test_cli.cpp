@@ -56,6 +56,9 @@ TEST(Cli, BadCommandLineExitsTwoAndHelpExitsZero) {
   // --resume takes nothing the checkpoint already fixes.
   EXPECT_EQ(test::run_edem("run --resume /tmp/x --out /tmp/y").exit_code, 2);
   EXPECT_EQ(test::run_edem("run " + kData + "/two_disks.yaml --resume /tmp/x").exit_code, 2);
+  const auto none = test::run_edem("run --resume " + kData);  // a directory with no checkpoint
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.output.find("key '--resume': no checkpoint in"), std::string::npos) << none.output;
 }
 
 TEST(Cli, UnstableRunExitsThreeAndLeavesNoOutputs) {

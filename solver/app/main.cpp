@@ -59,7 +59,13 @@ int run(const RunArgs& a, bool threads_given) {
   std::optional<edem::Simulation<2>> sim;
   edem::RunOptions opt;
   if (!a.resume.empty()) {
-    auto c = edem::read_checkpoint_run(a.resume);
+    edem::CheckpointedRun c;
+    try {
+      c = edem::read_checkpoint_run(a.resume);
+    } catch (const std::runtime_error& e) {
+      // No checkpoint, another build's, or a damaged one: bad input, like a bad scene.
+      throw edem::ConfigError(a.resume, {}, "--resume", e.what());
+    }
     if (threads_given && a.threads != c.threads)
       throw edem::ConfigError(a.resume, {}, "--threads",
                               "the run was started on " + std::to_string(c.threads) +
