@@ -38,16 +38,18 @@ void run(benchmark::State& state, bool bonded) {
   sim.set_threads(static_cast<int>(state.range(1)));
   const auto n = static_cast<double>(sim.state().size());
   // The lattice starts touching (spacing 2r), so every contact is loaded by gravity
-  // within the first steps; every size is timed in the same state, 300 steps in.
-  while (sim.steps() < 300) sim.step();
-  for (auto _ : state) sim.step();
+  // within the first steps; every size is timed in the same state, 300 steps in, over
+  // 200 steps run as `edem run` runs them (one advance() between outputs).
+  constexpr int kSteps = 200;
+  sim.advance(300);
+  for (auto _ : state) sim.advance(kSteps);
   state.counters["elements"] = n;
   state.counters["threads"] = static_cast<double>(sim.threads());
   state.counters["pore_springs"] = static_cast<double>(sim.pore_springs().size());
   state.counters["bytes_per_element"] = static_cast<double>(sim.memory_bytes()) / n;
   state.counters["neighbor_pairs"] = static_cast<double>(sim.neighbors().entries().size());
-  state.counters["element_steps_per_s"] =
-      benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["element_steps_per_s"] = benchmark::Counter(
+      n * kSteps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_Settling(benchmark::State& state) { run(state, false); }
@@ -55,11 +57,13 @@ void BM_SettlingBonded(benchmark::State& state) { run(state, true); }
 
 BENCHMARK(BM_Settling)
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}})
-    ->Iterations(200)
+    ->Iterations(1)
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SettlingBonded)
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}})
-    ->Iterations(200)
+    ->Iterations(1)
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -757,7 +757,8 @@ class SceneBuilder {
       scene_.skin = automatic_skin(scene_);
     }
     if (const auto s = root_["stability"]) {
-      in_.only_keys(s, "stability", {"energy_growth", "overlap_tolerance", "max_overlap"});
+      in_.only_keys(s, "stability",
+                    {"energy_growth", "overlap_tolerance", "max_overlap", "check_every"});
       scene_.max_overlap = in_.number_or(s, "stability", "max_overlap", scene_.max_overlap);
       if (scene_.max_overlap <= 0 || scene_.max_overlap > 1)
         in_.fail(s["max_overlap"], "stability.max_overlap", "must be in (0, 1]");
@@ -766,6 +767,12 @@ class SceneBuilder {
         in_.fail(s["energy_growth"], "stability.energy_growth", "must be > 0");
       scene_.overlap_tolerance =
           in_.non_negative_or(s, "stability", "overlap_tolerance", scene_.overlap_tolerance);
+      if (const auto c = s["check_every"]) {
+        const auto every = in_.integer(c, "stability.check_every");
+        if (every < 1 || every > 1000000)
+          in_.fail(c, "stability.check_every", "must be an integer in [1, 1000000]");
+        scene_.check_every = static_cast<int>(every);
+      }
     }
   }
 
@@ -945,6 +952,7 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<2>& s) {
   stability["energy_growth"] = num(s.energy_growth);
   stability["overlap_tolerance"] = num(s.overlap_tolerance);
   stability["max_overlap"] = num(s.max_overlap);
+  stability["check_every"] = s.check_every;
   return tree;
 }
 

@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -248,7 +249,15 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
             << "); continue with: edem run --resume " << opt.out_dir.string() << "\n";
       return result;
     }
-    sim.step();
+    // Steps up to the next moment the state is read (an output, a checkpoint, a stop, a
+    // stability check) run as one advance(), whose inner steps fuse their half-kicks.
+    const std::int64_t now = sim.steps();
+    auto next_multiple = [now](std::int64_t every) { return (now / every + 1) * every; };
+    std::int64_t next = std::min({n_steps, next_multiple(series_every), next_multiple(frame_every),
+                                  next_multiple(scene.check_every)});
+    if (checkpoint_every) next = std::min(next, next_multiple(checkpoint_every));
+    if (stop_step > now) next = std::min(next, stop_step);
+    sim.advance(next - now);
     progress.update(sim.steps());
     const bool last = sim.steps() == n_steps;
     const bool frame = last || sim.steps() % frame_every == 0;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
@@ -48,7 +49,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   partial_.assign(threads_, StepPartial{});
   load_before_.resize(scene_.loads.size());
   rebuild_neighbors();
-  compute_forces();
+  compute_forces(true);
   update_energy_totals();
   initial_gravitational_ = energy_.gravitational;
   initial_stored_ = energy_.kinetic_translational + energy_.kinetic_rotational +
@@ -137,11 +138,16 @@ double Simulation<D>::load_weight(const Load<D>& load) const {
 // Element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
 // act on a pair at once, eq. 3), for neighbour-list entries [lo, hi). The hot loop: the
 // inputs are read through local pointers and the sums kept in locals, so that the
-// compiler need not reload them after every force write.
+// compiler need not reload them after every force write. Without `Energy` the stored
+// energy is left out (the compiler drops its sum); slip dissipation is always booked.
 template <int D>
+template <bool Energy>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   const auto& s = state_;
   const double dt = scene_.dt, max_overlap = scene_.max_overlap;
+  // No pair can overlap by more than max_overlap x its smaller radius without exceeding
+  // max_overlap x the smallest radius: one comparison screens almost every pair.
+  const double deep_screen = max_overlap * r_min_;
   const std::size_t nm = scene_.materials.size();
   const Vec<D>* x = s.x.data();
   const Vec<D>* v = s.v.data();
@@ -182,7 +188,8 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
       const double vn = dv.dot(n);
       const double vt = dv.dot(tan) - (omega[j] * lj + omega[i] * li);
       const double overlap = reach - d;
-      if (overlap > max_overlap * std::min(radius[i], radius[j]) && !deep.hit)
+      if (overlap > deep_screen && overlap > max_overlap * std::min(radius[i], radius[j]) &&
+          !deep.hit)
         deep = {true, i, j, overlap};
       const auto f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
       const Vec<D> on_i = f.ft * tan - f.fn * n;
@@ -211,7 +218,7 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
       if (dashpots_) apply_dashpot(out, i, j, f, dashpot);
     }
   }
-  t.tally->elastic_element += elastic;
+  if constexpr (Energy) t.tally->elastic_element += elastic;
   t.tally->dissipated += dissipated;
   *t.deep = deep;
 }
@@ -304,7 +311,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
 }
 
 template <int D>
-void Simulation<D>::compute_forces() {
+void Simulation<D>::compute_forces(bool energy) {
   auto& s = state_;
   tally_ = SpringTally{};
   DeepOverlap deep;
@@ -312,7 +319,8 @@ void Simulation<D>::compute_forces() {
   if (threads_ == 1) {
     std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
     const Target t{sum_.data(), &tally_, &breaks_, &deep};
-    contacts(0, neighbors_.entries().size(), t);
+    energy ? contacts<true>(0, neighbors_.entries().size(), t)
+           : contacts<false>(0, neighbors_.entries().size(), t);
     wall_contacts(0, 1, t);
     pore_springs(0, springs_.size(), t);
   } else {
@@ -328,7 +336,7 @@ void Simulation<D>::compute_forces() {
       const Target t{k.sum.data(), &k.tally, &k.breaks, &k.deep};
       auto chunk = [&](std::size_t m) { return std::pair{m * id / T, m * (id + 1) / T}; };
       const auto [c0, c1] = chunk(neighbors_.entries().size());
-      contacts(c0, c1, t);
+      energy ? contacts<true>(c0, c1, t) : contacts<false>(c0, c1, t);
       wall_contacts(id, T, t);
       const auto [p0, p1] = chunk(springs_.size());
       pore_springs(p0, p1, t);
@@ -369,7 +377,20 @@ void Simulation<D>::compute_forces() {
 }
 
 template <int D>
-void Simulation<D>::step() {
+void Simulation<D>::advance(std::int64_t n) {
+  for (std::int64_t k = 1; k <= n; ++k) {
+    const bool check = (steps_ + 1) % scene_.check_every == 0;
+    step_once(check || k == n, check);
+  }
+}
+
+// One velocity-Verlet step: (damp, kick) half, drift, forces, (kick, damp) half. Unless
+// `whole`, the closing half is left pending and done at the start of the next step's
+// pass over the elements: the same operations in the same order as step by step, so the
+// results are identical, for one pass over the elements fewer. Energies are summed, and
+// the balance checked, only on `whole` steps; `check` steps also sample the budget.
+template <int D>
+void Simulation<D>::step_once(bool whole, bool check) {
   auto& s = state_;
   const double dt = scene_.dt, half = 0.5 * dt;
   const auto& x_build = neighbors_.positions_at_build();
@@ -418,30 +439,45 @@ void Simulation<D>::step() {
            (f.dashpot_force.dot(v0 + v[i]) + spin_dot(f.dashpot_moment, w0 + omega[i]));
   };
 
-  // Kick and drift.
-  in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
-    // Local copies of the helpers and pointers: their values stay in registers.
-    const auto kick_ = kick;
-    const auto damp_ = damp;
-    const Vec<D>* x0 = x_build.data();
-    Vec<D>* x_ = x;
-    Spin<D>* rotation_ = rotation;
-    const Vec<D>* v_ = v;
-    const Spin<D>* omega_ = omega;
-    const double dt_ = dt;
-    const bool damped_ = damped;
-    double lost = 0, step2 = 0, disp2 = 0;
-    for_mobile(lo, hi, [&](int i) {
-      if (damped_) lost += damp_(i);
-      lost += kick_(i);
-      const Vec<D> dx = dt_ * v_[i];
-      x_[i] += dx;
-      step2 = std::max(step2, dx.squaredNorm());
-      rotation_[i] += dt_ * omega_[i];
-      disp2 = std::max(disp2, (x_[i] - x0[i]).squaredNorm());
+  // (The last step's closing half-kick, then) half-kick and drift.
+  auto open = [&](auto close) {
+    in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+      // Local copies of the helpers and pointers: their values stay in registers.
+      const auto kick_ = kick;
+      const auto damp_ = damp;
+      const Vec<D>* x0 = x_build.data();
+      Vec<D>* x_ = x;
+      Spin<D>* rotation_ = rotation;
+      const Vec<D>* v_ = v;
+      const Spin<D>* omega_ = omega;
+      const double dt_ = dt;
+      const bool damped_ = damped;
+      double closing = 0, lost = 0, step2 = 0, disp2 = 0;
+      for_mobile(lo, hi, [&](int i) {
+        if constexpr (decltype(close)::value) {
+          closing += kick_(i);
+          if (damped_) closing += damp_(i);
+        }
+        if (damped_) lost += damp_(i);
+        lost += kick_(i);
+        const Vec<D> dx = dt_ * v_[i];
+        x_[i] += dx;
+        step2 = std::max(step2, dx.squaredNorm());
+        rotation_[i] += dt_ * omega_[i];
+        disp2 = std::max(disp2, (x_[i] - x0[i]).squaredNorm());
+      });
+      auto& p = partial_[t];
+      p.closing = closing, p.lost = lost, p.step2 = step2, p.disp2 = disp2;
     });
-    partial_[t].lost = lost, partial_[t].step2 = step2, partial_[t].disp2 = disp2;
-  });
+  };
+  if (pending_close_)
+    open(std::true_type{});
+  else
+    open(std::false_type{});
+  // Dissipation is booked in the order step-by-step stepping books it.
+  if (pending_close_)
+    for (const auto& p : partial_) energy_.dissipated += p.closing;
+  pending_close_ = false;
   double step2 = 0;  // largest displacement this step, squared
   for (const auto& p : partial_) {
     energy_.dissipated += p.lost;
@@ -472,8 +508,12 @@ void Simulation<D>::step() {
     rebuild_neighbors();
     max_disp2_ = 0;
   }
-  compute_forces();
+  compute_forces(whole);
   energy_.dissipated += tally_.dissipated;
+  if (!whole) {
+    pending_close_ = true;
+    return;
+  }
 
   // Kick, and the energies at the new whole step in the same pass (compute_forces
   // writes the force arrays in place, so the pointers above still hold).
@@ -502,7 +542,7 @@ void Simulation<D>::step() {
   });
   for (const auto& p : partial_) energy_.dissipated += p.lost;
   set_energy_totals();
-  check_stability();
+  check_stability(check);
 }
 
 template <int D>
@@ -535,15 +575,24 @@ void Simulation<D>::set_energy_totals() {
   energy_.elastic_pore = tally_.elastic_pore;
 }
 
+// The run's energy scale: what it started with, the loads' work, the gravity released
+// and what was dissipated; the largest value sampled at check steps, and now.
+template <int D>
+double Simulation<D>::budget_now() const {
+  return std::max(budget_, initial_stored_ + std::abs(energy_.external_work) +
+                               std::abs(energy_.gravitational - initial_gravitational_) +
+                               energy_.dissipated);
+}
+
 template <int D>
 double Simulation<D>::balance_error() const {
   const double residual = energy_.balance() - initial_balance_;
-  const double reference = std::max(budget_, 1e-6 * energy_scale_);
+  const double reference = std::max(budget_now(), 1e-6 * energy_scale_);
   return reference > 0 ? std::abs(residual) / reference : 0.0;
 }
 
 template <int D>
-void Simulation<D>::check_stability() {
+void Simulation<D>::check_stability(bool sample) {
   const double stored = energy_.kinetic_translational + energy_.kinetic_rotational;
   if (!std::isfinite(stored) || !std::isfinite(energy_.elastic_element) ||
       !std::isfinite(energy_.elastic_pore)) {
@@ -552,14 +601,13 @@ void Simulation<D>::check_stability() {
         << "); reduce time.dt";
     throw StabilityError(msg.str());
   }
-  budget_ = std::max(budget_, initial_stored_ + std::abs(energy_.external_work) +
-                                  std::abs(energy_.gravitational - initial_gravitational_) +
-                                  energy_.dissipated);
+  const double budget = budget_now();
+  if (sample) budget_ = budget;
   const double created = energy_.balance() - initial_balance_;
-  if (created > scene_.energy_growth * budget_ && created > 1e-12 * energy_scale_) {
+  if (created > scene_.energy_growth * budget && created > 1e-12 * energy_scale_) {
     std::ostringstream msg;
     msg << "unstable: energy grew by " << created << " J, more than " << scene_.energy_growth
-        << " of the run's energy budget (" << budget_ << " J), at t = " << time_ << " s (step "
+        << " of the run's energy budget (" << budget << " J), at t = " << time_ << " s (step "
         << steps_ << "); reduce time.dt";
     throw StabilityError(msg.str());
   }

@@ -113,6 +113,9 @@ struct Scene {
   double overlap_tolerance = 0.01;  // initial overlap allowed, fraction of the smaller radius
   double energy_growth = 0.5;       // stop when created energy exceeds this fraction of the budget
   double max_overlap = 0.5;         // stop when two elements overlap by more than this x smaller r
+  // Steps between energy-balance checks (and at every output): the kinetic and elastic
+  // sums cost a pass over elements and contacts, which the steps in between skip.
+  int check_every = 10;
 };
 
 // The neighbour-list skin a scene gets unless it names one: a quarter of the mean radius.

@@ -37,9 +37,12 @@ class Simulation {
  public:
   explicit Simulation(Scene<D> scene);
 
-  // One explicit step of size scene().dt. Throws StabilityError when the state turns
-  // non-finite or energy appears from nowhere.
-  void step();
+  // n explicit steps of size scene().dt (n >= 1), with the energy balance checked every
+  // stability.check_every steps and after the last. Throws StabilityError when the state
+  // turns non-finite, energy appears from nowhere, or a contact goes too deep. In
+  // between the state is mid-step; on return it is at a whole step.
+  void advance(std::int64_t n);
+  void step() { advance(1); }
 
   // Threads for the force and integration loops. Results are identical for a given
   // count (static chunks, reductions in thread order); sums differ in their last bits
@@ -89,6 +92,7 @@ class Simulation {
   };
   // Per-thread partial results of the integration loops, combined in thread order.
   struct StepPartial {
+    double closing = 0;                     // dissipated by the last step's closing half-kick
     double lost = 0, step2 = 0, disp2 = 0;  // dissipated; largest step and drift, squared
     std::array<double, 3> energy{};         // kinetic (translational, rotational), gravity
   };
@@ -97,7 +101,9 @@ class Simulation {
   template <class F>
   void for_mobile(std::size_t lo, std::size_t hi, F&& f) const;
 
-  void compute_forces();
+  void step_once(bool whole, bool check);
+  void compute_forces(bool energy);
+  template <bool Energy>
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
   void wall_contacts(std::size_t part, std::size_t parts, const Target& t);
   void rebuild_neighbors();
@@ -107,7 +113,8 @@ class Simulation {
   double load_weight(const Load<D>& load) const;
   void update_energy_totals();
   void set_energy_totals();
-  void check_stability();
+  double budget_now() const;
+  void check_stability(bool sample);
   [[noreturn]] void stop_deep_overlap(int i, int j, double overlap) const;
 
   Scene<D> scene_;
@@ -135,13 +142,16 @@ class Simulation {
   double skin_ = 0;
   double max_disp2_ = 0;  // since the last neighbour-list build
   double r_min_ = 0;      // smallest element radius: the tunnelling and overlap scale
+  // The last step's closing half-kick is still to do (only inside advance()).
+  bool pending_close_ = false;
 
   double time_ = 0;
   std::int64_t steps_ = 0;
   EnergyLedger energy_;
   SpringTally tally_;
   double initial_balance_ = 0;
-  double budget_ = 0;  // largest energy scale seen: initial + work + released + dissipated
+  double budget_ =
+      0;  // largest energy scale at check steps: initial + work + released + dissipated
   double initial_gravitational_ = 0;
   double initial_stored_ = 0;
   // Kinetic energy of every element moving one mean radius per critical step: the scale

@@ -1,0 +1,138 @@
+// advance(n) fuses each step's closing half-kick with the next step's opening one and
+// sums energies only where they are read: it must give exactly the state of n single
+// steps, and still stop an unstable run within stability.check_every steps.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "edem/errors.hpp"
+#include "edem/integrator.hpp"
+#include "support.hpp"
+
+namespace edem {
+namespace {
+
+const std::string kScenes = std::string(EDEM_CONFIGS) + "/scenes/";
+
+void expect_identical(const Simulation<2>& a, const Simulation<2>& b) {
+  ASSERT_EQ(a.steps(), b.steps());
+  const auto &sa = a.state(), &sb = b.state();
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    // Bitwise: the same operations in the same order.
+    ASSERT_EQ(sa.x[i], sb.x[i]) << "element " << i;
+    ASSERT_EQ(sa.v[i], sb.v[i]) << "element " << i;
+    ASSERT_EQ(sa.omega[i], sb.omega[i]) << "element " << i;
+    ASSERT_EQ(sa.rotation[i], sb.rotation[i]) << "element " << i;
+  }
+  const auto &ea = a.energy(), &eb = b.energy();
+  EXPECT_EQ(ea.kinetic_translational, eb.kinetic_translational);
+  EXPECT_EQ(ea.kinetic_rotational, eb.kinetic_rotational);
+  EXPECT_EQ(ea.elastic_element, eb.elastic_element);
+  EXPECT_EQ(ea.elastic_pore, eb.elastic_pore);
+  EXPECT_EQ(ea.dissipated, eb.dissipated);
+  EXPECT_EQ(ea.external_work, eb.external_work);
+  ASSERT_EQ(a.breaks().size(), b.breaks().size());
+  for (std::size_t k = 0; k < a.breaks().size(); ++k)
+    EXPECT_EQ(a.breaks()[k].spring, b.breaks()[k].spring);
+}
+
+struct Case {
+  const char* scene;
+  std::vector<std::string> set;
+  int steps;
+};
+
+TEST(Advance, FusedStepsGiveTheStateOfSingleSteps) {
+  // Wall elements, a planar wall, pore-springs that break (fig10); loads and wall
+  // elements (fig3_case3); dashpot-free pore-springs under mass damping (fig5 damped).
+  const std::vector<Case> cases = {
+      {"fig10_irregular.yaml", {}, 3000},
+      {"fig3_case3.yaml", {}, 3000},
+      {"fig5_medium.yaml", {"damping.translational=2.0", "damping.rotational=1.0"}, 3000},
+  };
+  for (const auto& c : cases) {
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE(std::string(c.scene) + ", threads " + std::to_string(threads));
+      Simulation<2> single(load_scene(kScenes + c.scene, c.set));
+      Simulation<2> fused(load_scene(kScenes + c.scene, c.set));
+      single.set_threads(threads);
+      fused.set_threads(threads);
+      // Uneven chunks, across check_every boundaries and neighbour-list rebuilds.
+      const int chunks[] = {1, 7, 23, 2, 97, 10, 301};
+      int k = 0;
+      while (fused.steps() < c.steps) {
+        const int n = std::min<int>(chunks[k++ % 7], c.steps - static_cast<int>(fused.steps()));
+        fused.advance(n);
+        while (single.steps() < fused.steps()) single.step();
+        expect_identical(single, fused);
+        if (HasFatalFailure()) return;
+      }
+      if (std::string(c.scene) == "fig10_irregular.yaml") EXPECT_GT(fused.breaks().size(), 0u);
+    }
+  }
+}
+
+// A lattice at 1.2 x its critical step (forced), barely moving, so that the energy check
+// and not the tunnelling one stops it: stopped with a check every step and with the
+// default of every 10, never more than check_every steps later.
+TEST(Advance, UnstableRunIsStoppedWithinCheckEverySteps) {
+  const std::string lattice = R"(
+time: {dt: 1.0e-3, end: 10, force_dt: true}
+materials:
+  m: {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}
+pore_spring_sets:
+  inside: {k_pn: 3.0e5, k_ps: 1.5e5, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
+generators:
+  - lattice: {origin: [0, 0], nx: 5, ny: 5, r: 0.5, spacing: 1.01, material: m, cde: true}
+pore_springs:
+  - {pairs: same_cde, gap: 0.02, set: inside}
+)";
+  auto stop_step = [&](int every) {
+    auto scene = test::scene_from(lattice, {"stability.check_every=" + std::to_string(every)});
+    scene.dt = 1.2 * critical_time_step(scene).dt;
+    for (std::size_t k = 0; k < scene.elements.size(); ++k)
+      scene.elements[k].v = {1e-6 * static_cast<double>(k % 3), 2e-6 * static_cast<double>(k % 5)};
+    Simulation<2> sim(scene);
+    try {
+      sim.advance(100000);
+    } catch (const StabilityError& e) {
+      // The energy check is what stops it, not the overlap or tunnelling ones.
+      EXPECT_NE(std::string(e.what()).find("energy grew"), std::string::npos) << e.what();
+      return sim.steps();
+    }
+    return std::int64_t{-1};
+  };
+  const auto every_step = stop_step(1), every_10 = stop_step(10);
+  ASSERT_GT(every_step, 0) << "not stopped";
+  ASSERT_GT(every_10, 0) << "not stopped with check_every = 10";
+  EXPECT_GE(every_10, every_step);
+  EXPECT_LT(every_10 - every_step, 10);
+  std::printf(
+      "[ measured ] 1.2 x critical dt: stopped at step %lld (every step), %lld (every 10)\n",
+      static_cast<long long>(every_step), static_cast<long long>(every_10));
+}
+
+TEST(Advance, CheckEveryIsARangedInteger) {
+  const std::string scene = R"(
+time: {dt: 1.0e-4, end: 1}
+materials:
+  m: {rho: 100, k_en: 3.0e5}
+elements:
+  - {id: 0, x: [0, 0], r: 0.5, material: m}
+)";
+  EXPECT_EQ(test::scene_from(scene).check_every, 10);
+  EXPECT_EQ(test::scene_from(scene, {"stability.check_every=1"}).check_every, 1);
+  for (const char* bad :
+       {"stability.check_every=0", "stability.check_every=1.5", "stability.check_every=2000000"}) {
+    try {
+      test::scene_from(scene, {bad});
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("stability.check_every"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace edem
