@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
@@ -418,62 +419,78 @@ void Simulation<D>::step_once(bool whole, bool check) {
   const double* inv_inertia = s.inv_inertia.data();
   const double* radius = s.radius.data();
   const bool dashpots = dashpots_;
-  auto damp = [=](int i) {
-    const double ke_v = mass[i] * v[i].squaredNorm();
-    const double ke_w = spin_dot(omega[i], omega[i]) * Dim<D>::inertia(mass[i], radius[i]);
-    v[i] *= fv;
-    omega[i] *= fw;
+  // The damping factor on one element's velocities; returns the kinetic energy it took.
+  auto damp = [=](int i, Vec<D>& vi, Spin<D>& wi) {
+    const double ke_v = mass[i] * vi.squaredNorm();
+    const double ke_w = spin_dot(wi, wi) * Dim<D>::inertia(mass[i], radius[i]);
+    vi *= fv;
+    wi *= fw;
     return 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
   };
-  // Half-kick of element i; returns the kinetic energy the dashpot forces take out,
-  // exactly: velocity Verlet changes KE by (dt/2) F . (v_before + v_after) / 2.
+  // The velocity increments of a half-kick of element i (the same for both halves of a
+  // step: the force is sampled once).
   const Vec<D> g = scene_.gravity;
-  auto kick = [=](int i) {
-    const Vec<D> v0 = v[i];
-    const Spin<D> w0 = omega[i];
+  auto increments = [=](int i) {
     const ElementSum<D>& f = sum[i];
-    v[i] += half * (inv_mass[i] * f.force + g);
-    omega[i] += half * inv_inertia[i] * f.moment;
+    return std::pair<Vec<D>, Spin<D>>{half * (inv_mass[i] * f.force + g),
+                                      half * inv_inertia[i] * f.moment};
+  };
+  // Half-kick of element i's velocities by its increments; returns the kinetic energy
+  // the dashpot forces take out, exactly: velocity Verlet changes KE by
+  // (dt/2) F . (v_before + v_after) / 2.
+  auto kick = [=](int i, Vec<D>& vi, Spin<D>& wi, const std::pair<Vec<D>, Spin<D>>& dvw) {
+    const Vec<D> v0 = vi;
+    const Spin<D> w0 = wi;
+    vi += dvw.first;
+    wi += dvw.second;
     if (!dashpots) return 0.0;
-    return -0.5 * half *
-           (f.dashpot_force.dot(v0 + v[i]) + spin_dot(f.dashpot_moment, w0 + omega[i]));
+    const ElementSum<D>& f = sum[i];
+    return -0.5 * half * (f.dashpot_force.dot(v0 + vi) + spin_dot(f.dashpot_moment, w0 + wi));
   };
 
-  // (The last step's closing half-kick, then) half-kick and drift.
-  auto open = [&](auto close) {
+  // (The last step's closing half-kick, then) half-kick and drift: each element's
+  // velocities are loaded and stored once.
+  auto open = [&](auto close, auto damped_) {
     in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
       // Local copies of the helpers and pointers: their values stay in registers.
       const auto kick_ = kick;
       const auto damp_ = damp;
+      const auto increments_ = increments;
       const Vec<D>* x0 = x_build.data();
       Vec<D>* x_ = x;
+      Vec<D>* v_ = v;
+      Spin<D>* omega_ = omega;
       Spin<D>* rotation_ = rotation;
-      const Vec<D>* v_ = v;
-      const Spin<D>* omega_ = omega;
       const double dt_ = dt;
-      const bool damped_ = damped;
       double closing = 0, lost = 0, step2 = 0, disp2 = 0;
       for_mobile(lo, hi, [&](int i) {
+        Vec<D> vi = v_[i];
+        Spin<D> wi = omega_[i];
+        const auto dvw = increments_(i);
         if constexpr (decltype(close)::value) {
-          closing += kick_(i);
-          if (damped_) closing += damp_(i);
+          closing += kick_(i, vi, wi, dvw);
+          if constexpr (decltype(damped_)::value) closing += damp_(i, vi, wi);
         }
-        if (damped_) lost += damp_(i);
-        lost += kick_(i);
-        const Vec<D> dx = dt_ * v_[i];
-        x_[i] += dx;
+        if constexpr (decltype(damped_)::value) lost += damp_(i, vi, wi);
+        lost += kick_(i, vi, wi, dvw);
+        v_[i] = vi;
+        omega_[i] = wi;
+        const Vec<D> dx = dt_ * vi;
+        const Vec<D> xi = x_[i] + dx;
+        x_[i] = xi;
         step2 = std::max(step2, dx.squaredNorm());
-        rotation_[i] += dt_ * omega_[i];
-        disp2 = std::max(disp2, (x_[i] - x0[i]).squaredNorm());
+        rotation_[i] += dt_ * wi;
+        disp2 = std::max(disp2, (xi - x0[i]).squaredNorm());
       });
       auto& p = partial_[t];
       p.closing = closing, p.lost = lost, p.step2 = step2, p.disp2 = disp2;
     });
   };
+  // Four instances, so that neither test runs per element.
   if (pending_close_)
-    open(std::true_type{});
+    damped ? open(std::true_type{}, std::true_type{}) : open(std::true_type{}, std::false_type{});
   else
-    open(std::false_type{});
+    damped ? open(std::false_type{}, std::true_type{}) : open(std::false_type{}, std::false_type{});
   // Dissipation is booked in the order step-by-step stepping books it.
   if (pending_close_)
     for (const auto& p : partial_) energy_.dissipated += p.closing;
@@ -521,20 +538,25 @@ void Simulation<D>::step_once(bool whole, bool check) {
     // Local copies, as in the first loop.
     const auto kick_ = kick;
     const auto damp_ = damp;
+    const auto increments_ = increments;
     const bool damped_ = damped;
     double lost = 0, kt = 0, kr = 0, pg = 0;
     const double* mass_ = mass;
     const double* radius_ = radius;
     const Vec<D>* x_ = x;
-    const Vec<D>* v_ = v;
-    const Spin<D>* omega_ = omega;
+    Vec<D>* v_ = v;
+    Spin<D>* omega_ = omega;
     const Vec<D> g_ = g;
     for_mobile(lo, hi, [&](int i) {
-      lost += kick_(i);
-      if (damped_) lost += damp_(i);
+      Vec<D> vi = v_[i];
+      Spin<D> wi = omega_[i];
+      lost += kick_(i, vi, wi, increments_(i));
+      if (damped_) lost += damp_(i, vi, wi);
+      v_[i] = vi;
+      omega_[i] = wi;
       const double m = mass_[i];
-      kt += 0.5 * m * v_[i].squaredNorm();
-      kr += 0.5 * Dim<D>::inertia(m, radius_[i]) * spin_dot(omega_[i], omega_[i]);
+      kt += 0.5 * m * vi.squaredNorm();
+      kr += 0.5 * Dim<D>::inertia(m, radius_[i]) * spin_dot(wi, wi);
       pg -= m * g_.dot(x_[i]);
     });
     partial_[t].lost = lost;
