@@ -142,7 +142,7 @@ double Simulation<D>::load_weight(const Load<D>& load) const {
 // compiler need not reload them after every force write. Without `Energy` the stored
 // energy is left out (the compiler drops its sum); slip dissipation is always booked.
 template <int D>
-template <bool Energy>
+template <bool Energy, bool OneLaw>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   const auto& s = state_;
   const double dt = scene_.dt, max_overlap = scene_.max_overlap;
@@ -156,9 +156,10 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   const double* radius = s.radius.data();
   const int* material = s.material.data();
   const ContactLaw* laws = laws_.data();
-  // One parameter set (the common case): its law in a local, which no force write can
-  // alias, so it stays in registers.
+  // One parameter set (the common case, `OneLaw`): its law in a local, which no force
+  // write can alias, so it stays in registers.
   const ContactLaw law0 = laws_[0];
+  const bool dashpots = dashpots_;
   auto* entries = neighbors_.entries().data();
   const Target out = t;  // a local copy: its pointers stay in registers
   double elastic = 0, dissipated = 0;
@@ -168,7 +169,7 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
     const int i = e.i, j = e.j;
     const double reach = radius[i] + radius[j];
     const double d2 = (x[j] - x[i]).squaredNorm();
-    const ContactLaw& law = nm == 1 ? law0 : laws[material[i] * nm + material[j]];
+    const ContactLaw& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
     if (d2 >= reach * reach) {
       if (norm2(e.ft) != 0) {
         // Contact lost: the tangential spring's stored energy is released.
@@ -200,7 +201,7 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
       sj.force -= on_i;
       si.moment += li * f.ft;
       sj.moment += lj * f.ft;
-      if (dashpots_) {
+      if (dashpots) {
         const Vec<D> dash = f.dashpot_n * n + f.dashpot_t * tan;
         si.dashpot_force += dash;
         sj.dashpot_force -= dash;
@@ -216,7 +217,7 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
         deep = {true, i, j, overlap};
       apply_pair(out, i, j, f,
                  element_spring_force<D>(law, overlap, f, dt, e.ft, elastic, dissipated, dashpot));
-      if (dashpots_) apply_dashpot(out, i, j, f, dashpot);
+      if (dashpots) apply_dashpot(out, i, j, f, dashpot);
     }
   }
   if constexpr (Energy) t.tally->elastic_element += elastic;
@@ -312,6 +313,15 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
 }
 
 template <int D>
+void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
+  const bool one = laws_.size() == 1;
+  if (energy)
+    one ? contacts<true, true>(lo, hi, t) : contacts<true, false>(lo, hi, t);
+  else
+    one ? contacts<false, true>(lo, hi, t) : contacts<false, false>(lo, hi, t);
+}
+
+template <int D>
 void Simulation<D>::compute_forces(bool energy) {
   auto& s = state_;
   tally_ = SpringTally{};
@@ -320,8 +330,7 @@ void Simulation<D>::compute_forces(bool energy) {
   if (threads_ == 1) {
     std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
     const Target t{sum_.data(), &tally_, &breaks_, &deep};
-    energy ? contacts<true>(0, neighbors_.entries().size(), t)
-           : contacts<false>(0, neighbors_.entries().size(), t);
+    contacts(0, neighbors_.entries().size(), t, energy);
     wall_contacts(0, 1, t);
     pore_springs(0, springs_.size(), t);
   } else {
@@ -337,7 +346,7 @@ void Simulation<D>::compute_forces(bool energy) {
       const Target t{k.sum.data(), &k.tally, &k.breaks, &k.deep};
       auto chunk = [&](std::size_t m) { return std::pair{m * id / T, m * (id + 1) / T}; };
       const auto [c0, c1] = chunk(neighbors_.entries().size());
-      energy ? contacts<true>(c0, c1, t) : contacts<false>(c0, c1, t);
+      contacts(c0, c1, t, energy);
       wall_contacts(id, T, t);
       const auto [p0, p1] = chunk(springs_.size());
       pore_springs(p0, p1, t);

@@ -103,7 +103,8 @@ class Simulation {
 
   void step_once(bool whole, bool check);
   void compute_forces(bool energy);
-  template <bool Energy>
+  void contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy);
+  template <bool Energy, bool OneLaw>
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
   void wall_contacts(std::size_t part, std::size_t parts, const Target& t);
   void rebuild_neighbors();
