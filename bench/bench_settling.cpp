@@ -44,6 +44,7 @@ void run(benchmark::State& state, bool bonded) {
   sim.advance(300);
   for (auto _ : state) sim.advance(kSteps);
   state.counters["elements"] = n;
+  state.counters["steps"] = kSteps;  // per iteration
   state.counters["threads"] = static_cast<double>(sim.threads());
   state.counters["pore_springs"] = static_cast<double>(sim.pore_springs().size());
   state.counters["bytes_per_element"] = static_cast<double>(sim.memory_bytes()) / n;

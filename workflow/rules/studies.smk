@@ -88,7 +88,7 @@ rule lammps_compare:
         f"{RESULTS}/studies/lammps.csv",
     params:
         sizes=[n for n in (10000, 100000) if n <= config.get("throughput_max_elements", 10**6)] or [1000],
-        rounds=5,
+        rounds=7,
     log:
         f"{RESULTS}/logs/lammps_compare.log",
     threads: 2

@@ -46,12 +46,16 @@ for n in snakemake.params.sizes:  # noqa: F821
             rates[threads].append(json.loads(res.stdout)["benchmarks"][0]["element_steps_per_s"])
     row["rounds"] = snakemake.params.rounds  # noqa: F821
     row["lammps_element_steps_per_s"] = statistics.median(rates["lammps"])
+    row["lammps_best_element_steps_per_s"] = max(rates["lammps"])
     for threads in (1, 2):
         row[f"edem_{threads}_thread_element_steps_per_s"] = statistics.median(rates[threads])
         row[f"ratio_{threads}_thread"] = (row[f"edem_{threads}_thread_element_steps_per_s"]
                                           / row["lammps_element_steps_per_s"])
         row[f"ratio_{threads}_thread_per_round"] = " ".join(
             f"{e / l:.2f}" for e, l in zip(rates[threads], rates["lammps"]))
+        # Best against best: each code's fastest round, the least disturbed by the
+        # machine's other load.
+        row[f"ratio_{threads}_thread_best"] = max(rates[threads]) / max(rates["lammps"])
     row["status"] = "ok"
     rows.append(row)
 pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821

@@ -19,7 +19,9 @@ for b in runs:
                  "threads": int(b["threads"]),
                  "elements": int(b["elements"]), "pore_springs": int(b["pore_springs"]),
                  "element_steps_per_s": b["element_steps_per_s"],
-                 "seconds_per_step": b["real_time"] / 1e3 if b["time_unit"] == "ms" else b["real_time"],
+                 # One benchmark iteration is `steps` steps (one advance()).
+                 "seconds_per_step": (b["real_time"] / 1e3 if b["time_unit"] == "ms" else b["real_time"])
+                 / b["steps"],
                  "bytes_per_element": b["bytes_per_element"]})
 table = pd.DataFrame(rows)
 one = table[table["threads"] == 1]
