@@ -284,32 +284,49 @@ void Simulation<D>::wall_contacts(std::size_t part, std::size_t parts, const Tar
   }
 }
 
-// Pore-springs [lo, hi), with their fracture checks.
+// Pore-springs [lo, hi), with their fracture checks. The state is read through local
+// pointers and the tallies kept in a local copy (the same additions in the same order),
+// so that nothing is reloaded after each force write. Without `Energy` the stored energy
+// is left out, as in contacts().
 template <int D>
+template <bool Energy>
 void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t) {
-  auto& s = state_;
+  const auto& s = state_;
+  const Vec<D>* x = s.x.data();
+  const Vec<D>* v = s.v.data();
+  const Spin<D>* omega = s.omega.data();
+  const Spin<D>* rotation = s.rotation.data();
+  const double* radius = s.radius.data();
+  const PoreSpringSet* sets = scene_.pore_spring_sets.data();
+  PoreSpring<D>* springs = springs_.data();
+  const Target out = t;
+  const double dt = scene_.dt;
+  const bool dashpots = dashpots_;
+  SpringTally tally = *t.tally;
   for (std::size_t k = lo; k < hi; ++k) {
-    auto& p = springs_[k];
+    auto& p = springs[k];
     if (!p.intact) continue;
     const int i = p.i, j = p.j;
-    const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
-                                 s.radius[i], s.radius[j]);
-    auto out = pore_spring_force<D>(scene_.pore_spring_sets[p.set], p, f, s.rotation[i],
-                                    s.rotation[j], scene_.dt, *t.tally);
-    if (out.broke) {
-      out.broke->time = time_;
-      out.broke->step = steps_;
-      out.broke->spring = k;
-      t.breaks->push_back(*out.broke);
+    const auto f = pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
+    const PoreSpringSet& set = sets[p.set];
+    auto load = pore_spring_force<D, Energy>(set, p, f, rotation[i], rotation[j], dt, tally);
+    if (load.broke) {
+      load.broke->time = time_;
+      load.broke->step = steps_;
+      load.broke->spring = k;
+      out.breaks->push_back(*load.broke);
       continue;
     }
-    t.sum[i].force += out.force_on_i;
-    t.sum[j].force -= out.force_on_i;
-    t.sum[i].moment += out.moment_i;
-    t.sum[j].moment += out.moment_j;
-    apply_pair(t, i, j, f, out.dashpot_on_i);
-    if (dashpots_) apply_dashpot(t, i, j, f, out.dashpot_on_i);
+    out.sum[i].force += load.force_on_i;
+    out.sum[j].force -= load.force_on_i;
+    out.sum[i].moment += load.moment_i;
+    out.sum[j].moment += load.moment_j;
+    if (set.damped()) {
+      apply_pair(out, i, j, f, load.dashpot_on_i);
+      if (dashpots) apply_dashpot(out, i, j, f, load.dashpot_on_i);
+    }
   }
+  *t.tally = tally;
 }
 
 template <int D>
@@ -332,7 +349,7 @@ void Simulation<D>::compute_forces(bool energy) {
     const Target t{sum_.data(), &tally_, &breaks_, &deep};
     contacts(0, neighbors_.entries().size(), t, energy);
     wall_contacts(0, 1, t);
-    pore_springs(0, springs_.size(), t);
+    energy ? pore_springs<true>(0, springs_.size(), t) : pore_springs<false>(0, springs_.size(), t);
   } else {
     const auto T = static_cast<std::size_t>(threads_);
 #pragma omp parallel num_threads(threads_)
@@ -349,7 +366,7 @@ void Simulation<D>::compute_forces(bool energy) {
       contacts(c0, c1, t, energy);
       wall_contacts(id, T, t);
       const auto [p0, p1] = chunk(springs_.size());
-      pore_springs(p0, p1, t);
+      energy ? pore_springs<true>(p0, p1, t) : pore_springs<false>(p0, p1, t);
 #pragma omp barrier
       // Sum the threads' shares element by element, always in thread order.
       const auto [e0, e1] = chunk(n);

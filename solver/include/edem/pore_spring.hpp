@@ -55,7 +55,11 @@ struct PoreSpringOutcome {
   std::optional<BreakEvent> broke;
 };
 
-inline double wrap_angle(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+// a reduced to [-pi, pi]. remainder(a, 2 pi) is a itself for |a| < pi (the quotient
+// rounds to 0), the common case of a step's turn: the library call is made only beyond.
+inline double wrap_angle(double a) {
+  return std::abs(a) < std::numbers::pi ? a : std::remainder(a, 2 * std::numbers::pi);
+}
 
 // The tangential spring is elastic, not incremental: in 2-D the tangential displacement
 // of the common point is a function of the state,
@@ -90,7 +94,9 @@ inline PoreSpringLoad<D> pore_spring_load(const PoreSpringSet& p, const PoreSpri
   return l;
 }
 
-template <int D>
+// Without `Energy` the stored energy is not added to the tally (the simulation sums it
+// only on the steps that read it); a break books what it releases either way.
+template <int D, bool Energy = true>
 inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring<D>& s,
                                               const PairFrame<D>& f, const Spin<D>& rot_i,
                                               const Spin<D>& rot_j, double dt, SpringTally& tally) {
@@ -105,7 +111,6 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
   const double stretch = load.stretch, u = load.u, fn = load.fn, fs_spring = load.fs_spring;
   const Vec<D>& t = load.t;
   const Vec<D>& tangential = load.tangential;
-  const Vec<D> dashpot = p.eta_pn * f.vn * f.n + p.eta_ps * f.vt;
   const double elastic = 0.5 * p.k_pn * stretch * stretch + 0.5 * p.k_ps * u * u;
 
   std::optional<BreakMode> mode;
@@ -134,11 +139,12 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
     out.broke = e;
     return out;
   }
-  tally.elastic_pore += elastic;
+  if constexpr (Energy) tally.elastic_pore += elastic;
   out.force_on_i = p.k_pn * stretch * f.n + fs_spring * (s.d0 / f.d) * t;
   out.moment_i = fs_spring * s.li0;
   out.moment_j = fs_spring * s.lj0;
-  out.dashpot_on_i = dashpot;
+  // Sets without dashpots (Table 4's) leave it zero, and the caller skips it.
+  if (p.damped()) out.dashpot_on_i = p.eta_pn * f.vn * f.n + p.eta_ps * f.vt;
   return out;
 }
 

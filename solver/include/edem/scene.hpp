@@ -37,6 +37,7 @@ struct PoreSpringSet {
   double beta = 1.5;              // breaks when d / d0 > beta
   double cohesion = 0;            // C_EDEM, N: shear breaks when |F_s| > C + mu F_n
   double mu = 0;
+  bool damped() const { return eta_pn > 0 || eta_ps > 0; }
 };
 
 template <int D>

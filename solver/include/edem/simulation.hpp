@@ -108,6 +108,7 @@ class Simulation {
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
   void wall_contacts(std::size_t part, std::size_t parts, const Target& t);
   void rebuild_neighbors();
+  template <bool Energy>
   void pore_springs(std::size_t lo, std::size_t hi, const Target& t);
   void apply_pair(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
   void apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
