@@ -59,28 +59,29 @@ sweeps:
     metrics: [max_runout, max_energy_error]
 
   # Stiffness scaling, the DEM user's usual speed-up: every spring stiffness divided by
-  # s = 1, 2, 4, 8 and dt multiplied by sqrt(s) (the critical step grows so); the drift
-  # of the metrics is plotted against the wall time saved. (At s = 10 impacts in both
-  # scenes already overlap elements by more than half a radius and the solver stops them.)
+  # s = 1, 2, 4, 8, 16, 100, 1000 and dt multiplied by sqrt(s) (the critical step grows
+  # so); the drift of the metrics is plotted against the wall time saved. Where the
+  # elements overlap by more than half a radius (impacts, or at s = 1000 their own weight)
+  # the solver stops the run and the sweep records it as unstable.
   table4_stiffness_scaling:
     scene: fig10_irregular
     x: wall_time_s
     linked:
-      materials.table4.k_en: [9.0e+7, 4.5e+7, 2.25e+7, 1.125e+7]
-      materials.table4.k_es: [4.5e+7, 2.25e+7, 1.125e+7, 5.625e+6]
-      pore_spring_sets.inside.k_pn: [4.5e+7, 2.25e+7, 1.125e+7, 5.625e+6]
-      pore_spring_sets.inside.k_ps: [2.25e+7, 1.125e+7, 5.625e+6, 2.8125e+6]
-      pore_spring_sets.between.k_pn: [4.5e+5, 2.25e+5, 1.125e+5, 5.625e+4]
-      pore_spring_sets.between.k_ps: [2.25e+5, 1.125e+5, 5.625e+4, 2.8125e+4]
-      time.dt: [5.0e-5, 7.071068e-5, 1.0e-4, 1.414214e-4]
+      materials.table4.k_en: [9.0e+7, 4.5e+7, 2.25e+7, 1.125e+7, 5.625e+6, 9.0e+5, 9.0e+4]
+      materials.table4.k_es: [4.5e+7, 2.25e+7, 1.125e+7, 5.625e+6, 2.8125e+6, 4.5e+5, 4.5e+4]
+      pore_spring_sets.inside.k_pn: [4.5e+7, 2.25e+7, 1.125e+7, 5.625e+6, 2.8125e+6, 4.5e+5, 4.5e+4]
+      pore_spring_sets.inside.k_ps: [2.25e+7, 1.125e+7, 5.625e+6, 2.8125e+6, 1.40625e+6, 2.25e+5, 2.25e+4]
+      pore_spring_sets.between.k_pn: [4.5e+5, 2.25e+5, 1.125e+5, 5.625e+4, 2.8125e+4, 4.5e+3, 4.5e+2]
+      pore_spring_sets.between.k_ps: [2.25e+5, 1.125e+5, 5.625e+4, 2.8125e+4, 1.40625e+4, 2.25e+3, 2.25e+2]
+      time.dt: [5.0e-5, 7.071068e-5, 1.0e-4, 1.414214e-4, 2.0e-4, 5.0e-4, 1.581139e-3]
     metrics: [max_runout, broken_inside, broken_between, first_inside_break_time]
   table3_stiffness_scaling:
     scene: fig8_model1
     x: wall_time_s
     linked:
-      materials.table3.k_en: [6.0e+7, 3.0e+7, 1.5e+7, 7.5e+6]
-      materials.table3.k_es: [1.5e+7, 7.5e+6, 3.75e+6, 1.875e+6]
-      pore_spring_sets.table3.k_pn: [1.2e+7, 6.0e+6, 3.0e+6, 1.5e+6]
-      pore_spring_sets.table3.k_ps: [3.0e+6, 1.5e+6, 7.5e+5, 3.75e+5]
-      time.dt: [1.0e-4, 1.414214e-4, 2.0e-4, 2.828427e-4]
+      materials.table3.k_en: [6.0e+7, 3.0e+7, 1.5e+7, 7.5e+6, 3.75e+6, 6.0e+5, 6.0e+4]
+      materials.table3.k_es: [1.5e+7, 7.5e+6, 3.75e+6, 1.875e+6, 9.375e+5, 1.5e+5, 1.5e+4]
+      pore_spring_sets.table3.k_pn: [1.2e+7, 6.0e+6, 3.0e+6, 1.5e+6, 7.5e+5, 1.2e+5, 1.2e+4]
+      pore_spring_sets.table3.k_ps: [3.0e+6, 1.5e+6, 7.5e+5, 3.75e+5, 1.875e+5, 3.0e+4, 3.0e+3]
+      time.dt: [1.0e-4, 1.414214e-4, 2.0e-4, 2.828427e-4, 4.0e-4, 1.0e-3, 3.162278e-3]
     metrics: [max_runout, cdes_rotated_over_45deg, bodies]

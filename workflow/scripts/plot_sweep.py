@@ -3,6 +3,7 @@ parameter unless the sweep names another, e.g. wall_time_s), one line per value 
 other product parameters; points stopped as unstable are listed under the plot."""
 
 import sys
+import textwrap
 
 sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
 import matplotlib.pyplot as plt  # noqa: E402
@@ -36,8 +37,12 @@ for ax, metric in zip(axes[0], metrics):
         ax.legend(fontsize=7)
 title = f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}"  # noqa: F821
 if len(unstable):
-    title += "; stopped as unstable: " + "; ".join(
-        ", ".join(f"{p} = {r[p]:g}" for p in params) for _, r in unstable.iterrows())
-fig.suptitle(title, fontsize=9)
+    # Linked parameters move together: the first of them names the point.
+    named = [p for p in params if p not in linked] + [p for p in params if p in linked][:1]
+    title += f"; stopped as unstable ({len(unstable)} of {len(unstable) + len(table)}): " + "; ".join(
+        ", ".join(f"{p} = {r[p]:g}" for p in named) for _, r in unstable.iterrows())
+    if linked:
+        title += " (with the parameters linked to it)"
+fig.suptitle("\n".join(textwrap.wrap(title, width=int(24 * 4.2 * len(metrics)))), fontsize=9)
 fig.tight_layout()
 edem_plot.save(fig, snakemake.output)  # noqa: F821
