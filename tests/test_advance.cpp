@@ -45,11 +45,15 @@ struct Case {
 
 TEST(Advance, FusedStepsGiveTheStateOfSingleSteps) {
   // Wall elements, a planar wall, pore-springs that break (fig10); loads and wall
-  // elements (fig3_case3); dashpot-free pore-springs under mass damping (fig5 damped).
+  // elements (fig3_case3); dashpot-free pore-springs under mass damping (fig5 damped);
+  // pore-springs with dashpots (fig5 with eta_pn, eta_ps).
   const std::vector<Case> cases = {
       {"fig10_irregular.yaml", {}, 3000},
       {"fig3_case3.yaml", {}, 3000},
       {"fig5_medium.yaml", {"damping.translational=2.0", "damping.rotational=1.0"}, 3000},
+      {"fig5_medium.yaml",
+       {"pore_spring_sets.inside.eta_pn=500", "pore_spring_sets.inside.eta_ps=200"},
+       3000},
   };
   for (const auto& c : cases) {
     for (int threads : {1, 2}) {
