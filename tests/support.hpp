@@ -16,6 +16,20 @@
 
 namespace edem::test {
 
+// 5 x 5 elements 1 % apart (no contacts) bonded into one CDE by undamped pore-springs
+// over the gap: the lattice of the energy and stepping tests.
+inline const char* kBondedLattice = R"(
+time: {dt: 1.0e-5, end: 1.0}
+materials:
+  m: {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}
+pore_spring_sets:
+  inside: {k_pn: 3.0e5, k_ps: 1.5e5, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
+generators:
+  - lattice: {origin: [0, 0], nx: 5, ny: 5, r: 0.5, spacing: 1.01, material: m, cde: true}
+pore_springs:
+  - {pairs: same_cde, gap: 0.02, set: inside}
+)";
+
 inline Scene<2> scene_from(const std::string& yaml, const std::vector<std::string>& set = {}) {
   return parse_scene(yaml, "test.yaml", set);
 }

@@ -77,23 +77,14 @@ TEST(Advance, FusedStepsGiveTheStateOfSingleSteps) {
   }
 }
 
-// A lattice at 1.2 x its critical step (forced), barely moving, so that the energy check
+// The bonded lattice at 1.2 x its critical step (forced), barely moving, so that the energy check
 // and not the tunnelling one stops it: stopped with a check every step and with the
 // default of every 10, never more than check_every steps later.
 TEST(Advance, UnstableRunIsStoppedWithinCheckEverySteps) {
-  const std::string lattice = R"(
-time: {dt: 1.0e-3, end: 10, force_dt: true}
-materials:
-  m: {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}
-pore_spring_sets:
-  inside: {k_pn: 3.0e5, k_ps: 1.5e5, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
-generators:
-  - lattice: {origin: [0, 0], nx: 5, ny: 5, r: 0.5, spacing: 1.01, material: m, cde: true}
-pore_springs:
-  - {pairs: same_cde, gap: 0.02, set: inside}
-)";
   auto stop_step = [&](int every) {
-    auto scene = test::scene_from(lattice, {"stability.check_every=" + std::to_string(every)});
+    auto scene =
+        test::scene_from(test::kBondedLattice,
+                         {"time.force_dt=true", "stability.check_every=" + std::to_string(every)});
     scene.dt = 1.2 * critical_time_step(scene).dt;
     for (std::size_t k = 0; k < scene.elements.size(); ++k)
       scene.elements[k].v = {1e-6 * static_cast<double>(k % 3), 2e-6 * static_cast<double>(k % 5)};

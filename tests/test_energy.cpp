@@ -10,21 +10,10 @@
 namespace edem {
 namespace {
 
-// 5 x 5 elements 1 % apart (no contacts), bonded by undamped pore-springs over the gap,
-// every element given a different velocity and spin: the lattice vibrates in all modes.
+// test::kBondedLattice with every element given a different velocity and spin: the
+// lattice vibrates in all modes.
 Simulation<2> vibrating_lattice(double dt_fraction) {
-  const std::string base = R"(
-time: {dt: 1.0e-5, end: 1.0}
-materials:
-  m: {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}
-pore_spring_sets:
-  inside: {k_pn: 3.0e5, k_ps: 1.5e5, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
-generators:
-  - lattice: {origin: [0, 0], nx: 5, ny: 5, r: 0.5, spacing: 1.01, material: m, cde: true}
-pore_springs:
-  - {pairs: same_cde, gap: 0.02, set: inside}
-)";
-  auto scene = test::scene_from(base);
+  auto scene = test::scene_from(test::kBondedLattice);
   scene.dt = dt_fraction * critical_time_step(scene).dt;
   for (std::size_t k = 0; k < scene.elements.size(); ++k) {
     const double a = 0.7 * static_cast<double>(k);
