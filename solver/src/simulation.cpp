@@ -163,7 +163,10 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   auto* entries = neighbors_.entries().data();
   const Target out = t;  // a local copy: its pointers stay in registers
   double elastic = 0, dissipated = 0;
-  DeepOverlap deep = *t.deep;
+  // The first pair too deep (hi: none), named after the loop: keeping the entry index
+  // rather than the pair keeps i and j in plain integer registers.
+  std::size_t deep_at = hi;
+  double deep_overlap = 0;
   for (std::size_t k = lo; k < hi; ++k) {
     auto& e = entries[k];
     const int i = e.i, j = e.j;
@@ -191,8 +194,8 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
       const double vt = dv.dot(tan) - (omega[j] * lj + omega[i] * li);
       const double overlap = reach - d;
       if (overlap > deep_screen && overlap > max_overlap * std::min(radius[i], radius[j]) &&
-          !deep.hit)
-        deep = {true, i, j, overlap};
+          deep_at == hi)
+        deep_at = k, deep_overlap = overlap;
       const auto f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
       const Vec<D> on_i = f.ft * tan - f.fn * n;
       auto& si = out.sum[i];
@@ -213,8 +216,8 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
       const auto f =
           pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
       const double overlap = reach - f.d;
-      if (overlap > max_overlap * std::min(radius[i], radius[j]) && !deep.hit)
-        deep = {true, i, j, overlap};
+      if (overlap > max_overlap * std::min(radius[i], radius[j]) && deep_at == hi)
+        deep_at = k, deep_overlap = overlap;
       apply_pair(out, i, j, f,
                  element_spring_force<D>(law, overlap, f, dt, e.ft, elastic, dissipated, dashpot));
       if (dashpots) apply_dashpot(out, i, j, f, dashpot);
@@ -222,7 +225,8 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   }
   if constexpr (Energy) t.tally->elastic_element += elastic;
   t.tally->dissipated += dissipated;
-  *t.deep = deep;
+  if (deep_at != hi && !t.deep->hit)
+    *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
 }
 
 // The Verlet list, and each planar wall's list of elements that can reach it before the
