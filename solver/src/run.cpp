@@ -249,8 +249,9 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
             << "); continue with: edem run --resume " << opt.out_dir.string() << "\n";
       return result;
     }
-    // Steps up to the next moment the state is read (an output, a checkpoint, a stop, a
-    // stability check) run as one advance(), whose inner steps fuse their half-kicks.
+    // Steps up to the next moment the state is read (an output, a checkpoint, a stop) run
+    // as one advance(), whose inner steps fuse their half-kicks; it also ends at every
+    // stability check, so that a signal waits at most check_every steps.
     const std::int64_t now = sim.steps();
     auto next_multiple = [now](std::int64_t every) { return (now / every + 1) * every; };
     std::int64_t next = std::min({n_steps, next_multiple(series_every), next_multiple(frame_every),

@@ -333,6 +333,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
   *t.tally = tally;
 }
 
+// The pair loops' instances, chosen once per force evaluation.
 template <int D>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
   const bool one = laws_.size() == 1;
@@ -340,6 +341,11 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bo
     one ? contacts<true, true>(lo, hi, t) : contacts<true, false>(lo, hi, t);
   else
     one ? contacts<false, true>(lo, hi, t) : contacts<false, false>(lo, hi, t);
+}
+
+template <int D>
+void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
+  energy ? pore_springs<true>(lo, hi, t) : pore_springs<false>(lo, hi, t);
 }
 
 template <int D>
@@ -353,7 +359,7 @@ void Simulation<D>::compute_forces(bool energy) {
     const Target t{sum_.data(), &tally_, &breaks_, &deep};
     contacts(0, neighbors_.entries().size(), t, energy);
     wall_contacts(0, 1, t);
-    energy ? pore_springs<true>(0, springs_.size(), t) : pore_springs<false>(0, springs_.size(), t);
+    pore_springs(0, springs_.size(), t, energy);
   } else {
     const auto T = static_cast<std::size_t>(threads_);
 #pragma omp parallel num_threads(threads_)
@@ -370,7 +376,7 @@ void Simulation<D>::compute_forces(bool energy) {
       contacts(c0, c1, t, energy);
       wall_contacts(id, T, t);
       const auto [p0, p1] = chunk(springs_.size());
-      energy ? pore_springs<true>(p0, p1, t) : pore_springs<false>(p0, p1, t);
+      pore_springs(p0, p1, t, energy);
 #pragma omp barrier
       // Sum the threads' shares element by element, always in thread order.
       const auto [e0, e1] = chunk(n);

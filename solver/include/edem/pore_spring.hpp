@@ -143,7 +143,7 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
   out.force_on_i = p.k_pn * stretch * f.n + fs_spring * (s.d0 / f.d) * t;
   out.moment_i = fs_spring * s.li0;
   out.moment_j = fs_spring * s.lj0;
-  // Sets without dashpots (Table 4's) leave it zero, and the caller skips it.
+  // Sets without dashpots (every shipped one) leave it zero, and the caller skips it.
   if (p.damped()) out.dashpot_on_i = p.eta_pn * f.vn * f.n + p.eta_ps * f.vt;
   return out;
 }

@@ -108,6 +108,7 @@ class Simulation {
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
   void wall_contacts(std::size_t part, std::size_t parts, const Target& t);
   void rebuild_neighbors();
+  void pore_springs(std::size_t lo, std::size_t hi, const Target& t, bool energy);
   template <bool Energy>
   void pore_springs(std::size_t lo, std::size_t hi, const Target& t);
   void apply_pair(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
@@ -152,8 +153,8 @@ class Simulation {
   EnergyLedger energy_;
   SpringTally tally_;
   double initial_balance_ = 0;
-  double budget_ =
-      0;  // largest energy scale at check steps: initial + work + released + dissipated
+  // Largest energy scale at check steps: initial + work + released + dissipated.
+  double budget_ = 0;
   double initial_gravitational_ = 0;
   double initial_stored_ = 0;
   // Kinetic energy of every element moving one mean radius per critical step: the scale
