@@ -1,10 +1,13 @@
 # The scene library: YAML scene files to a validated Scene (config, generators, the
-# neighbour grid the overlap check uses, number formatting). No OpenMP: the fuzz build
+# neighbour grid the overlap check uses, the pore-springs and critical step the time-step
+# check needs, number formatting). No OpenMP: the fuzz build
 # uses it alone.
 add_library(edem_scene
   src/config.cpp
   src/builders.cpp
   src/neighbor_grid.cpp
+  src/pore_spring.cpp
+  src/critical_step.cpp
   src/output.cpp)
 target_include_directories(edem_scene PUBLIC include)
 target_link_libraries(edem_scene PUBLIC Eigen3::Eigen yaml-cpp)
@@ -32,7 +35,6 @@ add_custom_target(edem_build_info
 # The solver: elements, contact law, pore-springs and fracture, integrator, outputs.
 add_library(edem_core
   ${build_info_cpp}
-  src/pore_spring.cpp
   src/bodies.cpp
   src/simulation.cpp
   src/metrics.cpp

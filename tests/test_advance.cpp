@@ -77,15 +77,16 @@ TEST(Advance, FusedStepsGiveTheStateOfSingleSteps) {
   }
 }
 
-// The bonded lattice at 1.2 x its critical step (forced), barely moving, so that the energy check
-// and not the tunnelling one stops it: stopped with a check every step and with the
-// default of every 10, never more than check_every steps later.
+// The bonded lattice at 1.2 x its exact critical step (forced), barely moving, so that the energy
+// check and not the tunnelling one stops it: stopped with a check every step and with the default
+// of every 10, never more than check_every steps later.
 TEST(Advance, UnstableRunIsStoppedWithinCheckEverySteps) {
   auto stop_step = [&](int every) {
     auto scene =
         test::scene_from(test::kBondedLattice,
                          {"time.force_dt=true", "stability.check_every=" + std::to_string(every)});
-    scene.dt = 1.2 * critical_time_step(scene).dt;
+    const auto state = State<2>::from_scene(scene);
+    scene.dt = 1.2 * dense_critical_dt(scene, state, make_pore_springs(scene, state));
     for (std::size_t k = 0; k < scene.elements.size(); ++k)
       scene.elements[k].v = {1e-6 * static_cast<double>(k % 3), 2e-6 * static_cast<double>(k % 5)};
     Simulation<2> sim(scene);

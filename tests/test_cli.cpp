@@ -23,8 +23,17 @@ TEST(Cli, CheckPrintsCountsAndCriticalStep) {
   EXPECT_NE(r.output.find("elements: 3 (3 mobile, 0 wall elements)"), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("pore-springs: 1"), std::string::npos);
-  EXPECT_NE(r.output.find(
-                "critical time step: 0.012882 s (tangential: element-spring m + pore-spring bond)"),
+  // Elements 1 and 2 are bonded (one body), element 0 is free; none carries a CDE label.
+  EXPECT_NE(r.output.find("CDEs: 0, single elements: 3, bodies: 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("floppy internal modes (of each CDE's own pore-springs): 0 in 0 CDEs"),
+            std::string::npos)
+      << r.output;
+  // The assembled bound of the bonded pair is below the pair estimate of its tangential mode.
+  EXPECT_NE(r.output.find("critical time step: 0.0110517 s (assembled system: Gershgorin bound "
+                          "over 1 pore-springs and 1 element-springs at set-up"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("assembled bound 0.0110517 s, pair estimate 0.012882 s"),
             std::string::npos)
       << r.output;
 }

@@ -204,13 +204,15 @@ TEST(Extremes, BetaOneBreaksAtTheFirstTensionAndHugeBetaNever) {
 
 TEST(Extremes, CohesionZeroAndHuge) {
   // C = 0: the Coulomb limit mu F_n is negative in tension, so the first tension
-  // breaks the spring in shear (a tensile strength of C / mu = 0).
+  // breaks the spring at the line's apex (a tensile strength of C / mu = 0), with no
+  // tangential force: mode `apex`, not `shear`.
   auto weak = bonded_pair(1.5, 0.0, 0.5, 1e-3);
   weak.step();
   ASSERT_EQ(weak.breaks().size(), 1u);
-  EXPECT_EQ(weak.breaks()[0].mode, BreakMode::Shear);
+  EXPECT_EQ(weak.breaks()[0].mode, BreakMode::Apex);
+  EXPECT_EQ(weak.breaks()[0].fs, 0.0);
   // ... and under compression without shear it holds, until the rebound's first tension.
-  expect_holds_in_compression_then_breaks(bonded_pair(1.5, 0.0, 0.5, -0.1), BreakMode::Shear);
+  expect_holds_in_compression_then_breaks(bonded_pair(1.5, 0.0, 0.5, -0.1), BreakMode::Apex);
   // C huge: a spring stretched 20 % (below beta) never fails in shear.
   auto strong = bonded_pair(1.5, 1e12, 0.5, 20.0);
   while (strong.steps() < 10000) strong.step();

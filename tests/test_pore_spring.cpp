@@ -27,13 +27,14 @@ TEST(PoreSpring, HoldsAtBetaAndBreaksJustPastIt) {
   PoreSpringSet set{"s", 1e5, 5e4, 0, 0, 1.5, 1e9, 0.5};
   auto at = made_at_unit_distance();
   SpringTally tally;
-  auto out = pore_spring_force<2>(set, at, frame_at(1.5), 0.0, 0.0, 1e-4, tally);
+  auto out = pore_spring_force<2>(set, at, frame_at(1.5), 0.0, 0.0, 0.0, 0.0, 0.5, 1e-4, tally);
   EXPECT_FALSE(out.broke);
   EXPECT_TRUE(at.intact);
   EXPECT_NEAR(out.force_on_i.x(), 1e5 * 0.5, 1e-6);  // tension pulls i towards j
 
   auto past = made_at_unit_distance();
-  out = pore_spring_force<2>(set, past, frame_at(1.5 * (1 + 1e-12)), 0.0, 0.0, 1e-4, tally);
+  out = pore_spring_force<2>(set, past, frame_at(1.5 * (1 + 1e-12)), 0.0, 0.0, 0.0, 0.0, 0.5, 1e-4,
+                             tally);
   ASSERT_TRUE(out.broke);
   EXPECT_EQ(out.broke->mode, BreakMode::Tension);
   EXPECT_FALSE(past.intact);
@@ -52,7 +53,8 @@ TEST(PoreSpring, BreaksInShearInTheStepItPassesTheCoulombLimit) {
   int broke_at = -1;
   for (int n = 1; n <= 200 && broke_at < 0; ++n) {
     SpringTally tally;
-    const auto out = pore_spring_force<2>(set, p, frame_at(d), -w * dt * n, 0.0, dt, tally);
+    const auto out =
+        pore_spring_force<2>(set, p, frame_at(d), -w * dt * n, 0.0, 0.0, 0.0, 0.5, dt, tally);
     if (out.broke) {
       broke_at = n;
       EXPECT_EQ(out.broke->mode, BreakMode::Shear);
@@ -74,9 +76,11 @@ TEST(PoreSpring, TensionLowersTheShearStrength) {
   // Turn element i so that the tangential force k u d0 / d is 99.9 N, then 100.1 N.
   auto turn_for = [](double force) { return -force * 1.001 / (1e5 * 0.5); };
   EXPECT_FALSE(
-      pore_spring_force<2>(set, p, frame_at(1.001), turn_for(99.9), 0.0, 1e-3, tally).broke);
-  EXPECT_TRUE(
-      pore_spring_force<2>(set, p, frame_at(1.001), turn_for(100.1), 0.0, 1e-3, tally).broke);
+      pore_spring_force<2>(set, p, frame_at(1.001), turn_for(99.9), 0.0, 0.0, 0.0, 0.5, 1e-3, tally)
+          .broke);
+  EXPECT_TRUE(pore_spring_force<2>(set, p, frame_at(1.001), turn_for(100.1), 0.0, 0.0, 0.0, 0.5,
+                                   1e-3, tally)
+                  .broke);
 }
 
 // A bonded pair flying apart in a full simulation: the spring breaks in the first step

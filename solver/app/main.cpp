@@ -9,7 +9,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
+#include <set>
 
+#include "edem/bodies.hpp"
 #include "edem/config.hpp"
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
@@ -33,7 +35,31 @@ int check(const std::string& path, const std::vector<std::string>& overrides) {
     m_min = std::min(m_min, s.mass[i]);
     m_max = std::max(m_max, s.mass[i]);
   }
-  const auto crit = edem::critical_time_step(scene);
+  const auto& crit = sim.critical_step();
+  // CDEs (labels of mobile elements), single elements (in no CDE), bodies (joined by
+  // pore-springs) and the floppy internal modes of the bodies' bond stiffness.
+  std::set<int> labels;
+  std::size_t singles = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.wall[i]) continue;
+    if (s.cde[i] >= 0)
+      labels.insert(s.cde[i]);
+    else
+      ++singles;
+  }
+  const auto bodies = edem::find_bodies(s, sim.pore_springs());
+  constexpr std::size_t kLargest = 400;  // a dense eigenvalue problem per CDE
+  std::vector<int> cde_of(s.size(), -1);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (!s.wall[i]) cde_of[i] = s.cde[i];
+  const int cde_labels = labels.empty() ? 0 : *labels.rbegin() + 1;
+  const auto floppy =
+      edem::floppy_modes(scene, s, sim.pore_springs(), cde_of, cde_labels, kLargest);
+  long floppy_total = 0, floppy_bodies = 0, unchecked = 0;
+  for (int f : floppy) {
+    if (f < 0) ++unchecked;
+    if (f > 0) floppy_total += f, ++floppy_bodies;
+  }
   std::cout << "scene: " << path << "\n"
             << "elements: " << s.size() << " (" << s.size() - walls << " mobile, " << walls
             << " wall elements)\n"
@@ -41,7 +67,16 @@ int check(const std::string& path, const std::vector<std::string>& overrides) {
             << "pore-springs: " << sim.pore_springs().size() << "\n"
             << "mass: total " << mass << " kg, element min " << m_min << " kg, max " << m_max
             << " kg\n"
+            << "CDEs: " << labels.size() << ", single elements: " << singles
+            << ", bodies: " << bodies.count << "\n"
+            << "floppy internal modes (of each CDE's own pore-springs): " << floppy_total << " in "
+            << floppy_bodies << " CDEs";
+  if (unchecked > 0)
+    std::cout << " (" << unchecked << " CDEs over " << kLargest << " elements not checked)";
+  std::cout << "\n"
             << "critical time step: " << crit.dt << " s (" << crit.limited_by << ")\n"
+            << "  assembled bound " << crit.assembled_dt << " s, pair estimate " << crit.pair_dt
+            << " s\n"
             << "time step: " << scene.dt << " s (" << scene.dt / crit.dt << " of critical), "
             << std::llround(scene.t_end / scene.dt) << " steps\n";
   return 0;
@@ -91,7 +126,7 @@ int run(const RunArgs& a, bool threads_given) {
   opt.terminal = ::isatty(STDERR_FILENO) == 1;
   opt.stop_at = a.stop_at;
   if (!a.quiet) {
-    const auto crit = edem::critical_time_step(sim->scene());
+    const auto& crit = sim->critical_step();
     std::cerr << "edem: critical time step " << crit.dt << " s (" << crit.limited_by << "), dt "
               << sim->scene().dt << " s" << (opt.resume ? ", resuming" : "") << "\n";
   }

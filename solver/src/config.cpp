@@ -11,8 +11,8 @@
 #include <unordered_set>
 
 #include "edem/builders.hpp"
+#include "edem/critical_step.hpp"
 #include "edem/errors.hpp"
-#include "edem/integrator.hpp"
 #include "edem/neighbor_grid.hpp"
 #include "edem/output.hpp"
 #include "edem/state.hpp"
@@ -286,7 +286,9 @@ class SceneBuilder {
     for (const auto& kv : m) {
       const std::string key = "pore_spring_sets." + kv.first.as<std::string>();
       const YAML::Node n = kv.second;
-      in_.only_keys(n, key, {"k_pn", "k_ps", "eta_pn", "eta_ps", "beta", "cohesion", "mu"});
+      in_.only_keys(n, key,
+                    {"k_pn", "k_ps", "k_pr", "eta_pn", "eta_ps", "eta_pr", "beta", "cohesion", "mu",
+                     "beta_bending", "element_springs"});
       PoreSpringSet p;
       p.name = kv.first.as<std::string>();
       p.k_pn = in_.positive(n, key, "k_pn");
@@ -298,6 +300,17 @@ class SceneBuilder {
       p.cohesion = in_.non_negative_or(n, key, "cohesion", 0);
       if (!n["cohesion"]) in_.fail(n, key + ".cohesion", "is required");
       p.mu = in_.non_negative_or(n, key, "mu", 0);
+      // k_pr: a number (0 gives the two-spring bond without moment) or `auto`.
+      if (const YAML::Node kr = n["k_pr"]; kr && !(kr.IsScalar() && kr.Scalar() == "auto")) {
+        double v = 0;
+        if (!kr.IsScalar() || !YAML::convert<double>::decode(kr, v) || !std::isfinite(v) || v < 0)
+          in_.fail(kr, key + ".k_pr", "must be a number >= 0 (N m/rad) or auto");
+        p.k_pr_auto = false;
+        p.k_pr = v;
+      }
+      p.eta_pr = in_.non_negative_or(n, key, "eta_pr", 0);
+      p.beta_bending = in_.boolean(n, key, "beta_bending", false);
+      p.element_springs = in_.boolean(n, key, "element_springs", true);
       scene_.pore_spring_sets.push_back(p);
     }
   }
@@ -939,6 +952,13 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<2>& s) {
     n["beta"] = num(p.beta);
     n["cohesion"] = num(p.cohesion);
     n["mu"] = num(p.mu);
+    if (p.k_pr_auto)
+      n["k_pr"] = "auto";
+    else
+      n["k_pr"] = num(p.k_pr);
+    n["eta_pr"] = num(p.eta_pr);
+    n["beta_bending"] = p.beta_bending;
+    n["element_springs"] = p.element_springs;
   }
   // Gravity as the vector it resolved to (a slope becomes its components).
   YAML::Node gravity(YAML::NodeType::Map);

@@ -41,42 +41,82 @@ bool FractureMetrics::inside(const Simulation<2>& sim, const PoreSpring<2>& p) c
   return s.cde[p.i] >= 0 && s.cde[p.i] == s.cde[p.j];
 }
 
+FractureMetrics::RigidFit FractureMetrics::rigid_fit(const Simulation<2>& sim,
+                                                     const std::vector<int>& members) {
+  const auto& s = sim.state();
+  const auto& initial = sim.scene().elements;  // set-up positions; rotations start at 0
+  RigidFit fit;
+  double mass = 0, mean_rot = 0;
+  Eigen::Vector2d c0 = Eigen::Vector2d::Zero();
+  for (int i : members) {
+    mass += s.mass[i];
+    c0 += s.mass[i] * initial[i].x;
+    fit.centre += s.mass[i] * s.x[i];
+    mean_rot += s.mass[i] * s.rotation[i];
+  }
+  c0 /= mass;
+  fit.centre /= mass;
+  mean_rot /= mass;
+  // 2-D Procrustes: the angle that maximises sum m (R a) . b is atan2(sum m a x b,
+  // sum m a . b), a and b the offsets from the centres then and now.
+  double sx = 0, sd = 0;
+  for (int i : members) {
+    const Eigen::Vector2d a = initial[i].x - c0, b = s.x[i] - fit.centre;
+    sx += s.mass[i] * cross(a, b);
+    sd += s.mass[i] * a.dot(b);
+  }
+  // One element has no shape to fit: it turns with its own rotation.
+  fit.rotation =
+      members.size() < 2 ? mean_rot : mean_rot + wrap_angle(std::atan2(sx, sd) - mean_rot);
+  const Eigen::Rotation2Dd turn(fit.rotation);
+  double residual2 = 0;
+  for (int i : members) {
+    residual2 += s.mass[i] * (turn * (initial[i].x - c0) - (s.x[i] - fit.centre)).squaredNorm();
+    fit.spin_deviation = std::max(fit.spin_deviation, std::abs(s.rotation[i] - fit.rotation));
+  }
+  fit.misfit = std::sqrt(residual2 / mass);
+  return fit;
+}
+
 void FractureMetrics::write_header(std::ostream& metrics, std::ostream& cdes) {
-  metrics << "time,bodies,broken_inside_tension,broken_inside_shear,broken_between_tension,"
-             "broken_between_shear,split_cdes,runout,max_cde_rotation,energy_error\n";
-  cdes << "time,cde,elements,x,y,rotation,parts\n";
+  metrics << "time,bodies";
+  for (const char* where : {"inside", "between"})
+    for (BreakMode m : kBreakModes) metrics << ",broken_" << where << '_' << to_string(m);
+  metrics << ",split_cdes,runout,max_cde_rotation,max_shape_misfit,max_spin_deviation,"
+             "energy_error\n";
+  cdes << "time,cde,elements,x,y,rotation,parts,shape_misfit,spin_deviation\n";
 }
 
 void FractureMetrics::sample(const Simulation<2>& sim, const Bodies& bodies, std::ostream& m,
                              std::ostream* cdes) {
-  std::array<long, 4> broken{};  // inside tension, inside shear, between tension, between shear
+  constexpr std::size_t modes = std::size(kBreakModes);
+  std::array<long, 2 * modes> broken{};  // inside by mode, then between by mode
   for (const auto& e : sim.breaks()) {
     const auto& p = sim.pore_springs()[e.spring];
-    broken[(inside(sim, p) ? 0 : 2) + (e.mode == BreakMode::Shear ? 1 : 0)]++;
+    broken[(inside(sim, p) ? 0 : modes) + static_cast<std::size_t>(e.mode)]++;
   }
   const auto& s = sim.state();
   int split = 0, toppled = 0;
-  double max_rot = 0;
+  double max_rot = 0, misfit = 0, spin_dev = 0;
   for (std::size_t c = 0; c < cde_members_.size(); ++c) {
     const auto& members = cde_members_[c];
     if (members.empty()) continue;
     std::set<int> parts;
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-    double rot = 0;
-    for (int i : members) {
-      parts.insert(bodies.body_of[i]);
-      centre += s.x[i];
-      rot += s.rotation[i];
+    for (int i : members) parts.insert(bodies.body_of[i]);
+    const auto fit = rigid_fit(sim, members);
+    if (parts.size() > 1) {
+      ++split;
+    } else {
+      // Rigidity is a property of a CDE in one piece; a split one has no single shape.
+      misfit = std::max(misfit, fit.misfit);
+      spin_dev = std::max(spin_dev, fit.spin_deviation);
     }
-    const double n = static_cast<double>(members.size());
-    centre /= n;
-    rot /= n;  // an intact CDE turns as one body: its elements share this angle
-    if (parts.size() > 1) ++split;
-    if (std::abs(rot) > std::numbers::pi / 4) ++toppled;
-    max_rot = std::max(max_rot, std::abs(rot));
+    if (std::abs(fit.rotation) > std::numbers::pi / 4) ++toppled;
+    max_rot = std::max(max_rot, std::abs(fit.rotation));
     if (cdes)
-      *cdes << num(sim.time()) << ',' << c << ',' << members.size() << ',' << num(centre.x()) << ','
-            << num(centre.y()) << ',' << num(rot) << ',' << parts.size() << '\n';
+      *cdes << num(sim.time()) << ',' << c << ',' << members.size() << ',' << num(fit.centre.x())
+            << ',' << num(fit.centre.y()) << ',' << num(fit.rotation) << ',' << parts.size() << ','
+            << num(fit.misfit) << ',' << num(fit.spin_deviation) << '\n';
   }
   const double runout = front(s, downslope_) - front0_;
   max_runout_ = std::max(max_runout_, runout);
@@ -84,29 +124,41 @@ void FractureMetrics::sample(const Simulation<2>& sim, const Bodies& bodies, std
   max_split_cdes_ = std::max(max_split_cdes_, split);
   toppled_ = toppled;
   max_energy_error_ = std::max(max_energy_error_, sim.balance_error());
+  max_misfit_ = std::max(max_misfit_, misfit);
+  max_spin_deviation_ = std::max(max_spin_deviation_, spin_dev);
   m << num(sim.time()) << ',' << bodies.count;
   for (long b : broken) m << ',' << b;
-  m << ',' << split << ',' << num(runout) << ',' << num(max_rot) << ',' << num(sim.balance_error())
-    << '\n';
+  m << ',' << split << ',' << num(runout) << ',' << num(max_rot) << ',' << num(misfit) << ','
+    << num(spin_dev) << ',' << num(sim.balance_error()) << '\n';
 }
 
 void FractureMetrics::write_json(std::ostream& js, const Simulation<2>& sim) const {
   double first_inside = std::numeric_limits<double>::quiet_NaN();
   long inside_breaks = 0, between_breaks = 0;
+  constexpr std::size_t modes = std::size(kBreakModes);
+  std::array<long, 2 * modes> by_mode{};
   for (const auto& e : sim.breaks()) {
-    if (inside(sim, sim.pore_springs()[e.spring])) {
+    const bool in = inside(sim, sim.pore_springs()[e.spring]);
+    by_mode[(in ? 0 : modes) + static_cast<std::size_t>(e.mode)]++;
+    if (in) {
       if (inside_breaks++ == 0) first_inside = e.time;
     } else {
       ++between_breaks;
     }
   }
   js << "{\n    \"cdes\": " << cde_members_.size() << ",\n    \"broken_inside\": " << inside_breaks
-     << ",\n    \"broken_between\": " << between_breaks
-     << ",\n    \"first_inside_break_time\": " << json_number(first_inside)
+     << ",\n    \"broken_between\": " << between_breaks;
+  for (std::size_t w = 0; w < 2; ++w)
+    for (std::size_t k = 0; k < modes; ++k)
+      js << ",\n    \"broken_" << (w == 0 ? "inside" : "between") << '_'
+         << to_string(kBreakModes[k]) << "\": " << by_mode[w * modes + k];
+  js << ",\n    \"first_inside_break_time\": " << json_number(first_inside)
      << ",\n    \"first_cde_split_time\": " << json_number(first_split_)
      << ",\n    \"max_split_cdes\": " << max_split_cdes_
      << ",\n    \"cdes_rotated_over_45deg\": " << toppled_
      << ",\n    \"max_runout\": " << num(max_runout_)
+     << ",\n    \"max_shape_misfit\": " << num(max_misfit_)
+     << ",\n    \"max_spin_deviation\": " << num(max_spin_deviation_)
      << ",\n    \"max_energy_error\": " << num(max_energy_error_) << "\n  }";
 }
 
@@ -117,6 +169,8 @@ void FractureMetrics::save(CheckpointWriter& out) const {
   out.pod(max_split_cdes_);
   out.pod(toppled_);
   out.pod(max_energy_error_);
+  out.pod(max_misfit_);
+  out.pod(max_spin_deviation_);
 }
 
 void FractureMetrics::restore(CheckpointReader& in) {
@@ -126,6 +180,8 @@ void FractureMetrics::restore(CheckpointReader& in) {
   in.pod(max_split_cdes_);
   in.pod(toppled_);
   in.pod(max_energy_error_);
+  in.pod(max_misfit_);
+  in.pod(max_spin_deviation_);
 }
 
 }  // namespace edem

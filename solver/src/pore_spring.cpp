@@ -82,6 +82,7 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
     p.lj0 = p.d0 - p.li0;
     p.rot_i0 = s.rotation[i];
     p.rot_j0 = s.rotation[j];
+    p.k_r = scene.pore_spring_sets[p.set].rotational_stiffness(s.radius[i], s.radius[j]);
     springs.push_back(p);
   }
   springs.shrink_to_fit();

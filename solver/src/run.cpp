@@ -167,7 +167,7 @@ void append_file(std::ostream& out, const std::filesystem::path& p) {
 
 RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
   const auto& scene = sim.scene();
-  const auto crit = critical_time_step(scene);
+  const auto& crit = sim.critical_step();
   const std::int64_t n_steps = std::llround(scene.t_end / scene.dt);
   const std::int64_t series_every =
       std::max<std::int64_t>(1, std::llround(scene.series_interval / scene.dt));

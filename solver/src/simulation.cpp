@@ -41,7 +41,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   springs_ = make_pore_springs(scene_, state_);
   for (const auto& m : scene_.materials) dashpots_ |= m.eta_en > 0 || m.eta_es > 0;
   if (!springs_.empty())
-    for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.eta_pn > 0 || p.eta_ps > 0;
+    for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.damped();
   sum_.assign(state_.size(), ElementSum<D>::zero());
 
   r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
@@ -59,7 +59,8 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   budget_ = initial_stored_;
   // A model at rest has a budget of round-off only: energies are judged against the
   // kinetic energy of every element moving one mean radius per critical time step.
-  const auto crit = critical_time_step(scene_);
+  critical_ = critical_time_step(scene_, state_, springs_);
+  const auto& crit = critical_;
   double mass = 0, r_sum = 0;
   for (int i : mobile_) mass += state_.mass[i], r_sum += state_.radius[i];
   if (!mobile_.empty() && std::isfinite(crit.dt)) {
@@ -313,7 +314,9 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
     const int i = p.i, j = p.j;
     const auto f = pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
     const PoreSpringSet& set = sets[p.set];
-    auto load = pore_spring_force<D, Energy>(set, p, f, rotation[i], rotation[j], dt, tally);
+    const double R = std::min(radius[i], radius[j]);
+    auto load = pore_spring_force<D, Energy>(set, p, f, rotation[i], rotation[j], omega[i],
+                                             omega[j], R, dt, tally);
     if (load.broke) {
       load.broke->time = time_;
       load.broke->step = steps_;
@@ -327,7 +330,13 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
     out.sum[j].moment += load.moment_j;
     if (set.damped()) {
       apply_pair(out, i, j, f, load.dashpot_on_i);
-      if (dashpots) apply_dashpot(out, i, j, f, load.dashpot_on_i);
+      out.sum[i].moment += load.dashpot_moment_i;
+      out.sum[j].moment -= load.dashpot_moment_i;
+      if (dashpots) {
+        apply_dashpot(out, i, j, f, load.dashpot_on_i);
+        out.sum[i].dashpot_moment += load.dashpot_moment_i;
+        out.sum[j].dashpot_moment -= load.dashpot_moment_i;
+      }
     }
   }
   *t.tally = tally;

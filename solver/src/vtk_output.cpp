@@ -53,15 +53,17 @@ void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
   if (!o) throw std::runtime_error("cannot write " + (temp_ / name).string());
 
   // Forces of each pore-spring now; zero for a broken one.
-  std::vector<double> fn(springs.size(), 0.0), fs_(springs.size(), 0.0);
+  std::vector<double> fn(springs.size(), 0.0), fs_(springs.size(), 0.0), mr(springs.size(), 0.0);
   for (std::size_t k = 0; k < springs.size(); ++k) {
     const auto& p = springs[k];
     if (!p.intact) continue;
     const auto f = pair_frame<2>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j],
                                  s.radius[p.i], s.radius[p.j]);
-    const auto load = pore_spring_load<2>(sets[p.set], p, f, s.rotation[p.i], s.rotation[p.j]);
+    const auto load = pore_spring_load<2>(sets[p.set], p, f, s.rotation[p.i], s.rotation[p.j],
+                                          s.omega[p.i], s.omega[p.j]);
     fn[k] = load.fn;
     fs_[k] = load.tangential.dot(load.t);
+    mr[k] = load.moment;
   }
 
   const std::size_t n = s.size(), m = springs.size();
@@ -88,6 +90,7 @@ void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
   data_array(o, "Float64", "normal_force", 1, m, [&](auto& out, auto k) { out << num(fn[k]); });
   data_array(o, "Float64", "tangential_force", 1, m,
              [&](auto& out, auto k) { out << num(fs_[k]); });
+  data_array(o, "Float64", "moment", 1, m, [&](auto& out, auto k) { out << num(mr[k]); });
   data_array(o, "UInt8", "intact", 1, m, [&](auto& out, auto k) { out << int(springs[k].intact); });
   o << "      </CellData>\n      <Points>\n";
   data_array(o, "Float64", "position", 3, n,

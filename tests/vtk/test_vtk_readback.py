@@ -22,7 +22,7 @@ TYPES = {"radius": ("Float64", 1), "velocity": ("Float64", 3),
          "material": ("Int32", 1), "cde": ("Int32", 1), "wall": ("UInt8", 1),
          "id": ("Int64", 1)}
 CELL_TYPES = {"set": ("Int32", 1), "normal_force": ("Float64", 1),
-              "tangential_force": ("Float64", 1), "intact": ("UInt8", 1)}
+              "tangential_force": ("Float64", 1), "moment": ("Float64", 1), "intact": ("UInt8", 1)}
 
 
 def rows(path):

@@ -1,6 +1,8 @@
 // Fracture metrics of a run: bodies, pore-springs broken inside and between CDEs by mode,
 // the first crack inside a CDE and the first CDE split into parts, runout along the
-// slope, and each CDE's rotation.
+// slope, and each CDE's rigid motion: its rotation from a least-squares rigid fit of its
+// elements' positions against set-up, how far the elements are from that rigid shape
+// (shape misfit) and how far their own rotations are from the fit's (spin deviation).
 #pragma once
 
 #include <array>
@@ -27,6 +29,15 @@ class FractureMetrics {
   // A pore-spring is inside a CDE when both its elements carry the same CDE label.
   bool inside(const Simulation<2>& sim, const PoreSpring<2>& p) const;
 
+  // The rigid motion that best maps a CDE's elements from set-up to now (mass-weighted
+  // least squares): centre of mass, turn (on the branch of the elements' mean rotation,
+  // so whole turns count), rms residual and the largest |theta_i - turn|.
+  struct RigidFit {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    double rotation = 0, misfit = 0, spin_deviation = 0;
+  };
+  static RigidFit rigid_fit(const Simulation<2>& sim, const std::vector<int>& members);
+
   // What the metrics have gathered so far, for checkpoints.
   void save(CheckpointWriter& out) const;
   void restore(CheckpointReader& in);
@@ -40,6 +51,8 @@ class FractureMetrics {
   int max_split_cdes_ = 0;
   int toppled_ = 0;
   double max_energy_error_ = 0;
+  // Largest shape misfit and spin deviation of a CDE still in one piece, over the samples.
+  double max_misfit_ = 0, max_spin_deviation_ = 0;
 };
 
 }  // namespace edem

@@ -1,9 +1,10 @@
-// Pore-springs (paper Sec. 2, Meguro's model): bonds between element pairs with normal
-// and tangential springs and dashpots, acting in tension and compression. The
-// tangential force acts at the pair's common point, so a bonded cluster (a CDE)
-// transmits moments and turns as one body. Fracture is checked every step: normal by
-// the critical ratio beta of centre distance to initial distance, tangential by
-// Coulomb's |F_s| > C_EDEM + mu F_n (compression positive). A broken spring is gone.
+// Pore-springs (paper Sec. 2, Meguro's model): bonds between element pairs with normal,
+// tangential and rotational springs and dashpots, acting in tension and compression. The
+// tangential force acts at the pair's common point and the rotational spring resists the
+// pair's relative rotation, so a bonded cluster (a CDE) transmits moments and turns as
+// one body. Fracture is checked every step: normal by the critical ratio beta of centre
+// distance to initial distance, tangential by Coulomb's |F_s| > C_EDEM + mu F_n
+// (compression positive). A broken spring is gone.
 #pragma once
 
 #include <cmath>
@@ -25,14 +26,35 @@ struct PoreSpring {
   int set = 0;
   double d0 = 0;               // centre distance when the spring was made
   double li0 = 0, lj0 = 0;     // lever arms of the common point then (li0 + lj0 = d0)
+  double k_r = 0;              // rotational stiffness, N m/rad (the set's, resolved)
   Vec<D> n0 = Vec<D>::Zero();  // direction from i to j then
   Spin<D> rot_i0 = zero_spin<D>(), rot_j0 = zero_spin<D>();  // element rotations then
   Spin<D> turn = zero_spin<D>();  // turn of the line of centres since then, unwrapped
   bool intact = true;
 };
 
-enum class BreakMode { Tension, Shear };
-inline const char* to_string(BreakMode m) { return m == BreakMode::Tension ? "tension" : "shear"; }
+// Why a pore-spring broke. The paper's two criteria give three modes, told apart by
+// which force decided: `tension`, d / d0 > beta; `shear`, the Coulomb line
+// |F_s| > C + mu F_n with C + mu F_n >= 0, so the tangential force decided; `apex`, the
+// same line passed in tension beyond its apex (F_n < -C / mu), where it holds with no
+// tangential force at all: a tensile break at C / mu, not a shear one. `bending`: the
+// optional extreme-fibre criterion (beta_bending).
+enum class BreakMode { Tension, Shear, Apex, Bending };
+inline const char* to_string(BreakMode m) {
+  switch (m) {
+    case BreakMode::Tension:
+      return "tension";
+    case BreakMode::Shear:
+      return "shear";
+    case BreakMode::Apex:
+      return "apex";
+    case BreakMode::Bending:
+      return "bending";
+  }
+  return "?";
+}
+inline constexpr BreakMode kBreakModes[] = {BreakMode::Tension, BreakMode::Shear, BreakMode::Apex,
+                                            BreakMode::Bending};
 
 struct BreakEvent {
   double time = 0;
@@ -46,12 +68,14 @@ struct BreakEvent {
 };
 
 // Outcome of one pore-spring evaluation: the springs' force on i and the moments on i
-// and j, the dashpots' force on i (it acts at the common point), or a break.
+// and j, the dashpots' force on i (it acts at the common point) and moment on i (-it on
+// j), or a break.
 template <int D>
 struct PoreSpringOutcome {
   Vec<D> force_on_i = Vec<D>::Zero();  // springs only
   Spin<D> moment_i = zero_spin<D>(), moment_j = zero_spin<D>();
   Vec<D> dashpot_on_i = Vec<D>::Zero();
+  Spin<D> dashpot_moment_i = zero_spin<D>();
   std::optional<BreakEvent> broke;
 };
 
@@ -61,71 +85,97 @@ inline double wrap_angle(double a) {
   return std::abs(a) < std::numbers::pi ? a : std::remainder(a, 2 * std::numbers::pi);
 }
 
-// The tangential spring is elastic, not incremental: in 2-D the tangential displacement
-// of the common point is a function of the state,
-//   u = li0 (dphi - dtheta_i) + lj0 (dphi - dtheta_j),
-// with dphi the (unwrapped) turn of the line of centres and dtheta the elements' turns
-// since the spring was made. Forces and moments are the derivatives of U = k_ps u^2 / 2: force
-// k_ps u d0 / d along the tangent, moments k_ps u li0 and k_ps u lj0. A rigid turn of the
-// pair leaves u unchanged, so momentum and angular momentum are exact and, undamped, the
-// energy has no drift (an incremental spring, rotated into the tangent plane each step,
-// drifts). 3-D needs its own form (rotation vectors); it is not built yet.
+// Every part is elastic in total form, not incremental: in 2-D, with dphi the (unwrapped)
+// turn of the line of centres and dtheta the elements' turns since the spring was made,
+//   normal stretch  s     = d - d0,
+//   tangential      u     = li0 (dphi - dtheta_i) + lj0 (dphi - dtheta_j)  (the common
+//                           point's displacement),
+//   rotational      delta = dtheta_j - dtheta_i,
+// and U = k_pn s^2 / 2 + k_ps u^2 / 2 + k_pr delta^2 / 2. Forces and moments are its
+// derivatives: k_pn s along n; k_ps u d0 / d along the tangent with moments k_ps u li0 and
+// k_ps u lj0; the moment k_pr delta on i and -k_pr delta on j. A rigid turn of the pair
+// leaves s, u and delta unchanged, so it loads nothing, momentum and angular momentum are
+// exact and, undamped, the energy has no drift (an incremental spring, rotated into the
+// tangent plane each step, drifts). Without the rotational part two bonded elements that
+// counter-rotate like meshing gears load nothing, and a CDE whose bonds are not fully
+// triangulated has floppy modes. Dashpots: eta_pn vn along n, eta_ps vt at the common
+// point, eta_pr (omega_j - omega_i) on i. 3-D needs its own form; it is not built yet.
 // The forces of an intact spring in its current state (s.turn as last updated).
 template <int D>
 struct PoreSpringLoad {
-  double stretch = 0, u = 0;           // normal stretch and tangential displacement, m
-  double fn = 0;                       // normal force, compression positive (spring + dashpot), N
-  double fs_spring = 0;                // tangential spring force k_ps u, N
-  Vec<D> tangential = Vec<D>::Zero();  // tangential force on i (spring + dashpot), N
-  Vec<D> t = Vec<D>::Zero();           // unit tangent
+  double stretch = 0, u = 0, delta = 0;  // normal stretch, tangential displacement (m), turn
+  double fn = 0;                         // normal force, compression positive (spring + dashpot), N
+  double fs_spring = 0;                  // tangential spring force k_ps u, N
+  double moment_spring = 0;              // rotational spring moment on i, k_pr delta, N m
+  double moment = 0;                     // the same with its dashpot, N m
+  Vec<D> tangential = Vec<D>::Zero();    // tangential force on i (spring + dashpot), N
+  Vec<D> t = Vec<D>::Zero();             // unit tangent
 };
 
 template <int D>
 inline PoreSpringLoad<D> pore_spring_load(const PoreSpringSet& p, const PoreSpring<D>& s,
                                           const PairFrame<D>& f, const Spin<D>& rot_i,
-                                          const Spin<D>& rot_j) {
+                                          const Spin<D>& rot_j, const Spin<D>& w_i,
+                                          const Spin<D>& w_j) {
   PoreSpringLoad<D> l;
+  const double turn_i = rot_i - s.rot_i0, turn_j = rot_j - s.rot_j0;
   l.stretch = f.d - s.d0;
   l.t = Vec<D>(-f.n.y(), f.n.x());
-  l.u = s.li0 * (s.turn - (rot_i - s.rot_i0)) + s.lj0 * (s.turn - (rot_j - s.rot_j0));
+  l.u = s.li0 * (s.turn - turn_i) + s.lj0 * (s.turn - turn_j);
+  l.delta = turn_j - turn_i;
   l.fn = -p.k_pn * l.stretch - p.eta_pn * f.vn;
   l.fs_spring = p.k_ps * l.u;
   l.tangential = l.fs_spring * (s.d0 / f.d) * l.t + p.eta_ps * f.vt;
+  l.moment_spring = s.k_r * l.delta;
+  l.moment = l.moment_spring + p.eta_pr * (w_j - w_i);
   return l;
 }
 
+// Which criterion, if any, breaks a spring in the state `l` (beta first, then Coulomb).
+// F_n and F_s are the pore-spring's own forces, its spring and dashpot parts (not the
+// element-spring that may act on the same pair). R: the smaller radius, for beta_bending.
+template <int D>
+inline std::optional<BreakMode> break_mode(const PoreSpringSet& p, const PoreSpring<D>& s,
+                                           const PoreSpringLoad<D>& l, double ratio, double R) {
+  if (ratio > p.beta) return BreakMode::Tension;
+  if (p.beta_bending && (l.stretch + R * std::abs(l.delta)) > (p.beta - 1) * s.d0)
+    return BreakMode::Bending;
+  const double line = p.cohesion + p.mu * l.fn;
+  if (l.tangential.norm() > line) return line < 0 ? BreakMode::Apex : BreakMode::Shear;
+  return std::nullopt;
+}
+
 // Without `Energy` the stored energy is not added to the tally (the simulation sums it
-// only on the steps that read it); a break books what it releases either way.
+// only on the steps that read it); a break books what it releases either way. R is the
+// smaller radius of the pair (read only with beta_bending).
 template <int D, bool Energy = true>
 inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring<D>& s,
                                               const PairFrame<D>& f, const Spin<D>& rot_i,
-                                              const Spin<D>& rot_j, double dt, SpringTally& tally) {
-  static_assert(D == 2, "pore-spring tangential law is 2-D only so far");
+                                              const Spin<D>& rot_j, const Spin<D>& w_i,
+                                              const Spin<D>& w_j, double R, double dt,
+                                              SpringTally& tally) {
+  static_assert(D == 2, "pore-spring law is 2-D only so far");
   PoreSpringOutcome<D> out;
   const double ratio = f.d / s.d0;
   // Unwrapped: a step turns the line of centres by far less than pi, so adding each
   // step's wrapped increment keeps whole turns (an element turned by more than pi against
   // its spring must not see the spring relax).
   s.turn += wrap_angle(std::atan2(cross(s.n0, f.n), s.n0.dot(f.n)) - s.turn);
-  const auto load = pore_spring_load(p, s, f, rot_i, rot_j);
-  const double stretch = load.stretch, u = load.u, fn = load.fn, fs_spring = load.fs_spring;
-  const Vec<D>& t = load.t;
-  const Vec<D>& tangential = load.tangential;
-  const double elastic = 0.5 * p.k_pn * stretch * stretch + 0.5 * p.k_ps * u * u;
+  const auto load = pore_spring_load(p, s, f, rot_i, rot_j, w_i, w_j);
+  const double stretch = load.stretch, u = load.u, delta = load.delta;
+  const double elastic =
+      0.5 * p.k_pn * stretch * stretch + 0.5 * p.k_ps * u * u + 0.5 * s.k_r * delta * delta;
 
-  std::optional<BreakMode> mode;
-  if (ratio > p.beta)
-    mode = BreakMode::Tension;
-  else if (tangential.norm() > p.cohesion + p.mu * fn)
-    mode = BreakMode::Shear;
-  if (mode) {
+  if (const auto mode = break_mode(p, s, load, ratio, R)) {
     // Its stored energy is released: count it as dissipated by fracture. The spring
     // carried its previous force through half of this step, so what it releases is the
     // mean of the energy stored before the step and the energy it would store now.
     const double stretch_before = stretch - f.vn * dt;
-    const double u_before = u - f.vt.dot(t) * dt;
-    const double before =
-        0.5 * p.k_pn * stretch_before * stretch_before + 0.5 * p.k_ps * u_before * u_before;
+    const double u_before = u - f.vt.dot(load.t) * dt;
+    const double delta_before = delta - (w_j - w_i) * dt;
+    const double before = 0.5 * p.k_pn * stretch_before * stretch_before +
+                          0.5 * p.k_ps * u_before * u_before +
+                          0.5 * s.k_r * delta_before * delta_before;
     tally.dissipated += 0.5 * (before + elastic);
     s.intact = false;
     BreakEvent e;
@@ -134,17 +184,20 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
     e.set = s.set;
     e.mode = *mode;
     e.ratio = ratio;
-    e.fn = fn;
-    e.fs = tangential.norm();
+    e.fn = load.fn;
+    e.fs = load.tangential.norm();
     out.broke = e;
     return out;
   }
   if constexpr (Energy) tally.elastic_pore += elastic;
-  out.force_on_i = p.k_pn * stretch * f.n + fs_spring * (s.d0 / f.d) * t;
-  out.moment_i = fs_spring * s.li0;
-  out.moment_j = fs_spring * s.lj0;
-  // Sets without dashpots (every shipped one) leave it zero, and the caller skips it.
-  if (p.damped()) out.dashpot_on_i = p.eta_pn * f.vn * f.n + p.eta_ps * f.vt;
+  out.force_on_i = p.k_pn * stretch * f.n + load.fs_spring * (s.d0 / f.d) * load.t;
+  out.moment_i = load.fs_spring * s.li0 + load.moment_spring;
+  out.moment_j = load.fs_spring * s.lj0 - load.moment_spring;
+  // Sets without dashpots (every shipped one) leave them zero, and the caller skips them.
+  if (p.damped()) {
+    out.dashpot_on_i = p.eta_pn * f.vn * f.n + p.eta_ps * f.vt;
+    out.dashpot_moment_i = load.moment - load.moment_spring;
+  }
   return out;
 }
 

@@ -37,7 +37,25 @@ struct PoreSpringSet {
   double beta = 1.5;              // breaks when d / d0 > beta
   double cohesion = 0;            // C_EDEM, N: shear breaks when |F_s| > C + mu F_n
   double mu = 0;
-  bool damped() const { return eta_pn > 0 || eta_ps > 0; }
+  // Rotational spring against the pair's relative rotation (Meguro's model transmits
+  // moment; the paper gives no value). k_pr_auto: k_pr = k_pn R^2 / 3 with R the smaller
+  // radius, k_pn spread over a bond of width 2R (a parallel bond's I / A). N m/rad.
+  bool k_pr_auto = true;
+  double k_pr = 0;
+  double eta_pr = 0;  // N m s/rad
+  // Off by default (the paper's beta is a centre-distance ratio): with it, the extreme
+  // fibre's stretch (d - d0 + R |delta|) / d0 is also held to beta - 1.
+  bool beta_bending = false;
+  // Element-springs act beside the pore-spring on a bonded pair that touches (eq. 3 has
+  // both); false leaves the pair to the pore-spring alone until it breaks.
+  bool element_springs = true;
+  bool damped() const { return eta_pn > 0 || eta_ps > 0 || eta_pr > 0; }
+  // The rotational stiffness of a spring of this set between radii ri and rj.
+  double rotational_stiffness(double ri, double rj) const {
+    if (!k_pr_auto) return k_pr;
+    const double R = ri < rj ? ri : rj;
+    return k_pn * R * R / 3;
+  }
 };
 
 template <int D>

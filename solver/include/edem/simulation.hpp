@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "edem/checkpoint.hpp"
+#include "edem/critical_step.hpp"
 #include "edem/element_spring.hpp"
 #include "edem/energy.hpp"
 #include "edem/neighbor_grid.hpp"
@@ -51,6 +52,8 @@ class Simulation {
   int threads() const { return threads_; }
 
   const Scene<D>& scene() const { return scene_; }
+  // The critical step of the set-up system (assembled bound and pair estimate).
+  const CriticalStep& critical_step() const { return critical_; }
   const State<D>& state() const { return state_; }
   State<D>& state() { return state_; }
   double time() const { return time_; }
@@ -122,6 +125,7 @@ class Simulation {
 
   Scene<D> scene_;
   State<D> state_;
+  CriticalStep critical_;
   int threads_ = 1;
   std::vector<ThreadSink> sinks_;      // one per thread when threads_ > 1
   std::vector<StepPartial> partial_;   // one per thread, reused every step
