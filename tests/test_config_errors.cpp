@@ -89,6 +89,29 @@ TEST(ConfigErrors, ReferencesAndSyntax) {
   EXPECT_EQ(error_of(replaced(kGood, "time: {dt", "time: {dt: [")).rfind("test.yaml:1:", 0), 0u);
 }
 
+TEST(ConfigErrors, RotationalPoreSpringKeys) {
+  auto with = [&](const std::string& keys) {
+    return error_of(replaced(kGood, "beta: 1.5,", keys + ", beta: 1.5,"));
+  };
+  EXPECT_EQ(with("k_pr: auto"), "(no error)");
+  EXPECT_EQ(with("k_pr: 0, eta_pr: 5, beta_bending: true, element_springs: false"), "(no error)");
+  const auto negative = with("k_pr: -1");
+  EXPECT_NE(
+      negative.find("key 'pore_spring_sets.bond.k_pr': must be a number >= 0 (N m/rad) or auto"),
+      std::string::npos)
+      << negative;
+  EXPECT_NE(with("k_pr: stiff").find("key 'pore_spring_sets.bond.k_pr'"), std::string::npos);
+  EXPECT_NE(with("eta_pr: -2").find("key 'pore_spring_sets.bond.eta_pr': must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(with("element_springs: maybe").find("key 'pore_spring_sets.bond.element_springs'"),
+            std::string::npos);
+  // auto resolves per spring to k_pn R^2 / 3 (R the smaller radius: 0.4 here).
+  const auto scene = test::scene_from(kGood, {"elements.1.r=0.4"});
+  EXPECT_TRUE(scene.pore_spring_sets[0].k_pr_auto);
+  EXPECT_DOUBLE_EQ(scene.pore_spring_sets[0].rotational_stiffness(0.5, 0.4),
+                   scene.pore_spring_sets[0].k_pn * 0.16 / 3);
+}
+
 TEST(ConfigErrors, TimeStepAboveCriticalIsRefusedUnlessForced) {
   // Critical: the assembled (Gershgorin) bound of the bonded, touching pair, set by a
   // rotation row: (4 + 2 sqrt 2) (k_es + k_ps) / m + 2 k_pr / I with k_pr = k_pn r^2 / 3,

@@ -89,14 +89,18 @@ std::vector<std::pair<int, int>> pairs_within(const State<D>& s, double reach) {
 }
 
 template <int D>
-void NeighborList<D>::build(const State<D>& s, double skin) {
+void NeighborList<D>::build(const State<D>& s, double skin,
+                            const std::vector<std::pair<int, int>>& exclude) {
   skin_ = skin;
   const auto pairs = pairs_within(s, skin);
   std::vector<Entry> next;
   next.reserve(pairs.size());
-  // Both lists are sorted by (i, j): carry each surviving pair's history over.
+  // All three lists are sorted by (i, j): carry each surviving pair's history over.
   auto old = entries_.begin();
+  auto skip = exclude.begin();
   for (const auto& [i, j] : pairs) {
+    while (skip != exclude.end() && *skip < std::pair{i, j}) ++skip;
+    if (skip != exclude.end() && *skip == std::pair{i, j}) continue;
     while (old != entries_.end() && (old->i < i || (old->i == i && old->j < j))) ++old;
     const bool kept = old != entries_.end() && old->i == i && old->j == j;
     next.push_back({i, j, kept ? old->ft : zero_tangent<D>()});

@@ -39,6 +39,8 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   all_mobile_ = mobile_.size() == state_.size();
 
   springs_ = make_pore_springs(scene_, state_);
+  for (const auto& p : springs_)
+    bonds_without_contacts_ |= !scene_.pore_spring_sets[p.set].element_springs;
   for (const auto& m : scene_.materials) dashpots_ |= m.eta_en > 0 || m.eta_es > 0;
   if (!springs_.empty())
     for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.damped();
@@ -235,7 +237,17 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
 template <int D>
 void Simulation<D>::rebuild_neighbors() {
   const auto& s = state_;
-  neighbors_.build(s, skin_);
+  // Bonded pairs whose set turns element-springs off meet only through the pore-spring
+  // while it holds: they stay out of the list (a break asks for a rebuild).
+  std::vector<std::pair<int, int>> bonded_only;
+  if (bonds_without_contacts_) {
+    for (const auto& p : springs_)
+      if (p.intact && !scene_.pore_spring_sets[p.set].element_springs)
+        bonded_only.emplace_back(std::min(p.i, p.j), std::max(p.i, p.j));
+    std::sort(bonded_only.begin(), bonded_only.end());
+  }
+  neighbors_.build(s, skin_, bonded_only);
+  rebuild_pending_ = false;
   for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
     const auto& wall = scene_.planar_walls[w];
     auto& near = wall_near_[w];
@@ -361,6 +373,7 @@ template <int D>
 void Simulation<D>::compute_forces(bool energy) {
   auto& s = state_;
   tally_ = SpringTally{};
+  const std::size_t breaks_before = breaks_.size();
   DeepOverlap deep;
   const std::size_t n = s.size();
   if (threads_ == 1) {
@@ -412,6 +425,10 @@ void Simulation<D>::compute_forces(bool energy) {
     }
   }
   if (deep.hit) stop_deep_overlap(deep.i, deep.j, deep.overlap);
+  // A broken bond of a set without element-springs: the pair may touch from now on.
+  if (bonds_without_contacts_)
+    for (std::size_t b = breaks_before; b < breaks_.size(); ++b)
+      rebuild_pending_ |= !scene_.pore_spring_sets[breaks_[b].set].element_springs;
 
   // Body forces of eq. (3); gravity is added in the kicks, as an acceleration.
   for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
@@ -566,7 +583,7 @@ void Simulation<D>::step_once(bool whole, bool check) {
     energy_.external_work += 0.5 * (load_before_[l] + a_after).dot(m_dx);
   }
 
-  if (max_disp2_ > neighbors_.rebuild_threshold2()) {
+  if (max_disp2_ > neighbors_.rebuild_threshold2() || rebuild_pending_) {
     rebuild_neighbors();
     max_disp2_ = 0;
   }
@@ -734,6 +751,7 @@ void Simulation<D>::save(CheckpointWriter& out) const {
   for (const auto& near : wall_near_) out.vec(near);
   out.vec(sum_);
   out.pod(max_disp2_);
+  out.pod(rebuild_pending_);
   out.pod(time_);
   out.pod(steps_);
   out.pod(energy_);
@@ -766,6 +784,7 @@ void Simulation<D>::restore(CheckpointReader& in) {
   for (auto& near : wall_near_) in.vec(near, n);
   exact(sum_, n);
   in.pod(max_disp2_);
+  in.pod(rebuild_pending_);
   in.pod(time_);
   in.pod(steps_);
   in.pod(energy_);

@@ -24,8 +24,9 @@ class NeighborList {
     Tangent<D> ft;  // element-spring tangential history; zero while not in contact
   };
 
-  // Rebuild the list, keeping the history of pairs that stay in it.
-  void build(const State<D>& s, double skin);
+  // Rebuild the list, keeping the history of pairs that stay in it; the pairs of
+  // `exclude` (sorted, i < j) are left out.
+  void build(const State<D>& s, double skin, const std::vector<std::pair<int, int>>& exclude = {});
   // Squared displacement since the last build beyond which the list may miss a contact.
   double rebuild_threshold2() const { return 0.25 * skin_ * skin_; }
   const std::vector<Vec<D>>& positions_at_build() const { return x_at_build_; }

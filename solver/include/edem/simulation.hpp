@@ -148,6 +148,10 @@ class Simulation {
   std::vector<ElementSum<D>> sum_;  // per element: force, moment and their dashpot shares
   double skin_ = 0;
   double max_disp2_ = 0;  // since the last neighbour-list build
+  // Some pore-spring set turns element-springs off for its bonded pairs; a bond of such a
+  // set broke in the last force evaluation, so the list must admit the pair.
+  bool bonds_without_contacts_ = false;
+  bool rebuild_pending_ = false;
   double r_min_ = 0;      // smallest element radius: the tunnelling and overlap scale
   // The last step's closing half-kick is still to do (only inside advance()).
   bool pending_close_ = false;
