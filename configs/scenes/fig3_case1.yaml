@@ -5,7 +5,8 @@ description: >-
 # - r = 0.5 m so that rho = 100 kg/m^3 gives the top element's m = 78.5 kg;
 # - the column: 3 elements wide, 6 high (square packing), plus one top element resting
 #   on the middle one; all 19 are one CDE (label 0). (2 x 8 is too slender for Table 1's
-#   springs: under 5 G its base bonds give ~0.2 rad a level and it folds over);
+#   soft springs: under 5 G it bends over past 45 degrees, shape misfit 0.46 m, even with
+#   the rotational pore-spring; without it, 0.53 m, as a mechanism);
 # - the ground: a line of wall elements under it, bonded to the column's base;
 # - the 5 G load is constant from t = 0; the run lasts 3 s.
 time: {dt: 5.0e-4, end: 3.0}
