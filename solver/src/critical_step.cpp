@@ -137,6 +137,18 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
   return {bonds, touching};
 }
 
+// M^-1/2 per degree of freedom (x, y, rotation): 1 / sqrt(mass or inertia), 0 for wall
+// elements, which never move.
+template <int D>
+std::vector<double> mass_scale(const State<D>& s) {
+  std::vector<double> scale(3 * s.size(), 0.0);
+  for (std::size_t e = 0; e < s.size(); ++e) {
+    scale[3 * e] = scale[3 * e + 1] = std::sqrt(s.inv_mass[e]);
+    scale[3 * e + 2] = std::sqrt(s.inv_inertia[e]);
+  }
+  return scale;
+}
+
 }  // namespace
 
 template <int D>
@@ -147,11 +159,8 @@ CriticalStep critical_time_step(const Scene<D>& scene, const State<D>& s,
   if (n == 0) return out;
   // Gershgorin row sums of the mass-scaled stiffness and damping: a term k g g^T adds
   // k |h_a| sum_b |h_b| to row a, h = M^-1/2 g (zero on wall elements, which never move).
-  std::vector<double> row_k(3 * n, 0.0), row_c(3 * n, 0.0), scale(3 * n, 0.0);
-  for (std::size_t e = 0; e < n; ++e) {
-    scale[3 * e] = scale[3 * e + 1] = std::sqrt(s.inv_mass[e]);
-    scale[3 * e + 2] = std::sqrt(s.inv_inertia[e]);
-  }
+  std::vector<double> row_k(3 * n, 0.0), row_c(3 * n, 0.0);
+  const auto scale = mass_scale(s);
   const auto [bonds, touching] = spring_terms(
       scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double c) {
         constexpr std::size_t N = std::tuple_size_v<std::decay_t<decltype(dof)>>;
@@ -188,11 +197,7 @@ template <int D>
 double dense_critical_dt(const Scene<D>& scene, const State<D>& s,
                          const std::vector<PoreSpring<D>>& springs) {
   const auto m = static_cast<Eigen::Index>(3 * s.size());
-  Eigen::VectorXd scale(m);
-  for (std::size_t e = 0; e < s.size(); ++e) {
-    scale[3 * e] = scale[3 * e + 1] = std::sqrt(s.inv_mass[e]);
-    scale[3 * e + 2] = std::sqrt(s.inv_inertia[e]);
-  }
+  const auto scale = mass_scale(s);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);  // M^-1/2 K M^-1/2
   spring_terms(scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double) {
     for (std::size_t a = 0; a < dof.size(); ++a)
