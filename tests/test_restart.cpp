@@ -94,6 +94,40 @@ TEST(Restart, StoppedAtHalfAndResumedGivesTheSameBytes) {
   }
 }
 
+double timing_of(const fs::path& dir, const std::string& key) {
+  const std::string s = slurp(dir / "summary.json");
+  const auto at = s.find("\"" + key + "\": ", s.find("\"timing\""));
+  return std::stod(s.substr(at + key.size() + 4));
+}
+
+// A resumed run's timing covers all its parts: stopped at 90 % and resumed, it reports
+// about the wall time of an uninterrupted run, not the last tenth's (which gave a rate
+// ten times too high).
+TEST(Restart, ResumedTimingCoversEveryPart) {
+  const auto full = fresh_dir("tfull"), parts = fresh_dir("tparts");
+  auto args = [&](const fs::path& out) {
+    return std::vector<std::string>{"run", kScene, "--out", out.string(), "--set", "time.end=2.0"};
+  };
+  ASSERT_EQ(wait_exit(spawn_edem(args(full))), 0);
+  auto stop = args(parts);
+  stop.insert(stop.end(), {"--stop-at", "1.8"});
+  ASSERT_EQ(wait_exit(spawn_edem(stop)), 0);
+  ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", parts.string()})), 0);
+  const double wall_full = timing_of(full, "wall_time_s"),
+               wall_parts = timing_of(parts, "wall_time_s");
+  const double rate_full = timing_of(full, "element_steps_per_second");
+  const double rate_parts = timing_of(parts, "element_steps_per_second");
+  std::printf(
+      "[ measured ] uninterrupted %.3g s, %.3g el-steps/s; stopped at 90 %% and resumed %.3g s, "
+      "%.3g el-steps/s\n",
+      wall_full, rate_full, wall_parts, rate_parts);
+  // Wall times drift by about 30 % run to run; the error was 10x.
+  EXPECT_GT(wall_parts, 0.4 * wall_full);
+  EXPECT_LT(rate_parts, 2.5 * rate_full);
+  fs::remove_all(full);
+  fs::remove_all(parts);
+}
+
 // Periodic checkpoints do not change the outputs, and a resume from the last one
 // continues to the same end.
 TEST(Restart, PeriodicCheckpointsLeaveTheOutputsUnchanged) {

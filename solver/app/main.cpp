@@ -78,7 +78,7 @@ int check(const std::string& path, const std::vector<std::string>& overrides) {
             << "  assembled bound " << crit.assembled_dt << " s, pair estimate " << crit.pair_dt
             << " s\n"
             << "time step: " << scene.dt << " s (" << scene.dt / crit.dt << " of critical), "
-            << std::llround(scene.t_end / scene.dt) << " steps\n";
+            << step_count(scene) << " steps\n";
   return 0;
 }
 

@@ -15,6 +15,7 @@
 #include "edem/errors.hpp"
 #include "edem/neighbor_grid.hpp"
 #include "edem/output.hpp"
+#include "edem/planar_wall.hpp"
 #include "edem/state.hpp"
 
 namespace edem {
@@ -631,6 +632,7 @@ class SceneBuilder {
     each_item("planar_walls", [&](const YAML::Node& n, const std::string& key) {
       in_.only_keys(n, key, {"type", "point", "normal", "from", "to", "material"});
       PlanarWall<2> w;
+      w.mark = mark_of(n);
       w.material = material_ref(n, key);
       const std::string type = n["type"] ? in_.text(n["type"], key + ".type") : "";
       if (type == "plane") {
@@ -751,6 +753,12 @@ class SceneBuilder {
     scene_.dt = in_.positive(t, "time", "dt");
     scene_.t_end = in_.positive(t, "time", "end");
     if (scene_.t_end / scene_.dt > 1e12) in_.fail(t["end"], "time.end", "more than 1e12 steps");
+    if (scene_.dt > scene_.t_end) {
+      std::ostringstream msg;
+      msg << "time.end = " << scene_.t_end << " s is shorter than one step (time.dt = " << scene_.dt
+          << " s)";
+      in_.fail(t["end"], "time.end", msg.str());
+    }
     if (t["safety"]) scene_.dt_safety = in_.positive(t, "time", "safety");
     scene_.force_dt = in_.boolean(t, "time", "force_dt", false);
 
@@ -802,6 +810,24 @@ class SceneBuilder {
             << " m at the start (more than stability.overlap_tolerance = "
             << scene_.overlap_tolerance << " of the smaller radius)";
         in_.fail(b.mark, "elements", msg.str());
+      }
+    }
+    // Planar walls are held to the same tolerance; a wall element never touches one.
+    for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
+      const auto& wall = scene_.planar_walls[w];
+      for (const auto& e : scene_.elements) {
+        if (e.wall) continue;
+        const double d = wall.kind == PlanarWall<2>::Kind::Plane
+                             ? (e.x - wall.a).dot(wall.normal)
+                             : (e.x - nearest_point(wall, e.x)).norm();
+        const double overlap = e.r - d;
+        if (overlap > scene_.overlap_tolerance * e.r) {
+          std::ostringstream msg;
+          msg << "element " << e.id << " overlaps planar_walls[" << w << "] by " << overlap
+              << " m at the start (more than stability.overlap_tolerance = "
+              << scene_.overlap_tolerance << " of its radius)";
+          in_.fail(wall.mark, "planar_walls[" + std::to_string(w) + "]", msg.str());
+        }
       }
     }
   }

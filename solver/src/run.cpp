@@ -136,6 +136,7 @@ void write_checkpoint(const RunOptions& opt, const Simulation<2>& sim,
     metrics.save(w);
     w.pod(result.max_balance_error);
     w.pod(result.bodies);
+    w.pod(result.wall_seconds);
     w.pod(static_cast<std::uint8_t>(vtk.has_value()));
     if (vtk) vtk->save(w, temp / "vtk");
     state.close();
@@ -168,7 +169,7 @@ void append_file(std::ostream& out, const std::filesystem::path& p) {
 RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
   const auto& scene = sim.scene();
   const auto& crit = sim.critical_step();
-  const std::int64_t n_steps = std::llround(scene.t_end / scene.dt);
+  const std::int64_t n_steps = step_count(scene);
   const std::int64_t series_every =
       std::max<std::int64_t>(1, std::llround(scene.series_interval / scene.dt));
   const std::int64_t frame_every =
@@ -203,6 +204,7 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     metrics.restore(r);
     r.pod(result.max_balance_error);
     r.pod(result.bodies);
+    r.pod(result.wall_seconds);
     if (r.pod<std::uint8_t>() != (vtk ? 1 : 0))
       throw std::runtime_error("checkpoint does not match the scene (output.vtk)");
     if (vtk) vtk->restore(r, dir / "vtk");
@@ -224,9 +226,21 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
     result.bodies = b.count;
   };
-  auto checkpoint = [&] { write_checkpoint(opt, sim, metrics, result, growing, vtk); };
-
+  // Wall time is summed over the parts of a resumed run (the checkpoint carries the
+  // earlier parts'), so that the rate divides all the steps by all their time.
+  const double wall_before = result.wall_seconds;
   const auto start = std::chrono::steady_clock::now();
+  auto wall_now = [&] {
+    return wall_before +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto checkpoint = [&] {
+    result.wall_seconds = wall_now();
+    write_checkpoint(opt, sim, metrics, result, growing, vtk);
+  };
+  if (!opt.resume && !opt.quiet && std::abs(n_steps * scene.dt - scene.t_end) > 1e-9 * scene.t_end)
+    log << "edem: time.end = " << scene.t_end << " s is not a whole number of steps of " << scene.dt
+        << " s: the run ends at " << n_steps * scene.dt << " s (" << n_steps << " steps)\n";
   Progress progress(log, opt.terminal && !opt.quiet, n_steps, scene.dt, opt.quiet ? 1e300 : 5.0);
   if (!opt.resume) record(true);
   while (sim.steps() < n_steps) {
@@ -266,8 +280,7 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     if (checkpoint_every && !last && sim.steps() % checkpoint_every == 0) checkpoint();
   }
   progress.finish(sim.steps());
-  result.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_seconds = wall_now();
   result.steps = sim.steps();
   result.breaks = sim.breaks().size();
 
@@ -312,7 +325,8 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
      << num(scene.gravity.x()) << ", " << num(scene.gravity.y())
      << "],\n  \"dt\": " << num(scene.dt) << ",\n  \"critical_dt\": " << num(crit.dt)
      << ",\n  \"critical_dt_limited_by\": " << json_string(crit.limited_by)
-     << ",\n  \"t_end\": " << num(sim.time()) << ",\n  \"steps\": " << result.steps
+     << ",\n  \"t_end\": " << num(sim.time()) << ",\n  \"t_end_requested\": " << num(scene.t_end)
+     << ",\n  \"steps\": " << result.steps
      << ",\n  \"neighbor_list_builds\": " << sim.neighbors().builds() << ",\n  \"final\": {"
      << "\n    \"bodies\": " << result.bodies << ",\n    \"breaks\": " << result.breaks
      << ",\n    \"max_energy_error\": " << num(result.max_balance_error);

@@ -687,14 +687,55 @@ void Simulation<D>::check_stability(bool sample) {
   }
   const double budget = budget_now();
   if (sample) budget_ = budget;
-  const double created = energy_.balance() - initial_balance_;
-  if (created > scene_.energy_growth * budget && created > 1e-12 * energy_scale_) {
+  // The quantity the outputs report as energy_error: energy created (> 0) or lost without
+  // a dissipative mechanism booking it (< 0). Either is a failed run, not a result.
+  const double residual = energy_.balance() - initial_balance_;
+  const double error = balance_error();
+  if (error > scene_.energy_growth && std::abs(residual) > 1e-12 * energy_scale_) {
     std::ostringstream msg;
-    msg << "unstable: energy grew by " << created << " J, more than " << scene_.energy_growth
-        << " of the run's energy budget (" << budget << " J), at t = " << time_ << " s (step "
-        << steps_ << "); reduce time.dt";
+    msg << "unstable: energy " << (residual > 0 ? "grew" : "vanished") << " by "
+        << std::abs(residual) << " J, " << error << " of the run's energy budget (" << budget
+        << " J), more than stability.energy_growth = " << scene_.energy_growth
+        << ", at t = " << time_ << " s (step " << steps_ << "); reduce time.dt";
     throw StabilityError(msg.str());
   }
+  if (sample) check_growth(error, budget);
+}
+
+// A growing oscillation, caught long before it is a fraction energy_growth of the budget:
+// a large budget (a body dropped from high up, say) can hide a residual that grows for
+// thousands of steps before it gets there. The balance error's running maximum is
+// followed at check steps: an explicit scheme past its stability limit makes it grow
+// geometrically, doubling at check after check, whereas an accurate run's error jumps
+// at events (an impact, a break) and then stays, relative to a budget that grows with
+// the motion. kGrowthDoublings doublings, each within kGrowthPatience checks of the
+// last, above a floor well clear of round-off (1e-7 of the budget, and 1e-10 of the
+// energy scale: see energy_scale_), stop it.
+template <int D>
+void Simulation<D>::check_growth(double error, double budget) {
+  if (error <= 1e-7 || std::abs(energy_.balance() - initial_balance_) <= 1e-10 * energy_scale_)
+    return;
+  const double residual = error;
+  if (growth_level_ > 0 && residual >= 2 * growth_level_) {
+    growth_level_ = residual;
+    growth_checks_ = 0;
+    if (++growth_doublings_ < kGrowthDoublings) return;
+  } else {
+    // A first level, or the last doubling is too long ago: count afresh from the
+    // running maximum.
+    if (growth_level_ > 0 && ++growth_checks_ <= kGrowthPatience) return;
+    growth_level_ = std::max(growth_level_, residual);
+    growth_start_ = {time_, growth_level_};
+    growth_doublings_ = 0;
+    growth_checks_ = 0;
+    return;
+  }
+  std::ostringstream msg;
+  msg << "unstable: the energy balance error doubled " << growth_doublings_
+      << " times in a row, from " << growth_start_[1] << " at t = " << growth_start_[0] << " s to "
+      << residual << " of the budget (" << budget << " J) at t = " << time_ << " s (step " << steps_
+      << "): an oscillation is growing; reduce time.dt";
+  throw StabilityError(msg.str());
 }
 
 template <int D>
@@ -761,6 +802,10 @@ void Simulation<D>::save(CheckpointWriter& out) const {
   out.pod(initial_gravitational_);
   out.pod(initial_stored_);
   out.pod(energy_scale_);
+  out.pod(growth_level_);
+  out.pod(growth_start_);
+  out.pod(growth_doublings_);
+  out.pod(growth_checks_);
 }
 
 template <int D>
@@ -794,6 +839,10 @@ void Simulation<D>::restore(CheckpointReader& in) {
   in.pod(initial_gravitational_);
   in.pod(initial_stored_);
   in.pod(energy_scale_);
+  in.pod(growth_level_);
+  in.pod(growth_start_);
+  in.pod(growth_doublings_);
+  in.pod(growth_checks_);
 }
 
 template class Simulation<2>;

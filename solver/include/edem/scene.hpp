@@ -2,6 +2,7 @@
 // generators have been expanded into elements. No behaviour lives here.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -93,6 +94,7 @@ struct PlanarWall {
   Vec<D> b = Vec<D>::Zero();       // segment: second end
   Vec<D> normal = Vec<D>::Zero();  // plane: unit normal pointing into the model
   int material = 0;
+  SourceMark mark;
 };
 
 // An external acceleration a(t) on every element of a group (paper eq. 3): constant
@@ -136,6 +138,16 @@ struct Scene {
   // sums cost a pass over elements and contacts, which the steps in between skip.
   int check_every = 10;
 };
+
+// Steps to time.end: the nearest whole number when t_end is one (to round-off), else
+// rounded up, so that a run never stops short of its end; the end reached is then
+// steps x dt (reported by the run).
+template <int D>
+std::int64_t step_count(const Scene<D>& scene) {
+  const double n = scene.t_end / scene.dt;
+  const double whole = std::round(n);
+  return static_cast<std::int64_t>(std::abs(n - whole) <= 1e-9 * whole ? whole : std::ceil(n));
+}
 
 // The neighbour-list skin a scene gets unless it names one: a quarter of the mean radius.
 template <int D>

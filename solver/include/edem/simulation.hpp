@@ -121,6 +121,7 @@ class Simulation {
   void set_energy_totals();
   double budget_now() const;
   void check_stability(bool sample);
+  void check_growth(double error, double budget);
   [[noreturn]] void stop_deep_overlap(int i, int j, double overlap) const;
 
   Scene<D> scene_;
@@ -152,7 +153,7 @@ class Simulation {
   // set broke in the last force evaluation, so the list must admit the pair.
   bool bonds_without_contacts_ = false;
   bool rebuild_pending_ = false;
-  double r_min_ = 0;      // smallest element radius: the tunnelling and overlap scale
+  double r_min_ = 0;  // smallest element radius: the tunnelling and overlap scale
   // The last step's closing half-kick is still to do (only inside advance()).
   bool pending_close_ = false;
 
@@ -168,6 +169,15 @@ class Simulation {
   // Kinetic energy of every element moving one mean radius per critical step: the scale
   // below which energies are round-off (1e-12 of it) or too small to normalise by (1e-6).
   double energy_scale_ = 0;
+  // The growth test of check_growth(): the balance error's running maximum at the last
+  // doubling, where (time, error) the count started, doublings so far, and checks
+  // since the last one.
+  static constexpr int kGrowthDoublings = 8;
+  static constexpr int kGrowthPatience = 20;
+  double growth_level_ = 0;
+  std::array<double, 2> growth_start_{};
+  int growth_doublings_ = 0;
+  int growth_checks_ = 0;
 };
 
 }  // namespace edem
