@@ -45,6 +45,9 @@ Impact impact(Simulation<2>& sim) {
     g_prev = g;
     t_prev = sim.time();
   }
+  // The force of the step where they part still stands for its whole time cell, half of
+  // which is kicked in at the next step: read the velocities after it.
+  sim.step();
   return {(sim.state().v[1].x() - sim.state().v[0].x()) / 2.0, t_out - t_in};
 }
 
@@ -162,29 +165,35 @@ int main(int argc, char** argv) {
        rolling_error},
   };
   std::ofstream out(argv[1]);
-  out << "problem,dt_fraction,dt,critical_dt,error,wall_time_s,steps,status\n";
+  out << "problem,scheme,dt_fraction,dt,critical_dt,error,wall_time_s,steps,status\n";
+  using Scheme = Scene<2>::DashpotScheme;
+  const std::pair<Scheme, const char*> schemes[] = {{Scheme::HalfStep, "half_step"},
+                                                    {Scheme::SecondOrder, "second_order"}};
   for (const auto& p : problems) {
-    for (double f : {0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0}) {
-      auto scene = p.scene();
-      const double crit = edem::critical_time_step(scene).dt;
-      scene.dt = f * crit;
-      const auto start = std::chrono::steady_clock::now();
-      Simulation<2> sim(scene);
-      double error = std::nan("");
-      std::string status = "ok";
-      try {
-        error = p.error(sim);
-      } catch (const edem::StabilityError&) {
-        status = "unstable";
+    for (const auto& [scheme, scheme_name] : schemes)
+      for (double f : {0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9, 1.0}) {
+        auto scene = p.scene();
+        const double crit = edem::critical_time_step(scene).dt;
+        scene.dt = f * crit;
+        scene.dashpots = scheme;
+        const auto start = std::chrono::steady_clock::now();
+        Simulation<2> sim(scene);
+        double error = std::nan("");
+        std::string status = "ok";
+        try {
+          error = p.error(sim);
+        } catch (const edem::StabilityError&) {
+          status = "unstable";
+        }
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        char row[256];
+        std::snprintf(row, sizeof row, "%s,%s,%g,%.6g,%.6g,%.6g,%.6g,%lld,%s\n", p.name,
+                      scheme_name, f, scene.dt, crit, error, wall,
+                      static_cast<long long>(sim.steps()), status.c_str());
+        out << row;
+        std::fputs(row, stdout);
       }
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      char row[256];
-      std::snprintf(row, sizeof row, "%s,%g,%.6g,%.6g,%.6g,%.6g,%lld,%s\n", p.name, f, scene.dt,
-                    crit, error, wall, static_cast<long long>(sim.steps()), status.c_str());
-      out << row;
-      std::fputs(row, stdout);
-    }
   }
   return 0;
 }

@@ -147,41 +147,49 @@ TEST(Scenes, Fig3Case2FliesAsOneRigidBody) {
 
 // Every shipped scene, shortened to 1 s, keeps its energy balance within 1e-3 of its
 // budget (the full runs of the study close to better than 2e-4: results/scenes.csv).
+// Both dashpot schemes book their work exactly, so both close the balance.
 TEST(Scenes, EveryScenesEnergyBalanceStaysBelowOnePerMille) {
-  int scenes = 0;
-  for (const auto& f : std::filesystem::directory_iterator(kScenes)) {
-    if (f.path().extension() != ".yaml") continue;
-    ++scenes;
-    Simulation<2> sim(load_scene(f.path().string(), {"time.end=1.0"}));
-    double worst = 0;
-    while (sim.time() < 1.0 - 1e-12) {
-      sim.advance(10);
-      worst = std::max(worst, sim.balance_error());
+  for (const char* scheme : {"half_step", "second_order"}) {
+    int scenes = 0;
+    for (const auto& f : std::filesystem::directory_iterator(kScenes)) {
+      if (f.path().extension() != ".yaml") continue;
+      ++scenes;
+      Simulation<2> sim(
+          load_scene(f.path().string(), {"time.end=1.0", std::string("time.dashpots=") + scheme}));
+      double worst = 0;
+      while (sim.time() < 1.0 - 1e-12) {
+        sim.advance(10);
+        worst = std::max(worst, sim.balance_error());
+      }
+      EXPECT_LT(worst, 1e-3) << f.path().filename() << " " << scheme;
+      EXPECT_GT(sim.energy().kinetic_translational + sim.energy().elastic_element, 0)
+          << f.path().filename() << " did not move";
+      std::printf("[ measured ] %s, %s: max energy balance error over 1 s %.3g\n",
+                  f.path().filename().c_str(), scheme, worst);
     }
-    EXPECT_LT(worst, 1e-3) << f.path().filename();
-    EXPECT_GT(sim.energy().kinetic_translational + sim.energy().elastic_element, 0)
-        << f.path().filename() << " did not move";
+    EXPECT_EQ(scenes, 9);
   }
-  EXPECT_EQ(scenes, 9);
 }
 
 // The assembled bound is safe where the old pair estimate was not (the free column went
 // unstable at 0.9 of it): every paper scene, run to its end at 0.9 of the critical step,
 // finishes without the stability guard stopping it.
 TEST(Scenes, EveryPaperSceneIsStableAtNineTenthsOfTheCriticalStep) {
-  for (const auto& f : std::filesystem::directory_iterator(kScenes)) {
-    if (f.path().extension() != ".yaml") continue;
-    auto scene = load_scene(f.path().string());
-    const auto state = State<2>::from_scene(scene);
-    scene.dt = 0.9 * critical_time_step(scene, state, make_pore_springs(scene, state)).dt;
-    scene.force_dt = true;
-    Simulation<2> sim(scene);
-    const auto steps = static_cast<std::int64_t>(std::ceil(scene.t_end / scene.dt));
-    EXPECT_NO_THROW(sim.advance(steps)) << f.path().filename();
-    std::printf("[ measured ] %s at 0.9 x critical (%.3g s): %lld steps, energy error %.3g\n",
-                f.path().filename().c_str(), scene.dt, static_cast<long long>(sim.steps()),
-                sim.balance_error());
-  }
+  for (const char* scheme : {"half_step", "second_order"})
+    for (const auto& f : std::filesystem::directory_iterator(kScenes)) {
+      if (f.path().extension() != ".yaml") continue;
+      auto scene = load_scene(f.path().string(), {std::string("time.dashpots=") + scheme});
+      const auto state = State<2>::from_scene(scene);
+      scene.dt = 0.9 * critical_time_step(scene, state, make_pore_springs(scene, state)).dt;
+      scene.force_dt = true;
+      Simulation<2> sim(scene);
+      const auto steps = static_cast<std::int64_t>(std::ceil(scene.t_end / scene.dt));
+      EXPECT_NO_THROW(sim.advance(steps)) << f.path().filename() << " " << scheme;
+      std::printf(
+          "[ measured ] %s (%s) at 0.9 x critical (%.3g s): %lld steps, energy error %.3g\n",
+          f.path().filename().c_str(), scheme, scene.dt, static_cast<long long>(sim.steps()),
+          sim.balance_error());
+    }
 }
 
 }  // namespace

@@ -749,7 +749,7 @@ class SceneBuilder {
   void read_numerics() {
     const YAML::Node t = root_["time"];
     if (!t) in_.fail(root_, "time", "is required (time.dt and time.end)");
-    in_.only_keys(t, "time", {"dt", "end", "safety", "force_dt"});
+    in_.only_keys(t, "time", {"dt", "end", "safety", "force_dt", "dashpots"});
     scene_.dt = in_.positive(t, "time", "dt");
     scene_.t_end = in_.positive(t, "time", "end");
     if (scene_.t_end / scene_.dt > 1e12) in_.fail(t["end"], "time.end", "more than 1e12 steps");
@@ -761,6 +761,16 @@ class SceneBuilder {
     }
     if (t["safety"]) scene_.dt_safety = in_.positive(t, "time", "safety");
     scene_.force_dt = in_.boolean(t, "time", "force_dt", false);
+    if (const auto d = t["dashpots"]) {
+      const std::string scheme = in_.text(d, "time.dashpots");
+      if (scheme == "half_step")
+        scene_.dashpots = Scene<2>::DashpotScheme::HalfStep;
+      else if (scheme == "second_order")
+        scene_.dashpots = Scene<2>::DashpotScheme::SecondOrder;
+      else
+        in_.fail(d, "time.dashpots",
+                 "must be 'half_step' or 'second_order' (got '" + scheme + "')");
+    }
 
     scene_.series_interval = scene_.t_end / 100;
     scene_.frame_interval = scene_.t_end / 10;
@@ -956,6 +966,8 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<2>& s) {
   time["end"] = num(s.t_end);
   time["safety"] = num(s.dt_safety);
   time["force_dt"] = s.force_dt;
+  time["dashpots"] =
+      s.dashpots == Scene<2>::DashpotScheme::SecondOrder ? "second_order" : "half_step";
   YAML::Node output = tree["output"];
   output["series_interval"] = num(s.series_interval);
   output["frame_interval"] = num(s.frame_interval);

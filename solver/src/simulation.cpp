@@ -45,6 +45,12 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   if (!springs_.empty())
     for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.damped();
   sum_.assign(state_.size(), ElementSum<D>::zero());
+  second_order_ = scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder;
+  if (second_order_) {
+    v_full_ = state_.v, omega_full_ = state_.omega;
+    a_prev_.assign(state_.size(), Vec<D>::Zero());
+    alpha_prev_.assign(state_.size(), zero_spin<D>());
+  }
 
   r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
   skin_ = scene_.skin > 0 ? scene_.skin : automatic_skin(scene_);
@@ -145,7 +151,7 @@ double Simulation<D>::load_weight(const Load<D>& load) const {
 // compiler need not reload them after every force write. Without `Energy` the stored
 // energy is left out (the compiler drops its sum); slip dissipation is always booked.
 template <int D>
-template <bool Energy, bool OneLaw>
+template <bool Energy, bool OneLaw, bool SecondOrder>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   const auto& s = state_;
   const double dt = scene_.dt, max_overlap = scene_.max_overlap;
@@ -156,6 +162,11 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   const Vec<D>* x = s.x.data();
   const Vec<D>* v = s.v.data();
   const Spin<D>* omega = s.omega.data();
+  // The dashpots' velocities: predicted at the full step in the second-order scheme.
+  const Vec<D>* v_dash = SecondOrder ? v_full_.data() : v;
+  const Spin<D>* omega_dash = SecondOrder ? omega_full_.data() : omega;
+  // Pairs apart by less than this may come into contact within the step's time cell.
+  const double reach_screen = SecondOrder ? gap_screen_ : 0.0;
   const double* radius = s.radius.data();
   const int* material = s.material.data();
   const ContactLaw* laws = laws_.data();
@@ -182,6 +193,36 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
         dissipated += 0.5 * norm2(e.ft) * law.inv_ks;
         e.ft = zero_tangent<D>();
       }
+      if constexpr (SecondOrder && D == 2) {
+        // Apart now, but in contact for part of the time cell (just before the contact
+        // begins, just after it ends): the dashpots' share of that part.
+        const double outer = reach + reach_screen;
+        if (!dashpots || d2 >= outer * outer) continue;
+        const double d = std::sqrt(d2);
+        const Vec<D> n = (x[j] - x[i]) / d;
+        const Vec<D> tan(-n.y(), n.x());
+        const double li = 0.5 * (d + radius[i] - radius[j]), lj = d - li;
+        const Vec<D> dvf = v_dash[j] - v_dash[i];
+        const double vnf = dvf.dot(n);
+        const double cell = contact_fractions(reach - d, vnf, 0.0, dt).cell;
+        if (cell == 0) continue;
+        const double vtf = dvf.dot(tan) - (omega_dash[j] * lj + omega_dash[i] * li);
+        double none = 0;
+        const auto f =
+            element_spring_2d(law, 0.0, vnf, vtf, cell, 0.0, 0.0, dt, none, elastic, dissipated);
+        const Vec<D> on_i = f.ft * tan - f.fn * n;
+        const Vec<D> dash = f.dashpot_n * n + f.dashpot_t * tan;
+        auto& si = out.sum[i];
+        auto& sj = out.sum[j];
+        si.force += on_i;
+        sj.force -= on_i;
+        si.moment += li * f.ft;
+        sj.moment += lj * f.ft;
+        si.dashpot_force += dash;
+        sj.dashpot_force -= dash;
+        si.dashpot_moment += li * f.dashpot_t;
+        sj.dashpot_moment += lj * f.dashpot_t;
+      }
       continue;
     }
     if constexpr (D == 2) {
@@ -199,7 +240,17 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
       if (overlap > deep_screen && overlap > max_overlap * std::min(radius[i], radius[j]) &&
           deep_at == hi)
         deep_at = k, deep_overlap = overlap;
-      const auto f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
+      ElementSpring2D f;
+      if constexpr (SecondOrder) {
+        const Vec<D> dvf = v_dash[j] - v_dash[i];
+        const double vnf = dvf.dot(n);
+        const double vtf = dvf.dot(tan) - (omega_dash[j] * lj + omega_dash[i] * li);
+        const auto c = contact_fractions(overlap, vnf, vn, dt);
+        f = element_spring_2d(law, overlap, vnf, vtf, c.cell, vt, c.step, dt, e.ft, elastic,
+                              dissipated);
+      } else {
+        f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
+      }
       const Vec<D> on_i = f.ft * tan - f.fn * n;
       auto& si = out.sum[i];
       auto& sj = out.sum[j];
@@ -277,20 +328,34 @@ void Simulation<D>::wall_contacts(std::size_t part, std::size_t parts, const Tar
     const std::size_t lo = near.size() * part / parts, hi = near.size() * (part + 1) / parts;
     for (std::size_t q = lo; q < hi; ++q) {
       const int i = near[q];
-      const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i]);
+      const double gap = second_order_ ? gap_screen_ : 0.0;
+      const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i], gap);
       const auto& law = wall_laws_[w * nm + s.material[i]];
-      if (!hit) {
+      if (!hit || hit->second <= 0) {
         if (norm2(hist[i]) != 0) {
           t.tally->dissipated += 0.5 * norm2(hist[i]) * law.inv_ks;
           hist[i] = zero_tangent<D>();
         }
-        continue;
+        if (!hit) continue;
       }
       const auto& [f, overlap] = *hit;
       if (overlap > scene_.max_overlap * s.radius[i] && !t.deep->hit)
         *t.deep = {true, i, -1, overlap};
-      const Vec<D> on_wall = element_spring_force<D>(
-          law, overlap, f, dt, hist[i], t.tally->elastic_element, t.tally->dissipated, dashpot);
+      Vec<D> on_wall;
+      if (second_order_) {
+        // The dashpots at the full-step velocity, the contact's onset and end within the
+        // step; apart now but in contact for part of the cell: the dashpots only.
+        const auto full = wall_frame<D>(wall, s.x[i], v_full_[i], omega_full_[i], s.radius[i], gap);
+        const auto c = contact_fractions(overlap, full->first.vn, f.vn, dt);
+        if (overlap <= 0 && (c.cell == 0 || !dashpots_)) continue;
+        Tangent<D> none = zero_tangent<D>();
+        on_wall = element_spring_force<D>(law, overlap, f, full->first, c, dt,
+                                          overlap > 0 ? hist[i] : none, t.tally->elastic_element,
+                                          t.tally->dissipated, dashpot);
+      } else {
+        on_wall = element_spring_force<D>(law, overlap, f, dt, hist[i], t.tally->elastic_element,
+                                          t.tally->dissipated, dashpot);
+      }
       t.sum[i].force -= on_wall;
       t.sum[i].moment += cross(Vec<D>(f.lj * f.n), on_wall);
       if (dashpots_) {
@@ -310,8 +375,10 @@ template <bool Energy>
 void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t) {
   const auto& s = state_;
   const Vec<D>* x = s.x.data();
-  const Vec<D>* v = s.v.data();
-  const Spin<D>* omega = s.omega.data();
+  // Velocities enter only the dashpots (the springs are in total form): predicted at the
+  // full step in the second-order scheme.
+  const Vec<D>* v = second_order_ ? v_full_.data() : s.v.data();
+  const Spin<D>* omega = second_order_ ? omega_full_.data() : s.omega.data();
   const Spin<D>* rotation = s.rotation.data();
   const double* radius = s.radius.data();
   const PoreSpringSet* sets = scene_.pore_spring_sets.data();
@@ -358,10 +425,16 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
 template <int D>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
   const bool one = laws_.size() == 1;
-  if (energy)
-    one ? contacts<true, true>(lo, hi, t) : contacts<true, false>(lo, hi, t);
-  else
-    one ? contacts<false, true>(lo, hi, t) : contacts<false, false>(lo, hi, t);
+  if (second_order_) {
+    if (energy)
+      one ? contacts<true, true, true>(lo, hi, t) : contacts<true, false, true>(lo, hi, t);
+    else
+      one ? contacts<false, true, true>(lo, hi, t) : contacts<false, false, true>(lo, hi, t);
+  } else if (energy) {
+    one ? contacts<true, true, false>(lo, hi, t) : contacts<true, false, false>(lo, hi, t);
+  } else {
+    one ? contacts<false, true, false>(lo, hi, t) : contacts<false, false, false>(lo, hi, t);
+  }
 }
 
 template <int D>
@@ -587,6 +660,7 @@ void Simulation<D>::step_once(bool whole, bool check) {
     rebuild_neighbors();
     max_disp2_ = 0;
   }
+  if (second_order_) predict_full_step(step2);
   compute_forces(whole);
   energy_.dissipated += tally_.dissipated;
   if (!whole) {
@@ -627,6 +701,31 @@ void Simulation<D>::step_once(bool whole, bool check) {
   for (const auto& p : partial_) energy_.dissipated += p.lost;
   set_energy_totals();
   check_stability(check);
+}
+
+// The second-order scheme's dashpot velocities at the new whole step, predicted from the
+// half-step ones with the last force: v + dt/2 (F/m + g), damped as the closing half of
+// the step damps (the error is the change of the force over the step: O(dt^2)). Pairs
+// within one step's largest displacement (x 1.5) of touching can be in contact for part
+// of the coming time cell.
+template <int D>
+void Simulation<D>::predict_full_step(double step2) {
+  const double half = 0.5 * scene_.dt;
+  const double fv = std::exp(-scene_.damping_translational * half);
+  const double fw = std::exp(-scene_.damping_rotational * half);
+  const auto& s = state_;
+  const Vec<D> g = scene_.gravity;
+  in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int) {
+    for_mobile(lo, hi, [&](int i) {
+      const Vec<D> a = s.inv_mass[i] * sum_[i].force;
+      const Spin<D> alpha = s.inv_inertia[i] * sum_[i].moment;
+      v_full_[i] = fv * (s.v[i] + half * (2.0 * a - a_prev_[i] + g));
+      omega_full_[i] = fw * (s.omega[i] + half * (2.0 * alpha - alpha_prev_[i]));
+      a_prev_[i] = a;
+      alpha_prev_[i] = alpha;
+    });
+  });
+  gap_screen_ = 1.5 * std::sqrt(step2);
 }
 
 template <int D>

@@ -3,6 +3,7 @@
 // limited by a Coulomb slider (Cundall-Strack).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "edem/energy.hpp"
@@ -66,18 +67,29 @@ struct ElementSpring2D {
   double dashpot_n, dashpot_t;  // dashpots' share: on i = dashpot_n n + dashpot_t t
 };
 
-inline ElementSpring2D element_spring_2d(const ContactLaw& law, double overlap, double vn,
-                                         double vt, double dt, double& ft, double& elastic,
+// The law in general form, for both dashpot schemes (Scene::DashpotScheme):
+// - the dashpots act on (vn_dash, vt_dash), weighted by `weight`, the fraction of the
+//   step's time cell [t - dt/2, t + dt/2] the pair is in contact;
+// - the tangential spring grows by k_es dt vt_spring, weighted by `increment`, the
+//   fraction of the step [t - dt, t] the pair was in contact.
+// The half-step scheme passes the half-step velocities and weights of 1; the second-order
+// scheme, velocities predicted at the full step and the contact's onset and end resolved
+// within the step (a dashpot switches on and off with its contact: sampled whole, that
+// jump is an O(dt) impulse error, and so is a first increment counted from before the
+// contact began).
+inline ElementSpring2D element_spring_2d(const ContactLaw& law, double overlap, double vn_dash,
+                                         double vt_dash, double weight, double vt_spring,
+                                         double increment, double dt, double& ft, double& elastic,
                                          double& dissipated) {
   // Normal: compression positive. The dashpot acts for as long as the elements overlap,
   // which gives the exact linear-oscillator contact time and restitution.
   ElementSpring2D out;
-  out.fn = law.kn * overlap - law.eta_n * vn;
-  out.dashpot_n = law.eta_n * vn;
+  out.dashpot_n = weight * law.eta_n * vn_dash;
+  out.fn = law.kn * overlap - out.dashpot_n;
   elastic += 0.5 * law.kn * overlap * overlap;
   const double limit = law.mu * std::max(out.fn, 0.0);
   const double before = ft;  // the history this step starts from
-  ft += law.ks * dt * vt;
+  ft += law.ks * dt * increment * vt_spring;
   if (std::abs(ft) > limit) {
     // Slip: the slider holds the spring at the Coulomb limit; no dashpot while sliding.
     // It dissipates the work put into the tangential spring over the step (by the
@@ -89,11 +101,36 @@ inline ElementSpring2D element_spring_2d(const ContactLaw& law, double overlap, 
     out.ft = ft;
     out.dashpot_t = 0;
   } else {
-    out.dashpot_t = law.eta_s * vt;
+    out.dashpot_t = weight * law.eta_s * vt_dash;
     out.ft = ft + out.dashpot_t;
   }
   elastic += 0.5 * ft * ft * law.inv_ks;
   return out;
+}
+
+// The half-step scheme: one velocity for both, whole steps.
+inline ElementSpring2D element_spring_2d(const ContactLaw& law, double overlap, double vn,
+                                         double vt, double dt, double& ft, double& elastic,
+                                         double& dissipated) {
+  return element_spring_2d(law, overlap, vn, vt, 1.0, vt, 1.0, dt, ft, elastic, dissipated);
+}
+
+// Where a contact's onset or end falls within a step, from the overlap now (`overlap`,
+// negative for a gap) and the normal relative velocity (> 0 separating), the overlap
+// taken as linear in time: the fraction of the time cell [t - dt/2, t + dt/2] in contact
+// (the dashpots' weight; velocity at the full step), and of the step [t - dt, t] (the
+// tangential spring's first increment; half-step velocity).
+struct ContactFractions {
+  double cell = 1, step = 1;
+};
+inline ContactFractions contact_fractions(double overlap, double vn_full, double vn_half,
+                                          double dt) {
+  ContactFractions c;
+  const double rate = std::abs(vn_full) * dt;  // overlap change over one step
+  if (overlap < 0.5 * rate) c.cell = std::clamp(0.5 + overlap / rate, 0.0, 1.0);
+  const double before = overlap + vn_half * dt;  // the overlap at t - dt
+  if (before < 0) c.step = overlap > 0 ? overlap / (overlap - before) : 0.0;
+  return c;
 }
 
 // The same law on a PairFrame, as vectors (walls, tests, and the 3-D form). `ft` is the
@@ -102,9 +139,20 @@ template <int D>
 inline Vec<D> element_spring_force(const ContactLaw& law, double overlap, const PairFrame<D>& f,
                                    double dt, Tangent<D>& ft, double& elastic, double& dissipated,
                                    Vec<D>& dashpot) {
+  return element_spring_force<D>(law, overlap, f, f, ContactFractions{}, dt, ft, elastic,
+                                 dissipated, dashpot);
+}
+// The general form: the tangential spring grows with `f`'s (half-step) velocity, the
+// dashpots act on `dash`'s, with the contact fractions `c` (see element_spring_2d).
+template <int D>
+inline Vec<D> element_spring_force(const ContactLaw& law, double overlap, const PairFrame<D>& f,
+                                   const PairFrame<D>& dash, ContactFractions c, double dt,
+                                   Tangent<D>& ft, double& elastic, double& dissipated,
+                                   Vec<D>& dashpot) {
   if constexpr (D == 2) {
     const Vec<D> t(-f.n.y(), f.n.x());
-    const auto e = element_spring_2d(law, overlap, f.vn, f.vt.dot(t), dt, ft, elastic, dissipated);
+    const auto e = element_spring_2d(law, std::max(overlap, 0.0), dash.vn, dash.vt.dot(t), c.cell,
+                                     f.vt.dot(t), c.step, dt, ft, elastic, dissipated);
     dashpot = e.dashpot_n * f.n + e.dashpot_t * t;
     return -e.fn * f.n + e.ft * t;
   } else {

@@ -20,11 +20,13 @@ inline Vec<D> nearest_point(const PlanarWall<D>& w, const Vec<D>& x) {
 }
 
 // The pair frame of an element touching a wall, with the element as "j" so that the
-// normal points from the wall into the element; nullopt when not touching.
+// normal points from the wall into the element, and the overlap; nullopt when apart by
+// `gap` or more (a gap of 0: when not touching).
 template <int D>
 inline std::optional<std::pair<PairFrame<D>, double>> wall_frame(const PlanarWall<D>& w,
                                                                  const Vec<D>& x, const Vec<D>& v,
-                                                                 const Spin<D>& omega, double r) {
+                                                                 const Spin<D>& omega, double r,
+                                                                 double gap = 0) {
   const Vec<D> c = nearest_point(w, x);
   Vec<D> n;
   double d;
@@ -37,7 +39,7 @@ inline std::optional<std::pair<PairFrame<D>, double>> wall_frame(const PlanarWal
     n = (x - c) / d;
   }
   const double overlap = r - d;
-  if (overlap <= 0) return std::nullopt;
+  if (overlap <= -gap) return std::nullopt;
   PairFrame<D> f;
   f.n = n;
   f.d = d;

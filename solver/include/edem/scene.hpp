@@ -125,6 +125,12 @@ struct Scene {
 
   double dt = 0;
   double t_end = 0;
+  // How dashpot forces are sampled (time.dashpots). HalfStep: at the half-step velocity,
+  // and whole steps in contact (first order in dt for damped contacts). SecondOrder: at
+  // a velocity predicted at the full step, v + dt/2 a_previous, with a contact's onset
+  // and end resolved within the step (element_spring.hpp): second order.
+  enum class DashpotScheme { HalfStep, SecondOrder };
+  DashpotScheme dashpots = DashpotScheme::HalfStep;
   double dt_safety = 1.0;  // refuse dt > dt_safety * critical dt ...
   bool force_dt = false;   // ... unless the scene forces it
   double series_interval = 0;

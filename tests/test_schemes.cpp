@@ -1,0 +1,102 @@
+// The two dashpot schemes (time.dashpots): the observed order of accuracy of each on a
+// damped impact with an exact answer, and the second-order scheme's energy booking.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "edem/critical_step.hpp"
+#include "support.hpp"
+
+namespace edem {
+namespace {
+
+using Scheme = Scene<2>::DashpotScheme;
+
+// Two Table 1 disks meet head on at 1 m/s each, contact dashpot zeta = 0.2: restitution
+// exp(-zeta pi / sqrt(1 - zeta^2)) and contact time pi / omega_d of the linear
+// spring-dashpot (the dashpot acts while they overlap).
+const char* kImpact = R"(
+time: {dt: 1.0e-5, end: 1.0, force_dt: true}
+materials:
+  m: {rho: 100, k_en: 3.0e5, k_es: 0, eta_en: 1372.9, mu: 0}
+elements:
+  - {id: 0, x: [-0.55, 0], r: 0.5, material: m, v: [1, 0]}
+  - {id: 1, x: [0.55, 0], r: 0.5, material: m, v: [-1, 0]}
+)";
+const double kMred = 0.5 * 100 * std::numbers::pi * 0.25;
+const double kZeta = 1372.9 / (2 * std::sqrt(3.0e5 * kMred));
+const double kOmegaD = std::sqrt(3.0e5 / kMred) * std::sqrt(1 - kZeta * kZeta);
+const double kRestitution = std::exp(-kZeta * std::numbers::pi / std::sqrt(1 - kZeta * kZeta));
+const double kContactTime = std::numbers::pi / kOmegaD;
+
+struct Impact {
+  double restitution_error, time_error;
+};
+
+// One impact at dt = fraction x critical, the contact beginning at `phase` (0..1) of a
+// step: the errors of restitution and of the contact time, the time interpolated within
+// the steps where the gap changes sign.
+Impact impact(Scheme scheme, double fraction, double phase) {
+  auto scene = parse_scene(kImpact, "impact.yaml");
+  scene.dashpots = scheme;
+  scene.dt = fraction * critical_time_step(scene).dt;
+  // The gap 0.1 m closes at 2 m/s: shift it so that contact starts `phase` into a step.
+  const double steps = std::floor(0.05 / scene.dt) + phase;
+  scene.elements[0].x.x() = -0.5 - steps * scene.dt;
+  scene.elements[1].x.x() = 0.5 + steps * scene.dt;
+  Simulation<2> sim(scene);
+  auto gap = [&] { return (sim.state().x[1] - sim.state().x[0]).norm() - 1.0; };
+  double t_in = -1, t_out = -1, g_prev = gap(), t_prev = 0;
+  while (t_out < 0 && sim.time() < 1.0) {
+    sim.step();
+    const double g = gap();
+    if (g_prev >= 0 && g < 0) t_in = t_prev + (sim.time() - t_prev) * g_prev / (g_prev - g);
+    if (g_prev < 0 && g >= 0) t_out = t_prev + (sim.time() - t_prev) * g_prev / (g_prev - g);
+    g_prev = g;
+    t_prev = sim.time();
+  }
+  // The force of the step where they part still stands for its whole time cell, half of
+  // which is kicked in at the next step: read the velocities after it.
+  sim.step();
+  const double e = (sim.state().v[1].x() - sim.state().v[0].x()) / 2.0;
+  return {std::abs(e - kRestitution) / kRestitution,
+          std::abs((t_out - t_in) - kContactTime) / kContactTime};
+}
+
+// Mean errors over contact onsets spread across a step: a single onset's error depends on
+// where in the step the contact begins, and the order shows in the mean.
+Impact mean_impact(Scheme scheme, double fraction) {
+  Impact m{0, 0};
+  const int n = 16;
+  for (int k = 0; k < n; ++k) {
+    const auto e = impact(scheme, fraction, (k + 0.5) / n);
+    m.restitution_error += e.restitution_error / n;
+    m.time_error += e.time_error / n;
+  }
+  return m;
+}
+
+TEST(Schemes, ObservedOrderOfEachSchemeOnADampedImpact) {
+  for (auto [scheme, name, lo, hi] : {std::tuple{Scheme::HalfStep, "half_step", 0.7, 1.4},
+                                      std::tuple{Scheme::SecondOrder, "second_order", 1.7, 3.0}}) {
+    const double h = 0.005;
+    const auto e1 = mean_impact(scheme, h), e2 = mean_impact(scheme, 2 * h),
+               e4 = mean_impact(scheme, 4 * h);
+    const double p_restitution = std::log2(e4.restitution_error / e1.restitution_error) / 2;
+    const double p_time = std::log2(e4.time_error / e1.time_error) / 2;
+    std::printf(
+        "[ measured ] %s: restitution error %.3g, %.3g, %.3g at dt/dt_crit = 0.005, 0.01, 0.02 "
+        "(order %.2f); contact time %.3g, %.3g, %.3g (order %.2f)\n",
+        name, e1.restitution_error, e2.restitution_error, e4.restitution_error, p_restitution,
+        e1.time_error, e2.time_error, e4.time_error, p_time);
+    EXPECT_GT(p_restitution, lo) << name;
+    EXPECT_LT(p_restitution, hi) << name;
+    EXPECT_GT(p_time, lo) << name;
+    EXPECT_LT(p_time, hi) << name;
+  }
+}
+
+}  // namespace
+}  // namespace edem
