@@ -111,6 +111,12 @@ class QuickRun(unittest.TestCase):
         self.assertEqual(set(largest["problem"]), {"impact_restitution", "impact_contact_time",
                                                    "free_column_momentum", "lattice_energy",
                                                    "rolling_acceleration"})
+        # Both dashpot schemes, and the second-order front where it is meant to be.
+        self.assertEqual(set(largest["scheme"]), {"half_step", "second_order"})
+        by = largest.set_index(["problem", "scheme"])
+        self.assertGreater(by.loc[("impact_restitution", "second_order"), "observed_order"], 1.7)
+        self.assertGreaterEqual(by.loc[("impact_restitution", "second_order"), "largest_dt_fraction"],
+                                5 * by.loc[("impact_restitution", "half_step"), "largest_dt_fraction"])
         throughput = pd.read_csv(studies / "throughput.csv")
         for col in ("elements", "threads", "element_steps_per_s", "bytes_per_element",
                     "speedup_2_threads"):

@@ -1,45 +1,80 @@
-"""The speed/accuracy trade: each reference problem's error against dt / dt_critical and
-against wall time (the Pareto front), and the largest dt that keeps the error under the
-tolerance at that dt and every smaller one."""
+"""The speed/accuracy trade, for both dashpot schemes (time.dashpots): each reference
+problem's error against dt / dt_critical and against wall time (the Pareto front), with
+the observed order fitted per problem and scheme, and the largest dt that keeps the
+error under the tolerance at that dt and every smaller one."""
 
+import math
 import sys
 
 sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 import edem_plot  # noqa: E402
 
-table = pd.read_csv(snakemake.input[0])  # noqa: F821
-tol = snakemake.params.tolerance  # noqa: F821
-rows = []
-fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.5))
-for problem, part in table.groupby("problem", sort=False):
-    part = part.sort_values("dt_fraction")
-    ok = part[part["status"] == "ok"]
-    err = ok["error"].clip(lower=1e-16)
-    left.loglog(ok["dt_fraction"], err, marker="o", label=problem)
-    right.loglog(ok["wall_time_s"], err, marker="o", label=problem)
-    unstable = part[part["status"] != "ok"]
-    if len(unstable):
-        left.scatter(unstable["dt_fraction"], [1.0] * len(unstable), marker="x", color="k")
-    within = True
-    largest = float("nan")
+STYLE = {"half_step": "-", "second_order": "--"}
+MARKER = {"half_step": "o", "second_order": "s"}
+
+
+def observed_order(part):
+    """Least-squares slope of log error against log dt over the small steps (dt / dt_crit
+    <= 0.1, where the leading term dominates), over errors clear of round-off; NaN where
+    the error is round-off at every step (exact for the scheme)."""
+    fit = part[(part["status"] == "ok") & (part["dt_fraction"] <= 0.1) & (part["error"] > 1e-12)]
+    if len(fit) < 3:
+        return float("nan")
+    return float(np.polyfit(np.log(fit["dt_fraction"]), np.log(fit["error"]), 1)[0])
+
+
+def largest_within(part, tol):
+    within, largest = True, float("nan")
     for _, r in part.iterrows():
         within = within and r["status"] == "ok" and r["error"] < tol
         if within:
             largest = r["dt_fraction"]
-    rows.append({"problem": problem, "largest_dt_fraction": largest,
-                 "largest_dt": part.loc[part["dt_fraction"] == largest, "dt"].squeeze()
-                 if largest == largest else float("nan"), "tolerance": tol})
+    return largest
+
+
+table = pd.read_csv(snakemake.input[0])  # noqa: F821
+if "scheme" not in table:
+    table["scheme"] = "half_step"
+tol = snakemake.params.tolerance  # noqa: F821
+rows = []
+fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5))
+colours = {}
+for (problem, scheme), part in table.groupby(["problem", "scheme"], sort=False):
+    part = part.sort_values("dt_fraction")
+    colour = colours.setdefault(problem, f"C{len(colours)}")
+    order = observed_order(part)
+    ok = part[part["status"] == "ok"]
+    err = ok["error"].clip(lower=1e-16)
+    label = f"{problem}, {scheme}" + ("" if math.isnan(order) else f" (order {order:.2f})")
+    kw = dict(color=colour, ls=STYLE.get(scheme, ":"), marker=MARKER.get(scheme, "^"), ms=4)
+    left.loglog(ok["dt_fraction"], err, label=label, **kw)
+    right.loglog(ok["wall_time_s"], err, **kw)
+    unstable = part[part["status"] != "ok"]
+    if len(unstable):
+        # Stopped runs sit at the top of the axis, in their problem's colour.
+        left.scatter(unstable["dt_fraction"], [1.0] * len(unstable), marker="x", color=colour)
+    largest = largest_within(part, tol)
+    rows.append({
+        "problem": problem,
+        "scheme": scheme,
+        "largest_dt_fraction": largest,
+        "largest_dt": part.loc[part["dt_fraction"] == largest, "dt"].squeeze()
+        if largest == largest else float("nan"),
+        "tolerance": tol,
+        "observed_order": order,
+    })
 for ax in (left, right):
     ax.axhline(tol, color="0.5", ls="--", lw=0.8)
     ax.grid(alpha=0.3, which="both")
     ax.set_ylabel("relative error")
-left.set_xlabel("dt / critical dt   (x: stopped as unstable)")
+left.set_xlabel("dt / critical dt   (x at the top: stopped as unstable, in the problem's colour)")
 right.set_xlabel("wall time (s)")
-left.legend(fontsize=8)
-left.set_title("error against the time step")
+left.legend(fontsize=6.5, loc="lower right")
+left.set_title("error against the time step (solid: half_step, dashed: second_order)")
 right.set_title("error against the cost (Pareto front)")
 fig.tight_layout()
 edem_plot.save(fig, snakemake.output.figures)  # noqa: F821
