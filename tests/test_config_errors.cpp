@@ -47,7 +47,7 @@ TEST(ConfigErrors, UnknownKeyNamesLineColumnAndKey) {
   EXPECT_EQ(error_of(std::string(kGood) + "gravty: {magnitude: 9.81}\n"),
             "test.yaml:11:1: key 'gravty': unknown key (expected one of: description, dimension, "
             "time, output, gravity, damping, materials, pore_spring_sets, elements, generators, "
-            "planar_walls, pore_springs, loads, neighbor, stability)");
+            "planar_walls, pore_springs, loads, neighbor, stability, perturb)");
 }
 
 TEST(ConfigErrors, WrongTypeIsNamed) {

@@ -200,7 +200,7 @@ class SceneBuilder {
     in_.only_keys(root_, "",
                   {"description", "dimension", "time", "output", "gravity", "damping", "materials",
                    "pore_spring_sets", "elements", "generators", "planar_walls", "pore_springs",
-                   "loads", "neighbor", "stability"});
+                   "loads", "neighbor", "stability", "perturb"});
     if (const auto d = root_["dimension"]) {
       const auto dim = in_.integer(d, "dimension");
       if (dim == 3) in_.fail(d, "dimension", "3-D spheres are not built yet; use 2");
@@ -217,6 +217,7 @@ class SceneBuilder {
     read_pore_spring_rules();
     read_loads();
     read_gravity_and_damping();
+    read_perturbation();
     read_numerics();
     check_overlaps();
     check_time_step();
@@ -746,6 +747,21 @@ class SceneBuilder {
     }
   }
 
+  void read_perturbation() {
+    const YAML::Node p = root_["perturb"];
+    if (!p) return;
+    in_.only_keys(p, "perturb", {"seed", "amplitude"});
+    if (const auto seed = p["seed"]) {
+      const auto v = in_.integer(seed, "perturb.seed");
+      if (v < 0) in_.fail(seed, "perturb.seed", "must be an integer >= 0");
+      scene_.perturb.seed = static_cast<std::uint64_t>(v);
+    }
+    scene_.perturb.amplitude = in_.non_negative_or(p, "perturb", "amplitude", 0);
+    if (scene_.perturb.amplitude >= 0.5)
+      in_.fail(p["amplitude"], "perturb.amplitude",
+               "must be below 0.5 (a fraction of each element's radius)");
+  }
+
   void read_numerics() {
     const YAML::Node t = root_["time"];
     if (!t) in_.fail(root_, "time", "is required (time.dt and time.end)");
@@ -812,7 +828,7 @@ class SceneBuilder {
     for (const auto& [i, j] : pairs_within(state, 0.0)) {
       const auto& a = scene_.elements[i];
       const auto& b = scene_.elements[j];
-      const double d = (b.x - a.x).norm();
+      const double d = (state.x[j] - state.x[i]).norm();  // where the run starts (perturbed)
       const double overlap = a.r + b.r - d;
       if (overlap > scene_.overlap_tolerance * std::min(a.r, b.r)) {
         std::ostringstream msg;
@@ -825,11 +841,13 @@ class SceneBuilder {
     // Planar walls are held to the same tolerance; a wall element never touches one.
     for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
       const auto& wall = scene_.planar_walls[w];
-      for (const auto& e : scene_.elements) {
+      for (std::size_t i = 0; i < scene_.elements.size(); ++i) {
+        const auto& e = scene_.elements[i];
         if (e.wall) continue;
+        const Vec<2>& x = state.x[i];
         const double d = wall.kind == PlanarWall<2>::Kind::Plane
-                             ? (e.x - wall.a).dot(wall.normal)
-                             : (e.x - nearest_point(wall, e.x)).norm();
+                             ? (x - wall.a).dot(wall.normal)
+                             : (x - nearest_point(wall, x)).norm();
         const double overlap = e.r - d;
         if (overlap > scene_.overlap_tolerance * e.r) {
           std::ostringstream msg;
@@ -1011,6 +1029,9 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<2>& s) {
   stability["overlap_tolerance"] = num(s.overlap_tolerance);
   stability["max_overlap"] = num(s.max_overlap);
   stability["check_every"] = s.check_every;
+  auto perturb = tree["perturb"];
+  perturb["seed"] = static_cast<long long>(s.perturb.seed);
+  perturb["amplitude"] = num(s.perturb.amplitude);
   return tree;
 }
 

@@ -13,10 +13,13 @@ namespace {
 
 bool in_group(int g, int want) { return want < 0 || g == want; }
 
+// Rules are matched on the scene's (unperturbed) places: a perturbation must not make or
+// lose a bond.
 template <int D>
-bool rule_matches(const PoreSpringRule& rule, const State<D>& s, int i, int j) {
+bool rule_matches(const PoreSpringRule& rule, const Scene<D>& scene, const State<D>& s, int i,
+                  int j) {
   using P = PoreSpringRule::Pairs;
-  const double gap = (s.x[j] - s.x[i]).norm() - s.radius[i] - s.radius[j];
+  const double gap = (scene.elements[j].x - scene.elements[i].x).norm() - s.radius[i] - s.radius[j];
   if (gap > rule.gap) return false;
   const bool cdes = s.cde[i] >= 0 && s.cde[j] >= 0;
   if (rule.pairs == P::SameCde && !(cdes && s.cde[i] == s.cde[j])) return false;
@@ -39,7 +42,10 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
   for (const auto& r : rules)
     if (r.pairs != P::List) reach = std::max(reach, r.gap), any_gap_rule = true;
   std::vector<std::pair<int, int>> candidates;
-  if (any_gap_rule) candidates = pairs_within(s, reach);
+  // Perturbed places are within 2 amplitude x r_max of the scene's: search that much wider.
+  double r_max = 0;
+  for (const double r : s.radius) r_max = std::max(r_max, r);
+  if (any_gap_rule) candidates = pairs_within(s, reach + 2 * scene.perturb.amplitude * r_max);
 
   std::unordered_map<std::int64_t, int> index_of;
   for (std::size_t k = 0; k < s.size(); ++k) index_of.emplace(s.id[k], static_cast<int>(k));
@@ -62,7 +68,7 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
       }
     } else {
       for (const auto& [i, j] : candidates)
-        if (rule_matches(rule, s, i, j)) chosen.emplace_back(i, j, static_cast<int>(r));
+        if (rule_matches(rule, scene, s, i, j)) chosen.emplace_back(i, j, static_cast<int>(r));
     }
   }
   // One spring a pair, from the first rule that names it.

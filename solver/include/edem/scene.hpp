@@ -108,6 +108,35 @@ struct Load {
   double t1 = std::numeric_limits<double>::infinity();
 };
 
+// A seeded jitter of the initial positions (`perturb`), for ensembles of a chaotic run:
+// each mobile element moves to a point drawn uniformly in a disc of radius amplitude x r
+// about its place, from a hash of (seed, element id), so that the draw does not depend
+// on element order. Pore-springs are chosen by their rules on the unperturbed places and
+// are stress-free at the perturbed ones.
+struct Perturbation {
+  std::uint64_t seed = 0;
+  double amplitude = 0;  // fraction of each element's radius; 0: none
+};
+
+// The displacement of element `id` of radius r under p (zero when p.amplitude is 0).
+template <int D>
+Vec<D> perturbation_of(const Perturbation& p, std::int64_t id, double r) {
+  if (p.amplitude == 0) return Vec<D>::Zero();
+  // splitmix64 of (seed, id): two independent uniforms in [0, 1).
+  auto mix = [](std::uint64_t z) {
+    z += 0x9e3779b97f4a7c15ull;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  const std::uint64_t h = mix(mix(p.seed) ^ static_cast<std::uint64_t>(id));
+  const double u1 = static_cast<double>(h >> 11) * 0x1.0p-53;
+  const double u2 = static_cast<double>(mix(h) >> 11) * 0x1.0p-53;
+  static_assert(D == 2, "the perturbation is drawn in a disc (2-D) so far");
+  const double rho = p.amplitude * r * std::sqrt(u1), phi = 2 * 3.14159265358979323846 * u2;
+  return Vec<D>(rho * std::cos(phi), rho * std::sin(phi));
+}
+
 template <int D>
 struct Scene {
   std::string source;  // file it was read from
@@ -122,6 +151,7 @@ struct Scene {
   Vec<D> gravity = Vec<D>::Zero();
   double damping_translational = 0;  // C / m, 1/s (eq. 1, mass-proportional)
   double damping_rotational = 0;     // D / I, 1/s (eq. 2)
+  Perturbation perturb;
 
   double dt = 0;
   double t_end = 0;

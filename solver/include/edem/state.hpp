@@ -38,7 +38,7 @@ struct State {
     s.id.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const auto& e = scene.elements[i];
-      s.x[i] = e.x;
+      s.x[i] = e.wall ? e.x : Vec<D>(e.x + perturbation_of<D>(scene.perturb, e.id, e.r));
       s.v[i] = e.wall ? Vec<D>::Zero() : e.v;
       s.omega[i] = e.wall ? zero_spin<D>() : e.omega;
       s.radius[i] = e.r;
