@@ -20,6 +20,9 @@ scenes:
   - fig9_model2
   - fig10_irregular
 
+# Two perturbed replicates of each scene and of each sweep point.
+ensemble: {replicates: 2, amplitude: 0.004}
+
 scene_overrides:
   fig2_continuous_to_discrete: [time.end=0.8, output.frame_interval=0.2]
   fig3_case1: [time.end=0.5, output.frame_interval=0.1]
@@ -33,6 +36,7 @@ scene_overrides:
 sweeps:
   table4_beta_between:
     scene: fig10_irregular
+    replicates: 2
     parameters:
       pore_spring_sets.between.beta: [1.001, 1.1]
     metrics: [broken_between, bodies]

@@ -1,7 +1,8 @@
 # The study: every paper scene and every sweep. `snakemake -c2` runs this file.
 # A sweep is a block under `sweeps`: a base scene (configs/scenes/<scene>.yaml), the
 # parameters it changes (scene key paths, as for `edem run --set`) with a list of values
-# or a range, and the metrics to plot. Several parameters make a product of runs.
+# or a range, and the metrics to plot. Several parameters make a product of runs;
+# `replicates: N` runs each point N times, perturbed (see `ensemble`).
 results: results
 figures: paper-figures
 solver: build/release/solver/edem
@@ -22,37 +23,50 @@ scenes:
   - fig9_model2
   - fig10_irregular
 
+# Fracture runs are chaotic: a sweep point or scene is an ensemble of runs whose initial
+# places carry a seeded jitter (perturb.seed = 1..N, perturb.amplitude = amplitude x r;
+# 0.004 r keeps touching elements within the 1 % overlap tolerance). Each paper scene's
+# ensemble gives the spreads in results/scenes.csv (results/scene_ensembles.csv keeps every
+# run); a sweep's `replicates` make its points ensembles, plotted as mean +- sd.
+ensemble: {replicates: 8, amplitude: 0.004}
+
 # Extra --set overrides per scene (none for the full study).
 scene_overrides: {}
 
 sweeps:
   table4_beta_between:
     scene: fig10_irregular
+    replicates: 8
     parameters:
       pore_spring_sets.between.beta: [1.001, 1.005, 1.02, 1.1]
     metrics: [broken_between, bodies, max_runout]
   table4_kpn_between:
     scene: fig10_irregular
+    replicates: 8
     parameters:
       pore_spring_sets.between.k_pn: {range: [4.5e+4, 4.5e+6], num: 3, scale: log}
     metrics: [broken_between, broken_inside, max_runout]
   table4_cohesion_inside:
     scene: fig10_irregular
+    replicates: 8
     parameters:
       pore_spring_sets.inside.cohesion: {range: [3.0e+5, 3.0e+6], num: 4, scale: log}
     metrics: [broken_inside, max_split_cdes, first_inside_break_time]
   table3_mu:
     scene: fig8_model1
+    replicates: 8
     parameters:
       materials.table3.mu: [0.3, 0.6, 1.0]
     metrics: [max_runout, cdes_rotated_over_45deg]
   table1_dt:
     scene: fig3_case2
+    replicates: 8
     parameters:
       time.dt: [1.25e-4, 2.5e-4, 5.0e-4, 1.0e-3]
     metrics: [max_energy_error]
   table1_kpn_damping:
     scene: fig3_case1
+    replicates: 8
     parameters:
       pore_spring_sets.table1.k_pn: [1.0e+5, 3.0e+5, 1.0e+6]
       materials.table1.eta_en: [0.0, 200.0]
@@ -65,6 +79,7 @@ sweeps:
   # the solver stops the run and the sweep records it as unstable.
   table4_stiffness_scaling:
     scene: fig10_irregular
+    replicates: 8
     x: wall_time_s
     linked:
       materials.table4.k_en: [9.0e+7, 4.5e+7, 2.25e+7, 1.125e+7, 5.625e+6, 9.0e+5, 9.0e+4]
@@ -77,6 +92,7 @@ sweeps:
     metrics: [max_runout, broken_inside, broken_between, first_inside_break_time]
   table3_stiffness_scaling:
     scene: fig8_model1
+    replicates: 8
     x: wall_time_s
     linked:
       materials.table3.k_en: [6.0e+7, 3.0e+7, 1.5e+7, 7.5e+6, 3.75e+6, 6.0e+5, 6.0e+4]

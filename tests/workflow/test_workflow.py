@@ -96,7 +96,29 @@ class QuickRun(unittest.TestCase):
             table = pd.read_csv(self.results / "sweeps" / f"{sweep}.csv")
             for col in [*spec["parameters"], *spec["metrics"], "wall_time_s"]:
                 self.assertIn(col, table.columns)
-            self.assertEqual(len(table), 2)
+            # Every replicate of every point is kept, numbered 1..N, each one perturbed.
+            replicates = spec.get("replicates", 1)
+            self.assertEqual(len(table), 2 * replicates)
+            if replicates > 1:
+                self.assertEqual(sorted(table["replicate"].unique()), list(range(1, replicates + 1)))
+                for param in spec["parameters"]:
+                    self.assertEqual(table.groupby(param).size().tolist(), [replicates] * 2)
+                point = self.results / "sweeps" / sweep
+                resolved = next(point.rglob("perturb.seed=1/scene.resolved.yaml")).read_text()
+                self.assertIn("seed: 1", resolved)
+                self.assertIn(f"amplitude: {self.config['ensemble']['amplitude']:g}", resolved)
+        # Each scene's ensemble: one row a replicate, and its spread in scenes.csv.
+        ensembles = pd.read_csv(self.results / "scene_ensembles.csv")
+        size = self.config["ensemble"]["replicates"]
+        self.assertEqual(ensembles.groupby("scene").size().to_dict(),
+                         {scene: size for scene in self.config["scenes"]})
+        for col in ("ensemble_size", "ensemble_runs", "broken_inside_mean", "broken_inside_std",
+                    "max_runout_mean", "max_runout_std", "breaks_std"):
+            self.assertIn(col, scenes.columns)
+        self.assertTrue((scenes["ensemble_size"] == size).all())
+        # The jitter changes a chaotic run: Fig. 10's replicates are not all the same.
+        fig10 = ensembles[ensembles["scene"] == "fig10_irregular"]
+        self.assertGreater(fig10["max_runout"].nunique(), 1)
         for scene in self.config["scenes"]:
             run = self.results / scene
             self.assertEqual(pd.read_csv(run / "frames.csv").columns.tolist(),

@@ -51,10 +51,14 @@ def format_value(v):
     return f"{v:.6g}" if isinstance(v, float) else str(v)
 
 
+ENSEMBLE = config.get("ensemble", {"replicates": 8, "amplitude": 0.004})
+REPLICATE_KEY = "perturb.seed"
+
+
 def sweep_points(sweep):
     """Run directories of a sweep: one per point of the product of its `parameters`,
-    times each position of its `linked` lists (which vary together):
-    key=value[/key=value...]."""
+    times each position of its `linked` lists (which vary together), times its
+    replicates: key=value[/key=value...][/perturb.seed=k]."""
     spec = config["sweeps"][sweep]
     params = spec.get("parameters", {})
     linked = spec.get("linked", {})
@@ -63,10 +67,13 @@ def sweep_points(sweep):
         raise ValueError(f"sweep {sweep}: the linked lists differ in length")
     keys = list(params)
     rows = list(zip(*linked.values())) if linked else [()]
+    replicates = spec.get("replicates", 1)
+    seeds = [()] if replicates == 1 else [((REPLICATE_KEY, k),) for k in range(1, replicates + 1)]
     for combo in itertools.product(*(sweep_values(params[k]) for k in keys)):
         for row in rows:
-            items = list(zip(keys, combo)) + list(zip(linked, row))
-            yield posixpath.join(*(f"{k}={format_value(v)}" for k, v in items))
+            for seed in seeds:
+                items = list(zip(keys, combo)) + list(zip(linked, row)) + list(seed)
+                yield posixpath.join(*(f"{k}={format_value(v)}" for k, v in items))
 
 
 def sweep_columns(sweep):
@@ -74,8 +81,21 @@ def sweep_columns(sweep):
     return list(spec.get("parameters", {})) + list(spec.get("linked", {}))
 
 
+def replicate_amplitude(sweep=None):
+    spec = config["sweeps"][sweep] if sweep else {}
+    return spec.get("perturb_amplitude", ENSEMBLE["amplitude"])
+
+
+def ensemble_summaries(scenes):
+    """The summaries of each scene's ensemble runs (perturb.seed = 1..replicates)."""
+    return [f"{RESULTS}/ensembles/{scene}/perturb.seed={k}/summary.json"
+            for scene in scenes for k in range(1, ENSEMBLE["replicates"] + 1)]
+
+
 def point_overrides(sweep, point):
     sets = " ".join(f"--set {item}" for item in point.split("/"))
+    if f"{REPLICATE_KEY}=" in point:
+        sets += f" --set perturb.amplitude={format_value(replicate_amplitude(sweep))}"
     return f"{overrides(config['sweeps'][sweep]['scene'])} {sets}"
 
 

@@ -23,15 +23,62 @@ rule run_scene:
         "{input.solver} run {input.scene} --out {params.out} {params.sets} > {log} 2>&1"
 
 
-# Every scene's size, cost, energy balance and fracture metrics in one table.
+# Every scene's size, cost, energy balance and fracture metrics in one table, with each
+# fracture metric's mean and standard deviation over the scene's ensemble.
 rule scene_table:
     input:
-        [f"{RESULTS}/{scene}/summary.json" for scene in SCENES],
+        summaries=[f"{RESULTS}/{scene}/summary.json" for scene in SCENES],
+        ensembles=f"{RESULTS}/scene_ensembles.csv",
     output:
         f"{RESULTS}/scenes.csv",
     params:
         scenes=SCENES,
+        scripts=SCRIPTS,
     log:
         f"{RESULTS}/logs/scene_table.log",
     script:
         "../scripts/scene_table.py"
+
+
+# The ensemble of each paper scene: the same run with a seeded jitter of its initial
+# places (perturb.seed = 1..ensemble.replicates), for the spread of its fracture metrics.
+rule run_scene_replicate:
+    input:
+        solver=SOLVER,
+        scene=lambda w: scene_file(w.scene),
+    output:
+        f"{RESULTS}/ensembles/{{scene}}/perturb.seed={{seed}}/summary.json",
+    params:
+        out=lambda w: f"{RESULTS}/ensembles/{w.scene}/perturb.seed={w.seed}",
+        sets=lambda w: f"{overrides(w.scene)} --set perturb.seed={w.seed} "
+        f"--set perturb.amplitude={format_value(replicate_amplitude())}",
+    log:
+        f"{RESULTS}/logs/ensembles/{{scene}}/{{seed}}.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    wildcard_constraints:
+        scene="[A-Za-z0-9_]+",
+        seed="[0-9]+",
+    # Stopped as unstable (exit 3): recorded as such, as a sweep point is.
+    shell:
+        "rc=0; {input.solver} run {input.scene} --out {params.out} {params.sets} > {log} 2>&1 || rc=$?; "
+        "if [ $rc -eq 3 ]; then mkdir -p {params.out} && "
+        "printf '{{\"status\": \"unstable\"}}\\n' > {output}; elif [ $rc -ne 0 ]; then exit $rc; fi"
+
+
+rule scene_ensembles:
+    input:
+        ensemble_summaries(SCENES),
+    output:
+        f"{RESULTS}/scene_ensembles.csv",
+    params:
+        scenes=[scene for scene in SCENES for k in range(ENSEMBLE["replicates"])],
+        seeds=[k for scene in SCENES for k in range(1, ENSEMBLE["replicates"] + 1)],
+        amplitude=replicate_amplitude(),
+        scripts=SCRIPTS,
+    log:
+        f"{RESULTS}/logs/scene_ensembles.log",
+    script:
+        "../scripts/scene_ensembles.py"

@@ -36,6 +36,7 @@ rule collect_sweep:
     params:
         points=lambda w: list(sweep_points(w.sweep)),
         scene=lambda w: config["sweeps"][w.sweep]["scene"],
+        scripts=SCRIPTS,
     log:
         f"{RESULTS}/logs/collect_sweep/{{sweep}}.log",
     wildcard_constraints:
@@ -61,6 +62,7 @@ rule plot_sweep:
         linked=lambda w: list(config["sweeps"][w.sweep].get("linked", {})),
         metrics=lambda w: config["sweeps"][w.sweep]["metrics"],
         scene=lambda w: config["sweeps"][w.sweep]["scene"],
+        replicates=lambda w: config["sweeps"][w.sweep].get("replicates", 1),
     log:
         f"{RESULTS}/logs/plot_sweep/{{sweep}}.log",
     wildcard_constraints:

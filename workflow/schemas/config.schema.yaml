@@ -32,6 +32,18 @@ properties:
     minItems: 1
     uniqueItems: true
     items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+  ensemble:
+    type: object
+    additionalProperties: false
+    description: >-
+      the spread of chaotic outcomes: each paper scene is also run this many times with a
+      seeded jitter of its initial places (perturb.seed = 1..replicates, perturb.amplitude
+      = amplitude x r) for results/scene_ensembles.csv and the spreads in scenes.csv; the
+      same amplitude is the default of a sweep's replicates
+    properties:
+      replicates: {type: integer, minimum: 0, default: 8}
+      amplitude: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.004}
+    default: {replicates: 8, amplitude: 0.004}
   scene_overrides:
     type: object
     default: {}
@@ -49,6 +61,18 @@ properties:
         - required: [linked]
       properties:
         scene: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+        replicates:
+          type: integer
+          minimum: 1
+          default: 1
+          description: >-
+            runs per point; above 1 each is perturbed (perturb.seed = 1..N) and the plot
+            shows their mean and spread
+        perturb_amplitude:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 0.1
+          description: the replicates' jitter, a fraction of r (default ensemble.amplitude)
         x:
           type: string
           description: the column to plot the metrics against (default the first parameter)

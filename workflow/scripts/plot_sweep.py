@@ -1,6 +1,8 @@
 """One figure per sweep: each metric against the sweep's x column (the first swept
 parameter unless the sweep names another, e.g. wall_time_s), one line per value of the
-other product parameters; points stopped as unstable are listed under the plot."""
+other product parameters; points stopped as unstable are listed under the plot. With
+replicates, each point is the mean over its replicates with a band of +- one standard
+deviation, and every replicate is drawn as a faint dot."""
 
 import sys
 import textwrap
@@ -21,26 +23,43 @@ unstable = table[table["status"] != "ok"] if "status" in table else table.iloc[0
 table = table[table["status"] == "ok"] if "status" in table else table
 fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 3.4), squeeze=False)
 groups = table.groupby(others) if others else [((), table)]
+replicates = snakemake.params.replicates  # noqa: F821
+# A point is its parameter values: its replicates (and, against wall time, their
+# differing times) are pooled into one mean and spread.
+point = [p for p in params if p not in others] if x not in params else [x]
 for ax, metric in zip(axes[0], metrics):
-    for key, part in groups:
+    for n, (key, part) in enumerate(groups):
         key = key if isinstance(key, tuple) else (key,)
         label = ", ".join(f"{k} = {v:g}" for k, v in zip(others, key)) or None
-        part = part.sort_values(x)
-        ax.plot(part[x], part[metric], marker="o", label=label)
+        colour = f"C{n}"
+        if replicates > 1:
+            stats = part.groupby(point).agg(mean=(metric, "mean"), std=(metric, "std"),
+                                            x=(x, "mean")).sort_values("x")
+            ax.plot(stats["x"], stats["mean"], marker="o", color=colour, label=label)
+            ax.fill_between(stats["x"], stats["mean"] - stats["std"], stats["mean"] + stats["std"],
+                            color=colour, alpha=0.2, lw=0)
+            ax.scatter(part[x], part[metric], s=6, color=colour, alpha=0.35)
+        else:
+            part = part.sort_values(x)
+            ax.plot(part[x], part[metric], marker="o", color=colour, label=label)
     values = table[x]
     if values.min() > 0 and values.max() / values.min() > 20:
         ax.set_xscale("log")
     ax.set_xlabel(x)
-    ax.set_ylabel(metric)
+    ax.set_ylabel(metric + (f" (mean +- sd of {replicates})" if replicates > 1 else ""))
     ax.grid(alpha=0.3)
     if others:
         ax.legend(fontsize=7)
 title = f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}"  # noqa: F821
+if replicates > 1:
+    title += f", {replicates} perturbed replicates a point (band: +- 1 sd)"
 if len(unstable):
     # Linked parameters move together: the first of them names the point.
     named = [p for p in params if p not in linked] + [p for p in params if p in linked][:1]
     title += f"; stopped as unstable ({len(unstable)} of {len(unstable) + len(table)}): " + "; ".join(
-        ", ".join(f"{p} = {r[p]:g}" for p in named) for _, r in unstable.iterrows())
+        ", ".join(f"{p} = {r[p]:g}" for p in named)
+        + (f" (replicate {int(r['replicate'])})" if "replicate" in r else "")
+        for _, r in unstable.iterrows())
     if linked:
         title += " (with the parameters linked to it)"
 fig.suptitle("\n".join(textwrap.wrap(title, width=int(24 * 4.2 * len(metrics)))), fontsize=9)

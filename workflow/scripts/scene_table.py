@@ -1,16 +1,26 @@
-"""One row per scene: size, steps, run time, energy balance and fracture metrics."""
+"""One row per scene: size, steps, run time, energy balance and fracture metrics, and for
+each fracture metric its mean and standard deviation over the scene's ensemble
+(<metric>_mean, <metric>_std; ensemble_runs ok of ensemble_size)."""
 
-import json
+import sys
 
-import pandas as pd
+sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
+import pandas as pd  # noqa: E402
 
+from summary_row import metric_names, summary_row  # noqa: E402
+
+ensembles = pd.read_csv(snakemake.input.ensembles)  # noqa: F821
 rows = []
-for scene, path in zip(snakemake.params.scenes, snakemake.input):  # noqa: F821
-    s = json.loads(open(path).read())
-    row = {"scene": scene, "elements": s["elements"], "wall_elements": s["wall_elements"],
-           "pore_springs": s["pore_springs"], "dt": s["dt"], "critical_dt": s["critical_dt"],
-           "steps": s["steps"], "t_end": s["t_end"], "wall_time_s": s["timing"]["wall_time_s"]}
-    row.update(s["final"])
-    row.update({k: v for k, v in s["metrics"].items() if k not in s["final"]})
+for scene, path in zip(snakemake.params.scenes, snakemake.input.summaries):  # noqa: F821
+    row = {"scene": scene, **summary_row(path)}
+    del row["status"]
+    members = ensembles[ensembles["scene"] == scene]
+    ok = members[members["status"] == "ok"]
+    row["ensemble_size"] = len(members)
+    row["ensemble_runs"] = len(ok)
+    for metric in metric_names(path):
+        if metric in ok and pd.api.types.is_numeric_dtype(ok[metric]):
+            row[f"{metric}_mean"] = ok[metric].mean()
+            row[f"{metric}_std"] = ok[metric].std(ddof=1) if len(ok) > 1 else float("nan")
     rows.append(row)
 pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821
