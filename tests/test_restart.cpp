@@ -94,6 +94,22 @@ TEST(Restart, StoppedAtHalfAndResumedGivesTheSameBytes) {
   }
 }
 
+// The second-order dashpot scheme carries the last step's increments: a resumed run
+// gives the same bytes with it too.
+TEST(Restart, SecondOrderSchemeResumesToTheSameBytes) {
+  const auto full = fresh_dir("sofull"), half = fresh_dir("sohalf");
+  auto args = run_args(full, "1.0", 1);
+  args.insert(args.end(), {"--set", "time.dashpots=second_order"});
+  ASSERT_EQ(wait_exit(spawn_edem(args)), 0);
+  auto stop = run_args(half, "1.0", 1);
+  stop.insert(stop.end(), {"--set", "time.dashpots=second_order", "--stop-at", "0.5"});
+  ASSERT_EQ(wait_exit(spawn_edem(stop)), 0);
+  ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", half.string()})), 0);
+  expect_same_outputs(full, half);
+  fs::remove_all(full);
+  fs::remove_all(half);
+}
+
 double timing_of(const fs::path& dir, const std::string& key) {
   const std::string s = slurp(dir / "summary.json");
   const auto at = s.find("\"" + key + "\": ", s.find("\"timing\""));

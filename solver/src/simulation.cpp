@@ -46,11 +46,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.damped();
   sum_.assign(state_.size(), ElementSum<D>::zero());
   second_order_ = scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder;
-  if (second_order_) {
-    v_full_ = state_.v, omega_full_ = state_.omega;
-    a_prev_.assign(state_.size(), Vec<D>::Zero());
-    alpha_prev_.assign(state_.size(), zero_spin<D>());
-  }
+  if (second_order_) v_full_ = state_.v, omega_full_ = state_.omega;
 
   r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
   skin_ = scene_.skin > 0 ? scene_.skin : automatic_skin(scene_);
@@ -59,6 +55,15 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   load_before_.resize(scene_.loads.size());
   rebuild_neighbors();
   compute_forces(true);
+  if (second_order_) {
+    // The first step extrapolates from a force that has not changed yet.
+    dv_prev_.resize(state_.size());
+    dw_prev_.resize(state_.size());
+    for (std::size_t i = 0; i < state_.size(); ++i) {
+      dv_prev_[i] = 0.5 * scene_.dt * (state_.inv_mass[i] * sum_[i].force + scene_.gravity);
+      dw_prev_[i] = 0.5 * scene_.dt * state_.inv_inertia[i] * sum_[i].moment;
+    }
+  }
   update_energy_totals();
   initial_gravitational_ = energy_.gravitational;
   initial_stored_ = energy_.kinetic_translational + energy_.kinetic_rotational +
@@ -245,7 +250,9 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
         const Vec<D> dvf = v_dash[j] - v_dash[i];
         const double vnf = dvf.dot(n);
         const double vtf = dvf.dot(tan) - (omega_dash[j] * lj + omega_dash[i] * li);
-        const auto c = contact_fractions(overlap, vnf, vn, dt);
+        // The onset within the step from the full-step normal velocity too: its O(dt^2)
+        // difference from the half-step one moves only a first increment, by O(dt^3).
+        const auto c = contact_fractions(overlap, vnf, vnf, dt);
         f = element_spring_2d(law, overlap, vnf, vtf, c.cell, vt, c.step, dt, e.ft, elastic,
                               dissipated);
       } else {
@@ -585,47 +592,76 @@ void Simulation<D>::step_once(bool whole, bool check) {
 
   // (The last step's closing half-kick, then) half-kick and drift: each element's
   // velocities are loaded and stored once.
-  auto open = [&](auto close, auto damped_) {
-    in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
-      // Local copies of the helpers and pointers: their values stay in registers.
-      const auto kick_ = kick;
-      const auto damp_ = damp;
-      const auto increments_ = increments;
-      const Vec<D>* x0 = x_build.data();
-      Vec<D>* x_ = x;
-      Vec<D>* v_ = v;
-      Spin<D>* omega_ = omega;
-      Spin<D>* rotation_ = rotation;
-      const double dt_ = dt;
-      double closing = 0, lost = 0, step2 = 0, disp2 = 0;
-      for_mobile(lo, hi, [&](int i) {
-        Vec<D> vi = v_[i];
-        Spin<D> wi = omega_[i];
-        const auto dvw = increments_(i);
-        if constexpr (decltype(close)::value) {
-          closing += kick_(i, vi, wi, dvw);
-          if constexpr (decltype(damped_)::value) closing += damp_(i, vi, wi);
-        }
-        if constexpr (decltype(damped_)::value) lost += damp_(i, vi, wi);
-        lost += kick_(i, vi, wi, dvw);
-        v_[i] = vi;
-        omega_[i] = wi;
-        const Vec<D> dx = dt_ * vi;
-        const Vec<D> xi = x_[i] + dx;
-        x_[i] = xi;
-        step2 = std::max(step2, dx.squaredNorm());
-        rotation_[i] += dt_ * wi;
-        disp2 = std::max(disp2, (xi - x0[i]).squaredNorm());
-      });
-      auto& p = partial_[t];
-      p.closing = closing, p.lost = lost, p.step2 = step2, p.disp2 = disp2;
-    });
+  Vec<D>* v_full = v_full_.data();
+  Spin<D>* omega_full = omega_full_.data();
+  Vec<D>* dv_prev = dv_prev_.data();
+  Spin<D>* dw_prev = dw_prev_.data();
+  // `flatten`: everything called in the loop is inlined (the prediction makes the body too
+  // big for GCC's own limit, and a call per element reloads every captured pointer).
+  auto open = [&](auto close, auto damped_, auto predict) {
+    in_chunks(
+        mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) __attribute__((flatten)) {
+          // Local copies of the helpers and pointers: their values stay in registers.
+          const auto kick_ = kick;
+          const auto damp_ = damp;
+          const auto increments_ = increments;
+          const Vec<D>* x0 = x_build.data();
+          Vec<D>* x_ = x;
+          Vec<D>* v_ = v;
+          Spin<D>* omega_ = omega;
+          Spin<D>* rotation_ = rotation;
+          const double dt_ = dt;
+          Vec<D>* __restrict v_full_l = v_full;
+          Spin<D>* __restrict omega_full_l = omega_full;
+          Vec<D>* __restrict dv_prev_l = dv_prev;
+          Spin<D>* __restrict dw_prev_l = dw_prev;
+          const double fv_ = fv, fw_ = fw;
+          double closing = 0, lost = 0, step2 = 0, disp2 = 0;
+          for_mobile(lo, hi, [&](int i) {
+            Vec<D> vi = v_[i];
+            Spin<D> wi = omega_[i];
+            const auto dvw = increments_(i);
+            if constexpr (decltype(close)::value) {
+              closing += kick_(i, vi, wi, dvw);
+              if constexpr (decltype(damped_)::value) closing += damp_(i, vi, wi);
+            }
+            if constexpr (decltype(damped_)::value) lost += damp_(i, vi, wi);
+            lost += kick_(i, vi, wi, dvw);
+            v_[i] = vi;
+            omega_[i] = wi;
+            if constexpr (decltype(predict)::value) {
+              // The second-order scheme's dashpot velocities at the new whole step,
+              // predicted from the half-step ones: v + dt/2 (2 a_n - a_(n-1)) (the force
+              // extrapolated over the half step: an error O(dt^2) smaller than
+              // v + dt/2 a_n's), damped as the closing half of the step damps. dvw is
+              // dt/2 (a_n + g) and dv_prev the last step's, so the prediction is
+              // v + 2 dv_n - dv_(n-1). Here, in the drift loop, it reuses its loads.
+              v_full_l[i] = fv_ * (vi + 2.0 * dvw.first - dv_prev_l[i]);
+              omega_full_l[i] = fw_ * (wi + 2.0 * dvw.second - dw_prev_l[i]);
+              dv_prev_l[i] = dvw.first;
+              dw_prev_l[i] = dvw.second;
+            }
+            const Vec<D> dx = dt_ * vi;
+            const Vec<D> xi = x_[i] + dx;
+            x_[i] = xi;
+            step2 = std::max(step2, dx.squaredNorm());
+            rotation_[i] += dt_ * wi;
+            disp2 = std::max(disp2, (xi - x0[i]).squaredNorm());
+          });
+          auto& p = partial_[t];
+          p.closing = closing, p.lost = lost, p.step2 = step2, p.disp2 = disp2;
+        });
   };
-  // Four instances, so that neither test runs per element.
-  if (pending_close_)
-    damped ? open(std::true_type{}, std::true_type{}) : open(std::true_type{}, std::false_type{});
-  else
-    damped ? open(std::false_type{}, std::true_type{}) : open(std::false_type{}, std::false_type{});
+  // Eight instances, so that no test runs per element.
+  auto open_predicted = [&](auto predict) {
+    if (pending_close_)
+      damped ? open(std::true_type{}, std::true_type{}, predict)
+             : open(std::true_type{}, std::false_type{}, predict);
+    else
+      damped ? open(std::false_type{}, std::true_type{}, predict)
+             : open(std::false_type{}, std::false_type{}, predict);
+  };
+  second_order_ ? open_predicted(std::true_type{}) : open_predicted(std::false_type{});
   // Dissipation is booked in the order step-by-step stepping books it.
   if (pending_close_)
     for (const auto& p : partial_) energy_.dissipated += p.closing;
@@ -660,7 +696,9 @@ void Simulation<D>::step_once(bool whole, bool check) {
     rebuild_neighbors();
     max_disp2_ = 0;
   }
-  if (second_order_) predict_full_step(step2);
+  // Pairs within one step's largest displacement (x 1.5) of touching can be in contact
+  // for part of the coming time cell (second-order scheme).
+  gap_screen_ = 1.5 * std::sqrt(step2);
   compute_forces(whole);
   energy_.dissipated += tally_.dissipated;
   if (!whole) {
@@ -701,31 +739,6 @@ void Simulation<D>::step_once(bool whole, bool check) {
   for (const auto& p : partial_) energy_.dissipated += p.lost;
   set_energy_totals();
   check_stability(check);
-}
-
-// The second-order scheme's dashpot velocities at the new whole step, predicted from the
-// half-step ones with the last force: v + dt/2 (F/m + g), damped as the closing half of
-// the step damps (the error is the change of the force over the step: O(dt^2)). Pairs
-// within one step's largest displacement (x 1.5) of touching can be in contact for part
-// of the coming time cell.
-template <int D>
-void Simulation<D>::predict_full_step(double step2) {
-  const double half = 0.5 * scene_.dt;
-  const double fv = std::exp(-scene_.damping_translational * half);
-  const double fw = std::exp(-scene_.damping_rotational * half);
-  const auto& s = state_;
-  const Vec<D> g = scene_.gravity;
-  in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int) {
-    for_mobile(lo, hi, [&](int i) {
-      const Vec<D> a = s.inv_mass[i] * sum_[i].force;
-      const Spin<D> alpha = s.inv_inertia[i] * sum_[i].moment;
-      v_full_[i] = fv * (s.v[i] + half * (2.0 * a - a_prev_[i] + g));
-      omega_full_[i] = fw * (s.omega[i] + half * (2.0 * alpha - alpha_prev_[i]));
-      a_prev_[i] = a;
-      alpha_prev_[i] = alpha;
-    });
-  });
-  gap_screen_ = 1.5 * std::sqrt(step2);
 }
 
 template <int D>
@@ -890,6 +903,8 @@ void Simulation<D>::save(CheckpointWriter& out) const {
   for (const auto& h : wall_history_) out.vec(h);
   for (const auto& near : wall_near_) out.vec(near);
   out.vec(sum_);
+  out.vec(dv_prev_);
+  out.vec(dw_prev_);
   out.pod(max_disp2_);
   out.pod(rebuild_pending_);
   out.pod(time_);
@@ -927,6 +942,8 @@ void Simulation<D>::restore(CheckpointReader& in) {
   for (auto& h : wall_history_) exact(h, n);
   for (auto& near : wall_near_) in.vec(near, n);
   exact(sum_, n);
+  exact(dv_prev_, dv_prev_.size());
+  exact(dw_prev_, dw_prev_.size());
   in.pod(max_disp2_);
   in.pod(rebuild_pending_);
   in.pod(time_);

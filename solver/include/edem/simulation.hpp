@@ -109,7 +109,6 @@ class Simulation {
   void contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy);
   template <bool Energy, bool OneLaw, bool SecondOrder>
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
-  void predict_full_step(double step2);
   void wall_contacts(std::size_t part, std::size_t parts, const Target& t);
   void rebuild_neighbors();
   void pore_springs(std::size_t lo, std::size_t hi, const Target& t, bool energy);
@@ -149,13 +148,13 @@ class Simulation {
   bool dashpots_ = false;
   std::vector<ElementSum<D>> sum_;  // per element: force, moment and their dashpot shares
   // The second-order dashpot scheme (Scene::DashpotScheme): velocities predicted at the
-  // full step for the dashpots, and the gap within which a pair may touch during the
-  // step's time cell (set by predict_full_step before each force evaluation).
+  // full step for the dashpots (made in step_once's drift loop), and the gap within which
+  // a pair may touch during the step's time cell.
   bool second_order_ = false;
   std::vector<Vec<D>> v_full_;
   std::vector<Spin<D>> omega_full_;
-  std::vector<Vec<D>> a_prev_;
-  std::vector<Spin<D>> alpha_prev_;
+  std::vector<Vec<D>> dv_prev_;  // the last step's half-kick increments, dt/2 (a + g)
+  std::vector<Spin<D>> dw_prev_;
   double gap_screen_ = 0;
   double skin_ = 0;
   double max_disp2_ = 0;  // since the last neighbour-list build
