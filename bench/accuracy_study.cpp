@@ -14,6 +14,7 @@
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
 #include "edem/simulation.hpp"
+#include "impact.hpp"  // tests/: the impact as the tests measure it
 
 namespace {
 
@@ -31,37 +32,17 @@ elements:
   - {id: 1, x: [0.55, 0], r: 0.5, material: m, v: [-1, 0]}
 )";
 
-struct Impact {
-  double restitution, contact_time;
-};
-Impact impact(Simulation<2>& sim) {
-  auto gap = [&] { return (sim.state().x[1] - sim.state().x[0]).norm() - 1.0; };
-  double t_in = -1, t_out = -1, g_prev = gap(), t_prev = 0;
-  while (t_out < 0 && sim.time() < 1.0) {
-    sim.step();
-    const double g = gap();
-    if (g_prev >= 0 && g < 0) t_in = t_prev + (sim.time() - t_prev) * g_prev / (g_prev - g);
-    if (g_prev < 0 && g >= 0) t_out = t_prev + (sim.time() - t_prev) * g_prev / (g_prev - g);
-    g_prev = g;
-    t_prev = sim.time();
-  }
-  // The force of the step where they part still stands for its whole time cell, half of
-  // which is kicked in at the next step: read the velocities after it.
-  sim.step();
-  return {(sim.state().v[1].x() - sim.state().v[0].x()) / 2.0, t_out - t_in};
-}
-
 const double kMred = 0.5 * 100 * std::numbers::pi * 0.25;
 const double kZeta = 1372.9 / (2 * std::sqrt(3.0e5 * kMred));
 const double kOmegaD = std::sqrt(3.0e5 / kMred) * std::sqrt(1 - kZeta * kZeta);
 
 double impact_restitution_error(Simulation<2>& sim) {
   const double exact = std::exp(-kZeta * std::numbers::pi / std::sqrt(1 - kZeta * kZeta));
-  return std::abs(impact(sim).restitution - exact) / exact;
+  return std::abs(edem::test::measure_impact(sim, 1.0).restitution - exact) / exact;
 }
 double impact_time_error(Simulation<2>& sim) {
   const double exact = std::numbers::pi / kOmegaD;
-  return std::abs(impact(sim).contact_time - exact) / exact;
+  return std::abs(edem::test::measure_impact(sim, 1.0).contact_time - exact) / exact;
 }
 
 // Fig. 3 case 2: the column's momentum after the pulse must be the impulse exactly.

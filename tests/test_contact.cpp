@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "edem/element_spring.hpp"
+#include "impact.hpp"
 #include "support.hpp"
 
 namespace edem {
@@ -28,21 +29,8 @@ elements:
   - {id: 1, x: [0.55, 0], r: 0.5, material: m, v: [-1, 0]}
 )";
   Simulation<2> sim(test::scene_from(yaml));
-  auto gap = [&] { return (sim.state().x[1] - sim.state().x[0]).norm() - 1.0; };
-  Impact out;
-  double t_in = -1, t_out = -1, g_prev = gap(), t_prev = 0;
-  while (sim.time() < 0.15 && t_out < 0) {
-    sim.step();
-    const double g = gap();
-    // Linear interpolation of the crossing within the step.
-    if (g_prev >= 0 && g < 0) t_in = t_prev + (sim.time() - t_prev) * g_prev / (g_prev - g);
-    if (g_prev < 0 && g >= 0) t_out = t_prev + (sim.time() - t_prev) * g_prev / (g_prev - g);
-    g_prev = g;
-    t_prev = sim.time();
-  }
-  out.duration = t_out - t_in;
-  out.restitution = -(sim.state().v[1].x() - sim.state().v[0].x()) / -2.0;
-  return out;
+  const auto m = test::measure_impact(sim, 0.15);
+  return {m.contact_time, m.restitution};
 }
 
 TEST(ElementSpring, ElasticImpactLastsHalfAPeriodAndRestitutesFully) {

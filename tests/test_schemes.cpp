@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "edem/critical_step.hpp"
+#include "impact.hpp"
 #include "support.hpp"
 
 namespace edem {
@@ -47,22 +48,9 @@ Impact impact(Scheme scheme, double fraction, double phase) {
   scene.elements[0].x.x() = -0.5 - steps * scene.dt;
   scene.elements[1].x.x() = 0.5 + steps * scene.dt;
   Simulation<2> sim(scene);
-  auto gap = [&] { return (sim.state().x[1] - sim.state().x[0]).norm() - 1.0; };
-  double t_in = -1, t_out = -1, g_prev = gap(), t_prev = 0;
-  while (t_out < 0 && sim.time() < 1.0) {
-    sim.step();
-    const double g = gap();
-    if (g_prev >= 0 && g < 0) t_in = t_prev + (sim.time() - t_prev) * g_prev / (g_prev - g);
-    if (g_prev < 0 && g >= 0) t_out = t_prev + (sim.time() - t_prev) * g_prev / (g_prev - g);
-    g_prev = g;
-    t_prev = sim.time();
-  }
-  // The force of the step where they part still stands for its whole time cell, half of
-  // which is kicked in at the next step: read the velocities after it.
-  sim.step();
-  const double e = (sim.state().v[1].x() - sim.state().v[0].x()) / 2.0;
-  return {std::abs(e - kRestitution) / kRestitution,
-          std::abs((t_out - t_in) - kContactTime) / kContactTime};
+  const auto m = test::measure_impact(sim, 1.0);
+  return {std::abs(m.restitution - kRestitution) / kRestitution,
+          std::abs(m.contact_time - kContactTime) / kContactTime};
 }
 
 // Mean errors over contact onsets spread across a step: a single onset's error depends on

@@ -182,6 +182,25 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   auto* entries = neighbors_.entries().data();
   const Target out = t;  // a local copy: its pointers stay in registers
   double elastic = 0, dissipated = 0;
+  // A 2-D pair's force -fn n + ft t on i at the common point, and its dashpot share (when
+  // `dash`), onto both elements: i turns by l_i ft and j by l_j ft (n x t = 1).
+  auto add_2d = [&out](int i, int j, const Vec<D>& n, const Vec<D>& tan, double li, double lj,
+                       const ElementSpring2D& f, bool dash) {
+    const Vec<D> on_i = f.ft * tan - f.fn * n;
+    auto& si = out.sum[i];
+    auto& sj = out.sum[j];
+    si.force += on_i;
+    sj.force -= on_i;
+    si.moment += li * f.ft;
+    sj.moment += lj * f.ft;
+    if (dash) {
+      const Vec<D> d = f.dashpot_n * n + f.dashpot_t * tan;
+      si.dashpot_force += d;
+      sj.dashpot_force -= d;
+      si.dashpot_moment += li * f.dashpot_t;
+      sj.dashpot_moment += lj * f.dashpot_t;
+    }
+  };
   // The first pair too deep (hi: none), named after the loop: keeping the entry index
   // rather than the pair keeps i and j in plain integer registers.
   std::size_t deep_at = hi;
@@ -215,18 +234,7 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
         double none = 0;
         const auto f =
             element_spring_2d(law, 0.0, vnf, vtf, cell, 0.0, 0.0, dt, none, elastic, dissipated);
-        const Vec<D> on_i = f.ft * tan - f.fn * n;
-        const Vec<D> dash = f.dashpot_n * n + f.dashpot_t * tan;
-        auto& si = out.sum[i];
-        auto& sj = out.sum[j];
-        si.force += on_i;
-        sj.force -= on_i;
-        si.moment += li * f.ft;
-        sj.moment += lj * f.ft;
-        si.dashpot_force += dash;
-        sj.dashpot_force -= dash;
-        si.dashpot_moment += li * f.dashpot_t;
-        sj.dashpot_moment += lj * f.dashpot_t;
+        add_2d(i, j, n, tan, li, lj, f, true);
       }
       continue;
     }
@@ -258,20 +266,7 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
       } else {
         f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
       }
-      const Vec<D> on_i = f.ft * tan - f.fn * n;
-      auto& si = out.sum[i];
-      auto& sj = out.sum[j];
-      si.force += on_i;
-      sj.force -= on_i;
-      si.moment += li * f.ft;
-      sj.moment += lj * f.ft;
-      if (dashpots) {
-        const Vec<D> dash = f.dashpot_n * n + f.dashpot_t * tan;
-        si.dashpot_force += dash;
-        sj.dashpot_force -= dash;
-        si.dashpot_moment += li * f.dashpot_t;
-        sj.dashpot_moment += lj * f.dashpot_t;
-      }
+      add_2d(i, j, n, tan, li, lj, f, dashpots);
     } else {
       Vec<D> dashpot;
       const auto f =

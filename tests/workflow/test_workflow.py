@@ -139,6 +139,13 @@ class QuickRun(unittest.TestCase):
         self.assertGreater(by.loc[("impact_restitution", "second_order"), "observed_order"], 1.7)
         self.assertGreaterEqual(by.loc[("impact_restitution", "second_order"), "largest_dt_fraction"],
                                 5 * by.loc[("impact_restitution", "half_step"), "largest_dt_fraction"])
+        # The replicated sweep's effects against its spread, one row a metric.
+        effects = pd.read_csv(studies / "sweep_effects.csv")
+        replicated = [name for name, spec in self.config["sweeps"].items()
+                      if spec.get("replicates", 1) > 1]
+        self.assertEqual(set(effects["sweep"]), set(replicated))
+        for col in ("metric", "effect", "mean_sd", "z", "exceeds_spread"):
+            self.assertIn(col, effects.columns)
         throughput = pd.read_csv(studies / "throughput.csv")
         for col in ("elements", "threads", "element_steps_per_s", "bytes_per_element",
                     "speedup_2_threads"):

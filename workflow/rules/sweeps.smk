@@ -69,3 +69,19 @@ rule plot_sweep:
         sweep="[A-Za-z0-9_]+",
     script:
         "../scripts/plot_sweep.py"
+
+
+# Which sweeps move which metrics by more than their replicates' spread.
+rule sweep_effects:
+    input:
+        [f"{RESULTS}/sweeps/{sweep}.csv" for sweep in SWEEPS],
+    output:
+        f"{RESULTS}/studies/sweep_effects.csv",
+    params:
+        sweeps=SWEEPS,
+        columns=[sweep_columns(sweep) for sweep in SWEEPS],
+        metrics=[config["sweeps"][sweep]["metrics"] for sweep in SWEEPS],
+    log:
+        f"{RESULTS}/logs/sweep_effects.log",
+    script:
+        "../scripts/sweep_effects.py"
