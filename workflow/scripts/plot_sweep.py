@@ -54,12 +54,19 @@ title = f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}"  
 if replicates > 1:
     title += f", {replicates} perturbed replicates a point (band: +- 1 sd)"
 if len(unstable):
-    # Linked parameters move together: the first of them names the point.
+    # Linked parameters move together: the first of them names the point; a point's
+    # stopped replicates are counted, not listed one by one.
     named = [p for p in params if p not in linked] + [p for p in params if p in linked][:1]
-    title += f"; stopped as unstable ({len(unstable)} of {len(unstable) + len(table)}): " + "; ".join(
-        ", ".join(f"{p} = {r[p]:g}" for p in named)
-        + (f" (replicate {int(r['replicate'])})" if "replicate" in r else "")
-        for _, r in unstable.iterrows())
+    runs = pd.concat([table, unstable])
+    parts = []
+    for key, stopped in unstable.groupby(named, sort=False):
+        key = key if isinstance(key, tuple) else (key,)
+        name = ", ".join(f"{p} = {v:g}" for p, v in zip(named, key))
+        if replicates > 1:
+            of = (runs[named] == pd.Series(key, index=named)).all(axis=1).sum()
+            name += f" ({len(stopped)} of {of})"
+        parts.append(name)
+    title += f"; stopped as unstable ({len(unstable)} of {len(runs)} runs): " + "; ".join(parts)
     if linked:
         title += " (with the parameters linked to it)"
 fig.suptitle("\n".join(textwrap.wrap(title, width=int(24 * 4.2 * len(metrics)))), fontsize=9)
