@@ -21,7 +21,7 @@ scenes:
   - fig10_irregular
 
 # Two perturbed replicates of each scene and of each sweep point.
-ensemble: {replicates: 2, amplitude: 0.004}
+ensemble: {replicates: 2, amplitude: 1.0e-5}
 
 scene_overrides:
   fig2_continuous_to_discrete: [time.end=0.8, output.frame_interval=0.2]

@@ -51,7 +51,7 @@ def format_value(v):
     return f"{v:.6g}" if isinstance(v, float) else str(v)
 
 
-ENSEMBLE = config.get("ensemble", {"replicates": 8, "amplitude": 0.004})
+ENSEMBLE = config.get("ensemble", {"replicates": 8, "amplitude": 1.0e-5})
 REPLICATE_KEY = "perturb.seed"
 
 

@@ -42,8 +42,8 @@ properties:
       same amplitude is the default of a sweep's replicates
     properties:
       replicates: {type: integer, minimum: 0, default: 8}
-      amplitude: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 0.004}
-    default: {replicates: 8, amplitude: 0.004}
+      amplitude: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-5}
+    default: {replicates: 8, amplitude: 1.0e-5}
   scene_overrides:
     type: object
     default: {}
