@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "edem/errors.hpp"
@@ -63,6 +64,27 @@ TEST(Perturb, KeepsEveryBondAndStartsItStressFree) {
   // Amplitude 0 is the unperturbed scene, whatever the seed.
   Simulation<2> zero(load_scene(kScene, {"perturb.seed=9", "perturb.amplitude=0"}));
   EXPECT_EQ(zero.state().x, base.state().x);
+}
+
+// The ensembles' jitter (1e-5 r) squeezes Fig. 2's touching block by so little that its
+// element-springs store nothing that matters against the drop; 1e-3 r stores enough to
+// crack the weak bonds before the block lands.
+TEST(Perturb, TheEnsemblesJitterLoadsNothingAtTheStart) {
+  const std::string fig2 = std::string(EDEM_CONFIGS) + "/scenes/fig2_continuous_to_discrete.yaml";
+  auto stored = [&](const char* amplitude) {
+    Simulation<2> sim(
+        load_scene(fig2, {"perturb.seed=1", std::string("perturb.amplitude=") + amplitude}));
+    double mass = 0;
+    for (double m : sim.state().mass) mass += m;
+    return sim.energy().elastic_element / (mass * 9.81 * 2.0);  // against the 2 m drop
+  };
+  const double small = stored("1.0e-5"), large = stored("1.0e-3");
+  std::printf(
+      "[ measured ] Fig. 2 block: element-spring energy at the start / drop energy: %.3g at 1e-5 "
+      "r, %.3g at 1e-3 r\n",
+      small, large);
+  EXPECT_LT(small, 1e-6);
+  EXPECT_GT(large, 1e3 * small);
 }
 
 TEST(Perturb, BadValuesAreRefusedWithTheirKey) {
