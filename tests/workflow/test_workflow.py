@@ -42,8 +42,13 @@ class DryRun(unittest.TestCase):
                 lengths = {len(v) for v in linked.values()}
                 self.assertEqual(len(lengths), 1)
                 n *= lengths.pop()
-            points += n
+            points += n * sweep.get("replicates", 1)
         self.assertEqual(jobs["run_sweep_point"], points)
+        # Each paper scene's ensemble, and the table of the sweeps' effects.
+        self.assertEqual(jobs["run_scene_replicate"],
+                         len(config["scenes"]) * config["ensemble"]["replicates"])
+        self.assertEqual(jobs["scene_ensembles"], 1)
+        self.assertEqual(jobs["sweep_effects"], 1)
         self.assertEqual(jobs["collect_sweep"], len(config["sweeps"]))
         self.assertEqual(jobs["plot_sweep"], len(config["sweeps"]))
         self.assertEqual(jobs["snapshot_figure"] + jobs["fig2_figure"], 11)
