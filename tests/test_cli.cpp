@@ -70,6 +70,55 @@ TEST(Cli, BadCommandLineExitsTwoAndHelpExitsZero) {
   EXPECT_NE(none.output.find("key '--resume': no checkpoint in"), std::string::npos) << none.output;
 }
 
+// What a new user ran into (#15): each answer is one line that says what to do.
+TEST(Cli, VersionAndPlainMessages) {
+  const auto v = test::run_edem("--version");
+  EXPECT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_EQ(v.output.rfind("edem ", 0), 0u) << v.output;
+  EXPECT_NE(v.output.find("(commit "), std::string::npos) << v.output;
+  const std::string scene = kData + "/two_disks.yaml";
+  // A zero checkpoint interval: said in words, not as the range of a double.
+  const auto zero = test::run_edem("run " + scene + " --out /nonexistent/x --checkpoint-every 0");
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_NE(zero.output.find("--checkpoint-every: must be a positive time in simulated seconds"),
+            std::string::npos)
+      << zero.output;
+  EXPECT_LT(zero.output.size(), 200u) << zero.output;
+  // A directory given as the scene.
+  const auto dir = test::run_edem("check " + kData);
+  EXPECT_EQ(dir.exit_code, 2);
+  EXPECT_NE(dir.output.find("is a directory, not a scene file"), std::string::npos) << dir.output;
+  // Errors in an override are located at the --set argument, not at line 1 of the file.
+  const auto bad = test::run_edem("check " + scene + " --set time.dt=abc");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("error: --set time.dt=abc: key 'time.dt': must be a number"),
+            std::string::npos)
+      << bad.output;
+  const auto typo = test::run_edem("check " + scene + " --set time.dtt=1");
+  EXPECT_NE(typo.output.find("error: --set time.dtt=1: key 'time.dtt': unknown key"),
+            std::string::npos)
+      << typo.output;
+  // A misspelt material is named as such, not as a new material missing its density.
+  const auto material = test::run_edem("check " + scene + " --set materials.steel.k_en=3");
+  EXPECT_EQ(material.exit_code, 2);
+  EXPECT_NE(material.output.find("no materials entry named 'steel' (there are: "),
+            std::string::npos)
+      << material.output;
+}
+
+// One thread is "1 thread".
+TEST(Cli, ResumeOnAnotherThreadCountSaysThreadInTheSingular) {
+  const auto out = fresh_dir("singular");
+  ASSERT_EQ(test::run_edem("run " + kData + "/two_disks.yaml --out " + out.string() +
+                           " --stop-at 0.01 -q")
+                .exit_code,
+            0);
+  const auto r = test::run_edem("run --resume " + out.string() + " --threads 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("the run was started on 1 thread;"), std::string::npos) << r.output;
+  fs::remove_all(out);
+}
+
 TEST(Cli, UnstableRunExitsThreeAndLeavesNoOutputs) {
   const auto out = fresh_dir("unstable");
   const auto r = test::run_edem("run " + kData + "/two_disks.yaml --out " + out.string() +

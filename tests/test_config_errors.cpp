@@ -134,10 +134,14 @@ TEST(ConfigErrors, OverridesApplyAndAreChecked) {
       test::scene_from(kGood, {"pore_spring_sets.bond.beta=1.2", "elements.1.r=0.4"});
   EXPECT_DOUBLE_EQ(scene.pore_spring_sets[0].beta, 1.2);
   EXPECT_DOUBLE_EQ(scene.elements[1].r, 0.4);
+  // Errors of an override are located at its --set argument.
   EXPECT_EQ(error_of(kGood, {"elements.5.r=1"}),
-            "test.yaml:7:3: key '--set elements.5.r': index 5 is past the end of the list");
-  EXPECT_EQ(error_of(kGood, {"time.dtt=1"}).rfind("test.yaml: key 'time.dtt': unknown key", 0), 0u);
-  EXPECT_EQ(error_of(kGood, {"beta"}), "test.yaml: key '--set beta': expected key.path=value");
+            "--set elements.5.r=1: key 'elements.5.r': index 5 is past the end of the list "
+            "(test.yaml:7:3)");
+  EXPECT_EQ(
+      error_of(kGood, {"time.dtt=1"}).rfind("--set time.dtt=1: key 'time.dtt': unknown key", 0),
+      0u);
+  EXPECT_EQ(error_of(kGood, {"beta"}), "--set beta: expected key.path=value");
 }
 
 // The stability guard: a forced dt far above critical blows up and is stopped.

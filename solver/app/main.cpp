@@ -7,11 +7,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 #include <optional>
 #include <set>
 
 #include "edem/bodies.hpp"
+#include "edem/build_info.hpp"
 #include "edem/config.hpp"
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
@@ -104,7 +106,8 @@ int run(const RunArgs& a, bool threads_given) {
     if (threads_given && a.threads != c.threads)
       throw edem::ConfigError(a.resume, {}, "--threads",
                               "the run was started on " + std::to_string(c.threads) +
-                                  " threads; resume on the same count (outputs depend on it)");
+                                  (c.threads == 1 ? " thread" : " threads") +
+                                  "; resume on the same count (outputs depend on it)");
     auto resolved = edem::resolve_scene_text(c.options.resolved_yaml, c.options.scene_path);
     sim.emplace(std::move(resolved.scene));
     sim->set_threads(c.threads);
@@ -144,6 +147,24 @@ int main(int argc, char** argv) {
       "Example: edem run configs/examples/settling.yaml --out results/settling "
       "--set time.end=0.5"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("edem ") + edem::kBuildInfo.version + " (commit " +
+                                        edem::kBuildInfo.git_commit +
+                                        (edem::kBuildInfo.git_dirty ? ", modified" : "") + "; " +
+                                        edem::kBuildInfo.compiler + ", " +
+                                        edem::kBuildInfo.build_type + ")");
+  // A positive simulated time, said in words (CLI11's PositiveNumber prints the range of a
+  // double).
+  const CLI::Validator positive_time(
+      [](std::string& s) {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(s, &used);
+          if (used == s.size() && v > 0 && std::isfinite(v)) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "must be a positive time in simulated seconds (got '" + s + "')";
+      },
+      "SECONDS > 0");
 
   std::string scene_path;
   std::vector<std::string> overrides;
@@ -180,11 +201,11 @@ int main(int argc, char** argv) {
   run_cmd
       ->add_option("--checkpoint-every", ra.checkpoint_every,
                    "Write a checkpoint (DIR/checkpoint/) every this many simulated seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_time);
   run_cmd
       ->add_option("--stop-at", ra.stop_at,
                    "Write a checkpoint at this simulated time and stop there (no outputs)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_time);
   auto* resume_opt = run_cmd->add_option(
       "--resume", ra.resume,
       "Continue the run checkpointed in this output directory (scene, overrides and thread "

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -28,14 +29,24 @@ SourceMark mark_of(const YAML::Node& n) {
   return {m.line + 1, m.column + 1};
 }
 
+// The nodes a --set put into the tree, with the argument that did: an error in one of
+// them is located at that argument, not at a line of the scene file.
+struct OverrideOrigin {
+  YAML::Node node;
+  std::string argument;
+};
+
 // Reads typed values out of the tree; every failure names file, line, column and key.
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit Reader(std::string file, std::vector<OverrideOrigin> origins = {})
+      : file_(std::move(file)), origins_(std::move(origins)) {}
   const std::string& file() const { return file_; }
 
   [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
                          const std::string& msg) const {
+    for (const auto& o : origins_)
+      if (o.node.is(n)) throw ConfigError("--set " + o.argument, {}, key, msg);
     throw ConfigError(file_, mark_of(n), key, msg);
   }
   [[noreturn]] void fail(SourceMark m, const std::string& key, const std::string& msg) const {
@@ -126,29 +137,64 @@ class Reader {
 
  private:
   std::string file_;
+  std::vector<OverrideOrigin> origins_;
 };
 
+// The keys of a mapping, for messages ("a, b, c").
+std::string key_list(const YAML::Node& map) {
+  std::string list;
+  if (map.IsMap())
+    for (const auto& kv : map) list += (list.empty() ? "" : ", ") + kv.first.as<std::string>();
+  return list.empty() ? "none" : list;
+}
+
 // Apply "a.b.0.c=value" to the tree; missing map keys are created (validation then
-// rejects the unknown ones), list indices must exist.
-void apply_override(YAML::Node root, const std::string& item, const std::string& file) {
+// rejects the unknown ones), list indices must exist. A name under materials or
+// pore_spring_sets must exist unless the whole entry is given: a misspelt name would
+// otherwise become a new, incomplete entry. The value's nodes are recorded in `origins`.
+void apply_override(YAML::Node root, const std::string& item, const std::string& file,
+                    std::vector<OverrideOrigin>& origins) {
   const auto eq = item.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ConfigError(file, {}, "--set " + item, "expected key.path=value");
+    throw ConfigError("--set " + item, {}, "", "expected key.path=value");
   const std::string path = item.substr(0, eq);
   YAML::Node value;
   try {
     value = YAML::Load(item.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw ConfigError(file, {}, "--set " + path, "value is not valid YAML: " + e.msg);
+    throw ConfigError("--set " + item, {}, path, "value is not valid YAML: " + e.msg);
   }
+  // Where in the scene file the path went wrong.
+  auto at = [&](const YAML::Node& n) {
+    const auto m = mark_of(n);
+    return m.line
+               ? " (" + file + ":" + std::to_string(m.line) + ":" + std::to_string(m.column) + ")"
+               : std::string();
+  };
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  // The value and everything in it came from this argument.
+  std::vector<YAML::Node> todo{value};
+  while (!todo.empty()) {
+    const YAML::Node n = todo.back();
+    todo.pop_back();
+    origins.push_back({n, item});
+    if (n.IsSequence())
+      for (const auto& v : n) todo.push_back(v);
+    if (n.IsMap())
+      for (const auto& kv : n) todo.push_back(kv.first), todo.push_back(kv.second);
+  }
+  if (parts.size() > 2 && (parts[0] == "materials" || parts[0] == "pore_spring_sets") &&
+      root[parts[0]] && root[parts[0]].IsMap() && !root[parts[0]][parts[1]])
+    throw ConfigError("--set " + item, {}, parts[0] + "." + parts[1],
+                      "no " + parts[0] + " entry named '" + parts[1] +
+                          "' (there are: " + key_list(root[parts[0]]) + ")");
   YAML::Node cur = root;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const std::string& p = parts[k];
     const bool last = k + 1 == parts.size();
-    if (p.empty()) throw ConfigError(file, {}, "--set " + path, "empty key in path");
+    if (p.empty()) throw ConfigError("--set " + item, {}, path, "empty key in path");
     if (cur.IsSequence()) {
       std::size_t idx = 0;
       try {
@@ -156,11 +202,11 @@ void apply_override(YAML::Node root, const std::string& item, const std::string&
         idx = std::stoul(p, &used);
         if (used != p.size()) throw std::invalid_argument(p);
       } catch (const std::exception&) {
-        throw ConfigError(file, mark_of(cur), "--set " + path, "'" + p + "' is not a list index");
+        throw ConfigError("--set " + item, {}, path, "'" + p + "' is not a list index" + at(cur));
       }
       if (idx >= cur.size())
-        throw ConfigError(file, mark_of(cur), "--set " + path,
-                          "index " + p + " is past the end of the list");
+        throw ConfigError("--set " + item, {}, path,
+                          "index " + p + " is past the end of the list" + at(cur));
       if (last) {
         cur[idx] = value;
         return;
@@ -169,13 +215,18 @@ void apply_override(YAML::Node root, const std::string& item, const std::string&
       cur.reset(next);
     } else {
       if (!cur.IsMap() && !cur.IsNull())
-        throw ConfigError(file, mark_of(cur), "--set " + path,
-                          "'" + p + "' is not inside a mapping");
-      if (last) {
+        throw ConfigError("--set " + item, {}, path,
+                          "'" + p + "' is not inside a mapping" + at(cur));
+      const bool created = !cur[p];
+      if (last)
         cur[p] = value;
-        return;
-      }
-      if (!cur[p]) cur[p] = YAML::Node(YAML::NodeType::Map);
+      else if (created)
+        cur[p] = YAML::Node(YAML::NodeType::Map);
+      // A key this argument made is located at it too (an unknown key, say).
+      if (created)
+        for (const auto& kv : cur)
+          if (kv.first.Scalar() == p) origins.push_back({kv.first, item});
+      if (last) return;
       YAML::Node next = cur[p];
       cur.reset(next);
     }
@@ -191,8 +242,9 @@ int index_by_name(const std::vector<T>& items, const std::string& name) {
 
 class SceneBuilder {
  public:
-  SceneBuilder(const YAML::Node& root, const std::string& file, const SceneLimits& limits)
-      : root_(root), in_(file), limits_(limits) {
+  SceneBuilder(const YAML::Node& root, const std::string& file, const SceneLimits& limits,
+               std::vector<OverrideOrigin> origins = {})
+      : root_(root), in_(file, std::move(origins)), limits_(limits) {
     scene_.source = file;
   }
 
@@ -910,8 +962,14 @@ std::optional<SourceMark> invalid_utf8(const std::string& s) {
   return std::nullopt;
 }
 
-YAML::Node load_tree(const std::string& yaml_text, const std::string& name,
-                     const std::vector<std::string>& overrides) {
+// The scene tree with the overrides applied, and where each overridden node came from.
+struct SceneTree {
+  YAML::Node root;
+  std::vector<OverrideOrigin> origins;
+};
+
+SceneTree load_tree(const std::string& yaml_text, const std::string& name,
+                    const std::vector<std::string>& overrides) {
   if (const auto bad = invalid_utf8(yaml_text))
     throw ConfigError(name, *bad, "", "the file is not valid UTF-8 text");
   for (const auto& o : overrides)
@@ -923,7 +981,8 @@ YAML::Node load_tree(const std::string& yaml_text, const std::string& name,
     throw ConfigError(name, {e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(name, mark_of(root), "", "a scene must be a YAML mapping");
-  for (const auto& o : overrides) apply_override(root, o, name);
+  std::vector<OverrideOrigin> origins;
+  for (const auto& o : overrides) apply_override(root, o, name, origins);
   // Escapes ("\xA0") can put bytes into a string that are not UTF-8 text; such a scene
   // could not be written back as it was read. Walk the tree with a stack (no recursion).
   std::vector<YAML::Node> todo{root};
@@ -937,12 +996,12 @@ YAML::Node load_tree(const std::string& yaml_text, const std::string& name,
     if (n.IsMap())
       for (const auto& kv : n) todo.push_back(kv.first), todo.push_back(kv.second);
   }
-  return root;
+  return {root, std::move(origins)};
 }
 
-Scene<2> build_scene(const YAML::Node& root, const std::string& name, const SceneLimits& limits) {
+Scene<2> build_scene(const SceneTree& tree, const std::string& name, const SceneLimits& limits) {
   try {
-    return SceneBuilder(root, name, limits).build();
+    return SceneBuilder(tree.root, name, limits, tree.origins).build();
   } catch (const YAML::Exception& e) {
     // Anything yaml-cpp rejects that the checks above did not name.
     throw ConfigError(name, {e.mark.line + 1, e.mark.column + 1}, "", e.msg);
@@ -950,6 +1009,9 @@ Scene<2> build_scene(const YAML::Node& root, const std::string& name, const Scen
 }
 
 std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(path, {}, "", "is a directory, not a scene file (give its .yaml file)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, {}, "", "cannot open the scene file");
   std::ostringstream text;
@@ -1069,9 +1131,9 @@ void to_json(std::ostream& o, const YAML::Node& n) {
 
 ResolvedScene resolve(const std::string& text, const std::string& name,
                       const std::vector<std::string>& overrides, const SceneLimits& limits) {
-  const YAML::Node root = load_tree(text, name, overrides);
-  ResolvedScene r{build_scene(root, name, limits), fnv1a64(text), {}, {}};
-  const YAML::Node tree = resolved_tree(YAML::Clone(root), r.scene);
+  const SceneTree loaded = load_tree(text, name, overrides);
+  ResolvedScene r{build_scene(loaded, name, limits), fnv1a64(text), {}, {}};
+  const YAML::Node tree = resolved_tree(YAML::Clone(loaded.root), r.scene);
   YAML::Emitter e;
   e.SetIndent(2);
   e << tree;
