@@ -110,6 +110,44 @@ TEST(Restart, SecondOrderSchemeResumesToTheSameBytes) {
   fs::remove_all(half);
 }
 
+// Staged runs: a run stopped at 0.5 s of a 1 s scene and resumed with --set time.end=2.0
+// gives the bytes of one run to 2 s. A later stage may change coefficients and loads (and
+// they act: Fig. 10 with friction 0.3 from 0.5 s runs differently), not the model's
+// elements, bonds, walls or step, and must end later than the checkpoint.
+TEST(Restart, TwoStagesEqualOneRunAndALaterStageMayChangeParameters) {
+  const auto one = fresh_dir("stage_one"), two = fresh_dir("stage_two"),
+             changed = fresh_dir("stage_changed");
+  auto run = [](const fs::path& out, const std::string& end) {
+    return std::vector<std::string>{"run",        kScene,  "--out",
+                                    out.string(), "--set", "time.end=" + end};
+  };
+  ASSERT_EQ(wait_exit(spawn_edem(run(one, "2.0"))), 0);
+  for (const auto& d : {two, changed}) {
+    auto stop = run(d, "1.0");
+    stop.insert(stop.end(), {"--stop-at", "0.5"});
+    ASSERT_EQ(wait_exit(spawn_edem(stop)), 0);
+  }
+  ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", two.string(), "--set", "time.end=2.0"})), 0);
+  for (const char* f : kGrowing) EXPECT_EQ(slurp(one / f), slurp(two / f)) << f;
+  EXPECT_NE(slurp(two / "summary.json").find("\"overrides\": [\"time.end=1.0\", \"time.end=2.0\"]"),
+            std::string::npos);
+  // Refused, with the checkpoint kept: the geometry, the step, an earlier end.
+  for (const char* bad : {"elements.0.r=1", "time.dt=1e-5", "time.end=0.3"}) {
+    const auto r = test::run_edem("run --resume " + changed.string() + " --set " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_TRUE(fs::exists(changed / "checkpoint" / "state.bin")) << bad;
+  }
+  ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", changed.string(), "--set", "time.end=2.0",
+                                  "--set", "materials.table4.mu=0.3"})),
+            0);
+  EXPECT_NE(slurp(one / "frames.csv"), slurp(changed / "frames.csv"));
+  // The first 0.5 s are the same in all three.
+  const std::string head = slurp(one / "series.csv").substr(0, 2000);
+  EXPECT_EQ(head, slurp(changed / "series.csv").substr(0, 2000));
+  EXPECT_NE(slurp(changed / "scene.resolved.yaml").find("mu: 0.3"), std::string::npos);
+  for (const auto& d : {one, two, changed}) fs::remove_all(d);
+}
+
 double timing_of(const fs::path& dir, const std::string& key) {
   const std::string s = slurp(dir / "summary.json");
   const auto at = s.find("\"" + key + "\": ", s.find("\"timing\""));

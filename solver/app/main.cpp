@@ -108,10 +108,31 @@ int run(const RunArgs& a, bool threads_given) {
                               "the run was started on " + std::to_string(c.threads) +
                                   (c.threads == 1 ? " thread" : " threads") +
                                   "; resume on the same count (outputs depend on it)");
-    auto resolved = edem::resolve_scene_text(c.options.resolved_yaml, c.options.scene_path);
+    // A staged run: --set on a resume changes what may change between stages (a later
+    // time.end, loads, coefficients, outputs), applied over the checkpoint's resolved scene.
+    for (const auto& o : a.overrides) {
+      const std::string key = o.substr(0, o.find('='));
+      const std::string head = key.substr(0, key.find('.'));
+      for (const char* fixed : {"elements", "generators", "pore_springs", "planar_walls",
+                                "dimension", "perturb", "neighbor"})
+        if (head == fixed)
+          throw edem::ConfigError("--set " + o, {}, key,
+                                  "cannot change on --resume: the model's elements, bonds and "
+                                  "walls are the checkpoint's");
+      if (key == "time.dt")
+        throw edem::ConfigError("--set " + o, {}, key,
+                                "cannot change on --resume: the step is the checkpoint's");
+    }
+    auto resolved =
+        edem::resolve_scene_text(c.options.resolved_yaml, c.options.scene_path, a.overrides);
     sim.emplace(std::move(resolved.scene));
     sim->set_threads(c.threads);
     opt = c.options;
+    if (!a.overrides.empty()) {
+      opt.overrides.insert(opt.overrides.end(), a.overrides.begin(), a.overrides.end());
+      opt.resolved_yaml = resolved.yaml;
+      opt.resolved_json = resolved.json;
+    }
     if (a.checkpoint_every > 0) opt.checkpoint_every = a.checkpoint_every;
   } else {
     auto resolved = edem::resolve_scene(a.scene, a.overrides);
@@ -209,14 +230,14 @@ int main(int argc, char** argv) {
   auto* resume_opt = run_cmd->add_option(
       "--resume", ra.resume,
       "Continue the run checkpointed in this output directory (scene, overrides and thread "
-      "count come from the checkpoint)");
+      "count come from the checkpoint; --set changes what may change between stages: a later "
+      "time.end, loads, coefficients, outputs)");
   resume_opt->excludes(out_opt);
   run_cmd->callback([&] {
     if (ra.resume.empty() && (ra.scene.empty() || ra.out.empty()))
       throw CLI::ValidationError("run", "needs SCENE and --out DIR, or --resume DIR");
-    if (!ra.resume.empty() && (!ra.scene.empty() || !ra.overrides.empty()))
-      throw CLI::ValidationError("--resume",
-                                 "takes no SCENE or --set: they come from the checkpoint");
+    if (!ra.resume.empty() && !ra.scene.empty())
+      throw CLI::ValidationError("--resume", "takes no SCENE: it comes from the checkpoint");
   });
 
   try {

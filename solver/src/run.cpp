@@ -156,8 +156,10 @@ std::filesystem::path checkpoint_dir(const std::filesystem::path& out_dir) {
   // A kill between the two renames of write_checkpoint leaves only checkpoint.old.
   if (fs::exists(out_dir / "checkpoint" / "state.bin")) return out_dir / "checkpoint";
   if (fs::exists(out_dir / "checkpoint.old" / "state.bin")) return out_dir / "checkpoint.old";
-  throw std::runtime_error("no checkpoint in " + out_dir.string() +
-                           " (edem run --checkpoint-every writes one; so do SIGINT and SIGTERM)");
+  throw std::runtime_error(
+      "no checkpoint in " + out_dir.string() +
+      " (a finished run keeps none; edem run --stop-at T or --checkpoint-every T writes one, "
+      "and so do SIGINT and SIGTERM)");
 }
 
 void append_file(std::ostream& out, const std::filesystem::path& p) {
@@ -208,6 +210,12 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     if (r.pod<std::uint8_t>() != (vtk ? 1 : 0))
       throw std::runtime_error("checkpoint does not match the scene (output.vtk)");
     if (vtk) vtk->restore(r, dir / "vtk");
+    if (sim.steps() > n_steps) {
+      std::ostringstream msg;
+      msg << "time.end = " << scene.t_end << " s is before the checkpoint's time " << sim.time()
+          << " s: a later stage must end later";
+      throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
+    }
     auto files = growing.all();
     for (std::size_t k = 0; k < files.size(); ++k)
       append_file(files[k]->out(), dir / GrowingOutputs::names[k]);

@@ -929,7 +929,14 @@ void Simulation<D>::restore(CheckpointReader& in) {
   exact(s.v, n);
   exact(s.rotation, n);
   exact(s.omega, n);
-  exact(springs_, springs_.size());
+  {
+    // A staged run may change a set's coefficients: the springs' state (rest geometry,
+    // turn, intact) comes from the checkpoint, their resolved stiffness from the scene.
+    std::vector<double> k_r(springs_.size());
+    for (std::size_t k = 0; k < springs_.size(); ++k) k_r[k] = springs_[k].k_r;
+    exact(springs_, springs_.size());
+    for (std::size_t k = 0; k < springs_.size(); ++k) springs_[k].k_r = k_r[k];
+  }
   in.vec(breaks_, springs_.size());
   neighbors_.restore(in, n);
   if (in.pod<std::uint64_t>() != wall_history_.size())
