@@ -2,8 +2,8 @@
 as lines, each CDE in its own colour, the model turned so that gravity points down
 (a level model under tilted gravity is drawn on its slope)."""
 
-import json
 import math
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -15,27 +15,23 @@ import pandas as pd  # noqa: E402
 from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E402
 
 
-class Run:
-    """The outputs of one `edem run` directory."""
+# The run reader lives in python/ (for users and for these scripts alike).
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+import edem_run  # noqa: E402
+
+
+class Run(edem_run.Run):
+    """The outputs of one `edem run` directory, as drawn: the model turned so that gravity
+    points down."""
 
     def __init__(self, directory):
-        d = Path(directory)
-        self.name = d.name
-        self.summary = json.loads((d / "summary.json").read_text())
-        self.elements = pd.read_csv(d / "elements.csv")
-        self.frames = pd.read_csv(d / "frames.csv")
-        self.springs = pd.read_csv(d / "pore_springs.csv")
-        self.breaks = pd.read_csv(d / "breaks.csv")
-        self.series = pd.read_csv(d / "series.csv")
-        self.metrics = pd.read_csv(d / "metrics.csv")
+        super().__init__(directory)
         gx, gy = self.summary["gravity"]
         # Turn the drawing by -slope so that gravity points straight down.
         self.slope = math.atan2(gx, -gy) if (gx or gy) else 0.0
         c, s = math.cos(self.slope), math.sin(self.slope)
         self.turn = np.array([[c, s], [-s, c]])
-
-    def times(self):
-        return np.sort(self.frames["time"].unique())
+        self.springs = self.bonds
 
     def stages(self, n):
         """n frame times spread evenly over the run, first and last included."""
@@ -49,11 +45,7 @@ class Run:
         return f.merge(self.elements, on="id", how="left")
 
     def intact_springs(self, t):
-        """Pore-springs intact at time t (not broken at or before t)."""
-        broken = self.breaks[self.breaks["time"] <= t + 1e-12]
-        gone = set(zip(broken["id_i"], broken["id_j"]))
-        keep = [(a, b) not in gone for a, b in zip(self.springs["id_i"], self.springs["id_j"])]
-        return self.springs[keep]
+        return self.intact_bonds(t)
 
     def xy(self, points):
         return np.asarray(points, dtype=float) @ self.turn.T

@@ -1,0 +1,81 @@
+"""Read an `edem run` output directory into pandas DataFrames.
+
+    import sys; sys.path.insert(0, "python")      # from the repository root
+    from edem_run import Run
+
+    run = Run("results/fig10_irregular")
+    run.summary["metrics"]["broken_inside"]       # summary.json as a dict
+    run.series.plot(x="time", y="ke_translational")
+    last = run.state(run.times()[-1])             # one frame, with radius, CDE, material
+    run.intact_bonds(last.time.iloc[0])           # the pore-springs intact at that time
+    run.breaks.groupby(["set", "mode"]).size()    # breaks by set and mode
+
+Tables (each read when first used): series, frames, breaks, metrics, cdes, elements,
+bonds (pore_springs.csv). Only pandas is needed. A directory without summary.json is an
+incomplete run (edem writes summary.json last) and is refused.
+"""
+
+import json
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+TABLES = {
+    "series": "series.csv",
+    "frames": "frames.csv",
+    "breaks": "breaks.csv",
+    "metrics": "metrics.csv",
+    "cdes": "cdes.csv",
+    "elements": "elements.csv",
+    "bonds": "pore_springs.csv",
+}
+
+
+class Run:
+    """The outputs of one `edem run --out DIR`."""
+
+    def __init__(self, directory):
+        self.directory = Path(directory)
+        self.name = self.directory.name
+        path = self.directory / "summary.json"
+        if not path.is_file():
+            raise FileNotFoundError(f"{self.directory}: no summary.json, so not a complete edem run")
+        self.summary = json.loads(path.read_text())
+        if self.summary.get("status", "ok") != "ok":
+            raise ValueError(f"{self.directory}: the run was {self.summary['status']} (no results)")
+
+    def _table(self, name):
+        return pd.read_csv(self.directory / TABLES[name])
+
+    series = cached_property(lambda self: self._table("series"))
+    frames = cached_property(lambda self: self._table("frames"))
+    breaks = cached_property(lambda self: self._table("breaks"))
+    metrics = cached_property(lambda self: self._table("metrics"))
+    cdes = cached_property(lambda self: self._table("cdes"))
+    elements = cached_property(lambda self: self._table("elements"))
+    bonds = cached_property(lambda self: self._table("bonds"))
+
+    @property
+    def resolved_scene(self):
+        """The scene as the solver resolved it (every parameter written out)."""
+        return self.summary["resolved_scene"]
+
+    def times(self):
+        """The frame times, sorted."""
+        return np.sort(self.frames["time"].unique())
+
+    def state(self, t):
+        """The frame nearest time t, one row per element, with its static columns."""
+        times = self.times()
+        nearest = times[np.argmin(np.abs(times - t))]
+        f = self.frames[self.frames["time"] == nearest]
+        return f.merge(self.elements, on="id", how="left")
+
+    def intact_bonds(self, t):
+        """The pore-springs intact at time t (not broken at or before t)."""
+        broken = self.breaks[self.breaks["time"] <= t + 1e-12]
+        gone = set(zip(broken["id_i"], broken["id_j"]))
+        keep = [(a, b) not in gone for a, b in zip(self.bonds["id_i"], self.bonds["id_j"])]
+        return self.bonds[keep]
