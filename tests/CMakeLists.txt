@@ -50,6 +50,10 @@ if(DEBIAN_PYTHON AND SNAKEMAKE)
   add_test(NAME workflow.dry_run
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py DryRun
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME workflow.sweep_config
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py SweepConfig
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(workflow.sweep_config PROPERTIES RUN_SERIAL TRUE)
   add_test(NAME workflow.cluster_profile
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py ClusterProfile
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -54,6 +54,67 @@ class DryRun(unittest.TestCase):
         self.assertEqual(jobs["snapshot_figure"] + jobs["fig2_figure"], 11)
 
 
+class SweepConfig(unittest.TestCase):
+    """A user's own sweep: a file with only a sweeps block runs over the study config; a
+    misspelt metric stops the workflow as it is read, a misspelt key before any point
+    runs, each in one line; a value gets one folder however it is written."""
+
+    def config_file(self, text):
+        f = Path(self.tmp.name) / "sweep.yaml"
+        f.write_text(text)
+        return str(f)
+
+    def setUp(self):
+        import tempfile
+        self.tmp = tempfile.TemporaryDirectory()
+        self.results = f"results-sweepcheck-{os.getpid()}"
+
+    def tearDown(self):
+        self.tmp.cleanup()
+        shutil.rmtree(ROOT / self.results, ignore_errors=True)
+
+    def sweep(self, metric="max_runout", key="materials.table3.mu", values="[0.4, 0.8]"):
+        return self.config_file(f"""results: {self.results}
+sweeps:
+  my_mu:
+    scene: fig8_model1
+    parameters:
+      {key}: {values}
+    metrics: [{metric}, cdes_rotated_over_45deg]
+""")
+
+    def test_a_file_with_only_a_sweep_runs_that_sweep(self):
+        r = snakemake("-n", "-c2", "--configfile", self.sweep(), "--",
+                      f"{self.results}/sweeps/my_mu.csv")
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        jobs = job_counts(r.stdout)
+        self.assertEqual(jobs["run_sweep_point"], 2)
+        self.assertEqual(jobs["check_sweeps"], 1)
+
+    def test_a_misspelt_metric_fails_as_the_workflow_is_read(self):
+        r = snakemake("-n", "-c2", "--configfile", self.sweep(metric="max_runnout"))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("sweep my_mu: unknown metric 'max_runnout' (known: ", r.stdout + r.stderr)
+
+    def test_a_misspelt_key_fails_before_any_point_runs(self):
+        r = snakemake("-c1", "--configfile", self.sweep(key="materials.tabel3.mu"), "--",
+                      f"{self.results}/sweeps/my_mu.csv")
+        self.assertNotEqual(r.returncode, 0)
+        out = r.stdout + r.stderr
+        self.assertIn("sweep my_mu: error: --set materials.tabel3.mu=0.4: key 'materials.tabel3': "
+                      "no materials entry named 'tabel3' (there are: table3)", out)
+        self.assertFalse((ROOT / self.results / "sweeps" / "my_mu").exists())
+
+    def test_one_folder_per_value_however_written(self):
+        folders = set()
+        for values in ("[1.0e3]", "[1000]", "[1.0e+3]", "{range: [1000, 2000], num: 2}"):
+            r = snakemake("-n", "-c2", "--configfile",
+                          self.sweep(key="materials.table3.k_en", values=values))
+            self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+            folders |= set(re.findall(r"point=materials\.table3\.k_en=([^\s,/]+)", r.stdout))
+        self.assertEqual(folders, {"1000", "2000"})
+
+
 class ClusterProfile(unittest.TestCase):
     def test_slurm_profile_dry_runs_with_every_run_rule_sized(self):
         r = snakemake("-n", "--forceall", "--profile", "profiles/slurm")

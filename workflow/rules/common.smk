@@ -48,7 +48,81 @@ def sweep_values(spec):
 
 
 def format_value(v):
-    return f"{v:.6g}" if isinstance(v, float) else str(v)
+    """One spelling per value, for the --set argument and the point's folder: the shortest
+    that reads back exactly (repr), integral numbers without a fraction, and a number given
+    as a string (YAML 1.1 reads 1.0e3 as one) as that number. 1.0e+3, 1000 and 1000.0 all
+    give 1000."""
+    if isinstance(v, bool):
+        return str(v).lower()
+    if isinstance(v, str):
+        try:
+            v = float(v)
+        except ValueError:
+            return v
+    if isinstance(v, int):
+        return str(v)
+    if v == int(v) and abs(v) < 1e15:
+        return str(int(v))
+    return repr(float(v))
+
+
+# What a sweep may plot: every scalar of a run's summary.json, with its unit. Per
+# pore-spring set S of the scene there are also intact_S and broken_S (counts).
+METRIC_UNITS = {
+    "bodies": "count", "breaks": "count", "cdes": "count",
+    "max_energy_error": "fraction of the energy budget",
+    "broken_inside": "count", "broken_between": "count",
+    **{f"broken_{where}_{mode}": "count" for where in ("inside", "between")
+       for mode in ("tension", "shear", "apex", "bending")},
+    "first_inside_break_time": "s", "first_cde_split_time": "s", "max_split_cdes": "count",
+    "cdes_rotated_over_45deg": "count", "max_runout": "m", "max_shape_misfit": "m",
+    "max_spin_deviation": "rad", "wall_time_s": "s", "element_steps_per_second": "1/s",
+    "steps": "count", "dt": "s", "critical_dt": "s",
+}
+# The unit of a swept scene key, by its last part.
+PARAMETER_UNITS = {
+    "k_en": "N/m", "k_es": "N/m", "k_pn": "N/m", "k_ps": "N/m", "k_pr": "N m/rad",
+    "eta_en": "N s/m", "eta_es": "N s/m", "eta_pn": "N s/m", "eta_ps": "N s/m",
+    "eta_pr": "N m s/rad", "cohesion": "N", "beta": "-", "beta_bending": "-", "mu": "-",
+    "rho": "kg/m^3", "dt": "s", "end": "s", "magnitude": "m/s^2", "slope_deg": "deg",
+    "translational": "1/s", "rotational": "1/s", "r": "m", "amplitude": "r",
+}
+
+
+def sweep_metric_names(sweep):
+    spec = config["sweeps"][sweep]
+    with open(scene_file(spec["scene"])) as f:
+        sets = list((yaml.safe_load(f) or {}).get("pore_spring_sets", {}) or {})
+    return {**METRIC_UNITS, **{f"{k}_{s}": "count" for s in sets for k in ("intact", "broken")}}
+
+
+def validate_sweeps():
+    """Every sweep's scene exists and its metrics and x column are known, checked when
+    the workflow is read, before anything runs (the parameter keys are checked by edem on
+    each point, rule check_sweeps). One line a problem."""
+    problems = []
+    for sweep, spec in config["sweeps"].items():
+        if not Path(scene_file(spec["scene"])).is_file():
+            problems.append(f"sweep {sweep}: no scene {scene_file(spec['scene'])}")
+            continue
+        known = sweep_metric_names(sweep)
+        for metric in spec["metrics"]:
+            if metric not in known:
+                problems.append(f"sweep {sweep}: unknown metric '{metric}' (known: "
+                                + ", ".join(sorted(known)) + ")")
+        x = spec.get("x")
+        if x is not None and x not in known and x not in sweep_columns(sweep):
+            problems.append(f"sweep {sweep}: x '{x}' is neither a swept key nor a metric")
+    if problems:
+        raise ValueError("bad sweep configuration:\n" + "\n".join(problems))
+
+
+def axis_label(name):
+    """A sweep axis: the key with its unit."""
+    unit = METRIC_UNITS.get(name) or PARAMETER_UNITS.get(name.split(".")[-1])
+    if name.startswith(("intact_", "broken_")) and not unit:
+        unit = "count"
+    return f"{name} ({unit})" if unit else name
 
 
 ENSEMBLE = config.get("ensemble", {"replicates": 8, "amplitude": 1.0e-5})
@@ -86,6 +160,23 @@ def replicate_amplitude(sweep=None):
     return spec.get("perturb_amplitude", ENSEMBLE["amplitude"])
 
 
+def sweep_checks():
+    """(sweep, scene file, --set arguments) of each distinct point of every sweep, its
+    replicates aside (they differ only in the seed), for rule check_sweeps."""
+    out = []
+    for sweep in SWEEPS:
+        seen = set()
+        for point in sweep_points(sweep):
+            items = [i for i in point.split(posixpath.sep) if not i.startswith(REPLICATE_KEY)]
+            scene = config["sweeps"][sweep]["scene"]
+            sets = [*config.get("scene_overrides", {}).get(scene, []), *items]
+            key = tuple(items)
+            if key not in seen:
+                seen.add(key)
+                out.append((sweep, scene_file(scene), [a for o in sets for a in ("--set", o)]))
+    return out
+
+
 def ensemble_summaries(scenes):
     """The summaries of each scene's ensemble runs (perturb.seed = 1..replicates)."""
     return [f"{RESULTS}/ensembles/{scene}/perturb.seed={k}/summary.json"
@@ -106,3 +197,6 @@ RUN_FILES = ["summary.json", "series.csv", "frames.csv", "breaks.csv", "metrics.
 def run_inputs(runs):
     """Every output file of the named scene runs (what a figure reads)."""
     return [f"{RESULTS}/{run}/{name}" for run in runs for name in RUN_FILES]
+
+
+validate_sweeps()

@@ -45,11 +45,14 @@ SNAPSHOT_FIGURES = {
         title="Fig. 11 (c): elements (coloured by body) and the intact pore-springs inside CDEs"),
 }
 
-FIGURE_FILES = [
+# The paper's figures (the scenes'), then every sweep's.
+PAPER_FIGURE_FILES = [
     f"{FIGURES}/{name}.{ext}"
     for name in ["fig02_continuous_to_discrete", *SNAPSHOT_FIGURES]
-    + [f"sweep_{s}" for s in SWEEPS]
     for ext in ("png", "pdf")
+]
+FIGURE_FILES = PAPER_FIGURE_FILES + [
+    f"{FIGURES}/sweep_{s}.{ext}" for s in SWEEPS for ext in ("png", "pdf")
 ]
 
 

@@ -1,8 +1,25 @@
 # Sweeps: every point of a sweep block in the config is one run with --set overrides
 # in results/sweeps/<sweep>/<key=value>[/<key=value>...]/, merged into one table.
+# First every point is checked by edem (rule check_sweeps), so that a misspelt key fails
+# the study at once, one line a point, rather than after the other runs.
+rule check_sweeps:
+    input:
+        solver=SOLVER,
+        scenes=sorted({scene_file(spec["scene"]) for spec in config["sweeps"].values()}),
+    output:
+        f"{RESULTS}/sweeps/checked.txt",
+    params:
+        points=sweep_checks(),
+    log:
+        f"{RESULTS}/logs/check_sweeps.log",
+    script:
+        "../scripts/check_sweeps.py"
+
+
 rule run_sweep_point:
     input:
         solver=SOLVER,
+        checked=f"{RESULTS}/sweeps/checked.txt",
         scene=lambda w: scene_file(config["sweeps"][w.sweep]["scene"]),
     output:
         f"{RESULTS}/sweeps/{{sweep}}/{{point}}/summary.json",
@@ -61,8 +78,11 @@ rule plot_sweep:
         x=lambda w: config["sweeps"][w.sweep].get("x", sweep_columns(w.sweep)[0]),
         linked=lambda w: list(config["sweeps"][w.sweep].get("linked", {})),
         metrics=lambda w: config["sweeps"][w.sweep]["metrics"],
+        labels=lambda w: {k: axis_label(k) for k in [*sweep_columns(w.sweep), *config["sweeps"][w.sweep]["metrics"], "wall_time_s"]},
         scene=lambda w: config["sweeps"][w.sweep]["scene"],
         replicates=lambda w: config["sweeps"][w.sweep].get("replicates", 1),
+        log_x=lambda w: any(isinstance(v, dict) and v.get("scale") == "log"
+                            for v in config["sweeps"][w.sweep].get("parameters", {}).values()),
     log:
         f"{RESULTS}/logs/plot_sweep/{{sweep}}.log",
     wildcard_constraints:

@@ -10,6 +10,7 @@ import textwrap
 sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 import edem_plot  # noqa: E402
 
@@ -18,16 +19,26 @@ params = snakemake.params.parameters  # noqa: F821
 metrics = snakemake.params.metrics  # noqa: F821
 x = snakemake.params.x  # noqa: F821
 linked = set(snakemake.params.linked)  # noqa: F821
+labels = snakemake.params.labels  # noqa: F821
+log_x = snakemake.params.log_x  # noqa: F821
 others = [p for p in params if p != x and p not in linked]
 unstable = table[table["status"] != "ok"] if "status" in table else table.iloc[0:0]
 table = table[table["status"] == "ok"] if "status" in table else table
 fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 3.4), squeeze=False)
 groups = table.groupby(others) if others else [((), table)]
 replicates = snakemake.params.replicates  # noqa: F821
+ratio_key = next(iter(sorted(linked, key=params.index)), None) if x not in params else None
 # A point is its parameter values: its replicates (and, against wall time, their
 # differing times) are pooled into one mean and spread.
 point = [p for p in params if p not in others] if x not in params else [x]
 for ax, metric in zip(axes[0], metrics):
+    # A run where the metric has no value (no crack, so no time of the first crack) is
+    # marked on the axis, not dropped.
+    empty = table[table[metric].isna()] if metric in table else table
+    if len(empty):
+        ax.scatter(empty[x], [0] * len(empty), marker="v", facecolors="none", edgecolors="0.3",
+                   transform=ax.get_xaxis_transform(), clip_on=False, zorder=3,
+                   label=f"no value ({len(empty)} runs)")
     for n, (key, part) in enumerate(groups):
         key = key if isinstance(key, tuple) else (key,)
         label = ", ".join(f"{k} = {v:g}" for k, v in zip(others, key)) or None
@@ -39,16 +50,40 @@ for ax, metric in zip(axes[0], metrics):
             ax.fill_between(stats["x"], stats["mean"] - stats["std"], stats["mean"] + stats["std"],
                             color=colour, alpha=0.2, lw=0)
             ax.scatter(part[x], part[metric], s=6, color=colour, alpha=0.35)
+            marks = stats
         else:
             part = part.sort_values(x)
             ax.plot(part[x], part[metric], marker="o", color=colour, label=label)
+            marks = part.assign(mean=part[metric], x=part[x]).set_index(point)
+        if ratio_key:
+            # Plotted against a cost, each point says which one it is: the linked lists'
+            # first key as a fraction of its first value (1/s for stiffness scaling).
+            first = table[ratio_key].iloc[0] if ratio_key in table else None
+            for idx, row in marks.iterrows():
+                idx = idx if isinstance(idx, tuple) else (idx,)
+                value = dict(zip(point, idx)).get(ratio_key)
+                if first and value:
+                    ratio = first / value
+                    ax.annotate("1" if ratio == 1 else f"1/{ratio:g}", (row["x"], row["mean"]),
+                                textcoords="offset points", xytext=(4, 4), fontsize=7)
     values = table[x]
-    if values.min() > 0 and values.max() / values.min() > 20:
+    # A range given as scale: log is drawn so; otherwise log once it spans over 20x.
+    if values.min() > 0 and (log_x or values.max() / values.min() > 20):
         ax.set_xscale("log")
-    ax.set_xlabel(x)
-    ax.set_ylabel(metric + (f" (mean +- sd of {replicates})" if replicates > 1 else ""))
+    ax.set_xlabel(labels.get(x, x))
+    ax.set_ylabel(labels.get(metric, metric))
+    # Every run's x in view, those without a value too.
+    lo, hi = values.min(), values.max()
+    if hi > lo:
+        if ax.get_xscale() == "log":
+            ax.set_xlim(lo / 1.2, hi * 1.2)
+        else:
+            ax.set_xlim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
+    counts = table[metric].dropna() if metric in table else pd.Series(dtype=float)
+    if len(counts) and (counts == counts.round()).all():
+        ax.yaxis.set_major_locator(MaxNLocator(integer=True))  # counts get whole ticks
     ax.grid(alpha=0.3)
-    if others:
+    if others or len(empty):
         ax.legend(fontsize=7)
 title = f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}"  # noqa: F821
 if replicates > 1:
@@ -66,9 +101,14 @@ if len(unstable):
             of = (runs[named] == pd.Series(key, index=named)).all(axis=1).sum()
             name += f" ({len(stopped)} of {of})"
         parts.append(name)
-    title += f"; stopped as unstable ({len(unstable)} of {len(runs)} runs): " + "; ".join(parts)
-    if linked:
-        title += " (with the parameters linked to it)"
-fig.suptitle("\n".join(textwrap.wrap(title, width=int(24 * 4.2 * len(metrics)))), fontsize=9)
-fig.tight_layout()
+    note = (f"Stopped as unstable ({len(unstable)} of {len(runs)} runs, no results): "
+            + "; ".join(parts) + (" (with the parameters linked to it)." if linked else "."))
+    # Under the plots, wrapped to the figure's width, not as a title as wide as it.
+    wrapped = textwrap.wrap(note, width=int(16 * 4.2 * len(metrics)))
+    fig.text(0.01, 0.01, "\n".join(wrapped), fontsize=8, ha="left", va="bottom")
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout(rect=(0, 0.04 * len(wrapped) + 0.02, 1, 1))
+else:
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
 edem_plot.save(fig, snakemake.output)  # noqa: F821
