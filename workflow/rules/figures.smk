@@ -22,11 +22,11 @@ SNAPSHOT_FIGURES = {
     "fig08_model1": dict(
         runs=["fig8_model1"], labels=["Model 1"], stages=6, wrap=3, colour_by="cde",
         springs="inside", at="start", width=14, height=4.2,
-        title="Fig. 8: fracture process of Model 1 (stacked 4-element CDEs, Table 3)"),
+        title="Fig. 8: Model 1 on the slope (stacked 4-element CDEs, Table 3): the blocks topple and slide; with Table 3 no pore-spring breaks"),
     "fig09_model2": dict(
         runs=["fig9_model2"], labels=["Model 2"], stages=6, wrap=3, colour_by="cde",
         springs="inside", at="start", width=14, height=4.2,
-        title="Fig. 9: fracture process of Model 2 (8-element CDEs in running bond, Table 3)"),
+        title="Fig. 9: Model 2 on the slope (8-element CDEs in running bond, Table 3): no pore-spring breaks"),
     "fig10_irregular": dict(
         runs=["fig10_irregular"], labels=["model"], stages=1, wrap=1, colour_by="cde",
         springs="kinds", at="start", width=10, height=4.5,

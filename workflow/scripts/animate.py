@@ -33,9 +33,10 @@ def frame(k):
     edem_plot.draw(ax, run, times[k], colour_by="body", springs="kinds", title=False)
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
+    edem_plot.check_framing(fig)
     broken = int((run.breaks["time"] <= times[k] + 1e-12).sum())
-    ax.set_title(f"{p.title}   t = {times[k]:.2f} s   ({broken} pore-springs broken)",
-                 fontsize=9)
+    ax.set_title(f"{p.title}   {edem_plot.time_label(times[k], times)}   "
+                 f"({broken} pore-springs broken)", fontsize=9)
     return []
 
 

@@ -54,16 +54,61 @@ class Run(edem_run.Run):
 CDE_COLOURS = plt.get_cmap("tab20").colors
 
 
+def distinct_colours(state, label):
+    """A palette index per label (CDE or body) such that labels whose elements touch get
+    different colours: greedy colouring of the touching graph, largest groups first (a
+    label's index modulo the palette would give neighbours the same colour)."""
+    mobile = state[(state["wall"] == 0) & (state[label] >= 0)]
+    xy = mobile[["x", "y"]].to_numpy()
+    r = mobile["r"].to_numpy()
+    labels = mobile[label].to_numpy().astype(int)
+    neighbours = {int(k): set() for k in np.unique(labels)}
+    for i in range(len(xy)):
+        d = np.hypot(*(xy[i + 1:] - xy[i]).T)
+        for j in np.nonzero(d <= (r[i + 1:] + r[i]) * 1.05)[0] + i + 1:
+            if labels[i] != labels[j]:
+                neighbours[labels[i]].add(labels[j])
+                neighbours[labels[j]].add(labels[i])
+    colour = {}
+    n = len(CDE_COLOURS)
+    for k in sorted(neighbours, key=lambda k: (-len(neighbours[k]), k)):
+        used = {colour[m] for m in neighbours[k] if m in colour}
+        # Start each label's search at its own place in the palette, so that the picture
+        # uses the whole palette, not the few colours a colouring strictly needs.
+        colour[k] = next(((7 * k + q) % n for q in range(n) if (7 * k + q) % n not in used),
+                         k % n)
+    return colour
+
+
 def element_colours(state, colour_by):
-    if colour_by == "body":
-        return [
-            "0.35" if w else CDE_COLOURS[int(b) % 20]
-            for w, b in zip(state["wall"], state["body"])
-        ]
+    key = "body" if colour_by == "body" else "cde"
+    colour = distinct_colours(state, key)
     return [
-        "0.35" if w else ("0.8" if c < 0 else CDE_COLOURS[int(c) % 20])
-        for w, c in zip(state["wall"], state["cde"])
+        "0.35" if w else ("0.8" if c < 0 else CDE_COLOURS[colour.get(int(c), 0)])
+        for w, c in zip(state["wall"], state[key])
     ]
+
+
+def time_label(t, times):
+    """t with as many decimals as the spacing of the frame times needs (0.005 s stays
+    0.005 s, not 0.01 s)."""
+    times = np.asarray(times, dtype=float)
+    step = np.min(np.diff(np.unique(times))) if len(np.unique(times)) > 1 else 1.0
+    digits = max(2, int(math.ceil(-math.log10(step))) + 1) if step > 0 else 2
+    return f"t = {t:.{digits}f} s"
+
+
+def model_extent(run, state, xy, r):
+    """The whole model in the drawing frame: every element (wall elements included), the
+    ends of planar-wall segments and a plane's point, padded by the largest radius."""
+    points = [xy - r[:, None], xy + r[:, None]]
+    for w in run.summary.get("planar_wall_geometry", []):
+        ends = [w["point"]] if w["type"] == "plane" else [w["from"], w["to"]]
+        points.append(run.xy(ends))
+    allp = np.vstack(points)
+    pad = 0.5 * float(r.max())
+    return ((allp[:, 0].min() - pad, allp[:, 0].max() + pad),
+            (allp[:, 1].min() - pad, allp[:, 1].max() + pad))
 
 
 def draw_planar_walls(ax, run, extent):
@@ -117,12 +162,11 @@ def draw(ax, run, t, colour_by="cde", springs="none", speed_range=None, title=Tr
                     if a in where and b in where]
             if segs:
                 ax.add_collection(LineCollection(segs, **style))
-    # Frame the moving elements (walls and planar walls are clipped by the frame).
-    mobile = state["wall"].to_numpy() == 0
-    framed = xy[mobile] if mobile.any() else xy
-    pad = 3 * float(r[mobile].max() if mobile.any() else r.max())
-    extent = ((framed[:, 0].min() - pad, framed[:, 0].max() + pad),
-              (framed[:, 1].min() - pad, framed[:, 1].max() + pad))
+    # Frame the whole model, wall elements and planar walls included.
+    extent = model_extent(run, state, xy, r)
+    # What must stay in view, checked when the figure is saved (save()).
+    ax._edem_bbox = (float((xy[:, 0] - r).min()), float((xy[:, 0] + r).max()),
+                     float((xy[:, 1] - r).min()), float((xy[:, 1] + r).max()))
     draw_planar_walls(ax, run, extent)
     ax.set_xlim(*extent[0])
     ax.set_ylim(*extent[1])
@@ -130,8 +174,23 @@ def draw(ax, run, t, colour_by="cde", springs="none", speed_range=None, title=Tr
     ax.set_xticks([])
     ax.set_yticks([])
     if title:
-        ax.set_title(f"t = {t:.2f} s", fontsize=9)
+        ax.set_title(time_label(t, run.times()), fontsize=9)
     return mappable
+
+
+def check_framing(fig):
+    """Every element of every drawn panel lies inside its axes: a figure that cuts off
+    part of the model (wall elements, say) is an error, not a picture."""
+    for ax in fig.axes:
+        box = getattr(ax, "_edem_bbox", None)
+        if box is None:
+            continue
+        (x0, x1), (y0, y1) = sorted(ax.get_xlim()), sorted(ax.get_ylim())
+        tol = 1e-9 * max(x1 - x0, y1 - y0)
+        if box[0] < x0 - tol or box[1] > x1 + tol or box[2] < y0 - tol or box[3] > y1 + tol:
+            raise ValueError(f"panel '{ax.get_title()}' cuts off elements: they span "
+                             f"x {box[0]:.3g}..{box[1]:.3g}, y {box[2]:.3g}..{box[3]:.3g}; "
+                             f"the axes show x {x0:.3g}..{x1:.3g}, y {y0:.3g}..{y1:.3g}")
 
 
 def common_extent(axes):
@@ -146,6 +205,7 @@ def common_extent(axes):
 
 
 def save(fig, outputs):
+    check_framing(fig)
     for path in outputs:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(path, dpi=150, bbox_inches="tight", metadata={"CreationDate": None} if str(path).endswith(".pdf") else {"Software": None})
