@@ -119,6 +119,63 @@ TEST(Cli, ResumeOnAnotherThreadCountSaysThreadInTheSingular) {
   fs::remove_all(out);
 }
 
+// output.contacts: every pair force at frame times. A disk resting on a planar floor
+// (damped to rest) presses on it with its weight, at the floor; an intact pore-spring is
+// listed too; without the key the file has its header only.
+TEST(Cli, ContactForcesAtFrameTimes) {
+  const auto scene =
+      fs::temp_directory_path() / ("contacts_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(scene) << R"(
+time: {dt: 1.0e-4, end: 3.0}
+output: {frame_interval: 1.5, contacts: true}
+gravity: {magnitude: 10}
+damping: {translational: 20, rotational: 20}
+materials:
+  m: {rho: 1000, k_en: 1.0e7, k_es: 5.0e6, eta_en: 5.0e3, mu: 0.5}
+pore_spring_sets:
+  bond: {k_pn: 1.0e6, k_ps: 5.0e5, beta: 1.5, cohesion: 1.0e9, mu: 1.0}
+elements:
+  - {id: 1, x: [0, 0.5], r: 0.5, material: m}
+  - {id: 2, x: [5, 0.5], r: 0.5, material: m}
+  - {id: 3, x: [6.001, 0.5], r: 0.5, material: m}
+pore_springs:
+  - {list: [[2, 3]], set: bond}
+planar_walls:
+  - {type: plane, point: [0, 0], normal: [0, 1], material: m}
+)";
+  const auto out = fresh_dir("contacts");
+  const auto r = test::run_edem("run " + scene.string() + " --out " + out.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream in(slurp(out / "contacts.csv"));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "time,kind,id_i,id_j,x,y,fn,ft");
+  const double weight = 1000 * 3.14159265358979 * 0.25 * 10;
+  bool floor = false, bond = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("3,", 0) != 0) continue;  // the last frame
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) c.push_back(f);
+    if (c[1] == "planar_wall" && c[2] == "1") {
+      floor = true;
+      EXPECT_EQ(c[3], "-1");
+      EXPECT_NEAR(std::stod(c[6]), weight, 1e-3 * weight) << line;
+      EXPECT_NEAR(std::stod(c[5]), 0.0, 1e-3) << "acts at the floor";
+    }
+    if (c[1] == "pore_spring") bond = true;
+  }
+  EXPECT_TRUE(floor);
+  EXPECT_TRUE(bond);
+  fs::remove_all(out);
+  const auto off = test::run_edem("run " + scene.string() + " --out " + out.string() +
+                                  " -q --set output.contacts=false");
+  ASSERT_EQ(off.exit_code, 0);
+  EXPECT_EQ(slurp(out / "contacts.csv"), "time,kind,id_i,id_j,x,y,fn,ft\n");
+  fs::remove_all(out);
+  fs::remove(scene);
+}
+
 TEST(Cli, UnstableRunExitsThreeAndLeavesNoOutputs) {
   const auto out = fresh_dir("unstable");
   const auto r = test::run_edem("run " + kData + "/two_disks.yaml --out " + out.string() +

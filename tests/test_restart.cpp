@@ -26,7 +26,8 @@ using test::fresh_dir;
 using test::slurp;
 
 const std::string kScene = std::string(EDEM_CONFIGS) + "/scenes/fig10_irregular.yaml";
-const char* kGrowing[] = {"series.csv", "frames.csv", "breaks.csv", "metrics.csv", "cdes.csv"};
+const char* kGrowing[] = {"series.csv",  "frames.csv", "breaks.csv",
+                          "metrics.csv", "cdes.csv",   "contacts.csv"};
 
 // summary.json without its timing block (the only part that differs run to run).
 std::string summary_of(const fs::path& dir) {
@@ -70,6 +71,7 @@ std::vector<std::string> run_args(const fs::path& out, const std::string& end, i
           "--out",     out.string(),
           "--set",     "time.end=" + end,
           "--set",     "output.vtk=true",
+          "--set",     "output.contacts=true",
           "--threads", std::to_string(threads)};
 }
 

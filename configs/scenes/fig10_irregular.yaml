@@ -14,7 +14,7 @@ description: >-
 # - a planar toe wall at x = 20 m (not a wall element) stops the debris; singles are
 #   not bonded; 4 s of motion.
 time: {dt: 5.0e-5, end: 4.0}
-output: {series_interval: 0.01, frame_interval: 0.25}
+output: {series_interval: 0.01, frame_interval: 0.25, contacts: true}  # contacts: the force chains
 gravity: {magnitude: 9.81, slope_deg: 30}
 materials:
   table4: {rho: 2500, k_en: 9.0e7, k_es: 4.5e7, eta_en: 3.0e3, eta_es: 7.0e2, mu: 1.0}

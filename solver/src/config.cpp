@@ -843,8 +843,9 @@ class SceneBuilder {
     scene_.series_interval = scene_.t_end / 100;
     scene_.frame_interval = scene_.t_end / 10;
     if (const auto o = root_["output"]) {
-      in_.only_keys(o, "output", {"series_interval", "frame_interval", "vtk"});
+      in_.only_keys(o, "output", {"series_interval", "frame_interval", "vtk", "contacts"});
       scene_.vtk = in_.boolean(o, "output", "vtk", false);
+      scene_.contacts = in_.boolean(o, "output", "contacts", false);
       if (o["series_interval"])
         scene_.series_interval = in_.positive(o, "output", "series_interval");
       if (o["frame_interval"]) scene_.frame_interval = in_.positive(o, "output", "frame_interval");
@@ -1052,6 +1053,7 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<2>& s) {
   output["series_interval"] = num(s.series_interval);
   output["frame_interval"] = num(s.frame_interval);
   output["vtk"] = s.vtk;
+  output["contacts"] = s.contacts;
   for (const auto& m : s.materials) {
     YAML::Node n = tree["materials"][m.name];
     n["rho"] = num(m.rho);

@@ -97,10 +97,27 @@ struct GrowingOutputs {
   AtomicFile& frames;
   AtomicFile& metrics;
   AtomicFile& cdes;
-  static constexpr std::array<const char*, 4> names{"series.csv", "frames.csv", "metrics.csv",
-                                                    "cdes.csv"};
-  std::array<AtomicFile*, 4> all() { return {&series, &frames, &metrics, &cdes}; }
+  AtomicFile& contacts;  // header only unless output.contacts
+  static constexpr std::array<const char*, 5> names{"series.csv", "frames.csv", "metrics.csv",
+                                                    "cdes.csv", "contacts.csv"};
+  std::array<AtomicFile*, 5> all() { return {&series, &frames, &metrics, &cdes, &contacts}; }
 };
+
+// Every pair force at a frame time (output.contacts): element-springs at contacts, with
+// planar walls, and intact pore-springs; one row each.
+void write_contacts(std::ostream& o, const Simulation<2>& sim) {
+  const auto& s = sim.state();
+  const std::string t = num(sim.time());
+  for (const auto& f : sim.pair_forces()) {
+    const bool wall = f.kind == PairForce<2>::Kind::PlanarWall;
+    o << t << ','
+      << (wall                                       ? "planar_wall"
+          : f.kind == PairForce<2>::Kind::PoreSpring ? "pore_spring"
+                                                     : "element_spring")
+      << ',' << s.id[f.i] << ',' << (wall ? -1 - f.j : s.id[f.j]) << ',' << num(f.point.x()) << ','
+      << num(f.point.y()) << ',' << num(f.fn) << ',' << num(f.ft) << '\n';
+  }
+}
 
 // DIR/checkpoint/ is replaced as a whole: written as checkpoint.partial/, then the old
 // one is moved aside and the new one renamed into place, so a kill at any moment leaves
@@ -185,8 +202,9 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   AtomicFile series(opt.out_dir / "series.csv"), frames(opt.out_dir / "frames.csv"),
       breaks(opt.out_dir / "breaks.csv"), summary(opt.out_dir / "summary.json"),
       metrics_csv(opt.out_dir / "metrics.csv"), cdes_csv(opt.out_dir / "cdes.csv"),
-      elements_csv(opt.out_dir / "elements.csv"), springs_csv(opt.out_dir / "pore_springs.csv");
-  GrowingOutputs growing{series, frames, metrics_csv, cdes_csv};
+      elements_csv(opt.out_dir / "elements.csv"), springs_csv(opt.out_dir / "pore_springs.csv"),
+      contacts_csv(opt.out_dir / "contacts.csv");
+  GrowingOutputs growing{series, frames, metrics_csv, cdes_csv, contacts_csv};
   std::optional<AtomicFile> resolved;
   if (!opt.resolved_yaml.empty()) {
     resolved.emplace(opt.out_dir / "scene.resolved.yaml");
@@ -223,12 +241,15 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     write_series_header(series.out(), scene);
     FractureMetrics::write_header(metrics_csv.out(), cdes_csv.out());
     frames.out() << "time,id,x,y,rotation,vx,vy,omega,body\n";
+    // id_j of a planar wall is -1 - its index in planar_walls.
+    contacts_csv.out() << "time,kind,id_i,id_j,x,y,fn,ft\n";
   }
 
   auto record = [&](bool frame) {
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
     write_series_row(series.out(), sim, b);
     if (frame) write_frame(frames.out(), sim, b);
+    if (frame && scene.contacts) write_contacts(contacts_csv.out(), sim);
     if (frame && vtk) vtk->write_frame(sim, b);
     metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
@@ -358,6 +379,7 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   elements_csv.commit();
   springs_csv.commit();
   cdes_csv.commit();
+  contacts_csv.commit();
   if (resolved) resolved->commit();
   if (vtk) vtk->commit();
   summary.commit();

@@ -858,6 +858,53 @@ void Simulation<D>::stop_deep_overlap(int i, int j, double overlap) const {
 }
 
 template <int D>
+std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
+  static_assert(D == 2, "pair forces are 2-D so far");
+  const auto& s = state_;
+  const std::size_t nm = scene_.materials.size();
+  std::vector<PairForce<D>> out;
+  double elastic = 0, dissipated = 0;  // not booked: the state is only read
+  // The law at the current state with dt = 0: the force of the history as it stands.
+  for (const auto& e : neighbors_.entries()) {
+    const int i = e.i, j = e.j;
+    const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
+                                 s.radius[i], s.radius[j]);
+    const double overlap = s.radius[i] + s.radius[j] - f.d;
+    if (overlap <= 0) continue;
+    Tangent<D> ft = e.ft;
+    Vec<D> dashpot;
+    const Vec<D> on_i = element_spring_force<D>(laws_[s.material[i] * nm + s.material[j]], overlap,
+                                                f, 0.0, ft, elastic, dissipated, dashpot);
+    out.push_back({PairForce<D>::Kind::ElementSpring, i, j, Vec<D>(s.x[i] + f.li * f.n),
+                   -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm()});
+  }
+  for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w)
+    for (int i : wall_near_[w]) {
+      const auto hit =
+          wall_frame<D>(scene_.planar_walls[w], s.x[i], s.v[i], s.omega[i], s.radius[i]);
+      if (!hit) continue;
+      const auto& [f, overlap] = *hit;
+      Tangent<D> ft = wall_history_[w][i];
+      Vec<D> dashpot;
+      const Vec<D> on_wall = element_spring_force<D>(wall_laws_[w * nm + s.material[i]], overlap, f,
+                                                     0.0, ft, elastic, dissipated, dashpot);
+      out.push_back({PairForce<D>::Kind::PlanarWall, i, static_cast<int>(w),
+                     Vec<D>(s.x[i] - f.lj * f.n), -on_wall.dot(f.n),
+                     (on_wall - on_wall.dot(f.n) * f.n).norm()});
+    }
+  for (const auto& p : springs_) {
+    if (!p.intact) continue;
+    const auto f = pair_frame<D>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j],
+                                 s.radius[p.i], s.radius[p.j]);
+    const auto l = pore_spring_load(scene_.pore_spring_sets[p.set], p, f, s.rotation[p.i],
+                                    s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
+    out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, Vec<D>(s.x[p.i] + f.li * f.n), l.fn,
+                   l.tangential.norm()});
+  }
+  return out;
+}
+
+template <int D>
 double Simulation<D>::max_speed() const {
   double v2 = 0;
   for (int i : mobile_) v2 = std::max(v2, state_.v[i].squaredNorm());

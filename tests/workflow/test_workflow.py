@@ -143,7 +143,7 @@ class QuickRun(unittest.TestCase):
         figures = ROOT / self.config["figures"]
         names = ["fig02_continuous_to_discrete", "fig03_cases", "fig04_shapes", "fig05_medium",
                  "fig07_models", "fig08_model1", "fig09_model2", "fig10_irregular",
-                 "fig11a_elements", "fig11b_velocity", "fig11c_pore_springs"]
+                 "fig11a_elements", "fig11b_velocity", "fig11c_pore_springs", "fig11d_force_chains"]
         names += [f"sweep_{s}" for s in self.config["sweeps"]]
         names += ["speed_accuracy", "throughput"]
         for name in names:

@@ -190,7 +190,7 @@ def point_overrides(sweep, point):
     return f"{overrides(config['sweeps'][sweep]['scene'])} {sets}"
 
 
-RUN_FILES = ["summary.json", "series.csv", "frames.csv", "breaks.csv", "metrics.csv",
+RUN_FILES = ["summary.json", "series.csv", "frames.csv", "breaks.csv", "metrics.csv", "contacts.csv",
              "cdes.csv", "elements.csv", "pore_springs.csv"]
 
 

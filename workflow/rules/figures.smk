@@ -48,7 +48,7 @@ SNAPSHOT_FIGURES = {
 # The paper's figures (the scenes'), then every sweep's.
 PAPER_FIGURE_FILES = [
     f"{FIGURES}/{name}.{ext}"
-    for name in ["fig02_continuous_to_discrete", *SNAPSHOT_FIGURES]
+    for name in ["fig02_continuous_to_discrete", "fig11d_force_chains", *SNAPSHOT_FIGURES]
     for ext in ("png", "pdf")
 ]
 FIGURE_FILES = PAPER_FIGURE_FILES + [
@@ -84,6 +84,32 @@ rule snapshot_figure:
         figure="|".join(SNAPSHOT_FIGURES),
     script:
         "../scripts/snapshots.py"
+
+
+# Force chains of the irregular medium (Figs. 10-11): pair forces as lines, width by the
+# normal force, compression and tension apart (from contacts.csv: output.contacts).
+rule force_chain_figure:
+    input:
+        run_inputs(["fig10_irregular"]),
+    output:
+        report(
+            f"{FIGURES}/fig11d_force_chains.png",
+            caption="../report/force_chains.rst",
+            category="Paper figures",
+        ),
+        f"{FIGURES}/fig11d_force_chains.pdf",
+    params:
+        scripts=SCRIPTS,
+        run=f"{RESULTS}/fig10_irregular",
+        stages=8,
+        wrap=4,
+        width=16,
+        height=3.6,
+        title="Fig. 11 (d): force chains of the irregular medium",
+    log:
+        f"{RESULTS}/logs/figures/fig11d_force_chains.log",
+    script:
+        "../scripts/force_chains.py"
 
 
 rule fig2_figure:

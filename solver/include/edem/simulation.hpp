@@ -33,6 +33,19 @@ struct ElementSum {
   }
 };
 
+// One force between a pair at the current state, for outputs (contacts.csv, force
+// chains): an element-spring at a contact (with another element or a planar wall) or an
+// intact pore-spring. Normal force compression positive, dashpots included.
+template <int D>
+struct PairForce {
+  enum class Kind { ElementSpring, PlanarWall, PoreSpring };
+  Kind kind = Kind::ElementSpring;
+  int i = 0;
+  int j = 0;                      // element index; for a planar wall, the wall's index
+  Vec<D> point = Vec<D>::Zero();  // where the force acts
+  double fn = 0, ft = 0;          // normal (compression positive), tangential magnitude, N
+};
+
 template <int D>
 class Simulation {
  public:
@@ -66,6 +79,9 @@ class Simulation {
   const NeighborList<D>& neighbors() const { return neighbors_; }
   double skin() const { return skin_; }
   double max_speed() const;
+  // Every force between pairs now: element-springs at contacts (elements and planar walls)
+  // and intact pore-springs. Reads the state only (the histories are not advanced).
+  std::vector<PairForce<D>> pair_forces() const;
   // Bytes the run holds: element arrays, neighbour list, pore-springs, histories.
   std::size_t memory_bytes() const;
 

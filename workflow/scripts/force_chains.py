@@ -1,0 +1,73 @@
+"""Force chains (Figs. 10-11's medium): at each stage every pair force as a line between
+the two centres (to the contact point for a planar wall), its width proportional to the
+normal force, compression and tension coloured apart; element-springs solid, intact
+pore-springs dashed. Elements are drawn faint to scale underneath."""
+
+import sys
+
+sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+
+import edem_plot  # noqa: E402
+
+p = snakemake.params  # noqa: F821
+run = edem_plot.Run(p.run)
+contacts = pd.read_csv(run.directory / "contacts.csv")
+if contacts.empty:
+    raise ValueError(f"{run.directory}/contacts.csv is empty: the scene needs output.contacts: true")
+times = run.stages(p.stages)
+rows = -(-len(times) // p.wrap)
+fig, axes = plt.subplots(rows, p.wrap, figsize=(p.width, p.height * rows), squeeze=False)
+panels = [ax for row in axes for ax in row]
+# One scale for every stage: the largest normal force of the run is the widest line.
+f_max = max(float(contacts["fn"].abs().max()), 1e-12)
+COMPRESSION, TENSION = "tab:blue", "tab:red"
+for ax, t in zip(panels, times):
+    state = run.state(t)
+    xy = run.xy(state[["x", "y"]].to_numpy())
+    r = state["r"].to_numpy()
+    faint = [(0.35, 0.35, 0.35, 0.5) if w else (0.85, 0.85, 0.85, 1.0) for w in state["wall"]]
+    ax.add_collection(EllipseCollection(2 * r, 2 * r, np.zeros_like(r), units="xy", offsets=xy,
+                                        offset_transform=ax.transData, facecolors=faint,
+                                        edgecolors="0.6", linewidths=0.2))
+    centre = dict(zip(state["id"], map(tuple, xy)))
+    now = contacts[np.isclose(contacts["time"], t)]
+    for kind, style in (("element_spring", "-"), ("planar_wall", "-"), ("pore_spring", "--")):
+        part = now[now["kind"] == kind]
+        if part.empty:
+            continue
+        ends = run.xy(part[["x", "y"]].to_numpy())
+        segs, widths, colours = [], [], []
+        for (a, b, fn), end in zip(part[["id_i", "id_j", "fn"]].itertuples(index=False), ends):
+            if a not in centre:
+                continue
+            other = centre.get(b, tuple(end)) if kind != "planar_wall" else tuple(end)
+            segs.append((centre[a], other))
+            widths.append(0.3 + 4.0 * abs(fn) / f_max)
+            colours.append(COMPRESSION if fn >= 0 else TENSION)
+        ax.add_collection(LineCollection(segs, linewidths=widths, colors=colours,
+                                         linestyles=style, capstyle="round"))
+    extent = edem_plot.model_extent(run, state, xy, r)
+    ax._edem_bbox = (float((xy[:, 0] - r).min()), float((xy[:, 0] + r).max()),
+                     float((xy[:, 1] - r).min()), float((xy[:, 1] + r).max()))
+    edem_plot.draw_planar_walls(ax, run, extent)
+    ax.set_xlim(*extent[0])
+    ax.set_ylim(*extent[1])
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.set_title(edem_plot.time_label(t, run.times()), fontsize=9)
+for ax in panels[len(times):]:
+    ax.axis("off")
+panels[0].legend(handles=[
+    Line2D([], [], color=COMPRESSION, lw=3, label="compression"),
+    Line2D([], [], color=TENSION, lw=3, label="tension"),
+    Line2D([], [], color="k", lw=1.5, label="element-spring"),
+    Line2D([], [], color="k", lw=1.5, ls="--", label="pore-spring (intact)"),
+], fontsize=7, loc="upper right")
+fig.suptitle(f"{p.title} (line width: normal force, widest {f_max:.3g} N)", fontsize=11)
+edem_plot.save(fig, snakemake.output)  # noqa: F821
