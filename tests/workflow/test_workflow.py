@@ -236,11 +236,13 @@ class QuickRun(unittest.TestCase):
         html = report.read_text()
         for name in ["fig03_cases.png", "fig10_irregular.png", "speed_accuracy.png",
                      "throughput.png", f"sweep_{next(iter(self.config['sweeps']))}.png",
-                     "fig02_continuous_to_discrete.png", "fig10_irregular.gif"]:
+                     "fig02_continuous_to_discrete.png", "fig10_irregular.gif",
+                     "fig11d_force_chains.png"]:
             self.assertIn(name, html)
-        # One caption per figure: 11 paper figures, the sweeps, 2 studies, the animations.
+        # One caption per figure: 12 paper figures (the force chains too), the sweeps, 2
+        # studies, the animations.
         self.assertEqual(html.count('"caption": "<p>'),
-                         11 + len(self.config["sweeps"]) + 2 + len(self.config["scenes"]))
+                         12 + len(self.config["sweeps"]) + 2 + len(self.config["scenes"]))
         self.assertIn("workflow-quick.yaml", html)
 
     def test_second_run_does_nothing(self):
