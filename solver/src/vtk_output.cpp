@@ -103,41 +103,147 @@ void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
   o.close();
   if (!o) throw std::runtime_error("write failed: " + (temp_ / name).string());
   frames_.emplace_back(sim.time(), name);
+  write_contacts(sim);
+  if (frames_.size() == 1) write_planar_walls(sim);
+}
+
+namespace {
+// A PolyData file of line segments: two points each, one cell each, with cell data.
+struct Segments {
+  std::vector<Vec<2>> a, b;
+  std::vector<std::pair<const char*, std::vector<double>>> reals;
+  std::vector<std::pair<const char*, std::vector<int>>> ints;
+};
+
+void write_segments(const fs::path& path, const Segments& s) {
+  std::ofstream o(path, std::ios::binary);
+  if (!o) throw std::runtime_error("cannot write " + path.string());
+  const std::size_t m = s.a.size();
+  o << "<?xml version=\"1.0\"?>\n"
+    << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+    << "  <PolyData>\n"
+    << "    <Piece NumberOfPoints=\"" << 2 * m << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << m
+    << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+    << "      <CellData>\n";
+  for (const auto& [name, values] : s.ints)
+    data_array(o, "Int32", name, 1, m, [&](auto& out, auto k) { out << values[k]; });
+  for (const auto& [name, values] : s.reals)
+    data_array(o, "Float64", name, 1, m, [&](auto& out, auto k) { out << num(values[k]); });
+  o << "      </CellData>\n      <Points>\n";
+  data_array(o, "Float64", "position", 3, 2 * m, [&](auto& out, auto q) {
+    const Vec<2>& p = q % 2 ? s.b[q / 2] : s.a[q / 2];
+    out << num(p.x()) << ' ' << num(p.y()) << " 0";
+  });
+  o << "      </Points>\n      <Lines>\n";
+  data_array(o, "Int64", "connectivity", 1, m,
+             [&](auto& out, auto k) { out << 2 * k << ' ' << 2 * k + 1; });
+  data_array(o, "Int64", "offsets", 1, m, [&](auto& out, auto k) { out << 2 * (k + 1); });
+  o << "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  o.close();
+  if (!o) throw std::runtime_error("write failed: " + path.string());
+}
+}  // namespace
+
+// Every pair force of the frame as a line (centre to centre; to the contact point for a
+// planar wall): kind 0 element-spring, 1 planar wall, 2 pore-spring; forces as in
+// contacts.csv.
+void VtkSeries::write_contacts(const Simulation<2>& sim) {
+  const auto& s = sim.state();
+  Segments seg;
+  std::vector<int> kind, id_i, id_j;
+  std::vector<double> fn, ft;
+  for (const auto& f : sim.pair_forces()) {
+    const bool wall = f.kind == PairForce<2>::Kind::PlanarWall;
+    seg.a.push_back(s.x[f.i]);
+    seg.b.push_back(wall ? f.point : s.x[f.j]);
+    kind.push_back(static_cast<int>(f.kind));
+    id_i.push_back(static_cast<int>(s.id[f.i]));
+    id_j.push_back(wall ? -1 - f.j : static_cast<int>(s.id[f.j]));
+    fn.push_back(f.fn);
+    ft.push_back(f.ft);
+  }
+  seg.ints = {{"kind", kind}, {"id_i", id_i}, {"id_j", id_j}};
+  seg.reals = {{"normal_force", fn}, {"tangential_force", ft}};
+  char name[32];
+  std::snprintf(name, sizeof name, "contacts_%06zu.vtp", frames_.size() - 1);
+  write_segments(temp_ / name, seg);
+  contacts_.emplace_back(sim.time(), name);
+}
+
+// The planar walls once: a segment as itself, a plane as a line through its point along
+// it, twice as long as the model is wide.
+void VtkSeries::write_planar_walls(const Simulation<2>& sim) {
+  const auto& s = sim.state();
+  Vec<2> lo = s.x[0], hi = s.x[0];
+  for (const auto& x : s.x) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  const double reach = 2 * (hi - lo).norm() + 1;
+  Segments seg;
+  std::vector<int> index, material;
+  const auto& walls = sim.scene().planar_walls;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const auto& wall = walls[w];
+    if (wall.kind == PlanarWall<2>::Kind::Plane) {
+      const Vec<2> along(-wall.normal.y(), wall.normal.x());
+      const Vec<2> centre = 0.5 * (lo + hi);
+      const Vec<2> foot = wall.a + along * along.dot(centre - wall.a);
+      seg.a.push_back(foot - reach * along);
+      seg.b.push_back(foot + reach * along);
+    } else {
+      seg.a.push_back(wall.a);
+      seg.b.push_back(wall.b);
+    }
+    index.push_back(static_cast<int>(w));
+    material.push_back(wall.material);
+  }
+  seg.ints = {{"wall", index}, {"material", material}};
+  write_segments(temp_ / "planar_walls.vtp", seg);
 }
 
 void VtkSeries::save(CheckpointWriter& out, const fs::path& dir) const {
   fs::create_directories(dir);
   out.pod(static_cast<std::uint64_t>(frames_.size()));
-  for (const auto& [t, file] : frames_) {
-    out.pod(t);
-    out.str(file);
-    fs::copy_file(temp_ / file, dir / file, fs::copy_options::overwrite_existing);
+  for (std::size_t k = 0; k < frames_.size(); ++k) {
+    out.pod(frames_[k].first);
+    for (const auto& file : {frames_[k].second, contacts_[k].second}) {
+      out.str(file);
+      fs::copy_file(temp_ / file, dir / file, fs::copy_options::overwrite_existing);
+    }
   }
+  if (fs::exists(temp_ / "planar_walls.vtp"))
+    fs::copy_file(temp_ / "planar_walls.vtp", dir / "planar_walls.vtp",
+                  fs::copy_options::overwrite_existing);
 }
 
 void VtkSeries::restore(CheckpointReader& in, const fs::path& dir) {
   const auto n = in.pod<std::uint64_t>();
   frames_.clear();
+  contacts_.clear();
   for (std::uint64_t k = 0; k < n; ++k) {
     const double t = in.pod<double>();
-    const std::string file = in.str(64);
-    if (file.find('/') != std::string::npos) throw std::runtime_error("checkpoint is corrupt");
-    fs::copy_file(dir / file, temp_ / file, fs::copy_options::overwrite_existing);
-    frames_.emplace_back(t, file);
+    for (auto* list : {&frames_, &contacts_}) {
+      const std::string file = in.str(64);
+      if (file.find('/') != std::string::npos) throw std::runtime_error("checkpoint is corrupt");
+      fs::copy_file(dir / file, temp_ / file, fs::copy_options::overwrite_existing);
+      list->emplace_back(t, file);
+    }
   }
+  if (fs::exists(dir / "planar_walls.vtp"))
+    fs::copy_file(dir / "planar_walls.vtp", temp_ / "planar_walls.vtp",
+                  fs::copy_options::overwrite_existing);
 }
 
 void VtkSeries::commit() {
-  {
-    std::ofstream o(temp_ / "frames.pvd", std::ios::binary);
+  for (const auto& [list, pvd] :
+       {std::pair{&frames_, "frames.pvd"}, {&contacts_, "contacts.pvd"}}) {
+    std::ofstream o(temp_ / pvd, std::ios::binary);
     o << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
-    for (const auto& [t, file] : frames_)
+    for (const auto& [t, file] : *list)
       o << "    <DataSet timestep=\"" << num(t) << "\" part=\"0\" file=\"" << file << "\"/>\n";
     o << "  </Collection>\n</VTKFile>\n";
     o.close();
-    if (!o) throw std::runtime_error("write failed: " + (temp_ / "frames.pvd").string());
+    if (!o) throw std::runtime_error("write failed: " + (temp_ / pvd).string());
   }
   fs::remove_all(final_);
   fs::rename(temp_, final_);

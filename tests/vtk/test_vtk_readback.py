@@ -45,7 +45,8 @@ class VtkReadBack(unittest.TestCase):
         cls.tmp = Path(tempfile.mkdtemp(prefix="edem_vtk_"))
         cls.out = cls.tmp / "run"
         r = subprocess.run([EDEM, "run", str(SCENE), "--out", str(cls.out), "--quiet",
-                            "--set", "output.vtk=true", "--set", "time.end=1.0",
+                            "--set", "output.vtk=true", "--set", "output.contacts=true",
+                            "--set", "time.end=1.0",
                             "--set", "output.frame_interval=0.25"],
                            capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
@@ -113,6 +114,36 @@ class VtkReadBack(unittest.TestCase):
                 if broken:
                     self.assertEqual(cell["normal_force"][2][k], 0.0)
                 self.assertTrue(math.isfinite(cell["normal_force"][2][k]))
+
+    def test_contacts_and_planar_walls(self):
+        # One contacts file a frame, its lines the rows of contacts.csv at that time.
+        table = rows(self.out / "contacts.csv")
+        sets = ET.parse(self.out / "vtk/contacts.pvd").getroot().find("Collection")
+        frames = ET.parse(self.out / "vtk/frames.pvd").getroot().find("Collection")
+        self.assertEqual([d.get("timestep") for d in sets.findall("DataSet")],
+                         [d.get("timestep") for d in frames.findall("DataSet")])
+        for d in sets.findall("DataSet"):
+            t = float(d.get("timestep"))
+            piece = ET.parse(self.out / "vtk" / d.get("file")).getroot().find("PolyData/Piece")
+            now = [r for r in table if float(r["time"]) == t]
+            self.assertEqual(int(piece.get("NumberOfLines")), len(now))
+            cell = arrays(piece.find("CellData"))
+            kinds = {"element_spring": 0, "planar_wall": 1, "pore_spring": 2}
+            self.assertEqual(cell["kind"][2], [kinds[r["kind"]] for r in now])
+            self.assertEqual(cell["normal_force"][2], [float(r["fn"]) for r in now])
+        # The planar walls once, one line each.
+        walls = ET.parse(self.out / "vtk/planar_walls.vtp").getroot().find("PolyData/Piece")
+        import json
+        summary = json.loads((self.out / "summary.json").read_text())
+        self.assertEqual(int(walls.get("NumberOfLines")), summary["planar_walls"])
+
+    @unittest.skipUnless(shutil.which("pvpython"), "pvpython (Debian package paraview) absent")
+    def test_open_run_script_writes_a_state(self):
+        state = self.tmp / "run.pvsm"
+        r = subprocess.run(["pvpython", str(ROOT / "tools/paraview/open_run.py"), str(self.out),
+                            "--state", str(state)], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(state.is_file())
 
     @unittest.skipUnless(shutil.which("pvpython"), "pvpython (Debian package paraview) absent")
     def test_paraview_reads_the_collection(self):

@@ -1,7 +1,9 @@
 // ParaView output (VTK XML): one PolyData file (.vtp) per frame time, with the elements
 // as points and the pore-springs as lines, and a collection (frames.pvd) giving each
-// file's time. The files go into `<dir>.partial` and the directory is renamed into place
-// when the run completes, like every other output.
+// file's time; per frame also every pair force as a line (contacts_*.vtp, contacts.pvd),
+// and the planar walls once (planar_walls.vtp). tools/paraview/open_run.py opens them. The files go
+// into `<dir>.partial` and the directory is renamed into place when the run completes, like every
+// other output.
 #pragma once
 
 #include <filesystem>
@@ -31,7 +33,10 @@ class VtkSeries {
 
  private:
   std::filesystem::path final_, temp_;
-  std::vector<std::pair<double, std::string>> frames_;  // time, file name
+  void write_contacts(const Simulation<2>& sim);
+  void write_planar_walls(const Simulation<2>& sim);
+  std::vector<std::pair<double, std::string>> frames_;    // time, file name
+  std::vector<std::pair<double, std::string>> contacts_;  // time, file name
   bool committed_ = false;
 };
 
