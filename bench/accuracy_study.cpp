@@ -21,27 +21,16 @@ namespace {
 using edem::Scene;
 using edem::Simulation;
 
-// Two Table 1 disks meet head on at 1 m/s each, contact dashpot zeta = 0.2: restitution
-// exp(-zeta pi / sqrt(1 - zeta^2)) and contact time pi / omega_d.
-const char* kImpact = R"(
-time: {dt: 1.0e-5, end: 1.0, force_dt: true}
-materials:
-  m: {rho: 100, k_en: 3.0e5, k_es: 0, eta_en: 1372.9, mu: 0}
-elements:
-  - {id: 0, x: [-0.55, 0], r: 0.5, material: m, v: [1, 0]}
-  - {id: 1, x: [0.55, 0], r: 0.5, material: m, v: [-1, 0]}
-)";
-
-const double kMred = 0.5 * 100 * std::numbers::pi * 0.25;
-const double kZeta = 1372.9 / (2 * std::sqrt(3.0e5 * kMred));
-const double kOmegaD = std::sqrt(3.0e5 / kMred) * std::sqrt(1 - kZeta * kZeta);
+// The damped two-disk impact of the tests (tests/impact.hpp), with its exact answers.
+const char* kImpact = edem::test::kDampedImpact;
+const edem::test::DampedImpactExact kExact;
 
 double impact_restitution_error(Simulation<2>& sim) {
-  const double exact = std::exp(-kZeta * std::numbers::pi / std::sqrt(1 - kZeta * kZeta));
+  const double exact = kExact.restitution;
   return std::abs(edem::test::measure_impact(sim, 1.0).restitution - exact) / exact;
 }
 double impact_time_error(Simulation<2>& sim) {
-  const double exact = std::numbers::pi / kOmegaD;
+  const double exact = kExact.contact_time;
   return std::abs(edem::test::measure_impact(sim, 1.0).contact_time - exact) / exact;
 }
 

@@ -3,9 +3,30 @@
 // sign, and the restitution read once the parting step's force has been kicked in whole.
 #pragma once
 
+#include <cmath>
+
 #include "edem/simulation.hpp"
 
 namespace edem::test {
+
+// Two Table 1 disks meet head on at 1 m/s each, contact dashpot zeta = 0.2: restitution
+// exp(-zeta pi / sqrt(1 - zeta^2)) and contact time pi / omega_d of the linear
+// spring-dashpot (the dashpot acts while they overlap).
+inline const char* kDampedImpact = R"(
+time: {dt: 1.0e-5, end: 1.0, force_dt: true}
+materials:
+  m: {rho: 100, k_en: 3.0e5, k_es: 0, eta_en: 1372.9, mu: 0}
+elements:
+  - {id: 0, x: [-0.55, 0], r: 0.5, material: m, v: [1, 0]}
+  - {id: 1, x: [0.55, 0], r: 0.5, material: m, v: [-1, 0]}
+)";
+struct DampedImpactExact {
+  double m_red = 0.5 * 100 * 3.14159265358979323846 * 0.25;
+  double zeta = 1372.9 / (2 * std::sqrt(3.0e5 * m_red));
+  double omega_d = std::sqrt(3.0e5 / m_red) * std::sqrt(1 - zeta * zeta);
+  double restitution = std::exp(-zeta * 3.14159265358979323846 / std::sqrt(1 - zeta * zeta));
+  double contact_time = 3.14159265358979323846 / omega_d;
+};
 
 struct MeasuredImpact {
   double restitution = 0;   // relative normal speed after / before

@@ -15,22 +15,10 @@ namespace {
 
 using Scheme = Scene<2>::DashpotScheme;
 
-// Two Table 1 disks meet head on at 1 m/s each, contact dashpot zeta = 0.2: restitution
-// exp(-zeta pi / sqrt(1 - zeta^2)) and contact time pi / omega_d of the linear
-// spring-dashpot (the dashpot acts while they overlap).
-const char* kImpact = R"(
-time: {dt: 1.0e-5, end: 1.0, force_dt: true}
-materials:
-  m: {rho: 100, k_en: 3.0e5, k_es: 0, eta_en: 1372.9, mu: 0}
-elements:
-  - {id: 0, x: [-0.55, 0], r: 0.5, material: m, v: [1, 0]}
-  - {id: 1, x: [0.55, 0], r: 0.5, material: m, v: [-1, 0]}
-)";
-const double kMred = 0.5 * 100 * std::numbers::pi * 0.25;
-const double kZeta = 1372.9 / (2 * std::sqrt(3.0e5 * kMred));
-const double kOmegaD = std::sqrt(3.0e5 / kMred) * std::sqrt(1 - kZeta * kZeta);
-const double kRestitution = std::exp(-kZeta * std::numbers::pi / std::sqrt(1 - kZeta * kZeta));
-const double kContactTime = std::numbers::pi / kOmegaD;
+const char* kImpact = test::kDampedImpact;
+const test::DampedImpactExact kExact;
+const double kRestitution = kExact.restitution;
+const double kContactTime = kExact.contact_time;
 
 struct Impact {
   double restitution_error, time_error;
