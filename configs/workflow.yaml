@@ -28,7 +28,7 @@ scenes:
 # 1e-5 r (2.5 um on Fig. 10) is far below any contact's static overlap, so it loads
 # nothing measurably (Fig. 2's first crack stays at 0.64535 s) and only seeds the chaos
 # (Fig. 10's breaks inside CDEs spread over 7-18); a jitter of 1e-3 r squeezes touching
-# elements hard enough to crack Fig. 2's block at once. Each paper scene's
+# elements hard enough to crack Fig. 2's block before it lands (0.17 s). Each paper scene's
 # ensemble gives the spreads in results/scenes.csv (results/scene_ensembles.csv keeps every
 # run); a sweep's `replicates` make its points ensembles, plotted as mean +- sd.
 ensemble: {replicates: 8, amplitude: 1.0e-5}
