@@ -90,7 +90,9 @@ TEST(Restart, StoppedAtHalfAndResumedGivesTheSameBytes) {
     expect_same_outputs(full, half);
     for (const auto& f : fs::directory_iterator(full / "vtk"))
       EXPECT_EQ(slurp(f.path()), slurp(half / "vtk" / f.path().filename())) << f.path();
-    EXPECT_FALSE(fs::exists(half / "checkpoint")) << "a finished run drops its checkpoint";
+    // A finished run keeps only its final checkpoint (lengths, no copies of the outputs).
+    EXPECT_TRUE(fs::exists(half / "checkpoint" / "lengths.bin"));
+    EXPECT_FALSE(fs::exists(half / "checkpoint" / "frames.csv"));
     fs::remove_all(full);
     fs::remove_all(half);
   }
@@ -148,6 +150,25 @@ TEST(Restart, TwoStagesEqualOneRunAndALaterStageMayChangeParameters) {
   EXPECT_EQ(head, slurp(changed / "series.csv").substr(0, 2000));
   EXPECT_NE(slurp(changed / "scene.resolved.yaml").find("mu: 0.3"), std::string::npos);
   for (const auto& d : {one, two, changed}) fs::remove_all(d);
+}
+
+// A finished run continues: its final checkpoint is taken before the last record, so a
+// run to 1 s continued to 2 s gives the bytes of one run to 2 s (VTK included); the same
+// end again is refused.
+TEST(Restart, AFinishedRunContinuesToALaterEnd) {
+  const auto one = fresh_dir("fin_one"), two = fresh_dir("fin_two");
+  ASSERT_EQ(wait_exit(spawn_edem(run_args(one, "2.0", 1))), 0);
+  ASSERT_EQ(wait_exit(spawn_edem(run_args(two, "1.0", 1))), 0);
+  EXPECT_TRUE(fs::exists(two / "summary.json"));
+  const auto same = test::run_edem("run --resume " + two.string());
+  EXPECT_EQ(same.exit_code, 2) << same.output;
+  EXPECT_NE(same.output.find("already ended"), std::string::npos) << same.output;
+  ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", two.string(), "--set", "time.end=2.0"})), 0);
+  for (const char* f : kGrowing) EXPECT_EQ(slurp(one / f), slurp(two / f)) << f;
+  for (const auto& f : fs::directory_iterator(one / "vtk"))
+    EXPECT_EQ(slurp(f.path()), slurp(two / "vtk" / f.path().filename())) << f.path();
+  fs::remove_all(one);
+  fs::remove_all(two);
 }
 
 double timing_of(const fs::path& dir, const std::string& key) {

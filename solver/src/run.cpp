@@ -122,12 +122,17 @@ void write_contacts(std::ostream& o, const Simulation<2>& sim) {
 // DIR/checkpoint/ is replaced as a whole: written as checkpoint.partial/, then the old
 // one is moved aside and the new one renamed into place, so a kill at any moment leaves
 // a complete checkpoint (new, or the previous one as checkpoint.old).
+// The final checkpoint of a finished run (`final_stage`) is taken before the last
+// record and goes into checkpoint.final/ (renamed to checkpoint/ once the outputs are
+// committed): instead of copies of the growing outputs it keeps their lengths then, for
+// the finished files hold those bytes as their beginning.
 void write_checkpoint(const RunOptions& opt, const Simulation<2>& sim,
                       const FractureMetrics& metrics, const RunResult& result,
-                      GrowingOutputs& outputs, const std::optional<VtkSeries>& vtk) {
+                      GrowingOutputs& outputs, const std::optional<VtkSeries>& vtk,
+                      bool final_stage = false) {
   namespace fs = std::filesystem;
-  const fs::path final_dir = opt.out_dir / "checkpoint", temp = opt.out_dir / "checkpoint.partial",
-                 old = opt.out_dir / "checkpoint.old";
+  const fs::path final_dir = opt.out_dir / "checkpoint", old = opt.out_dir / "checkpoint.old",
+                 temp = opt.out_dir / (final_stage ? "checkpoint.final" : "checkpoint.partial");
   fs::remove_all(temp);
   fs::create_directories(temp);
   {
@@ -160,6 +165,14 @@ void write_checkpoint(const RunOptions& opt, const Simulation<2>& sim,
     if (!state) throw std::runtime_error("cannot write " + (temp / "state.bin").string());
   }
   auto files = outputs.all();
+  if (final_stage) {
+    std::ofstream lengths(temp / "lengths.bin", std::ios::binary);
+    CheckpointWriter w(lengths);
+    for (auto* f : files) w.pod(static_cast<std::uint64_t>(fs::file_size(f->flushed())));
+    lengths.close();
+    if (!lengths) throw std::runtime_error("cannot write " + (temp / "lengths.bin").string());
+    return;
+  }
   for (std::size_t k = 0; k < files.size(); ++k)
     fs::copy_file(files[k]->flushed(), temp / GrowingOutputs::names[k]);
   fs::remove_all(old);
@@ -175,8 +188,8 @@ std::filesystem::path checkpoint_dir(const std::filesystem::path& out_dir) {
   if (fs::exists(out_dir / "checkpoint.old" / "state.bin")) return out_dir / "checkpoint.old";
   throw std::runtime_error(
       "no checkpoint in " + out_dir.string() +
-      " (a finished run keeps none; edem run --stop-at T or --checkpoint-every T writes one, "
-      "and so do SIGINT and SIGTERM)");
+      " (edem run --stop-at T or --checkpoint-every T writes one, and so do SIGINT, SIGTERM "
+      "and the end of a run)");
 }
 
 void append_file(std::ostream& out, const std::filesystem::path& p) {
@@ -215,6 +228,7 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   write_static_tables(elements_csv.out(), springs_csv.out(), sim);
   FractureMetrics metrics(sim);
   RunResult result;
+  bool resumed_final = false;  // from a finished run's final checkpoint
   if (opt.resume) {
     // The state goes back where it was; the growing outputs get their bytes so far.
     const auto dir = checkpoint_dir(opt.out_dir);
@@ -235,8 +249,31 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
       throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
     }
     auto files = growing.all();
-    for (std::size_t k = 0; k < files.size(); ++k)
-      append_file(files[k]->out(), dir / GrowingOutputs::names[k]);
+    resumed_final = std::filesystem::exists(dir / "lengths.bin");
+    if (resumed_final) {
+      // A finished run's final checkpoint: the outputs so far are the beginnings of its
+      // finished files, and the new stage must go past its end.
+      if (sim.steps() >= n_steps) {
+        std::ostringstream msg;
+        msg << "the run already ended at t = " << sim.time()
+            << " s; continue it with a later time.end (--set time.end=...)";
+        throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
+      }
+      std::ifstream lengths(dir / "lengths.bin", std::ios::binary);
+      CheckpointReader lr(lengths);
+      for (std::size_t k = 0; k < files.size(); ++k) {
+        const auto n = lr.pod<std::uint64_t>();
+        std::ifstream in(opt.out_dir / GrowingOutputs::names[k], std::ios::binary);
+        std::string head(n, '\0');
+        if (!in.read(head.data(), static_cast<std::streamsize>(n)))
+          throw std::runtime_error("the finished run's " + std::string(GrowingOutputs::names[k]) +
+                                   " is shorter than its checkpoint says");
+        files[k]->out() << head;
+      }
+    } else {
+      for (std::size_t k = 0; k < files.size(); ++k)
+        append_file(files[k]->out(), dir / GrowingOutputs::names[k]);
+    }
   } else {
     write_series_header(series.out(), scene);
     FractureMetrics::write_header(metrics_csv.out(), cdes_csv.out());
@@ -272,6 +309,12 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
         << " s: the run ends at " << n_steps * scene.dt << " s (" << n_steps << " steps)\n";
   Progress progress(log, opt.terminal && !opt.quiet, n_steps, scene.dt, opt.quiet ? 1e300 : 5.0);
   if (!opt.resume) record(true);
+  // The final checkpoint was taken before the finished run's last record; a longer run
+  // records there only where its intervals fall.
+  if (resumed_final) {
+    const bool frame = sim.steps() % frame_every == 0;
+    if (frame || sim.steps() % series_every == 0) record(frame);
+  }
   while (sim.steps() < n_steps) {
     // A signal is acted on between whole steps, when the state and outputs agree.
     if (const int sig = g_stop_signal) {
@@ -305,6 +348,12 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     progress.update(sim.steps());
     const bool last = sim.steps() == n_steps;
     const bool frame = last || sim.steps() % frame_every == 0;
+    // The state a later stage continues from: before the last record, which a longer run
+    // would write only where its intervals fall.
+    if (last) {
+      result.wall_seconds = wall_now();
+      write_checkpoint(opt, sim, metrics, result, growing, vtk, true);
+    }
     if (frame || sim.steps() % series_every == 0) record(frame);
     if (checkpoint_every && !last && sim.steps() % checkpoint_every == 0) checkpoint();
   }
@@ -383,8 +432,11 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   if (resolved) resolved->commit();
   if (vtk) vtk->commit();
   summary.commit();
+  // The finished run's final checkpoint takes the place of any earlier one.
   std::filesystem::remove_all(opt.out_dir / "checkpoint");
   std::filesystem::remove_all(opt.out_dir / "checkpoint.old");
+  if (std::filesystem::exists(opt.out_dir / "checkpoint.final"))
+    std::filesystem::rename(opt.out_dir / "checkpoint.final", opt.out_dir / "checkpoint");
   if (!opt.quiet)
     log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "
         << result.bodies << " bodies, " << result.breaks << " breaks, max energy error "
