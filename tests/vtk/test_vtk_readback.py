@@ -1,11 +1,13 @@
 """ParaView output read back (ctest, Debian's /usr/bin/python3): run a scene with
 output.vtk on, parse every .vtp and the .pvd with a real XML parser, and check counts,
-types and values against the run's CSV outputs. With `pvpython` on PATH (Debian package
-`paraview`) the files are also loaded by ParaView's own reader; otherwise that test is
-skipped. Usage: test_vtk_readback.py EDEM_BINARY [unittest args]"""
+types and values against the run's CSV outputs. With ParaView (`pvpython`, or Debian's
+`pvbatch3.x` from packages paraview and python3-paraview, under xvfb-run without a
+display) the files are also loaded by ParaView's own reader and tools/paraview/open_run.py
+is run; otherwise those tests are skipped. Usage: test_vtk_readback.py EDEM_BINARY [unittest args]"""
 
 import csv
 import math
+import os
 import shutil
 import subprocess
 import sys
@@ -23,6 +25,36 @@ TYPES = {"radius": ("Float64", 1), "velocity": ("Float64", 3),
          "id": ("Int64", 1)}
 CELL_TYPES = {"set": ("Int32", 1), "normal_force": ("Float64", 1),
               "tangential_force": ("Float64", 1), "moment": ("Float64", 1), "intact": ("UInt8", 1)}
+
+
+def paraview():
+    """How to run a ParaView Python script here: pvpython, or Debian's pvbatch3.x, under
+    xvfb-run when there is no display (pvbatch needs an X server); None without ParaView."""
+    import glob
+    exe = shutil.which("pvpython") or next(iter(sorted(glob.glob("/usr/bin/pvbatch3*"))), None)
+    if exe is None:
+        return None
+    if not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
+        return ["xvfb-run", "-a", exe]
+    return [exe]
+
+
+PARAVIEW = paraview()
+
+
+def run_with_paraview(args):
+    """One retry when the X server under xvfb-run aborts ParaView at start-up (SIGABRT,
+    seen once in three runs here); any other failure is the test's."""
+    r = subprocess.run([*PARAVIEW, *args], capture_output=True, text=True)
+    if r.returncode == 134 and PARAVIEW[0] == "xvfb-run":
+        r = subprocess.run([*PARAVIEW, *args], capture_output=True, text=True)
+    return r
+
+
+def run_paraview(script_text, *args):
+    f = Path(tempfile.mkdtemp(prefix="edem_pv_")) / "script.py"
+    f.write_text(script_text)
+    return run_with_paraview([str(f), *args])
 
 
 def rows(path):
@@ -137,15 +169,17 @@ class VtkReadBack(unittest.TestCase):
         summary = json.loads((self.out / "summary.json").read_text())
         self.assertEqual(int(walls.get("NumberOfLines")), summary["planar_walls"])
 
-    @unittest.skipUnless(shutil.which("pvpython"), "pvpython (Debian package paraview) absent")
-    def test_open_run_script_writes_a_state(self):
-        state = self.tmp / "run.pvsm"
-        r = subprocess.run(["pvpython", str(ROOT / "tools/paraview/open_run.py"), str(self.out),
-                            "--state", str(state)], capture_output=True, text=True)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertTrue(state.is_file())
+    @unittest.skipUnless(PARAVIEW, "ParaView (Debian packages paraview, python3-paraview) absent")
+    def test_open_run_script_writes_a_state_and_a_picture(self):
+        state, picture = self.tmp / "run.pvsm", self.tmp / "run.png"
+        r = run_with_paraview([str(ROOT / "tools/paraview/open_run.py"), str(self.out),
+                               "--state", str(state), "--screenshot", str(picture)])
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertIn("planar_walls", state.read_text())
+        self.assertIn("contacts", state.read_text())
+        self.assertGreater(picture.stat().st_size, 10000)
 
-    @unittest.skipUnless(shutil.which("pvpython"), "pvpython (Debian package paraview) absent")
+    @unittest.skipUnless(PARAVIEW, "ParaView (Debian packages paraview, python3-paraview) absent")
     def test_paraview_reads_the_collection(self):
         script = (
             "from paraview.simple import *\n"
@@ -153,7 +187,7 @@ class VtkReadBack(unittest.TestCase):
             "r.UpdatePipeline(max(r.TimestepValues))\n"
             "d = servermanager.Fetch(r)\n"
             "print(d.GetNumberOfPoints(), d.GetNumberOfLines())\n")
-        r = subprocess.run(["pvpython", "-c", script], capture_output=True, text=True)
+        r = run_paraview(script)
         self.assertEqual(r.returncode, 0, r.stderr)
         n, m = (int(v) for v in r.stdout.split()[-2:])
         self.assertEqual(n, len(rows(self.out / "elements.csv")))
