@@ -36,6 +36,10 @@ if(DEBIAN_PYTHON)
   add_test(NAME vtk.read_back
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk/test_vtk_readback.py
                    $<TARGET_FILE:edem>)
+  # The figure and sweep helpers (framing, colours, time labels, units, spellings).
+  add_test(NAME workflow.figure_helpers
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_figure_helpers.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # The Python run reader (python/edem_run.py) against a real run.
   add_test(NAME python.run_reader
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_edem_run.py

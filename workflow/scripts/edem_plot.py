@@ -94,7 +94,9 @@ def time_label(t, times):
     0.005 s, not 0.01 s)."""
     times = np.asarray(times, dtype=float)
     step = np.min(np.diff(np.unique(times))) if len(np.unique(times)) > 1 else 1.0
-    digits = max(2, int(math.ceil(-math.log10(step))) + 1) if step > 0 else 2
+    digits = 2
+    while digits < 9 and abs(round(step, digits) - step) > 1e-9 * step:
+        digits += 1
     return f"t = {t:.{digits}f} s"
 
 
