@@ -219,6 +219,13 @@ class QuickRun(unittest.TestCase):
         self.assertTrue((throughput["element_steps_per_s"] > 0).all())
         lammps = pd.read_csv(studies / "lammps.csv")
         self.assertIn("status", lammps.columns)  # ok, or skipped where lmp is absent
+        yade = pd.read_csv(studies / "yade.csv")
+        self.assertIn("status", yade.columns)  # ok, or skipped where yade is absent
+        if (yade["status"] == "ok").all():
+            self.assertTrue((yade["ratio"] > 0).all())
+            # The same lattice in both: three bonds an element, within the edges.
+            self.assertLess(abs(yade["yade_bonds"].iloc[0] - yade["edem_pore_springs"].iloc[0]),
+                            0.02 * yade["edem_pore_springs"].iloc[0])
 
     def test_every_scene_has_an_animation(self):
         for scene in self.config["scenes"]:

@@ -97,3 +97,23 @@ rule lammps_compare:
         runtime=30,
     script:
         "../scripts/lammps_compare.py"
+
+
+# YADE beside edem on the same bonded lattice, one thread each (skipped without yade).
+rule yade_compare:
+    input:
+        bench=BENCH_TOOL,
+        script="configs/yade/bonded_lattice.py",
+    output:
+        f"{RESULTS}/studies/yade.csv",
+    params:
+        sizes=[10000] if config.get("throughput_max_elements", 10**6) >= 10000 else [1000],
+        rounds=5,
+    log:
+        f"{RESULTS}/logs/yade_compare.log",
+    threads: 2
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    script:
+        "../scripts/yade_compare.py"

@@ -1,0 +1,56 @@
+"""edem beside YADE on the same bonded lattice (bench BM_SettlingBonded and its YADE twin
+configs/yade/bonded_lattice.py: touching r = 0.1 m elements held to the plane, every
+touching pair bonded, CohFrictMat with moments in YADE), both on one thread, run back to
+back in `rounds` interleaved rounds; the medians are compared, as a shared machine's speed
+drifts. Skipped, with a message, where `yade` is absent."""
+
+import json
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import tempfile
+from pathlib import Path
+
+import pandas as pd
+
+script = Path(snakemake.input.script).resolve()  # noqa: F821
+bench = Path(snakemake.input.bench).resolve()  # noqa: F821
+yade = shutil.which("yade")
+rows = []
+log = open(snakemake.log[0], "w")  # noqa: F821
+for n in snakemake.params.sizes:  # noqa: F821
+    side = round(n ** 0.5)
+    row = {"elements": side * side, "steps": 200}
+    if yade is None:
+        row["status"] = "skipped: yade not found (Debian package yade)"
+        print(row["status"], file=log)
+        rows.append(row)
+        continue
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    rates = {"yade": [], "edem": []}
+    for _ in range(snakemake.params.rounds):  # noqa: F821
+        with tempfile.TemporaryDirectory() as work:
+            out = subprocess.run([yade, "-n", "-j", "1", "-x", str(script), str(side)], cwd=work,
+                                 capture_output=True, text=True, env=env).stdout
+        print(out, file=log)
+        found = re.findall(r"YADE_RATE ([0-9.eE+-]+) (\d+) (\d+)", out)
+        if not found:
+            raise RuntimeError(f"yade printed no rate for {side} x {side}; see {snakemake.log[0]}")  # noqa: F821
+        rates["yade"].append(float(found[-1][0]))
+        row["yade_bonds"] = int(found[-1][2])
+        res = subprocess.run([str(bench), f"--benchmark_filter=BM_SettlingBonded/{n}/1/",
+                              "--benchmark_format=json"], capture_output=True, text=True, check=True)
+        b = json.loads(res.stdout)["benchmarks"][0]
+        rates["edem"].append(b["element_steps_per_s"])
+        row["edem_pore_springs"] = int(b["pore_springs"])
+    row["rounds"] = snakemake.params.rounds  # noqa: F821
+    row["yade_element_steps_per_s"] = statistics.median(rates["yade"])
+    row["edem_element_steps_per_s"] = statistics.median(rates["edem"])
+    row["ratio"] = row["edem_element_steps_per_s"] / row["yade_element_steps_per_s"]
+    row["ratio_per_round"] = " ".join(f"{e / y:.2f}" for e, y in zip(rates["edem"], rates["yade"]))
+    row["ratio_best"] = max(rates["edem"]) / max(rates["yade"])
+    row["status"] = "ok"
+    rows.append(row)
+pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821
