@@ -100,7 +100,7 @@ rule force_chain_figure:
         f"{FIGURES}/fig11d_force_chains.pdf",
     params:
         scripts=SCRIPTS,
-        run=f"{RESULTS}/fig10_irregular",
+        run=lambda w, input: str(Path(input[0]).parent),
         stages=8,
         wrap=4,
         width=16,
