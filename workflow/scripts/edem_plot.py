@@ -31,7 +31,6 @@ class Run(edem_run.Run):
         self.slope = math.atan2(gx, -gy) if (gx or gy) else 0.0
         c, s = math.cos(self.slope), math.sin(self.slope)
         self.turn = np.array([[c, s], [-s, c]])
-        self.springs = self.bonds
 
     def stages(self, n):
         """n frame times spread evenly over the run, first and last included."""
@@ -39,13 +38,6 @@ class Run(edem_run.Run):
         if len(t) <= n:
             return list(t)
         return [t[round(k * (len(t) - 1) / (n - 1))] for k in range(n)]
-
-    def state(self, t):
-        f = self.frames[np.isclose(self.frames["time"], t)]
-        return f.merge(self.elements, on="id", how="left")
-
-    def intact_springs(self, t):
-        return self.intact_bonds(t)
 
     def xy(self, points):
         return np.asarray(points, dtype=float) @ self.turn.T
@@ -152,9 +144,9 @@ def draw(ax, run, t, colour_by="cde", springs="none", speed_range=None, title=Tr
             offset_transform=ax.transData, facecolors=colours, edgecolors="k", linewidths=0.3,
         )
     )
-    if springs != "none" and len(run.springs):
+    if springs != "none" and len(run.bonds):
         where = dict(zip(state["id"], map(tuple, xy)))
-        intact = run.intact_springs(t)
+        intact = run.intact_bonds(t)
         for inside, style in ((1, dict(colors="k", linewidths=1.0)),
                               (0, dict(colors="tab:red", linewidths=0.8, linestyles="--"))):
             if springs == "inside" and not inside:
@@ -164,9 +156,15 @@ def draw(ax, run, t, colour_by="cde", springs="none", speed_range=None, title=Tr
                     if a in where and b in where]
             if segs:
                 ax.add_collection(LineCollection(segs, **style))
-    # Frame the whole model, wall elements and planar walls included.
+    frame_panel(ax, run, state, xy, r, t if title else None)
+    return mappable
+
+
+def frame_panel(ax, run, state, xy, r, t=None):
+    """Frame the whole model (wall elements and planar walls included), draw the planar
+    walls, and title the panel with time t (None: no title). The elements' extent is kept
+    on the axes for save() to check."""
     extent = model_extent(run, state, xy, r)
-    # What must stay in view, checked when the figure is saved (save()).
     ax._edem_bbox = (float((xy[:, 0] - r).min()), float((xy[:, 0] + r).max()),
                      float((xy[:, 1] - r).min()), float((xy[:, 1] + r).max()))
     draw_planar_walls(ax, run, extent)
@@ -175,9 +173,8 @@ def draw(ax, run, t, colour_by="cde", springs="none", speed_range=None, title=Tr
     ax.set_aspect("equal")
     ax.set_xticks([])
     ax.set_yticks([])
-    if title:
+    if t is not None:
         ax.set_title(time_label(t, run.times()), fontsize=9)
-    return mappable
 
 
 def check_framing(fig):

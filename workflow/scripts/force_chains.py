@@ -51,16 +51,7 @@ for ax, t in zip(panels, times):
             colours.append(COMPRESSION if fn >= 0 else TENSION)
         ax.add_collection(LineCollection(segs, linewidths=widths, colors=colours,
                                          linestyles=style, capstyle="round"))
-    extent = edem_plot.model_extent(run, state, xy, r)
-    ax._edem_bbox = (float((xy[:, 0] - r).min()), float((xy[:, 0] + r).max()),
-                     float((xy[:, 1] - r).min()), float((xy[:, 1] + r).max()))
-    edem_plot.draw_planar_walls(ax, run, extent)
-    ax.set_xlim(*extent[0])
-    ax.set_ylim(*extent[1])
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
-    ax.set_title(edem_plot.time_label(t, run.times()), fontsize=9)
+    edem_plot.frame_panel(ax, run, state, xy, r, t)
 for ax in panels[len(times):]:
     ax.axis("off")
 panels[0].legend(handles=[
