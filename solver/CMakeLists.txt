@@ -40,7 +40,16 @@ add_library(edem_core
   src/metrics.cpp
   src/progress.cpp
   src/vtk_output.cpp
-  src/run.cpp)
+  src/run.cpp
+  src/simd_kernels_avx2.cpp)
+# The vector loops: AVX2 without FMA (no product and sum fused, so each lane rounds as the
+# scalar code does), chosen at run time; elsewhere the unit only says it has none.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mavx2 EDEM_HAS_AVX2_FLAG)
+if(EDEM_HAS_AVX2_FLAG AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  set_source_files_properties(src/simd_kernels_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+endif()
 add_dependencies(edem_core edem_build_info)
 target_link_libraries(edem_core PUBLIC edem_scene PRIVATE OpenMP::OpenMP_CXX)
 # sqrt without the errno branch: nothing here reads errno.

@@ -12,6 +12,7 @@
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
 #include "edem/planar_wall.hpp"
+#include "simd_kernels.hpp"
 
 namespace edem {
 
@@ -45,6 +46,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   if (!springs_.empty())
     for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.damped();
   use_reference_bond_law(false);
+  use_simd_kernels(true);
   sum_.assign(state_.size(), ElementSum<D>::zero());
   second_order_ = scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder;
   if (second_order_) v_full_ = state_.v, omega_full_ = state_.omega;
@@ -412,11 +414,22 @@ void Simulation<D>::wall_contacts(std::size_t part, std::size_t parts, const Tar
 }
 
 template <int D>
+void Simulation<D>::use_simd_kernels(bool on) {
+  simd_ = on && D == 2 && simd::avx2_available();
+}
+
+template <int D>
 void Simulation<D>::use_reference_bond_law(bool on) {
   // Sets whose springs the hot loop's short kernel evaluates (pore_springs()).
   lean_sets_.clear();
-  for (const auto& p : scene_.pore_spring_sets)
+  set_k_pn_.clear(), set_k_ps_.clear(), set_beta_.clear(), set_cohesion_.clear(), set_mu_.clear();
+  for (const auto& p : scene_.pore_spring_sets) {
     lean_sets_.push_back(!on && !p.damped() && !p.beta_bending ? 1 : 0);
+    // The short kernel's coefficients per set, for the vector loop; beta with its margin.
+    set_k_pn_.push_back(p.k_pn), set_k_ps_.push_back(p.k_ps);
+    set_beta_.push_back(p.beta * (1 - 1e-12));
+    set_cohesion_.push_back(p.cohesion), set_mu_.push_back(p.mu);
+  }
 }
 
 // The reference law for spring k, whose turn has been moved on (pore_springs()): a
@@ -532,6 +545,57 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
   *t.tally = tally;
 }
 
+// The bond loop four springs at a time (simd_kernels.hpp): the same operations in the same
+// order as the scalar kernel above, so the same bits. Groups it does not take (a broken
+// spring, a turn step beyond the series) go to the scalar kernel, and springs not lean
+// or near a break to the reference law, in spring order.
+template <int D>
+void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
+                                      bool one_set) {
+  static_assert(sizeof(PoreSpring<2>) == 80 && offsetof(PoreSpring<2>, set) == 8 &&
+                offsetof(PoreSpring<2>, intact) == 12 && offsetof(PoreSpring<2>, n_last) == 16 &&
+                offsetof(PoreSpring<2>, d0) == 32 && offsetof(PoreSpring<2>, li0) == 40 &&
+                offsetof(PoreSpring<2>, k_r) == 48 && offsetof(PoreSpring<2>, rot_i0) == 56 &&
+                offsetof(PoreSpring<2>, rot_j0) == 64 && offsetof(PoreSpring<2>, turn) == 72);
+  static_assert(sizeof(ElementSum<2>) == 48 && offsetof(ElementSum<2>, dashpot_force) == 16 &&
+                offsetof(ElementSum<2>, moment) == 32);
+  struct Context {
+    Simulation* sim;
+    Target target;  // with the loop's own tally
+    bool energy, one_set;
+  };
+  SpringTally tally = *t.tally;
+  Context c{this, t, energy, one_set};
+  c.target.tally = &tally;
+  simd::BondLoop loop;
+  loop.x = state_.x.data()->data();
+  loop.rotation = state_.rotation.data();
+  loop.springs = reinterpret_cast<unsigned char*>(springs_.data());
+  loop.sum = t.sum->force.data();
+  loop.k_pn = set_k_pn_.data(), loop.k_ps = set_k_ps_.data(), loop.beta = set_beta_.data();
+  loop.cohesion = set_cohesion_.data(), loop.mu = set_mu_.data();
+  loop.lean = lean_sets_.data();
+  loop.one_set = one_set, loop.energy = energy;
+  loop.elastic_pore = &tally.elastic_pore;
+  loop.context = &c;
+  loop.scalar = [](void* p, std::size_t a, std::size_t b) {
+    auto& c = *static_cast<Context*>(p);
+    if (c.energy)
+      c.one_set ? c.sim->template pore_springs<true, true>(a, b, c.target)
+                : c.sim->template pore_springs<true, false>(a, b, c.target);
+    else
+      c.one_set ? c.sim->template pore_springs<false, true>(a, b, c.target)
+                : c.sim->template pore_springs<false, false>(a, b, c.target);
+  };
+  loop.reference = [](void* p, std::size_t k) {
+    auto& c = *static_cast<Context*>(p);
+    c.energy ? c.sim->template pore_spring_reference<true>(k, c.target, *c.target.tally)
+             : c.sim->template pore_spring_reference<false>(k, c.target, *c.target.tally);
+  };
+  simd::pore_springs_avx2(lo, hi, loop);
+  *t.tally = tally;
+}
+
 // The pair loops' instances, chosen once per force evaluation.
 template <int D>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
@@ -553,6 +617,11 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
   if (lo == hi) return;
   // One set whose springs the short kernel takes: no per-spring set lookup.
   const bool one = scene_.pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
+  if constexpr (D == 2)
+    if (simd_) {
+      pore_springs_avx2(lo, hi, t, energy, one);
+      return;
+    }
   if (energy)
     one ? pore_springs<true, true>(lo, hi, t) : pore_springs<true, false>(lo, hi, t);
   else

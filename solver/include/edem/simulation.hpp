@@ -66,6 +66,10 @@ class Simulation {
   // Every pore-spring through the reference law (pore_spring_evaluate), none through the
   // short kernel: for the tests that hold the kernel to the law, bit for bit.
   void use_reference_bond_law(bool on);
+  // The vector loops (four pairs a lane each, AVX2) where the processor has them; off,
+  // the scalar ones. Both give the same bits: the tests hold them to each other.
+  void use_simd_kernels(bool on);
+  bool simd_kernels() const { return simd_; }
 
   const Scene<D>& scene() const { return scene_; }
   // The critical step of the set-up system (assembled bound and pair estimate).
@@ -145,6 +149,8 @@ class Simulation {
   void pore_springs(std::size_t lo, std::size_t hi, const Target& t);
   template <bool Energy>
   void pore_spring_reference(std::size_t k, const Target& t, SpringTally& tally);
+  void pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
+                         bool one_set);
   void apply_pair(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
   void apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
   double load_weight(const Load<D>& load) const;
@@ -193,6 +199,9 @@ class Simulation {
   // set broke in the last force evaluation, so the list must admit the pair.
   bool bonds_without_contacts_ = false;
   std::vector<std::uint8_t> lean_sets_;
+  // Per set, the short kernel's coefficients (beta with its margin), for the vector loop.
+  std::vector<double> set_k_pn_, set_k_ps_, set_beta_, set_cohesion_, set_mu_;
+  bool simd_ = false;          // the vector loops (simd_kernels.hpp), where the processor has them
   bool windows_stale_ = true;  // the threads' windows, after a rebuild, restore or set_threads  //
                                // per set: undamped, no bending criterion
   bool rebuild_pending_ = false;

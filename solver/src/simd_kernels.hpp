@@ -1,0 +1,47 @@
+// The hot loops four pairs at a time (AVX2, in their own translation unit, compiled with
+// -mavx2 and without FMA, chosen at run time where the processor has AVX2). Each lane
+// takes the scalar kernel's operations in its order, and the sums are scattered one lane
+// after another in pair order: the results are the scalar kernel's to the bit, on any
+// machine. The unit sees only raw arrays (no Eigen, no inline function shared with the
+// rest of the program compiled for AVX2), so that nothing it instantiates can stand in
+// for the baseline code on a processor without AVX2.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace edem::simd {
+
+// Whether this build has the AVX2 kernels and this processor runs them.
+bool avx2_available();
+
+// The 2-D bond loop's inputs. Layouts (static_asserts in simulation.cpp):
+// - x: element centres as (x, y) pairs; rotation: one double per element;
+// - springs: PoreSpring<2>, 80 bytes: i, j (int32 at 0, 4), set (int32 at 8), intact
+//   (byte at 12), n_last (2 doubles at 16), d0, li0, k_r, rot_i0, rot_j0, turn (doubles
+//   at 32 .. 72);
+// - sum: ElementSum<2>, 6 doubles: force (0, 1), dashpot force (2, 3), moment (4), dashpot
+//   moment (5);
+// - per set: k_pn, k_ps, beta (1 - 1e-12), cohesion, mu, and `lean` (the set's springs may
+//   take the short law).
+struct BondLoop {
+  const double* x;
+  const double* rotation;
+  unsigned char* springs;
+  double* sum;
+  const double *k_pn, *k_ps, *beta, *cohesion, *mu;
+  const std::uint8_t* lean;
+  bool one_set;  // every spring is of set 0, a lean one
+  bool energy;   // add the stored energy to *elastic_pore
+  double* elastic_pore;
+  // The scalar kernel for springs [lo, hi) (a group with a broken spring or a turn step
+  // beyond the series), and the reference law for spring k whose turn has been moved on
+  // (not lean, or near a break). Both add to *elastic_pore themselves.
+  void* context;
+  void (*scalar)(void* context, std::size_t lo, std::size_t hi);
+  void (*reference)(void* context, std::size_t k);
+};
+
+void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop);
+
+}  // namespace edem::simd
