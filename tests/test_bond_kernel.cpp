@@ -69,14 +69,16 @@ pore_springs:
   const auto& p = sim.pore_springs()[0];
   const auto& s = sim.state();
   const double turn = std::atan2(s.x[1].y() - s.x[0].y(), s.x[1].x() - s.x[0].x());
+  const double spring_turn = bond_turn(p, Vec<2>((s.x[1] - s.x[0]).normalized()));
   std::printf(
       "[ measured ] spinning pair after %.1f turns: turn - rotation %.2g rad, turn mod 2 pi "
       "- line angle %.2g rad\n",
-      p.turn / (2 * std::numbers::pi), p.turn - s.rotation[0], wrap_angle(p.turn - turn));
-  EXPECT_GT(p.turn, 31 * 2 * std::numbers::pi);
-  EXPECT_NEAR(p.turn, s.rotation[0], 0.01);
-  EXPECT_NEAR(p.turn, s.rotation[1], 0.01);
-  EXPECT_NEAR(wrap_angle(p.turn - turn), 0.0, 1e-10);
+      spring_turn / (2 * std::numbers::pi), spring_turn - s.rotation[0],
+      wrap_angle(spring_turn - turn));
+  EXPECT_GT(spring_turn, 31 * 2 * std::numbers::pi);
+  EXPECT_NEAR(spring_turn, s.rotation[0], 0.01);
+  EXPECT_NEAR(spring_turn, s.rotation[1], 0.01);
+  EXPECT_NEAR(wrap_angle(spring_turn - turn), 0.0, 1e-10);
 }
 
 TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBit) {

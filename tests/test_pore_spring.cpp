@@ -19,7 +19,7 @@ PoreSpring<2> made_at_unit_distance() {
   PoreSpring<2> s;
   s.d0 = 1.0;
   s.li0 = 0.5;
-  s.n_last = {1, 0};
+  s.n_ref = {1, 0};
   return s;
 }
 

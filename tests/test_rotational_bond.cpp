@@ -65,7 +65,7 @@ pore_springs:
     const auto out = pore_spring_force<2>(set, p, f, s.rotation[p.i], s.rotation[p.j], 0.0, 0.0,
                                           0.5, 1e-4, tally);
     ASSERT_FALSE(out.broke);
-    EXPECT_NEAR(p.turn, a, 1e-12);
+    EXPECT_NEAR(bond_turn(p, f.n), a, 1e-12);
     largest_force = std::max(largest_force, out.force_on_i.norm());
     largest_moment = std::max({largest_moment, std::abs(out.moment_i), std::abs(out.moment_j)});
     EXPECT_LT(tally.elastic_pore, 1e-12);
@@ -252,7 +252,7 @@ TEST(RotationalBond, PurePullBreaksAtTheSmallerOfBetaAndTheCoulombApex) {
     PoreSpring<2> p;
     p.d0 = 1.0;
     p.li0 = 0.5;
-    p.n_last = {1, 0};
+    p.n_ref = {1, 0};
     p.k_r = set.rotational_stiffness(0.5, 0.5);
     for (int k = 1; k < 1000000; ++k) {
       const double d = 1.0 + 1e-6 * k;
@@ -282,7 +282,7 @@ TEST(RotationalBond, BendingAwareBetaBreaksTheExtremeFibre) {
     PoreSpring<2> p;
     p.d0 = 1.0;
     p.li0 = 0.5;
-    p.n_last = {1, 0};
+    p.n_ref = {1, 0};
     SpringTally tally;
     return pore_spring_force<2>(set, p, {{1, 0}, 1.0, 0.5, 0.5, 0, {0, 0}}, 0.0, delta, 0.0, 0.0,
                                 0.5, 1e-4, tally)

@@ -83,7 +83,7 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
     p.set = rules[r].set;
     const Vec<D> dx = s.x[j] - s.x[i];
     p.d0 = dx.norm();
-    p.n_last = dx / p.d0;
+    p.n_ref = dx / p.d0;
     p.li0 = 0.5 * (p.d0 + s.radius[i] - s.radius[j]);
     p.rot_i0 = s.rotation[i];
     p.rot_j0 = s.rotation[j];

@@ -35,13 +35,36 @@ struct BondLoop {
   bool energy;   // add the stored energy to *elastic_pore
   double* elastic_pore;
   // The scalar kernel for springs [lo, hi) (a group with a broken spring or a turn step
-  // beyond the series), and the reference law for spring k whose turn has been moved on
-  // (not lean, or near a break). Both add to *elastic_pore themselves.
+  // beyond the series), and the reference law for spring k whose line has turned by
+  // `turn` (not lean, or near a break). Both add to *elastic_pore themselves.
   void* context;
   void (*scalar)(void* context, std::size_t lo, std::size_t hi);
-  void (*reference)(void* context, std::size_t k);
+  void (*reference)(void* context, std::size_t k, double turn);
 };
 
 void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop);
+
+// The 2-D contact loop's inputs (the half-step dashpot scheme). Layouts: entries are
+// NeighborList<2>::Entry, 16 bytes (i, j as int32, the tangential history ft as a
+// double at 8); laws are ContactLaw, 6 doubles (kn, ks, eta_n, eta_s, mu, inv_ks), one
+// per material pair (material[i] x n_materials + material[j]); v as x; omega and radius
+// one double per element; sum as in BondLoop.
+struct ContactLoop {
+  const double *x, *v, *omega, *radius;
+  const int* material;
+  int n_materials;
+  const double* laws;
+  unsigned char* entries;
+  double* sum;
+  double dt, max_overlap, deep_screen;
+  bool one_law, energy, dashpots;
+  // Out: the stored and slipped energy added (elastic only with `energy`), and the first
+  // entry too deep (hi: none) with its overlap.
+  double elastic, dissipated;
+  std::size_t deep_at;
+  double deep_overlap;
+};
+
+void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop);
 
 }  // namespace edem::simd

@@ -7,14 +7,13 @@
 #if defined(__AVX2__) && !defined(__FMA__)
 #include <immintrin.h>
 
+#include <type_traits>
+
 namespace edem::simd {
 
 bool avx2_available() { return __builtin_cpu_supports("avx2"); }
 
 namespace {
-
-// Field offsets in PoreSpring<2>, in doubles from the spring's start.
-constexpr int kNLast = 2, kTurn = 9;
 
 // Four doubles a[m * stride] from four rows: the 4 x 4 transpose of rows r0 .. r3.
 inline void transpose4(__m256d r0, __m256d r1, __m256d r2, __m256d r3, __m256d& c0, __m256d& c1,
@@ -85,38 +84,28 @@ void bond_loop(std::size_t lo, std::size_t hi, const BondLoop& L) {
     const __m256d d =
         _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dxx, dxx), _mm256_mul_pd(dxy, dxy)));
     const __m256d nx = _mm256_div_pd(dxx, d), ny = _mm256_div_pd(dxy, d);
-    // The spring's fields, four rows of (n_last, d0, li0) and (k_r, rot_i0, rot_j0, turn).
+    // The spring's fields, four rows of (n_ref, d0, li0) and (k_r, rot_i0, rot_j0,
+    // turn_ref).
     __m256d nlx, nly, d0, li0, k_r, rot_i0, rot_j0, turn;
     transpose4(_mm256_loadu_pd(s0 + 2), _mm256_loadu_pd(s1 + 2), _mm256_loadu_pd(s2 + 2),
                _mm256_loadu_pd(s3 + 2), nlx, nly, d0, li0);
     transpose4(_mm256_loadu_pd(s0 + 6), _mm256_loadu_pd(s1 + 6), _mm256_loadu_pd(s2 + 6),
                _mm256_loadu_pd(s3 + 6), k_r, rot_i0, rot_j0, turn);
-    // The turn step (bond_turn_step): the asin series where every lane is in its range.
+    // The turn (advance_turn): the asin series where every lane is in its range (then no
+    // reference moves and nothing is written back); else the group goes scalar.
     const __m256d sn = _mm256_sub_pd(_mm256_mul_pd(nlx, ny), _mm256_mul_pd(nly, nx));
     const __m256d cs = _mm256_add_pd(_mm256_mul_pd(nlx, nx), _mm256_mul_pd(nly, ny));
     const __m256d in_series =
         _mm256_and_pd(_mm256_cmp_pd(cs, zero, _CMP_GT_OQ),
                       _mm256_cmp_pd(_mm256_andnot_pd(sign, sn), series_limit, _CMP_LT_OQ));
     if (_mm256_movemask_pd(in_series) != 0xF) {
-      scalar(k, k + 4);  // a turn step for atan2
+      scalar(k, k + 4);  // a reference to move
       continue;
     }
     const __m256d sq = _mm256_mul_pd(sn, sn);
     const __m256d poly =
         _mm256_add_pd(c6, _mm256_mul_pd(sq, _mm256_add_pd(c40, _mm256_mul_pd(sq, c112))));
     turn = _mm256_add_pd(turn, _mm256_add_pd(sn, _mm256_mul_pd(_mm256_mul_pd(sn, sq), poly)));
-    // Store the turn and n_last (they are moved on whatever law the spring then takes).
-    {
-      const __m256d a = _mm256_unpacklo_pd(nx, ny);  // n of lanes 0, 2
-      const __m256d b = _mm256_unpackhi_pd(nx, ny);  // lanes 1, 3
-      _mm_storeu_pd(s0 + kNLast, _mm256_castpd256_pd128(a));
-      _mm_storeu_pd(s1 + kNLast, _mm256_castpd256_pd128(b));
-      _mm_storeu_pd(s2 + kNLast, _mm256_extractf128_pd(a, 1));
-      _mm_storeu_pd(s3 + kNLast, _mm256_extractf128_pd(b, 1));
-      alignas(32) double t[4];
-      _mm256_store_pd(t, turn);
-      s0[kTurn] = t[0], s1[kTurn] = t[1], s2[kTurn] = t[2], s3[kTurn] = t[3];
-    }
     if constexpr (!OneSet) {
       const int a = q0[2], b = q1[2], c = q2[2], e = q3[2];
       k_pn = _mm256_set_pd(L.k_pn[e], L.k_pn[c], L.k_pn[b], L.k_pn[a]);
@@ -169,7 +158,9 @@ void bond_loop(std::size_t lo, std::size_t hi, const BondLoop& L) {
     for (int m = 0; m < 4; ++m) {
       if (!(take >> m & 1)) {
         if constexpr (Energy) *L.elastic_pore = elastic;
-        L.reference(L.context, k + m);
+        alignas(32) double turns[4];
+        _mm256_store_pd(turns, turn);
+        L.reference(L.context, k + m, turns[m]);
         if constexpr (Energy) elastic = *L.elastic_pore;
         continue;
       }
@@ -186,7 +177,193 @@ void bond_loop(std::size_t lo, std::size_t hi, const BondLoop& L) {
   if (end < hi) L.scalar(L.context, end, hi);
 }
 
+// Element-springs at four neighbour entries a lane each (Simulation::contacts, the
+// half-step scheme, and element_spring_2d, operation for operation). A last group of
+// fewer than four repeats its first entry in the lanes beyond, which are neither stored
+// nor scattered.
+template <bool Energy, bool OneLaw>
+void contact_loop(std::size_t lo, std::size_t hi, ContactLoop& L) {
+  const double *x = L.x, *v = L.v, *omega = L.omega, *radius = L.radius;
+  const int* material = L.material;
+  const int nm = L.n_materials;
+  double* sum = L.sum;
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d half = _mm256_set1_pd(0.5);
+  const __m256d max_overlap = _mm256_set1_pd(L.max_overlap);
+  const __m256d deep_screen = _mm256_set1_pd(L.deep_screen);
+  const double dt = L.dt;
+  const bool dashpots = L.dashpots;
+  const double* law0 = L.laws;
+  __m256d kn = _mm256_set1_pd(law0[0]), ksdt = _mm256_set1_pd(law0[1] * dt),
+          eta_n = _mm256_set1_pd(law0[2]), eta_s = _mm256_set1_pd(law0[3]),
+          mu = _mm256_set1_pd(law0[4]), inv_ks = _mm256_set1_pd(law0[5]);
+  double elastic = 0, dissipated = 0;
+  std::size_t deep_at = hi;
+  double deep_overlap = 0;
+  // One group at entry k: four lanes (`full`, known when compiled) or the last few.
+  auto group = [&](std::size_t k, auto full) __attribute__((always_inline)) {
+    const int lanes = decltype(full)::value ? 4 : static_cast<int>(hi - k);
+    unsigned char* base = L.entries + 16 * k;
+    _mm_prefetch(reinterpret_cast<const char*>(base + 16 * 32), _MM_HINT_T0);
+    int is[4], js[4];
+    double* fts[4];
+    for (int m = 0; m < 4; ++m) {
+      unsigned char* e = base + 16 * (m < lanes ? m : 0);
+      is[m] = reinterpret_cast<const int*>(e)[0];
+      js[m] = reinterpret_cast<const int*>(e)[1];
+      fts[m] = reinterpret_cast<double*>(e + 8);
+    }
+    const __m256d ri = _mm256_set_pd(radius[is[3]], radius[is[2]], radius[is[1]], radius[is[0]]);
+    const __m256d rj = _mm256_set_pd(radius[js[3]], radius[js[2]], radius[js[1]], radius[js[0]]);
+    const __m256d before = _mm256_set_pd(*fts[3], *fts[2], *fts[1], *fts[0]);
+    __m256d dxx, dxy;
+    split_xy(_mm_sub_pd(_mm_loadu_pd(x + 2 * js[0]), _mm_loadu_pd(x + 2 * is[0])),
+             _mm_sub_pd(_mm_loadu_pd(x + 2 * js[1]), _mm_loadu_pd(x + 2 * is[1])),
+             _mm_sub_pd(_mm_loadu_pd(x + 2 * js[2]), _mm_loadu_pd(x + 2 * is[2])),
+             _mm_sub_pd(_mm_loadu_pd(x + 2 * js[3]), _mm_loadu_pd(x + 2 * is[3])), dxx, dxy);
+    const __m256d reach = _mm256_add_pd(ri, rj);
+    const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dxx, dxx), _mm256_mul_pd(dxy, dxy));
+    // In contact unless d2 >= reach^2 (a NaN distance counts as in contact, as there).
+    const int touching =
+        _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_NGE_UQ)) &
+        ((1 << lanes) - 1);
+    if (touching == 0) {
+      // Contacts lost: their tangential springs' stored energy is released.
+      for (int m = 0; m < lanes; ++m) {
+        const double ft = *fts[m];
+        if (ft * ft != 0) {
+          const double* law = OneLaw ? law0 : L.laws + 6 * (material[is[m]] * nm + material[js[m]]);
+          dissipated += 0.5 * (ft * ft) * law[5];
+          *fts[m] = 0;
+        }
+      }
+      return;
+    }
+    if constexpr (!OneLaw) {
+      const double* l[4];
+      for (int m = 0; m < 4; ++m) l[m] = L.laws + 6 * (material[is[m]] * nm + material[js[m]]);
+      kn = _mm256_set_pd(l[3][0], l[2][0], l[1][0], l[0][0]);
+      ksdt = _mm256_set_pd(l[3][1] * dt, l[2][1] * dt, l[1][1] * dt, l[0][1] * dt);
+      eta_n = _mm256_set_pd(l[3][2], l[2][2], l[1][2], l[0][2]);
+      eta_s = _mm256_set_pd(l[3][3], l[2][3], l[1][3], l[0][3]);
+      mu = _mm256_set_pd(l[3][4], l[2][4], l[1][4], l[0][4]);
+      inv_ks = _mm256_set_pd(l[3][5], l[2][5], l[1][5], l[0][5]);
+    }
+    const __m256d d = _mm256_sqrt_pd(d2);
+    const __m256d nx = _mm256_div_pd(dxx, d), ny = _mm256_div_pd(dxy, d);
+    const __m256d mny = _mm256_xor_pd(ny, sign);  // t = (-n_y, n_x)
+    const __m256d li = _mm256_mul_pd(half, _mm256_sub_pd(_mm256_add_pd(d, ri), rj));
+    const __m256d lj = _mm256_sub_pd(d, li);
+    __m256d dvx, dvy;
+    split_xy(_mm_sub_pd(_mm_loadu_pd(v + 2 * js[0]), _mm_loadu_pd(v + 2 * is[0])),
+             _mm_sub_pd(_mm_loadu_pd(v + 2 * js[1]), _mm_loadu_pd(v + 2 * is[1])),
+             _mm_sub_pd(_mm_loadu_pd(v + 2 * js[2]), _mm_loadu_pd(v + 2 * is[2])),
+             _mm_sub_pd(_mm_loadu_pd(v + 2 * js[3]), _mm_loadu_pd(v + 2 * is[3])), dvx, dvy);
+    const __m256d wi = _mm256_set_pd(omega[is[3]], omega[is[2]], omega[is[1]], omega[is[0]]);
+    const __m256d wj = _mm256_set_pd(omega[js[3]], omega[js[2]], omega[js[1]], omega[js[0]]);
+    const __m256d vn = _mm256_add_pd(_mm256_mul_pd(dvx, nx), _mm256_mul_pd(dvy, ny));
+    const __m256d vt = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(dvx, mny), _mm256_mul_pd(dvy, nx)),
+                                     _mm256_add_pd(_mm256_mul_pd(wj, lj), _mm256_mul_pd(wi, li)));
+    const __m256d overlap = _mm256_sub_pd(reach, d);
+    if (deep_at == hi) {
+      const int deep = _mm256_movemask_pd(_mm256_and_pd(
+                           _mm256_cmp_pd(overlap, deep_screen, _CMP_GT_OQ),
+                           _mm256_cmp_pd(overlap, _mm256_mul_pd(max_overlap, _mm256_min_pd(ri, rj)),
+                                         _CMP_GT_OQ))) &
+                       touching;
+      if (deep != 0) {
+        const int m = __builtin_ctz(static_cast<unsigned>(deep));
+        alignas(32) double o[4];
+        _mm256_store_pd(o, overlap);
+        deep_at = k + m, deep_overlap = o[m];
+      }
+    }
+    // The law: normal spring and dashpot, tangential spring, Coulomb slider.
+    const __m256d dash_n = _mm256_mul_pd(eta_n, vn);
+    const __m256d fn = _mm256_sub_pd(_mm256_mul_pd(kn, overlap), dash_n);
+    const __m256d limit = _mm256_mul_pd(mu, _mm256_max_pd(zero, fn));  // (0 > fn) ? 0 : fn
+    const __m256d trial = _mm256_add_pd(before, _mm256_mul_pd(ksdt, vt));
+    const __m256d slip_mask = _mm256_cmp_pd(_mm256_andnot_pd(sign, trial), limit, _CMP_GT_OQ);
+    const int slip = _mm256_movemask_pd(slip_mask);
+    const __m256d capped = _mm256_or_pd(_mm256_andnot_pd(sign, limit), _mm256_and_pd(sign, trial));
+    const __m256d ft = _mm256_blendv_pd(trial, capped, slip_mask);
+    const __m256d dash_t = _mm256_andnot_pd(slip_mask, _mm256_mul_pd(eta_s, vt));
+    const __m256d out_ft = _mm256_blendv_pd(_mm256_add_pd(ft, dash_t), ft, slip_mask);
+    alignas(32) double slipped[4], ftv[4], ea[4], eb[4], mi[4], mj[4], dmi[4], dmj[4];
+    if (slip != 0)
+      _mm256_store_pd(
+          slipped, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, _mm256_add_pd(capped, before)),
+                                               _mm256_sub_pd(trial, capped)),
+                                 inv_ks));
+    _mm256_store_pd(ftv, ft);
+    if constexpr (Energy) {
+      _mm256_store_pd(ea, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, kn), overlap), overlap));
+      _mm256_store_pd(eb, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, ft), ft), inv_ks));
+    }
+    // on i: ft t - fn n; i turns by l_i ft, j by l_j ft.
+    const __m256d fx = _mm256_sub_pd(_mm256_mul_pd(out_ft, mny), _mm256_mul_pd(fn, nx));
+    const __m256d fy = _mm256_sub_pd(_mm256_mul_pd(out_ft, nx), _mm256_mul_pd(fn, ny));
+    _mm256_store_pd(mi, _mm256_mul_pd(li, out_ft));
+    _mm256_store_pd(mj, _mm256_mul_pd(lj, out_ft));
+    const __m256d fa = _mm256_unpacklo_pd(fx, fy), fb = _mm256_unpackhi_pd(fx, fy);
+    const __m128d on[4] = {_mm256_castpd256_pd128(fa), _mm256_castpd256_pd128(fb),
+                           _mm256_extractf128_pd(fa, 1), _mm256_extractf128_pd(fb, 1)};
+    __m128d dp[4];
+    if (dashpots) {
+      const __m256d px = _mm256_add_pd(_mm256_mul_pd(dash_n, nx), _mm256_mul_pd(dash_t, mny));
+      const __m256d py = _mm256_add_pd(_mm256_mul_pd(dash_n, ny), _mm256_mul_pd(dash_t, nx));
+      const __m256d pa = _mm256_unpacklo_pd(px, py), pb = _mm256_unpackhi_pd(px, py);
+      dp[0] = _mm256_castpd256_pd128(pa), dp[1] = _mm256_castpd256_pd128(pb);
+      dp[2] = _mm256_extractf128_pd(pa, 1), dp[3] = _mm256_extractf128_pd(pb, 1);
+      _mm256_store_pd(dmi, _mm256_mul_pd(li, dash_t));
+      _mm256_store_pd(dmj, _mm256_mul_pd(lj, dash_t));
+    }
+    // Lane by lane in entry order, as the scalar loop adds them.
+    for (int m = 0; m < lanes; ++m) {
+      if (!(touching >> m & 1)) {
+        const double f = *fts[m];
+        if (f * f != 0) {
+          const double* law = OneLaw ? law0 : L.laws + 6 * (material[is[m]] * nm + material[js[m]]);
+          dissipated += 0.5 * (f * f) * law[5];
+          *fts[m] = 0;
+        }
+        continue;
+      }
+      if constexpr (Energy) elastic += ea[m];
+      if (slip >> m & 1) dissipated += slipped[m];
+      if constexpr (Energy) elastic += eb[m];
+      *fts[m] = ftv[m];
+      double* si = sum + 6 * is[m];
+      double* sj = sum + 6 * js[m];
+      _mm_storeu_pd(si, _mm_add_pd(_mm_loadu_pd(si), on[m]));
+      _mm_storeu_pd(sj, _mm_sub_pd(_mm_loadu_pd(sj), on[m]));
+      si[4] += mi[m];
+      sj[4] += mj[m];
+      if (dashpots) {
+        _mm_storeu_pd(si + 2, _mm_add_pd(_mm_loadu_pd(si + 2), dp[m]));
+        _mm_storeu_pd(sj + 2, _mm_sub_pd(_mm_loadu_pd(sj + 2), dp[m]));
+        si[5] += dmi[m];
+        sj[5] += dmj[m];
+      }
+    }
+  };
+  const std::size_t end = lo + (hi - lo) / 4 * 4;
+  for (std::size_t k = lo; k < end; k += 4) group(k, std::true_type{});
+  if (end < hi) group(end, std::false_type{});
+  L.elastic = elastic, L.dissipated = dissipated;
+  L.deep_at = deep_at, L.deep_overlap = deep_overlap;
+}
+
 }  // namespace
+
+void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop) {
+  if (loop.energy)
+    loop.one_law ? contact_loop<true, true>(lo, hi, loop) : contact_loop<true, false>(lo, hi, loop);
+  else
+    loop.one_law ? contact_loop<false, true>(lo, hi, loop)
+                 : contact_loop<false, false>(lo, hi, loop);
+}
 
 void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop) {
   if (loop.energy)
@@ -204,6 +381,7 @@ void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop) {
 namespace edem::simd {
 bool avx2_available() { return false; }
 void pore_springs_avx2(std::size_t, std::size_t, const BondLoop&) { std::abort(); }
+void contacts_avx2(std::size_t, std::size_t, ContactLoop&) { std::abort(); }
 }  // namespace edem::simd
 
 #endif

@@ -432,13 +432,13 @@ void Simulation<D>::use_reference_bond_law(bool on) {
   }
 }
 
-// The reference law for spring k, whose turn has been moved on (pore_springs()): a
+// The reference law for spring k, whose line has turned by `turn` (pore_springs()): a
 // damped spring, one of a set with the bending criterion, or one near a break. Out of
 // line, so that the short kernel's loop keeps its values in registers.
 template <int D>
 template <bool Energy>
-[[gnu::noinline]] void Simulation<D>::pore_spring_reference(std::size_t k, const Target& t,
-                                                            SpringTally& tally) {
+[[gnu::noinline]] void Simulation<D>::pore_spring_reference(std::size_t k, double turn,
+                                                            const Target& t, SpringTally& tally) {
   const auto& s = state_;
   // Velocities enter only the dashpots (the springs are in total form): predicted at the
   // full step in the second-order scheme.
@@ -450,8 +450,8 @@ template <bool Energy>
       pair_frame<D>(s.x[i], s.x[j], v[i], v[j], omega[i], omega[j], s.radius[i], s.radius[j]);
   const PoreSpringSet& set = scene_.pore_spring_sets[p.set];
   const double R = std::min(s.radius[i], s.radius[j]);
-  auto load = pore_spring_evaluate<D, Energy>(set, p, f, s.rotation[i], s.rotation[j], omega[i],
-                                              omega[j], R, scene_.dt, tally);
+  auto load = pore_spring_evaluate<D, Energy>(set, p, f, turn, s.rotation[i], s.rotation[j],
+                                              omega[i], omega[j], R, scene_.dt, tally);
   if (load.broke) {
     load.broke->time = time_;
     load.broke->step = steps_;
@@ -481,7 +481,8 @@ template <bool Energy>
 // is left out, as in contacts(). `OneSet`: every spring is of set 0, one the short
 // kernel takes, whose coefficients stay in registers.
 //
-// Each spring's turn is moved on first. An undamped spring of a set without the bending
+// Each spring's turn is found first (advance_turn, which moves its reference only when
+// the line has left the series' range). An undamped spring of a set without the bending
 // criterion, clear of both break criteria by a relative 1e-12, is then evaluated here:
 // the reference law's operations in its order (pore_spring_evaluate), without the
 // velocities (its dashpots are zero) and the break event (it does not break), so its
@@ -504,16 +505,16 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
   ElementSum<D>* sum = t.sum;
   SpringTally tally = *t.tally;
   for (std::size_t k = lo; k < hi; ++k) {
-    // The springs are read and written in order: ask for them well ahead (the hardware
+    // The springs are read in order: ask for them well ahead (the hardware
     // prefetcher alone leaves the loop waiting on them from 1e5 elements).
-    __builtin_prefetch(springs + k + 16, 1);
+    __builtin_prefetch(springs + k + 16, 0);
     auto& p = springs[k];
     if (!p.intact) continue;
     const int i = p.i, j = p.j;
     const Vec<D> dx = x[j] - x[i];
     const double d = dx.norm();
     const Vec<D> n = dx / d;
-    advance_turn(p, n);
+    const double turn = advance_turn(p, n);
     if (OneSet || lean[p.set] != 0) {
       const PoreSpringSet& set = sets[p.set];
       const double k_pn = OneSet ? k_pn0 : set.k_pn, k_ps = OneSet ? k_ps0 : set.k_ps;
@@ -522,7 +523,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
       const double turn_i = rotation[i] - p.rot_i0, turn_j = rotation[j] - p.rot_j0;
       const double stretch = d - p.d0;
       const double lj0 = p.lj0();
-      const double u = p.li0 * (p.turn - turn_i) + lj0 * (p.turn - turn_j);
+      const double u = p.li0 * (turn - turn_i) + lj0 * (turn - turn_j);
       const double delta = turn_j - turn_i;
       const double fs = k_ps * u;
       const double ft = fs * (p.d0 / d);
@@ -540,7 +541,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
         continue;
       }
     }
-    pore_spring_reference<Energy>(k, t, tally);
+    pore_spring_reference<Energy>(k, turn, t, tally);
   }
   *t.tally = tally;
 }
@@ -553,10 +554,10 @@ template <int D>
 void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                                       bool one_set) {
   static_assert(sizeof(PoreSpring<2>) == 80 && offsetof(PoreSpring<2>, set) == 8 &&
-                offsetof(PoreSpring<2>, intact) == 12 && offsetof(PoreSpring<2>, n_last) == 16 &&
+                offsetof(PoreSpring<2>, intact) == 12 && offsetof(PoreSpring<2>, n_ref) == 16 &&
                 offsetof(PoreSpring<2>, d0) == 32 && offsetof(PoreSpring<2>, li0) == 40 &&
                 offsetof(PoreSpring<2>, k_r) == 48 && offsetof(PoreSpring<2>, rot_i0) == 56 &&
-                offsetof(PoreSpring<2>, rot_j0) == 64 && offsetof(PoreSpring<2>, turn) == 72);
+                offsetof(PoreSpring<2>, rot_j0) == 64 && offsetof(PoreSpring<2>, turn_ref) == 72);
   static_assert(sizeof(ElementSum<2>) == 48 && offsetof(ElementSum<2>, dashpot_force) == 16 &&
                 offsetof(ElementSum<2>, moment) == 32);
   struct Context {
@@ -587,19 +588,56 @@ void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Targ
       c.one_set ? c.sim->template pore_springs<false, true>(a, b, c.target)
                 : c.sim->template pore_springs<false, false>(a, b, c.target);
   };
-  loop.reference = [](void* p, std::size_t k) {
+  loop.reference = [](void* p, std::size_t k, double turn) {
     auto& c = *static_cast<Context*>(p);
-    c.energy ? c.sim->template pore_spring_reference<true>(k, c.target, *c.target.tally)
-             : c.sim->template pore_spring_reference<false>(k, c.target, *c.target.tally);
+    c.energy ? c.sim->template pore_spring_reference<true>(k, turn, c.target, *c.target.tally)
+             : c.sim->template pore_spring_reference<false>(k, turn, c.target, *c.target.tally);
   };
   simd::pore_springs_avx2(lo, hi, loop);
   *t.tally = tally;
+}
+
+// The contact loop four entries at a time (simd_kernels.hpp; the half-step scheme): the
+// scalar loop's operations and sums in its order, so the same bits.
+template <int D>
+void Simulation<D>::contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
+                                  bool one_law) {
+  static_assert(sizeof(typename NeighborList<2>::Entry) == 16 &&
+                offsetof(typename NeighborList<2>::Entry, ft) == 8);
+  static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
+  if (lo == hi) return;
+  const auto& s = state_;
+  simd::ContactLoop loop;
+  loop.x = s.x.data()->data();
+  loop.v = s.v.data()->data();
+  loop.omega = s.omega.data();
+  loop.radius = s.radius.data();
+  loop.material = s.material.data();
+  loop.n_materials = static_cast<int>(scene_.materials.size());
+  loop.laws = &laws_[0].kn;
+  loop.entries = reinterpret_cast<unsigned char*>(neighbors_.entries().data());
+  loop.sum = t.sum->force.data();
+  loop.dt = scene_.dt, loop.max_overlap = scene_.max_overlap;
+  loop.deep_screen = scene_.max_overlap * r_min_;
+  loop.one_law = one_law, loop.energy = energy, loop.dashpots = dashpots_;
+  simd::contacts_avx2(lo, hi, loop);
+  if (energy) t.tally->elastic_element += loop.elastic;
+  t.tally->dissipated += loop.dissipated;
+  if (loop.deep_at != hi && !t.deep->hit) {
+    const auto& e = neighbors_.entries()[loop.deep_at];
+    *t.deep = {true, e.i, e.j, loop.deep_overlap};
+  }
 }
 
 // The pair loops' instances, chosen once per force evaluation.
 template <int D>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
   const bool one = laws_.size() == 1;
+  if constexpr (D == 2)
+    if (simd_ && !second_order_) {
+      contacts_avx2(lo, hi, t, energy, one);
+      return;
+    }
   if (second_order_) {
     if (energy)
       one ? contacts<true, true, true>(lo, hi, t) : contacts<true, false, true>(lo, hi, t);
@@ -1085,8 +1123,8 @@ std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
     if (!p.intact) continue;
     const auto f = pair_frame<D>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j],
                                  s.radius[p.i], s.radius[p.j]);
-    const auto l = pore_spring_load(scene_.pore_spring_sets[p.set], p, f, s.rotation[p.i],
-                                    s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
+    const auto l = pore_spring_load(scene_.pore_spring_sets[p.set], p, f, bond_turn(p, f.n),
+                                    s.rotation[p.i], s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
     out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, Vec<D>(s.x[p.i] + f.li * f.n), l.fn,
                    l.tangential.norm()});
   }

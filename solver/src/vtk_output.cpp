@@ -59,8 +59,8 @@ void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
     if (!p.intact) continue;
     const auto f = pair_frame<2>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j],
                                  s.radius[p.i], s.radius[p.j]);
-    const auto load = pore_spring_load<2>(sets[p.set], p, f, s.rotation[p.i], s.rotation[p.j],
-                                          s.omega[p.i], s.omega[p.j]);
+    const auto load = pore_spring_load<2>(sets[p.set], p, f, bond_turn(p, f.n), s.rotation[p.i],
+                                          s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
     fn[k] = load.fn;
     fs_[k] = load.tangential.dot(load.t);
     mr[k] = load.moment;

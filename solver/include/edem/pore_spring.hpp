@@ -26,15 +26,16 @@ struct PoreSpring {
   int i = 0, j = 0;
   int set = 0;
   bool intact = true;
-  // Direction from i to j at the last evaluation (when made: then): each step's turn of
-  // the line of centres is measured from it (bond_turn_step). Here, on its 16-byte
-  // boundary, it needs no padding.
-  Vec<D> n_last = Vec<D>::Zero();
+  // The reference direction from i to j (when made: then), and the line's unwrapped turn
+  // at it: the turn now is turn_ref plus the angle from n_ref (bond_turn). The reference
+  // moves only when that angle leaves the series' range, so a step reads the spring and
+  // most steps write nothing back. n_ref, on its 16-byte boundary, needs no padding.
+  Vec<D> n_ref = Vec<D>::Zero();
   double d0 = 0;   // centre distance when the spring was made
   double li0 = 0;  // lever arm of i to the common point then (j's is d0 - li0)
   double k_r = 0;  // rotational stiffness, N m/rad (the set's, resolved)
   Spin<D> rot_i0 = zero_spin<D>(), rot_j0 = zero_spin<D>();  // element rotations then
-  Spin<D> turn = zero_spin<D>();  // turn of the line of centres since then, unwrapped
+  Spin<D> turn_ref = zero_spin<D>();  // turn of the line of centres at n_ref, unwrapped
   // j's lever arm then: as computed when the spring was made (li0 + lj0 = d0 exactly).
   double lj0() const { return d0 - li0; }
 };
@@ -92,29 +93,47 @@ inline double wrap_angle(double a) {
   return std::abs(a) < std::numbers::pi ? a : std::remainder(a, 2 * std::numbers::pi);
 }
 
-// The angle from unit vector a to unit vector b, in (-pi, pi]. A step turns a bond's line
-// of centres by far less than a radian, so the common case is |sin| = |a x b| small with
-// a . b > 0, where the angle is asin(a x b): its series to s^7 is exact to round-off for
-// |s| < 1/256 (the first term left out, 35/1152 s^9, is below 2e-21 s there; a step's
-// turn of 1/256 rad is a spin of 80 rad/s at dt = 5e-5 s), at a tenth of atan2's cost
-// (about 110 instructions). Beyond, atan2.
-inline double bond_turn_step(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+// The angle from unit vector a to unit vector b, in (-pi, pi], and whether it came from
+// the series. A bond's line stays close to its reference direction (advance_turn), so the
+// common case is |sin| = |a x b| small with a . b > 0, where the angle is asin(a x b):
+// its series to s^7 is exact to round-off for |s| < 1/256 (the first term left out,
+// 35/1152 s^9, is below 2e-21 s there), at a tenth of atan2's cost (about 110
+// instructions). Beyond, atan2.
+struct TurnStep {
+  double angle;
+  bool series;
+};
+inline TurnStep turn_step(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const double s = a.x() * b.y() - a.y() * b.x(), c = a.dot(b);
-  if (!(c > 0 && std::abs(s) < 1.0 / 256)) return std::atan2(s, c);
+  if (!(c > 0 && std::abs(s) < 1.0 / 256)) return {std::atan2(s, c), false};
   const double s2 = s * s;
-  return s + s * s2 * (1.0 / 6 + s2 * (3.0 / 40 + s2 * (5.0 / 112)));
+  return {s + s * s2 * (1.0 / 6 + s2 * (3.0 / 40 + s2 * (5.0 / 112))), true};
+}
+inline double bond_turn_step(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return turn_step(a, b).angle;
 }
 
-// Moves the spring's unwrapped turn on by the line's turn since the last evaluation (n:
-// its direction now). The turn is the sum of each step's exact angle, so whole turns are
-// kept (an element turned by more than pi against its spring must not see the spring
-// relax); its round-off grows as a random walk, about 1e-16 x the turn per step (at most
-// 1e-13 rad after 1e6 steps of a turning CDE).
+// The spring's unwrapped turn now (n: the line's direction now): the turn at its
+// reference direction plus the angle from it. Whole turns are kept (an element turned by
+// more than pi against its spring must not see the spring relax), provided the line
+// turns by less than pi between evaluations.
 template <int D>
-inline void advance_turn(PoreSpring<D>& s, const Vec<D>& n) {
+inline double bond_turn(const PoreSpring<D>& s, const Vec<D>& n) {
   static_assert(D == 2, "pore-spring law is 2-D only so far");
-  s.turn += bond_turn_step(s.n_last, n);
-  s.n_last = n;
+  return s.turn_ref + bond_turn_step(s.n_ref, n);
+}
+
+// The same, with the reference moved to n when the angle from it is beyond the series'
+// range: the turn is then the sum of those exact angles (one rounding each) and the
+// series term, and a bond that stays within 1/256 rad of its reference is never written.
+template <int D>
+inline double advance_turn(PoreSpring<D>& s, const Vec<D>& n) {
+  static_assert(D == 2, "pore-spring law is 2-D only so far");
+  const TurnStep step = turn_step(s.n_ref, n);
+  if (step.series) return s.turn_ref + step.angle;
+  s.turn_ref += step.angle;
+  s.n_ref = n;
+  return s.turn_ref;
 }
 
 // Every part is elastic in total form, not incremental: in 2-D, with dphi the (unwrapped)
@@ -132,7 +151,7 @@ inline void advance_turn(PoreSpring<D>& s, const Vec<D>& n) {
 // counter-rotate like meshing gears load nothing, and a CDE whose bonds are not fully
 // triangulated has floppy modes. Dashpots: eta_pn vn along n, eta_ps vt at the common
 // point, eta_pr (omega_j - omega_i) on i. 3-D needs its own form; it is not built yet.
-// The forces of an intact spring in its current state (s.turn as last updated).
+// The forces of an intact spring at the line's turn `turn` (bond_turn).
 template <int D>
 struct PoreSpringLoad {
   double stretch = 0, u = 0, delta = 0;  // normal stretch, tangential displacement (m), turn
@@ -146,14 +165,14 @@ struct PoreSpringLoad {
 
 template <int D>
 inline PoreSpringLoad<D> pore_spring_load(const PoreSpringSet& p, const PoreSpring<D>& s,
-                                          const PairFrame<D>& f, const Spin<D>& rot_i,
+                                          const PairFrame<D>& f, double turn, const Spin<D>& rot_i,
                                           const Spin<D>& rot_j, const Spin<D>& w_i,
                                           const Spin<D>& w_j) {
   PoreSpringLoad<D> l;
   const double turn_i = rot_i - s.rot_i0, turn_j = rot_j - s.rot_j0;
   l.stretch = f.d - s.d0;
   l.t = Vec<D>(-f.n.y(), f.n.x());
-  l.u = s.li0 * (s.turn - turn_i) + s.lj0() * (s.turn - turn_j);
+  l.u = s.li0 * (turn - turn_i) + s.lj0() * (turn - turn_j);
   l.delta = turn_j - turn_i;
   l.fn = -p.k_pn * l.stretch - p.eta_pn * f.vn;
   l.fs_spring = p.k_ps * l.u;
@@ -177,22 +196,22 @@ inline std::optional<BreakMode> break_mode(const PoreSpringSet& p, const PoreSpr
   return std::nullopt;
 }
 
-// The reference law (every part, every set): a spring whose turn has been moved on to the
-// frame f (advance_turn). Without `Energy` the stored energy is not added to the tally
+// The reference law (every part, every set): a spring in the frame f, its line turned by
+// `turn` (advance_turn). Without `Energy` the stored energy is not added to the tally
 // (the simulation sums it only on the steps that read it); a break books what it releases
 // either way. R is the smaller radius of the pair (read only with beta_bending). The
 // simulation's hot loop evaluates undamped springs far from breaking with the same
 // operations in a shorter kernel, tested against this one.
 template <int D, bool Energy = true>
 inline PoreSpringOutcome<D> pore_spring_evaluate(const PoreSpringSet& p, PoreSpring<D>& s,
-                                                 const PairFrame<D>& f, const Spin<D>& rot_i,
-                                                 const Spin<D>& rot_j, const Spin<D>& w_i,
-                                                 const Spin<D>& w_j, double R, double dt,
-                                                 SpringTally& tally) {
+                                                 const PairFrame<D>& f, double turn,
+                                                 const Spin<D>& rot_i, const Spin<D>& rot_j,
+                                                 const Spin<D>& w_i, const Spin<D>& w_j, double R,
+                                                 double dt, SpringTally& tally) {
   static_assert(D == 2, "pore-spring law is 2-D only so far");
   PoreSpringOutcome<D> out;
   const double ratio = f.d / s.d0;
-  const auto load = pore_spring_load(p, s, f, rot_i, rot_j, w_i, w_j);
+  const auto load = pore_spring_load(p, s, f, turn, rot_i, rot_j, w_i, w_j);
   const double stretch = load.stretch, u = load.u, delta = load.delta;
   const double elastic =
       0.5 * p.k_pn * stretch * stretch + 0.5 * p.k_ps * u * u + 0.5 * s.k_r * delta * delta;
@@ -239,8 +258,8 @@ inline PoreSpringOutcome<D> pore_spring_force(const PoreSpringSet& p, PoreSpring
                                               const Spin<D>& rot_j, const Spin<D>& w_i,
                                               const Spin<D>& w_j, double R, double dt,
                                               SpringTally& tally) {
-  advance_turn(s, f.n);
-  return pore_spring_evaluate<D, Energy>(p, s, f, rot_i, rot_j, w_i, w_j, R, dt, tally);
+  const double turn = advance_turn(s, f.n);
+  return pore_spring_evaluate<D, Energy>(p, s, f, turn, rot_i, rot_j, w_i, w_j, R, dt, tally);
 }
 
 // Pore-springs made at set-up from the scene's rules (first matching rule wins) and

@@ -148,7 +148,8 @@ class Simulation {
   template <bool Energy, bool OneSet>
   void pore_springs(std::size_t lo, std::size_t hi, const Target& t);
   template <bool Energy>
-  void pore_spring_reference(std::size_t k, const Target& t, SpringTally& tally);
+  void pore_spring_reference(std::size_t k, double turn, const Target& t, SpringTally& tally);
+  void contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy, bool one_law);
   void pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                          bool one_set);
   void apply_pair(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
