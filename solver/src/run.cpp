@@ -386,6 +386,7 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     js << (k ? ", " : "") << json_string(opt.overrides[k]);
   js << "],\n  \"resolved_scene\": " << (opt.resolved_json.empty() ? "null" : opt.resolved_json)
      << ",\n  \"threads\": " << sim.threads()
+     << ",\n  \"pair_kernels\": " << (sim.simd_kernels() ? "\"avx2\"" : "\"scalar\"")
      << ",\n  \"dimension\": 2,\n  \"elements\": " << sim.state().size()
      << ",\n  \"wall_elements\": " << walls
      << ",\n  \"planar_walls\": " << scene.planar_walls.size()
