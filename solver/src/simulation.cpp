@@ -673,8 +673,11 @@ void Simulation<D>::compute_forces(bool energy) {
   const std::size_t breaks_before = breaks_.size();
   DeepOverlap deep;
   const std::size_t n = s.size();
+  // When every element is mobile, step_once's first pass has zeroed the sums (and the
+  // constructor made them zero).
+  const bool fill = !all_mobile_;
   if (threads_ == 1) {
-    std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
+    if (fill) std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
     const Target t{sum_.data(), &tally_, &breaks_, &deep};
     contacts(0, neighbors_.entries().size(), t, energy);
     wall_contacts(0, 1, t);
@@ -688,7 +691,7 @@ void Simulation<D>::compute_forces(bool energy) {
       auto& k = sinks_[id];
       auto chunk = [&](std::size_t m) { return std::pair{m * id / T, m * (id + 1) / T}; };
       const auto [e0, e1] = chunk(n);
-      std::fill(sum_.begin() + e0, sum_.begin() + e1, ElementSum<D>::zero());
+      if (fill) std::fill(sum_.begin() + e0, sum_.begin() + e1, ElementSum<D>::zero());
       if (id > 0) std::fill(k.sum.begin() + k.lo, k.sum.begin() + k.hi, ElementSum<D>::zero());
       k.tally = SpringTally{};
       k.breaks.clear();
@@ -838,6 +841,10 @@ void Simulation<D>::step_once(bool whole, bool check) {
           Vec<D>* __restrict dv_prev_l = dv_prev;
           Spin<D>* __restrict dw_prev_l = dw_prev;
           const double fv_ = fv, fw_ = fw;
+          // The sums, read for the last time this step, are zeroed here for the coming
+          // force evaluation (every element is mobile, so this pass reaches them all): one
+          // pass over them fewer than a separate fill.
+          ElementSum<D>* __restrict clear = all_mobile_ ? sum_.data() : nullptr;
           double closing = 0, lost = 0, step2 = 0, disp2 = 0;
           for_mobile(lo, hi, [&](int i) {
             Vec<D> vi = v_[i];
@@ -851,6 +858,7 @@ void Simulation<D>::step_once(bool whole, bool check) {
             lost += kick_(i, vi, wi, dvw);
             v_[i] = vi;
             omega_[i] = wi;
+            if (clear) clear[i] = ElementSum<D>::zero();
             if constexpr (decltype(predict)::value) {
               // The second-order scheme's dashpot velocities at the new whole step,
               // predicted from the half-step ones: v + dt/2 (2 a_n - a_(n-1)) (the force
