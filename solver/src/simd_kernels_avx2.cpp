@@ -290,7 +290,7 @@ void contact_loop(std::size_t lo, std::size_t hi, ContactLoop& L) {
     const __m256d ft = _mm256_blendv_pd(trial, capped, slip_mask);
     const __m256d dash_t = _mm256_andnot_pd(slip_mask, _mm256_mul_pd(eta_s, vt));
     const __m256d out_ft = _mm256_blendv_pd(_mm256_add_pd(ft, dash_t), ft, slip_mask);
-    alignas(32) double slipped[4], ftv[4], ea[4], eb[4], mi[4], mj[4], dmi[4], dmj[4];
+    alignas(32) double slipped[4], ftv[4], ea[4], eb[4], mi[4], mj[4];
     if (slip != 0)
       _mm256_store_pd(
           slipped, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, _mm256_add_pd(capped, before)),
@@ -309,15 +309,22 @@ void contact_loop(std::size_t lo, std::size_t hi, ContactLoop& L) {
     const __m256d fa = _mm256_unpacklo_pd(fx, fy), fb = _mm256_unpackhi_pd(fx, fy);
     const __m128d on[4] = {_mm256_castpd256_pd128(fa), _mm256_castpd256_pd128(fb),
                            _mm256_extractf128_pd(fa, 1), _mm256_extractf128_pd(fb, 1)};
-    __m128d dp[4];
+    // With dashpots, each lane's (force, dashpot force) as one row and (moment, dashpot
+    // moment) as a pair: ElementSum's layout, so a side takes two adds.
+    __m256d row[4];
+    __m128d turn_i[4], turn_j[4];
     if (dashpots) {
       const __m256d px = _mm256_add_pd(_mm256_mul_pd(dash_n, nx), _mm256_mul_pd(dash_t, mny));
       const __m256d py = _mm256_add_pd(_mm256_mul_pd(dash_n, ny), _mm256_mul_pd(dash_t, nx));
-      const __m256d pa = _mm256_unpacklo_pd(px, py), pb = _mm256_unpackhi_pd(px, py);
-      dp[0] = _mm256_castpd256_pd128(pa), dp[1] = _mm256_castpd256_pd128(pb);
-      dp[2] = _mm256_extractf128_pd(pa, 1), dp[3] = _mm256_extractf128_pd(pb, 1);
-      _mm256_store_pd(dmi, _mm256_mul_pd(li, dash_t));
-      _mm256_store_pd(dmj, _mm256_mul_pd(lj, dash_t));
+      transpose4(fx, fy, px, py, row[0], row[1], row[2], row[3]);
+      const __m256d mi_ = _mm256_mul_pd(li, out_ft), dmi_ = _mm256_mul_pd(li, dash_t);
+      const __m256d mj_ = _mm256_mul_pd(lj, out_ft), dmj_ = _mm256_mul_pd(lj, dash_t);
+      const __m256d ia = _mm256_unpacklo_pd(mi_, dmi_), ib = _mm256_unpackhi_pd(mi_, dmi_);
+      const __m256d ja = _mm256_unpacklo_pd(mj_, dmj_), jb = _mm256_unpackhi_pd(mj_, dmj_);
+      turn_i[0] = _mm256_castpd256_pd128(ia), turn_i[1] = _mm256_castpd256_pd128(ib);
+      turn_i[2] = _mm256_extractf128_pd(ia, 1), turn_i[3] = _mm256_extractf128_pd(ib, 1);
+      turn_j[0] = _mm256_castpd256_pd128(ja), turn_j[1] = _mm256_castpd256_pd128(jb);
+      turn_j[2] = _mm256_extractf128_pd(ja, 1), turn_j[3] = _mm256_extractf128_pd(jb, 1);
     }
     // Lane by lane in entry order, as the scalar loop adds them.
     for (int m = 0; m < lanes; ++m) {
@@ -336,16 +343,17 @@ void contact_loop(std::size_t lo, std::size_t hi, ContactLoop& L) {
       *fts[m] = ftv[m];
       double* si = sum + 6 * is[m];
       double* sj = sum + 6 * js[m];
+      if (dashpots) {
+        _mm256_storeu_pd(si, _mm256_add_pd(_mm256_loadu_pd(si), row[m]));
+        _mm_storeu_pd(si + 4, _mm_add_pd(_mm_loadu_pd(si + 4), turn_i[m]));
+        _mm256_storeu_pd(sj, _mm256_sub_pd(_mm256_loadu_pd(sj), row[m]));
+        _mm_storeu_pd(sj + 4, _mm_add_pd(_mm_loadu_pd(sj + 4), turn_j[m]));
+        continue;
+      }
       _mm_storeu_pd(si, _mm_add_pd(_mm_loadu_pd(si), on[m]));
       _mm_storeu_pd(sj, _mm_sub_pd(_mm_loadu_pd(sj), on[m]));
       si[4] += mi[m];
       sj[4] += mj[m];
-      if (dashpots) {
-        _mm_storeu_pd(si + 2, _mm_add_pd(_mm_loadu_pd(si + 2), dp[m]));
-        _mm_storeu_pd(sj + 2, _mm_sub_pd(_mm_loadu_pd(sj + 2), dp[m]));
-        si[5] += dmi[m];
-        sj[5] += dmj[m];
-      }
     }
   };
   const std::size_t end = lo + (hi - lo) / 4 * 4;
