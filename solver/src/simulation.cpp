@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "edem/errors.hpp"
+#include "edem/huge_pages.hpp"
 #include "edem/integrator.hpp"
 #include "edem/planar_wall.hpp"
 #include "simd_kernels.hpp"
@@ -50,6 +51,14 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   sum_.assign(state_.size(), ElementSum<D>::zero());
   second_order_ = scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder;
   if (second_order_) v_full_ = state_.v, omega_full_ = state_.omega;
+  // The arrays the step streams, on huge pages (huge_pages.hpp).
+  auto& st = state_;
+  for (auto* a : {&st.x, &st.v, &v_full_}) move_to_huge_pages(*a);
+  for (auto* a : {&st.rotation, &st.omega, &omega_full_}) move_to_huge_pages(*a);
+  for (auto* a : {&st.radius, &st.mass, &st.inv_mass, &st.inv_inertia}) move_to_huge_pages(*a);
+  for (auto* a : {&st.material, &st.group, &st.cde}) move_to_huge_pages(*a);
+  move_to_huge_pages(sum_);
+  move_to_huge_pages(springs_);
 
   r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
   skin_ = scene_.skin > 0 ? scene_.skin : automatic_skin(scene_);
