@@ -1,9 +1,11 @@
 // Large arrays on transparent huge pages. The hot loops stream a dozen arrays a step; with
-// 4 KB pages each stream misses the TLB every 4 KB, which at 1e6 elements costs about a
-// tenth of the bonded step (measured: 13.2-13.7 M against 14.5-14.8 M element-steps/s on
-// one thread, 25-26 M against 29 M on two). Where the kernel gives huge pages only on
-// request (THP "madvise", Debian's default), an array is reserved untouched, advised, and
-// only then filled, so that its first touch maps 2 MB pages. Elsewhere a no-op.
+// 4 KB pages each stream misses the TLB every 4 KB. At 1e6 bonded elements, glibc's
+// malloc on huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1) ran the same binary at
+// 14.5-14.8 M element-steps/s on one thread against 13.2-13.7 M without (3 interleaved
+// rounds). Where the kernel gives huge pages only on request (THP "madvise", Debian's
+// default), an array here is reserved untouched, advised, and only then filled, so that
+// its first touch maps 2 MB pages (336 MB of the 1e6 benchmark's 627 MB then are). Its
+// first and last partial 2 MB stay on small pages. Elsewhere a no-op.
 #pragma once
 
 #include <cstddef>
