@@ -9,28 +9,14 @@
 
 #include "edem/config.hpp"
 #include "edem/simulation.hpp"
+#include "settling_lattice.hpp"  // tests/: the scene, shared with the kernel tests
 
 namespace {
 
 edem::Simulation<2> settling_lattice(int n, bool bonded) {
   const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
-  std::string yaml = R"(
-time: {dt: 1.0e-4, end: 1.0}
-gravity: {magnitude: 9.81}
-materials:
-  rock: {rho: 2500, k_en: 6.0e7, k_es: 1.5e7, eta_en: 3.0e3, eta_es: 7.0e2, mu: 1.0}
-pore_spring_sets:
-  bond: {k_pn: 1.2e7, k_ps: 3.0e6, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
-generators:
-  - lattice: {origin: [0.1, 0.1], nx: )" +
-                     std::to_string(side) + ", ny: " + std::to_string(side) +
-                     R"(, r: 0.1, spacing: 0.2,
-               pattern: hexagonal, material: rock, cde: true}
-planar_walls:
-  - {type: plane, point: [0, 0], normal: [0, 1], material: rock}
-)";
-  if (bonded) yaml += "pore_springs:\n  - {pairs: same_cde, gap: 0.001, set: bond}\n";
-  return edem::Simulation<2>(edem::parse_scene(yaml, "bench"));
+  return edem::Simulation<2>(
+      edem::parse_scene(edem::test::settling_lattice_yaml(side, bonded), "bench"));
 }
 
 void run(benchmark::State& state, bool bonded) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "edem/pore_spring.hpp"
+#include "settling_lattice.hpp"
 #include "support.hpp"
 
 namespace edem {
@@ -81,29 +82,41 @@ pore_springs:
   EXPECT_NEAR(wrap_angle(spring_turn - turn), 0.0, 1e-10);
 }
 
+// The scenes both bit-for-bit tests run: fig10 breaks springs (in the vector loop, groups
+// with a broken spring go scalar); fig5 has two sets, the one between CDEs damped, so that
+// both paths run in one loop (per-lane coefficients, springs to the reference law inside
+// a group); fig8 has the bending criterion; and the benchmark's settling lattice has one
+// lean set, 21 x 21 so that the loop ends on a part group, its elements spun so that the
+// turns differ lane by lane.
+struct KernelCase {
+  const char* scene;
+  std::vector<std::string> set;
+  int steps;
+};
+const std::vector<KernelCase> kKernelCases = {
+    {"fig10_irregular.yaml", {}, 20000},
+    {"fig5_medium.yaml",
+     {"pore_spring_sets.between.eta_pn=500", "pore_spring_sets.between.eta_ps=200"},
+     5000},
+    {"fig8_model1.yaml", {"pore_spring_sets.table3.beta_bending=true"}, 5000},
+    {"lattice", {}, 3000},
+};
+Scene<2> kernel_case_scene(const KernelCase& c) {
+  if (std::string(c.scene) != "lattice") return load_scene(kScenes + c.scene, c.set);
+  auto scene = parse_scene(test::settling_lattice_yaml(21, true), "lattice");
+  for (std::size_t k = 0; k < scene.elements.size(); ++k)
+    scene.elements[k].omega = 3.0 * std::sin(1.3 * static_cast<double>(k));
+  return scene;
+}
+
 TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBit) {
-  // A scene whose springs break (fig10); one with a damped set beside an undamped one (the
-  // fig5 medium, the set between CDEs damped), so that both paths run in one loop; one
-  // with the bending criterion (fig8): every spring through the reference law, or through
-  // the short kernel where it may, gives the same bits, breaks included, on one thread
-  // and on two.
-  struct Case {
-    const char* scene;
-    std::vector<std::string> set;
-    int steps;
-  };
-  const std::vector<Case> cases = {
-      {"fig10_irregular.yaml", {}, 20000},
-      {"fig5_medium.yaml",
-       {"pore_spring_sets.between.eta_pn=500", "pore_spring_sets.between.eta_ps=200"},
-       5000},
-      {"fig8_model1.yaml", {"pore_spring_sets.table3.beta_bending=true"}, 5000},
-  };
-  for (const auto& c : cases) {
+  // Every spring through the reference law, or through the short kernel where it may,
+  // gives the same bits, breaks included, on one thread and on two (kKernelCases).
+  for (const auto& c : kKernelCases) {
     for (int threads : {1, 2}) {
       SCOPED_TRACE(std::string(c.scene) + ", threads " + std::to_string(threads));
-      Simulation<2> kernel(load_scene(kScenes + c.scene, c.set));
-      Simulation<2> reference(load_scene(kScenes + c.scene, c.set));
+      Simulation<2> kernel(kernel_case_scene(c));
+      Simulation<2> reference(kernel_case_scene(c));
       reference.use_reference_bond_law(true);
       kernel.set_threads(threads);
       reference.set_threads(threads);
@@ -119,55 +132,15 @@ TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBit) {
 }
 
 TEST(BondKernel, VectorLoopGivesTheScalarLoopsStateToTheBit) {
-  // The AVX2 bond loop (four springs a lane each) against the scalar one: the same bits,
-  // breaks and energies included. fig10 breaks springs (groups with a broken spring go
-  // scalar), fig5 has two sets, one damped (per-lane coefficients, springs to the
-  // reference law inside a group), fig8 the bending criterion, and the settling lattice
-  // of the benchmark one lean set, on one thread and on two.
+  // The AVX2 contact and bond loops (four pairs a lane each) against the scalar ones: the
+  // same bits, breaks and energies included, on one thread and on two (kKernelCases).
   if (!Simulation<2>(load_scene(kScenes + "fig3_case1.yaml")).simd_kernels())
     GTEST_SKIP() << "this processor (or build) has no AVX2 kernels";
-  struct Case {
-    const char* scene;
-    std::vector<std::string> set;
-    int steps;
-  };
-  const std::vector<Case> cases = {
-      {"fig10_irregular.yaml", {}, 20000},
-      {"fig5_medium.yaml",
-       {"pore_spring_sets.between.eta_pn=500", "pore_spring_sets.between.eta_ps=200"},
-       5000},
-      {"fig8_model1.yaml", {"pore_spring_sets.table3.beta_bending=true"}, 5000},
-      {"lattice", {}, 3000},
-  };
-  // The benchmark's settling lattice (one lean set), 21 x 21 so that the loop ends on a
-  // part group, its elements spun so that the turns differ lane by lane.
-  const char* kLattice = R"(
-time: {dt: 1.0e-4, end: 1.0}
-gravity: {magnitude: 9.81}
-materials:
-  rock: {rho: 2500, k_en: 6.0e7, k_es: 1.5e7, eta_en: 3.0e3, eta_es: 7.0e2, mu: 1.0}
-pore_spring_sets:
-  bond: {k_pn: 1.2e7, k_ps: 3.0e6, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
-generators:
-  - lattice: {origin: [0.1, 0.1], nx: 21, ny: 21, r: 0.1, spacing: 0.2,
-              pattern: hexagonal, material: rock, cde: true}
-planar_walls:
-  - {type: plane, point: [0, 0], normal: [0, 1], material: rock}
-pore_springs:
-  - {pairs: same_cde, gap: 0.001, set: bond}
-)";
-  auto make = [&](const Case& c) {
-    if (std::string(c.scene) != "lattice") return load_scene(kScenes + c.scene, c.set);
-    auto scene = parse_scene(kLattice, "lattice");
-    for (std::size_t k = 0; k < scene.elements.size(); ++k)
-      scene.elements[k].omega = 3.0 * std::sin(1.3 * static_cast<double>(k));
-    return scene;
-  };
-  for (const auto& c : cases) {
+  for (const auto& c : kKernelCases) {
     for (int threads : {1, 2}) {
       SCOPED_TRACE(std::string(c.scene) + ", threads " + std::to_string(threads));
-      Simulation<2> vector(make(c));
-      Simulation<2> scalar(make(c));
+      Simulation<2> vector(kernel_case_scene(c));
+      Simulation<2> scalar(kernel_case_scene(c));
       scalar.use_simd_kernels(false);
       ASSERT_TRUE(vector.simd_kernels());
       ASSERT_FALSE(scalar.simd_kernels());
