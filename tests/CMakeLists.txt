@@ -27,7 +27,9 @@ target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
 target_include_directories(edem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(edem_tests edem)
 include(GoogleTest)
-gtest_discover_tests(edem_tests)
+# ctest runs tests side by side, and some run 2 threads each: OpenMP threads that spin
+# at a barrier on an oversubscribed machine hold up the one they wait for, so they sleep.
+gtest_discover_tests(edem_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
 # The workflow's own tests, with Debian's Python (where Snakemake, pandas and
 # matplotlib live), from the repository root.

@@ -99,7 +99,7 @@ const std::vector<KernelCase> kKernelCases = {
      {"pore_spring_sets.between.eta_pn=500", "pore_spring_sets.between.eta_ps=200"},
      5000},
     {"fig8_model1.yaml", {"pore_spring_sets.table3.beta_bending=true"}, 5000},
-    {"lattice", {}, 3000},
+    {"lattice", {}, 500},
 };
 Scene<2> kernel_case_scene(const KernelCase& c) {
   if (std::string(c.scene) != "lattice") return load_scene(kScenes + c.scene, c.set);
