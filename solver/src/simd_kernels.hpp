@@ -15,15 +15,20 @@ namespace edem::simd {
 // Whether this build has the AVX2 kernels and this processor runs them.
 bool avx2_available();
 
+// The short bond law takes a spring only when it is clear of both break criteria by this
+// relative margin (d > beta (1 - m) d0, |F_s| (1 + m) > C + mu F_n send it to the reference
+// law, which alone decides a break): the scalar and the vector kernel screen alike.
+inline constexpr double kBreakScreen = 1e-12;
+
 // The 2-D bond loop's inputs. Layouts (static_asserts in simulation.cpp):
 // - x: element centres as (x, y) pairs; rotation: one double per element;
 // - springs: PoreSpring<2>, 80 bytes: i, j (int32 at 0, 4), set (int32 at 8), intact
-//   (byte at 12), n_last (2 doubles at 16), d0, li0, k_r, rot_i0, rot_j0, turn (doubles
-//   at 32 .. 72);
+//   (byte at 12), n_ref (2 doubles at 16), d0, li0, k_r, rot_i0, rot_j0, turn_ref
+//   (doubles at 32 .. 72);
 // - sum: ElementSum<2>, 6 doubles: force (0, 1), dashpot force (2, 3), moment (4), dashpot
 //   moment (5);
-// - per set: k_pn, k_ps, beta (1 - 1e-12), cohesion, mu, and `lean` (the set's springs may
-//   take the short law).
+// - per set: k_pn, k_ps, beta (1 - kBreakScreen), cohesion, mu, and `lean` (the set's
+//   springs may take the short law).
 struct BondLoop {
   const double* x;
   const double* rotation;

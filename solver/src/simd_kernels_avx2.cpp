@@ -1,7 +1,7 @@
-// The AVX2 bond loop (simd_kernels.hpp): four pore-springs a lane each, in the scalar
-// short kernel's operations (Simulation::pore_springs, pore_spring_evaluate). Compiled
-// with -mavx2 only: without FMA no product and sum is fused, so each lane rounds as the
-// scalar code does.
+// The AVX2 pair loops (simd_kernels.hpp): four pore-springs, or four neighbour entries, a
+// lane each, in the scalar kernels' operations (Simulation::pore_springs and contacts).
+// Compiled with -mavx2 only: without FMA no product and sum is fused, so each lane rounds
+// as the scalar code does.
 #include "simd_kernels.hpp"
 
 #if defined(__AVX2__) && !defined(__FMA__)
@@ -34,6 +34,14 @@ inline void split_xy(__m128d p0, __m128d p1, __m128d p2, __m128d p3, __m256d& xs
   ys = _mm256_unpackhi_pd(a, b);
 }
 
+// Lane m's (a_m, b_m) for m = 0 .. 3: a row pair back to one 2-vector a lane.
+inline void lane_pairs(__m256d a, __m256d b, __m128d out[4]) {
+  const __m256d lo = _mm256_unpacklo_pd(a, b);  // lanes 0, 2
+  const __m256d hi = _mm256_unpackhi_pd(a, b);  // lanes 1, 3
+  out[0] = _mm256_castpd256_pd128(lo), out[1] = _mm256_castpd256_pd128(hi);
+  out[2] = _mm256_extractf128_pd(lo, 1), out[3] = _mm256_extractf128_pd(hi, 1);
+}
+
 template <bool Energy, bool OneSet>
 void bond_loop(std::size_t lo, std::size_t hi, const BondLoop& L) {
   const double* x = L.x;
@@ -44,7 +52,7 @@ void bond_loop(std::size_t lo, std::size_t hi, const BondLoop& L) {
   const __m256d series_limit = _mm256_set1_pd(1.0 / 256);
   const __m256d c6 = _mm256_set1_pd(1.0 / 6), c40 = _mm256_set1_pd(3.0 / 40),
                 c112 = _mm256_set1_pd(5.0 / 112);
-  const __m256d half = _mm256_set1_pd(0.5), margin = _mm256_set1_pd(1 + 1e-12);
+  const __m256d half = _mm256_set1_pd(0.5), margin = _mm256_set1_pd(1 + kBreakScreen);
   __m256d k_pn = _mm256_set1_pd(L.k_pn[0]), k_ps = _mm256_set1_pd(L.k_ps[0]),
           beta = _mm256_set1_pd(L.beta[0]), cohesion = _mm256_set1_pd(L.cohesion[0]),
           mu = _mm256_set1_pd(L.mu[0]);
@@ -149,10 +157,8 @@ void bond_loop(std::size_t lo, std::size_t hi, const BondLoop& L) {
       const __m256d er = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, k_r), delta), delta);
       _mm256_store_pd(e, _mm256_add_pd(_mm256_add_pd(en, es), er));
     }
-    const __m256d fa = _mm256_unpacklo_pd(fx, fy);  // on_i of lanes 0, 2
-    const __m256d fb = _mm256_unpackhi_pd(fx, fy);  // lanes 1, 3
-    const __m128d on[4] = {_mm256_castpd256_pd128(fa), _mm256_castpd256_pd128(fb),
-                           _mm256_extractf128_pd(fa, 1), _mm256_extractf128_pd(fb, 1)};
+    __m128d on[4];  // on_i, a lane each
+    lane_pairs(fx, fy, on);
     const int is[4] = {i0, i1, i2, i3}, js[4] = {j0, j1, j2, j3};
     // The scatter, a lane at a time in spring order (as the scalar loop adds them).
     for (int m = 0; m < 4; ++m) {
@@ -228,16 +234,16 @@ void contact_loop(std::size_t lo, std::size_t hi, ContactLoop& L) {
     const int touching =
         _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_NGE_UQ)) &
         ((1 << lanes) - 1);
+    // A contact lost: its tangential spring's stored energy is released.
+    auto release = [&](int m) {
+      const double f = *fts[m];
+      if (f * f == 0) return;
+      const double* law = OneLaw ? law0 : L.laws + 6 * (material[is[m]] * nm + material[js[m]]);
+      dissipated += 0.5 * (f * f) * law[5];
+      *fts[m] = 0;
+    };
     if (touching == 0) {
-      // Contacts lost: their tangential springs' stored energy is released.
-      for (int m = 0; m < lanes; ++m) {
-        const double ft = *fts[m];
-        if (ft * ft != 0) {
-          const double* law = OneLaw ? law0 : L.laws + 6 * (material[is[m]] * nm + material[js[m]]);
-          dissipated += 0.5 * (ft * ft) * law[5];
-          *fts[m] = 0;
-        }
-      }
+      for (int m = 0; m < lanes; ++m) release(m);
       return;
     }
     if constexpr (!OneLaw) {
@@ -304,37 +310,27 @@ void contact_loop(std::size_t lo, std::size_t hi, ContactLoop& L) {
     // on i: ft t - fn n; i turns by l_i ft, j by l_j ft.
     const __m256d fx = _mm256_sub_pd(_mm256_mul_pd(out_ft, mny), _mm256_mul_pd(fn, nx));
     const __m256d fy = _mm256_sub_pd(_mm256_mul_pd(out_ft, nx), _mm256_mul_pd(fn, ny));
-    _mm256_store_pd(mi, _mm256_mul_pd(li, out_ft));
-    _mm256_store_pd(mj, _mm256_mul_pd(lj, out_ft));
-    const __m256d fa = _mm256_unpacklo_pd(fx, fy), fb = _mm256_unpackhi_pd(fx, fy);
-    const __m128d on[4] = {_mm256_castpd256_pd128(fa), _mm256_castpd256_pd128(fb),
-                           _mm256_extractf128_pd(fa, 1), _mm256_extractf128_pd(fb, 1)};
+    const __m256d m_i = _mm256_mul_pd(li, out_ft), m_j = _mm256_mul_pd(lj, out_ft);
     // With dashpots, each lane's (force, dashpot force) as one row and (moment, dashpot
-    // moment) as a pair: ElementSum's layout, so a side takes two adds.
+    // moment) as a pair: ElementSum's layout, so a side takes two adds. Without, the force
+    // as a pair and the moments alone.
     __m256d row[4];
-    __m128d turn_i[4], turn_j[4];
+    __m128d on[4], turn_i[4], turn_j[4];
     if (dashpots) {
       const __m256d px = _mm256_add_pd(_mm256_mul_pd(dash_n, nx), _mm256_mul_pd(dash_t, mny));
       const __m256d py = _mm256_add_pd(_mm256_mul_pd(dash_n, ny), _mm256_mul_pd(dash_t, nx));
       transpose4(fx, fy, px, py, row[0], row[1], row[2], row[3]);
-      const __m256d mi_ = _mm256_mul_pd(li, out_ft), dmi_ = _mm256_mul_pd(li, dash_t);
-      const __m256d mj_ = _mm256_mul_pd(lj, out_ft), dmj_ = _mm256_mul_pd(lj, dash_t);
-      const __m256d ia = _mm256_unpacklo_pd(mi_, dmi_), ib = _mm256_unpackhi_pd(mi_, dmi_);
-      const __m256d ja = _mm256_unpacklo_pd(mj_, dmj_), jb = _mm256_unpackhi_pd(mj_, dmj_);
-      turn_i[0] = _mm256_castpd256_pd128(ia), turn_i[1] = _mm256_castpd256_pd128(ib);
-      turn_i[2] = _mm256_extractf128_pd(ia, 1), turn_i[3] = _mm256_extractf128_pd(ib, 1);
-      turn_j[0] = _mm256_castpd256_pd128(ja), turn_j[1] = _mm256_castpd256_pd128(jb);
-      turn_j[2] = _mm256_extractf128_pd(ja, 1), turn_j[3] = _mm256_extractf128_pd(jb, 1);
+      lane_pairs(m_i, _mm256_mul_pd(li, dash_t), turn_i);
+      lane_pairs(m_j, _mm256_mul_pd(lj, dash_t), turn_j);
+    } else {
+      lane_pairs(fx, fy, on);
+      _mm256_store_pd(mi, m_i);
+      _mm256_store_pd(mj, m_j);
     }
     // Lane by lane in entry order, as the scalar loop adds them.
     for (int m = 0; m < lanes; ++m) {
       if (!(touching >> m & 1)) {
-        const double f = *fts[m];
-        if (f * f != 0) {
-          const double* law = OneLaw ? law0 : L.laws + 6 * (material[is[m]] * nm + material[js[m]]);
-          dissipated += 0.5 * (f * f) * law[5];
-          *fts[m] = 0;
-        }
+        release(m);
         continue;
       }
       if constexpr (Energy) elastic += ea[m];
