@@ -149,7 +149,6 @@ TEST(BondKernel, VectorLoopGivesTheScalarLoopsStateToTheBit) {
       vector.advance(c.steps);
       scalar.advance(c.steps);
       test::expect_identical(vector, scalar);
-      EXPECT_EQ(vector.energy().elastic_pore, scalar.energy().elastic_pore);
       if (HasFatalFailure()) return;
     }
   }

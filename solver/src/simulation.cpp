@@ -56,7 +56,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   for (auto* a : {&st.x, &st.v, &v_full_}) move_to_huge_pages(*a);
   for (auto* a : {&st.rotation, &st.omega, &omega_full_}) move_to_huge_pages(*a);
   for (auto* a : {&st.radius, &st.mass, &st.inv_mass, &st.inv_inertia}) move_to_huge_pages(*a);
-  for (auto* a : {&st.material, &st.group, &st.cde}) move_to_huge_pages(*a);
+  move_to_huge_pages(st.material);
   move_to_huge_pages(sum_);
   move_to_huge_pages(springs_);
 
@@ -436,7 +436,7 @@ void Simulation<D>::use_reference_bond_law(bool on) {
     lean_sets_.push_back(!on && !p.damped() && !p.beta_bending ? 1 : 0);
     // The short kernel's coefficients per set, for the vector loop; beta with its margin.
     set_k_pn_.push_back(p.k_pn), set_k_ps_.push_back(p.k_ps);
-    set_beta_.push_back(p.beta * (1 - 1e-12));
+    set_beta_.push_back(p.beta * (1 - simd::kBreakScreen));
     set_cohesion_.push_back(p.cohesion), set_mu_.push_back(p.mu);
   }
 }
@@ -506,9 +506,11 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
   const PoreSpringSet* sets = scene_.pore_spring_sets.data();
   const std::uint8_t* lean = lean_sets_.data();
   // beta screened by a product (d > beta' d0), not the reference's quotient d / d0 > beta:
-  // beta' = beta (1 - 1e-12) flags every spring the quotient would break, and a few more.
-  constexpr double kMargin = 1e-12;
-  const double k_pn0 = sets[0].k_pn, k_ps0 = sets[0].k_ps, beta0 = sets[0].beta * (1 - kMargin);
+  // beta' = beta (1 - kBreakScreen) (set_beta_) flags every spring the quotient would
+  // break, and a few more.
+  constexpr double kMargin = simd::kBreakScreen;
+  const double* set_beta = set_beta_.data();
+  const double k_pn0 = sets[0].k_pn, k_ps0 = sets[0].k_ps, beta0 = set_beta[0];
   const double cohesion0 = sets[0].cohesion, mu0 = sets[0].mu;
   PoreSpring<D>* springs = springs_.data();
   ElementSum<D>* sum = t.sum;
@@ -527,7 +529,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
     if (OneSet || lean[p.set] != 0) {
       const PoreSpringSet& set = sets[p.set];
       const double k_pn = OneSet ? k_pn0 : set.k_pn, k_ps = OneSet ? k_ps0 : set.k_ps;
-      const double beta = OneSet ? beta0 : set.beta * (1 - kMargin);
+      const double beta = OneSet ? beta0 : set_beta[p.set];
       const double cohesion = OneSet ? cohesion0 : set.cohesion, mu = OneSet ? mu0 : set.mu;
       const double turn_i = rotation[i] - p.rot_i0, turn_j = rotation[j] - p.rot_j0;
       const double stretch = d - p.d0;
@@ -555,9 +557,19 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
   *t.tally = tally;
 }
 
+// The scalar bond loop's instances.
+template <int D>
+void Simulation<D>::pore_springs_scalar(std::size_t lo, std::size_t hi, const Target& t,
+                                        bool energy, bool one_set) {
+  if (energy)
+    one_set ? pore_springs<true, true>(lo, hi, t) : pore_springs<true, false>(lo, hi, t);
+  else
+    one_set ? pore_springs<false, true>(lo, hi, t) : pore_springs<false, false>(lo, hi, t);
+}
+
 // The bond loop four springs at a time (simd_kernels.hpp): the same operations in the same
 // order as the scalar kernel above, so the same bits. Groups it does not take (a broken
-// spring, a turn step beyond the series) go to the scalar kernel, and springs not lean
+// spring, a reference direction to move) go to the scalar kernel, and springs not lean
 // or near a break to the reference law, in spring order.
 template <int D>
 void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
@@ -590,12 +602,7 @@ void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Targ
   loop.context = &c;
   loop.scalar = [](void* p, std::size_t a, std::size_t b) {
     auto& c = *static_cast<Context*>(p);
-    if (c.energy)
-      c.one_set ? c.sim->template pore_springs<true, true>(a, b, c.target)
-                : c.sim->template pore_springs<true, false>(a, b, c.target);
-    else
-      c.one_set ? c.sim->template pore_springs<false, true>(a, b, c.target)
-                : c.sim->template pore_springs<false, false>(a, b, c.target);
+    c.sim->pore_springs_scalar(a, b, c.target, c.energy, c.one_set);
   };
   loop.reference = [](void* p, std::size_t k, double turn) {
     auto& c = *static_cast<Context*>(p);
@@ -669,10 +676,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
       pore_springs_avx2(lo, hi, t, energy, one);
       return;
     }
-  if (energy)
-    one ? pore_springs<true, true>(lo, hi, t) : pore_springs<true, false>(lo, hi, t);
-  else
-    one ? pore_springs<false, true>(lo, hi, t) : pore_springs<false, false>(lo, hi, t);
+  pore_springs_scalar(lo, hi, t, energy, one);
 }
 
 template <int D>

@@ -150,6 +150,8 @@ class Simulation {
   template <bool Energy>
   void pore_spring_reference(std::size_t k, double turn, const Target& t, SpringTally& tally);
   void contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy, bool one_law);
+  void pore_springs_scalar(std::size_t lo, std::size_t hi, const Target& t, bool energy,
+                           bool one_set);
   void pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                          bool one_set);
   void apply_pair(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
@@ -199,12 +201,11 @@ class Simulation {
   // Some pore-spring set turns element-springs off for its bonded pairs; a bond of such a
   // set broke in the last force evaluation, so the list must admit the pair.
   bool bonds_without_contacts_ = false;
-  std::vector<std::uint8_t> lean_sets_;
-  // Per set, the short kernel's coefficients (beta with its margin), for the vector loop.
+  std::vector<std::uint8_t> lean_sets_;  // per set: undamped, no bending criterion
+  // Per set, the short kernel's coefficients (beta with its margin).
   std::vector<double> set_k_pn_, set_k_ps_, set_beta_, set_cohesion_, set_mu_;
   bool simd_ = false;          // the vector loops (simd_kernels.hpp), where the processor has them
-  bool windows_stale_ = true;  // the threads' windows, after a rebuild, restore or set_threads  //
-                               // per set: undamped, no bending criterion
+  bool windows_stale_ = true;  // the threads' windows, after a rebuild, restore or set_threads
   bool rebuild_pending_ = false;
   double r_min_ = 0;  // smallest element radius: the tunnelling and overlap scale
   // The last step's closing half-kick is still to do (only inside advance()).
