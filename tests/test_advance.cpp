@@ -8,6 +8,7 @@
 
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
+#include "settling_lattice.hpp"
 #include "support.hpp"
 
 namespace edem {
@@ -16,15 +17,25 @@ namespace {
 const std::string kScenes = std::string(EDEM_CONFIGS) + "/scenes/";
 
 struct Case {
-  const char* scene;
+  const char* scene;  // a file in configs/scenes, or the settling lattice's YAML
   std::vector<std::string> set;
   int steps;
 };
 
+Scene<2> scene_of(const Case& c) {
+  const std::string name = c.scene;
+  if (name.ends_with(".yaml")) return load_scene(kScenes + name, c.set);
+  return test::scene_from(name, c.set);
+}
+
 TEST(Advance, FusedStepsGiveTheStateOfSingleSteps) {
   // Wall elements, a planar wall, pore-springs that break (fig10); loads and wall
   // elements (fig3_case3); dashpot-free pore-springs under mass damping (fig5 damped);
-  // pore-springs with dashpots (fig5 with eta_pn, eta_ps).
+  // pore-springs with dashpots (fig5 with eta_pn, eta_ps). Then scenes whose next step's
+  // first pass is made inside the bond loop (every element mobile, no loads, one thread):
+  // the settling lattice (77 x 77, so several element blocks; dashpots), and the same
+  // under mass damping.
+  const std::string lattice = test::settling_lattice_yaml(77, true);
   const std::vector<Case> cases = {
       {"fig10_irregular.yaml", {}, 3000},
       {"fig3_case3.yaml", {}, 3000},
@@ -32,12 +43,15 @@ TEST(Advance, FusedStepsGiveTheStateOfSingleSteps) {
       {"fig5_medium.yaml",
        {"pore_spring_sets.inside.eta_pn=500", "pore_spring_sets.inside.eta_ps=200"},
        3000},
+      {lattice.c_str(), {}, 600},
+      {lattice.c_str(), {"damping.translational=2.0", "damping.rotational=1.0"}, 600},
   };
   for (const auto& c : cases) {
     for (int threads : {1, 2}) {
-      SCOPED_TRACE(std::string(c.scene) + ", threads " + std::to_string(threads));
-      Simulation<2> single(load_scene(kScenes + c.scene, c.set));
-      Simulation<2> fused(load_scene(kScenes + c.scene, c.set));
+      const std::string name = std::string(c.scene).ends_with(".yaml") ? c.scene : "lattice";
+      SCOPED_TRACE(name + ", threads " + std::to_string(threads));
+      Simulation<2> single(scene_of(c));
+      Simulation<2> fused(scene_of(c));
       single.set_threads(threads);
       fused.set_threads(threads);
       // Uneven chunks, across check_every boundaries and neighbour-list rebuilds.

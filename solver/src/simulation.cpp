@@ -41,6 +41,17 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   all_mobile_ = mobile_.size() == state_.size();
 
   springs_ = make_pore_springs(scene_, state_);
+  // Where each block of kOpenBlock elements' springs start (the springs are sorted by i),
+  // for the bond loop that makes the next step's first pass (compute_forces); left empty
+  // unless every spring has i < j.
+  if (!springs_.empty() &&
+      std::all_of(springs_.begin(), springs_.end(), [](const auto& p) { return p.i < p.j; })) {
+    for (std::size_t e = 0, k = 0;; e += kOpenBlock) {
+      while (k < springs_.size() && static_cast<std::size_t>(springs_[k].i) < e) ++k;
+      spring_blocks_.push_back(k);
+      if (e >= state_.size()) break;
+    }
+  }
   for (const auto& p : springs_)
     bonds_without_contacts_ |= !scene_.pore_spring_sets[p.set].element_springs;
   for (const auto& m : scene_.materials) dashpots_ |= m.eta_en > 0 || m.eta_es > 0;
@@ -66,7 +77,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   partial_.assign(threads_, StepPartial{});
   load_before_.resize(scene_.loads.size());
   rebuild_neighbors();
-  compute_forces(true);
+  compute_forces(true, nullptr);
   if (second_order_) {
     // The first step extrapolates from a force that has not changed yet.
     dv_prev_.resize(state_.size());
@@ -680,7 +691,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
 }
 
 template <int D>
-void Simulation<D>::compute_forces(bool energy) {
+void Simulation<D>::compute_forces(bool energy, const Opening* next) {
   auto& s = state_;
   tally_ = SpringTally{};
   const std::size_t breaks_before = breaks_.size();
@@ -694,7 +705,22 @@ void Simulation<D>::compute_forces(bool energy) {
     const Target t{sum_.data(), &tally_, &breaks_, &deep};
     contacts(0, neighbors_.entries().size(), t, energy);
     wall_contacts(0, 1, t);
-    pore_springs(0, springs_.size(), t, energy);
+    if (next == nullptr) {
+      pore_springs(0, springs_.size(), t, energy);
+    } else {
+      // Before anything of the next step is done.
+      if (deep.hit) stop_deep_overlap(deep.i, deep.j, deep.overlap);
+      // The bonds a block of elements at a time; then the block's first pass of the next
+      // step, while its sums, centres and rotations are still in cache. Every spring has
+      // i < j, so once the springs of the elements before the block's end are done, no
+      // spring is left to load those elements.
+      auto& p = partial_[0];
+      p.closing = p.lost = p.step2 = p.disp2 = 0;
+      for (std::size_t b = 0; b + 1 < spring_blocks_.size(); ++b) {
+        pore_springs(spring_blocks_[b], spring_blocks_[b + 1], t, energy);
+        open_elements(b * kOpenBlock, std::min(n, (b + 1) * kOpenBlock), *next, p);
+      }
+    }
   } else {
     const auto T = static_cast<std::size_t>(threads_);
     if (windows_stale_) update_windows();
@@ -770,55 +796,36 @@ void Simulation<D>::advance(std::int64_t n) {
 // pass over the elements: the same operations in the same order as step by step, so the
 // results are identical, for one pass over the elements fewer. Energies are summed, and
 // the balance checked, only on `whole` steps; `check` steps also sample the budget.
+// The kicks and the damping of one element, from the step's constants (step_once's
+// passes). They read and write through plain pointers, so that nothing is reloaded per
+// element.
 template <int D>
-void Simulation<D>::step_once(bool whole, bool check) {
-  auto& s = state_;
-  const double dt = scene_.dt, half = 0.5 * dt;
-  const auto& x_build = neighbors_.positions_at_build();
-
-  // Work of the external loads by the trapezoid rule over this step's displacement.
-  for (std::size_t l = 0; l < scene_.loads.size(); ++l)
-    load_before_[l] = load_weight(scene_.loads[l]) * scene_.loads[l].acceleration;
-
-  // The mass-proportional damping of eqs. (1), (2) is applied as its exact solution,
+struct Simulation<D>::Kicks {
+  const double *mass, *inv_mass, *inv_inertia, *radius;
+  const ElementSum<D>* sum;
+  Vec<D> g;
+  double half, fv, fw;
+  bool dashpots;
+  // The mass-proportional damping of eqs. (1), (2) as its exact solution,
   // v *= exp(-C/m dt/2), around the velocity-Verlet step (Strang splitting: second
-  // order); the kinetic energy it removes is what it dissipates.
-  const bool damped = scene_.damping_translational > 0 || scene_.damping_rotational > 0;
-  const double fv = std::exp(-scene_.damping_translational * half);
-  const double fw = std::exp(-scene_.damping_rotational * half);
-  // Each loop below works on its own elements; sums and maxima go through per-thread
-  // slots combined in thread order, so results do not depend on scheduling. The loops
-  // read and write through local pointers so that nothing is reloaded per element.
-  Vec<D>* x = s.x.data();
-  Vec<D>* v = s.v.data();
-  Spin<D>* omega = s.omega.data();
-  Spin<D>* rotation = s.rotation.data();
-  const ElementSum<D>* sum = sum_.data();
-  const double* mass = s.mass.data();
-  const double* inv_mass = s.inv_mass.data();
-  const double* inv_inertia = s.inv_inertia.data();
-  const double* radius = s.radius.data();
-  const bool dashpots = dashpots_;
-  // The damping factor on one element's velocities; returns the kinetic energy it took.
-  auto damp = [=](int i, Vec<D>& vi, Spin<D>& wi) {
+  // order); returns the kinetic energy it took, which is what it dissipates.
+  double damp(int i, Vec<D>& vi, Spin<D>& wi) const {
     const double ke_v = mass[i] * vi.squaredNorm();
     const double ke_w = spin_dot(wi, wi) * Dim<D>::inertia(mass[i], radius[i]);
     vi *= fv;
     wi *= fw;
     return 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
-  };
+  }
   // The velocity increments of a half-kick of element i (the same for both halves of a
   // step: the force is sampled once).
-  const Vec<D> g = scene_.gravity;
-  auto increments = [=](int i) {
+  std::pair<Vec<D>, Spin<D>> increments(int i) const {
     const ElementSum<D>& f = sum[i];
-    return std::pair<Vec<D>, Spin<D>>{half * (inv_mass[i] * f.force + g),
-                                      half * inv_inertia[i] * f.moment};
-  };
+    return {half * (inv_mass[i] * f.force + g), half * inv_inertia[i] * f.moment};
+  }
   // Half-kick of element i's velocities by its increments; returns the kinetic energy
   // the dashpot forces take out, exactly: velocity Verlet changes KE by
   // (dt/2) F . (v_before + v_after) / 2.
-  auto kick = [=](int i, Vec<D>& vi, Spin<D>& wi, const std::pair<Vec<D>, Spin<D>>& dvw) {
+  double kick(int i, Vec<D>& vi, Spin<D>& wi, const std::pair<Vec<D>, Spin<D>>& dvw) const {
     const Vec<D> v0 = vi;
     const Spin<D> w0 = wi;
     vi += dvw.first;
@@ -826,85 +833,127 @@ void Simulation<D>::step_once(bool whole, bool check) {
     if (!dashpots) return 0.0;
     const ElementSum<D>& f = sum[i];
     return -0.5 * half * (f.dashpot_force.dot(v0 + vi) + spin_dot(f.dashpot_moment, w0 + wi));
-  };
+  }
+};
 
-  // (The last step's closing half-kick, then) half-kick and drift: each element's
-  // velocities are loaded and stored once.
-  Vec<D>* v_full = v_full_.data();
-  Spin<D>* omega_full = omega_full_.data();
-  Vec<D>* dv_prev = dv_prev_.data();
-  Spin<D>* dw_prev = dw_prev_.data();
-  // `flatten`: everything called in the loop is inlined (the prediction makes the body too
-  // big for GCC's own limit, and a call per element reloads every captured pointer).
-  auto open = [&](auto close, auto damped_, auto predict) {
-    in_chunks(
-        mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) __attribute__((flatten)) {
-          // Local copies of the helpers and pointers: their values stay in registers.
-          const auto kick_ = kick;
-          const auto damp_ = damp;
-          const auto increments_ = increments;
-          const Vec<D>* x0 = x_build.data();
-          Vec<D>* x_ = x;
-          Vec<D>* v_ = v;
-          Spin<D>* omega_ = omega;
-          Spin<D>* rotation_ = rotation;
-          const double dt_ = dt;
-          Vec<D>* __restrict v_full_l = v_full;
-          Spin<D>* __restrict omega_full_l = omega_full;
-          Vec<D>* __restrict dv_prev_l = dv_prev;
-          Spin<D>* __restrict dw_prev_l = dw_prev;
-          const double fv_ = fv, fw_ = fw;
-          // The sums, read for the last time this step, are zeroed here for the coming
-          // force evaluation (every element is mobile, so this pass reaches them all): one
-          // pass over them fewer than a separate fill.
-          ElementSum<D>* __restrict clear = all_mobile_ ? sum_.data() : nullptr;
-          double closing = 0, lost = 0, step2 = 0, disp2 = 0;
-          for_mobile(lo, hi, [&](int i) {
-            Vec<D> vi = v_[i];
-            Spin<D> wi = omega_[i];
-            const auto dvw = increments_(i);
-            if constexpr (decltype(close)::value) {
-              closing += kick_(i, vi, wi, dvw);
-              if constexpr (decltype(damped_)::value) closing += damp_(i, vi, wi);
-            }
-            if constexpr (decltype(damped_)::value) lost += damp_(i, vi, wi);
-            lost += kick_(i, vi, wi, dvw);
-            v_[i] = vi;
-            omega_[i] = wi;
-            if (clear) clear[i] = ElementSum<D>::zero();
-            if constexpr (decltype(predict)::value) {
-              // The second-order scheme's dashpot velocities at the new whole step,
-              // predicted from the half-step ones: v + dt/2 (2 a_n - a_(n-1)) (the force
-              // extrapolated over the half step: an error O(dt^2) smaller than
-              // v + dt/2 a_n's), damped as the closing half of the step damps. dvw is
-              // dt/2 (a_n + g) and dv_prev the last step's, so the prediction is
-              // v + 2 dv_n - dv_(n-1). Here, in the drift loop, it reuses its loads.
-              v_full_l[i] = fv_ * (vi + 2.0 * dvw.first - dv_prev_l[i]);
-              omega_full_l[i] = fw_ * (wi + 2.0 * dvw.second - dw_prev_l[i]);
-              dv_prev_l[i] = dvw.first;
-              dw_prev_l[i] = dvw.second;
-            }
-            const Vec<D> dx = dt_ * vi;
-            const Vec<D> xi = x_[i] + dx;
-            x_[i] = xi;
-            step2 = std::max(step2, dx.squaredNorm());
-            rotation_[i] += dt_ * wi;
-            disp2 = std::max(disp2, (xi - x0[i]).squaredNorm());
-          });
-          auto& p = partial_[t];
-          p.closing = closing, p.lost = lost, p.step2 = step2, p.disp2 = disp2;
-        });
+template <int D>
+typename Simulation<D>::Kicks Simulation<D>::kicks() const {
+  const auto& s = state_;
+  const double half = 0.5 * scene_.dt;
+  return {s.mass.data(),
+          s.inv_mass.data(),
+          s.inv_inertia.data(),
+          s.radius.data(),
+          sum_.data(),
+          scene_.gravity,
+          half,
+          std::exp(-scene_.damping_translational * half),
+          std::exp(-scene_.damping_rotational * half),
+          dashpots_};
+}
+
+// The step's first pass over the mobile elements [lo, hi): (the last step's closing
+// half-kick, then) damping, half-kick and drift, each element's velocities loaded and
+// stored once; the sums are zeroed for the coming force evaluation. Adds to p in element
+// order, so that a pass in pieces gives the bits of one pass. `flatten`: everything
+// called in the loop is inlined (the prediction makes the body too big for GCC's own
+// limit, and a call per element reloads every pointer).
+template <int D>
+template <bool Close, bool Damped, bool Predict>
+__attribute__((flatten)) void Simulation<D>::open_elements(std::size_t lo, std::size_t hi,
+                                                           StepPartial& p) {
+  auto& s = state_;
+  const Kicks k = kicks();
+  const double dt = scene_.dt;
+  const Vec<D>* x0 = neighbors_.positions_at_build().data();
+  Vec<D>* x = s.x.data();
+  Vec<D>* v = s.v.data();
+  Spin<D>* omega = s.omega.data();
+  Spin<D>* rotation = s.rotation.data();
+  Vec<D>* __restrict v_full = v_full_.data();
+  Spin<D>* __restrict omega_full = omega_full_.data();
+  Vec<D>* __restrict dv_prev = dv_prev_.data();
+  Spin<D>* __restrict dw_prev = dw_prev_.data();
+  // The sums, read for the last time this step, are zeroed here for the coming force
+  // evaluation (every element is mobile, so this pass reaches them all): one pass over
+  // them fewer than a separate fill.
+  ElementSum<D>* __restrict clear = all_mobile_ ? sum_.data() : nullptr;
+  double closing = p.closing, lost = p.lost, step2 = p.step2, disp2 = p.disp2;
+  for_mobile(lo, hi, [&](int i) {
+    Vec<D> vi = v[i];
+    Spin<D> wi = omega[i];
+    const auto dvw = k.increments(i);
+    if constexpr (Close) {
+      closing += k.kick(i, vi, wi, dvw);
+      if constexpr (Damped) closing += k.damp(i, vi, wi);
+    }
+    if constexpr (Damped) lost += k.damp(i, vi, wi);
+    lost += k.kick(i, vi, wi, dvw);
+    v[i] = vi;
+    omega[i] = wi;
+    if (clear) clear[i] = ElementSum<D>::zero();
+    if constexpr (Predict) {
+      // The second-order scheme's dashpot velocities at the new whole step, predicted
+      // from the half-step ones: v + dt/2 (2 a_n - a_(n-1)) (the force extrapolated over
+      // the half step: an error O(dt^2) smaller than v + dt/2 a_n's), damped as the
+      // closing half of the step damps. dvw is dt/2 (a_n + g) and dv_prev the last
+      // step's, so the prediction is v + 2 dv_n - dv_(n-1). Here, in the drift loop, it
+      // reuses its loads.
+      v_full[i] = k.fv * (vi + 2.0 * dvw.first - dv_prev[i]);
+      omega_full[i] = k.fw * (wi + 2.0 * dvw.second - dw_prev[i]);
+      dv_prev[i] = dvw.first;
+      dw_prev[i] = dvw.second;
+    }
+    const Vec<D> dx = dt * vi;
+    const Vec<D> xi = x[i] + dx;
+    x[i] = xi;
+    step2 = std::max(step2, dx.squaredNorm());
+    rotation[i] += dt * wi;
+    disp2 = std::max(disp2, (xi - x0[i]).squaredNorm());
+  });
+  p.closing = closing, p.lost = lost, p.step2 = step2, p.disp2 = disp2;
+}
+
+// The eight instances, so that no test runs per element.
+template <int D>
+void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, const Opening& o,
+                                  StepPartial& p) {
+  auto run = [&](auto close, auto damped) {
+    o.predict ? open_elements<decltype(close)::value, decltype(damped)::value, true>(lo, hi, p)
+              : open_elements<decltype(close)::value, decltype(damped)::value, false>(lo, hi, p);
   };
-  // Eight instances, so that no test runs per element.
-  auto open_predicted = [&](auto predict) {
-    if (pending_close_)
-      damped ? open(std::true_type{}, std::true_type{}, predict)
-             : open(std::true_type{}, std::false_type{}, predict);
-    else
-      damped ? open(std::false_type{}, std::true_type{}, predict)
-             : open(std::false_type{}, std::false_type{}, predict);
-  };
-  second_order_ ? open_predicted(std::true_type{}) : open_predicted(std::false_type{});
+  if (o.close)
+    o.damped ? run(std::true_type{}, std::true_type{}) : run(std::true_type{}, std::false_type{});
+  else
+    o.damped ? run(std::false_type{}, std::true_type{}) : run(std::false_type{}, std::false_type{});
+}
+
+// One velocity-Verlet step: (damp, kick) half, drift, forces, (kick, damp) half. Unless
+// `whole`, the closing half is left pending and done in the next step's first pass over
+// the elements: the same operations in the same order as step by step, so the results
+// are identical, for one pass over the elements fewer. With one thread that pass is made
+// inside this step's bond loop (compute_forces), element by element once no pore-spring
+// is left to load it. Energies are summed, and the balance checked, only on `whole`
+// steps; `check` steps also sample the budget.
+template <int D>
+void Simulation<D>::step_once(bool whole, bool check) {
+  auto& s = state_;
+  const double dt = scene_.dt;
+
+  // Work of the external loads by the trapezoid rule over this step's displacement.
+  for (std::size_t l = 0; l < scene_.loads.size(); ++l)
+    load_before_[l] = load_weight(scene_.loads[l]) * scene_.loads[l].acceleration;
+
+  const bool damped = scene_.damping_translational > 0 || scene_.damping_rotational > 0;
+  // Each pass works on its own elements; sums and maxima go through per-thread slots
+  // combined in thread order, so results do not depend on scheduling.
+  if (!opened_)
+    in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+      auto& p = partial_[t];
+      p.closing = p.lost = p.step2 = p.disp2 = 0;
+      open_elements(lo, hi, Opening{pending_close_, damped, second_order_}, p);
+    });
+  opened_ = false;
   // Dissipation is booked in the order step-by-step stepping books it.
   if (pending_close_)
     for (const auto& p : partial_) energy_.dissipated += p.closing;
@@ -942,39 +991,37 @@ void Simulation<D>::step_once(bool whole, bool check) {
   // Pairs within one step's largest displacement (x 1.5) of touching can be in contact
   // for part of the coming time cell (second-order scheme).
   gap_screen_ = 1.5 * std::sqrt(step2);
-  compute_forces(whole);
+  // The next step's first pass inside this one's bond loop: one thread, a step that
+  // leaves its closing half pending, and nothing added to the sums after the bonds.
+  const bool fuse = !whole && threads_ == 1 && all_mobile_ && scene_.loads.empty() &&
+                    !second_order_ && !spring_blocks_.empty();
+  const Opening next{true, damped, false};
+  compute_forces(whole, fuse ? &next : nullptr);
   energy_.dissipated += tally_.dissipated;
   if (!whole) {
     pending_close_ = true;
+    opened_ = fuse;
     return;
   }
 
-  // Kick, and the energies at the new whole step in the same pass (compute_forces
-  // writes the force arrays in place, so the pointers above still hold).
+  // Kick, and the energies at the new whole step in the same pass.
   in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
-    // Local copies, as in the first loop.
-    const auto kick_ = kick;
-    const auto damp_ = damp;
-    const auto increments_ = increments;
-    const bool damped_ = damped;
+    const Kicks k = kicks();  // local: its values stay in registers
     double lost = 0, kt = 0, kr = 0, pg = 0;
-    const double* mass_ = mass;
-    const double* radius_ = radius;
-    const Vec<D>* x_ = x;
-    Vec<D>* v_ = v;
-    Spin<D>* omega_ = omega;
-    const Vec<D> g_ = g;
+    const Vec<D>* x = s.x.data();
+    Vec<D>* v = s.v.data();
+    Spin<D>* omega = s.omega.data();
     for_mobile(lo, hi, [&](int i) {
-      Vec<D> vi = v_[i];
-      Spin<D> wi = omega_[i];
-      lost += kick_(i, vi, wi, increments_(i));
-      if (damped_) lost += damp_(i, vi, wi);
-      v_[i] = vi;
-      omega_[i] = wi;
-      const double m = mass_[i];
+      Vec<D> vi = v[i];
+      Spin<D> wi = omega[i];
+      lost += k.kick(i, vi, wi, k.increments(i));
+      if (damped) lost += k.damp(i, vi, wi);
+      v[i] = vi;
+      omega[i] = wi;
+      const double m = k.mass[i];
       kt += 0.5 * m * vi.squaredNorm();
-      kr += 0.5 * Dim<D>::inertia(m, radius_[i]) * spin_dot(wi, wi);
-      pg -= m * g_.dot(x_[i]);
+      kr += 0.5 * Dim<D>::inertia(m, k.radius[i]) * spin_dot(wi, wi);
+      pg -= m * k.g.dot(x[i]);
     });
     partial_[t].lost = lost;
     partial_[t].energy = {kt, kr, pg};

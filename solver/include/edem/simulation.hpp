@@ -132,13 +132,26 @@ class Simulation {
     double lost = 0, step2 = 0, disp2 = 0;  // dissipated; largest step and drift, squared
     std::array<double, 3> energy{};         // kinetic (translational, rotational), gravity
   };
+  // The step's first pass over the elements (step_once), in pieces: what it does.
+  struct Opening {
+    bool close;    // the last step's closing half-kick first
+    bool damped;   // mass-proportional damping
+    bool predict;  // the second-order scheme's full-step velocities
+  };
+  struct Kicks;
+  Kicks kicks() const;
+  void open_elements(std::size_t lo, std::size_t hi, const Opening& o, StepPartial& p);
+  template <bool Close, bool Damped, bool Predict>
+  void open_elements(std::size_t lo, std::size_t hi, StepPartial& p);
   template <class F>
   void in_chunks(std::size_t n, F&& f);
   template <class F>
   void for_mobile(std::size_t lo, std::size_t hi, F&& f) const;
 
   void step_once(bool whole, bool check);
-  void compute_forces(bool energy);
+  // The forces of the current state into sum_. With `next`, the next step's first pass
+  // is made too, block by block inside the bond loop (one thread only).
+  void compute_forces(bool energy, const Opening* next);
   void contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy);
   template <bool Energy, bool OneLaw, bool SecondOrder>
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
@@ -204,6 +217,14 @@ class Simulation {
   std::vector<std::uint8_t> lean_sets_;  // per set: undamped, no bending criterion
   // Per set, the short kernel's coefficients (beta with its margin).
   std::vector<double> set_k_pn_, set_k_ps_, set_beta_, set_cohesion_, set_mu_;
+  // The bond loop that makes the next step's first pass (compute_forces) takes the
+  // elements kOpenBlock at a time: a block's sums, centres and rotations (about 300 kB)
+  // stay in the core's cache from its springs to its pass. spring_blocks_[b] is the first
+  // spring of element block b (b = 0 .. blocks, the last one past the end); empty
+  // without springs, or unless every spring has i < j.
+  static constexpr std::size_t kOpenBlock = 4096;
+  std::vector<std::size_t> spring_blocks_;
+  bool opened_ = false;        // the step's first pass was made in the last step's bond loop
   bool simd_ = false;          // the vector loops (simd_kernels.hpp), where the processor has them
   bool windows_stale_ = true;  // the threads' windows, after a rebuild, restore or set_threads
   bool rebuild_pending_ = false;
