@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
 
 #include "support.hpp"
 
@@ -20,8 +21,7 @@ void push_and_spin(Scene<2>& scene, const Eigen::Vector2d& V, double Omega) {
 }
 
 // Largest relative change of any pairwise distance: 0 for a rigid motion.
-double worst_shape_change(const std::vector<Eigen::Vector2d>& x0,
-                          const std::vector<Eigen::Vector2d>& x) {
+double worst_shape_change(std::span<const Eigen::Vector2d> x0, std::span<const Eigen::Vector2d> x) {
   double worst = 0;
   for (std::size_t i = 0; i < x.size(); ++i)
     for (std::size_t j = i + 1; j < x.size(); ++j)

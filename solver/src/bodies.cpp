@@ -5,7 +5,7 @@
 namespace edem {
 
 template <int D>
-Bodies find_bodies(const State<D>& s, const std::vector<PoreSpring<D>>& springs) {
+Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs) {
   const int n = static_cast<int>(s.size());
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -30,6 +30,6 @@ Bodies find_bodies(const State<D>& s, const std::vector<PoreSpring<D>>& springs)
   return out;
 }
 
-template Bodies find_bodies<2>(const State<2>&, const std::vector<PoreSpring<2>>&);
+template Bodies find_bodies<2>(const State<2>&, PoreSpringView<2>);
 
 }  // namespace edem

@@ -80,8 +80,7 @@ constexpr const char* kDofName[] = {"x", "y", "rotation"};
 // pore-springs and element-springs visited.
 template <int D, class F>
 std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const State<D>& s,
-                                                 const std::vector<PoreSpring<D>>& springs,
-                                                 bool contacts, F&& f) {
+                                                 PoreSpringView<D> springs, bool contacts, F&& f) {
   static_assert(D == 2, "the linearised system is 2-D only so far");
   // A pair's terms: normal along n; tangential along t with the lever arms (the common
   // point's displacement t.(u_j - u_i) - li theta_i - lj theta_j); rotational on the two
@@ -155,7 +154,7 @@ std::vector<double> mass_scale(const State<D>& s) {
 
 template <int D>
 CriticalStep critical_time_step(const Scene<D>& scene, const State<D>& s,
-                                const std::vector<PoreSpring<D>>& springs) {
+                                PoreSpringView<D> springs) {
   CriticalStep out = pair_estimate(scene);
   const std::size_t n = s.size();
   if (n == 0) return out;
@@ -196,8 +195,7 @@ CriticalStep critical_time_step(const Scene<D>& scene, const State<D>& s,
 }
 
 template <int D>
-double dense_critical_dt(const Scene<D>& scene, const State<D>& s,
-                         const std::vector<PoreSpring<D>>& springs) {
+double dense_critical_dt(const Scene<D>& scene, const State<D>& s, PoreSpringView<D> springs) {
   const auto m = static_cast<Eigen::Index>(3 * s.size());
   const auto scale = mass_scale(s);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);  // M^-1/2 K M^-1/2
@@ -212,8 +210,7 @@ double dense_critical_dt(const Scene<D>& scene, const State<D>& s,
 }
 
 template <int D>
-std::vector<int> floppy_modes(const Scene<D>& scene, const State<D>& s,
-                              const std::vector<PoreSpring<D>>& springs,
+std::vector<int> floppy_modes(const Scene<D>& scene, const State<D>& s, PoreSpringView<D> springs,
                               const std::vector<int>& label_of, int labels, std::size_t max_size) {
   const auto& body_of = label_of;
   const int bodies = labels;
@@ -266,12 +263,9 @@ CriticalStep critical_time_step(const Scene<D>& scene) {
 }
 
 template CriticalStep critical_time_step<2>(const Scene<2>&);
-template CriticalStep critical_time_step<2>(const Scene<2>&, const State<2>&,
-                                            const std::vector<PoreSpring<2>>&);
-template double dense_critical_dt<2>(const Scene<2>&, const State<2>&,
-                                     const std::vector<PoreSpring<2>>&);
-template std::vector<int> floppy_modes<2>(const Scene<2>&, const State<2>&,
-                                          const std::vector<PoreSpring<2>>&,
+template CriticalStep critical_time_step<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
+template double dense_critical_dt<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
+template std::vector<int> floppy_modes<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>,
                                           const std::vector<int>&, int, std::size_t);
 
 }  // namespace edem

@@ -5,8 +5,6 @@
 #include <cmath>
 #include <cstdint>
 
-#include "edem/huge_pages.hpp"
-
 namespace edem {
 
 template <int D>
@@ -95,8 +93,8 @@ void NeighborList<D>::build(const State<D>& s, double skin,
                             const std::vector<std::pair<int, int>>& exclude) {
   skin_ = skin;
   const auto pairs = pairs_within(s, skin);
-  std::vector<Entry> next;
-  reserve_on_huge_pages(next, pairs.size());
+  HugeVector<Entry> next;
+  next.reserve(pairs.size());
   // All three lists are sorted by (i, j): carry each surviving pair's history over.
   auto old = entries_.begin();
   auto skip = exclude.begin();
@@ -108,7 +106,6 @@ void NeighborList<D>::build(const State<D>& s, double skin,
     next.push_back({i, j, kept ? old->ft : zero_tangent<D>()});
   }
   entries_ = std::move(next);
-  if (x_at_build_.capacity() < s.x.size()) reserve_on_huge_pages(x_at_build_, s.x.size());
   x_at_build_.assign(s.x.begin(), s.x.end());
   ++builds_;
 }

@@ -10,7 +10,6 @@
 #include <utility>
 
 #include "edem/errors.hpp"
-#include "edem/huge_pages.hpp"
 #include "edem/integrator.hpp"
 #include "edem/planar_wall.hpp"
 #include "simd_kernels.hpp"
@@ -40,7 +39,10 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     if (!state_.wall[i]) mobile_.push_back(static_cast<int>(i));
   all_mobile_ = mobile_.size() == state_.size();
 
-  springs_ = make_pore_springs(scene_, state_);
+  {
+    const auto made = make_pore_springs(scene_, state_);
+    springs_.assign(made.begin(), made.end());
+  }
   // Where each block of kOpenBlock elements' springs start (the springs are sorted by i),
   // for the bond loop that makes the next step's first pass (compute_forces); left empty
   // unless every spring has i < j.
@@ -62,14 +64,6 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   sum_.assign(state_.size(), ElementSum<D>::zero());
   second_order_ = scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder;
   if (second_order_) v_full_ = state_.v, omega_full_ = state_.omega;
-  // The arrays the step streams, on huge pages (huge_pages.hpp).
-  auto& st = state_;
-  for (auto* a : {&st.x, &st.v, &v_full_}) move_to_huge_pages(*a);
-  for (auto* a : {&st.rotation, &st.omega, &omega_full_}) move_to_huge_pages(*a);
-  for (auto* a : {&st.radius, &st.mass, &st.inv_mass, &st.inv_inertia}) move_to_huge_pages(*a);
-  move_to_huge_pages(st.material);
-  move_to_huge_pages(sum_);
-  move_to_huge_pages(springs_);
 
   r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
   skin_ = scene_.skin > 0 ? scene_.skin : automatic_skin(scene_);
@@ -1207,8 +1201,8 @@ double Simulation<D>::max_speed() const {
 }
 
 namespace {
-template <class T>
-std::size_t bytes(const std::vector<T>& v) {
+template <class T, class A>
+std::size_t bytes(const std::vector<T, A>& v) {
   return v.capacity() * sizeof(T);
 }
 }  // namespace

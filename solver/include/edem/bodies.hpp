@@ -15,6 +15,6 @@ struct Bodies {
 };
 
 template <int D>
-Bodies find_bodies(const State<D>& s, const std::vector<PoreSpring<D>>& springs);
+Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs);
 
 }  // namespace edem

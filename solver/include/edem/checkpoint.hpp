@@ -22,8 +22,8 @@ class CheckpointWriter {
     out_.write(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   // Element types are plain aggregates of numbers (Eigen's fixed-size vectors included).
-  template <class T>
-  void vec(const std::vector<T>& v) {
+  template <class T, class A>
+  void vec(const std::vector<T, A>& v) {
     pod(static_cast<std::uint64_t>(v.size()));
     out_.write(reinterpret_cast<const char*>(v.data()),
                static_cast<std::streamsize>(v.size() * sizeof(T)));
@@ -52,8 +52,8 @@ class CheckpointReader {
     return v;
   }
   // `expected`: the size the scene implies (a checkpoint of another scene is refused).
-  template <class T>
-  void vec(std::vector<T>& v, std::uint64_t limit) {
+  template <class T, class A>
+  void vec(std::vector<T, A>& v, std::uint64_t limit) {
     const auto n = pod<std::uint64_t>();
     if (n > limit) throw std::runtime_error("checkpoint does not match the scene");
     v.resize(n);

@@ -34,14 +34,13 @@ CriticalStep critical_time_step(const Scene<D>& scene);
 // For a set-up state and its pore-springs (intact ones count).
 template <int D>
 CriticalStep critical_time_step(const Scene<D>& scene, const State<D>& state,
-                                const std::vector<PoreSpring<D>>& springs);
+                                PoreSpringView<D> springs);
 
 // The exact undamped critical step 2 / omega_max of the linearised set-up system, from
 // the dense eigenvalues of M^-1/2 K M^-1/2 over the same springs as the assembled bound:
 // for tests and small scenes (O(N^3)).
 template <int D>
-double dense_critical_dt(const Scene<D>& scene, const State<D>& state,
-                         const std::vector<PoreSpring<D>>& springs);
+double dense_critical_dt(const Scene<D>& scene, const State<D>& state, PoreSpringView<D> springs);
 
 // Zero-energy internal modes of each group's bond stiffness at set-up, beyond the 3 rigid
 // motions of a free body in 2-D: the pore-springs whose two elements both carry the
@@ -51,7 +50,7 @@ double dense_critical_dt(const Scene<D>& scene, const State<D>& state,
 // counted (-1): the count is a dense eigenvalue problem.
 template <int D>
 std::vector<int> floppy_modes(const Scene<D>& scene, const State<D>& state,
-                              const std::vector<PoreSpring<D>>& springs,
-                              const std::vector<int>& label_of, int labels, std::size_t max_size);
+                              PoreSpringView<D> springs, const std::vector<int>& label_of,
+                              int labels, std::size_t max_size);
 
 }  // namespace edem

@@ -1,15 +1,14 @@
-// Large arrays on transparent huge pages. The hot loops stream a dozen arrays a step; with
-// 4 KB pages each stream misses the TLB every 4 KB. At 1e6 bonded elements, glibc's
-// malloc on huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1) ran the same binary at
-// 14.5-14.8 M element-steps/s on one thread against 13.2-13.7 M without (3 interleaved
-// rounds). Where the kernel gives huge pages only on request (THP "madvise", Debian's
-// default), an array here is reserved untouched, advised, and only then filled, so that
-// its first touch maps 2 MB pages (336 MB of the 1e6 benchmark's 627 MB then are). Its
-// first and last partial 2 MB stay on small pages. Elsewhere a no-op.
+// The arrays the step streams, on transparent huge pages. The hot loops stream a dozen
+// arrays a step; with 4 KB pages each stream misses the TLB every 4 KB. At 1e6 bonded
+// elements, glibc's malloc on huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1) ran the
+// same binary at 14.5-14.8 M element-steps/s on one thread against 13.2-13.7 M without
+// (3 interleaved rounds), though it left more than a third of the arrays on small pages.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <vector>
 
 #if defined(__linux__)
@@ -20,32 +19,67 @@ namespace edem {
 
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
-// Advises the whole 2 MB pages inside [p, p + bytes).
-inline void advise_huge_pages([[maybe_unused]] void* p, [[maybe_unused]] std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  const auto a = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) / kHugePage * kHugePage;
-  const auto e = (reinterpret_cast<std::uintptr_t>(p) + bytes) / kHugePage * kHugePage;
-  if (e > a) madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE);  // advice: may fail
+// Under AddressSanitizer the arrays come from operator new, where it guards their ends.
+#if defined(__SANITIZE_ADDRESS__)
+#define EDEM_HUGE_PAGE_MAPPINGS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EDEM_HUGE_PAGE_MAPPINGS 0
 #endif
-}
+#endif
+#if !defined(EDEM_HUGE_PAGE_MAPPINGS) && defined(__linux__) && defined(MADV_HUGEPAGE)
+#define EDEM_HUGE_PAGE_MAPPINGS 1
+#endif
 
-// Capacity for n elements in fresh, advised memory (v's contents are dropped): arrays of
-// a few huge pages or more.
+// An allocator for the arrays the step streams: blocks of 2 MB or more come from their own
+// mapping, aligned to 2 MB and advised before anything touches them, so that the kernel
+// backs them with huge pages from the first byte to the last (where THP is on request,
+// Debian's default). glibc's malloc gives such blocks from its heap, on small pages, once
+// a large block has been freed (its mmap threshold grows to 32 MB), and otherwise from a
+// mapping whose first and last partial 2 MB stay on small pages. Smaller blocks, and
+// other systems, use operator new.
 template <class T>
-void reserve_on_huge_pages(std::vector<T>& v, std::size_t n) {
-  v = std::vector<T>();
-  v.reserve(n);
-  if (n * sizeof(T) >= 4 * kHugePage) advise_huge_pages(v.data(), n * sizeof(T));
-}
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+  static std::size_t mapped_bytes(std::size_t n) {
+    return (n * sizeof(T) + kHugePage - 1) / kHugePage * kHugePage;
+  }
+  T* allocate(std::size_t n) {
+#if EDEM_HUGE_PAGE_MAPPINGS
+    if (n * sizeof(T) >= kHugePage) {
+      const std::size_t bytes = mapped_bytes(n);
+      void* p = mmap(nullptr, bytes + kHugePage, PROT_READ | PROT_WRITE,
+                     MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+      // Keep the 2 MB-aligned part only.
+      auto* base = static_cast<char*>(p);
+      const auto at = reinterpret_cast<std::uintptr_t>(base);
+      const std::size_t head = (kHugePage - at % kHugePage) % kHugePage;
+      if (head > 0) munmap(base, head);
+      munmap(base + head + bytes, kHugePage - head);
+      madvise(base + head, bytes, MADV_HUGEPAGE);  // advice: may fail
+      return reinterpret_cast<T*>(base + head);
+    }
+#endif
+    return std::allocator<T>{}.allocate(n);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+#if EDEM_HUGE_PAGE_MAPPINGS
+    if (n * sizeof(T) >= kHugePage) {
+      munmap(p, mapped_bytes(n));
+      return;
+    }
+#endif
+    std::allocator<T>{}.deallocate(p, n);
+  }
+  friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
+};
 
-// v's contents moved into advised memory (arrays of a few huge pages or more).
+// A contiguous array of the hot loops.
 template <class T>
-void move_to_huge_pages(std::vector<T>& v) {
-  if (v.size() * sizeof(T) < 4 * kHugePage) return;
-  std::vector<T> w;
-  reserve_on_huge_pages(w, v.size());
-  w.assign(v.begin(), v.end());
-  v.swap(w);
-}
+using HugeVector = std::vector<T, HugePageAllocator<T>>;
 
 }  // namespace edem

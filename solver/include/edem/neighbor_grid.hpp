@@ -29,9 +29,9 @@ class NeighborList {
   void build(const State<D>& s, double skin, const std::vector<std::pair<int, int>>& exclude = {});
   // Squared displacement since the last build beyond which the list may miss a contact.
   double rebuild_threshold2() const { return 0.25 * skin_ * skin_; }
-  const std::vector<Vec<D>>& positions_at_build() const { return x_at_build_; }
-  std::vector<Entry>& entries() { return entries_; }
-  const std::vector<Entry>& entries() const { return entries_; }
+  const HugeVector<Vec<D>>& positions_at_build() const { return x_at_build_; }
+  HugeVector<Entry>& entries() { return entries_; }
+  const HugeVector<Entry>& entries() const { return entries_; }
   int builds() const { return builds_; }
   void save(CheckpointWriter& out) const {
     out.vec(entries_);
@@ -47,8 +47,8 @@ class NeighborList {
   }
 
  private:
-  std::vector<Entry> entries_;
-  std::vector<Vec<D>> x_at_build_;
+  HugeVector<Entry> entries_;
+  HugeVector<Vec<D>> x_at_build_;
   double skin_ = 0;
   int builds_ = 0;
 };

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <numbers>
 #include <optional>
+#include <span>
+#include <type_traits>
 #include <vector>
 
 #include "edem/element_spring.hpp"
@@ -40,6 +42,11 @@ struct PoreSpring {
   double lj0() const { return d0 - li0; }
 };
 static_assert(sizeof(PoreSpring<2>) == 80);
+
+// Pore-springs read in place from any contiguous array (D deduced from the other
+// arguments).
+template <int D>
+using PoreSpringView = std::type_identity_t<std::span<const PoreSpring<D>>>;
 
 // Why a pore-spring broke. The paper's two criteria give three modes, told apart by
 // which force decided: `tension`, d / d0 > beta; `shear`, the Coulomb line

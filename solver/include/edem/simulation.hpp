@@ -11,6 +11,7 @@
 #include "edem/critical_step.hpp"
 #include "edem/element_spring.hpp"
 #include "edem/energy.hpp"
+#include "edem/huge_pages.hpp"
 #include "edem/neighbor_grid.hpp"
 #include "edem/pore_spring.hpp"
 #include "edem/scene.hpp"
@@ -81,7 +82,7 @@ class Simulation {
   const EnergyLedger& energy() const { return energy_; }
   // Energy balance residual relative to the energy budget of the run so far.
   double balance_error() const;
-  const std::vector<PoreSpring<D>>& pore_springs() const { return springs_; }
+  const HugeVector<PoreSpring<D>>& pore_springs() const { return springs_; }
   const std::vector<BreakEvent>& breaks() const { return breaks_; }
   const NeighborList<D>& neighbors() const { return neighbors_; }
   double skin() const { return skin_; }
@@ -186,7 +187,7 @@ class Simulation {
   std::vector<Vec<D>> load_before_;    // each load's acceleration at the step's start
   std::vector<ContactLaw> laws_;       // materials x materials
   std::vector<ContactLaw> wall_laws_;  // per planar wall x materials
-  std::vector<PoreSpring<D>> springs_;
+  HugeVector<PoreSpring<D>> springs_;
   std::vector<BreakEvent> breaks_;
   NeighborList<D> neighbors_;
   std::vector<std::vector<Tangent<D>>> wall_history_;  // per planar wall, per element
@@ -199,15 +200,15 @@ class Simulation {
   // Scenes with dashpots book their work exactly in the kicks (see step()); without,
   // the dashpot shares stay zero and are never read.
   bool dashpots_ = false;
-  std::vector<ElementSum<D>> sum_;  // per element: force, moment and their dashpot shares
+  HugeVector<ElementSum<D>> sum_;  // per element: force, moment and their dashpot shares
   // The second-order dashpot scheme (Scene::DashpotScheme): velocities predicted at the
   // full step for the dashpots (made in step_once's drift loop), and the gap within which
   // a pair may touch during the step's time cell.
   bool second_order_ = false;
-  std::vector<Vec<D>> v_full_;
-  std::vector<Spin<D>> omega_full_;
-  std::vector<Vec<D>> dv_prev_;  // the last step's half-kick increments, dt/2 (a + g)
-  std::vector<Spin<D>> dw_prev_;
+  HugeVector<Vec<D>> v_full_;
+  HugeVector<Spin<D>> omega_full_;
+  HugeVector<Vec<D>> dv_prev_;  // the last step's half-kick increments, dt/2 (a + g)
+  HugeVector<Spin<D>> dw_prev_;
   double gap_screen_ = 0;
   double skin_ = 0;
   double max_disp2_ = 0;  // since the last neighbour-list build

@@ -5,16 +5,19 @@
 #include <vector>
 
 #include "edem/geometry.hpp"
+#include "edem/huge_pages.hpp"
 #include "edem/scene.hpp"
 
 namespace edem {
 
 template <int D>
 struct State {
-  std::vector<Vec<D>> x, v;
-  std::vector<Spin<D>> rotation, omega;
-  std::vector<double> radius, mass, inv_mass, inv_inertia;
-  std::vector<int> material, group, cde;
+  // What the step streams, on huge pages (huge_pages.hpp).
+  HugeVector<Vec<D>> x, v;
+  HugeVector<Spin<D>> rotation, omega;
+  HugeVector<double> radius, mass, inv_mass, inv_inertia;
+  HugeVector<int> material;
+  std::vector<int> group, cde;
   std::vector<std::uint8_t> wall;  // wall elements are fixed: contacts only, never move
   std::vector<std::int64_t> id;
 
