@@ -158,40 +158,46 @@ CriticalStep critical_time_step(const Scene<D>& scene, const State<D>& s,
   CriticalStep out = pair_estimate(scene);
   const std::size_t n = s.size();
   if (n == 0) return out;
-  // Gershgorin row sums of the mass-scaled stiffness and damping: a term k g g^T adds
-  // k |h_a| sum_b |h_b| to row a, h = M^-1/2 g (zero on wall elements, which never move).
-  std::vector<double> row_k(3 * n, 0.0), row_c(3 * n, 0.0);
-  const auto scale = mass_scale(s);
-  const auto [bonds, touching] = spring_terms(
-      scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double c) {
-        constexpr std::size_t N = std::tuple_size_v<std::decay_t<decltype(dof)>>;
-        std::array<double, N> h{};
-        double sum = 0;
-        for (std::size_t a = 0; a < N; ++a) sum += h[a] = std::abs(g[a]) * scale[dof[a]];
-        for (std::size_t a = 0; a < N; ++a) {
-          row_k[dof[a]] += k * h[a] * sum;
-          row_c[dof[a]] += c * h[a] * sum;
-        }
-      });
-  const auto top = std::max_element(row_k.begin(), row_k.end());
-  const double lambda_k = *top;
-  const double lambda_c = *std::max_element(row_c.begin(), row_c.end());
-  if (lambda_k <= 0) {
+  if constexpr (D != 2) {
+    // The assembled bound is 2-D so far: spheres take the pair estimate.
     out.limited_by = "pair estimate, " + out.limited_by;
     return out;
-  }
-  out.assembled_dt = 2 / (std::sqrt(lambda_k + 0.25 * lambda_c * lambda_c) + 0.5 * lambda_c);
-  if (out.assembled_dt < out.dt) {
-    const auto row = static_cast<std::size_t>(top - row_k.begin());
-    out.dt = out.assembled_dt;
-    out.limited_by = "assembled system: Gershgorin bound over " + std::to_string(bonds) +
-                     " pore-springs and " + std::to_string(touching) +
-                     " element-springs at set-up, largest row: element " +
-                     std::to_string(s.id[row / 3]) + " " + kDofName[row % 3];
   } else {
-    out.limited_by = "pair estimate, " + out.limited_by;
+    // Gershgorin row sums of the mass-scaled stiffness and damping: a term k g g^T adds
+    // k |h_a| sum_b |h_b| to row a, h = M^-1/2 g (zero on wall elements, which never move).
+    std::vector<double> row_k(3 * n, 0.0), row_c(3 * n, 0.0);
+    const auto scale = mass_scale(s);
+    const auto [bonds, touching] = spring_terms(
+        scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double c) {
+          constexpr std::size_t N = std::tuple_size_v<std::decay_t<decltype(dof)>>;
+          std::array<double, N> h{};
+          double sum = 0;
+          for (std::size_t a = 0; a < N; ++a) sum += h[a] = std::abs(g[a]) * scale[dof[a]];
+          for (std::size_t a = 0; a < N; ++a) {
+            row_k[dof[a]] += k * h[a] * sum;
+            row_c[dof[a]] += c * h[a] * sum;
+          }
+        });
+    const auto top = std::max_element(row_k.begin(), row_k.end());
+    const double lambda_k = *top;
+    const double lambda_c = *std::max_element(row_c.begin(), row_c.end());
+    if (lambda_k <= 0) {
+      out.limited_by = "pair estimate, " + out.limited_by;
+      return out;
+    }
+    out.assembled_dt = 2 / (std::sqrt(lambda_k + 0.25 * lambda_c * lambda_c) + 0.5 * lambda_c);
+    if (out.assembled_dt < out.dt) {
+      const auto row = static_cast<std::size_t>(top - row_k.begin());
+      out.dt = out.assembled_dt;
+      out.limited_by = "assembled system: Gershgorin bound over " + std::to_string(bonds) +
+                       " pore-springs and " + std::to_string(touching) +
+                       " element-springs at set-up, largest row: element " +
+                       std::to_string(s.id[row / 3]) + " " + kDofName[row % 3];
+    } else {
+      out.limited_by = "pair estimate, " + out.limited_by;
+    }
+    return out;
   }
-  return out;
 }
 
 template <int D>
@@ -264,6 +270,7 @@ CriticalStep critical_time_step(const Scene<D>& scene) {
 
 template CriticalStep critical_time_step<2>(const Scene<2>&);
 template CriticalStep critical_time_step<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
+template CriticalStep critical_time_step<3>(const Scene<3>&, const State<3>&, PoreSpringView<3>);
 template double dense_critical_dt<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
 template std::vector<int> floppy_modes<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>,
                                           const std::vector<int>&, int, std::size_t);

@@ -112,5 +112,7 @@ void NeighborList<D>::build(const State<D>& s, double skin,
 
 template std::vector<std::pair<int, int>> pairs_within<2>(const State<2>&, double);
 template class NeighborList<2>;
+template std::vector<std::pair<int, int>> pairs_within<3>(const State<3>&, double);
+template class NeighborList<3>;
 
 }  // namespace edem

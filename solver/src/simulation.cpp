@@ -39,9 +39,11 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     if (!state_.wall[i]) mobile_.push_back(static_cast<int>(i));
   all_mobile_ = mobile_.size() == state_.size();
 
-  {
+  if constexpr (D == 2) {
     const auto made = make_pore_springs(scene_, state_);
     springs_.assign(made.begin(), made.end());
+  } else if (!scene_.pore_spring_rules.empty()) {
+    throw std::invalid_argument("pore-springs between spheres (3-D) are not built yet");
   }
   // Where each block of kOpenBlock elements' springs start (the springs are sorted by i),
   // for the bond loop that makes the next step's first pass (compute_forces); left empty
@@ -242,8 +244,9 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   double elastic = 0, dissipated = 0;
   // A 2-D pair's force -fn n + ft t on i at the common point, and its dashpot share (when
   // `dash`), onto both elements: i turns by l_i ft and j by l_j ft (n x t = 1).
+  // (Generic, so that a 3-D instance never compiles its body.)
   auto add_2d = [&out](int i, int j, const Vec<D>& n, const Vec<D>& tan, double li, double lj,
-                       const ElementSpring2D& f, bool dash) {
+                       const auto& f, bool dash) {
     const Vec<D> on_i = f.ft * tan - f.fn * n;
     auto& si = out.sum[i];
     auto& sj = out.sum[j];
@@ -507,7 +510,7 @@ template <bool Energy, bool OneSet>
 void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t) {
   const auto& s = state_;
   const Vec<D>* x = s.x.data();
-  const Spin<D>* rotation = s.rotation.data();
+  const Rotation<D>* rotation = s.rotation.data();
   const PoreSpringSet* sets = scene_.pore_spring_sets.data();
   const std::uint8_t* lean = lean_sets_.data();
   // beta screened by a product (d > beta' d0), not the reference's quotient d / d0 > beta:
@@ -566,10 +569,13 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
 template <int D>
 void Simulation<D>::pore_springs_scalar(std::size_t lo, std::size_t hi, const Target& t,
                                         bool energy, bool one_set) {
-  if (energy)
-    one_set ? pore_springs<true, true>(lo, hi, t) : pore_springs<true, false>(lo, hi, t);
-  else
-    one_set ? pore_springs<false, true>(lo, hi, t) : pore_springs<false, false>(lo, hi, t);
+  // Only 2-D so far: the constructor refuses pore-springs between spheres.
+  if constexpr (D == 2) {
+    if (energy)
+      one_set ? pore_springs<true, true>(lo, hi, t) : pore_springs<true, false>(lo, hi, t);
+    else
+      one_set ? pore_springs<false, true>(lo, hi, t) : pore_springs<false, false>(lo, hi, t);
+  }
 }
 
 // The bond loop four springs at a time (simd_kernels.hpp): the same operations in the same
@@ -579,43 +585,46 @@ void Simulation<D>::pore_springs_scalar(std::size_t lo, std::size_t hi, const Ta
 template <int D>
 void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                                       bool one_set) {
-  static_assert(sizeof(PoreSpring<2>) == 80 && offsetof(PoreSpring<2>, set) == 8 &&
-                offsetof(PoreSpring<2>, intact) == 12 && offsetof(PoreSpring<2>, n_ref) == 16 &&
-                offsetof(PoreSpring<2>, d0) == 32 && offsetof(PoreSpring<2>, li0) == 40 &&
-                offsetof(PoreSpring<2>, k_r) == 48 && offsetof(PoreSpring<2>, rot_i0) == 56 &&
-                offsetof(PoreSpring<2>, rot_j0) == 64 && offsetof(PoreSpring<2>, turn_ref) == 72);
-  static_assert(sizeof(ElementSum<2>) == 48 && offsetof(ElementSum<2>, dashpot_force) == 16 &&
-                offsetof(ElementSum<2>, moment) == 32);
-  struct Context {
-    Simulation* sim;
-    Target target;  // with the loop's own tally
-    bool energy, one_set;
-  };
-  SpringTally tally = *t.tally;
-  Context c{this, t, energy, one_set};
-  c.target.tally = &tally;
-  simd::BondLoop loop;
-  loop.x = state_.x.data()->data();
-  loop.rotation = state_.rotation.data();
-  loop.springs = reinterpret_cast<unsigned char*>(springs_.data());
-  loop.sum = t.sum->force.data();
-  loop.k_pn = set_k_pn_.data(), loop.k_ps = set_k_ps_.data(), loop.beta = set_beta_.data();
-  loop.cohesion = set_cohesion_.data(), loop.mu = set_mu_.data();
-  loop.lean = lean_sets_.data();
-  loop.one_set = one_set, loop.energy = energy;
-  loop.elastic_pore = &tally.elastic_pore;
-  loop.context = &c;
-  loop.scalar = [](void* p, std::size_t a, std::size_t b) {
-    auto& c = *static_cast<Context*>(p);
-    c.sim->pore_springs_scalar(a, b, c.target, c.energy, c.one_set);
-  };
-  loop.reference = [](void* p, std::size_t k, double turn) {
-    auto& c = *static_cast<Context*>(p);
-    c.energy ? c.sim->template pore_spring_reference<true>(k, turn, c.target, *c.target.tally)
-             : c.sim->template pore_spring_reference<false>(k, turn, c.target, *c.target.tally);
-  };
-  simd::pore_springs_avx2(lo, hi, loop);
-  *t.tally = tally;
+  // 2-D only (the vector loops).
+  if constexpr (D == 2) {
+    static_assert(sizeof(PoreSpring<2>) == 80 && offsetof(PoreSpring<2>, set) == 8 &&
+                  offsetof(PoreSpring<2>, intact) == 12 && offsetof(PoreSpring<2>, n_ref) == 16 &&
+                  offsetof(PoreSpring<2>, d0) == 32 && offsetof(PoreSpring<2>, li0) == 40 &&
+                  offsetof(PoreSpring<2>, k_r) == 48 && offsetof(PoreSpring<2>, rot_i0) == 56 &&
+                  offsetof(PoreSpring<2>, rot_j0) == 64 && offsetof(PoreSpring<2>, turn_ref) == 72);
+    static_assert(sizeof(ElementSum<2>) == 48 && offsetof(ElementSum<2>, dashpot_force) == 16 &&
+                  offsetof(ElementSum<2>, moment) == 32);
+    struct Context {
+      Simulation* sim;
+      Target target;  // with the loop's own tally
+      bool energy, one_set;
+    };
+    SpringTally tally = *t.tally;
+    Context c{this, t, energy, one_set};
+    c.target.tally = &tally;
+    simd::BondLoop loop;
+    loop.x = state_.x.data()->data();
+    loop.rotation = state_.rotation.data();
+    loop.springs = reinterpret_cast<unsigned char*>(springs_.data());
+    loop.sum = t.sum->force.data();
+    loop.k_pn = set_k_pn_.data(), loop.k_ps = set_k_ps_.data(), loop.beta = set_beta_.data();
+    loop.cohesion = set_cohesion_.data(), loop.mu = set_mu_.data();
+    loop.lean = lean_sets_.data();
+    loop.one_set = one_set, loop.energy = energy;
+    loop.elastic_pore = &tally.elastic_pore;
+    loop.context = &c;
+    loop.scalar = [](void* p, std::size_t a, std::size_t b) {
+      auto& c = *static_cast<Context*>(p);
+      c.sim->pore_springs_scalar(a, b, c.target, c.energy, c.one_set);
+    };
+    loop.reference = [](void* p, std::size_t k, double turn) {
+      auto& c = *static_cast<Context*>(p);
+      c.energy ? c.sim->template pore_spring_reference<true>(k, turn, c.target, *c.target.tally)
+               : c.sim->template pore_spring_reference<false>(k, turn, c.target, *c.target.tally);
+    };
+    simd::pore_springs_avx2(lo, hi, loop);
+    *t.tally = tally;
+  }
 }
 
 // The contact loop four entries at a time (simd_kernels.hpp; the half-step scheme): the
@@ -623,30 +632,33 @@ void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Targ
 template <int D>
 void Simulation<D>::contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                                   bool one_law) {
-  static_assert(sizeof(typename NeighborList<2>::Entry) == 16 &&
-                offsetof(typename NeighborList<2>::Entry, ft) == 8);
-  static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
-  if (lo == hi) return;
-  const auto& s = state_;
-  simd::ContactLoop loop;
-  loop.x = s.x.data()->data();
-  loop.v = s.v.data()->data();
-  loop.omega = s.omega.data();
-  loop.radius = s.radius.data();
-  loop.material = s.material.data();
-  loop.n_materials = static_cast<int>(scene_.materials.size());
-  loop.laws = &laws_[0].kn;
-  loop.entries = reinterpret_cast<unsigned char*>(neighbors_.entries().data());
-  loop.sum = t.sum->force.data();
-  loop.dt = scene_.dt, loop.max_overlap = scene_.max_overlap;
-  loop.deep_screen = scene_.max_overlap * r_min_;
-  loop.one_law = one_law, loop.energy = energy, loop.dashpots = dashpots_;
-  simd::contacts_avx2(lo, hi, loop);
-  if (energy) t.tally->elastic_element += loop.elastic;
-  t.tally->dissipated += loop.dissipated;
-  if (loop.deep_at != hi && !t.deep->hit) {
-    const auto& e = neighbors_.entries()[loop.deep_at];
-    *t.deep = {true, e.i, e.j, loop.deep_overlap};
+  // 2-D only (the vector loops).
+  if constexpr (D == 2) {
+    static_assert(sizeof(typename NeighborList<2>::Entry) == 16 &&
+                  offsetof(typename NeighborList<2>::Entry, ft) == 8);
+    static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
+    if (lo == hi) return;
+    const auto& s = state_;
+    simd::ContactLoop loop;
+    loop.x = s.x.data()->data();
+    loop.v = s.v.data()->data();
+    loop.omega = s.omega.data();
+    loop.radius = s.radius.data();
+    loop.material = s.material.data();
+    loop.n_materials = static_cast<int>(scene_.materials.size());
+    loop.laws = &laws_[0].kn;
+    loop.entries = reinterpret_cast<unsigned char*>(neighbors_.entries().data());
+    loop.sum = t.sum->force.data();
+    loop.dt = scene_.dt, loop.max_overlap = scene_.max_overlap;
+    loop.deep_screen = scene_.max_overlap * r_min_;
+    loop.one_law = one_law, loop.energy = energy, loop.dashpots = dashpots_;
+    simd::contacts_avx2(lo, hi, loop);
+    if (energy) t.tally->elastic_element += loop.elastic;
+    t.tally->dissipated += loop.dissipated;
+    if (loop.deep_at != hi && !t.deep->hit) {
+      const auto& e = neighbors_.entries()[loop.deep_at];
+      *t.deep = {true, e.i, e.j, loop.deep_overlap};
+    }
   }
 }
 
@@ -673,15 +685,17 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bo
 
 template <int D>
 void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
-  if (lo == hi) return;
-  // One set whose springs the short kernel takes: no per-spring set lookup.
-  const bool one = scene_.pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
-  if constexpr (D == 2)
+  // Only 2-D so far: the constructor refuses pore-springs between spheres.
+  if constexpr (D == 2) {
+    if (lo == hi) return;
+    // One set whose springs the short kernel takes: no per-spring set lookup.
+    const bool one = scene_.pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
     if (simd_) {
       pore_springs_avx2(lo, hi, t, energy, one);
       return;
     }
-  pore_springs_scalar(lo, hi, t, energy, one);
+    pore_springs_scalar(lo, hi, t, energy, one);
+  }
 }
 
 template <int D>
@@ -863,7 +877,7 @@ __attribute__((flatten)) void Simulation<D>::open_elements(std::size_t lo, std::
   Vec<D>* x = s.x.data();
   Vec<D>* v = s.v.data();
   Spin<D>* omega = s.omega.data();
-  Spin<D>* rotation = s.rotation.data();
+  Rotation<D>* rotation = s.rotation.data();
   Vec<D>* __restrict v_full = v_full_.data();
   Spin<D>* __restrict omega_full = omega_full_.data();
   Vec<D>* __restrict dv_prev = dv_prev_.data();
@@ -902,7 +916,7 @@ __attribute__((flatten)) void Simulation<D>::open_elements(std::size_t lo, std::
     const Vec<D> xi = x[i] + dx;
     x[i] = xi;
     step2 = std::max(step2, dx.squaredNorm());
-    rotation[i] += dt * wi;
+    advance_rotation(rotation[i], wi, dt);
     disp2 = std::max(disp2, (xi - x0[i]).squaredNorm());
   });
   p.closing = closing, p.lost = lost, p.step2 = step2, p.disp2 = disp2;
@@ -1148,49 +1162,53 @@ void Simulation<D>::stop_deep_overlap(int i, int j, double overlap) const {
 
 template <int D>
 std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
-  static_assert(D == 2, "pair forces are 2-D so far");
-  const auto& s = state_;
-  const std::size_t nm = scene_.materials.size();
-  std::vector<PairForce<D>> out;
-  double elastic = 0, dissipated = 0;  // not booked: the state is only read
-  // The law at the current state with dt = 0: the force of the history as it stands.
-  for (const auto& e : neighbors_.entries()) {
-    const int i = e.i, j = e.j;
-    const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
-                                 s.radius[i], s.radius[j]);
-    const double overlap = s.radius[i] + s.radius[j] - f.d;
-    if (overlap <= 0) continue;
-    Tangent<D> ft = e.ft;
-    Vec<D> dashpot;
-    const Vec<D> on_i = element_spring_force<D>(laws_[s.material[i] * nm + s.material[j]], overlap,
-                                                f, 0.0, ft, elastic, dissipated, dashpot);
-    out.push_back({PairForce<D>::Kind::ElementSpring, i, j, Vec<D>(s.x[i] + f.li * f.n),
-                   -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm()});
-  }
-  for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w)
-    for (int i : wall_near_[w]) {
-      const auto hit =
-          wall_frame<D>(scene_.planar_walls[w], s.x[i], s.v[i], s.omega[i], s.radius[i]);
-      if (!hit) continue;
-      const auto& [f, overlap] = *hit;
-      Tangent<D> ft = wall_history_[w][i];
+  if constexpr (D != 2) {
+    throw std::logic_error("pair forces of 3-D scenes are not built yet");
+  } else {
+    const auto& s = state_;
+    const std::size_t nm = scene_.materials.size();
+    std::vector<PairForce<D>> out;
+    double elastic = 0, dissipated = 0;  // not booked: the state is only read
+    // The law at the current state with dt = 0: the force of the history as it stands.
+    for (const auto& e : neighbors_.entries()) {
+      const int i = e.i, j = e.j;
+      const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
+                                   s.radius[i], s.radius[j]);
+      const double overlap = s.radius[i] + s.radius[j] - f.d;
+      if (overlap <= 0) continue;
+      Tangent<D> ft = e.ft;
       Vec<D> dashpot;
-      const Vec<D> on_wall = element_spring_force<D>(wall_laws_[w * nm + s.material[i]], overlap, f,
-                                                     0.0, ft, elastic, dissipated, dashpot);
-      out.push_back({PairForce<D>::Kind::PlanarWall, i, static_cast<int>(w),
-                     Vec<D>(s.x[i] - f.lj * f.n), -on_wall.dot(f.n),
-                     (on_wall - on_wall.dot(f.n) * f.n).norm()});
+      const Vec<D> on_i =
+          element_spring_force<D>(laws_[s.material[i] * nm + s.material[j]], overlap, f, 0.0, ft,
+                                  elastic, dissipated, dashpot);
+      out.push_back({PairForce<D>::Kind::ElementSpring, i, j, Vec<D>(s.x[i] + f.li * f.n),
+                     -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm()});
     }
-  for (const auto& p : springs_) {
-    if (!p.intact) continue;
-    const auto f = pair_frame<D>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j],
-                                 s.radius[p.i], s.radius[p.j]);
-    const auto l = pore_spring_load(scene_.pore_spring_sets[p.set], p, f, bond_turn(p, f.n),
-                                    s.rotation[p.i], s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
-    out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, Vec<D>(s.x[p.i] + f.li * f.n), l.fn,
-                   l.tangential.norm()});
+    for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w)
+      for (int i : wall_near_[w]) {
+        const auto hit =
+            wall_frame<D>(scene_.planar_walls[w], s.x[i], s.v[i], s.omega[i], s.radius[i]);
+        if (!hit) continue;
+        const auto& [f, overlap] = *hit;
+        Tangent<D> ft = wall_history_[w][i];
+        Vec<D> dashpot;
+        const Vec<D> on_wall = element_spring_force<D>(wall_laws_[w * nm + s.material[i]], overlap,
+                                                       f, 0.0, ft, elastic, dissipated, dashpot);
+        out.push_back({PairForce<D>::Kind::PlanarWall, i, static_cast<int>(w),
+                       Vec<D>(s.x[i] - f.lj * f.n), -on_wall.dot(f.n),
+                       (on_wall - on_wall.dot(f.n) * f.n).norm()});
+      }
+    for (const auto& p : springs_) {
+      if (!p.intact) continue;
+      const auto f = pair_frame<D>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i],
+                                   s.omega[p.j], s.radius[p.i], s.radius[p.j]);
+      const auto l = pore_spring_load(scene_.pore_spring_sets[p.set], p, f, bond_turn(p, f.n),
+                                      s.rotation[p.i], s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
+      out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, Vec<D>(s.x[p.i] + f.li * f.n), l.fn,
+                     l.tangential.norm()});
+    }
+    return out;
   }
-  return out;
 }
 
 template <int D>
@@ -1301,5 +1319,6 @@ void Simulation<D>::restore(CheckpointReader& in) {
 }
 
 template class Simulation<2>;
+template class Simulation<3>;
 
 }  // namespace edem

@@ -24,7 +24,8 @@ struct Dim<2> {
   static double inertia(double m, double r) { return 0.5 * m * r * r; }
 };
 
-// 3-D: spheres. Declared so that the generic code states its needs; not built yet.
+// 3-D: spheres. Orientation is a unit quaternion; spin a vector in the world frame (a
+// sphere's inertia is isotropic, so dw/dt = M / I there, with no gyroscopic term).
 template <>
 struct Dim<3> {
   using Vec = Eigen::Vector3d;
@@ -43,6 +44,8 @@ template <int D>
 using Spin = typename Dim<D>::Spin;
 template <int D>
 using Tangent = typename Dim<D>::Tangent;
+template <int D>
+using Rotation = typename Dim<D>::Rotation;
 
 // r x f: a scalar moment in 2-D.
 inline double cross(const Eigen::Vector2d& r, const Eigen::Vector2d& f) {
@@ -72,6 +75,25 @@ Tangent<D> zero_tangent() {
   else
     return Tangent<D>::Zero();
 }
+template <int D>
+Rotation<D> identity_rotation() {
+  if constexpr (D == 2)
+    return 0.0;
+  else
+    return Rotation<D>::Identity();
+}
+
+// An element's orientation after turning at spin w (world frame) for dt. 2-D: the angle
+// grows by w dt. 3-D: q <- exp(w dt / 2) q, the exact rotation by the angle |w| dt about
+// w, renormalised so that round-off does not shrink or grow q.
+inline void advance_rotation(double& a, double w, double dt) { a += dt * w; }
+inline void advance_rotation(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
+  const double angle = w.norm() * dt;
+  if (angle == 0) return;
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle, w / w.norm()));
+  q = (turn * q).normalized();
+}
+
 inline double norm2(double a) { return a * a; }
 inline double norm2(const Eigen::Vector3d& a) { return a.squaredNorm(); }
 

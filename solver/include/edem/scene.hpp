@@ -2,6 +2,7 @@
 // generators have been expanded into elements. No behaviour lives here.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -142,9 +143,17 @@ Vec<D> perturbation_of(const Perturbation& p, std::int64_t id, double r) {
   const std::uint64_t h = mix(mix(p.seed) ^ static_cast<std::uint64_t>(id));
   const double u1 = static_cast<double>(h >> 11) * 0x1.0p-53;
   const double u2 = static_cast<double>(mix(h) >> 11) * 0x1.0p-53;
-  static_assert(D == 2, "the perturbation is drawn in a disc (2-D) so far");
-  const double rho = p.amplitude * r * std::sqrt(u1), phi = 2 * 3.14159265358979323846 * u2;
-  return Vec<D>(rho * std::cos(phi), rho * std::sin(phi));
+  if constexpr (D == 2) {
+    // Uniform in the disc of radius amplitude x r.
+    const double rho = p.amplitude * r * std::sqrt(u1), phi = 2 * 3.14159265358979323846 * u2;
+    return Vec<D>(rho * std::cos(phi), rho * std::sin(phi));
+  } else {
+    // Uniform in the ball: a third uniform for the radius, cos(polar angle) uniform.
+    const double u3 = static_cast<double>(mix(mix(h)) >> 11) * 0x1.0p-53;
+    const double rho = p.amplitude * r * std::cbrt(u3), phi = 2 * 3.14159265358979323846 * u2;
+    const double c = 2 * u1 - 1, sn = std::sqrt(std::max(0.0, 1 - c * c));
+    return Vec<D>(rho * sn * std::cos(phi), rho * sn * std::sin(phi), rho * c);
+  }
 }
 
 template <int D>

@@ -14,7 +14,8 @@ template <int D>
 struct State {
   // What the step streams, on huge pages (huge_pages.hpp).
   HugeVector<Vec<D>> x, v;
-  HugeVector<Spin<D>> rotation, omega;
+  HugeVector<Rotation<D>> rotation;  // angle (2-D), unit quaternion (3-D)
+  HugeVector<Spin<D>> omega;
   HugeVector<double> radius, mass, inv_mass, inv_inertia;
   HugeVector<int> material;
   std::vector<int> group, cde;
@@ -28,7 +29,7 @@ struct State {
     const std::size_t n = scene.elements.size();
     s.x.resize(n);
     s.v.resize(n);
-    s.rotation.assign(n, zero_spin<D>());
+    s.rotation.assign(n, identity_rotation<D>());
     s.omega.resize(n);
     s.radius.resize(n);
     s.mass.resize(n);
