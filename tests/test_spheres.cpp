@@ -1,6 +1,5 @@
 // Spheres (3-D) on the same core as the disks: impacts, sliding, rolling and free
-// rotation against their exact answers. Scenes are built in code: the YAML reader is
-// 2-D so far.
+// rotation against their exact answers.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,41 +8,17 @@
 #include <numbers>
 
 #include "edem/simulation.hpp"
+#include "spheres.hpp"
 
 namespace edem {
 namespace {
 
-using V3 = Eigen::Vector3d;
+using test::floor_plane;
+using test::sphere;
+using test::sphere_mass;
+using test::sphere_scene;
+using test::V3;
 constexpr double kPi = std::numbers::pi;
-
-// One material (rho, k_en = k_es = k, eta_en = eta_es = eta, mu); no gravity.
-Scene<3> sphere_scene(double k, double eta, double mu, double dt, double t_end) {
-  Scene<3> s;
-  s.source = "test (3-D)";
-  s.materials.push_back({"m", 2500, k, k, eta, eta, mu});
-  s.dt = dt;
-  s.t_end = t_end;
-  s.check_every = 100;
-  return s;
-}
-
-ElementSpec<3> sphere(std::int64_t id, const V3& x, const V3& v, double r) {
-  ElementSpec<3> e;
-  e.id = id;
-  e.x = x;
-  e.v = v;
-  e.r = r;
-  return e;
-}
-
-PlanarWall<3> floor_plane() {
-  PlanarWall<3> w;
-  w.a = V3::Zero();
-  w.normal = V3::UnitZ();
-  return w;
-}
-
-double sphere_mass(double r) { return 2500 * 4.0 / 3.0 * kPi * r * r * r; }
 
 // The linear spring-dashpot's exact contact time and restitution for an effective mass.
 struct Oscillator {
@@ -195,12 +170,15 @@ TEST(Spheres, FallingClusterKeepsItsEnergyBalance) {
   EXPECT_LT(lowest, 1.5 * r);  // and landed
 }
 
-TEST(Spheres, PoreSpringsBetweenSpheresAreRefusedUntilBuilt) {
+TEST(Spheres, WhatIsNotBuiltIn3DIsRefused) {
   auto scene = sphere_scene(1e6, 0, 0.5, 1e-5, 1.0);
   scene.elements = {sphere(1, V3::Zero(), V3::Zero(), 0.1),
                     sphere(2, V3(0.2, 0, 0), V3::Zero(), 0.1)};
-  scene.pore_spring_sets.push_back(PoreSpringSet{});
-  scene.pore_spring_rules.push_back(PoreSpringRule{});
+  auto second_order = scene;
+  second_order.dashpots = Scene<3>::DashpotScheme::SecondOrder;
+  EXPECT_THROW(Simulation<3>{second_order}, std::invalid_argument);
+  test::bond_all(scene, 1e6, 1e6, 0.01);
+  scene.pore_spring_sets[0].beta_bending = true;
   EXPECT_THROW(Simulation<3>{scene}, std::invalid_argument);
 }
 

@@ -31,5 +31,6 @@ Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs) {
 }
 
 template Bodies find_bodies<2>(const State<2>&, PoreSpringView<2>);
+template Bodies find_bodies<3>(const State<3>&, PoreSpringView<3>);
 
 }  // namespace edem

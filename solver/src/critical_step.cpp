@@ -53,7 +53,9 @@ CriticalStep pair_estimate(const Scene<D>& scene) {
     for (const auto& p : scene.pore_spring_sets) {
       keep(pore_n, p.k_pn, p.eta_pn, "pore-spring " + p.name);
       keep(pore_t, p.k_ps, p.eta_ps, "pore-spring " + p.name);
-      keep(pore_r, p.rotational_stiffness(r, r), p.eta_pr, "pore-spring " + p.name);
+      const double k_r = D == 2 ? p.rotational_stiffness(r, r)
+                                : std::max(p.bending_stiffness(r, r), p.twisting_stiffness(r, r));
+      keep(pore_r, k_r, p.eta_pr, "pore-spring " + p.name);
     }
   auto consider = [&](const Stiffest& c, const Stiffest& p, double inv, const char* mode) {
     const double dt = oscillator_critical_dt(c.k + p.k, inv, c.eta + p.eta);

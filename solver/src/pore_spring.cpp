@@ -83,11 +83,22 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
     p.set = rules[r].set;
     const Vec<D> dx = s.x[j] - s.x[i];
     p.d0 = dx.norm();
-    p.n_ref = dx / p.d0;
     p.li0 = 0.5 * (p.d0 + s.radius[i] - s.radius[j]);
-    p.rot_i0 = s.rotation[i];
-    p.rot_j0 = s.rotation[j];
-    p.k_r = scene.pore_spring_sets[p.set].rotational_stiffness(s.radius[i], s.radius[j]);
+    const auto& set = scene.pore_spring_sets[p.set];
+    if constexpr (D == 2) {
+      p.n_ref = dx / p.d0;
+      p.rot_i0 = s.rotation[i];
+      p.rot_j0 = s.rotation[j];
+      p.k_r = set.rotational_stiffness(s.radius[i], s.radius[j]);
+    } else {
+      // The bond's frame, e1 along the line; each element keeps it in its own frame.
+      const Eigen::Quaterniond f =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), dx / p.d0);
+      p.frame_i = (s.rotation[i].conjugate() * f).normalized();
+      p.frame_j = (s.rotation[j].conjugate() * f).normalized();
+      p.k_pb = set.bending_stiffness(s.radius[i], s.radius[j]);
+      p.k_pt = set.twisting_stiffness(s.radius[i], s.radius[j]);
+    }
     springs.push_back(p);
   }
   springs.shrink_to_fit();
@@ -95,5 +106,6 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
 }
 
 template std::vector<PoreSpring<2>> make_pore_springs<2>(const Scene<2>&, const State<2>&);
+template std::vector<PoreSpring<3>> make_pore_springs<3>(const Scene<3>&, const State<3>&);
 
 }  // namespace edem

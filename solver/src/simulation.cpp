@@ -12,6 +12,7 @@
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
 #include "edem/planar_wall.hpp"
+#include "edem/sphere_bond.hpp"
 #include "simd_kernels.hpp"
 
 namespace edem {
@@ -39,11 +40,17 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     if (!state_.wall[i]) mobile_.push_back(static_cast<int>(i));
   all_mobile_ = mobile_.size() == state_.size();
 
-  if constexpr (D == 2) {
+  if constexpr (D == 3) {
+    // What the 3-D bond law (sphere_bond.hpp) and the 3-D contact law do not model yet.
+    for (const auto& p : scene_.pore_spring_sets)
+      if (p.beta_bending && !scene_.pore_spring_rules.empty())
+        throw std::invalid_argument("beta_bending between spheres (3-D) is not built yet");
+    if (scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder)
+      throw std::invalid_argument("the second-order dashpot scheme in 3-D is not built yet");
+  }
+  {
     const auto made = make_pore_springs(scene_, state_);
     springs_.assign(made.begin(), made.end());
-  } else if (!scene_.pore_spring_rules.empty()) {
-    throw std::invalid_argument("pore-springs between spheres (3-D) are not built yet");
   }
   // Where each block of kOpenBlock elements' springs start (the springs are sorted by i),
   // for the bond loop that makes the next step's first pass (compute_forces); left empty
@@ -685,8 +692,52 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bo
 
 template <int D>
 void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
-  // Only 2-D so far: the constructor refuses pore-springs between spheres.
-  if constexpr (D == 2) {
+  if constexpr (D == 3) {
+    // Between spheres: the reference law (sphere_bond.hpp), a spring at a time.
+    const auto& s = state_;
+    SpringTally tally = *t.tally;
+    for (std::size_t k = lo; k < hi; ++k) {
+      auto& p = springs_[k];
+      if (!p.intact) continue;
+      const int i = p.i, j = p.j;
+      const PoreSpringSet& set = scene_.pore_spring_sets[p.set];
+      const auto l = sphere_bond_load(set, p, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
+                                      s.v[j], s.omega[i], s.omega[j]);
+      if (const auto mode = sphere_bond_break(set, p, l)) {
+        // Its stored energy is released: booked as dissipated by fracture.
+        tally.dissipated += l.elastic;
+        p.intact = false;
+        BreakEvent e;
+        e.time = time_, e.step = steps_, e.spring = k;
+        e.i = i, e.j = j, e.set = p.set, e.mode = *mode;
+        e.ratio = l.d / p.d0, e.fn = l.fn, e.fs = l.fs;
+        t.breaks->push_back(e);
+        continue;
+      }
+      if (energy) tally.elastic_pore += l.elastic;
+      auto& si = t.sum[i];
+      auto& sj = t.sum[j];
+      si.force += l.force_on_i;
+      sj.force -= l.force_on_i;
+      si.moment += l.moment_i;
+      sj.moment += l.moment_j;
+      if (set.damped()) {
+        const Vec<D> mi = l.dashpot_lever_i.cross(l.dashpot_on_i) + l.dashpot_moment_i;
+        const Vec<D> mj = l.dashpot_lever_j.cross(Vec<D>(-l.dashpot_on_i)) - l.dashpot_moment_i;
+        si.force += l.dashpot_on_i;
+        sj.force -= l.dashpot_on_i;
+        si.moment += mi;
+        sj.moment += mj;
+        if (dashpots_) {
+          si.dashpot_force += l.dashpot_on_i;
+          sj.dashpot_force -= l.dashpot_on_i;
+          si.dashpot_moment += mi;
+          sj.dashpot_moment += mj;
+        }
+      }
+    }
+    *t.tally = tally;
+  } else {
     if (lo == hi) return;
     // One set whose springs the short kernel takes: no per-spring set lookup.
     const bool one = scene_.pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
@@ -1286,10 +1337,20 @@ void Simulation<D>::restore(CheckpointReader& in) {
   {
     // A staged run may change a set's coefficients: the springs' state (rest geometry,
     // turn, intact) comes from the checkpoint, their resolved stiffness from the scene.
-    std::vector<double> k_r(springs_.size());
-    for (std::size_t k = 0; k < springs_.size(); ++k) k_r[k] = springs_[k].k_r;
+    std::vector<double> a(springs_.size()), b(D == 3 ? springs_.size() : 0);
+    for (std::size_t k = 0; k < springs_.size(); ++k) {
+      if constexpr (D == 2)
+        a[k] = springs_[k].k_r;
+      else
+        a[k] = springs_[k].k_pb, b[k] = springs_[k].k_pt;
+    }
     exact(springs_, springs_.size());
-    for (std::size_t k = 0; k < springs_.size(); ++k) springs_[k].k_r = k_r[k];
+    for (std::size_t k = 0; k < springs_.size(); ++k) {
+      if constexpr (D == 2)
+        springs_[k].k_r = a[k];
+      else
+        springs_[k].k_pb = a[k], springs_[k].k_pt = b[k];
+    }
   }
   in.vec(breaks_, springs_.size());
   neighbors_.restore(in, n);

@@ -43,6 +43,25 @@ struct PoreSpring {
 };
 static_assert(sizeof(PoreSpring<2>) == 80);
 
+// Between spheres (3-D; the law is in sphere_bond.hpp). Each element carries a copy of
+// the bond's frame from when it was made (e1 along the line of centres then): element
+// i's copy now is the rotation q_i frame_i, so a frame turns with its element and the
+// law reads the pair's relative rotation, and the line's turn relative to each, from the
+// two copies and the line now.
+template <>
+struct PoreSpring<3> {
+  int i = 0, j = 0;
+  int set = 0;
+  bool intact = true;
+  double d0 = 0;    // centre distance when made
+  double li0 = 0;   // lever arm of i to the common point then (j's is d0 - li0)
+  double k_pb = 0;  // bending stiffness, N m/rad (the set's, resolved)
+  double k_pt = 0;  // twisting stiffness, N m/rad (the set's, resolved)
+  Eigen::Quaterniond frame_i = Eigen::Quaterniond::Identity();  // q_i(made)^-1 f
+  Eigen::Quaterniond frame_j = Eigen::Quaterniond::Identity();  // q_j(made)^-1 f
+  double lj0() const { return d0 - li0; }
+};
+
 // Pore-springs read in place from any contiguous array (D deduced from the other
 // arguments).
 template <int D>

@@ -58,6 +58,19 @@ struct PoreSpringSet {
     const double R = ri < rj ? ri : rj;
     return k_pn * R * R / 3;
   }
+  // 3-D (sphere_bond.hpp): bending and twisting stiffnesses, N m/rad. Auto: those of a
+  // circular bond of radius R = min(ri, rj) with k_pn and k_ps spread over its section,
+  // k_pb = k_pn I / A = k_pn R^2 / 4 and k_pt = k_ps J / A = k_ps R^2 / 2.
+  bool k_pb_auto = true, k_pt_auto = true;
+  double k_pb = 0, k_pt = 0;
+  double bending_stiffness(double ri, double rj) const {
+    const double R = ri < rj ? ri : rj;
+    return k_pb_auto ? k_pn * R * R / 4 : k_pb;
+  }
+  double twisting_stiffness(double ri, double rj) const {
+    const double R = ri < rj ? ri : rj;
+    return k_pt_auto ? k_ps * R * R / 2 : k_pt;
+  }
 };
 
 struct GeneratorReport {

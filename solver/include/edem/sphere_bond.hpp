@@ -1,0 +1,100 @@
+// The pore-spring between spheres (3-D): normal, shear, bending and twisting parts, all
+// in total form from one stored energy, so that its forces and moments are exact
+// derivatives (an undamped CDE of spheres does not drift) and a rigid motion of the pair
+// loads nothing. The 2-D law (pore_spring.hpp) is its planar case to first order.
+//
+// Each element carries a copy of the bond's frame (e1, e2, e3), e1 along the line of
+// centres when the bond was made (PoreSpring<3>). Now, with n the line of centres and
+// e_k^i, e_k^j the two copies:
+//   normal    s = d - d0,
+//   shear     u = d0 n - li0 e1^i - lj0 e1^j (the common point's displacement relative
+//             to each element: li0 (n - e1^i) + lj0 (n - e1^j); to first order the 2-D
+//             li0 (turn - turn_i) + lj0 (turn - turn_j) along the tangent),
+//   bending   |e1^j - e1^i|^2 = 2 (1 - cos a) (1 - c^2),
+//   twisting  (|e2^j - e2^i|^2 + |e3^j - e3^i|^2 - |e1^j - e1^i|^2) / 2 = 2 (1 - cos a) c^2,
+// for a relative rotation of angle a about an axis at cos^-1 c to e1: the split into
+// bending and twisting does not depend on the order of rotations (as Wang's
+// decomposition, which LAMMPS BPM and ESyS-Particle use), and to second order
+//   U = k_pn s^2 / 2 + k_ps |u|^2 / 2 + k_pb |bend|^2 / 2 + k_pt twist^2 / 2.
+// Forces and moments, its derivatives (a turn dphi of element i moves e^i by dphi x e^i):
+//   on i: k_pn s n + k_ps (d0 / d) (u - (u.n) n), on j its opposite;
+//   moment on i: k_ps li0 e1^i x u + k_pb e1^i x e1^j
+//                + k_pt / 2 (e2^i x e2^j + e3^i x e3^j - e1^i x e1^j),
+//   on j: k_ps lj0 e1^j x u minus the rotational part.
+// Dashpots: eta_pn vn along n and eta_ps vt at the common point (li0 d / d0 from i, so
+// that the pair's forces meet there and balance their moments), and eta_pr (w_j - w_i)
+// on i. A bond breaks as in 2-D: d / d0 > beta (tension), or |F_s| > C + mu F_n
+// (shear; apex where the line has passed its apex in tension).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+
+#include "edem/pore_spring.hpp"
+#include "edem/scene.hpp"
+
+namespace edem {
+
+struct SphereBondLoad {
+  Eigen::Vector3d n;  // line of centres, i to j
+  double d = 0, stretch = 0;
+  Eigen::Vector3d u;                                 // shear displacement, m
+  Eigen::Vector3d force_on_i, moment_i, moment_j;    // the springs
+  Eigen::Vector3d dashpot_on_i, dashpot_moment_i;    // the dashpots (-dashpot_moment_i on j,
+  Eigen::Vector3d dashpot_lever_i, dashpot_lever_j;  // with the force at these offsets)
+  double fn = 0;       // normal force, compression positive, springs and dashpot, N
+  double fs = 0;       // tangential force magnitude, springs and dashpot, N
+  double elastic = 0;  // stored energy, J
+};
+
+inline SphereBondLoad sphere_bond_load(const PoreSpringSet& p, const PoreSpring<3>& s,
+                                       const Eigen::Vector3d& xi, const Eigen::Vector3d& xj,
+                                       const Eigen::Quaterniond& qi, const Eigen::Quaterniond& qj,
+                                       const Eigen::Vector3d& vi, const Eigen::Vector3d& vj,
+                                       const Eigen::Vector3d& wi, const Eigen::Vector3d& wj) {
+  using V3 = Eigen::Vector3d;
+  SphereBondLoad l;
+  const V3 dx = xj - xi;
+  l.d = dx.norm();
+  l.n = dx / l.d;
+  l.stretch = l.d - s.d0;
+  const Eigen::Matrix3d fi = (qi * s.frame_i).toRotationMatrix();
+  const Eigen::Matrix3d fj = (qj * s.frame_j).toRotationMatrix();
+  const V3 e1i = fi.col(0), e1j = fj.col(0);
+  const double li0 = s.li0, lj0 = s.lj0();
+  l.u = s.d0 * l.n - li0 * e1i - lj0 * e1j;
+  const V3 ut = l.u - l.u.dot(l.n) * l.n;
+  const V3 shear = p.k_ps * (s.d0 / l.d) * ut;
+  l.force_on_i = p.k_pn * l.stretch * l.n + shear;
+  const V3 bend = e1i.cross(e1j);
+  const V3 rotational = (s.k_pb - 0.5 * s.k_pt) * bend +
+                        0.5 * s.k_pt * (fi.col(1).cross(fj.col(1)) + fi.col(2).cross(fj.col(2)));
+  l.moment_i = p.k_ps * li0 * e1i.cross(l.u) + rotational;
+  l.moment_j = p.k_ps * lj0 * e1j.cross(l.u) - rotational;
+  const double twist2 = 0.5 * ((fj.col(1) - fi.col(1)).squaredNorm() +
+                               (fj.col(2) - fi.col(2)).squaredNorm() - (e1j - e1i).squaredNorm());
+  l.elastic = 0.5 * p.k_pn * l.stretch * l.stretch + 0.5 * p.k_ps * l.u.squaredNorm() +
+              0.5 * s.k_pb * (e1j - e1i).squaredNorm() + 0.5 * s.k_pt * twist2;
+  // Dashpots at the common point c, li0 d / d0 from i along n (lj0 d / d0 from j).
+  l.dashpot_lever_i = li0 * (l.d / s.d0) * l.n;
+  l.dashpot_lever_j = -lj0 * (l.d / s.d0) * l.n;
+  const V3 vrel = (vj + wj.cross(l.dashpot_lever_j)) - (vi + wi.cross(l.dashpot_lever_i));
+  const double vn = vrel.dot(l.n);
+  const V3 vt = vrel - vn * l.n;
+  l.dashpot_on_i = p.eta_pn * vn * l.n + p.eta_ps * vt;
+  l.dashpot_moment_i = p.eta_pr * (wj - wi);
+  l.fn = -p.k_pn * l.stretch - p.eta_pn * vn;
+  l.fs = (shear + p.eta_ps * vt).norm();
+  return l;
+}
+
+// Which criterion, if any, breaks the bond in the state l (beta first, then Coulomb).
+inline std::optional<BreakMode> sphere_bond_break(const PoreSpringSet& p, const PoreSpring<3>& s,
+                                                  const SphereBondLoad& l) {
+  if (l.d / s.d0 > p.beta) return BreakMode::Tension;
+  const double line = p.cohesion + p.mu * l.fn;
+  if (l.fs > line) return line < 0 ? BreakMode::Apex : BreakMode::Shear;
+  return std::nullopt;
+}
+
+}  // namespace edem

@@ -1,0 +1,341 @@
+// The pore-spring between spheres (sphere_bond.hpp) against what must hold exactly: a
+// rigid motion loads nothing; forces and moments are the derivatives of the stored
+// energy; small deformations meet k_pn, k_ps, k_pb and k_pt; it breaks at beta and at
+// the Coulomb line; a bonded CDE of spheres moves as one rigid body; an undamped bonded
+// lattice keeps its energy; a cantilever chain bends as the discrete beam; a bond twists
+// at its eigenfrequency.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "edem/simulation.hpp"
+#include "edem/sphere_bond.hpp"
+#include "spheres.hpp"
+
+namespace edem {
+namespace {
+
+using test::sphere;
+using test::sphere_mass;
+using test::sphere_scene;
+using test::V3;
+using Q = Eigen::Quaterniond;
+
+Q turn(double angle, const V3& axis) { return Q(Eigen::AngleAxisd(angle, axis.normalized())); }
+
+PoreSpringSet bond_set() {
+  PoreSpringSet p;
+  p.k_pn = 2e6, p.k_ps = 5e5, p.beta = 1.2, p.cohesion = 3e3, p.mu = 0.5;
+  return p;
+}
+
+// A bond made between spheres of radii 0.1 and 0.08 at x_j - x_i = d0 n0, with the
+// elements turned by qi0, qj0 then (as make_pore_springs makes it).
+PoreSpring<3> made_bond(const PoreSpringSet& set, const V3& xi, const V3& xj, const Q& qi0,
+                        const Q& qj0) {
+  PoreSpring<3> b;
+  b.d0 = (xj - xi).norm();
+  b.li0 = 0.5 * (b.d0 + 0.1 - 0.08);
+  const Q f = Q::FromTwoVectors(V3::UnitX(), (xj - xi) / b.d0);
+  b.frame_i = (qi0.conjugate() * f).normalized();
+  b.frame_j = (qj0.conjugate() * f).normalized();
+  b.k_pb = set.bending_stiffness(0.1, 0.08);
+  b.k_pt = set.twisting_stiffness(0.1, 0.08);
+  return b;
+}
+
+struct Pair {
+  V3 xi, xj;
+  Q qi, qj;
+};
+
+SphereBondLoad load_of(const PoreSpringSet& set, const PoreSpring<3>& b, const Pair& s) {
+  return sphere_bond_load(set, b, s.xi, s.xj, s.qi, s.qj, V3::Zero(), V3::Zero(), V3::Zero(),
+                          V3::Zero());
+}
+
+const Pair kMade{V3(0.3, -0.2, 0.5), V3(0.3, -0.2, 0.5) + 0.185 * V3(0.48, 0.6, 0.64),
+                 turn(0.7, V3(1, 2, -1)), turn(-1.9, V3(0.2, -1, 3))};
+
+TEST(SphereBond, RigidMotionLoadsNothing) {
+  const auto set = bond_set();
+  const auto b = made_bond(set, kMade.xi, kMade.xj, kMade.qi, kMade.qj);
+  for (double angle : {0.0, 0.3, 2.0, 3.1}) {
+    const Q g = turn(angle, V3(-0.4, 1.3, 0.8));
+    const V3 c(5.0, -7.0, 2.0);
+    const Pair moved{g * kMade.xi + c, g * kMade.xj + c, g * kMade.qi, g * kMade.qj};
+    const auto l = load_of(set, b, moved);
+    const double scale = set.k_pn * b.d0;  // a force of the order of a 100 % stretch
+    EXPECT_LT(l.force_on_i.norm(), 1e-12 * scale) << angle;
+    EXPECT_LT(l.moment_i.norm() + l.moment_j.norm(), 1e-12 * scale * b.d0) << angle;
+    EXPECT_LT(l.elastic, 1e-20 * scale * b.d0) << angle;
+  }
+}
+
+TEST(SphereBond, ForcesAndMomentsAreTheStoredEnergysDerivatives) {
+  // A general deformed state; central differences of the energy in each coordinate of
+  // x_j and x_i and in small turns of either element about each axis.
+  const auto set = bond_set();
+  const auto b = made_bond(set, kMade.xi, kMade.xj, kMade.qi, kMade.qj);
+  const Pair s{kMade.xi + V3(0.003, -0.002, 0.001), kMade.xj + V3(-0.004, 0.006, 0.002),
+               turn(0.05, V3(1, -1, 2)) * kMade.qi, turn(-0.08, V3(3, 1, -1)) * kMade.qj};
+  const auto l = load_of(set, b, s);
+  const double h = 1e-7;
+  for (int a = 0; a < 3; ++a) {
+    const V3 e = V3::Unit(a);
+    auto energy = [&](const Pair& p) { return load_of(set, b, p).elastic; };
+    Pair p = s, m = s;
+    p.xj += h * e, m.xj -= h * e;
+    const double dEj = (energy(p) - energy(m)) / (2 * h);
+    EXPECT_NEAR(-dEj, -l.force_on_i.dot(e), 1e-6 * l.force_on_i.norm()) << "x_j " << a;
+    p = s, m = s;
+    p.xi += h * e, m.xi -= h * e;
+    EXPECT_NEAR(-(energy(p) - energy(m)) / (2 * h), l.force_on_i.dot(e), 1e-6 * l.force_on_i.norm())
+        << "x_i " << a;
+    p = s, m = s;
+    p.qi = turn(h, e) * s.qi, m.qi = turn(-h, e) * s.qi;
+    EXPECT_NEAR(-(energy(p) - energy(m)) / (2 * h), l.moment_i.dot(e), 1e-6 * l.moment_i.norm())
+        << "turn i " << a;
+    p = s, m = s;
+    p.qj = turn(h, e) * s.qj, m.qj = turn(-h, e) * s.qj;
+    EXPECT_NEAR(-(energy(p) - energy(m)) / (2 * h), l.moment_j.dot(e), 1e-6 * l.moment_j.norm())
+        << "turn j " << a;
+  }
+  // Newton's third law for the couple: the pair's moments about the origin balance.
+  const V3 total = s.xi.cross(l.force_on_i) - s.xj.cross(l.force_on_i) + l.moment_i + l.moment_j;
+  EXPECT_LT(total.norm(), 1e-12 * l.moment_i.norm());
+}
+
+TEST(SphereBond, SmallDeformationsMeetTheFourStiffnesses) {
+  // Equal radii (li0 = lj0): turning i and j oppositely about an axis across the line
+  // bends the bond without shearing it; about the line, twists it.
+  auto set = bond_set();
+  const V3 xi = V3::Zero(), xj(0.2, 0, 0);
+  PoreSpring<3> b = made_bond(set, xi, xj, Q::Identity(), Q::Identity());
+  b.li0 = 0.1;
+  const double R = 0.08, eps = 1e-6;
+  EXPECT_DOUBLE_EQ(b.k_pb, set.k_pn * R * R / 4);
+  EXPECT_DOUBLE_EQ(b.k_pt, set.k_ps * R * R / 2);
+  const Q id = Q::Identity();
+  // Stretch: k_pn.
+  auto l = load_of(set, b, {xi, V3(xj + eps * V3::UnitX()), id, id});
+  EXPECT_NEAR(l.force_on_i.x() / eps, set.k_pn, 1e-5 * set.k_pn);
+  // Shear (j moved across, both kept from turning): k_ps.
+  l = load_of(set, b, {xi, V3(xj + eps * V3::UnitY()), id, id});
+  EXPECT_NEAR(l.force_on_i.y() / eps, set.k_ps, 1e-5 * set.k_ps);
+  // Bending: a relative turn eps about z; the moment on j is -k_pb eps about z.
+  l = load_of(set, b, {xi, xj, turn(-eps / 2, V3::UnitZ()), turn(eps / 2, V3::UnitZ())});
+  EXPECT_NEAR(-l.moment_j.z() / eps, b.k_pb, 1e-5 * b.k_pb);
+  EXPECT_LT(l.force_on_i.norm(), 1e-6 * set.k_ps * eps);
+  // Twisting: about the line.
+  l = load_of(set, b, {xi, xj, turn(-eps / 2, V3::UnitX()), turn(eps / 2, V3::UnitX())});
+  EXPECT_NEAR(-l.moment_j.x() / eps, b.k_pt, 1e-5 * b.k_pt);
+  EXPECT_LT(l.moment_j.tail<2>().norm(), 1e-6 * b.k_pt * eps);
+  // Given stiffnesses replace the defaults.
+  set.k_pb_auto = set.k_pt_auto = false;
+  set.k_pb = 7.0, set.k_pt = 3.0;
+  EXPECT_EQ(set.bending_stiffness(0.1, 0.08), 7.0);
+  EXPECT_EQ(set.twisting_stiffness(0.1, 0.08), 3.0);
+}
+
+TEST(SphereBond, BreaksAtBetaAndAtTheCoulombLine) {
+  auto set = bond_set();
+  const V3 xi = V3::Zero(), xj(0.2, 0, 0);
+  const auto b = made_bond(set, xi, xj, Q::Identity(), Q::Identity());
+  const Q id = Q::Identity();
+  auto at = [&](const V3& x) {
+    return sphere_bond_break(set, b, load_of(set, b, {xi, x, id, id}));
+  };
+  // Beta, with a Coulomb line too high to reach first.
+  const double cohesion = set.cohesion;
+  set.cohesion = 1e12;
+  EXPECT_FALSE(at(V3(0.2 * set.beta * (1 - 1e-9), 0, 0)).has_value());
+  EXPECT_EQ(at(V3(0.2 * set.beta * (1 + 1e-9), 0, 0)), BreakMode::Tension);
+  // j moved across the line by h (mu = 0, so the line is C): the line turns by
+  // sin(a) = h / d, so |u_t| = d0 sin(a) and |F_s| = k_ps (d0 / d) d0 h / d
+  // = k_ps d0^2 h / (d0^2 + h^2), which reaches C at the smaller root h* of
+  // C h^2 - k_ps d0^2 h + C d0^2 = 0.
+  set.cohesion = cohesion;
+  set.mu = 0;
+  const double d0 = 0.2, K = set.k_ps * d0 * d0, C = set.cohesion;
+  const double h = (K - std::sqrt(K * K - 4 * C * C * d0 * d0)) / (2 * C);
+  EXPECT_FALSE(at(V3(0.2, h * (1 - 1e-6), 0)).has_value());
+  EXPECT_EQ(at(V3(0.2, h * (1 + 1e-6), 0)), BreakMode::Shear);
+  set.mu = bond_set().mu;
+  // In tension beyond the apex C / mu: the line is negative, an apex break.
+  const double apex = set.cohesion / set.mu / set.k_pn;
+  EXPECT_EQ(at(V3(0.2 + 1.001 * apex, 0, 0)), BreakMode::Apex);
+}
+
+// A tetrahedron of four bonded spheres in zero gravity.
+Scene<3> tetrahedron(const V3& v, const V3& w) {
+  auto scene = sphere_scene(1e6, 0, 0.5, 2e-5, 1.0);
+  const double r = 0.1, a = 2 * r;
+  const V3 corners[] = {V3(0, 0, 0), V3(a, 0, 0), V3(a / 2, a * std::sqrt(3.0) / 2, 0),
+                        V3(a / 2, a * std::sqrt(3.0) / 6, a * std::sqrt(2.0 / 3))};
+  const V3 centre = (corners[0] + corners[1] + corners[2] + corners[3]) / 4;
+  for (int k = 0; k < 4; ++k) {
+    auto e = sphere(k, corners[k], V3(v + w.cross(corners[k] - centre)), r);
+    e.omega = w;
+    scene.elements.push_back(e);
+  }
+  test::bond_all(scene, 1e6, 4e5, 0.01);
+  return scene;
+}
+
+TEST(SphereCde, SpunAndPushedTetrahedronMovesAsOneRigidBody) {
+  const V3 v(0.3, -0.1, 0.2), w(2.0, -1.0, 3.0);
+  Simulation<3> sim(tetrahedron(v, w));
+  ASSERT_EQ(sim.pore_springs().size(), 6u);
+  const auto x0 = sim.state().x;
+  auto momenta = [&](V3& p, V3& L) {
+    const auto& s = sim.state();
+    p = L = V3::Zero();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      p += s.mass[i] * s.v[i];
+      L += s.mass[i] * s.x[i].cross(s.v[i]) + 0.4 * s.mass[i] * 0.01 * s.omega[i];
+    }
+  };
+  V3 p0, L0;
+  momenta(p0, L0);
+  sim.advance(25000);  // 0.5 s: 1.3 turns
+  V3 p1, L1;
+  momenta(p1, L1);
+  EXPECT_LT((p1 - p0).norm(), 1e-12 * p0.norm());
+  EXPECT_LT((L1 - L0).norm(), 1e-9 * L0.norm());
+  const auto& s = sim.state();
+  double worst = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      worst = std::max(worst, std::abs((s.x[j] - s.x[i]).norm() / (x0[j] - x0[i]).norm() - 1));
+  EXPECT_LT(worst, 1e-3);  // centrifugal stretch m w^2 a / k ~ 1e-4
+  // Each element turned with the cluster: its spin is the cluster's (w about the centre
+  // of mass stays w for this symmetric top, whose inertia is isotropic).
+  for (int i = 0; i < 4; ++i) EXPECT_LT((s.omega[i] - w).norm(), 1e-2 * w.norm()) << i;
+  EXPECT_LT(std::abs(sim.balance_error()), 1e-6);
+}
+
+TEST(SphereCde, UndampedBondedLatticeKeepsItsEnergy) {
+  // A 3 x 3 x 3 bonded cube, every element kicked: it rings undamped; the energy
+  // oscillates by O(dt^2) about its start and does not drift.
+  auto scene = sphere_scene(1e6, 0, 0.5, 2e-5, 1.0);
+  const double r = 0.1;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      for (int c = 0; c < 3; ++c) {
+        const int id = 9 * a + 3 * b + c;
+        auto e = sphere(id, V3(2 * r * a, 2 * r * b, 2 * r * c),
+                        0.05 * V3(std::sin(id), std::cos(2 * id), std::sin(3 * id)), r);
+        e.omega = 2.0 * V3(std::cos(id), std::sin(5 * id), std::cos(7 * id));
+        scene.elements.push_back(e);
+      }
+  test::bond_all(scene, 1e6, 4e5, 0.01);
+  // The bonds alone: element-springs between the touching neighbours would slip and
+  // dissipate.
+  scene.pore_spring_sets[0].element_springs = false;
+  Simulation<3> sim(scene);
+  ASSERT_EQ(sim.pore_springs().size(), 54u);
+  const double e0 = sim.energy().mechanical();
+  double worst = 0, early = 0, late = 0;
+  const int rounds = 100;
+  for (int k = 0; k < rounds; ++k) {
+    sim.advance(500);
+    const double err = (sim.energy().mechanical() - e0) / e0;
+    worst = std::max(worst, std::abs(err));
+    (k < rounds / 2 ? early : late) += err / (rounds / 2);
+  }
+  std::printf(
+      "[ measured ] bonded 27-sphere cube, 50,000 undamped steps: max |E - E0| / E0 = "
+      "%.2e, mean in the first half %.2e, in the second %.2e\n",
+      worst, early, late);
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_LT(std::abs(late - early), 1e-6);
+  EXPECT_TRUE(sim.breaks().empty());
+}
+
+TEST(SphereCde, CantileverChainBendsAsTheDiscreteBeam) {
+  // A chain of n bonded spheres along x from a fixed wall element, a tip load P in a
+  // skew transverse direction: each bond carries the shear P, k_ps u = P, and the moment
+  // at its common point, k_pb (theta_k - theta_{k-1}) = P d (n - k + 1/2), as the 2-D
+  // discrete beam (test_rotational_bond.cpp) with k_pr -> k_pb.
+  const int n = 8;
+  const double r = 0.1, d = 0.2, P = 20.0, k_pn = 1e6, k_ps = 4e5;
+  auto scene = sphere_scene(1e6, 0, 0.0, 2e-5, 5.0);
+  // About critical for the lowest bending mode (~4 rad/s): at rest within the run.
+  scene.damping_translational = scene.damping_rotational = 8.0;
+  scene.groups = {"tip"};
+  for (int k = 0; k <= n; ++k) {
+    auto e = sphere(k, V3(k * d, 0, 0), V3::Zero(), r);
+    e.wall = k == 0;
+    if (k == n) e.group = 0;
+    scene.elements.push_back(e);
+  }
+  test::bond_all(scene, k_pn, k_ps, 0.01);
+  const V3 dir = V3(0, 0.6, 0.8);
+  scene.loads.push_back(
+      {0, V3(P / sphere_mass(r) * dir), 0.0, std::numeric_limits<double>::infinity()});
+  // Keep contacts out of it: the spheres touch, but frictionless and with no normal
+  // stiffness needed (the bonds hold the chain), element-springs would only add k_en.
+  scene.pore_spring_sets[0].element_springs = false;
+  Simulation<3> sim(scene);
+  ASSERT_EQ(sim.pore_springs().size(), static_cast<std::size_t>(n));
+  sim.advance(250000);  // 5 s
+  const double k_pb = k_pn * r * r / 4;
+  std::vector<double> theta(n + 1, 0.0);
+  double y = 0;
+  for (int k = 1; k <= n; ++k) {
+    theta[k] = theta[k - 1] + P * d * (n - k + 0.5) / k_pb;
+    y += P / k_ps + 0.5 * d * (theta[k - 1] + theta[k]);
+  }
+  const auto& s = sim.state();
+  const double deflection = s.x[n].dot(dir);
+  const double tip_turn = Eigen::AngleAxisd(s.rotation[n]).angle();
+  std::printf(
+      "[ measured ] 3-D cantilever tip: turn %.6g (beam %.6g), deflection %.6g m "
+      "(beam %.6g)\n",
+      tip_turn, theta[n], deflection, y);
+  EXPECT_NEAR(deflection / y, 1.0, 2e-3);
+  EXPECT_NEAR(tip_turn / theta[n], 1.0, 2e-3);
+  // It turned about the axis across the line and the load: x cross dir.
+  const V3 axis = Eigen::AngleAxisd(s.rotation[n]).axis();
+  EXPECT_NEAR(std::abs(axis.dot(V3::UnitX().cross(dir))), 1.0, 1e-3);
+  EXPECT_LT(sim.max_speed(), 1e-6);
+}
+
+TEST(SphereCde, BondTwistsAtItsEigenfrequency) {
+  // A sphere bonded to a fixed wall element, spun about the line: it twists back and
+  // forth at w = sqrt(k_pt / I) (the twist couples to nothing else about this axis).
+  const double r = 0.1, k_ps = 4e5, w0 = 0.5;
+  auto scene = sphere_scene(1e6, 0, 0.0, 1e-5, 1.0);
+  auto a = sphere(0, V3::Zero(), V3::Zero(), r);
+  a.wall = true;
+  auto b = sphere(1, V3(2 * r, 0, 0), V3::Zero(), r);
+  b.omega = V3(w0, 0, 0);
+  scene.elements = {a, b};
+  test::bond_all(scene, 1e6, k_ps, 0.01);
+  Simulation<3> sim(scene);
+  const double I = 0.4 * sphere_mass(r) * r * r, k_pt = k_ps * r * r / 2;
+  const double period = 2 * std::numbers::pi * std::sqrt(I / k_pt);
+  // Spin crossings from + to -: half a period after the start, then every period.
+  std::vector<double> down;
+  double last = w0;
+  while (sim.time() < 3.2 * period) {
+    sim.step();
+    const double wx = sim.state().omega[1].x();
+    if (last > 0 && wx <= 0) down.push_back(sim.time() - 1e-5 * wx / (wx - last));
+    last = wx;
+  }
+  ASSERT_GE(down.size(), 3u);
+  const double measured = (down.back() - down.front()) / static_cast<double>(down.size() - 1);
+  std::printf("[ measured ] bond twist period %.7g s (predicted %.7g)\n", measured, period);
+  EXPECT_NEAR(measured / period, 1.0, 1e-4);
+  EXPECT_LT(sim.state().omega[1].tail<2>().norm(), 1e-9 * w0);
+}
+
+}  // namespace
+}  // namespace edem
