@@ -220,6 +220,87 @@ TEST(SphereCde, SpunAndPushedTetrahedronMovesAsOneRigidBody) {
   EXPECT_LT(std::abs(sim.balance_error()), 1e-6);
 }
 
+// A 3 x 2 x 1 block of bonded spheres (r = 0.1, spacing 0.2) about its centre: principal
+// moments 0.084 m, 0.184 m and 0.244 m along x, y, z (m one sphere's mass), all unequal.
+Scene<3> block(const V3& w) {
+  auto scene = sphere_scene(1e6, 0, 0.5, 5e-5, 1.0);
+  int id = 0;
+  for (int a = -1; a <= 1; ++a)
+    for (int b = 0; b < 2; ++b) {
+      const V3 x(0.2 * a, 0.2 * b - 0.1, 0);
+      auto e = sphere(id++, x, V3(w.cross(x)), 0.1);
+      e.omega = w;
+      scene.elements.push_back(e);
+    }
+  test::bond_all(scene, 1e7, 4e6, 0.01);
+  scene.pore_spring_sets[0].element_springs = false;
+  return scene;
+}
+
+V3 angular_momentum(const State<3>& s) {
+  V3 L = V3::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    L +=
+        s.mass[i] * s.x[i].cross(s.v[i]) + 0.4 * s.mass[i] * s.radius[i] * s.radius[i] * s.omega[i];
+  return L;
+}
+
+TEST(SphereCde, BlockSpinsStablyAboutItsMajorAxisAndFlipsAboutItsIntermediateOne) {
+  // Euler's equations for a rigid body: spin about the largest or smallest principal
+  // axis is stable, about the intermediate one a small wobble grows as exp(lambda t),
+  // lambda = W sqrt((I2 - I1)(I3 - I2) / (I1 I3)) = 0.54 W, until the body turns over (the
+  // Dzhanibekov effect). A CDE with a floppy mode would not follow a rigid body's rules.
+  const double W = 5.0;
+  for (int axis : {2, 1}) {  // major (z), then intermediate (y)
+    V3 w = 1e-3 * W * V3(1, 1, 1);
+    w[axis] = W;
+    Simulation<3> sim(block(w));
+    ASSERT_EQ(sim.pore_springs().size(), 7u);
+    const V3 L0 = angular_momentum(sim.state());
+    // The block's own axis now, from its elements: y from element 0 to 1 (the first
+    // column), z across the plane of the block.
+    auto body_axis = [&] {
+      const auto& x = sim.state().x;
+      const V3 ey = (x[1] - x[0]).normalized(), ex = (x[4] - x[0]).normalized();
+      return axis == 1 ? ey : V3(ex.cross(ey).normalized());
+    };
+    double lowest = W;  // the smallest spin about the body's axis over the run
+    for (int k = 0; k < 100; ++k) {
+      sim.advance(800);  // 4 s in all: e^(0.54 x 5 x 4) = 5e4 times the wobble's start
+      V3 mean = V3::Zero();
+      for (const auto& wi : sim.state().omega) mean += wi / 6;
+      lowest = std::min(lowest, mean.dot(body_axis()));
+    }
+    const V3 L1 = angular_momentum(sim.state());
+    EXPECT_LT((L1 - L0).norm(), 1e-11 * L0.norm()) << "axis " << axis;
+    if (axis == 2)
+      EXPECT_GT(lowest, 0.99 * W) << "the major axis wobbled";
+    else
+      EXPECT_LT(lowest, -0.9 * W) << "the intermediate axis did not turn over";
+  }
+}
+
+TEST(SphereCde, PushedBlockTakesTheImpulse) {
+  // A pulse of acceleration on one corner sphere for [t0, t1): the CDE's momentum is the
+  // impulse m a (t1 - t0), and the block moves on as one body.
+  auto scene = block(V3::Zero());
+  scene.groups = {"corner"};
+  scene.elements[0].group = 0;
+  const V3 a(3.0, -1.0, 2.0);
+  scene.loads.push_back({0, a, 0.01237, 0.05311});
+  Simulation<3> sim(scene);
+  sim.advance(4000);  // 0.2 s
+  const auto& s = sim.state();
+  V3 p = V3::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i) p += s.mass[i] * s.v[i];
+  const V3 impulse = s.mass[0] * a * (0.05311 - 0.01237);
+  EXPECT_LT((p - impulse).norm(), 1e-12 * impulse.norm());
+  // Pushed off its centre, it moves and turns as one body: every bond near its length.
+  for (const auto& b : sim.pore_springs())
+    EXPECT_NEAR((s.x[b.j] - s.x[b.i]).norm() / b.d0, 1.0, 1e-4);
+  EXPECT_GT(s.omega[0].norm(), 0.1);  // it does turn
+}
+
 TEST(SphereCde, UndampedBondedLatticeKeepsItsEnergy) {
   // A 3 x 3 x 3 bonded cube, every element kicked: it rings undamped; the energy
   // oscillates by O(dt^2) about its start and does not drift.
