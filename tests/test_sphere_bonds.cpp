@@ -13,6 +13,8 @@
 #include <numbers>
 #include <vector>
 
+#include "edem/critical_step.hpp"
+#include "edem/errors.hpp"
 #include "edem/simulation.hpp"
 #include "edem/sphere_bond.hpp"
 #include "spheres.hpp"
@@ -299,6 +301,60 @@ TEST(SphereCde, PushedBlockTakesTheImpulse) {
   for (const auto& b : sim.pore_springs())
     EXPECT_NEAR((s.x[b.j] - s.x[b.i]).norm() / b.d0, 1.0, 1e-4);
   EXPECT_GT(s.omega[0].norm(), 0.1);  // it does turn
+}
+
+TEST(SphereCde, BondedClustersHaveNoFloppyModesUnlessTheBondsCarryNoMoment) {
+  // Linearised at set-up, a CDE's bond stiffness has exactly the 6 zero modes of a free
+  // rigid body. A pair bonded without bending and twisting stiffness keeps 3 more: it can
+  // twist, and turn both spheres alike across the line, at no cost.
+  auto count = [](const Scene<3>& scene) {
+    const auto state = State<3>::from_scene(scene);
+    const auto springs = make_pore_springs(scene, state);
+    return floppy_modes(scene, state, PoreSpringView<3>(springs), std::vector<int>(state.size(), 0),
+                        1, 100)[0];
+  };
+  EXPECT_EQ(count(block(V3::Zero())), 0);
+  auto pair = sphere_scene(1e6, 0, 0.5, 1e-5, 1.0);
+  pair.elements = {sphere(0, V3::Zero(), V3::Zero(), 0.1),
+                   sphere(1, V3(0.2, 0, 0), V3::Zero(), 0.1)};
+  test::bond_all(pair, 1e6, 4e5, 0.01);
+  EXPECT_EQ(count(pair), 0);
+  auto& set = pair.pore_spring_sets[0];
+  set.k_pb_auto = set.k_pt_auto = false;
+  set.k_pb = set.k_pt = 0;
+  EXPECT_EQ(count(pair), 3);
+}
+
+TEST(SphereCde, AssembledCriticalStepBoundsTheExactOne) {
+  // A bonded 3 x 3 x 3 cube on a floor (bonds, element-springs between touching
+  // neighbours, the floor's springs): the assembled Gershgorin bound is below the exact
+  // 2 / omega_max of the linearised system, and not far below; a run at 0.9 x the exact
+  // step holds, one at 1.3 x is stopped as unstable.
+  auto scene = sphere_scene(1e6, 0, 0.5, 1e-5, 1.0);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      for (int c = 0; c < 3; ++c)
+        scene.elements.push_back(
+            sphere(9 * a + 3 * b + c, V3(0.2 * a, 0.2 * b, 0.1 + 0.2 * c), V3::Zero(), 0.1));
+  scene.planar_walls = {test::floor_plane()};
+  scene.gravity = V3(0, 0, -9.81);
+  test::bond_all(scene, 4e6, 1e6, 0.01);
+  const auto state = State<3>::from_scene(scene);
+  const auto springs = make_pore_springs(scene, state);
+  const auto bound = critical_time_step(scene, state, PoreSpringView<3>(springs));
+  const double exact = dense_critical_dt(scene, state, PoreSpringView<3>(springs));
+  std::printf("[ measured ] 3-D bonded cube: assembled bound %.4g s, exact %.4g s (%.2f), %s\n",
+              bound.assembled_dt, exact, bound.assembled_dt / exact, bound.limited_by.c_str());
+  EXPECT_LE(bound.dt, exact);
+  EXPECT_GT(bound.assembled_dt, 0.3 * exact);
+  auto run = [&](double factor) {
+    auto s = scene;
+    s.dt = factor * exact;
+    Simulation<3> sim(s);
+    sim.advance(20000);
+  };
+  EXPECT_NO_THROW(run(0.9));
+  EXPECT_THROW(run(1.3), StabilityError);
 }
 
 TEST(SphereCde, UndampedBondedLatticeKeepsItsEnergy) {

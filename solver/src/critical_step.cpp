@@ -72,7 +72,15 @@ CriticalStep pair_estimate(const Scene<D>& scene) {
   return out;
 }
 
-constexpr const char* kDofName[] = {"x", "y", "rotation"};
+// Degrees of freedom per element: x, y, rotation (2-D); x, y, z and three rotations (3-D).
+template <int D>
+constexpr int kDofs = D == 2 ? 3 : 6;
+template <int D>
+const char* dof_name(int c) {
+  static constexpr const char* k2[] = {"x", "y", "rotation"};
+  static constexpr const char* k3[] = {"x", "y", "z", "rotation x", "rotation y", "rotation z"};
+  return D == 2 ? k2[c] : k3[c];
+}
 
 // Calls f(dof, g, k, c) for each rank-one spring term k g g^T (dashpot c g g^T) of the
 // linearised system at set-up, dof the global degrees of freedom g is over (3 per element
@@ -83,17 +91,40 @@ constexpr const char* kDofName[] = {"x", "y", "rotation"};
 template <int D, class F>
 std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const State<D>& s,
                                                  PoreSpringView<D> springs, bool contacts, F&& f) {
-  static_assert(D == 2, "the linearised system is 2-D only so far");
+  constexpr int N = kDofs<D>;
   // A pair's terms: normal along n; tangential along t with the lever arms (the common
-  // point's displacement t.(u_j - u_i) - li theta_i - lj theta_j); rotational on the two
-  // rotations. Only |g| enters the bounds below, so signs are left out.
+  // point's displacement t.(u_j - u_i) - li theta_i - lj theta_j in 2-D; in 3-D a turn
+  // theta moves it by theta x (l n), along t by theta.(n x t) l); rotational on the two
+  // rotations (3-D: bending across the line, twisting about it). Only |g| enters the
+  // bounds below, so signs are left out.
+  struct Rotational {
+    double k = 0, c = 0;    // 2-D: the rotational spring; 3-D: bending
+    double kt = 0, ct = 0;  // 3-D: twisting
+  };
   auto pair_terms = [&](int i, int j, const Vec<D>& nv, double li, double lj, double kn, double cn,
-                        double ks, double cs, double kr, double cr) {
-    const std::array<int, 6> dof{3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2};
-    const Vec<D> t(-nv.y(), nv.x());
-    f(dof, std::array<double, 6>{-nv.x(), -nv.y(), 0, nv.x(), nv.y(), 0}, kn, cn);
-    f(dof, std::array<double, 6>{-t.x(), -t.y(), -li, t.x(), t.y(), -lj}, ks, cs);
-    if (kr > 0 || cr > 0) f(dof, std::array<double, 6>{0, 0, -1, 0, 0, 1}, kr, cr);
+                        double ks, double cs, const Rotational& rot) {
+    std::array<int, 2 * N> dof{};
+    for (int c = 0; c < N; ++c) dof[c] = N * i + c, dof[N + c] = N * j + c;
+    if constexpr (D == 2) {
+      const Vec<D> t(-nv.y(), nv.x());
+      f(dof, std::array<double, 6>{-nv.x(), -nv.y(), 0, nv.x(), nv.y(), 0}, kn, cn);
+      f(dof, std::array<double, 6>{-t.x(), -t.y(), -li, t.x(), t.y(), -lj}, ks, cs);
+      if (rot.k > 0 || rot.c > 0) f(dof, std::array<double, 6>{0, 0, -1, 0, 0, 1}, rot.k, rot.c);
+    } else {
+      auto g = [](const Vec<D>& a, const Vec<D>& b, const Vec<D>& c, const Vec<D>& d) {
+        return std::array<double, 12>{a.x(), a.y(), a.z(), b.x(), b.y(), b.z(),
+                                      c.x(), c.y(), c.z(), d.x(), d.y(), d.z()};
+      };
+      const Vec<D> zero = Vec<D>::Zero();
+      const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
+      f(dof, g(-nv, zero, nv, zero), kn, cn);
+      for (const Vec<D>& t : {t1, t2}) {
+        const Vec<D> c = nv.cross(t);
+        f(dof, g(-t, Vec<D>(-li * c), t, Vec<D>(-lj * c)), ks, cs);
+        if (rot.k > 0 || rot.c > 0) f(dof, g(zero, -t, zero, t), rot.k, rot.c);
+      }
+      if (rot.kt > 0 || rot.ct > 0) f(dof, g(zero, -nv, zero, nv), rot.kt, rot.ct);
+    }
   };
   std::size_t bonds = 0, touching = 0;
   std::set<std::pair<int, int>> bonded_without_contact;
@@ -102,8 +133,12 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
     const auto& set = scene.pore_spring_sets[p.set];
     // The bond's line in the state given (at set-up, its rest direction).
     const Vec<D> n = (s.x[p.j] - s.x[p.i]).normalized();
-    pair_terms(p.i, p.j, n, p.li0, p.lj0(), set.k_pn, set.eta_pn, set.k_ps, set.eta_ps, p.k_r,
-               set.eta_pr);
+    Rotational rot;
+    if constexpr (D == 2)
+      rot = {p.k_r, set.eta_pr, 0, 0};
+    else
+      rot = {p.k_pb, set.eta_pr, p.k_pt, set.eta_pr};
+    pair_terms(p.i, p.j, n, p.li0, p.lj0(), set.k_pn, set.eta_pn, set.k_ps, set.eta_ps, rot);
     ++bonds;
     if (!set.element_springs) bonded_without_contact.emplace(p.i, p.j);
   }
@@ -117,7 +152,8 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
     const auto law =
         ContactLaw::between(scene.materials[s.material[i]], scene.materials[s.material[j]]);
     const double li = 0.5 * (d + s.radius[i] - s.radius[j]);
-    pair_terms(i, j, Vec<D>(dx / d), li, d - li, law.kn, law.eta_n, law.ks, law.eta_s, 0, 0);
+    pair_terms(i, j, Vec<D>(dx / d), li, d - li, law.kn, law.eta_n, law.ks, law.eta_s,
+               Rotational{});
     ++touching;
   }
   for (const auto& w : scene.planar_walls)
@@ -128,13 +164,24 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
       const double d = plane ? (s.x[e] - w.a).dot(w.normal) : (s.x[e] - c).norm();
       if (d >= s.radius[e] + touch || d <= 0) continue;
       const Vec<D> nv = plane ? w.normal : Vec<D>((s.x[e] - c) / d);
-      const Vec<D> t(-nv.y(), nv.x());
       const auto law =
           ContactLaw::between(scene.materials[w.material], scene.materials[s.material[e]]);
       const int k = static_cast<int>(e);
-      const std::array<int, 3> dof{3 * k, 3 * k + 1, 3 * k + 2};
-      f(dof, std::array<double, 3>{nv.x(), nv.y(), 0}, law.kn, law.eta_n);
-      f(dof, std::array<double, 3>{t.x(), t.y(), -d}, law.ks, law.eta_s);
+      std::array<int, N> dof{};
+      for (int q = 0; q < N; ++q) dof[q] = N * k + q;
+      if constexpr (D == 2) {
+        const Vec<D> t(-nv.y(), nv.x());
+        f(dof, std::array<double, 3>{nv.x(), nv.y(), 0}, law.kn, law.eta_n);
+        f(dof, std::array<double, 3>{t.x(), t.y(), -d}, law.ks, law.eta_s);
+      } else {
+        f(dof, std::array<double, 6>{nv.x(), nv.y(), nv.z(), 0, 0, 0}, law.kn, law.eta_n);
+        const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
+        for (const Vec<D>& t : {t1, t2}) {
+          const Vec<D> r = -d * nv.cross(t);
+          f(dof, std::array<double, 6>{t.x(), t.y(), t.z(), r.x(), r.y(), r.z()}, law.ks,
+            law.eta_s);
+        }
+      }
       ++touching;
     }
   return {bonds, touching};
@@ -144,11 +191,11 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
 // elements, which never move.
 template <int D>
 std::vector<double> mass_scale(const State<D>& s) {
-  std::vector<double> scale(3 * s.size(), 0.0);
-  for (std::size_t e = 0; e < s.size(); ++e) {
-    scale[3 * e] = scale[3 * e + 1] = std::sqrt(s.inv_mass[e]);
-    scale[3 * e + 2] = std::sqrt(s.inv_inertia[e]);
-  }
+  constexpr int N = kDofs<D>;
+  std::vector<double> scale(N * s.size(), 0.0);
+  for (std::size_t e = 0; e < s.size(); ++e)
+    for (int c = 0; c < N; ++c)
+      scale[N * e + c] = std::sqrt(c < D ? s.inv_mass[e] : s.inv_inertia[e]);
   return scale;
 }
 
@@ -160,51 +207,45 @@ CriticalStep critical_time_step(const Scene<D>& scene, const State<D>& s,
   CriticalStep out = pair_estimate(scene);
   const std::size_t n = s.size();
   if (n == 0) return out;
-  if constexpr (D != 2) {
-    // The assembled bound is 2-D so far: spheres take the pair estimate.
+  // Gershgorin row sums of the mass-scaled stiffness and damping: a term k g g^T adds
+  // k |h_a| sum_b |h_b| to row a, h = M^-1/2 g (zero on wall elements, which never move).
+  std::vector<double> row_k(kDofs<D> * n, 0.0), row_c(kDofs<D> * n, 0.0);
+  const auto scale = mass_scale(s);
+  const auto [bonds, touching] = spring_terms(
+      scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double c) {
+        constexpr std::size_t N = std::tuple_size_v<std::decay_t<decltype(dof)>>;
+        std::array<double, N> h{};
+        double sum = 0;
+        for (std::size_t a = 0; a < N; ++a) sum += h[a] = std::abs(g[a]) * scale[dof[a]];
+        for (std::size_t a = 0; a < N; ++a) {
+          row_k[dof[a]] += k * h[a] * sum;
+          row_c[dof[a]] += c * h[a] * sum;
+        }
+      });
+  const auto top = std::max_element(row_k.begin(), row_k.end());
+  const double lambda_k = *top;
+  const double lambda_c = *std::max_element(row_c.begin(), row_c.end());
+  if (lambda_k <= 0) {
     out.limited_by = "pair estimate, " + out.limited_by;
     return out;
-  } else {
-    // Gershgorin row sums of the mass-scaled stiffness and damping: a term k g g^T adds
-    // k |h_a| sum_b |h_b| to row a, h = M^-1/2 g (zero on wall elements, which never move).
-    std::vector<double> row_k(3 * n, 0.0), row_c(3 * n, 0.0);
-    const auto scale = mass_scale(s);
-    const auto [bonds, touching] = spring_terms(
-        scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double c) {
-          constexpr std::size_t N = std::tuple_size_v<std::decay_t<decltype(dof)>>;
-          std::array<double, N> h{};
-          double sum = 0;
-          for (std::size_t a = 0; a < N; ++a) sum += h[a] = std::abs(g[a]) * scale[dof[a]];
-          for (std::size_t a = 0; a < N; ++a) {
-            row_k[dof[a]] += k * h[a] * sum;
-            row_c[dof[a]] += c * h[a] * sum;
-          }
-        });
-    const auto top = std::max_element(row_k.begin(), row_k.end());
-    const double lambda_k = *top;
-    const double lambda_c = *std::max_element(row_c.begin(), row_c.end());
-    if (lambda_k <= 0) {
-      out.limited_by = "pair estimate, " + out.limited_by;
-      return out;
-    }
-    out.assembled_dt = 2 / (std::sqrt(lambda_k + 0.25 * lambda_c * lambda_c) + 0.5 * lambda_c);
-    if (out.assembled_dt < out.dt) {
-      const auto row = static_cast<std::size_t>(top - row_k.begin());
-      out.dt = out.assembled_dt;
-      out.limited_by = "assembled system: Gershgorin bound over " + std::to_string(bonds) +
-                       " pore-springs and " + std::to_string(touching) +
-                       " element-springs at set-up, largest row: element " +
-                       std::to_string(s.id[row / 3]) + " " + kDofName[row % 3];
-    } else {
-      out.limited_by = "pair estimate, " + out.limited_by;
-    }
-    return out;
   }
+  out.assembled_dt = 2 / (std::sqrt(lambda_k + 0.25 * lambda_c * lambda_c) + 0.5 * lambda_c);
+  if (out.assembled_dt < out.dt) {
+    const auto row = static_cast<std::size_t>(top - row_k.begin());
+    out.dt = out.assembled_dt;
+    out.limited_by = "assembled system: Gershgorin bound over " + std::to_string(bonds) +
+                     " pore-springs and " + std::to_string(touching) +
+                     " element-springs at set-up, largest row: element " +
+                     std::to_string(s.id[row / kDofs<D>]) + " " + dof_name<D>(row % kDofs<D>);
+  } else {
+    out.limited_by = "pair estimate, " + out.limited_by;
+  }
+  return out;
 }
 
 template <int D>
 double dense_critical_dt(const Scene<D>& scene, const State<D>& s, PoreSpringView<D> springs) {
-  const auto m = static_cast<Eigen::Index>(3 * s.size());
+  const auto m = static_cast<Eigen::Index>(kDofs<D> * s.size());
   const auto scale = mass_scale(s);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);  // M^-1/2 K M^-1/2
   spring_terms(scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double) {
@@ -231,25 +272,26 @@ std::vector<int> floppy_modes(const Scene<D>& scene, const State<D>& s, PoreSpri
   for (int b = 0; b < bodies; ++b) {
     if (members[b].size() > max_size) continue;
     for (std::size_t q = 0; q < members[b].size(); ++q) local[members[b][q]] = static_cast<int>(q);
-    const auto m = static_cast<Eigen::Index>(3 * members[b].size());
+    const auto m = static_cast<Eigen::Index>(kDofs<D> * members[b].size());
     K[b] = Eigen::MatrixXd::Zero(m, m);
   }
   // Bond terms only, in length-scaled coordinates (rotations times the element radius) so
   // that the eigenvalues share one unit. A term whose two elements carry different labels
   // (a bond between CDEs, or to a wall element) is left out: each group counts as free.
+  constexpr int N = kDofs<D>;
   spring_terms(scene, s, springs, false, [&](const auto& dof, const auto& g, double k, double) {
-    const int e0 = dof[0] / 3, e1 = dof[3] / 3;
+    const int e0 = dof[0] / N, e1 = dof[N] / N;
     const int b = body_of[e0];
     if (b < 0 || b != body_of[e1] || K[b].size() == 0 || k <= 0) return;
-    Eigen::Matrix<double, 6, 1> v;
-    std::array<Eigen::Index, 6> at{};
-    for (int a = 0; a < 6; ++a) {
-      const int e = dof[a] / 3, c = dof[a] % 3;
-      v[a] = g[a] * (c == 2 ? 1 / s.radius[e] : 1.0);
-      at[a] = 3 * local[e] + c;
+    Eigen::Matrix<double, 2 * N, 1> v;
+    std::array<Eigen::Index, 2 * N> at{};
+    for (int a = 0; a < 2 * N; ++a) {
+      const int e = dof[a] / N, c = dof[a] % N;
+      v[a] = g[a] * (c >= D ? 1 / s.radius[e] : 1.0);
+      at[a] = N * local[e] + c;
     }
-    for (int a = 0; a < 6; ++a)
-      for (int c = 0; c < 6; ++c) K[b](at[a], at[c]) += k * v[a] * v[c];
+    for (int a = 0; a < 2 * N; ++a)
+      for (int c = 0; c < 2 * N; ++c) K[b](at[a], at[c]) += k * v[a] * v[c];
   });
   std::vector<int> out(bodies, -1);
   for (int b = 0; b < bodies; ++b) {
@@ -259,7 +301,7 @@ std::vector<int> floppy_modes(const Scene<D>& scene, const State<D>& s, PoreSpri
     const double tol = 1e-9 * std::max(ev.maxCoeff(), 1e-300);
     int zero = 0;
     for (Eigen::Index a = 0; a < ev.size(); ++a) zero += ev[a] < tol;
-    out[b] = zero - 3;  // a free body in 2-D has 3 rigid modes
+    out[b] = zero - (D == 2 ? 3 : 6);  // a free body's rigid motions
   }
   return out;
 }
@@ -274,7 +316,10 @@ template CriticalStep critical_time_step<2>(const Scene<2>&);
 template CriticalStep critical_time_step<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
 template CriticalStep critical_time_step<3>(const Scene<3>&, const State<3>&, PoreSpringView<3>);
 template double dense_critical_dt<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
+template double dense_critical_dt<3>(const Scene<3>&, const State<3>&, PoreSpringView<3>);
 template std::vector<int> floppy_modes<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>,
+                                          const std::vector<int>&, int, std::size_t);
+template std::vector<int> floppy_modes<3>(const Scene<3>&, const State<3>&, PoreSpringView<3>,
                                           const std::vector<int>&, int, std::size_t);
 
 }  // namespace edem
