@@ -51,7 +51,8 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
 }
 
 // Two runs in the same state, bit for bit (the same operations in the same order).
-inline void expect_identical(const Simulation<2>& a, const Simulation<2>& b) {
+template <int D>
+void expect_identical(const Simulation<D>& a, const Simulation<D>& b) {
   ASSERT_EQ(a.steps(), b.steps());
   const auto &sa = a.state(), &sb = b.state();
   for (std::size_t i = 0; i < sa.size(); ++i) {
@@ -59,7 +60,10 @@ inline void expect_identical(const Simulation<2>& a, const Simulation<2>& b) {
     ASSERT_EQ(sa.x[i], sb.x[i]) << "element " << i;
     ASSERT_EQ(sa.v[i], sb.v[i]) << "element " << i;
     ASSERT_EQ(sa.omega[i], sb.omega[i]) << "element " << i;
-    ASSERT_EQ(sa.rotation[i], sb.rotation[i]) << "element " << i;
+    if constexpr (D == 2)
+      ASSERT_EQ(sa.rotation[i], sb.rotation[i]) << "element " << i;
+    else
+      ASSERT_EQ(sa.rotation[i].coeffs(), sb.rotation[i].coeffs()) << "element " << i;
   }
   const auto &ea = a.energy(), &eb = b.energy();
   EXPECT_EQ(ea.kinetic_translational, eb.kinetic_translational);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <vector>
 
 #include "edem/critical_step.hpp"
@@ -18,6 +19,7 @@
 #include "edem/simulation.hpp"
 #include "edem/sphere_bond.hpp"
 #include "spheres.hpp"
+#include "support.hpp"
 
 namespace edem {
 namespace {
@@ -357,6 +359,47 @@ TEST(SphereCde, AssembledCriticalStepBoundsTheExactOne) {
   EXPECT_THROW(run(1.3), StabilityError);
 }
 
+TEST(SphereCde, DroppedCubeRepeatsToTheBitAndResumesFromACheckpointToTheBit) {
+  // A weakly bonded 3 x 3 x 3 cube dropped on the floor, spinning: contacts, sliders,
+  // bonds that break. The same run twice (on 1 and on 2 threads) gives the same bits;
+  // stopped halfway, saved and restored into a new simulation, it ends on them too.
+  auto scene = sphere_scene(1e6, 200, 0.5, 2e-5, 1.0);
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      for (int c = 0; c < 3; ++c) {
+        const V3 x(0.2 * a, 0.2 * b, 0.3 + 0.2 * c);
+        auto e = sphere(9 * a + 3 * b + c, x, V3(V3(0, 0, -1.5) + V3(0, 0, 2).cross(x)), 0.1);
+        e.omega = V3(0, 0, 2);
+        scene.elements.push_back(e);
+      }
+  scene.planar_walls = {test::floor_plane()};
+  scene.gravity = V3(0, 0, -9.81);
+  test::bond_all(scene, 1e6, 4e5, 0.01);
+  scene.pore_spring_sets[0].cohesion = 400;
+  scene.pore_spring_sets[0].mu = 0.3;
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE("threads " + std::to_string(threads));
+    Simulation<3> a(scene), b(scene);
+    a.set_threads(threads), b.set_threads(threads);
+    a.advance(10000);
+    b.advance(5000);
+    std::stringstream saved;
+    CheckpointWriter out(saved);
+    b.save(out);
+    Simulation<3> c(scene);
+    c.set_threads(threads);
+    CheckpointReader in(saved);
+    c.restore(in);
+    c.advance(5000);
+    Simulation<3> again(scene);
+    again.set_threads(threads);
+    again.advance(10000);
+    EXPECT_GT(a.breaks().size(), 0u);
+    test::expect_identical(a, c);
+    test::expect_identical(a, again);
+  }
+}
+
 TEST(SphereCde, UndampedBondedLatticeKeepsItsEnergy) {
   // A 3 x 3 x 3 bonded cube, every element kicked: it rings undamped; the energy
   // oscillates by O(dt^2) about its start and does not drift.
@@ -393,6 +436,12 @@ TEST(SphereCde, UndampedBondedLatticeKeepsItsEnergy) {
   EXPECT_LT(worst, 1e-4);
   EXPECT_LT(std::abs(late - early), 1e-6);
   EXPECT_TRUE(sim.breaks().empty());
+  // On 2 threads the sums are added in another order, and nothing else changes.
+  Simulation<3> one(scene), two(scene);
+  two.set_threads(2);
+  one.advance(2000), two.advance(2000);
+  for (std::size_t i = 0; i < one.state().size(); ++i)
+    EXPECT_LT((one.state().x[i] - two.state().x[i]).norm(), 1e-12) << i;
 }
 
 TEST(SphereCde, CantileverChainBendsAsTheDiscreteBeam) {
