@@ -5,7 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <utility>
 
 #include "edem/config.hpp"
 #include "edem/simulation.hpp"
@@ -42,6 +44,63 @@ void run(benchmark::State& state, bool bonded) {
 void BM_Settling(benchmark::State& state) { run(state, false); }
 void BM_SettlingBonded(benchmark::State& state) { run(state, true); }
 
+// The 3-D twin: a simple cubic lattice of touching r = 0.1 m spheres (side^3 of them)
+// settling under gravity on a floor, the same Table 3 element-springs, dt = 1e-4 s; with
+// pore-springs, every touching pair bonded (3 a sphere). Built in code: the scene reader
+// is 2-D so far.
+edem::Simulation<3> settling_cube(int n, bool bonded) {
+  using V3 = Eigen::Vector3d;
+  const int side = static_cast<int>(std::lround(std::cbrt(static_cast<double>(n))));
+  edem::Scene<3> scene;
+  scene.source = "bench (3-D)";
+  scene.materials.push_back({"rock", 2500, 6.0e7, 1.5e7, 3.0e3, 7.0e2, 1.0});
+  scene.dt = 1.0e-4;
+  scene.t_end = 1.0;
+  scene.gravity = V3(0, 0, -9.81);
+  edem::PlanarWall<3> floor;
+  floor.normal = V3::UnitZ();
+  scene.planar_walls.push_back(floor);
+  for (int a = 0; a < side; ++a)
+    for (int b = 0; b < side; ++b)
+      for (int c = 0; c < side; ++c) {
+        edem::ElementSpec<3> e;
+        e.id = (static_cast<std::int64_t>(a) * side + b) * side + c;
+        e.x = V3(0.1 + 0.2 * a, 0.1 + 0.2 * b, 0.1 + 0.2 * c);
+        e.r = 0.1;
+        scene.elements.push_back(e);
+      }
+  if (bonded) {
+    edem::PoreSpringSet set;
+    set.name = "bond";
+    set.k_pn = 1.2e7, set.k_ps = 3.0e6, set.beta = 1.5, set.cohesion = 7.0e6, set.mu = 1.0;
+    scene.pore_spring_sets.push_back(set);
+    edem::PoreSpringRule rule;
+    rule.pairs = edem::PoreSpringRule::Pairs::Any;
+    rule.gap = 0.001;
+    scene.pore_spring_rules.push_back(rule);
+  }
+  return edem::Simulation<3>(std::move(scene));
+}
+
+void run_3d(benchmark::State& state, bool bonded) {
+  auto sim = settling_cube(static_cast<int>(state.range(0)), bonded);
+  sim.set_threads(static_cast<int>(state.range(1)));
+  const auto n = static_cast<double>(sim.state().size());
+  constexpr int kSteps = 200;
+  sim.advance(300);
+  for (auto _ : state) sim.advance(kSteps);
+  state.counters["elements"] = n;
+  state.counters["steps"] = kSteps;
+  state.counters["threads"] = static_cast<double>(sim.threads());
+  state.counters["pore_springs"] = static_cast<double>(sim.pore_springs().size());
+  state.counters["bytes_per_element"] = static_cast<double>(sim.memory_bytes()) / n;
+  state.counters["element_steps_per_s"] = benchmark::Counter(
+      n * kSteps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_Settling3D(benchmark::State& state) { run_3d(state, false); }
+void BM_Settling3DBonded(benchmark::State& state) { run_3d(state, true); }
+
 BENCHMARK(BM_Settling)
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}})
     ->Iterations(1)
@@ -49,6 +108,17 @@ BENCHMARK(BM_Settling)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SettlingBonded)
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_Settling3D)
+    ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Settling3DBonded)
+    ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

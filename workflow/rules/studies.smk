@@ -62,11 +62,11 @@ rule throughput:
         mem_mb=4000,
         runtime=60,
     shell:
-        "{input} --benchmark_filter='/({params.small})/' --benchmark_out={output.small}"
+        "{input} --benchmark_filter='^BM_Settling(Bonded)?/({params.small})/' --benchmark_out={output.small}"
         " --benchmark_out_format=json --benchmark_repetitions={params.repetitions}"
         " --benchmark_enable_random_interleaving=true > {log} 2>&1"
         " && if [ '{params.large}' = none ]; then echo '{{\"benchmarks\": []}}' > {output.large};"
-        " else {input} --benchmark_filter='/({params.large})/' --benchmark_out={output.large}"
+        " else {input} --benchmark_filter='^BM_Settling(Bonded)?/({params.large})/' --benchmark_out={output.large}"
         " --benchmark_out_format=json >> {log} 2>&1; fi"
 
 
@@ -102,6 +102,8 @@ rule lammps_compare:
     params:
         sizes=[n for n in (10000, 100000) if n <= config.get("throughput_max_elements", 10**6)] or [1000],
         rounds=7,
+        benchmark="BM_Settling",
+        dimension=2,
     log:
         f"{RESULTS}/logs/lammps_compare.log",
     threads: 2
@@ -110,6 +112,23 @@ rule lammps_compare:
         runtime=30,
     script:
         "../scripts/lammps_compare.py"
+
+
+# The same in 3-D: a simple cubic lattice of spheres (BM_Settling3D) beside its LAMMPS
+# twin (skipped where lmp is absent).
+use rule lammps_compare as lammps_compare_3d with:
+    input:
+        bench=BENCH_TOOL,
+        deck="configs/lammps/settling3d.in",
+    output:
+        f"{RESULTS}/studies/lammps_3d.csv",
+    params:
+        sizes=[n for n in (10000, 100000) if n <= config.get("throughput_max_elements", 10**6)] or [1000],
+        rounds=5,
+        benchmark="BM_Settling3D",
+        dimension=3,
+    log:
+        f"{RESULTS}/logs/lammps_compare_3d.log",
 
 
 # YADE beside edem on the same bonded lattice, one thread each (skipped without yade).

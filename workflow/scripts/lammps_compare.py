@@ -1,6 +1,7 @@
-"""edem beside LAMMPS (pair gran/hooke/history, fix enforce2d) on the identical settling
-lattice, run back to back on this machine: element-steps per second of each and their
-ratio, on 1 and 2 edem threads. Each size is run in `rounds` interleaved rounds (LAMMPS,
+"""edem beside LAMMPS (pair gran/hooke/history; fix enforce2d in 2-D) on the identical
+settling lattice (2-D disks or 3-D spheres: the rule's `dimension` and `benchmark`), run
+back to back on this machine: element-steps per second of each and their ratio, on 1 and
+2 edem threads. Each size is run in `rounds` interleaved rounds (LAMMPS,
 edem 1 thread, edem 2 threads) and the medians are compared, since a shared machine's
 speed drifts from second to second. Skipped, with a message, where `lmp` is absent."""
 
@@ -20,9 +21,15 @@ bench = Path(snakemake.input.bench).resolve()  # noqa: F821
 rows = []
 lmp = shutil.which("lmp")
 log = open(snakemake.log[0], "w")  # noqa: F821
+dimension = snakemake.params.dimension  # noqa: F821
+benchmark = snakemake.params.benchmark  # noqa: F821
 for n in snakemake.params.sizes:  # noqa: F821
-    side = round(n ** 0.5)
-    row = {"elements": side * side, "steps": 200}
+    side = round(n ** (1 / dimension))
+    row = {"elements": side ** dimension, "steps": 200}
+    # Lattice cells: the 2-D hexagonal cell holds two disks a row pair; the cubic one, one.
+    cells = ["nx", str(side), "ny", str(side // 2)] if dimension == 2 else \
+        ["nx", str(side), "ny", str(side), "nz", str(side)]
+    variables = [a for k in range(0, len(cells), 2) for a in ("-var", cells[k], cells[k + 1])]
     if lmp is None:
         row["status"] = "skipped: lmp not found (Debian package lammps)"
         print(row["status"], file=log)
@@ -33,14 +40,13 @@ for n in snakemake.params.sizes:  # noqa: F821
     rates = {"lammps": [], 1: [], 2: []}
     for _ in range(snakemake.params.rounds):  # noqa: F821
         with tempfile.TemporaryDirectory() as work:
-            out = subprocess.run([lmp, "-in", str(deck), "-var", "nx", str(side), "-var", "ny",
-                                  str(side // 2), "-log", "none"], cwd=work, capture_output=True,
-                                 text=True, check=True, env=env).stdout
+            out = subprocess.run([lmp, "-in", str(deck), *variables, "-log", "none"], cwd=work,
+                                 capture_output=True, text=True, check=True, env=env).stdout
         print(out, file=log)
         loop = float(re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for 200 steps", out)[-1])
-        rates["lammps"].append(side * side * 200 / loop)
+        rates["lammps"].append(row["elements"] * 200 / loop)
         for threads in (1, 2):
-            res = subprocess.run([str(bench), f"--benchmark_filter=BM_Settling/{n}/{threads}/",
+            res = subprocess.run([str(bench), f"--benchmark_filter=^{benchmark}/{n}/{threads}/",
                                   "--benchmark_format=json"], capture_output=True, text=True,
                                  check=True)
             rates[threads].append(json.loads(res.stdout)["benchmarks"][0]["element_steps_per_s"])
