@@ -141,6 +141,8 @@ rule yade_compare:
     params:
         sizes=[10000] if config.get("throughput_max_elements", 10**6) >= 10000 else [1000],
         rounds=5,
+        benchmark="BM_SettlingBonded",
+        dimension=2,
     log:
         f"{RESULTS}/logs/yade_compare.log",
     threads: 2
@@ -149,6 +151,22 @@ rule yade_compare:
         runtime=30,
     script:
         "../scripts/yade_compare.py"
+
+
+# The same in 3-D: a bonded simple cubic lattice of spheres (BM_Settling3DBonded).
+use rule yade_compare as yade_compare_3d with:
+    input:
+        bench=BENCH_TOOL,
+        script="configs/yade/bonded_cube.py",
+    output:
+        f"{RESULTS}/studies/yade_3d.csv",
+    params:
+        sizes=[10000] if config.get("throughput_max_elements", 10**6) >= 10000 else [1000],
+        rounds=3,
+        benchmark="BM_Settling3DBonded",
+        dimension=3,
+    log:
+        f"{RESULTS}/logs/yade_compare_3d.log",
 
 
 # Granular column collapse (issue 17): the scene column_collapse rebuilt at each aspect

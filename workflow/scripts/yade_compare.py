@@ -1,8 +1,9 @@
-"""edem beside YADE on the same bonded lattice (bench BM_SettlingBonded and its YADE twin
-configs/yade/bonded_lattice.py: touching r = 0.1 m elements held to the plane, every
-touching pair bonded, CohFrictMat with moments in YADE), both on one thread, run back to
-back in `rounds` interleaved rounds; the medians are compared, as a shared machine's speed
-drifts. Skipped, with a message, where `yade` is absent."""
+"""edem beside YADE on the same bonded lattice (the rule's `benchmark` and its YADE twin:
+BM_SettlingBonded and configs/yade/bonded_lattice.py, touching r = 0.1 m elements held to
+the plane; BM_Settling3DBonded and configs/yade/bonded_cube.py, a simple cubic lattice of
+spheres; every touching pair bonded, CohFrictMat with moments in YADE), both on one
+thread, run back to back in `rounds` interleaved rounds; the medians are compared, as a
+shared machine's speed drifts. Skipped, with a message, where `yade` is absent."""
 
 import json
 import os
@@ -20,9 +21,11 @@ bench = Path(snakemake.input.bench).resolve()  # noqa: F821
 yade = shutil.which("yade")
 rows = []
 log = open(snakemake.log[0], "w")  # noqa: F821
+dimension = snakemake.params.dimension  # noqa: F821
+benchmark = snakemake.params.benchmark  # noqa: F821
 for n in snakemake.params.sizes:  # noqa: F821
-    side = round(n ** 0.5)
-    row = {"elements": side * side, "steps": 200}
+    side = round(n ** (1 / dimension))
+    row = {"elements": side ** dimension, "steps": 200}
     if yade is None:
         row["status"] = "skipped: yade not found (Debian package yade)"
         print(row["status"], file=log)
@@ -37,10 +40,10 @@ for n in snakemake.params.sizes:  # noqa: F821
         print(out, file=log)
         found = re.findall(r"YADE_RATE ([0-9.eE+-]+) (\d+) (\d+)", out)
         if not found:
-            raise RuntimeError(f"yade printed no rate for {side} x {side}; see {snakemake.log[0]}")  # noqa: F821
+            raise RuntimeError(f"yade printed no rate for side {side}; see {snakemake.log[0]}")  # noqa: F821
         rates["yade"].append(float(found[-1][0]))
         row["yade_bonds"] = int(found[-1][2])
-        res = subprocess.run([str(bench), f"--benchmark_filter=BM_SettlingBonded/{n}/1/",
+        res = subprocess.run([str(bench), f"--benchmark_filter=^{benchmark}/{n}/1/",
                               "--benchmark_format=json"], capture_output=True, text=True, check=True)
         b = json.loads(res.stdout)["benchmarks"][0]
         rates["edem"].append(b["element_steps_per_s"])
