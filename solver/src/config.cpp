@@ -258,7 +258,10 @@ class SceneBuilder {
                    "loads", "neighbor", "stability", "perturb"});
     if (const auto d = root_["dimension"]) {
       const auto dim = in_.integer(d, "dimension");
-      if (dim == 3) in_.fail(d, "dimension", "3-D spheres are not built yet; use 2");
+      if (dim == 3)
+        in_.fail(
+            d, "dimension",
+            "3-D scene files are not read yet (the 3-D core runs scenes built in code); use 2");
       if (dim != 2) in_.fail(d, "dimension", "must be 2");
     }
     if (const auto d = root_["description"]) in_.text(d, "description");
