@@ -188,22 +188,38 @@ void Simulation<D>::for_mobile(std::size_t lo, std::size_t hi, F&& f) const {
   }
 }
 
+// A force on i at the pair's common point (and its opposite on j): i turns by
+// l_i n x on_i, j by l_j n x on_i (3-D: one cross product for both).
 template <int D>
-void Simulation<D>::apply_pair(const Target& t, int i, int j, const PairFrame<D>& f,
-                               const Vec<D>& on_i) {
+[[gnu::always_inline]] inline void Simulation<D>::apply_pair(const Target& t, int i, int j,
+                                                             const PairFrame<D>& f,
+                                                             const Vec<D>& on_i) {
   t.sum[i].force += on_i;
   t.sum[j].force -= on_i;
-  t.sum[i].moment += cross(Vec<D>(f.li * f.n), on_i);
-  t.sum[j].moment += cross(Vec<D>(f.lj * f.n), on_i);
+  if constexpr (D == 3) {
+    const Vec<D> c = f.n.cross(on_i);
+    t.sum[i].moment += f.li * c;
+    t.sum[j].moment += f.lj * c;
+  } else {
+    t.sum[i].moment += cross(Vec<D>(f.li * f.n), on_i);
+    t.sum[j].moment += cross(Vec<D>(f.lj * f.n), on_i);
+  }
 }
 
 template <int D>
-void Simulation<D>::apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f,
-                                  const Vec<D>& on_i) {
+[[gnu::always_inline]] inline void Simulation<D>::apply_dashpot(const Target& t, int i, int j,
+                                                                const PairFrame<D>& f,
+                                                                const Vec<D>& on_i) {
   t.sum[i].dashpot_force += on_i;
   t.sum[j].dashpot_force -= on_i;
-  t.sum[i].dashpot_moment += cross(Vec<D>(f.li * f.n), on_i);
-  t.sum[j].dashpot_moment += cross(Vec<D>(f.lj * f.n), on_i);
+  if constexpr (D == 3) {
+    const Vec<D> c = f.n.cross(on_i);
+    t.sum[i].dashpot_moment += f.li * c;
+    t.sum[j].dashpot_moment += f.lj * c;
+  } else {
+    t.sum[i].dashpot_moment += cross(Vec<D>(f.li * f.n), on_i);
+    t.sum[j].dashpot_moment += cross(Vec<D>(f.lj * f.n), on_i);
+  }
 }
 
 // A load's share of the time cell that the force sampled now stands for in the kicks:

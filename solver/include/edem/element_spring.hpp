@@ -136,19 +136,22 @@ inline ContactFractions contact_fractions(double overlap, double vn_full, double
 // The same law on a PairFrame, as vectors (walls, tests, and the 3-D form). `ft` is the
 // history: signed along t in 2-D, a vector kept in the tangent plane in 3-D.
 template <int D>
-inline Vec<D> element_spring_force(const ContactLaw& law, double overlap, const PairFrame<D>& f,
-                                   double dt, Tangent<D>& ft, double& elastic, double& dissipated,
-                                   Vec<D>& dashpot) {
+[[gnu::always_inline]] inline Vec<D> element_spring_force(const ContactLaw& law, double overlap,
+                                                          const PairFrame<D>& f, double dt,
+                                                          Tangent<D>& ft, double& elastic,
+                                                          double& dissipated, Vec<D>& dashpot) {
   return element_spring_force<D>(law, overlap, f, f, ContactFractions{}, dt, ft, elastic,
                                  dissipated, dashpot);
 }
 // The general form: the tangential spring grows with `f`'s (half-step) velocity, the
 // dashpots act on `dash`'s, with the contact fractions `c` (see element_spring_2d).
 template <int D>
-inline Vec<D> element_spring_force(const ContactLaw& law, double overlap, const PairFrame<D>& f,
-                                   const PairFrame<D>& dash, ContactFractions c, double dt,
-                                   Tangent<D>& ft, double& elastic, double& dissipated,
-                                   Vec<D>& dashpot) {
+[[gnu::always_inline]] inline Vec<D> element_spring_force(const ContactLaw& law, double overlap,
+                                                          const PairFrame<D>& f,
+                                                          const PairFrame<D>& dash,
+                                                          ContactFractions c, double dt,
+                                                          Tangent<D>& ft, double& elastic,
+                                                          double& dissipated, Vec<D>& dashpot) {
   if constexpr (D == 2) {
     const Vec<D> t(-f.n.y(), f.n.x());
     const auto e = element_spring_2d(law, std::max(overlap, 0.0), dash.vn, dash.vt.dot(t), c.cell,

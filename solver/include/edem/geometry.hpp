@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <numbers>
 
 namespace edem {
@@ -88,10 +89,26 @@ Rotation<D> identity_rotation() {
 // w, renormalised so that round-off does not shrink or grow q.
 inline void advance_rotation(double& a, double w, double dt) { a += dt * w; }
 inline void advance_rotation(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
-  const double angle = w.norm() * dt;
-  if (angle == 0) return;
-  const Eigen::Quaterniond turn(Eigen::AngleAxisd(angle, w / w.norm()));
-  q = (turn * q).normalized();
+  const double a2 = w.squaredNorm() * dt * dt;  // the turn's angle, squared
+  if (a2 == 0) return;
+  // exp(w dt / 2) = (cos(a / 2), sin(a / 2) / a  w dt). A step turns an element by far
+  // less than 1/64 rad, where the series to a^4 are exact to round-off (the first terms
+  // left out, a^6 / 46080 and a^6 / 322560, are below 1e-15 of the leading ones); beyond,
+  // the library's sincos.
+  double c, s;  // cos(a / 2), sin(a / 2) / a
+  if (a2 < 1.0 / 4096) {
+    c = 1 - a2 / 8 * (1 - a2 / 48);
+    s = 0.5 * (1 - a2 / 24 * (1 - a2 / 80));
+  } else {
+    const double a = std::sqrt(a2);
+    c = std::cos(0.5 * a), s = std::sin(0.5 * a) / a;
+  }
+  const Eigen::Vector3d v = (s * dt) * w;
+  const Eigen::Quaterniond turn(c, v.x(), v.y(), v.z());
+  q = turn * q;
+  // Renormalised by the first-order step towards |q| = 1, (3 - |q|^2) / 2: |q|^2 is 1 to
+  // round-off, so this is exact to round-off without a square root.
+  q.coeffs() *= 0.5 * (3 - q.squaredNorm());
 }
 
 inline double norm2(double a) { return a * a; }
@@ -100,7 +117,7 @@ inline double norm2(const Eigen::Vector3d& a) { return a.squaredNorm(); }
 // Keep an incremental tangential force in the current tangent plane (the pair has
 // rotated since the last step): drop its normal part and keep its magnitude.
 template <class V>
-V rotate_into_tangent_plane(const V& ft, const V& n) {
+[[gnu::always_inline]] inline V rotate_into_tangent_plane(const V& ft, const V& n) {
   const double before = ft.squaredNorm();
   if (before == 0.0) return ft;
   V projected = ft - ft.dot(n) * n;

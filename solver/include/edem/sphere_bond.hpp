@@ -47,34 +47,44 @@ struct SphereBondLoad {
   double elastic = 0;  // stored energy, J
 };
 
-inline SphereBondLoad sphere_bond_load(const PoreSpringSet& p, const PoreSpring<3>& s,
-                                       const Eigen::Vector3d& xi, const Eigen::Vector3d& xj,
-                                       const Eigen::Quaterniond& qi, const Eigen::Quaterniond& qj,
-                                       const Eigen::Vector3d& vi, const Eigen::Vector3d& vj,
-                                       const Eigen::Vector3d& wi, const Eigen::Vector3d& wj) {
+[[gnu::always_inline]] inline SphereBondLoad sphere_bond_load(
+    const PoreSpringSet& p, const PoreSpring<3>& s, const Eigen::Vector3d& xi,
+    const Eigen::Vector3d& xj, const Eigen::Quaterniond& qi, const Eigen::Quaterniond& qj,
+    const Eigen::Vector3d& vi, const Eigen::Vector3d& vj, const Eigen::Vector3d& wi,
+    const Eigen::Vector3d& wj) {
   using V3 = Eigen::Vector3d;
   SphereBondLoad l;
   const V3 dx = xj - xi;
   l.d = dx.norm();
   l.n = dx / l.d;
   l.stretch = l.d - s.d0;
-  const Eigen::Matrix3d fi = (qi * s.frame_i).toRotationMatrix();
-  const Eigen::Matrix3d fj = (qj * s.frame_j).toRotationMatrix();
-  const V3 e1i = fi.col(0), e1j = fj.col(0);
+  // The two copies of the bond's frame, and the rotation r = (w, v) from i's to j's.
+  const Eigen::Quaterniond fi = qi * s.frame_i, fj = qj * s.frame_j;
+  const Eigen::Quaterniond r = fj * fi.conjugate();
+  const V3 e1i = fi * V3::UnitX(), e1j = fj * V3::UnitX();
+  const V3 v = r.vec();
   const double li0 = s.li0, lj0 = s.lj0();
   l.u = s.d0 * l.n - li0 * e1i - lj0 * e1j;
   const V3 ut = l.u - l.u.dot(l.n) * l.n;
   const V3 shear = p.k_ps * (s.d0 / l.d) * ut;
   l.force_on_i = p.k_pn * l.stretch * l.n + shear;
+  // For a relative rotation by a about the unit axis u, the frames' axes a_k, b_k = R a_k
+  // give sum_k a_k x b_k = 2 sin(a) u = 4 w v, so the twisting moment's
+  // e2^i x e2^j + e3^i x e3^j is 4 w v - e1^i x e1^j; and the twisting measure
+  // 2 (1 - cos a) c^2 is 4 (v . e1)^2.
   const V3 bend = e1i.cross(e1j);
-  const V3 rotational = (s.k_pb - 0.5 * s.k_pt) * bend +
-                        0.5 * s.k_pt * (fi.col(1).cross(fj.col(1)) + fi.col(2).cross(fj.col(2)));
+  const V3 rotational = (s.k_pb - s.k_pt) * bend + 2 * s.k_pt * r.w() * v;
   l.moment_i = p.k_ps * li0 * e1i.cross(l.u) + rotational;
   l.moment_j = p.k_ps * lj0 * e1j.cross(l.u) - rotational;
-  const double twist2 = 0.5 * ((fj.col(1) - fi.col(1)).squaredNorm() +
-                               (fj.col(2) - fi.col(2)).squaredNorm() - (e1j - e1i).squaredNorm());
+  const double twist = v.dot(e1i);
   l.elastic = 0.5 * p.k_pn * l.stretch * l.stretch + 0.5 * p.k_ps * l.u.squaredNorm() +
-              0.5 * s.k_pb * (e1j - e1i).squaredNorm() + 0.5 * s.k_pt * twist2;
+              0.5 * s.k_pb * (e1j - e1i).squaredNorm() + 2 * s.k_pt * twist * twist;
+  l.fn = -p.k_pn * l.stretch;
+  if (!p.damped()) {
+    l.dashpot_on_i = l.dashpot_moment_i = l.dashpot_lever_i = l.dashpot_lever_j = V3::Zero();
+    l.fs = shear.norm();
+    return l;
+  }
   // Dashpots at the common point c, li0 d / d0 from i along n (lj0 d / d0 from j).
   l.dashpot_lever_i = li0 * (l.d / s.d0) * l.n;
   l.dashpot_lever_j = -lj0 * (l.d / s.d0) * l.n;
@@ -83,7 +93,7 @@ inline SphereBondLoad sphere_bond_load(const PoreSpringSet& p, const PoreSpring<
   const V3 vt = vrel - vn * l.n;
   l.dashpot_on_i = p.eta_pn * vn * l.n + p.eta_ps * vt;
   l.dashpot_moment_i = p.eta_pr * (wj - wi);
-  l.fn = -p.k_pn * l.stretch - p.eta_pn * vn;
+  l.fn -= p.eta_pn * vn;
   l.fs = (shear + p.eta_ps * vt).norm();
   return l;
 }
