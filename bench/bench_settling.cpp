@@ -21,8 +21,10 @@ edem::Simulation<2> settling_lattice(int n, bool bonded) {
       edem::parse_scene(edem::test::settling_lattice_yaml(side, bonded), "bench"));
 }
 
-void run(benchmark::State& state, bool bonded) {
-  auto sim = settling_lattice(static_cast<int>(state.range(0)), bonded);
+// One benchmark of a lattice made by make(n, bonded), in either dimension.
+template <class Make>
+void run(benchmark::State& state, Make make, bool bonded) {
+  auto sim = make(static_cast<int>(state.range(0)), bonded);
   sim.set_threads(static_cast<int>(state.range(1)));
   const auto n = static_cast<double>(sim.state().size());
   // The lattice starts touching (spacing 2r), so every contact is loaded by gravity
@@ -41,8 +43,8 @@ void run(benchmark::State& state, bool bonded) {
       n * kSteps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_Settling(benchmark::State& state) { run(state, false); }
-void BM_SettlingBonded(benchmark::State& state) { run(state, true); }
+void BM_Settling(benchmark::State& state) { run(state, settling_lattice, false); }
+void BM_SettlingBonded(benchmark::State& state) { run(state, settling_lattice, true); }
 
 // The 3-D twin: a simple cubic lattice of touching r = 0.1 m spheres (side^3 of them)
 // settling under gravity on a floor, the same Table 3 element-springs, dt = 1e-4 s; with
@@ -82,24 +84,8 @@ edem::Simulation<3> settling_cube(int n, bool bonded) {
   return edem::Simulation<3>(std::move(scene));
 }
 
-void run_3d(benchmark::State& state, bool bonded) {
-  auto sim = settling_cube(static_cast<int>(state.range(0)), bonded);
-  sim.set_threads(static_cast<int>(state.range(1)));
-  const auto n = static_cast<double>(sim.state().size());
-  constexpr int kSteps = 200;
-  sim.advance(300);
-  for (auto _ : state) sim.advance(kSteps);
-  state.counters["elements"] = n;
-  state.counters["steps"] = kSteps;
-  state.counters["threads"] = static_cast<double>(sim.threads());
-  state.counters["pore_springs"] = static_cast<double>(sim.pore_springs().size());
-  state.counters["bytes_per_element"] = static_cast<double>(sim.memory_bytes()) / n;
-  state.counters["element_steps_per_s"] = benchmark::Counter(
-      n * kSteps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-}
-
-void BM_Settling3D(benchmark::State& state) { run_3d(state, false); }
-void BM_Settling3DBonded(benchmark::State& state) { run_3d(state, true); }
+void BM_Settling3D(benchmark::State& state) { run(state, settling_cube, false); }
+void BM_Settling3DBonded(benchmark::State& state) { run(state, settling_cube, true); }
 
 BENCHMARK(BM_Settling)
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}})

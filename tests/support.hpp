@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "edem/config.hpp"
 #include "edem/simulation.hpp"
@@ -75,6 +76,22 @@ void expect_identical(const Simulation<D>& a, const Simulation<D>& b) {
   ASSERT_EQ(a.breaks().size(), b.breaks().size());
   for (std::size_t k = 0; k < a.breaks().size(); ++k)
     EXPECT_EQ(a.breaks()[k].spring, b.breaks()[k].spring);
+}
+
+// The discrete beam of a cantilever chain of n bonds of length d under a tip load P
+// (test_rotational_bond.cpp derives it): each bond carries the shear P through its
+// tangential spring and the moment P d (n - k + 1/2) at its common point through its
+// rotational (bending) spring k_rot. Element k's turn and deflection, k = 0 .. n.
+struct DiscreteBeam {
+  std::vector<double> theta, y;
+};
+inline DiscreteBeam discrete_beam(int n, double d, double P, double k_rot, double k_ps) {
+  DiscreteBeam b{std::vector<double>(n + 1, 0.0), std::vector<double>(n + 1, 0.0)};
+  for (int k = 1; k <= n; ++k) {
+    b.theta[k] = b.theta[k - 1] + P * d * (n - k + 0.5) / k_rot;
+    b.y[k] = b.y[k - 1] + P / k_ps + 0.5 * d * (b.theta[k - 1] + b.theta[k]);
+  }
+  return b;
 }
 
 struct Cli {

@@ -153,23 +153,17 @@ loads:
   ASSERT_EQ(sim.pore_springs().size(), static_cast<std::size_t>(n));
   sim.advance(20000);
   const auto& s = sim.state();
-  const double k_pr = k_pn * r * r / 3;
-  std::vector<double> theta(n + 1, 0.0);
-  double y = 0;
-  for (int k = 1; k <= n; ++k) {
-    theta[k] = theta[k - 1] + P * d * (n - k + 0.5) / k_pr;
-    y += P / k_ps + 0.5 * d * (theta[k - 1] + theta[k]);
-  }
+  const auto beam = test::discrete_beam(n, d, P, k_pn * r * r / 3, k_ps);
+  const auto& theta = beam.theta;
+  const double y = beam.y[n];
   ASSERT_EQ(s.id[n], n);
   EXPECT_NEAR(s.rotation[n] / theta[n], 1.0, 1e-3) << s.rotation[n];
   EXPECT_NEAR(s.x[n].y() / y, 1.0, 1e-3) << s.x[n].y();
   EXPECT_LT(sim.max_speed(), 1e-7);  // at rest
   // Every element's turn and deflection, not only the tip's.
-  double y_k = 0;
   for (int k = 1; k <= n; ++k) {
-    y_k += P / k_ps + 0.5 * d * (theta[k - 1] + theta[k]);
     EXPECT_NEAR(s.rotation[k], theta[k], 1e-3 * theta[n]) << "element " << k;
-    EXPECT_NEAR(s.x[k].y(), y_k, 1e-3 * y) << "element " << k;
+    EXPECT_NEAR(s.x[k].y(), beam.y[k], 1e-3 * y) << "element " << k;
   }
   std::printf("[ measured ] cantilever tip: turn %.6g (beam %.6g), deflection %.6g m (beam %.6g)\n",
               s.rotation[n], theta[n], s.x[n].y(), y);

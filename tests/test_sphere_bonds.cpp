@@ -471,13 +471,9 @@ TEST(SphereCde, CantileverChainBendsAsTheDiscreteBeam) {
   Simulation<3> sim(scene);
   ASSERT_EQ(sim.pore_springs().size(), static_cast<std::size_t>(n));
   sim.advance(250000);  // 5 s
-  const double k_pb = k_pn * r * r / 4;
-  std::vector<double> theta(n + 1, 0.0);
-  double y = 0;
-  for (int k = 1; k <= n; ++k) {
-    theta[k] = theta[k - 1] + P * d * (n - k + 0.5) / k_pb;
-    y += P / k_ps + 0.5 * d * (theta[k - 1] + theta[k]);
-  }
+  const auto beam = test::discrete_beam(n, d, P, k_pn * r * r / 4, k_ps);
+  const auto& theta = beam.theta;
+  const double y = beam.y[n];
   const auto& s = sim.state();
   const double deflection = s.x[n].dot(dir);
   const double tip_turn = Eigen::AngleAxisd(s.rotation[n]).angle();

@@ -188,38 +188,39 @@ void Simulation<D>::for_mobile(std::size_t lo, std::size_t hi, F&& f) const {
   }
 }
 
-// A force on i at the pair's common point (and its opposite on j): i turns by
-// l_i n x on_i, j by l_j n x on_i (3-D: one cross product for both).
+namespace {
+// A force on i at the pair's common point, its opposite on j, into the force and moment
+// sums given: i turns by l_i n x on_i, j by l_j n x on_i (3-D: one cross product for both).
 template <int D>
-[[gnu::always_inline]] inline void Simulation<D>::apply_pair(const Target& t, int i, int j,
-                                                             const PairFrame<D>& f,
-                                                             const Vec<D>& on_i) {
-  t.sum[i].force += on_i;
-  t.sum[j].force -= on_i;
+[[gnu::always_inline]] inline void add_at_common_point(Vec<D>& fi, Vec<D>& fj, Spin<D>& mi,
+                                                       Spin<D>& mj, const PairFrame<D>& f,
+                                                       const Vec<D>& on_i) {
+  fi += on_i;
+  fj -= on_i;
   if constexpr (D == 3) {
     const Vec<D> c = f.n.cross(on_i);
-    t.sum[i].moment += f.li * c;
-    t.sum[j].moment += f.lj * c;
+    mi += f.li * c;
+    mj += f.lj * c;
   } else {
-    t.sum[i].moment += cross(Vec<D>(f.li * f.n), on_i);
-    t.sum[j].moment += cross(Vec<D>(f.lj * f.n), on_i);
+    mi += cross(Vec<D>(f.li * f.n), on_i);
+    mj += cross(Vec<D>(f.lj * f.n), on_i);
   }
+}
+}  // namespace
+
+template <int D>
+void Simulation<D>::apply_pair(const Target& t, int i, int j, const PairFrame<D>& f,
+                               const Vec<D>& on_i) {
+  auto &si = t.sum[i], &sj = t.sum[j];
+  add_at_common_point<D>(si.force, sj.force, si.moment, sj.moment, f, on_i);
 }
 
 template <int D>
-[[gnu::always_inline]] inline void Simulation<D>::apply_dashpot(const Target& t, int i, int j,
-                                                                const PairFrame<D>& f,
-                                                                const Vec<D>& on_i) {
-  t.sum[i].dashpot_force += on_i;
-  t.sum[j].dashpot_force -= on_i;
-  if constexpr (D == 3) {
-    const Vec<D> c = f.n.cross(on_i);
-    t.sum[i].dashpot_moment += f.li * c;
-    t.sum[j].dashpot_moment += f.lj * c;
-  } else {
-    t.sum[i].dashpot_moment += cross(Vec<D>(f.li * f.n), on_i);
-    t.sum[j].dashpot_moment += cross(Vec<D>(f.lj * f.n), on_i);
-  }
+void Simulation<D>::apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f,
+                                  const Vec<D>& on_i) {
+  auto &si = t.sum[i], &sj = t.sum[j];
+  add_at_common_point<D>(si.dashpot_force, sj.dashpot_force, si.dashpot_moment, sj.dashpot_moment,
+                         f, on_i);
 }
 
 // A load's share of the time cell that the force sampled now stands for in the kicks:

@@ -157,7 +157,7 @@ rule yade_compare:
 use rule yade_compare as yade_compare_3d with:
     input:
         bench=BENCH_TOOL,
-        script="configs/yade/bonded_cube.py",
+        script="configs/yade/bonded_lattice.py",
     output:
         f"{RESULTS}/studies/yade_3d.csv",
     params:

@@ -1,6 +1,6 @@
-"""edem beside YADE on the same bonded lattice (the rule's `benchmark` and its YADE twin:
-BM_SettlingBonded and configs/yade/bonded_lattice.py, touching r = 0.1 m elements held to
-the plane; BM_Settling3DBonded and configs/yade/bonded_cube.py, a simple cubic lattice of
+"""edem beside YADE on the same bonded lattice (the rule's `benchmark` and its YADE twin
+configs/yade/bonded_lattice.py in the rule's `dimension`: BM_SettlingBonded, touching
+r = 0.1 m elements held to the plane; BM_Settling3DBonded, a simple cubic lattice of
 spheres; every touching pair bonded, CohFrictMat with moments in YADE), both on one
 thread, run back to back in `rounds` interleaved rounds; the medians are compared, as a
 shared machine's speed drifts. Skipped, with a message, where `yade` is absent."""
@@ -35,7 +35,8 @@ for n in snakemake.params.sizes:  # noqa: F821
     rates = {"yade": [], "edem": []}
     for _ in range(snakemake.params.rounds):  # noqa: F821
         with tempfile.TemporaryDirectory() as work:
-            out = subprocess.run([yade, "-n", "-j", "1", "-x", str(script), str(side)], cwd=work,
+            out = subprocess.run([yade, "-n", "-j", "1", "-x", str(script), str(side),
+                                  str(dimension)], cwd=work,
                                  capture_output=True, text=True, env=env).stdout
         print(out, file=log)
         found = re.findall(r"YADE_RATE ([0-9.eE+-]+) (\d+) (\d+)", out)
