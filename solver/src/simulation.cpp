@@ -593,7 +593,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
 template <int D>
 void Simulation<D>::pore_springs_scalar(std::size_t lo, std::size_t hi, const Target& t,
                                         bool energy, bool one_set) {
-  // Only 2-D so far: the constructor refuses pore-springs between spheres.
+  // The 2-D kernels (between spheres, pore_springs calls sphere_bond_load).
   if constexpr (D == 2) {
     if (energy)
       one_set ? pore_springs<true, true>(lo, hi, t) : pore_springs<true, false>(lo, hi, t);

@@ -176,7 +176,7 @@ inline double advance_turn(PoreSpring<D>& s, const Vec<D>& n) {
 // tangent plane each step, drifts). Without the rotational part two bonded elements that
 // counter-rotate like meshing gears load nothing, and a CDE whose bonds are not fully
 // triangulated has floppy modes. Dashpots: eta_pn vn along n, eta_ps vt at the common
-// point, eta_pr (omega_j - omega_i) on i. 3-D needs its own form; it is not built yet.
+// point, eta_pr (omega_j - omega_i) on i. Between spheres: sphere_bond.hpp.
 // The forces of an intact spring at the line's turn `turn` (bond_turn).
 template <int D>
 struct PoreSpringLoad {

@@ -13,7 +13,7 @@
 //   bending   |e1^j - e1^i|^2 = 2 (1 - cos a) (1 - c^2),
 //   twisting  (|e2^j - e2^i|^2 + |e3^j - e3^i|^2 - |e1^j - e1^i|^2) / 2 = 2 (1 - cos a) c^2,
 // for a relative rotation of angle a about an axis at cos^-1 c to e1: the split into
-// bending and twisting does not depend on the order of rotations (as Wang's
+// bending and twisting does not depend on the order of rotations (like Wang's
 // decomposition, which LAMMPS BPM and ESyS-Particle use), and to second order
 //   U = k_pn s^2 / 2 + k_ps |u|^2 / 2 + k_pb |bend|^2 / 2 + k_pt twist^2 / 2.
 // Forces and moments, its derivatives (a turn dphi of element i moves e^i by dphi x e^i):
