@@ -176,6 +176,20 @@ TEST(SphereBond, BreaksAtBetaAndAtTheCoulombLine) {
   EXPECT_EQ(at(V3(0.2 + 1.001 * apex, 0, 0)), BreakMode::Apex);
 }
 
+// Linear momentum, and angular momentum about the origin, of every element.
+V3 momentum(const State<3>& s) {
+  V3 p = V3::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i) p += s.mass[i] * s.v[i];
+  return p;
+}
+V3 angular_momentum(const State<3>& s) {
+  V3 L = V3::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    L +=
+        s.mass[i] * s.x[i].cross(s.v[i]) + 0.4 * s.mass[i] * s.radius[i] * s.radius[i] * s.omega[i];
+  return L;
+}
+
 // A tetrahedron of four bonded spheres in zero gravity.
 Scene<3> tetrahedron(const V3& v, const V3& w) {
   auto scene = sphere_scene(1e6, 0, 0.5, 2e-5, 1.0);
@@ -197,21 +211,10 @@ TEST(SphereCde, SpunAndPushedTetrahedronMovesAsOneRigidBody) {
   Simulation<3> sim(tetrahedron(v, w));
   ASSERT_EQ(sim.pore_springs().size(), 6u);
   const auto x0 = sim.state().x;
-  auto momenta = [&](V3& p, V3& L) {
-    const auto& s = sim.state();
-    p = L = V3::Zero();
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      p += s.mass[i] * s.v[i];
-      L += s.mass[i] * s.x[i].cross(s.v[i]) + 0.4 * s.mass[i] * 0.01 * s.omega[i];
-    }
-  };
-  V3 p0, L0;
-  momenta(p0, L0);
+  const V3 p0 = momentum(sim.state()), L0 = angular_momentum(sim.state());
   sim.advance(25000);  // 0.5 s: 1.3 turns
-  V3 p1, L1;
-  momenta(p1, L1);
-  EXPECT_LT((p1 - p0).norm(), 1e-12 * p0.norm());
-  EXPECT_LT((L1 - L0).norm(), 1e-9 * L0.norm());
+  EXPECT_LT((momentum(sim.state()) - p0).norm(), 1e-12 * p0.norm());
+  EXPECT_LT((angular_momentum(sim.state()) - L0).norm(), 1e-9 * L0.norm());
   const auto& s = sim.state();
   double worst = 0;
   for (int i = 0; i < 4; ++i)
@@ -222,6 +225,30 @@ TEST(SphereCde, SpunAndPushedTetrahedronMovesAsOneRigidBody) {
   // of mass stays w for this symmetric top, whose inertia is isotropic).
   for (int i = 0; i < 4; ++i) EXPECT_LT((s.omega[i] - w).norm(), 1e-2 * w.norm()) << i;
   EXPECT_LT(std::abs(sim.balance_error()), 1e-6);
+}
+
+TEST(SphereCde, DampedBondsDissipateAndKeepTheMomenta) {
+  // The tetrahedron spun and pushed, one sphere kicked against the others so that the
+  // bonds ring, with the three dashpots on: they act at the common point and on the
+  // relative spin, so momentum and angular momentum stay exact while the ringing dies;
+  // the ledger books what they take.
+  auto scene = tetrahedron(V3(0.3, -0.1, 0.2), V3(2.0, -1.0, 3.0));
+  scene.elements[3].v += V3(0.05, 0.02, -0.04);
+  scene.elements[3].omega += V3(1.0, 0.0, -2.0);
+  auto& set = scene.pore_spring_sets[0];
+  set.eta_pn = 500, set.eta_ps = 200, set.eta_pr = 2.0;
+  Simulation<3> sim(scene);
+  const V3 L0 = angular_momentum(sim.state());
+  const V3 p0 = momentum(sim.state());
+  sim.advance(25000);
+  EXPECT_LT((momentum(sim.state()) - p0).norm(), 1e-12 * p0.norm());
+  EXPECT_LT((angular_momentum(sim.state()) - L0).norm(), 1e-9 * L0.norm());
+  EXPECT_GT(sim.energy().dissipated, 0.0);
+  EXPECT_LT(std::abs(sim.balance_error()), 1e-6);
+  // The ringing has died: every sphere spins with the body.
+  V3 mean = V3::Zero();
+  for (const auto& w : sim.state().omega) mean += w / 4;
+  for (const auto& w : sim.state().omega) EXPECT_LT((w - mean).norm(), 1e-3 * mean.norm());
 }
 
 // A 3 x 2 x 1 block of bonded spheres (r = 0.1, spacing 0.2) about its centre: principal
@@ -239,14 +266,6 @@ Scene<3> block(const V3& w) {
   test::bond_all(scene, 1e7, 4e6, 0.01);
   scene.pore_spring_sets[0].element_springs = false;
   return scene;
-}
-
-V3 angular_momentum(const State<3>& s) {
-  V3 L = V3::Zero();
-  for (std::size_t i = 0; i < s.size(); ++i)
-    L +=
-        s.mass[i] * s.x[i].cross(s.v[i]) + 0.4 * s.mass[i] * s.radius[i] * s.radius[i] * s.omega[i];
-  return L;
 }
 
 TEST(SphereCde, BlockSpinsStablyAboutItsMajorAxisAndFlipsAboutItsIntermediateOne) {
@@ -394,7 +413,12 @@ TEST(SphereCde, DroppedCubeRepeatsToTheBitAndResumesFromACheckpointToTheBit) {
     Simulation<3> again(scene);
     again.set_threads(threads);
     again.advance(10000);
+    // Step by step: the next step's first pass is then never made inside the bond loop.
+    Simulation<3> single(scene);
+    single.set_threads(threads);
+    while (single.steps() < 10000) single.step();
     EXPECT_GT(a.breaks().size(), 0u);
+    test::expect_identical(a, single);
     test::expect_identical(a, c);
     test::expect_identical(a, again);
   }

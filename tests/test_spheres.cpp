@@ -170,6 +170,25 @@ TEST(Spheres, FallingClusterKeepsItsEnergyBalance) {
   EXPECT_LT(lowest, 1.5 * r);  // and landed
 }
 
+TEST(Spheres, PerturbationIsUniformInTheBall) {
+  // Drawn uniformly in the ball of radius amplitude x r: inside it, |d|^3 / (a r)^3
+  // uniform on [0, 1) (mean 1/2; a disc's law would give 2/5), and no direction favoured.
+  const Perturbation p{7, 0.2};
+  const double r = 0.1, R = p.amplitude * r;
+  const int n = 20000;
+  double cube = 0;
+  V3 dir = V3::Zero();
+  for (int id = 0; id < n; ++id) {
+    const V3 d = perturbation_of<3>(p, id, r);
+    ASSERT_LE(d.norm(), R * (1 + 1e-12)) << id;
+    cube += std::pow(d.norm() / R, 3) / n;
+    dir += d.normalized() / n;
+  }
+  EXPECT_NEAR(cube, 0.5, 0.01);
+  EXPECT_LT(dir.norm(), 0.03);
+  EXPECT_EQ(perturbation_of<3>(Perturbation{7, 0.0}, 5, r), V3::Zero());
+}
+
 TEST(Spheres, WhatIsNotBuiltIn3DIsRefused) {
   auto scene = sphere_scene(1e6, 0, 0.5, 1e-5, 1.0);
   scene.elements = {sphere(1, V3::Zero(), V3::Zero(), 0.1),
