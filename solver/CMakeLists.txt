@@ -5,6 +5,7 @@
 add_library(edem_scene
   src/config.cpp
   src/builders.cpp
+  src/builders_3d.cpp
   src/neighbor_grid.cpp
   src/pore_spring.cpp
   src/critical_step.cpp

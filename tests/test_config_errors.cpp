@@ -54,7 +54,8 @@ TEST(ConfigErrors, WrongTypeIsNamed) {
   EXPECT_EQ(error_of(replaced(kGood, "rho: 100", "rho: heavy")),
             "test.yaml:3:12: key 'materials.m.rho': must be a number (got 'heavy')");
   EXPECT_EQ(error_of(replaced(kGood, "x: [1, 0]", "x: [1, 0, 2]")),
-            "test.yaml:8:16: key 'elements[1].x': must be a list of 2 numbers [x, y]");
+            "test.yaml:8:16: key 'elements[1].x': must be a list of 2 numbers [x, y] (this is a "
+            "2-D scene)");
   EXPECT_EQ(error_of(replaced(kGood, "rho: 100", "rho: .nan")),
             "test.yaml:3:12: key 'materials.m.rho': must be finite (got '.nan')");
 }

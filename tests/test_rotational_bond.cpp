@@ -201,12 +201,12 @@ pore_springs:
   Simulation<2> sim(test::scene_from(yaml));
   std::vector<int> all(sim.state().size());
   for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
-  const auto c0 = FractureMetrics::rigid_fit(sim, all).centre;
+  const auto c0 = FractureMetrics<2>::rigid_fit(sim, all).centre;
   const auto steps = std::llround(end / sim.scene().dt);
   sim.advance(steps - steps / 4);
-  const auto c_half = FractureMetrics::rigid_fit(sim, all).centre;
+  const auto c_half = FractureMetrics<2>::rigid_fit(sim, all).centre;
   sim.advance(steps / 4);
-  const auto fit = FractureMetrics::rigid_fit(sim, all);
+  const auto fit = FractureMetrics<2>::rigid_fit(sim, all);
   return {(fit.centre - c0).norm(), (fit.centre - c_half).norm(), fit.rotation};
 }
 
@@ -438,7 +438,7 @@ TEST(RotationalBond, RigidFitRecoversTurnMisfitAndSpin) {
     s.rotation[i] = a;
   }
   const std::vector<int> all{0, 1, 2, 3};
-  auto fit = FractureMetrics::rigid_fit(sim, all);
+  auto fit = FractureMetrics<2>::rigid_fit(sim, all);
   EXPECT_NEAR(fit.rotation, a, 1e-12);
   EXPECT_LT(fit.misfit, 1e-12);
   EXPECT_LT(fit.spin_deviation, 1e-12);
@@ -449,7 +449,7 @@ TEST(RotationalBond, RigidFitRecoversTurnMisfitAndSpin) {
   const Eigen::Vector2d out = (s.x[0] - fit.centre).normalized();
   s.x[0] += e * out;
   s.rotation[0] += 0.1;
-  fit = FractureMetrics::rigid_fit(sim, all);
+  fit = FractureMetrics<2>::rigid_fit(sim, all);
   EXPECT_NEAR(fit.rotation, a, 1e-12);  // on the mean rotation's branch, the Procrustes angle
   EXPECT_NEAR(fit.misfit, e * std::sqrt(3.0) / 4, 1e-12);
   EXPECT_NEAR(fit.spin_deviation, 0.1, 1e-12);

@@ -22,9 +22,10 @@
 
 namespace {
 
+template <int D>
 int check(const std::string& path, const std::vector<std::string>& overrides) {
-  const auto scene = edem::load_scene(path, overrides);
-  const edem::Simulation<2> sim(scene);
+  const auto scene = edem::load_scene<D>(path, overrides);
+  const edem::Simulation<D> sim(scene);
   const auto& s = sim.state();
   std::size_t walls = 0;
   double mass = 0, m_min = 1e300, m_max = 0;
@@ -62,7 +63,7 @@ int check(const std::string& path, const std::vector<std::string>& overrides) {
     if (f < 0) ++unchecked;
     if (f > 0) floppy_total += f, ++floppy_bodies;
   }
-  std::cout << "scene: " << path << "\n"
+  std::cout << "scene: " << path << " (" << D << "-D)\n"
             << "elements: " << s.size() << " (" << s.size() - walls << " mobile, " << walls
             << " wall elements)\n"
             << "planar walls: " << scene.planar_walls.size() << "\n";
@@ -101,8 +102,9 @@ struct RunArgs {
   double checkpoint_every = 0, stop_at = 0;
 };
 
+template <int D>
 int run(const RunArgs& a, bool threads_given) {
-  std::optional<edem::Simulation<2>> sim;
+  std::optional<edem::Simulation<D>> sim;
   edem::RunOptions opt;
   if (!a.resume.empty()) {
     edem::CheckpointedRun c;
@@ -133,7 +135,7 @@ int run(const RunArgs& a, bool threads_given) {
                                 "cannot change on --resume: the step is the checkpoint's");
     }
     auto resolved =
-        edem::resolve_scene_text(c.options.resolved_yaml, c.options.scene_path, a.overrides);
+        edem::resolve_scene_text<D>(c.options.resolved_yaml, c.options.scene_path, a.overrides);
     sim.emplace(std::move(resolved.scene));
     sim->set_threads(c.threads);
     opt = c.options;
@@ -144,7 +146,7 @@ int run(const RunArgs& a, bool threads_given) {
     }
     if (a.checkpoint_every > 0) opt.checkpoint_every = a.checkpoint_every;
   } else {
-    auto resolved = edem::resolve_scene(a.scene, a.overrides);
+    auto resolved = edem::resolve_scene<D>(a.scene, a.overrides);
     sim.emplace(std::move(resolved.scene));
     sim->set_threads(a.threads);
     opt.out_dir = a.out;
@@ -167,13 +169,29 @@ int run(const RunArgs& a, bool threads_given) {
   return 0;
 }
 
+// The scene's dimension picks the solver: the file's, or on --resume the checkpoint's.
+int run_any(const RunArgs& a, bool threads_given) {
+  int dim = 2;
+  if (!a.resume.empty()) {
+    try {
+      const auto c = edem::read_checkpoint_run(a.resume);
+      dim = edem::scene_dimension_text(c.options.resolved_yaml, c.options.scene_path);
+    } catch (const std::runtime_error&) {
+      // run<2> reports the missing or damaged checkpoint.
+    }
+  } else {
+    dim = edem::scene_dimension(a.scene, a.overrides);
+  }
+  return dim == 3 ? run<3>(a, threads_given) : run<2>(a, threads_given);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   // From the start: a signal during set-up is acted on at the run's first step.
   edem::install_stop_handlers();
   CLI::App app{
-      "edem: Extended Distinct Element Method with Combined Discrete Elements (2-D).\n"
+      "edem: Extended Distinct Element Method with Combined Discrete Elements (2-D and 3-D).\n"
       "Example: edem run configs/examples/settling.yaml --out results/settling "
       "--set time.end=0.5"};
   app.require_subcommand(1);
@@ -256,8 +274,10 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : edem::kExitBadInput;
   }
   try {
-    if (*check_cmd) return check(scene_path, overrides);
-    return run(ra, threads_opt->count() > 0);
+    if (*check_cmd)
+      return edem::scene_dimension(scene_path, overrides) == 3 ? check<3>(scene_path, overrides)
+                                                               : check<2>(scene_path, overrides);
+    return run_any(ra, threads_opt->count() > 0);
   } catch (const edem::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return edem::kExitBadInput;

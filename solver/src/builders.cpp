@@ -11,8 +11,9 @@
 namespace edem {
 
 namespace {
-ElementSpec<2> make(const ElementTemplate& t, const Eigen::Vector2d& x, std::int64_t id) {
-  ElementSpec<2> e;
+template <int D>
+ElementSpec<D> make(const ElementTemplateOf<D>& t, const Vec<D>& x, std::int64_t id) {
+  ElementSpec<D> e;
   e.id = id;
   e.x = x;
   e.v = t.v;
@@ -35,22 +36,26 @@ std::vector<ElementSpec<2>> rectangle_lattice(const Eigen::Vector2d& origin, int
   for (int row = 0; row < ny; ++row) {
     const double shift = hexagonal && (row % 2 == 1) ? 0.5 * spacing : 0.0;
     for (int col = 0; col < nx; ++col)
-      out.push_back(make(t, origin + Eigen::Vector2d(col * spacing + shift, row * dy),
-                         first_id + static_cast<std::int64_t>(out.size())));
+      out.push_back(make<2>(t, origin + Eigen::Vector2d(col * spacing + shift, row * dy),
+                            first_id + static_cast<std::int64_t>(out.size())));
   }
   return out;
 }
 
-std::vector<ElementSpec<2>> element_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                         double spacing, const ElementTemplate& t,
-                                         std::int64_t first_id) {
+template <int D>
+std::vector<ElementSpec<D>> element_line(const Vec<D>& a, const Vec<D>& b, double spacing,
+                                         const ElementTemplateOf<D>& t, std::int64_t first_id) {
   const double length = (b - a).norm();
   const int gaps = std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
-  std::vector<ElementSpec<2>> out;
+  std::vector<ElementSpec<D>> out;
   for (int k = 0; k <= gaps; ++k)
-    out.push_back(make(t, a + (b - a) * (static_cast<double>(k) / gaps), first_id + k));
+    out.push_back(make<D>(t, Vec<D>(a + (b - a) * (static_cast<double>(k) / gaps)), first_id + k));
   return out;
 }
+template std::vector<ElementSpec<2>> element_line<2>(const Vec<2>&, const Vec<2>&, double,
+                                                     const ElementTemplateOf<2>&, std::int64_t);
+template std::vector<ElementSpec<3>> element_line<3>(const Vec<3>&, const Vec<3>&, double,
+                                                     const ElementTemplateOf<3>&, std::int64_t);
 
 }  // namespace edem
 
@@ -62,8 +67,8 @@ std::vector<ElementSpec<2>> hollow_square(const Eigen::Vector2d& origin, int n, 
   for (int row = 0; row < n; ++row)
     for (int col = 0; col < n; ++col)
       if (row == 0 || row == n - 1 || col == 0 || col == n - 1)
-        out.push_back(make(t, origin + spacing * Eigen::Vector2d(col, row),
-                           first_id + static_cast<std::int64_t>(out.size())));
+        out.push_back(make<2>(t, origin + spacing * Eigen::Vector2d(col, row),
+                              first_id + static_cast<std::int64_t>(out.size())));
   return out;
 }
 
@@ -177,6 +182,13 @@ std::vector<ElementSpec<2>> irregular_blocks(const Eigen::Vector2d& origin, int 
                                              const IrregularPartition& p, const ElementTemplate& t,
                                              std::int64_t first_id) {
   auto out = rectangle_lattice(origin, nx, ny, spacing, hexagonal, t, first_id);
+  partition_irregular<2>(out, spacing, p);
+  return out;
+}
+
+template <int D>
+void partition_irregular(std::vector<ElementSpec<D>>& out, double spacing,
+                         const IrregularPartition& p) {
   const int n = static_cast<int>(out.size());
   const int in_cdes = n - p.singles;
   if (p.cdes < 1 || p.min_size < 1 || p.max_size < p.min_size || p.singles < 0 ||
@@ -190,7 +202,6 @@ std::vector<ElementSpec<2>> irregular_blocks(const Eigen::Vector2d& origin, int 
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if ((out[i].x - out[j].x).norm() < 1.01 * spacing) adj[i].push_back(j), adj[j].push_back(i);
-
   SplitMix rng{p.seed};
   for (int attempt = 0; attempt < 1000; ++attempt) {
     // Sizes: start at the minimum, hand out the rest one at a time at random.
@@ -233,11 +244,15 @@ std::vector<ElementSpec<2>> irregular_blocks(const Eigen::Vector2d& origin, int 
     }
     if (have == size) {
       for (int i = 0; i < n; ++i) out[i].cde = owner[i];
-      return out;
+      return;
     }
   }
   throw std::invalid_argument("no partition found in 1000 attempts; change the seed or sizes");
 }
+template void partition_irregular<2>(std::vector<ElementSpec<2>>&, double,
+                                     const IrregularPartition&);
+template void partition_irregular<3>(std::vector<ElementSpec<3>>&, double,
+                                     const IrregularPartition&);
 
 std::vector<ElementSpec<2>> element_polyline(const std::vector<Eigen::Vector2d>& points,
                                              double spacing, const ElementTemplate& t,

@@ -133,9 +133,18 @@ class Reader {
     if (!n.IsScalar()) fail(n, key, "must be a string");
     return n.Scalar();
   }
-  Eigen::Vector2d vec2(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsSequence() || n.size() != 2) fail(n, key, "must be a list of 2 numbers [x, y]");
-    return {number(n[0], key + "[0]"), number(n[1], key + "[1]")};
+  Eigen::Vector2d vec2(const YAML::Node& n, const std::string& key) const { return vec<2>(n, key); }
+  // A point or vector of the scene's dimension; a 2-vector in a 3-D scene (or the other
+  // way round) names the dimension.
+  template <int D>
+  Vec<D> vec(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence() || n.size() != D)
+      fail(n, key,
+           D == 2 ? "must be a list of 2 numbers [x, y] (this is a 2-D scene)"
+                  : "must be a list of 3 numbers [x, y, z] (this is a 3-D scene, dimension: 3)");
+    Vec<D> v;
+    for (int k = 0; k < D; ++k) v[k] = number(n[k], key + "[" + std::to_string(k) + "]");
+    return v;
   }
 
  private:
@@ -243,6 +252,7 @@ int index_by_name(const std::vector<T>& items, const std::string& name) {
   return -1;
 }
 
+template <int D>
 class SceneBuilder {
  public:
   SceneBuilder(const YAML::Node& root, const std::string& file, const SceneLimits& limits,
@@ -251,19 +261,18 @@ class SceneBuilder {
     scene_.source = file;
   }
 
-  Scene<2> build() {
+  Scene<D> build() {
     in_.only_keys(root_, "",
                   {"description", "dimension", "time", "output", "gravity", "damping", "materials",
                    "pore_spring_sets", "elements", "generators", "planar_walls", "pore_springs",
                    "loads", "neighbor", "stability", "perturb"});
-    if (const auto d = root_["dimension"]) {
-      const auto dim = in_.integer(d, "dimension");
-      if (dim == 3)
-        in_.fail(
-            d, "dimension",
-            "3-D scene files are not read yet (the 3-D core runs scenes built in code); use 2");
-      if (dim != 2) in_.fail(d, "dimension", "must be 2");
-    }
+    const YAML::Node d = root_["dimension"];
+    const auto dim = d ? in_.integer(d, "dimension") : 2;
+    if (dim != 2 && dim != 3) in_.fail(d, "dimension", "must be 2 or 3");
+    if (dim != D)
+      in_.fail(
+          d ? d : root_, "dimension",
+          "is " + std::to_string(dim) + ", but a " + std::to_string(D) + "-D scene was asked for");
     if (const auto d = root_["description"]) in_.text(d, "description");
     read_materials();
     read_pore_spring_sets();
@@ -346,9 +355,16 @@ class SceneBuilder {
     for (const auto& kv : m) {
       const std::string key = "pore_spring_sets." + kv.first.as<std::string>();
       const YAML::Node n = kv.second;
-      in_.only_keys(n, key,
-                    {"k_pn", "k_ps", "k_pr", "eta_pn", "eta_ps", "eta_pr", "beta", "cohesion", "mu",
-                     "beta_bending", "element_springs"});
+      // 2-D: one rotational spring k_pr; 3-D: bending k_pb and twisting k_pt
+      // (sphere_bond.hpp), and no beta_bending.
+      if constexpr (D == 2)
+        in_.only_keys(n, key,
+                      {"k_pn", "k_ps", "k_pr", "eta_pn", "eta_ps", "eta_pr", "beta", "cohesion",
+                       "mu", "beta_bending", "element_springs"});
+      else
+        in_.only_keys(n, key,
+                      {"k_pn", "k_ps", "k_pb", "k_pt", "eta_pn", "eta_ps", "eta_pr", "beta",
+                       "cohesion", "mu", "element_springs"});
       PoreSpringSet p;
       p.name = kv.first.as<std::string>();
       p.k_pn = in_.positive(n, key, "k_pn");
@@ -360,14 +376,19 @@ class SceneBuilder {
       p.cohesion = in_.non_negative_or(n, key, "cohesion", 0);
       if (!n["cohesion"]) in_.fail(n, key + ".cohesion", "is required");
       p.mu = in_.non_negative_or(n, key, "mu", 0);
-      // k_pr: a number (0 gives the two-spring bond without moment) or `auto`.
-      if (const YAML::Node kr = n["k_pr"]; kr && !(kr.IsScalar() && kr.Scalar() == "auto")) {
+      // k_pr (k_pb, k_pt): a number (0 gives a bond without that moment) or `auto`.
+      auto stiffness_or_auto = [&](const char* k, bool& is_auto, double& value) {
+        const YAML::Node kr = n[k];
+        if (!kr || (kr.IsScalar() && kr.Scalar() == "auto")) return;
         double v = 0;
         if (!kr.IsScalar() || !YAML::convert<double>::decode(kr, v) || !std::isfinite(v) || v < 0)
-          in_.fail(kr, key + ".k_pr", "must be a number >= 0 (N m/rad) or auto");
-        p.k_pr_auto = false;
-        p.k_pr = v;
-      }
+          in_.fail(kr, key + "." + k, "must be a number >= 0 (N m/rad) or auto");
+        is_auto = false;
+        value = v;
+      };
+      stiffness_or_auto("k_pr", p.k_pr_auto, p.k_pr);
+      stiffness_or_auto("k_pb", p.k_pb_auto, p.k_pb);
+      stiffness_or_auto("k_pt", p.k_pt_auto, p.k_pt);
       p.eta_pr = in_.non_negative_or(n, key, "eta_pr", 0);
       p.beta_bending = in_.boolean(n, key, "beta_bending", false);
       p.element_springs = in_.boolean(n, key, "element_springs", true);
@@ -375,13 +396,13 @@ class SceneBuilder {
     }
   }
 
-  ElementTemplate element_template(const YAML::Node& n, const std::string& key) {
-    ElementTemplate t;
+  ElementTemplateOf<D> element_template(const YAML::Node& n, const std::string& key) {
+    ElementTemplateOf<D> t;
     t.r = in_.positive(n, key, "r");
     t.material = material_ref(n, key);
     t.group = group_def(n, key);
     t.wall = in_.boolean(n, key, "wall", false);
-    if (n["v"]) t.v = in_.vec2(n["v"], key + ".v");
+    if (n["v"]) t.v = in_.template vec<D>(n["v"], key + ".v");
     t.mark = mark_of(n);
     return t;
   }
@@ -389,18 +410,21 @@ class SceneBuilder {
   void read_elements() {
     each_item("elements", [&](const YAML::Node& n, const std::string& key) {
       in_.only_keys(n, key, {"id", "x", "r", "material", "group", "cde", "wall", "v", "omega"});
-      ElementSpec<2> e;
+      ElementSpec<D> e;
       if (!n["id"]) in_.fail(n, key + ".id", "is required");
       e.id = in_.integer(n["id"], key + ".id");
       if (!n["x"]) in_.fail(n, key + ".x", "is required");
-      e.x = in_.vec2(n["x"], key + ".x");
-      const ElementTemplate t = element_template(n, key);
+      e.x = in_.template vec<D>(n["x"], key + ".x");
+      const ElementTemplateOf<D> t = element_template(n, key);
       e.r = t.r;
       e.material = t.material;
       e.group = t.group;
       e.wall = t.wall;
       e.v = t.v;
-      e.omega = in_.number_or(n, key, "omega", 0);
+      if constexpr (D == 2)
+        e.omega = in_.number_or(n, key, "omega", 0);
+      else if (n["omega"])
+        e.omega = in_.template vec<3>(n["omega"], key + ".omega");
       if (n["cde"]) {
         e.cde = static_cast<int>(in_.integer(n["cde"], key + ".cde"));
         if (e.cde < 0) in_.fail(n["cde"], key + ".cde", "must be >= 0");
@@ -413,6 +437,25 @@ class SceneBuilder {
   }
 
   void read_generators() {
+    if constexpr (D == 3) {
+      each_item("generators", [&](const YAML::Node& item, const std::string& key) {
+        in_.only_keys(
+            item, key,
+            {"lattice", "element_line", "element_plane", "polyhedron", "irregular_blocks"});
+        if (item.size() != 1) in_.fail(item, key, "must name exactly one generator");
+        if (const auto n = item["lattice"]) lattice3(n, key + ".lattice");
+        if (const auto n = item["element_line"]) line(n, key + ".element_line");
+        if (const auto n = item["element_plane"]) plane(n, key + ".element_plane");
+        if (const auto n = item["polyhedron"]) polyhedron(n, key + ".polyhedron");
+        if (const auto n = item["irregular_blocks"]) irregular3(n, key + ".irregular_blocks");
+      });
+      return;
+    } else {
+      read_generators_2d();
+    }
+  }
+
+  void read_generators_2d() {
     each_item("generators", [&](const YAML::Node& item, const std::string& key) {
       in_.only_keys(item, key,
                     {"lattice", "element_line", "element_polyline", "hollow_square", "polygon",
@@ -454,7 +497,7 @@ class SceneBuilder {
                "would make the scene more than " + std::to_string(limits_.max_elements) +
                    " elements (about " + num(std::round(count)) + " more)");
   }
-  void append(std::vector<ElementSpec<2>> made) {
+  void append(std::vector<ElementSpec<D>> made) {
     for (const auto& e : made) next_id_ = std::max(next_id_, e.id + 1);
     scene_.elements.insert(scene_.elements.end(), made.begin(), made.end());
   }
@@ -489,15 +532,16 @@ class SceneBuilder {
   void line(const YAML::Node& n, const std::string& key) {
     in_.only_keys(n, key,
                   {"from", "to", "r", "spacing", "material", "group", "cde", "wall", "first_id"});
-    ElementTemplate t = element_template(n, key);
+    ElementTemplateOf<D> t = element_template(n, key);
     t.wall = in_.boolean(n, key, "wall", true);
     t.cde = cde_of(n, key);
     if (!n["from"] || !n["to"]) in_.fail(n, key, "'from' and 'to' are required");
-    const auto a = in_.vec2(n["from"], key + ".from"), b = in_.vec2(n["to"], key + ".to");
+    const Vec<D> a = in_.template vec<D>(n["from"], key + ".from"),
+                 b = in_.template vec<D>(n["to"], key + ".to");
     if ((b - a).norm() == 0) in_.fail(n, key, "'from' and 'to' are the same point");
     const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
     budget(n, key, (b - a).norm() / spacing + 1);
-    append(element_line(a, b, spacing, t, first_id(n, key)));
+    append(element_line<D>(a, b, spacing, t, first_id(n, key)));
   }
 
   int count(const YAML::Node& n, const std::string& key, const char* k, int lo, int hi,
@@ -523,7 +567,7 @@ class SceneBuilder {
     return out;
   }
   // Shift a generator's local CDE labels (0, 1, ...) past every label used so far.
-  void append_cdes(std::vector<ElementSpec<2>> made) {
+  void append_cdes(std::vector<ElementSpec<D>> made) {
     int top = -1;
     for (auto& e : made)
       if (e.cde >= 0) top = std::max(top, e.cde), e.cde += next_cde_;
@@ -559,10 +603,8 @@ class SceneBuilder {
         hollow_square(in_.vec2(n["origin"], key + ".origin"), side, spacing, t, first_id(n, key)));
   }
 
-  void polygon(const YAML::Node& n, const std::string& key) {
-    in_.only_keys(
-        n, key,
-        {"vertices", "radii", "bond_reach", "material", "group", "cde", "wall", "v", "first_id"});
+  // `radii`: a list of radii, largest first (polygon, polyhedron).
+  std::vector<double> decreasing_radii(const YAML::Node& n, const std::string& key) {
     if (!n["radii"] || !n["radii"].IsSequence() || n["radii"].size() == 0)
       in_.fail(n, key + ".radii", "must be a list of radii, largest first");
     std::vector<double> radii;
@@ -572,13 +614,153 @@ class SceneBuilder {
       if (radii.back() <= 0) in_.fail(n["radii"][k], rk, "must be > 0");
       if (k > 0 && radii[k] >= radii[k - 1]) in_.fail(n["radii"][k], rk, "radii must decrease");
     }
-    ElementTemplate t;
+    return radii;
+  }
+
+  // ---- 3-D generators ----
+  SphereLattice sphere_pattern(const YAML::Node& n, const std::string& key, SphereLattice dflt) {
+    const auto p = n["pattern"];
+    if (!p) return dflt;
+    const std::string s = in_.text(p, key + ".pattern");
+    if (s == "simple_cubic") return SphereLattice::SimpleCubic;
+    if (s == "fcc") return SphereLattice::Fcc;
+    if (s == "hcp") return SphereLattice::Hcp;
+    in_.fail(p, key + ".pattern", "must be 'simple_cubic', 'fcc' or 'hcp' (got '" + s + "')");
+  }
+
+  void lattice3(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key,
+                  {"origin", "nx", "ny", "nz", "r", "spacing", "pattern", "material", "group",
+                   "cde", "wall", "v", "first_id"});
+    ElementTemplateOf<3> t = element_template(n, key);
+    t.cde = cde_of(n, key);
+    if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
+    const Vec<3> origin = in_.template vec<3>(n["origin"], key + ".origin");
+    const int nx = count(n, key, "nx", 1, 1000000), ny = count(n, key, "ny", 1, 1000000),
+              nz = count(n, key, "nz", 1, 1000000);
+    budget(n, key, static_cast<double>(nx) * ny * nz);
+    const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
+    append(sphere_lattice(origin, nx, ny, nz, spacing,
+                          sphere_pattern(n, key, SphereLattice::SimpleCubic), t, first_id(n, key)));
+  }
+
+  void plane(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(
+        n, key,
+        {"origin", "edges", "r", "spacing", "material", "group", "cde", "wall", "first_id"});
+    ElementTemplateOf<3> t = element_template(n, key);
+    t.wall = in_.boolean(n, key, "wall", true);
+    t.cde = cde_of(n, key);
+    if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
+    const auto e = n["edges"];
+    if (!e || !e.IsSequence() || e.size() != 2)
+      in_.fail(e ? e : n, key + ".edges", "must be two edge vectors [[x, y, z], [x, y, z]]");
+    const Vec<3> u = in_.template vec<3>(e[0], key + ".edges[0]"),
+                 v = in_.template vec<3>(e[1], key + ".edges[1]");
+    if (u.cross(v).norm() == 0) in_.fail(e, key + ".edges", "must not be parallel or zero");
+    const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
+    budget(n, key, (u.norm() / spacing + 2) * (v.norm() / spacing + 2));
+    append(element_plane(in_.template vec<3>(n["origin"], key + ".origin"), u, v, spacing, t,
+                         first_id(n, key)));
+  }
+
+  void polyhedron(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key,
+                  {"vertices", "box", "radii", "bond_reach", "material", "group", "cde", "wall",
+                   "v", "first_id"});
+    const std::vector<double> radii = decreasing_radii(n, key);
+    ElementTemplateOf<3> t = element_template_without_r(n, key);
     t.r = radii[0];
+    t.cde = n["cde"] ? cde_of(n, key) : next_cde_++;
+    std::vector<Vec<3>> vertices;
+    if (n["box"] && n["vertices"]) in_.fail(n, key, "give 'box' or 'vertices', not both");
+    if (const auto b = n["box"]) {
+      if (!b.IsSequence() || b.size() != 2)
+        in_.fail(b, key + ".box", "must be [[x0, y0, z0], [x1, y1, z1]]");
+      const Vec<3> lo = in_.template vec<3>(b[0], key + ".box[0]"),
+                   hi = in_.template vec<3>(b[1], key + ".box[1]");
+      if (!(hi.array() > lo.array()).all())
+        in_.fail(b, key + ".box", "must have x1 > x0, y1 > y0 and z1 > z0");
+      for (int c = 0; c < 8; ++c)
+        vertices.emplace_back(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
+                              c & 4 ? hi.z() : lo.z());
+    } else {
+      const auto v = n["vertices"];
+      if (!v || !v.IsSequence() || v.size() < 4 || v.size() > 200)
+        in_.fail(v ? v : n, key + ".vertices",
+                 "must be a list of 4 to 200 points [x, y, z] (a convex polyhedron's corners)");
+      for (std::size_t k = 0; k < v.size(); ++k)
+        vertices.push_back(in_.template vec<3>(v[k], key + ".vertices[" + std::to_string(k) + "]"));
+    }
+    Vec<3> lo = vertices[0], hi = vertices[0];
+    for (const auto& x : vertices) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+    const double rmin = radii.back();
+    budget(n, key, ((hi - lo) / rmin + Vec<3>::Constant(2)).prod());
+    const double reach = in_.non_negative_or(n, key, "bond_reach", 0.25 * rmin);
+    std::vector<ElementSpec<3>> made;
+    try {
+      made = polyhedron_fill(vertices, radii, reach, t, first_id(n, key));
+    } catch (const std::invalid_argument& e) {
+      in_.fail(n, key, e.what());
+    }
+    if (made.empty())
+      in_.fail(n, key, "no sphere of radius " + num(radii[0]) + " fits in the polyhedron");
+    append(std::move(made));
+  }
+
+  void irregular3(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(n, key,
+                  {"origin", "nx", "ny", "nz", "r", "spacing", "pattern", "cdes", "sizes",
+                   "singles", "seed", "material", "group", "first_id"});
+    const ElementTemplateOf<3> t = element_template(n, key);
+    if (!n["origin"]) in_.fail(n, key + ".origin", "is required");
+    const int nx = count(n, key, "nx", 1, 100000), ny = count(n, key, "ny", 1, 100000),
+              nz = count(n, key, "nz", 1, 100000);
+    budget(n, key, static_cast<double>(nx) * ny * nz);
+    if (static_cast<double>(nx) * ny * nz > 200000)
+      in_.fail(n, key, "more than 200,000 elements (the region growing is quadratic)");
+    const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
+    const IrregularPartition p = partition_of(n, key);
+    try {
+      append_cdes(irregular_blocks(in_.template vec<3>(n["origin"], key + ".origin"), nx, ny, nz,
+                                   spacing, sphere_pattern(n, key, SphereLattice::Fcc), p, t,
+                                   first_id(n, key)));
+    } catch (const std::invalid_argument& e) {
+      in_.fail(n, key, e.what());
+    }
+  }
+
+  IrregularPartition partition_of(const YAML::Node& n, const std::string& key) {
+    IrregularPartition p;
+    p.cdes = count(n, key, "cdes", 1, 1000000);
+    p.singles = count(n, key, "singles", 0, 100000000, 0);
+    if (const auto sz = n["sizes"]) {
+      if (!sz.IsSequence() || sz.size() != 2) in_.fail(sz, key + ".sizes", "must be [min, max]");
+      p.min_size = static_cast<int>(in_.integer(sz[0], key + ".sizes[0]"));
+      p.max_size = static_cast<int>(in_.integer(sz[1], key + ".sizes[1]"));
+    }
+    p.seed = n["seed"] ? static_cast<std::uint64_t>(in_.integer(n["seed"], key + ".seed")) : 1;
+    return p;
+  }
+
+  // element_template's fields but the radius (given by a generator's `radii`).
+  ElementTemplateOf<D> element_template_without_r(const YAML::Node& n, const std::string& key) {
+    ElementTemplateOf<D> t;
     t.material = material_ref(n, key);
     t.group = group_def(n, key);
     t.wall = in_.boolean(n, key, "wall", false);
-    if (n["v"]) t.v = in_.vec2(n["v"], key + ".v");
+    if (n["v"]) t.v = in_.template vec<D>(n["v"], key + ".v");
     t.mark = mark_of(n);
+    return t;
+  }
+
+  void polygon(const YAML::Node& n, const std::string& key) {
+    in_.only_keys(
+        n, key,
+        {"vertices", "radii", "bond_reach", "material", "group", "cde", "wall", "v", "first_id"});
+    const std::vector<double> radii = decreasing_radii(n, key);
+    ElementTemplate t = element_template_without_r(n, key);
+    t.r = radii[0];
     t.cde = n["cde"] ? cde_of(n, key) : next_cde_++;
     const auto vertices = points(n["vertices"], key + ".vertices", 3);
     {
@@ -649,15 +831,7 @@ class SceneBuilder {
         in_.fail(pt, key + ".pattern", "must be 'square' or 'hexagonal'");
       hex = s == "hexagonal";
     }
-    IrregularPartition p;
-    p.cdes = count(n, key, "cdes", 1, 1000000);
-    p.singles = count(n, key, "singles", 0, 100000000, 0);
-    if (const auto sz = n["sizes"]) {
-      if (!sz.IsSequence() || sz.size() != 2) in_.fail(sz, key + ".sizes", "must be [min, max]");
-      p.min_size = static_cast<int>(in_.integer(sz[0], key + ".sizes[0]"));
-      p.max_size = static_cast<int>(in_.integer(sz[1], key + ".sizes[1]"));
-    }
-    p.seed = n["seed"] ? static_cast<std::uint64_t>(in_.integer(n["seed"], key + ".seed")) : 1;
+    const IrregularPartition p = partition_of(n, key);
     try {
       append_cdes(irregular_blocks(in_.vec2(n["origin"], key + ".origin"), nx, ny, spacing, hex, p,
                                    t, first_id(n, key)));
@@ -842,7 +1016,7 @@ class SceneBuilder {
     // once they outnumber the room left.
     const std::size_t room =
         limits_.max_elements - std::min(limits_.max_elements, scene_.elements.size());
-    std::vector<ElementSpec<2>> made;
+    std::vector<ElementSpec<D>> made;
     PackingReport report;
     try {
       made = random_packing(region, p, t, first_id(n, key), room, &report);
@@ -880,33 +1054,70 @@ class SceneBuilder {
         in_.fail(e.mark, "id", "duplicate element id " + std::to_string(e.id));
       if (!(e.r >= 1e-9 && e.r <= 1e9))
         in_.fail(e.mark, "r", id + ": radius " + num(e.r) + " m is outside [1e-9, 1e9] m");
-      if (!(std::abs(e.x.x()) <= 1e12 && std::abs(e.x.y()) <= 1e12))
+      if (!(e.x.cwiseAbs().maxCoeff() <= 1e12))
         in_.fail(e.mark, "x", id + ": position is more than 1e12 m from the origin");
-      const double m = Dim<2>::mass(scene_.materials[e.material].rho, e.r);
+      const double m = Dim<D>::mass(scene_.materials[e.material].rho, e.r);
       if (!(m >= 1e-200 && m <= 1e200))
         in_.fail(e.mark, "material", id + ": mass " + num(m) + " kg is out of range");
-      if (!(e.v.allFinite() && e.v.norm() <= 1e12 && std::abs(e.omega) <= 1e12))
+      double spin = 0;
+      if constexpr (D == 2)
+        spin = std::abs(e.omega);
+      else
+        spin = e.omega.norm();
+      if (!(e.v.allFinite() && e.v.norm() <= 1e12 && spin <= 1e12))
         in_.fail(e.mark, "v", id + ": velocity out of range");
     }
   }
 
   void read_planar_walls() {
     each_item("planar_walls", [&](const YAML::Node& n, const std::string& key) {
-      in_.only_keys(n, key, {"type", "point", "normal", "from", "to", "material"});
-      PlanarWall<2> w;
+      if constexpr (D == 2)
+        in_.only_keys(n, key, {"type", "point", "normal", "from", "to", "material"});
+      else
+        in_.only_keys(n, key,
+                      {"type", "point", "normal", "corner", "edges", "vertices", "material"});
+      PlanarWall<D> w;
       w.mark = mark_of(n);
       w.material = material_ref(n, key);
       const std::string type = n["type"] ? in_.text(n["type"], key + ".type") : "";
       if (type == "plane") {
         if (!n["point"] || !n["normal"]) in_.fail(n, key, "a plane needs 'point' and 'normal'");
-        w.kind = PlanarWall<2>::Kind::Plane;
-        w.a = in_.vec2(n["point"], key + ".point");
-        const auto normal = in_.vec2(n["normal"], key + ".normal");
+        w.kind = PlanarWall<D>::Kind::Plane;
+        w.a = in_.template vec<D>(n["point"], key + ".point");
+        const Vec<D> normal = in_.template vec<D>(n["normal"], key + ".normal");
         if (normal.norm() == 0) in_.fail(n["normal"], key + ".normal", "must not be zero");
         w.normal = normal.normalized();
+      } else if constexpr (D == 3) {
+        if (type == "rectangle") {
+          if (!n["corner"] || !n["edges"])
+            in_.fail(n, key, "a rectangle needs 'corner' and 'edges'");
+          const auto e = n["edges"];
+          if (!e.IsSequence() || e.size() != 2)
+            in_.fail(e, key + ".edges", "must be two edge vectors [[x, y, z], [x, y, z]]");
+          w.kind = PlanarWall<D>::Kind::Rectangle;
+          w.a = in_.template vec<3>(n["corner"], key + ".corner");
+          w.b = in_.template vec<3>(e[0], key + ".edges[0]");
+          w.c = in_.template vec<3>(e[1], key + ".edges[1]");
+          if (w.b.norm() == 0 || w.c.norm() == 0 ||
+              std::abs(w.b.dot(w.c)) > 1e-9 * w.b.norm() * w.c.norm())
+            in_.fail(e, key + ".edges", "must be two non-zero perpendicular vectors");
+        } else if (type == "triangle") {
+          const auto v = n["vertices"];
+          if (!v || !v.IsSequence() || v.size() != 3)
+            in_.fail(v ? v : n, key + ".vertices", "a triangle needs 3 vertices [x, y, z]");
+          w.kind = PlanarWall<D>::Kind::Triangle;
+          w.a = in_.template vec<3>(v[0], key + ".vertices[0]");
+          w.b = in_.template vec<3>(v[1], key + ".vertices[1]");
+          w.c = in_.template vec<3>(v[2], key + ".vertices[2]");
+          if ((w.b - w.a).cross(w.c - w.a).norm() == 0)
+            in_.fail(v, key + ".vertices", "the three vertices are on one line");
+        } else {
+          in_.fail(n["type"] ? n["type"] : n, key + ".type",
+                   "must be 'plane', 'rectangle' or 'triangle' (3-D)");
+        }
       } else if (type == "segment") {
         if (!n["from"] || !n["to"]) in_.fail(n, key, "a segment needs 'from' and 'to'");
-        w.kind = PlanarWall<2>::Kind::Segment;
+        w.kind = PlanarWall<D>::Kind::Segment;
         w.a = in_.vec2(n["from"], key + ".from");
         w.b = in_.vec2(n["to"], key + ".to");
         if ((w.b - w.a).norm() == 0) in_.fail(n, key, "'from' and 'to' are the same point");
@@ -970,11 +1181,11 @@ class SceneBuilder {
   void read_loads() {
     each_item("loads", [&](const YAML::Node& n, const std::string& key) {
       in_.only_keys(n, key, {"group", "acceleration", "from", "until"});
-      Load<2> load;
+      Load<D> load;
       if (!n["group"]) in_.fail(n, key + ".group", "is required");
       load.group = group_ref(n["group"], key + ".group");
       if (!n["acceleration"]) in_.fail(n, key + ".acceleration", "is required");
-      load.acceleration = in_.vec2(n["acceleration"], key + ".acceleration");
+      load.acceleration = in_.template vec<D>(n["acceleration"], key + ".acceleration");
       load.t0 = in_.non_negative_or(n, key, "from", 0);
       if (n["until"]) {
         load.t1 = in_.number(n["until"], key + ".until");
@@ -990,15 +1201,18 @@ class SceneBuilder {
       if (g["vector"]) {
         if (g["magnitude"] || g["slope_deg"])
           in_.fail(g, "gravity", "give either 'vector' or 'magnitude' with 'slope_deg'");
-        scene_.gravity = in_.vec2(g["vector"], "gravity.vector");
+        scene_.gravity = in_.template vec<D>(g["vector"], "gravity.vector");
       } else {
-        // A level model under gravity tilted by the slope angle: downslope is +x.
+        // A level model under gravity tilted by the slope angle: downslope is +x; up is
+        // +y in 2-D and +z in 3-D.
         const double mag = in_.non_negative_or(g, "gravity", "magnitude", 9.81);
         const double slope = in_.number_or(g, "gravity", "slope_deg", 0);
         if (slope < -90 || slope > 90)
           in_.fail(g["slope_deg"], "gravity.slope_deg", "must be in [-90, 90]");
         const double a = slope * std::numbers::pi / 180;
-        scene_.gravity = {mag * std::sin(a), -mag * std::cos(a)};
+        scene_.gravity = Vec<D>::Zero();
+        scene_.gravity[0] = mag * std::sin(a);
+        scene_.gravity[D - 1] = -mag * std::cos(a);
       }
     }
     if (const auto d = root_["damping"]) {
@@ -1041,9 +1255,11 @@ class SceneBuilder {
     if (const auto d = t["dashpots"]) {
       const std::string scheme = in_.text(d, "time.dashpots");
       if (scheme == "half_step")
-        scene_.dashpots = Scene<2>::DashpotScheme::HalfStep;
+        scene_.dashpots = Scene<D>::DashpotScheme::HalfStep;
+      else if (scheme == "second_order" && D == 3)
+        in_.fail(d, "time.dashpots", "'second_order' is 2-D only; 3-D runs 'half_step'");
       else if (scheme == "second_order")
-        scene_.dashpots = Scene<2>::DashpotScheme::SecondOrder;
+        scene_.dashpots = Scene<D>::DashpotScheme::SecondOrder;
       else
         in_.fail(d, "time.dashpots",
                  "must be 'half_step' or 'second_order' (got '" + scheme + "')");
@@ -1086,7 +1302,7 @@ class SceneBuilder {
   }
 
   void check_overlaps() {
-    const auto state = State<2>::from_scene(scene_);
+    const auto state = State<D>::from_scene(scene_);
     for (const auto& [i, j] : pairs_within(state, 0.0)) {
       const auto& a = scene_.elements[i];
       const auto& b = scene_.elements[j];
@@ -1106,8 +1322,8 @@ class SceneBuilder {
       for (std::size_t i = 0; i < scene_.elements.size(); ++i) {
         const auto& e = scene_.elements[i];
         if (e.wall) continue;
-        const Vec<2>& x = state.x[i];
-        const double d = wall.kind == PlanarWall<2>::Kind::Plane
+        const Vec<D>& x = state.x[i];
+        const double d = wall.kind == PlanarWall<D>::Kind::Plane
                              ? (x - wall.a).dot(wall.normal)
                              : (x - nearest_point(wall, x)).norm();
         const double overlap = e.r - d;
@@ -1137,7 +1353,7 @@ class SceneBuilder {
   YAML::Node root_;
   Reader in_;
   SceneLimits limits_;
-  Scene<2> scene_;
+  Scene<D> scene_;
   std::int64_t next_id_ = 0;
   int next_cde_ = 0;
 };
@@ -1209,9 +1425,10 @@ SceneTree load_tree(const std::string& yaml_text, const std::string& name,
   return {root, std::move(origins)};
 }
 
-Scene<2> build_scene(const SceneTree& tree, const std::string& name, const SceneLimits& limits) {
+template <int D>
+Scene<D> build_scene(const SceneTree& tree, const std::string& name, const SceneLimits& limits) {
   try {
-    return SceneBuilder(tree.root, name, limits, tree.origins).build();
+    return SceneBuilder<D>(tree.root, name, limits, tree.origins).build();
   } catch (const YAML::Exception& e) {
     // Anything yaml-cpp rejects that the checks above did not name.
     throw ConfigError(name, {e.mark.line + 1, e.mark.column + 1}, "", e.msg);
@@ -1238,10 +1455,10 @@ std::string fnv1a64(const std::string& bytes) {
   return std::string("fnv1a64:") + buf;
 }
 
-YAML::Node flow_pair(double a, double b) {
+template <int D>
+YAML::Node flow_vector(const Vec<D>& v) {
   YAML::Node n(YAML::NodeType::Sequence);
-  n.push_back(num(a));
-  n.push_back(num(b));
+  for (int k = 0; k < D; ++k) n.push_back(num(v[k]));
   n.SetStyle(YAML::EmitterStyle::Flow);
   return n;
 }
@@ -1249,15 +1466,16 @@ YAML::Node flow_pair(double a, double b) {
 // The tree with every parameter the solver resolved written out, defaults included.
 // Geometry (elements, generators, walls, pore-spring rules, loads) is kept as written:
 // it is expanded by the same code, so it gives the same elements.
-YAML::Node resolved_tree(YAML::Node tree, const Scene<2>& s) {
-  tree["dimension"] = 2;
+template <int D>
+YAML::Node resolved_tree(YAML::Node tree, const Scene<D>& s) {
+  tree["dimension"] = D;
   YAML::Node time = tree["time"];
   time["dt"] = num(s.dt);
   time["end"] = num(s.t_end);
   time["safety"] = num(s.dt_safety);
   time["force_dt"] = s.force_dt;
   time["dashpots"] =
-      s.dashpots == Scene<2>::DashpotScheme::SecondOrder ? "second_order" : "half_step";
+      s.dashpots == Scene<D>::DashpotScheme::SecondOrder ? "second_order" : "half_step";
   YAML::Node output = tree["output"];
   output["series_interval"] = num(s.series_interval);
   output["frame_interval"] = num(s.frame_interval);
@@ -1281,17 +1499,25 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<2>& s) {
     n["beta"] = num(p.beta);
     n["cohesion"] = num(p.cohesion);
     n["mu"] = num(p.mu);
-    if (p.k_pr_auto)
-      n["k_pr"] = "auto";
-    else
-      n["k_pr"] = num(p.k_pr);
+    auto stiffness = [&](const char* k, bool is_auto, double value) {
+      if (is_auto)
+        n[k] = "auto";
+      else
+        n[k] = num(value);
+    };
+    if constexpr (D == 2) {
+      stiffness("k_pr", p.k_pr_auto, p.k_pr);
+    } else {
+      stiffness("k_pb", p.k_pb_auto, p.k_pb);
+      stiffness("k_pt", p.k_pt_auto, p.k_pt);
+    }
     n["eta_pr"] = num(p.eta_pr);
-    n["beta_bending"] = p.beta_bending;
+    if constexpr (D == 2) n["beta_bending"] = p.beta_bending;
     n["element_springs"] = p.element_springs;
   }
   // Gravity as the vector it resolved to (a slope becomes its components).
   YAML::Node gravity(YAML::NodeType::Map);
-  gravity["vector"] = flow_pair(s.gravity.x(), s.gravity.y());
+  gravity["vector"] = flow_vector<D>(s.gravity);
   tree["gravity"] = gravity;
   YAML::Node damping = tree["damping"];
   damping["translational"] = num(s.damping_translational);
@@ -1340,10 +1566,11 @@ void to_json(std::ostream& o, const YAML::Node& n) {
   }
 }
 
-ResolvedScene resolve(const std::string& text, const std::string& name,
-                      const std::vector<std::string>& overrides, const SceneLimits& limits) {
+template <int D>
+ResolvedScene<D> resolve(const std::string& text, const std::string& name,
+                         const std::vector<std::string>& overrides, const SceneLimits& limits) {
   const SceneTree loaded = load_tree(text, name, overrides);
-  ResolvedScene r{build_scene(loaded, name, limits), fnv1a64(text), {}, {}};
+  ResolvedScene<D> r{build_scene<D>(loaded, name, limits), fnv1a64(text), {}, {}};
   const YAML::Node tree = resolved_tree(YAML::Clone(loaded.root), r.scene);
   YAML::Emitter e;
   e.SetIndent(2);
@@ -1361,25 +1588,55 @@ ResolvedScene resolve(const std::string& text, const std::string& name,
 
 }  // namespace
 
-Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
+template <int D>
+Scene<D> parse_scene(const std::string& yaml_text, const std::string& name,
                      const std::vector<std::string>& overrides, const SceneLimits& limits) {
-  return build_scene(load_tree(yaml_text, name, overrides), name, limits);
+  return build_scene<D>(load_tree(yaml_text, name, overrides), name, limits);
 }
 
-Scene<2> load_scene(const std::string& path, const std::vector<std::string>& overrides,
+template <int D>
+Scene<D> load_scene(const std::string& path, const std::vector<std::string>& overrides,
                     const SceneLimits& limits) {
-  return parse_scene(read_file(path), path, overrides, limits);
+  return parse_scene<D>(read_file(path), path, overrides, limits);
 }
 
-ResolvedScene resolve_scene_text(const std::string& yaml_text, const std::string& name,
-                                 const std::vector<std::string>& overrides,
-                                 const SceneLimits& limits) {
-  return resolve(yaml_text, name, overrides, limits);
+template <int D>
+ResolvedScene<D> resolve_scene_text(const std::string& yaml_text, const std::string& name,
+                                    const std::vector<std::string>& overrides,
+                                    const SceneLimits& limits) {
+  return resolve<D>(yaml_text, name, overrides, limits);
 }
 
-ResolvedScene resolve_scene(const std::string& path, const std::vector<std::string>& overrides,
-                            const SceneLimits& limits) {
-  return resolve(read_file(path), path, overrides, limits);
+template <int D>
+ResolvedScene<D> resolve_scene(const std::string& path, const std::vector<std::string>& overrides,
+                               const SceneLimits& limits) {
+  return resolve<D>(read_file(path), path, overrides, limits);
 }
+
+int scene_dimension_text(const std::string& yaml_text, const std::string& name,
+                         const std::vector<std::string>& overrides) {
+  const SceneTree tree = load_tree(yaml_text, name, overrides);
+  const YAML::Node d = tree.root["dimension"];
+  // Anything but a 3 is read as 2-D, whose reader then names what is wrong with it.
+  return d && d.IsScalar() && d.Scalar() == "3" ? 3 : 2;
+}
+
+int scene_dimension(const std::string& path, const std::vector<std::string>& overrides) {
+  return scene_dimension_text(read_file(path), path, overrides);
+}
+
+#define EDEM_SCENE_READERS(D)                                                                     \
+  template Scene<D> parse_scene<D>(const std::string&, const std::string&,                        \
+                                   const std::vector<std::string>&, const SceneLimits&);          \
+  template Scene<D> load_scene<D>(const std::string&, const std::vector<std::string>&,            \
+                                  const SceneLimits&);                                            \
+  template ResolvedScene<D> resolve_scene_text<D>(const std::string&, const std::string&,         \
+                                                  const std::vector<std::string>&,                \
+                                                  const SceneLimits&);                            \
+  template ResolvedScene<D> resolve_scene<D>(const std::string&, const std::vector<std::string>&, \
+                                             const SceneLimits&);
+EDEM_SCENE_READERS(2)
+EDEM_SCENE_READERS(3)
+#undef EDEM_SCENE_READERS
 
 }  // namespace edem

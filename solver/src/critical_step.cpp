@@ -314,6 +314,7 @@ CriticalStep critical_time_step(const Scene<D>& scene) {
 
 template CriticalStep critical_time_step<2>(const Scene<2>&);
 template CriticalStep critical_time_step<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
+template CriticalStep critical_time_step<3>(const Scene<3>&);
 template CriticalStep critical_time_step<3>(const Scene<3>&, const State<3>&, PoreSpringView<3>);
 template double dense_critical_dt<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
 template double dense_critical_dt<3>(const Scene<3>&, const State<3>&, PoreSpringView<3>);

@@ -29,14 +29,16 @@ struct SpringCounts {
   std::vector<long> intact, broken;
 };
 
-SpringCounts count_springs(const Simulation<2>& sim) {
+template <int D>
+SpringCounts count_springs(const Simulation<D>& sim) {
   const std::size_t n = sim.scene().pore_spring_sets.size();
   SpringCounts c{std::vector<long>(n, 0), std::vector<long>(n, 0)};
   for (const auto& p : sim.pore_springs()) ++(p.intact ? c.intact : c.broken)[p.set];
   return c;
 }
 
-void write_series_header(std::ostream& o, const Scene<2>& scene) {
+template <int D>
+void write_series_header(std::ostream& o, const Scene<D>& scene) {
   o << "time,step,ke_translational,ke_rotational,pe_gravity,elastic_element,elastic_pore,"
        "external_work,dissipated,energy_error";
   for (const auto& s : scene.pore_spring_sets) o << ",intact_" << s.name;
@@ -44,7 +46,8 @@ void write_series_header(std::ostream& o, const Scene<2>& scene) {
   o << ",bodies,max_speed\n";
 }
 
-void write_series_row(std::ostream& o, const Simulation<2>& sim, const Bodies& bodies) {
+template <int D>
+void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies) {
   const auto& e = sim.energy();
   o << num(sim.time()) << ',' << sim.steps() << ',' << num(e.kinetic_translational) << ','
     << num(e.kinetic_rotational) << ',' << num(e.gravitational) << ',' << num(e.elastic_element)
@@ -56,18 +59,48 @@ void write_series_row(std::ostream& o, const Simulation<2>& sim, const Bodies& b
   o << ',' << bodies.count << ',' << num(sim.max_speed()) << '\n';
 }
 
-void write_frame(std::ostream& o, const Simulation<2>& sim, const Bodies& bodies) {
+// frames.csv's columns: 2-D time,id,x,y,rotation,vx,vy,omega,body; 3-D the position, the
+// orientation quaternion (qw, qx, qy, qz: from the set-up frame), the velocity and the
+// spin as 3-vectors.
+template <int D>
+const char* frame_header() {
+  return D == 2 ? "time,id,x,y,rotation,vx,vy,omega,body\n"
+                : "time,id,x,y,z,qw,qx,qy,qz,vx,vy,vz,omega_x,omega_y,omega_z,body\n";
+}
+
+template <int D>
+void write_frame(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies) {
   const auto& s = sim.state();
   const std::string t = num(sim.time());
-  for (std::size_t i = 0; i < s.size(); ++i)
-    o << t << ',' << s.id[i] << ',' << num(s.x[i].x()) << ',' << num(s.x[i].y()) << ','
-      << num(s.rotation[i]) << ',' << num(s.v[i].x()) << ',' << num(s.v[i].y()) << ','
-      << num(s.omega[i]) << ',' << bodies.body_of[i] << '\n';
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if constexpr (D == 2) {
+      o << t << ',' << s.id[i] << ',' << num(s.x[i].x()) << ',' << num(s.x[i].y()) << ','
+        << num(s.rotation[i]) << ',' << num(s.v[i].x()) << ',' << num(s.v[i].y()) << ','
+        << num(s.omega[i]) << ',' << bodies.body_of[i] << '\n';
+    } else {
+      const auto& q = s.rotation[i];
+      o << t << ',' << s.id[i];
+      for (int k = 0; k < 3; ++k) o << ',' << num(s.x[i][k]);
+      o << ',' << num(q.w()) << ',' << num(q.x()) << ',' << num(q.y()) << ',' << num(q.z());
+      for (int k = 0; k < 3; ++k) o << ',' << num(s.v[i][k]);
+      for (int k = 0; k < 3; ++k) o << ',' << num(s.omega[i][k]);
+      o << ',' << bodies.body_of[i] << '\n';
+    }
+  }
+}
+
+// "[a, b]" or "[a, b, c]".
+template <int D>
+std::string json_vector(const Vec<D>& v) {
+  std::string out = "[";
+  for (int k = 0; k < D; ++k) out += (k ? ", " : "") + num(v[k]);
+  return out + "]";
 }
 
 // What does not change during a run: each element's size and labels, each pore-spring's
 // pair and set (its break time, if any, is in breaks.csv).
-void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<2>& sim) {
+template <int D>
+void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<D>& sim) {
   const auto& s = sim.state();
   const auto& scene = sim.scene();
   el << "id,r,mass,material,group,cde,wall\n";
@@ -105,17 +138,19 @@ struct GrowingOutputs {
 
 // Every pair force at a frame time (output.contacts): element-springs at contacts, with
 // planar walls, and intact pore-springs; one row each.
-void write_contacts(std::ostream& o, const Simulation<2>& sim) {
+template <int D>
+void write_contacts(std::ostream& o, const Simulation<D>& sim) {
   const auto& s = sim.state();
   const std::string t = num(sim.time());
   for (const auto& f : sim.pair_forces()) {
-    const bool wall = f.kind == PairForce<2>::Kind::PlanarWall;
+    const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
     o << t << ','
       << (wall                                       ? "planar_wall"
-          : f.kind == PairForce<2>::Kind::PoreSpring ? "pore_spring"
+          : f.kind == PairForce<D>::Kind::PoreSpring ? "pore_spring"
                                                      : "element_spring")
-      << ',' << s.id[f.i] << ',' << (wall ? -1 - f.j : s.id[f.j]) << ',' << num(f.point.x()) << ','
-      << num(f.point.y()) << ',' << num(f.fn) << ',' << num(f.ft) << '\n';
+      << ',' << s.id[f.i] << ',' << (wall ? -1 - f.j : s.id[f.j]);
+    for (int k = 0; k < D; ++k) o << ',' << num(f.point[k]);
+    o << ',' << num(f.fn) << ',' << num(f.ft) << '\n';
   }
 }
 
@@ -126,8 +161,9 @@ void write_contacts(std::ostream& o, const Simulation<2>& sim) {
 // record and goes into checkpoint.final/ (renamed to checkpoint/ once the outputs are
 // committed): instead of copies of the growing outputs it keeps their lengths then, for
 // the finished files hold those bytes as their beginning.
-void write_checkpoint(const RunOptions& opt, const Simulation<2>& sim,
-                      const FractureMetrics& metrics, const RunResult& result,
+template <int D>
+void write_checkpoint(const RunOptions& opt, const Simulation<D>& sim,
+                      const FractureMetrics<D>& metrics, const RunResult& result,
                       GrowingOutputs& outputs, const std::optional<VtkSeries>& vtk,
                       bool final_stage = false) {
   namespace fs = std::filesystem;
@@ -198,7 +234,8 @@ void append_file(std::ostream& out, const std::filesystem::path& p) {
   out << in.rdbuf();
 }
 
-RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
+template <int D>
+RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log) {
   const auto& scene = sim.scene();
   const auto& crit = sim.critical_step();
   const std::int64_t n_steps = step_count(scene);
@@ -226,7 +263,7 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   std::optional<VtkSeries> vtk;
   if (scene.vtk) vtk.emplace(opt.out_dir / "vtk");
   write_static_tables(elements_csv.out(), springs_csv.out(), sim);
-  FractureMetrics metrics(sim);
+  FractureMetrics<D> metrics(sim);
   RunResult result;
   bool resumed_final = false;  // from a finished run's final checkpoint
   if (opt.resume) {
@@ -276,10 +313,11 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
     }
   } else {
     write_series_header(series.out(), scene);
-    FractureMetrics::write_header(metrics_csv.out(), cdes_csv.out());
-    frames.out() << "time,id,x,y,rotation,vx,vy,omega,body\n";
+    FractureMetrics<D>::write_header(metrics_csv.out(), cdes_csv.out());
+    frames.out() << frame_header<D>();
     // id_j of a planar wall is -1 - its index in planar_walls.
-    contacts_csv.out() << "time,kind,id_i,id_j,x,y,fn,ft\n";
+    contacts_csv.out() << (D == 2 ? "time,kind,id_i,id_j,x,y,fn,ft\n"
+                                  : "time,kind,id_i,id_j,x,y,z,fn,ft\n");
   }
 
   auto record = [&](bool frame) {
@@ -387,18 +425,32 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
   js << "],\n  \"resolved_scene\": " << (opt.resolved_json.empty() ? "null" : opt.resolved_json)
      << ",\n  \"threads\": " << sim.threads()
      << ",\n  \"pair_kernels\": " << (sim.simd_kernels() ? "\"avx2\"" : "\"scalar\"")
-     << ",\n  \"dimension\": 2,\n  \"elements\": " << sim.state().size()
+     << ",\n  \"dimension\": " << D << ",\n  \"elements\": " << sim.state().size()
      << ",\n  \"wall_elements\": " << walls
      << ",\n  \"planar_walls\": " << scene.planar_walls.size()
      << ",\n  \"planar_wall_geometry\": [";
   for (std::size_t k = 0; k < scene.planar_walls.size(); ++k) {
     const auto& w = scene.planar_walls[k];
-    const bool plane = w.kind == PlanarWall<2>::Kind::Plane;
-    const auto& second = plane ? w.normal : w.b;
-    js << (k ? ", " : "") << "{\"type\": \"" << (plane ? "plane" : "segment") << "\", \""
-       << (plane ? "point" : "from") << "\": [" << num(w.a.x()) << ", " << num(w.a.y()) << "], \""
-       << (plane ? "normal" : "to") << "\": [" << num(second.x()) << ", " << num(second.y())
-       << "]}";
+    using Kind = typename PlanarWall<D>::Kind;
+    js << (k ? ", " : "");
+    switch (w.kind) {
+      case Kind::Plane:
+        js << "{\"type\": \"plane\", \"point\": " << json_vector<D>(w.a)
+           << ", \"normal\": " << json_vector<D>(w.normal) << "}";
+        break;
+      case Kind::Segment:
+        js << "{\"type\": \"segment\", \"from\": " << json_vector<D>(w.a)
+           << ", \"to\": " << json_vector<D>(w.b) << "}";
+        break;
+      case Kind::Rectangle:
+        js << "{\"type\": \"rectangle\", \"corner\": " << json_vector<D>(w.a) << ", \"edges\": ["
+           << json_vector<D>(w.b) << ", " << json_vector<D>(w.c) << "]}";
+        break;
+      case Kind::Triangle:
+        js << "{\"type\": \"triangle\", \"vertices\": [" << json_vector<D>(w.a) << ", "
+           << json_vector<D>(w.b) << ", " << json_vector<D>(w.c) << "]}";
+        break;
+    }
   }
   // What the reporting generators made (random_packing): counts and packing fractions.
   js << "],\n  \"generated\": [";
@@ -409,9 +461,9 @@ RunResult run_into(Simulation<2>& sim, const RunOptions& opt, std::ostream& log)
        << ", \"max_overlap\": " << num(g.max_overlap) << ", \"regions\": " << g.regions
        << ", \"region_moves\": " << g.region_moves << "}";
   }
-  js << "],\n  \"pore_springs\": " << sim.pore_springs().size() << ",\n  \"gravity\": ["
-     << num(scene.gravity.x()) << ", " << num(scene.gravity.y())
-     << "],\n  \"dt\": " << num(scene.dt) << ",\n  \"critical_dt\": " << num(crit.dt)
+  js << "],\n  \"pore_springs\": " << sim.pore_springs().size()
+     << ",\n  \"gravity\": " << json_vector<D>(scene.gravity) << ",\n  \"dt\": " << num(scene.dt)
+     << ",\n  \"critical_dt\": " << num(crit.dt)
      << ",\n  \"critical_dt_limited_by\": " << json_string(crit.limited_by)
      << ",\n  \"t_end\": " << num(sim.time()) << ",\n  \"t_end_requested\": " << num(scene.t_end)
      << ",\n  \"steps\": " << result.steps
@@ -491,7 +543,8 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-RunResult run_to_directory(Simulation<2>& sim, const RunOptions& opt, std::ostream& log) {
+template <int D>
+RunResult run_to_directory(Simulation<D>& sim, const RunOptions& opt, std::ostream& log) {
   namespace fs = std::filesystem;
   const bool created = fs::create_directories(opt.out_dir);
   try {
@@ -503,5 +556,8 @@ RunResult run_to_directory(Simulation<2>& sim, const RunOptions& opt, std::ostre
     throw;
   }
 }
+
+template RunResult run_to_directory<2>(Simulation<2>&, const RunOptions&, std::ostream&);
+template RunResult run_to_directory<3>(Simulation<3>&, const RunOptions&, std::ostream&);
 
 }  // namespace edem

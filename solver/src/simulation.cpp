@@ -1230,9 +1230,7 @@ void Simulation<D>::stop_deep_overlap(int i, int j, double overlap) const {
 
 template <int D>
 std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
-  if constexpr (D != 2) {
-    throw std::logic_error("pair forces of 3-D scenes are not built yet");
-  } else {
+  {
     const auto& s = state_;
     const std::size_t nm = scene_.materials.size();
     std::vector<PairForce<D>> out;
@@ -1268,12 +1266,22 @@ std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
       }
     for (const auto& p : springs_) {
       if (!p.intact) continue;
-      const auto f = pair_frame<D>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i],
-                                   s.omega[p.j], s.radius[p.i], s.radius[p.j]);
-      const auto l = pore_spring_load(scene_.pore_spring_sets[p.set], p, f, bond_turn(p, f.n),
-                                      s.rotation[p.i], s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
-      out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, Vec<D>(s.x[p.i] + f.li * f.n), l.fn,
-                     l.tangential.norm()});
+      if constexpr (D == 2) {
+        const auto f = pair_frame<D>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i],
+                                     s.omega[p.j], s.radius[p.i], s.radius[p.j]);
+        const auto l =
+            pore_spring_load(scene_.pore_spring_sets[p.set], p, f, bond_turn(p, f.n),
+                             s.rotation[p.i], s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
+        out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, Vec<D>(s.x[p.i] + f.li * f.n),
+                       l.fn, l.tangential.norm()});
+      } else {
+        const auto l =
+            sphere_bond_load(scene_.pore_spring_sets[p.set], p, s.x[p.i], s.x[p.j], s.rotation[p.i],
+                             s.rotation[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j]);
+        // At the common point, li0 d / d0 from i (where the dashpots act).
+        out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j,
+                       Vec<D>(s.x[p.i] + p.li0 * (l.d / p.d0) * l.n), l.fn, l.fs});
+      }
     }
     return out;
   }

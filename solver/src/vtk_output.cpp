@@ -7,6 +7,7 @@
 
 #include "edem/output.hpp"
 #include "edem/pore_spring.hpp"
+#include "edem/sphere_bond.hpp"
 
 namespace edem {
 
@@ -43,7 +44,19 @@ VtkSeries::~VtkSeries() {
   fs::remove_all(temp_, ec);
 }
 
-void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
+namespace {
+// A point of the model as VTK's 3 coordinates (z = 0 in 2-D).
+template <int D>
+void xyz(std::ostream& o, const Vec<D>& v) {
+  if constexpr (D == 2)
+    o << num(v.x()) << ' ' << num(v.y()) << " 0";
+  else
+    o << num(v.x()) << ' ' << num(v.y()) << ' ' << num(v.z());
+}
+}  // namespace
+
+template <int D>
+void VtkSeries::write_frame(const Simulation<D>& sim, const Bodies& bodies) {
   const auto& s = sim.state();
   const auto& springs = sim.pore_springs();
   const auto& sets = sim.scene().pore_spring_sets;
@@ -57,13 +70,22 @@ void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
   for (std::size_t k = 0; k < springs.size(); ++k) {
     const auto& p = springs[k];
     if (!p.intact) continue;
-    const auto f = pair_frame<2>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j],
-                                 s.radius[p.i], s.radius[p.j]);
-    const auto load = pore_spring_load<2>(sets[p.set], p, f, bond_turn(p, f.n), s.rotation[p.i],
-                                          s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
-    fn[k] = load.fn;
-    fs_[k] = load.tangential.dot(load.t);
-    mr[k] = load.moment;
+    if constexpr (D == 2) {
+      const auto f = pair_frame<2>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i],
+                                   s.omega[p.j], s.radius[p.i], s.radius[p.j]);
+      const auto load = pore_spring_load<2>(sets[p.set], p, f, bond_turn(p, f.n), s.rotation[p.i],
+                                            s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
+      fn[k] = load.fn;
+      fs_[k] = load.tangential.dot(load.t);
+      mr[k] = load.moment;
+    } else {
+      const auto load =
+          sphere_bond_load(sets[p.set], p, s.x[p.i], s.x[p.j], s.rotation[p.i], s.rotation[p.j],
+                           s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j]);
+      fn[k] = load.fn;
+      fs_[k] = load.fs;
+      mr[k] = load.moment_i.norm();
+    }
   }
 
   const std::size_t n = s.size(), m = springs.size();
@@ -74,12 +96,21 @@ void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
     << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
     << "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
   data_array(o, "Float64", "radius", 1, n, [&](auto& out, auto i) { out << num(s.radius[i]); });
-  data_array(o, "Float64", "velocity", 3, n,
-             [&](auto& out, auto i) { out << num(s.v[i].x()) << ' ' << num(s.v[i].y()) << " 0"; });
-  // In 2-D the spin is about z: written as a 3-vector, as it will be in 3-D.
-  data_array(o, "Float64", "angular_velocity", 3, n,
-             [&](auto& out, auto i) { out << "0 0 " << num(s.omega[i]); });
-  data_array(o, "Float64", "rotation", 1, n, [&](auto& out, auto i) { out << num(s.rotation[i]); });
+  data_array(o, "Float64", "velocity", 3, n, [&](auto& out, auto i) { xyz<D>(out, s.v[i]); });
+  if constexpr (D == 2) {
+    // In 2-D the spin is about z: written as a 3-vector, as in 3-D.
+    data_array(o, "Float64", "angular_velocity", 3, n,
+               [&](auto& out, auto i) { out << "0 0 " << num(s.omega[i]); });
+    data_array(o, "Float64", "rotation", 1, n,
+               [&](auto& out, auto i) { out << num(s.rotation[i]); });
+  } else {
+    data_array(o, "Float64", "angular_velocity", 3, n,
+               [&](auto& out, auto i) { xyz<3>(out, s.omega[i]); });
+    data_array(o, "Float64", "rotation", 4, n, [&](auto& out, auto i) {
+      const auto& q = s.rotation[i];
+      out << num(q.w()) << ' ' << num(q.x()) << ' ' << num(q.y()) << ' ' << num(q.z());
+    });
+  }
   data_array(o, "Int32", "body", 1, n, [&](auto& out, auto i) { out << bodies.body_of[i]; });
   data_array(o, "Int32", "material", 1, n, [&](auto& out, auto i) { out << s.material[i]; });
   data_array(o, "Int32", "cde", 1, n, [&](auto& out, auto i) { out << s.cde[i]; });
@@ -93,8 +124,7 @@ void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
   data_array(o, "Float64", "moment", 1, m, [&](auto& out, auto k) { out << num(mr[k]); });
   data_array(o, "UInt8", "intact", 1, m, [&](auto& out, auto k) { out << int(springs[k].intact); });
   o << "      </CellData>\n      <Points>\n";
-  data_array(o, "Float64", "position", 3, n,
-             [&](auto& out, auto i) { out << num(s.x[i].x()) << ' ' << num(s.x[i].y()) << " 0"; });
+  data_array(o, "Float64", "position", 3, n, [&](auto& out, auto i) { xyz<D>(out, s.x[i]); });
   o << "      </Points>\n      <Lines>\n";
   data_array(o, "Int64", "connectivity", 1, m,
              [&](auto& out, auto k) { out << springs[k].i << ' ' << springs[k].j; });
@@ -109,13 +139,15 @@ void VtkSeries::write_frame(const Simulation<2>& sim, const Bodies& bodies) {
 
 namespace {
 // A PolyData file of line segments: two points each, one cell each, with cell data.
+template <int D>
 struct Segments {
-  std::vector<Vec<2>> a, b;
+  std::vector<Vec<D>> a, b;
   std::vector<std::pair<const char*, std::vector<double>>> reals;
   std::vector<std::pair<const char*, std::vector<int>>> ints;
 };
 
-void write_segments(const fs::path& path, const Segments& s) {
+template <int D>
+void write_segments(const fs::path& path, const Segments<D>& s) {
   std::ofstream o(path, std::ios::binary);
   if (!o) throw std::runtime_error("cannot write " + path.string());
   const std::size_t m = s.a.size();
@@ -130,10 +162,8 @@ void write_segments(const fs::path& path, const Segments& s) {
   for (const auto& [name, values] : s.reals)
     data_array(o, "Float64", name, 1, m, [&](auto& out, auto k) { out << num(values[k]); });
   o << "      </CellData>\n      <Points>\n";
-  data_array(o, "Float64", "position", 3, 2 * m, [&](auto& out, auto q) {
-    const Vec<2>& p = q % 2 ? s.b[q / 2] : s.a[q / 2];
-    out << num(p.x()) << ' ' << num(p.y()) << " 0";
-  });
+  data_array(o, "Float64", "position", 3, 2 * m,
+             [&](auto& out, auto q) { xyz<D>(out, q % 2 ? s.b[q / 2] : s.a[q / 2]); });
   o << "      </Points>\n      <Lines>\n";
   data_array(o, "Int64", "connectivity", 1, m,
              [&](auto& out, auto k) { out << 2 * k << ' ' << 2 * k + 1; });
@@ -147,13 +177,14 @@ void write_segments(const fs::path& path, const Segments& s) {
 // Every pair force of the frame as a line (centre to centre; to the contact point for a
 // planar wall): kind 0 element-spring, 1 planar wall, 2 pore-spring; forces as in
 // contacts.csv.
-void VtkSeries::write_contacts(const Simulation<2>& sim) {
+template <int D>
+void VtkSeries::write_contacts(const Simulation<D>& sim) {
   const auto& s = sim.state();
-  Segments seg;
+  Segments<D> seg;
   std::vector<int> kind, id_i, id_j;
   std::vector<double> fn, ft;
   for (const auto& f : sim.pair_forces()) {
-    const bool wall = f.kind == PairForce<2>::Kind::PlanarWall;
+    const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
     seg.a.push_back(s.x[f.i]);
     seg.b.push_back(wall ? f.point : s.x[f.j]);
     kind.push_back(static_cast<int>(f.kind));
@@ -170,30 +201,51 @@ void VtkSeries::write_contacts(const Simulation<2>& sim) {
   contacts_.emplace_back(sim.time(), name);
 }
 
-// The planar walls once: a segment as itself, a plane as a line through its point along
-// it, twice as long as the model is wide.
-void VtkSeries::write_planar_walls(const Simulation<2>& sim) {
+// The planar walls once, as line segments: a segment as itself, a plane as a line through
+// its point along it, twice as long as the model is wide; in 3-D a plane, rectangle or
+// triangle as its outline (a plane's a square about the model's centre).
+template <int D>
+void VtkSeries::write_planar_walls(const Simulation<D>& sim) {
   const auto& s = sim.state();
-  Vec<2> lo = s.x[0], hi = s.x[0];
+  Vec<D> lo = s.x[0], hi = s.x[0];
   for (const auto& x : s.x) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
   const double reach = 2 * (hi - lo).norm() + 1;
-  Segments seg;
+  Segments<D> seg;
   std::vector<int> index, material;
   const auto& walls = sim.scene().planar_walls;
+  using Kind = typename PlanarWall<D>::Kind;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const auto& wall = walls[w];
-    if (wall.kind == PlanarWall<2>::Kind::Plane) {
-      const Vec<2> along(-wall.normal.y(), wall.normal.x());
-      const Vec<2> centre = 0.5 * (lo + hi);
-      const Vec<2> foot = wall.a + along * along.dot(centre - wall.a);
-      seg.a.push_back(foot - reach * along);
-      seg.b.push_back(foot + reach * along);
+    std::vector<Vec<D>> outline;  // a closed loop, or two ends
+    if constexpr (D == 2) {
+      if (wall.kind == Kind::Plane) {
+        const Vec<2> along(-wall.normal.y(), wall.normal.x());
+        const Vec<2> centre = 0.5 * (lo + hi);
+        const Vec<2> foot = wall.a + along * along.dot(centre - wall.a);
+        outline = {foot - reach * along, foot + reach * along};
+      } else {
+        outline = {wall.a, wall.b};
+      }
     } else {
-      seg.a.push_back(wall.a);
-      seg.b.push_back(wall.b);
+      if (wall.kind == Kind::Plane) {
+        const Vec<3> centre = 0.5 * (lo + hi);
+        const Vec<3> foot = centre - (centre - wall.a).dot(wall.normal) * wall.normal;
+        const Vec<3> e1 = wall.normal.unitOrthogonal(), e2 = wall.normal.cross(e1);
+        for (const auto& [p, q] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
+          outline.push_back(foot + reach * (p * e1 + q * e2));
+      } else if (wall.kind == Kind::Rectangle) {
+        outline = {wall.a, wall.a + wall.b, wall.a + wall.b + wall.c, wall.a + wall.c};
+      } else {
+        outline = {wall.a, wall.b, wall.c};
+      }
     }
-    index.push_back(static_cast<int>(w));
-    material.push_back(wall.material);
+    const std::size_t edges = outline.size() == 2 ? 1 : outline.size();
+    for (std::size_t e = 0; e < edges; ++e) {
+      seg.a.push_back(outline[e]);
+      seg.b.push_back(outline[(e + 1) % outline.size()]);
+      index.push_back(static_cast<int>(w));
+      material.push_back(wall.material);
+    }
   }
   seg.ints = {{"wall", index}, {"material", material}};
   write_segments(temp_ / "planar_walls.vtp", seg);
@@ -249,5 +301,8 @@ void VtkSeries::commit() {
   fs::rename(temp_, final_);
   committed_ = true;
 }
+
+template void VtkSeries::write_frame<2>(const Simulation<2>&, const Bodies&);
+template void VtkSeries::write_frame<3>(const Simulation<3>&, const Bodies&);
 
 }  // namespace edem

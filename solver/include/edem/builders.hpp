@@ -9,27 +9,29 @@
 namespace edem {
 
 // A template for the elements a generator makes: everything but position and id.
-struct ElementTemplate {
+template <int D>
+struct ElementTemplateOf {
   double r = 0;
   int material = 0;
   int group = -1;
   int cde = -1;
   bool wall = false;
-  Eigen::Vector2d v = Eigen::Vector2d::Zero();
+  Vec<D> v = Vec<D>::Zero();
   SourceMark mark;
 };
+using ElementTemplate = ElementTemplateOf<2>;
+
+// Evenly spaced elements on the segment from `a` to `b` (both ends included), at most
+// `spacing` apart; in 2-D and 3-D.
+template <int D>
+std::vector<ElementSpec<D>> element_line(const Vec<D>& a, const Vec<D>& b, double spacing,
+                                         const ElementTemplateOf<D>& t, std::int64_t first_id);
 
 // nx x ny circles; square rows, or hexagonal rows (odd rows shifted by half a spacing,
 // rows sqrt(3)/2 spacing apart), from the centre of the first circle at `origin`.
 std::vector<ElementSpec<2>> rectangle_lattice(const Eigen::Vector2d& origin, int nx, int ny,
                                               double spacing, bool hexagonal,
                                               const ElementTemplate& t, std::int64_t first_id);
-
-// Evenly spaced circles on the segment from `a` to `b` (both ends included), at most
-// `spacing` apart.
-std::vector<ElementSpec<2>> element_line(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                         double spacing, const ElementTemplate& t,
-                                         std::int64_t first_id);
 
 // The n x n square ring (4 (n - 1) elements; n = 3 gives the paper's 8-element square
 // CDE), lower-left centre at `origin`.
@@ -66,6 +68,11 @@ struct IrregularPartition {
   int cdes = 0, min_size = 3, max_size = 11, singles = 0;
   std::uint64_t seed = 1;
 };
+// The partition alone, of any elements whose lattice neighbours are one `spacing` apart
+// (2-D or 3-D): sets each element's `cde` (0, 1, ... or -1).
+template <int D>
+void partition_irregular(std::vector<ElementSpec<D>>& elements, double spacing,
+                         const IrregularPartition& p);
 std::vector<ElementSpec<2>> irregular_blocks(const Eigen::Vector2d& origin, int nx, int ny,
                                              double spacing, bool hexagonal,
                                              const IrregularPartition& p, const ElementTemplate& t,
@@ -122,5 +129,44 @@ struct Regions {
 // to the region's largest part joins the region it is bonded to most, or is left a single
 // element (cde -1). Returns how many elements changed region or were left single.
 int label_regions(std::vector<ElementSpec<2>>& elements, const Regions& regions, double bond_gap);
+
+// ---- 3-D generators (spheres) ----
+
+// nx x ny x nz spheres from the centre of the first at `origin`. SimpleCubic: a cubic grid
+// of pitch `spacing`. Fcc and Hcp: close-packed hexagonal layers (rows as the 2-D
+// hexagonal lattice) sqrt(2/3) spacing apart, stacked ABC (face-centred cubic) or ABAB
+// (hexagonal close packing); every sphere touches its 12 neighbours at `spacing`.
+enum class SphereLattice { SimpleCubic, Fcc, Hcp };
+std::vector<ElementSpec<3>> sphere_lattice(const Vec<3>& origin, int nx, int ny, int nz,
+                                           double spacing, SphereLattice pattern,
+                                           const ElementTemplateOf<3>& t, std::int64_t first_id);
+
+// Wall elements (or any) on the parallelogram origin + s u + t v, s and t in [0, 1], on a
+// grid at most `spacing` apart along each edge, edges included.
+std::vector<ElementSpec<3>> element_plane(const Vec<3>& origin, const Vec<3>& u, const Vec<3>& v,
+                                          double spacing, const ElementTemplateOf<3>& t,
+                                          std::int64_t first_id);
+
+// A convex polyhedron as the hull of its vertices: its faces as outward half-spaces
+// (point on the face, outward unit normal), found from the vertices. Throws
+// std::invalid_argument when the vertices span no volume.
+struct HalfSpace {
+  Vec<3> point = Vec<3>::Zero(), normal = Vec<3>::Zero();
+};
+std::vector<HalfSpace> convex_hull_faces(const std::vector<Vec<3>>& vertices);
+
+// Spheres inside a convex polyhedron (Fig. 4 in 3-D): the first (largest) radius on an
+// FCC lattice of pitch 2r, then each smaller radius placed greedily, in a fixed order, on
+// a cubic grid of pitch r/2 wherever it fits without overlap and within `bond_reach` of a
+// sphere already there. Every sphere lies wholly inside.
+std::vector<ElementSpec<3>> polyhedron_fill(const std::vector<Vec<3>>& vertices,
+                                            const std::vector<double>& radii, double bond_reach,
+                                            const ElementTemplateOf<3>& t, std::int64_t first_id);
+
+// A sphere lattice cut into irregular CDEs by the region growing of irregular_blocks.
+std::vector<ElementSpec<3>> irregular_blocks(const Vec<3>& origin, int nx, int ny, int nz,
+                                             double spacing, SphereLattice pattern,
+                                             const IrregularPartition& p,
+                                             const ElementTemplateOf<3>& t, std::int64_t first_id);
 
 }  // namespace edem

@@ -20,29 +20,42 @@ struct SceneLimits {
 
 // `overrides` are "key.path=value" strings (value in YAML syntax), applied to the file's
 // tree before validation: the way a sweep changes one parameter without a new file.
-Scene<2> load_scene(const std::string& path, const std::vector<std::string>& overrides = {},
+// D is the scene's `dimension` (2 when absent); a file of the other dimension is an error
+// naming it (scene_dimension says which to ask for).
+template <int D = 2>
+Scene<D> load_scene(const std::string& path, const std::vector<std::string>& overrides = {},
                     const SceneLimits& limits = {});
 
 // The same, from YAML text (`name` stands in for the file in messages).
-Scene<2> parse_scene(const std::string& yaml_text, const std::string& name,
+template <int D = 2>
+Scene<D> parse_scene(const std::string& yaml_text, const std::string& name,
                      const std::vector<std::string>& overrides = {},
                      const SceneLimits& limits = {});
+
+// The scene's `dimension` (3 when it says 3, else 2), after the overrides; the YAML
+// errors of load_scene.
+int scene_dimension(const std::string& path, const std::vector<std::string>& overrides = {});
+int scene_dimension_text(const std::string& yaml_text, const std::string& name,
+                         const std::vector<std::string>& overrides = {});
 
 // A scene as it will run, with its provenance: the validated Scene; the scene file's
 // hash; and the fully resolved scene (overrides applied, every parameter's default written
 // out) as YAML, which `edem run` saves beside the outputs and which reproduces the run,
 // and as JSON for summary.json.
+template <int D = 2>
 struct ResolvedScene {
-  Scene<2> scene;
+  Scene<D> scene;
   std::string source_hash;  // "fnv1a64:" + 16 hex digits of the file's bytes
   std::string yaml;
   std::string json;
 };
 
-ResolvedScene resolve_scene(const std::string& path, const std::vector<std::string>& overrides,
-                            const SceneLimits& limits = {});
-ResolvedScene resolve_scene_text(const std::string& yaml_text, const std::string& name,
-                                 const std::vector<std::string>& overrides = {},
-                                 const SceneLimits& limits = {});
+template <int D = 2>
+ResolvedScene<D> resolve_scene(const std::string& path, const std::vector<std::string>& overrides,
+                               const SceneLimits& limits = {});
+template <int D = 2>
+ResolvedScene<D> resolve_scene_text(const std::string& yaml_text, const std::string& name,
+                                    const std::vector<std::string>& overrides = {},
+                                    const SceneLimits& limits = {});
 
 }  // namespace edem

@@ -15,35 +15,39 @@
 
 namespace edem {
 
+template <int D>
 class FractureMetrics {
  public:
-  explicit FractureMetrics(const Simulation<2>& sim);
+  explicit FractureMetrics(const Simulation<D>& sim);
 
   static void write_header(std::ostream& metrics, std::ostream& cdes);
   // One row of metrics.csv; with `cdes`, also one row per CDE of cdes.csv.
-  void sample(const Simulation<2>& sim, const Bodies& bodies, std::ostream& metrics,
+  void sample(const Simulation<D>& sim, const Bodies& bodies, std::ostream& metrics,
               std::ostream* cdes);
   // The "metrics" object of summary.json.
-  void write_json(std::ostream& js, const Simulation<2>& sim) const;
+  void write_json(std::ostream& js, const Simulation<D>& sim) const;
 
   // A pore-spring is inside a CDE when both its elements carry the same CDE label.
-  bool inside(const Simulation<2>& sim, const PoreSpring<2>& p) const;
+  bool inside(const Simulation<D>& sim, const PoreSpring<D>& p) const;
 
   // The rigid motion that best maps a CDE's elements from set-up to now (mass-weighted
-  // least squares): centre of mass, turn (on the branch of the elements' mean rotation,
-  // so whole turns count), rms residual and the largest |theta_i - turn|.
+  // least squares): centre of mass, turn, rms residual and the largest turn between an
+  // element's own rotation and the fit's. 2-D: the turn is signed, on the branch of the
+  // elements' mean rotation (so whole turns count); 3-D: the fit is Kabsch's (the SVD of
+  // the offsets' covariance), `turn` its quaternion and `rotation` its angle in [0, pi].
   struct RigidFit {
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    Vec<D> centre = Vec<D>::Zero();
     double rotation = 0, misfit = 0, spin_deviation = 0;
+    Rotation<D> turn = identity_rotation<D>();
   };
-  static RigidFit rigid_fit(const Simulation<2>& sim, const std::vector<int>& members);
+  static RigidFit rigid_fit(const Simulation<D>& sim, const std::vector<int>& members);
 
   // What the metrics have gathered so far, for checkpoints.
   void save(CheckpointWriter& out) const;
   void restore(CheckpointReader& in);
 
  private:
-  Eigen::Vector2d downslope_;
+  Vec<D> downslope_;
   double front0_ = 0;
   std::vector<std::vector<int>> cde_members_;  // by CDE label
   double max_runout_ = 0;

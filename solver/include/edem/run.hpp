@@ -43,7 +43,8 @@ struct RunResult {
 // Interrupted (after writing a checkpoint) when SIGINT or SIGTERM arrived. The outputs
 // appear together at the end: summary.json, renamed into place last, marks a complete
 // set; an older set is retired (its summary.json first) only once the new one is written.
-RunResult run_to_directory(Simulation<2>& sim, const RunOptions& options, std::ostream& log);
+template <int D>
+RunResult run_to_directory(Simulation<D>& sim, const RunOptions& options, std::ostream& log);
 
 // What `edem run --resume DIR` needs to rebuild the run: the options it was started with
 // (resolved scene included) and its thread count. Throws std::runtime_error naming the

@@ -109,13 +109,19 @@ struct PoreSpringRule {
   SourceMark mark;
 };
 
-// A planar wall: a half-plane boundary (point + outward normal) or, in 2-D, a segment.
+// A planar wall: a half-space boundary (point + normal into the model); in 2-D a segment;
+// in 3-D a rectangle or a triangle. The finite ones are two-sided: an element is pushed
+// away from its nearest point on them.
 template <int D>
 struct PlanarWall {
-  enum class Kind { Plane, Segment };
+  enum class Kind { Plane, Segment, Rectangle, Triangle };
   Kind kind = Kind::Plane;
-  Vec<D> a = Vec<D>::Zero();       // plane: a point on it; segment: first end
-  Vec<D> b = Vec<D>::Zero();       // segment: second end
+  Vec<D> a = Vec<D>::Zero();       // plane: a point on it; segment, triangle: first end or
+                                   // vertex; rectangle: a corner
+  Vec<D> b = Vec<D>::Zero();       // segment: second end; triangle: second vertex;
+                                   // rectangle: the first edge (a vector)
+  Vec<D> c = Vec<D>::Zero();       // triangle: third vertex; rectangle: the second edge,
+                                   // perpendicular to the first
   Vec<D> normal = Vec<D>::Zero();  // plane: unit normal pointing into the model
   int material = 0;
   SourceMark mark;

@@ -22,10 +22,13 @@ class VtkSeries {
   VtkSeries& operator=(const VtkSeries&) = delete;
   ~VtkSeries();
 
-  // Point data: radius, velocity, angular_velocity, rotation, body, material (parameter
-  // set index), cde, wall, id. Cell data of the lines (one per pore-spring, broken ones
-  // included): set, normal_force (compression positive), tangential_force, intact.
-  void write_frame(const Simulation<2>& sim, const Bodies& bodies);
+  // Point data: radius, velocity, angular_velocity, rotation (2-D: the angle; 3-D: the
+  // orientation quaternion w, x, y, z), body, material (parameter set index), cde, wall,
+  // id. Cell data of the lines (one per pore-spring, broken ones included): set,
+  // normal_force (compression positive), tangential_force, moment (2-D: about z; 3-D: its
+  // magnitude on i), intact.
+  template <int D>
+  void write_frame(const Simulation<D>& sim, const Bodies& bodies);
   void commit();
   // Checkpoints: the frames written so far are copied into / back from `dir`.
   void save(CheckpointWriter& out, const std::filesystem::path& dir) const;
@@ -33,8 +36,10 @@ class VtkSeries {
 
  private:
   std::filesystem::path final_, temp_;
-  void write_contacts(const Simulation<2>& sim);
-  void write_planar_walls(const Simulation<2>& sim);
+  template <int D>
+  void write_contacts(const Simulation<D>& sim);
+  template <int D>
+  void write_planar_walls(const Simulation<D>& sim);
   std::vector<std::pair<double, std::string>> frames_;    // time, file name
   std::vector<std::pair<double, std::string>> contacts_;  // time, file name
   bool committed_ = false;
