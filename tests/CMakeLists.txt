@@ -21,7 +21,8 @@ add_executable(edem_tests
   test_random_media.cpp
   test_huge_pages.cpp
   test_spheres.cpp
-  test_sphere_bonds.cpp)
+  test_sphere_bonds.cpp
+  test_scenes_3d.cpp)
 target_link_libraries(edem_tests PRIVATE edem_core GTest::gtest_main)
 target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -2,8 +2,8 @@
 // rigid motion loads nothing; forces and moments are the derivatives of the stored
 // energy; small deformations meet k_pn, k_ps, k_pb and k_pt; it breaks at beta and at
 // the Coulomb line; a bonded CDE of spheres moves as one rigid body; an undamped bonded
-// lattice keeps its energy; a cantilever chain bends as the discrete beam; a bond twists
-// at its eigenfrequency.
+// lattice keeps its energy; a cantilever chain bends as the discrete beam and twists as
+// the discrete shaft; a bond twists at its eigenfrequency.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -511,6 +511,62 @@ TEST(SphereCde, CantileverChainBendsAsTheDiscreteBeam) {
   const V3 axis = Eigen::AngleAxisd(s.rotation[n]).axis();
   EXPECT_NEAR(std::abs(axis.dot(V3::UnitX().cross(dir))), 1.0, 1e-3);
   EXPECT_LT(sim.max_speed(), 1e-6);
+}
+
+TEST(SphereCde, TorsionChainTwistsAsTheDiscreteShaft) {
+  // A chain of n bonded spheres along x from a fixed wall element, twisted by a couple at
+  // its tip: two arm spheres bonded above and below the tip element, pushed by +F and -F
+  // along y. No net force: every bond carries the torque T about x (statics), and a
+  // twisted bond's moment is k_pt sin(a) (the twist measure 4 (v . e1)^2 of a turn by a
+  // about e1), so element k is turned by k asin(T / k_pt): the discrete shaft, whose
+  // twist grows linearly along it (theta = T L / GJ for k_pt = GJ / d).
+  const int n = 8;
+  const double r = 0.1, d = 0.2, F = 50.0, k_pn = 1e6, k_ps = 4e5;
+  auto scene = sphere_scene(1e6, 0, 0.0, 2e-5, 6.0);
+  scene.damping_translational = scene.damping_rotational = 60.0;
+  scene.groups = {"up", "down"};
+  for (int k = 0; k <= n; ++k) {
+    auto e = sphere(k, V3(k * d, 0, 0), V3::Zero(), r);
+    e.wall = k == 0;
+    scene.elements.push_back(e);
+  }
+  for (int side : {1, -1}) {
+    auto arm = sphere(n + (side > 0 ? 1 : 2), V3(n * d, 0, side * d), V3::Zero(), r);
+    arm.group = side > 0 ? 0 : 1;
+    scene.elements.push_back(arm);
+    scene.loads.push_back({arm.group, V3(0, side * F / sphere_mass(r), 0), 0.0,
+                           std::numeric_limits<double>::infinity()});
+  }
+  test::bond_all(scene, k_pn, k_ps, 0.01);
+  scene.pore_spring_sets[0].element_springs = false;
+  Simulation<3> sim(scene);
+  ASSERT_EQ(sim.pore_springs().size(), static_cast<std::size_t>(n + 2));
+  sim.advance(300000);  // 6 s: at rest
+  ASSERT_LT(sim.max_speed(), 1e-9);
+  const auto& s = sim.state();
+  // The couple about x from where the arms are now (they turned with the tip).
+  double T = 0;
+  for (int a : {n + 1, n + 2}) {
+    const double side = a == n + 1 ? 1.0 : -1.0;
+    T += (s.x[a] - s.x[n]).cross(V3(0, side * F, 0)).x();
+  }
+  const double k_pt = k_ps * r * r / 2, per_bond = std::asin(T / k_pt);
+  double worst = 0;
+  for (int k = 1; k <= n; ++k) {
+    const Eigen::AngleAxisd aa(s.rotation[k]);
+    const double turn_x = aa.angle() * aa.axis().x();
+    worst = std::max(worst, std::abs(turn_x / (k * per_bond) - 1));
+    // No bending: the chain stays on its line and turns about it only.
+    EXPECT_LT(std::abs(aa.angle() * aa.axis().tail<2>().norm()), 1e-6 * aa.angle());
+    EXPECT_LT(s.x[k].tail<2>().norm(), 1e-9);
+  }
+  const Eigen::AngleAxisd tip(s.rotation[n]);
+  std::printf(
+      "[ measured ] 3-D torsion chain: tip twist %.7g rad (shaft %.7g), worst element %.2g "
+      "off\n",
+      tip.angle() * tip.axis().x(), n * per_bond, worst);
+  EXPECT_GT(std::abs(n * per_bond), 0.05);  // a real twist, well past round-off
+  EXPECT_LT(worst, 1e-6);
 }
 
 TEST(SphereCde, BondTwistsAtItsEigenfrequency) {

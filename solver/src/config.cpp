@@ -1071,11 +1071,15 @@ class SceneBuilder {
 
   void read_planar_walls() {
     each_item("planar_walls", [&](const YAML::Node& n, const std::string& key) {
-      if constexpr (D == 2)
+      if constexpr (D == 2) {
         in_.only_keys(n, key, {"type", "point", "normal", "from", "to", "material"});
-      else
+      } else {
+        in_.expect_map(n, key);
+        if (const auto t = n["type"]; t && t.IsScalar() && t.Scalar() == "segment")
+          in_.fail(t, key + ".type", "'segment' is 2-D only; in 3-D use 'rectangle' or 'triangle'");
         in_.only_keys(n, key,
                       {"type", "point", "normal", "corner", "edges", "vertices", "material"});
+      }
       PlanarWall<D> w;
       w.mark = mark_of(n);
       w.material = material_ref(n, key);
