@@ -26,6 +26,12 @@ scenes:
   - fig9_model2
   - fig10_irregular
   - fig10_voronoi
+  # 3-D (dimension: 3)
+  - fig3_case1_3d
+  - fig3_case2_3d
+  - fig3_case3_3d
+  - fig4_3d
+  - fig10_slope_3d
 
 # Two perturbed replicates of each scene and of each sweep point.
 ensemble: {replicates: 2, amplitude: 1.0e-5}
@@ -40,6 +46,11 @@ scene_overrides:
   fig9_model2: [time.end=0.5, output.frame_interval=0.1]
   fig10_irregular: [time.end=0.5, output.frame_interval=0.1]
   fig10_voronoi: [time.end=0.5, output.frame_interval=0.1]
+  fig3_case1_3d: [time.end=0.5, output.frame_interval=0.1]
+  fig3_case2_3d: [time.end=0.5, output.frame_interval=0.1]
+  fig3_case3_3d: [time.end=0.5, output.frame_interval=0.1]
+  fig4_3d: [time.end=0.1, output.frame_interval=0.025]
+  fig10_slope_3d: [time.end=0.05, output.frame_interval=0.0125]
 
 sweeps:
   table4_beta_between:

@@ -34,6 +34,12 @@ scenes:
   - fig9_model2
   - fig10_irregular
   - fig10_voronoi
+  # 3-D (dimension: 3)
+  - fig3_case1_3d
+  - fig3_case2_3d
+  - fig3_case3_3d
+  - fig4_3d
+  - fig10_slope_3d
 
 # Fracture runs are chaotic: a sweep point or scene is an ensemble of runs whose initial
 # places carry a seeded jitter (perturb.seed = 1..N, perturb.amplitude = amplitude x r).

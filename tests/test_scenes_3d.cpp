@@ -148,6 +148,29 @@ TEST(Scenes3D, PlanesLinesAndIrregularBlocks) {
   EXPECT_EQ(total, 120);
 }
 
+TEST(Scenes3D, LargeIrregularMediumNeedsTheRebalancedPartition) {
+  // 1,728 spheres in 200 CDEs: some block is always hemmed in before its drawn size, so
+  // the plain partition finds none in 1000 attempts; the rebalanced one keeps the counts.
+  ElementTemplateOf<3> t;
+  t.r = 0.1;
+  IrregularPartition p;
+  p.cdes = 200, p.min_size = 3, p.max_size = 11, p.singles = 150, p.seed = 7;
+  auto lattice = sphere_lattice(V3::Zero(), 12, 12, 12, 0.2, SphereLattice::Fcc, t, 0);
+  auto plain = lattice;
+  EXPECT_THROW(partition_irregular<3>(plain, 0.2, p), std::invalid_argument);
+  p.rebalance = true;
+  partition_irregular<3>(lattice, 0.2, p);
+  std::map<int, int> sizes;
+  int singles = 0;
+  for (const auto& e : lattice) (e.cde < 0 ? ++singles : ++sizes[e.cde]);
+  EXPECT_EQ(singles, 150);
+  EXPECT_EQ(sizes.size(), 200u);
+  for (const auto& [cde, n] : sizes) {
+    EXPECT_GE(n, 3);
+    EXPECT_LE(n, 11);
+  }
+}
+
 TEST(Scenes3D, SlopeTiltsGravityAboutYAndWallsAreRead) {
   const auto s = scene3(
       "gravity: {magnitude: 10, slope_deg: 30}\n"

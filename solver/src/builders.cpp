@@ -197,11 +197,19 @@ void partition_irregular(std::vector<ElementSpec<D>>& out, double spacing,
                                 std::to_string(p.cdes) + " CDEs of " + std::to_string(p.min_size) +
                                 " to " + std::to_string(p.max_size) + " and " +
                                 std::to_string(p.singles) + " singles");
-  // Lattice neighbours: centres one spacing apart.
+  // Lattice neighbours: centres one spacing apart (a sweep along x; the frontiers below
+  // are sorted, so the lists' order does not matter).
   std::vector<std::vector<int>> adj(n);
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
-      if ((out[i].x - out[j].x).norm() < 1.01 * spacing) adj[i].push_back(j), adj[j].push_back(i);
+  {
+    std::vector<int> by_x(n);
+    for (int i = 0; i < n; ++i) by_x[i] = i;
+    std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return out[a].x.x() < out[b].x.x(); });
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n && out[by_x[b]].x.x() - out[by_x[a]].x.x() < 1.01 * spacing; ++b) {
+        const int i = by_x[a], j = by_x[b];
+        if ((out[i].x - out[j].x).norm() < 1.01 * spacing) adj[i].push_back(j), adj[j].push_back(i);
+      }
+  }
   SplitMix rng{p.seed};
   for (int attempt = 0; attempt < 1000; ++attempt) {
     // Sizes: start at the minimum, hand out the rest one at a time at random.
@@ -222,25 +230,48 @@ void partition_irregular(std::vector<ElementSpec<D>>& out, double spacing,
       seeds.push_back(far);
     }
     std::vector<int> have(p.cdes, 1);
-    for (int k = 0; k < p.cdes; ++k) owner[seeds[k]] = k;
-    // Grow the blocks in turn, each by a random free neighbour of its own elements.
+    std::vector<std::vector<int>> members(p.cdes);
+    for (int k = 0; k < p.cdes; ++k) owner[seeds[k]] = k, members[k] = {seeds[k]};
+    // Grow block k by a random free neighbour of its own elements; false when it has none.
+    std::vector<int> frontier;
+    auto grow = [&](int k) {
+      frontier.clear();
+      for (int i : members[k])
+        for (int j : adj[i])
+          if (owner[j] < 0) frontier.push_back(j);
+      if (frontier.empty()) return false;
+      std::sort(frontier.begin(), frontier.end());
+      frontier.erase(std::unique(frontier.begin(), frontier.end()), frontier.end());
+      const int pick = frontier[rng.below(static_cast<int>(frontier.size()))];
+      owner[pick] = k;
+      members[k].push_back(pick);
+      ++have[k];
+      return true;
+    };
+    // Grow the blocks in turn, each by one element a round.
     bool grew = true;
     while (grew) {
       grew = false;
+      for (int k = 0; k < p.cdes; ++k)
+        if (have[k] < size[k] && grow(k)) grew = true;
+    }
+    // Rebalancing: a block hemmed in below its size keeps what it has (at least
+    // min_size) and blocks with room grow on in turn by the elements it lacks.
+    if (p.rebalance && have != size) {
+      int deficit = 0;
+      bool ok = true;
       for (int k = 0; k < p.cdes; ++k) {
-        if (have[k] >= size[k]) continue;
-        std::vector<int> frontier;
-        for (int i = 0; i < n; ++i)
-          if (owner[i] == k)
-            for (int j : adj[i])
-              if (owner[j] < 0) frontier.push_back(j);
-        if (frontier.empty()) continue;
-        std::sort(frontier.begin(), frontier.end());
-        frontier.erase(std::unique(frontier.begin(), frontier.end()), frontier.end());
-        owner[frontier[rng.below(static_cast<int>(frontier.size()))]] = k;
-        ++have[k];
-        grew = true;
+        deficit += size[k] - have[k];
+        ok = ok && have[k] >= p.min_size;
+        size[k] = have[k];
       }
+      for (bool more = ok; deficit > 0 && more;) {
+        more = false;
+        for (int k = 0; k < p.cdes && deficit > 0; ++k)
+          if (have[k] < p.max_size && grow(k)) ++size[k], --deficit, more = true;
+      }
+      // A block left below min_size, or elements no block could take: this attempt fails.
+      if (!ok || deficit > 0) continue;
     }
     if (have == size) {
       for (int i = 0; i < n; ++i) out[i].cde = owner[i];

@@ -720,7 +720,8 @@ class SceneBuilder {
     if (static_cast<double>(nx) * ny * nz > 200000)
       in_.fail(n, key, "more than 200,000 elements (the region growing is quadratic)");
     const double spacing = n["spacing"] ? in_.positive(n, key, "spacing") : 2 * t.r;
-    const IrregularPartition p = partition_of(n, key);
+    IrregularPartition p = partition_of(n, key);
+    p.rebalance = true;
     try {
       append_cdes(irregular_blocks(in_.template vec<3>(n["origin"], key + ".origin"), nx, ny, nz,
                                    spacing, sphere_pattern(n, key, SphereLattice::Fcc), p, t,

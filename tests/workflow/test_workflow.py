@@ -150,7 +150,8 @@ class QuickRun(unittest.TestCase):
         names = ["fig02_continuous_to_discrete", "fig03_cases", "fig04_shapes", "fig05_medium",
                  "fig07_models", "fig08_model1", "fig09_model2", "fig10_irregular",
                  "fig11a_elements", "fig11b_velocity", "fig11c_pore_springs", "fig11d_force_chains",
-                 "fig10_voronoi", "fig11_voronoi_elements"]
+                 "fig10_voronoi", "fig11_voronoi_elements",
+                 "fig03_cases_3d", "fig04_3d", "fig10_slope_3d", "fig11b_velocity_3d"]
         names += [f"sweep_{s}" for s in self.config["sweeps"]]
         names += ["speed_accuracy", "throughput", "column_collapse"]
         for name in names:
@@ -265,10 +266,10 @@ class QuickRun(unittest.TestCase):
                      "fig02_continuous_to_discrete.png", "fig10_irregular.gif",
                      "fig11d_force_chains.png"]:
             self.assertIn(name, html)
-        # One caption per figure: 14 paper figures (the force chains and the random medium's
-        # two too), the sweeps, 3 studies, the animations.
+        # One caption per figure: 18 paper figures (the force chains, the random medium's
+        # two and the four 3-D ones too), the sweeps, 3 studies, the animations.
         self.assertEqual(html.count('"caption": "<p>'),
-                         14 + len(self.config["sweeps"]) + 3 + len(self.config["scenes"]))
+                         18 + len(self.config["sweeps"]) + 3 + len(self.config["scenes"]))
         self.assertIn("workflow-quick.yaml", html)
 
     def test_second_run_does_nothing(self):

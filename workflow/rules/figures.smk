@@ -52,6 +52,26 @@ SNAPSHOT_FIGURES = {
         runs=["fig10_irregular"], labels=["pore-springs"], stages=8, wrap=4, colour_by="body",
         springs="inside", at="start", width=16, height=3.4,
         title="Fig. 11 (c): elements (coloured by body) and the intact pore-springs inside CDEs"),
+    # 3-D (issue 13): orthographic views, spheres to scale, far to near.
+    "fig03_cases_3d": dict(
+        runs=["fig3_case1_3d", "fig3_case2_3d", "fig3_case3_3d"],
+        labels=["case 1: 5 G, base bonded", "case 2: 10 G pulse, no gravity",
+                "case 3: 10 G pulse, gravity"],
+        stages=5, wrap=5, colour_by="cde", springs="kinds", at="start", width=15, height=3.4,
+        title="Fig. 3 in 3-D: the column of spheres (one CDE) under acceleration of its top element (Table 1), side view"),
+    "fig04_3d": dict(
+        runs=["fig4_3d", "fig4_3d"], views=["side", "plan"], labels=["side view", "plan view"],
+        stages=4, wrap=4, colour_by="cde", springs="none", at="start", width=16, height=1.6,
+        title="Fig. 4 in 3-D: CDEs of spheres of one and two radii (box, tetrahedron, prism, octahedron, FCC brick) dropped onto a plane"),
+    "fig10_slope_3d": dict(
+        runs=["fig10_slope_3d", "fig10_slope_3d"], views=["side", "plan"],
+        labels=["side view", "plan view"], stages=4, wrap=4, colour_by="cde", springs="none",
+        at="start", width=16, height=3.4,
+        title="Figs. 10-11 in 3-D: 10,000 spheres in 1,300 irregular CDEs and 900 single elements on a 30-degree slope"),
+    "fig11b_velocity_3d": dict(
+        runs=["fig10_slope_3d"], labels=["velocity"], stages=4, wrap=4, colour_by="speed",
+        springs="none", at="start", width=16, height=3.4,
+        title="Fig. 11 (b) in 3-D: distribution of velocity (side view)"),
 }
 
 # The paper's figures (the scenes'), then every sweep's.
@@ -87,6 +107,7 @@ rule snapshot_figure:
         width=lambda w: SNAPSHOT_FIGURES[w.figure]["width"],
         height=lambda w: SNAPSHOT_FIGURES[w.figure]["height"],
         title=lambda w: SNAPSHOT_FIGURES[w.figure]["title"],
+        views=lambda w: SNAPSHOT_FIGURES[w.figure].get("views", []),
     log:
         f"{RESULTS}/logs/figures/{{figure}}.log",
     wildcard_constraints:

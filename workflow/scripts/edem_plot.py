@@ -1,6 +1,9 @@
 """Drawing EDEM runs to scale: elements as circles of their own radius, pore-springs
 as lines, each CDE in its own colour, the model turned so that gravity points down
-(a level model under tilted gravity is drawn on its slope)."""
+(a level model under tilted gravity is drawn on its slope). A 3-D run is drawn as an
+orthographic projection (a sphere projects to a circle of its own radius): the side
+view looks along +y at the x-z plane, the plan view down -z at the x-y plane; spheres
+are drawn far to near, so that nearer ones hide those behind them."""
 
 import math
 import sys
@@ -20,17 +23,53 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 import edem_run  # noqa: E402
 
 
+VIEWS = {"side": (0, 2), "plan": (0, 1)}  # the model axes a 3-D view draws
+
+
 class Run(edem_run.Run):
     """The outputs of one `edem run` directory, as drawn: the model turned so that gravity
-    points down."""
+    points down. A 3-D run is seen from `view` (side or plan)."""
 
-    def __init__(self, directory):
+    def __init__(self, directory, view="side"):
         super().__init__(directory)
-        gx, gy = self.summary["gravity"]
+        self.dimension = int(self.summary.get("dimension", 2))
+        if view not in VIEWS:
+            raise ValueError(f"view must be one of {sorted(VIEWS)}, not {view!r}")
+        self.view = view
+        g = self.summary["gravity"]
+        if self.dimension == 2:
+            gx, gy = g
+        elif view == "side":
+            gx, gy = g[0], g[2]
+        else:
+            gx, gy = 0.0, 0.0  # gravity into the page: no turn
         # Turn the drawing by -slope so that gravity points straight down.
         self.slope = math.atan2(gx, -gy) if (gx or gy) else 0.0
         c, s = math.cos(self.slope), math.sin(self.slope)
         self.turn = np.array([[c, s], [-s, c]])
+
+    def state(self, t):
+        """The frame nearest t; in 3-D with x and y the view's drawing coordinates (the
+        model's in x3, y3, z3), sorted far to near."""
+        state = super().state(t)
+        if self.dimension == 2:
+            return state
+        state = state.copy()
+        for axis in "xyz":
+            state[axis + "3"] = state[axis]
+        a, b = VIEWS[self.view]
+        cols = ["x3", "y3", "z3"]
+        state["x"], state["y"] = state[cols[a]], state[cols[b]]
+        # Depth away from the viewer: the side view looks from -y, the plan view from +z.
+        depth = state["y3"] if self.view == "side" else -state["z3"]
+        return state.assign(_depth=depth).sort_values("_depth", ascending=False, kind="stable")
+
+    def project(self, points):
+        """Model points (2 or 3 coordinates) in the view's plane, before the turn."""
+        points = np.atleast_2d(np.asarray(points, dtype=float))
+        if points.shape[1] == 3:
+            points = points[:, list(VIEWS[self.view])]
+        return points
 
     def stages(self, n):
         """n frame times spread evenly over the run, first and last included."""
@@ -40,7 +79,7 @@ class Run(edem_run.Run):
         return [t[round(k * (len(t) - 1) / (n - 1))] for k in range(n)]
 
     def xy(self, points):
-        return np.asarray(points, dtype=float) @ self.turn.T
+        return self.project(points) @ self.turn.T
 
 
 CDE_COLOURS = plt.get_cmap("tab20").colors
@@ -72,6 +111,37 @@ def distinct_colours(state, label):
     return colour
 
 
+def speed(state):
+    """Each element's speed, |v| (in 3-D with vz)."""
+    v2 = state["vx"] ** 2 + state["vy"] ** 2
+    if "vz" in state:
+        v2 = v2 + state["vz"] ** 2
+    return np.sqrt(v2).to_numpy()
+
+
+def wall_outlines(run):
+    """Each planar wall as drawn: ("line", point, direction) for a plane seen edge-on,
+    ("segment", a, b), or ("polygon", corners) for a 3-D rectangle or triangle; in the
+    view's plane, before the turn. A 3-D plane not seen edge-on is not drawn."""
+    shapes = []
+    for w in run.summary.get("planar_wall_geometry", []):
+        if w["type"] == "plane":
+            p, n = run.project(w["point"])[0], run.project(w["normal"])[0]
+            if np.hypot(*n) < 1e-9:
+                continue
+            n = n / np.hypot(*n)
+            shapes.append(("line", p, np.array([-n[1], n[0]])))
+        elif w["type"] == "segment":
+            shapes.append(("segment", *run.project([w["from"], w["to"]])))
+        elif w["type"] == "rectangle":
+            c = np.array(w["corner"], dtype=float)
+            e1, e2 = (np.array(e, dtype=float) for e in w["edges"])
+            shapes.append(("polygon", run.project([c, c + e1, c + e1 + e2, c + e2])))
+        else:
+            shapes.append(("polygon", run.project(w["vertices"])))
+    return shapes
+
+
 def element_colours(state, colour_by):
     key = "body" if colour_by == "body" else "cde"
     colour = distinct_colours(state, key)
@@ -96,9 +166,10 @@ def model_extent(run, state, xy, r):
     """The whole model in the drawing frame: every element (wall elements included), the
     ends of planar-wall segments and a plane's point, padded by the largest radius."""
     points = [xy - r[:, None], xy + r[:, None]]
-    for w in run.summary.get("planar_wall_geometry", []):
-        ends = [w["point"]] if w["type"] == "plane" else [w["from"], w["to"]]
-        points.append(run.xy(ends))
+    for shape in wall_outlines(run):
+        ends = [shape[1]] if shape[0] == "line" else list(shape[1:]) if shape[0] == "segment" \
+            else list(shape[1])
+        points.append(np.asarray(ends) @ run.turn.T)
     allp = np.vstack(points)
     pad = 0.5 * float(r.max())
     return ((allp[:, 0].min() - pad, allp[:, 0].max() + pad),
@@ -109,17 +180,21 @@ def draw_planar_walls(ax, run, extent):
     (x0, x1), (y0, y1) = extent
     centre = np.array([(x0 + x1) / 2, (y0 + y1) / 2])
     reach = 2 * math.hypot(x1 - x0, y1 - y0)
-    inverse = run.turn.T  # drawing frame -> model frame
-    for w in run.summary.get("planar_wall_geometry", []):
-        if w["type"] == "plane":
-            p, n = np.array(w["point"]), np.array(w["normal"])
-            along = np.array([-n[1], n[0]])
+    inverse = run.turn.T  # drawing frame -> view plane
+    for shape in wall_outlines(run):
+        if shape[0] == "polygon":
+            corners = np.asarray(shape[1]) @ run.turn.T
+            ax.fill(corners[:, 0], corners[:, 1], facecolor="0.85", edgecolor="0.2", lw=1.5,
+                    zorder=0)
+            continue
+        if shape[0] == "line":
+            _, p, along = shape
             c_model = inverse @ centre
             foot = p + along * np.dot(c_model - p, along)
             ends = [foot - reach * along, foot + reach * along]
         else:
-            ends = [np.array(w["from"]), np.array(w["to"])]
-        a, b = run.xy(ends)
+            ends = list(shape[1:])
+        a, b = np.asarray(ends) @ run.turn.T
         ax.plot([a[0], b[0]], [a[1], b[1]], color="0.2", lw=2.5, solid_capstyle="butt")
 
 
@@ -131,9 +206,9 @@ def draw(ax, run, t, colour_by="cde", springs="none", speed_range=None, title=Tr
     r = state["r"].to_numpy()
     mappable = None
     if colour_by == "speed":
-        speed = np.hypot(state["vx"], state["vy"]).to_numpy()
-        lo, hi = speed_range or (0.0, max(float(speed.max()), 1e-9))
-        colours = plt.get_cmap("viridis")((speed - lo) / max(hi - lo, 1e-12))
+        speed_ = speed(state)
+        lo, hi = speed_range or (0.0, max(float(speed_.max()), 1e-9))
+        colours = plt.get_cmap("viridis")((speed_ - lo) / max(hi - lo, 1e-12))
         colours[state["wall"].to_numpy() == 1] = (0.35, 0.35, 0.35, 1.0)
         mappable = plt.cm.ScalarMappable(norm=plt.Normalize(lo, hi), cmap="viridis")
     else:

@@ -1,6 +1,7 @@
 """Stages of one or more runs (Figs. 3, 4, 5, 7, 8, 9, 10, 11): one row of stages per
 run, or one run's stages wrapped onto rows of `wrap` panels. Every stage of a run shares
-one scale and carries its time."""
+one scale and carries its time. A 3-D run is drawn from its `views` entry (side or plan;
+the same run may appear twice, once from each)."""
 
 import math
 import sys
@@ -12,7 +13,8 @@ import numpy as np  # noqa: E402
 import edem_plot  # noqa: E402
 
 p = snakemake.params  # noqa: F821
-runs = [edem_plot.Run(d) for d in p.runs]
+views = p.views or ["side"] * len(p.runs)
+runs = [edem_plot.Run(d, view) for d, view in zip(p.runs, views)]
 wrap = p.wrap
 rows_per_run = math.ceil(p.stages / wrap)
 fig, axes = plt.subplots(len(runs) * rows_per_run, wrap,
@@ -25,7 +27,7 @@ for k, (run, label) in enumerate(zip(runs, p.labels)):
     panels = [axes[k * rows_per_run + q // wrap][q % wrap] for q in range(rows_per_run * wrap)]
     speed_range = None
     if p.colour_by == "speed":
-        top = max(np.hypot(run.state(t)["vx"], run.state(t)["vy"]).max() for t in times)
+        top = max(edem_plot.speed(run.state(t)).max() for t in times)
         speed_range = (0.0, max(float(top), 1e-9))
     mappable = None
     for ax, t in zip(panels, times):

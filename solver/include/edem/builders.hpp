@@ -67,6 +67,11 @@ std::vector<ElementSpec<2>> block_assembly(const Eigen::Vector2d& origin, int ro
 struct IrregularPartition {
   int cdes = 0, min_size = 3, max_size = 11, singles = 0;
   std::uint64_t seed = 1;
+  // A block hemmed in by others before it reaches its drawn size keeps what it has (if
+  // at least min_size), and the blocks with room grow by what it lacks, instead of the
+  // attempt failing: what a large medium needs (3-D scenes read it on; 2-D scenes keep
+  // the partition they always had).
+  bool rebalance = false;
 };
 // The partition alone, of any elements whose lattice neighbours are one `spacing` apart
 // (2-D or 3-D): sets each element's `cde` (0, 1, ... or -1).
