@@ -145,50 +145,77 @@ TEST(Scenes, Fig3Case2FliesAsOneRigidBody) {
   EXPECT_TRUE(sim.breaks().empty());
 }
 
-// Every shipped scene, shortened to 1 s, keeps its energy balance within 1e-3 of its
-// budget (the full runs of the study close to better than 2e-4: results/scenes.csv).
-// Both dashpot schemes book their work exactly, so both close the balance.
+// Every shipped scene, shortened to 1 s (a 3-D scene to 1e7 element-steps, if fewer),
+// keeps its energy balance within 1e-3 of its budget (the full runs of the study close to
+// better than 2e-4: results/scenes.csv). Both dashpot schemes book their work exactly,
+// so both close the balance (3-D runs the half-step scheme only).
+template <int D>
+double budgeted_end(const Scene<D>& scene, double end) {
+  if constexpr (D == 2) return end;
+  return std::min(end, 1e7 / static_cast<double>(scene.elements.size()) * scene.dt);
+}
+
+template <int D>
+void check_balance(const std::filesystem::path& path, const char* scheme) {
+  auto scene = load_scene<D>(path.string(), {std::string("time.dashpots=") + scheme});
+  const double end = budgeted_end(scene, 1.0);
+  Simulation<D> sim(load_scene<D>(
+      path.string(), {"time.end=" + std::to_string(end), std::string("time.dashpots=") + scheme}));
+  double worst = 0;
+  while (sim.time() < end - 1e-12) {
+    sim.advance(10);
+    worst = std::max(worst, sim.balance_error());
+  }
+  EXPECT_LT(worst, 1e-3) << path.filename() << " " << scheme;
+  EXPECT_GT(sim.energy().kinetic_translational + sim.energy().elastic_element, 0)
+      << path.filename() << " did not move";
+  std::printf("[ measured ] %s, %s: max energy balance error over %.3g s %.3g\n",
+              path.filename().c_str(), scheme, end, worst);
+}
+
 TEST(Scenes, EveryScenesEnergyBalanceStaysBelowOnePerMille) {
   for (const char* scheme : {"half_step", "second_order"}) {
     int scenes = 0;
     for (const auto& f : std::filesystem::directory_iterator(kScenes)) {
       if (f.path().extension() != ".yaml") continue;
-      ++scenes;
-      Simulation<2> sim(
-          load_scene(f.path().string(), {"time.end=1.0", std::string("time.dashpots=") + scheme}));
-      double worst = 0;
-      while (sim.time() < 1.0 - 1e-12) {
-        sim.advance(10);
-        worst = std::max(worst, sim.balance_error());
+      if (scene_dimension(f.path().string()) == 3) {
+        if (std::string(scheme) == "half_step") check_balance<3>(f.path(), scheme), ++scenes;
+        continue;
       }
-      EXPECT_LT(worst, 1e-3) << f.path().filename() << " " << scheme;
-      EXPECT_GT(sim.energy().kinetic_translational + sim.energy().elastic_element, 0)
-          << f.path().filename() << " did not move";
-      std::printf("[ measured ] %s, %s: max energy balance error over 1 s %.3g\n",
-                  f.path().filename().c_str(), scheme, worst);
+      ++scenes;
+      check_balance<2>(f.path(), scheme);
     }
-    EXPECT_EQ(scenes, 11);
+    EXPECT_EQ(scenes, std::string(scheme) == "half_step" ? 16 : 11);
   }
 }
 
 // The assembled bound is safe where the old pair estimate was not (the free column went
-// unstable at 0.9 of it): every paper scene, run to its end at 0.9 of the critical step,
-// finishes without the stability guard stopping it.
+// unstable at 0.9 of it): every paper scene, run to its end (3-D: or 1e7 element-steps) at 0.9
+// of the critical step, finishes without the stability guard stopping it.
+template <int D>
+void run_at_nine_tenths(const std::filesystem::path& path, const char* scheme) {
+  auto scene = load_scene<D>(path.string(), {std::string("time.dashpots=") + scheme});
+  const auto state = State<D>::from_scene(scene);
+  scene.dt = 0.9 * critical_time_step(scene, state, make_pore_springs(scene, state)).dt;
+  scene.force_dt = true;
+  scene.t_end = budgeted_end(scene, scene.t_end);
+  Simulation<D> sim(scene);
+  const auto steps = static_cast<std::int64_t>(std::ceil(scene.t_end / scene.dt));
+  EXPECT_NO_THROW(sim.advance(steps)) << path.filename() << " " << scheme;
+  std::printf("[ measured ] %s (%s) at 0.9 x critical (%.3g s): %lld steps, energy error %.3g\n",
+              path.filename().c_str(), scheme, scene.dt, static_cast<long long>(sim.steps()),
+              sim.balance_error());
+}
+
 TEST(Scenes, EveryPaperSceneIsStableAtNineTenthsOfTheCriticalStep) {
   for (const char* scheme : {"half_step", "second_order"})
     for (const auto& f : std::filesystem::directory_iterator(kScenes)) {
       if (f.path().extension() != ".yaml") continue;
-      auto scene = load_scene(f.path().string(), {std::string("time.dashpots=") + scheme});
-      const auto state = State<2>::from_scene(scene);
-      scene.dt = 0.9 * critical_time_step(scene, state, make_pore_springs(scene, state)).dt;
-      scene.force_dt = true;
-      Simulation<2> sim(scene);
-      const auto steps = static_cast<std::int64_t>(std::ceil(scene.t_end / scene.dt));
-      EXPECT_NO_THROW(sim.advance(steps)) << f.path().filename() << " " << scheme;
-      std::printf(
-          "[ measured ] %s (%s) at 0.9 x critical (%.3g s): %lld steps, energy error %.3g\n",
-          f.path().filename().c_str(), scheme, scene.dt, static_cast<long long>(sim.steps()),
-          sim.balance_error());
+      if (scene_dimension(f.path().string()) == 3) {
+        if (std::string(scheme) == "half_step") run_at_nine_tenths<3>(f.path(), scheme);
+      } else {
+        run_at_nine_tenths<2>(f.path(), scheme);
+      }
     }
 }
 

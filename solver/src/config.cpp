@@ -65,6 +65,10 @@ class Reader {
   // Unknown keys are errors: a typo must not silently fall back to a default.
   void only_keys(const YAML::Node& map, const std::string& key,
                  std::initializer_list<const char*> allowed) const {
+    only_keys(map, key, std::vector<const char*>(allowed));
+  }
+  void only_keys(const YAML::Node& map, const std::string& key,
+                 const std::vector<const char*>& allowed) const {
     expect_map(map, key);
     for (const auto& kv : map) {
       const std::string k = kv.first.as<std::string>();
@@ -327,23 +331,53 @@ class SceneBuilder {
     return static_cast<int>(it - scene_.groups.begin());
   }
 
+  // One parameter set's coefficients, by its key table (scene.hpp).
+  template <class T, std::size_t N>
+  void read_parameters(const YAML::Node& n, const std::string& key,
+                       const ParameterKey<T> (&keys)[N], T& out) {
+    std::vector<const char*> allowed;
+    for (const auto& k : keys)
+      if (k.dimensions & (1 << D)) allowed.push_back(k.name);
+    in_.only_keys(n, key, allowed);
+    using Kind = typename ParameterKey<T>::Kind;
+    for (const auto& k : keys) {
+      if (!(k.dimensions & (1 << D))) continue;
+      const YAML::Node v = n[k.name];
+      const std::string where = key + "." + k.name;
+      if (!v) {
+        if (k.required) in_.fail(n, where, "is required");
+        continue;
+      }
+      if (k.kind == Kind::Flag) {
+        out.*k.flag = in_.boolean(n, key, k.name, out.*k.flag);
+      } else if (k.kind == Kind::NumberOrAuto) {
+        // A number (0: a bond without that moment) or `auto`.
+        if (v.IsScalar() && v.Scalar() == "auto") continue;
+        double x = 0;
+        if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !std::isfinite(x) || x < 0)
+          in_.fail(v, where, "must be a number >= 0 (N m/rad) or auto");
+        out.*k.flag = false;
+        out.*k.number = x;
+      } else {
+        const double x = in_.number(v, where);
+        if (k.above_min ? !(x > k.min) : !(x >= k.min))
+          in_.fail(v, where,
+                   std::string("must be ") + (k.above_min ? "> " : ">= ") + num(k.min) + " (" +
+                       (k.why ? std::string(k.why) : "got " + v.Scalar()) + ")");
+        out.*k.number = x;
+      }
+    }
+  }
+
   void read_materials() {
     const YAML::Node m = root_["materials"];
     if (!m) in_.fail(root_, "materials", "is required (at least one parameter set)");
     in_.expect_map(m, "materials");
     if (m.size() == 0) in_.fail(m, "materials", "must name at least one parameter set");
     for (const auto& kv : m) {
-      const std::string key = "materials." + kv.first.as<std::string>();
-      const YAML::Node n = kv.second;
-      in_.only_keys(n, key, {"rho", "k_en", "k_es", "eta_en", "eta_es", "mu"});
       Material mat;
       mat.name = kv.first.as<std::string>();
-      mat.rho = in_.positive(n, key, "rho");
-      mat.k_en = in_.positive(n, key, "k_en");
-      mat.k_es = in_.non_negative_or(n, key, "k_es", 0);
-      mat.eta_en = in_.non_negative_or(n, key, "eta_en", 0);
-      mat.eta_es = in_.non_negative_or(n, key, "eta_es", 0);
-      mat.mu = in_.non_negative_or(n, key, "mu", 0);
+      read_parameters(kv.second, "materials." + mat.name, kMaterialKeys, mat);
       scene_.materials.push_back(mat);
     }
   }
@@ -353,45 +387,9 @@ class SceneBuilder {
     if (!m) return;
     in_.expect_map(m, "pore_spring_sets");
     for (const auto& kv : m) {
-      const std::string key = "pore_spring_sets." + kv.first.as<std::string>();
-      const YAML::Node n = kv.second;
-      // 2-D: one rotational spring k_pr; 3-D: bending k_pb and twisting k_pt
-      // (sphere_bond.hpp), and no beta_bending.
-      if constexpr (D == 2)
-        in_.only_keys(n, key,
-                      {"k_pn", "k_ps", "k_pr", "eta_pn", "eta_ps", "eta_pr", "beta", "cohesion",
-                       "mu", "beta_bending", "element_springs"});
-      else
-        in_.only_keys(n, key,
-                      {"k_pn", "k_ps", "k_pb", "k_pt", "eta_pn", "eta_ps", "eta_pr", "beta",
-                       "cohesion", "mu", "element_springs"});
       PoreSpringSet p;
       p.name = kv.first.as<std::string>();
-      p.k_pn = in_.positive(n, key, "k_pn");
-      p.k_ps = in_.non_negative_or(n, key, "k_ps", 0);
-      p.eta_pn = in_.non_negative_or(n, key, "eta_pn", 0);
-      p.eta_ps = in_.non_negative_or(n, key, "eta_ps", 0);
-      p.beta = in_.number(n, key, "beta");
-      if (p.beta < 1) in_.fail(n["beta"], key + ".beta", "must be >= 1 (a ratio of distances)");
-      p.cohesion = in_.non_negative_or(n, key, "cohesion", 0);
-      if (!n["cohesion"]) in_.fail(n, key + ".cohesion", "is required");
-      p.mu = in_.non_negative_or(n, key, "mu", 0);
-      // k_pr (k_pb, k_pt): a number (0 gives a bond without that moment) or `auto`.
-      auto stiffness_or_auto = [&](const char* k, bool& is_auto, double& value) {
-        const YAML::Node kr = n[k];
-        if (!kr || (kr.IsScalar() && kr.Scalar() == "auto")) return;
-        double v = 0;
-        if (!kr.IsScalar() || !YAML::convert<double>::decode(kr, v) || !std::isfinite(v) || v < 0)
-          in_.fail(kr, key + "." + k, "must be a number >= 0 (N m/rad) or auto");
-        is_auto = false;
-        value = v;
-      };
-      stiffness_or_auto("k_pr", p.k_pr_auto, p.k_pr);
-      stiffness_or_auto("k_pb", p.k_pb_auto, p.k_pb);
-      stiffness_or_auto("k_pt", p.k_pt_auto, p.k_pt);
-      p.eta_pr = in_.non_negative_or(n, key, "eta_pr", 0);
-      p.beta_bending = in_.boolean(n, key, "beta_bending", false);
-      p.element_springs = in_.boolean(n, key, "element_springs", true);
+      read_parameters(kv.second, "pore_spring_sets." + p.name, kPoreSpringSetKeys, p);
       scene_.pore_spring_sets.push_back(p);
     }
   }
@@ -1471,6 +1469,21 @@ YAML::Node flow_vector(const Vec<D>& v) {
 // The tree with every parameter the solver resolved written out, defaults included.
 // Geometry (elements, generators, walls, pore-spring rules, loads) is kept as written:
 // it is expanded by the same code, so it gives the same elements.
+// A parameter set's every coefficient, by its key table, as it resolved.
+template <int D, class T, std::size_t N>
+void write_parameters(YAML::Node n, const ParameterKey<T> (&keys)[N], const T& value) {
+  using Kind = typename ParameterKey<T>::Kind;
+  for (const auto& k : keys) {
+    if (!(k.dimensions & (1 << D))) continue;
+    if (k.kind == Kind::Flag)
+      n[k.name] = value.*k.flag;
+    else if (k.kind == Kind::NumberOrAuto && value.*k.flag)
+      n[k.name] = "auto";
+    else
+      n[k.name] = num(value.*k.number);
+  }
+}
+
 template <int D>
 YAML::Node resolved_tree(YAML::Node tree, const Scene<D>& s) {
   tree["dimension"] = D;
@@ -1486,40 +1499,10 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<D>& s) {
   output["frame_interval"] = num(s.frame_interval);
   output["vtk"] = s.vtk;
   output["contacts"] = s.contacts;
-  for (const auto& m : s.materials) {
-    YAML::Node n = tree["materials"][m.name];
-    n["rho"] = num(m.rho);
-    n["k_en"] = num(m.k_en);
-    n["k_es"] = num(m.k_es);
-    n["eta_en"] = num(m.eta_en);
-    n["eta_es"] = num(m.eta_es);
-    n["mu"] = num(m.mu);
-  }
-  for (const auto& p : s.pore_spring_sets) {
-    YAML::Node n = tree["pore_spring_sets"][p.name];
-    n["k_pn"] = num(p.k_pn);
-    n["k_ps"] = num(p.k_ps);
-    n["eta_pn"] = num(p.eta_pn);
-    n["eta_ps"] = num(p.eta_ps);
-    n["beta"] = num(p.beta);
-    n["cohesion"] = num(p.cohesion);
-    n["mu"] = num(p.mu);
-    auto stiffness = [&](const char* k, bool is_auto, double value) {
-      if (is_auto)
-        n[k] = "auto";
-      else
-        n[k] = num(value);
-    };
-    if constexpr (D == 2) {
-      stiffness("k_pr", p.k_pr_auto, p.k_pr);
-    } else {
-      stiffness("k_pb", p.k_pb_auto, p.k_pb);
-      stiffness("k_pt", p.k_pt_auto, p.k_pt);
-    }
-    n["eta_pr"] = num(p.eta_pr);
-    if constexpr (D == 2) n["beta_bending"] = p.beta_bending;
-    n["element_springs"] = p.element_springs;
-  }
+  for (const auto& m : s.materials)
+    write_parameters<D>(tree["materials"][m.name], kMaterialKeys, m);
+  for (const auto& p : s.pore_spring_sets)
+    write_parameters<D>(tree["pore_spring_sets"][p.name], kPoreSpringSetKeys, p);
   // Gravity as the vector it resolved to (a slope becomes its components).
   YAML::Node gravity(YAML::NodeType::Map);
   gravity["vector"] = flow_vector<D>(s.gravity);

@@ -2,6 +2,7 @@
 a dry run of the full study, and a real run of the quick variant that checks every
 figure and every table it must make."""
 
+import json
 import os
 import re
 import shutil
@@ -195,8 +196,12 @@ class QuickRun(unittest.TestCase):
         self.assertGreater(fig10["max_runout"].nunique(), 1)
         for scene in self.config["scenes"]:
             run = self.results / scene
+            three_d = json.loads((run / "summary.json").read_text())["dimension"] == 3
             self.assertEqual(pd.read_csv(run / "frames.csv").columns.tolist(),
+                             ["time", "id", "x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy",
+                              "vz", "omega_x", "omega_y", "omega_z", "body"] if three_d else
                              ["time", "id", "x", "y", "rotation", "vx", "vy", "omega", "body"])
+            self.assertEqual(three_d, scene.endswith("_3d"))
             self.assertEqual(pd.read_csv(run / "metrics.csv").columns[:3].tolist(),
                              ["time", "bodies", "broken_inside_tension"])
             self.assertTrue((self.results / "benchmarks" / "run_scene" / f"{scene}.tsv").is_file())

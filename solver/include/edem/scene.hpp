@@ -73,6 +73,57 @@ struct PoreSpringSet {
   }
 };
 
+// How one coefficient of a parameter set is read from a scene file and written back
+// resolved: each key is declared once, here, and the reader's allowed keys, its checks
+// and the resolved writer all come from these tables. A key absent from a file keeps the
+// struct's default (the member initialisers above are the defaults).
+template <class T>
+struct ParameterKey {
+  enum class Kind { Number, Flag, NumberOrAuto };
+  const char* name;
+  Kind kind;
+  double T::*number = nullptr;  // Number, NumberOrAuto: the value
+  bool T::*flag = nullptr;      // Flag: the value; NumberOrAuto: true when `auto`
+  bool required = false;
+  double min = 0;             // the smallest value allowed ...
+  bool above_min = false;     // ... exclusive (> min) rather than inclusive (>= min)
+  const char* why = nullptr;  // said instead of the value when out of range
+  int dimensions = 4 | 8;     // the scenes that take it: bit 1 << D
+};
+
+using MaterialKey = ParameterKey<Material>;
+inline constexpr MaterialKey kMaterialKeys[] = {
+    {"rho", MaterialKey::Kind::Number, &Material::rho, nullptr, true, 0, true},
+    {"k_en", MaterialKey::Kind::Number, &Material::k_en, nullptr, true, 0, true},
+    {"k_es", MaterialKey::Kind::Number, &Material::k_es},
+    {"eta_en", MaterialKey::Kind::Number, &Material::eta_en},
+    {"eta_es", MaterialKey::Kind::Number, &Material::eta_es},
+    {"mu", MaterialKey::Kind::Number, &Material::mu},
+};
+
+using SetKey = ParameterKey<PoreSpringSet>;
+inline constexpr SetKey kPoreSpringSetKeys[] = {
+    {"k_pn", SetKey::Kind::Number, &PoreSpringSet::k_pn, nullptr, true, 0, true},
+    {"k_ps", SetKey::Kind::Number, &PoreSpringSet::k_ps},
+    {"eta_pn", SetKey::Kind::Number, &PoreSpringSet::eta_pn},
+    {"eta_ps", SetKey::Kind::Number, &PoreSpringSet::eta_ps},
+    {"beta", SetKey::Kind::Number, &PoreSpringSet::beta, nullptr, true, 1, false,
+     "a ratio of distances"},
+    {"cohesion", SetKey::Kind::Number, &PoreSpringSet::cohesion, nullptr, true},
+    {"mu", SetKey::Kind::Number, &PoreSpringSet::mu},
+    // 2-D: one rotational spring; 3-D: bending and twisting (sphere_bond.hpp).
+    {"k_pr", SetKey::Kind::NumberOrAuto, &PoreSpringSet::k_pr, &PoreSpringSet::k_pr_auto, false, 0,
+     false, nullptr, 4},
+    {"k_pb", SetKey::Kind::NumberOrAuto, &PoreSpringSet::k_pb, &PoreSpringSet::k_pb_auto, false, 0,
+     false, nullptr, 8},
+    {"k_pt", SetKey::Kind::NumberOrAuto, &PoreSpringSet::k_pt, &PoreSpringSet::k_pt_auto, false, 0,
+     false, nullptr, 8},
+    {"eta_pr", SetKey::Kind::Number, &PoreSpringSet::eta_pr},
+    {"beta_bending", SetKey::Kind::Flag, nullptr, &PoreSpringSet::beta_bending, false, 0, false,
+     nullptr, 4},
+    {"element_springs", SetKey::Kind::Flag, nullptr, &PoreSpringSet::element_springs},
+};
+
 struct GeneratorReport {
   std::string key;
   std::size_t elements = 0;
