@@ -176,6 +176,37 @@ TEST(SphereBond, BreaksAtBetaAndAtTheCoulombLine) {
   EXPECT_EQ(at(V3(0.2 + 1.001 * apex, 0, 0)), BreakMode::Apex);
 }
 
+TEST(SphereBond, ABreakBooksTheMeanOfTheEnergyBeforeAndAfterItsStep) {
+  // Two bonded spheres fly apart (no contact, no damping) until the bond breaks at beta:
+  // kinetic energy after the break plus what the break booked is what they started with.
+  // The spring carried its force through half of the breaking step, so booking the mean
+  // of its energy before and after the step leaves only the integrator's own O(dt^2)
+  // error (2.1e-4 of E0 at dt = 1e-4, a quarter of it at half the step); booking the
+  // energy after the step alone is off by about k_pn s v dt / 2, first order (1.8 % and
+  // 0.9 %).
+  std::vector<double> errors;
+  for (const double dt : {1e-4, 5e-5}) {
+    auto scene = sphere_scene(1e6, 0, 0.0, dt, 0.01);
+    scene.elements = {sphere(0, V3::Zero(), V3(-1, 0.2, 0), 0.1),
+                      sphere(1, V3(0.2, 0, 0), V3(1, -0.2, 0), 0.1)};
+    test::bond_all(scene, 1e6, 4e5, 0.01);
+    scene.pore_spring_sets[0].beta = 1.02;
+    scene.pore_spring_sets[0].element_springs = false;
+    Simulation<3> sim(scene);
+    const double e0 = sim.energy().kinetic_translational;
+    while (sim.breaks().empty() && sim.time() < 0.01) sim.step();
+    ASSERT_EQ(sim.breaks().size(), 1u);
+    sim.advance(5);
+    const auto& e = sim.energy();
+    const double error = (e.kinetic_translational + e.kinetic_rotational + e.dissipated - e0) / e0;
+    std::printf("[ measured ] 3-D break, dt %g: energy after the break off by %.2g of E0\n", dt,
+                error);
+    EXPECT_LT(std::abs(error), 3e-4 * (dt / 1e-4) * (dt / 1e-4));
+    errors.push_back(std::abs(error));
+  }
+  EXPECT_NEAR(errors[0] / errors[1], 4.0, 0.5);  // second order
+}
+
 // Linear momentum, and angular momentum about the origin, of every element.
 V3 momentum(const State<3>& s) {
   V3 p = V3::Zero();

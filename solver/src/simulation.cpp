@@ -721,8 +721,19 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
       const auto l = sphere_bond_load(set, p, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
                                       s.v[j], s.omega[i], s.omega[j]);
       if (const auto mode = sphere_bond_break(set, p, l)) {
-        // Its stored energy is released: booked as dissipated by fracture.
-        tally.dissipated += l.elastic;
+        // Its stored energy is released: booked as dissipated by fracture. As in 2-D
+        // (pore_spring_evaluate), the spring carried its previous force through half of
+        // this step, so what it releases is the mean of the energy it stored before the
+        // step (the pair moved back by its half-step velocities and spins) and now.
+        Eigen::Quaterniond qi = s.rotation[i], qj = s.rotation[j];
+        advance_rotation(qi, s.omega[i], -scene_.dt);
+        advance_rotation(qj, s.omega[j], -scene_.dt);
+        const Vec<D> zero = Vec<D>::Zero();
+        const double before =
+            sphere_bond_load(set, p, s.x[i] - scene_.dt * s.v[i], s.x[j] - scene_.dt * s.v[j], qi,
+                             qj, zero, zero, zero, zero)
+                .elastic;
+        tally.dissipated += 0.5 * (before + l.elastic);
         p.intact = false;
         BreakEvent e;
         e.time = time_, e.step = steps_, e.spring = k;
