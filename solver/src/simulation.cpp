@@ -209,15 +209,15 @@ template <int D>
 }  // namespace
 
 template <int D>
-void Simulation<D>::apply_pair(const Target& t, int i, int j, const PairFrame<D>& f,
-                               const Vec<D>& on_i) {
+inline void Simulation<D>::apply_pair(const Target& t, int i, int j, const PairFrame<D>& f,
+                                      const Vec<D>& on_i) {
   auto &si = t.sum[i], &sj = t.sum[j];
   add_at_common_point<D>(si.force, sj.force, si.moment, sj.moment, f, on_i);
 }
 
 template <int D>
-void Simulation<D>::apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f,
-                                  const Vec<D>& on_i) {
+inline void Simulation<D>::apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f,
+                                         const Vec<D>& on_i) {
   auto &si = t.sum[i], &sj = t.sum[j];
   add_at_common_point<D>(si.dashpot_force, sj.dashpot_force, si.dashpot_moment, sj.dashpot_moment,
                          f, on_i);

@@ -168,8 +168,10 @@ class Simulation {
                            bool one_set);
   void pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                          bool one_set);
-  void apply_pair(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
-  void apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f, const Vec<D>& on_i);
+  [[gnu::always_inline]] inline void apply_pair(const Target& t, int i, int j,
+                                                const PairFrame<D>& f, const Vec<D>& on_i);
+  [[gnu::always_inline]] inline void apply_dashpot(const Target& t, int i, int j,
+                                                   const PairFrame<D>& f, const Vec<D>& on_i);
   double load_weight(const Load<D>& load) const;
   void update_energy_totals();
   void set_energy_totals();
