@@ -33,15 +33,12 @@ add_custom_target(edem_build_info
   COMMENT "Recording the git commit and compiler flags"
   VERBATIM)
 
-# The solver: elements, contact law, pore-springs and fracture, integrator, outputs.
-add_library(edem_core
-  ${build_info_cpp}
+# The engine: elements, contact law, pore-springs and fracture, neighbour search, the
+# integrator per dimension, stability guards, the energy ledger and checkpoints of the
+# state. It reads a Scene (plain data) and knows no file format.
+add_library(edem_engine
   src/bodies.cpp
   src/simulation.cpp
-  src/metrics.cpp
-  src/progress.cpp
-  src/vtk_output.cpp
-  src/run.cpp
   src/simd_kernels_avx2.cpp)
 # The vector loops: AVX2 without FMA (no product and sum fused, so each lane rounds as the
 # scalar code does), chosen at run time; elsewhere the unit only says it has none.
@@ -51,10 +48,25 @@ if(EDEM_HAS_AVX2_FLAG AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(src/simd_kernels_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
 endif()
-add_dependencies(edem_core edem_build_info)
-target_link_libraries(edem_core PUBLIC edem_scene PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(edem_engine PUBLIC edem_scene PRIVATE OpenMP::OpenMP_CXX)
 # sqrt without the errno branch: nothing here reads errno.
-target_compile_options(edem_core PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
+target_compile_options(edem_engine PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
+
+# The outputs of a run: the run loop with its files (series, frames, breaks, metrics,
+# summary, resolved scene, checkpoints of a run), fracture metrics, VTK and progress.
+add_library(edem_output
+  ${build_info_cpp}
+  src/metrics.cpp
+  src/progress.cpp
+  src/vtk_output.cpp
+  src/run.cpp)
+add_dependencies(edem_output edem_build_info)
+target_link_libraries(edem_output PUBLIC edem_engine)
+target_compile_options(edem_output PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
+
+# Everything a program that runs scenes links: input, engine and output.
+add_library(edem_core INTERFACE)
+target_link_libraries(edem_core INTERFACE edem_scene edem_engine edem_output)
 
 add_executable(edem app/main.cpp)
 target_link_libraries(edem PRIVATE edem_core CLI11::CLI11)
