@@ -10,23 +10,6 @@
 
 namespace edem {
 
-namespace {
-template <int D>
-ElementSpec<D> make(const ElementTemplateOf<D>& t, const Vec<D>& x, std::int64_t id) {
-  ElementSpec<D> e;
-  e.id = id;
-  e.x = x;
-  e.v = t.v;
-  e.r = t.r;
-  e.material = t.material;
-  e.group = t.group;
-  e.cde = t.cde;
-  e.wall = t.wall;
-  e.mark = t.mark;
-  return e;
-}
-}  // namespace
-
 std::vector<ElementSpec<2>> rectangle_lattice(const Eigen::Vector2d& origin, int nx, int ny,
                                               double spacing, bool hexagonal,
                                               const ElementTemplate& t, std::int64_t first_id) {
@@ -36,8 +19,8 @@ std::vector<ElementSpec<2>> rectangle_lattice(const Eigen::Vector2d& origin, int
   for (int row = 0; row < ny; ++row) {
     const double shift = hexagonal && (row % 2 == 1) ? 0.5 * spacing : 0.0;
     for (int col = 0; col < nx; ++col)
-      out.push_back(make<2>(t, origin + Eigen::Vector2d(col * spacing + shift, row * dy),
-                            first_id + static_cast<std::int64_t>(out.size())));
+      out.push_back(element_of<2>(t, origin + Eigen::Vector2d(col * spacing + shift, row * dy),
+                                  first_id + static_cast<std::int64_t>(out.size())));
   }
   return out;
 }
@@ -49,7 +32,8 @@ std::vector<ElementSpec<D>> element_line(const Vec<D>& a, const Vec<D>& b, doubl
   const int gaps = std::max(1, static_cast<int>(std::ceil(length / spacing - 1e-9)));
   std::vector<ElementSpec<D>> out;
   for (int k = 0; k <= gaps; ++k)
-    out.push_back(make<D>(t, Vec<D>(a + (b - a) * (static_cast<double>(k) / gaps)), first_id + k));
+    out.push_back(
+        element_of<D>(t, Vec<D>(a + (b - a) * (static_cast<double>(k) / gaps)), first_id + k));
   return out;
 }
 template std::vector<ElementSpec<2>> element_line<2>(const Vec<2>&, const Vec<2>&, double,
@@ -67,8 +51,8 @@ std::vector<ElementSpec<2>> hollow_square(const Eigen::Vector2d& origin, int n, 
   for (int row = 0; row < n; ++row)
     for (int col = 0; col < n; ++col)
       if (row == 0 || row == n - 1 || col == 0 || col == n - 1)
-        out.push_back(make<2>(t, origin + spacing * Eigen::Vector2d(col, row),
-                              first_id + static_cast<std::int64_t>(out.size())));
+        out.push_back(element_of<2>(t, origin + spacing * Eigen::Vector2d(col, row),
+                                    first_id + static_cast<std::int64_t>(out.size())));
   return out;
 }
 
@@ -140,7 +124,7 @@ std::vector<ElementSpec<2>> polygon_fill(const std::vector<Eigen::Vector2d>& pol
         const Eigen::Vector2d x(lo.x() + radii[k] + shift + col * pitch,
                                 lo.y() + radii[k] + row * dy);
         if (fits(x, radii[k]) && (k == 0 || touches(x, radii[k])))
-          out.push_back(make(tk, x, first_id + static_cast<std::int64_t>(out.size())));
+          out.push_back(element_of<2>(tk, x, first_id + static_cast<std::int64_t>(out.size())));
       }
     }
   }
@@ -484,7 +468,7 @@ std::vector<ElementSpec<2>> random_packing(const std::vector<Eigen::Vector2d>& p
   for (std::size_t i = 0; i < x.size(); ++i) {
     ElementTemplate ti = t;
     ti.r = r[i];
-    out.push_back(make(ti, x[i], first_id + static_cast<std::int64_t>(i)));
+    out.push_back(element_of<2>(ti, x[i], first_id + static_cast<std::int64_t>(i)));
   }
   if (report) {
     report->count = out.size();

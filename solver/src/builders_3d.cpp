@@ -14,20 +14,6 @@ namespace edem {
 
 namespace {
 
-ElementSpec<3> make3(const ElementTemplateOf<3>& t, const Vec<3>& x, std::int64_t id) {
-  ElementSpec<3> e;
-  e.id = id;
-  e.x = x;
-  e.v = t.v;
-  e.r = t.r;
-  e.material = t.material;
-  e.group = t.group;
-  e.cde = t.cde;
-  e.wall = t.wall;
-  e.mark = t.mark;
-  return e;
-}
-
 // Spheres already placed, hashed by cells of side `h` (at least the largest centre
 // distance asked about), so that a candidate looks at 27 cells, not at every sphere.
 class SphereHash {
@@ -81,8 +67,9 @@ std::vector<ElementSpec<3>> sphere_lattice(const Vec<3>& origin, int nx, int ny,
     for (int row = 0; row < ny; ++row) {
       const double row_shift = !cubic && row % 2 == 1 ? 0.5 * s : 0.0;
       for (int col = 0; col < nx; ++col)
-        out.push_back(make3(t, origin + shift + Vec<3>(col * s + row_shift, row * dy, layer * dz),
-                            first_id + static_cast<std::int64_t>(out.size())));
+        out.push_back(
+            element_of<3>(t, origin + shift + Vec<3>(col * s + row_shift, row * dy, layer * dz),
+                          first_id + static_cast<std::int64_t>(out.size())));
     }
   }
   return out;
@@ -99,9 +86,9 @@ std::vector<ElementSpec<3>> element_plane(const Vec<3>& origin, const Vec<3>& u,
   out.reserve(static_cast<std::size_t>(nu + 1) * (nv + 1));
   for (int b = 0; b <= nv; ++b)
     for (int a = 0; a <= nu; ++a)
-      out.push_back(
-          make3(t, origin + u * (static_cast<double>(a) / nu) + v * (static_cast<double>(b) / nv),
-                first_id + static_cast<std::int64_t>(out.size())));
+      out.push_back(element_of<3>(
+          t, origin + u * (static_cast<double>(a) / nu) + v * (static_cast<double>(b) / nv),
+          first_id + static_cast<std::int64_t>(out.size())));
   return out;
 }
 
@@ -160,7 +147,7 @@ std::vector<ElementSpec<3>> polyhedron_fill(const std::vector<Vec<3>>& vertices,
   };
   auto place = [&](const Vec<3>& x, const ElementTemplateOf<3>& tk) {
     hash.add(x, static_cast<int>(out.size()));
-    out.push_back(make3(tk, x, first_id + static_cast<std::int64_t>(out.size())));
+    out.push_back(element_of<3>(tk, x, first_id + static_cast<std::int64_t>(out.size())));
   };
   for (std::size_t k = 0; k < radii.size(); ++k) {
     ElementTemplateOf<3> tk = t;

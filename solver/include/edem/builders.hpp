@@ -21,6 +21,22 @@ struct ElementTemplateOf {
 };
 using ElementTemplate = ElementTemplateOf<2>;
 
+// The element a template makes at x with the given id.
+template <int D>
+ElementSpec<D> element_of(const ElementTemplateOf<D>& t, const Vec<D>& x, std::int64_t id) {
+  ElementSpec<D> e;
+  e.id = id;
+  e.x = x;
+  e.v = t.v;
+  e.r = t.r;
+  e.material = t.material;
+  e.group = t.group;
+  e.cde = t.cde;
+  e.wall = t.wall;
+  e.mark = t.mark;
+  return e;
+}
+
 // Evenly spaced elements on the segment from `a` to `b` (both ends included), at most
 // `spacing` apart; in 2-D and 3-D.
 template <int D>
