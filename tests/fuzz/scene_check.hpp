@@ -12,7 +12,16 @@
 
 namespace edem::fuzz {
 
-// Returns false when the resolved scene does not reproduce the scene.
+template <int D>
+bool resolved_scene_reads_back(const std::string& text, const std::vector<std::string>& overrides,
+                               const SceneLimits& limits) {
+  const auto r = resolve_scene_text<D>(text, "fuzz.yaml", overrides, limits);
+  const auto again = resolve_scene_text<D>(r.yaml, "fuzz.resolved.yaml", {}, limits);
+  return again.scene.elements.size() == r.scene.elements.size() && again.json == r.json;
+}
+
+// Returns false when the resolved scene does not reproduce the scene (2-D or 3-D, as the
+// input's `dimension` says).
 inline bool scene_input_is_handled(const std::string& text) {
   std::vector<std::string> overrides;
   if (text.rfind("#set ", 0) == 0) {
@@ -23,9 +32,9 @@ inline bool scene_input_is_handled(const std::string& text) {
   limits.max_elements = 20000;    // larger scenes are refused, not built, while fuzzing
   limits.max_packing_work = 2e6;  // and random packings relaxed for about 0.1 s at most
   try {
-    const auto r = resolve_scene_text(text, "fuzz.yaml", overrides, limits);
-    const auto again = resolve_scene_text(r.yaml, "fuzz.resolved.yaml", {}, limits);
-    return again.scene.elements.size() == r.scene.elements.size() && again.json == r.json;
+    return scene_dimension_text(text, "fuzz.yaml", overrides) == 3
+               ? resolved_scene_reads_back<3>(text, overrides, limits)
+               : resolved_scene_reads_back<2>(text, overrides, limits);
   } catch (const ConfigError&) {
     return true;  // the expected answer to bad input
   }
