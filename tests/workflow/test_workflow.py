@@ -52,7 +52,8 @@ class DryRun(unittest.TestCase):
         self.assertEqual(jobs["sweep_effects"], 1)
         self.assertEqual(jobs["collect_sweep"], len(config["sweeps"]))
         self.assertEqual(jobs["plot_sweep"], len(config["sweeps"]))
-        self.assertEqual(jobs["snapshot_figure"] + jobs["fig2_figure"], 13)
+        # 12 snapshot figures in 2-D, 4 in 3-D, and Fig. 2.
+        self.assertEqual(jobs["snapshot_figure"] + jobs["fig2_figure"], 17)
         # The column collapse: a run for each aspect ratio and seed, one table, one figure.
         collapse = config["column_collapse"]
         self.assertEqual(jobs["column_collapse_run"],

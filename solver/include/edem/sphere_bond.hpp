@@ -61,7 +61,13 @@ struct SphereBondLoad {
   // The two copies of the bond's frame, and the rotation r = (w, v) from i's to j's.
   const Eigen::Quaterniond fi = qi * s.frame_i, fj = qj * s.frame_j;
   const Eigen::Quaterniond r = fj * fi.conjugate();
-  const V3 e1i = fi * V3::UnitX(), e1j = fj * V3::UnitX();
+  // e1 of each copy: the first column of its rotation matrix (a unit quaternion's),
+  // without the two cross products of a general q v q*.
+  auto first_axis = [](const Eigen::Quaterniond& q) {
+    const double x = q.x(), y = q.y(), z = q.z(), w = q.w();
+    return V3(1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y));
+  };
+  const V3 e1i = first_axis(fi), e1j = first_axis(fj);
   const V3 v = r.vec();
   const double li0 = s.li0, lj0 = s.lj0();
   l.u = s.d0 * l.n - li0 * e1i - lj0 * e1j;
