@@ -738,7 +738,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
         BreakEvent e;
         e.time = time_, e.step = steps_, e.spring = k;
         e.i = i, e.j = j, e.set = p.set, e.mode = *mode;
-        e.ratio = l.d / p.d0, e.fn = l.fn, e.fs = l.fs;
+        e.ratio = l.d / p.d0, e.fn = l.fn, e.fs = l.fs();
         t.breaks->push_back(e);
         continue;
       }
@@ -1291,7 +1291,7 @@ std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
                              s.rotation[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j]);
         // At the common point, li0 d / d0 from i (where the dashpots act).
         out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j,
-                       Vec<D>(s.x[p.i] + p.li0 * (l.d / p.d0) * l.n), l.fn, l.fs});
+                       Vec<D>(s.x[p.i] + p.li0 * (l.d / p.d0) * l.n), l.fn, l.fs()});
       }
     }
     return out;

@@ -83,7 +83,7 @@ void VtkSeries::write_frame(const Simulation<D>& sim, const Bodies& bodies) {
           sphere_bond_load(sets[p.set], p, s.x[p.i], s.x[p.j], s.rotation[p.i], s.rotation[p.j],
                            s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j]);
       fn[k] = load.fn;
-      fs_[k] = load.fs;
+      fs_[k] = load.fs();
       mr[k] = load.moment_i.norm();
     }
   }

@@ -28,6 +28,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <optional>
 
 #include "edem/pore_spring.hpp"
@@ -42,8 +43,9 @@ struct SphereBondLoad {
   Eigen::Vector3d force_on_i, moment_i, moment_j;    // the springs
   Eigen::Vector3d dashpot_on_i, dashpot_moment_i;    // the dashpots (-dashpot_moment_i on j,
   Eigen::Vector3d dashpot_lever_i, dashpot_lever_j;  // with the force at these offsets)
-  double fn = 0;       // normal force, compression positive, springs and dashpot, N
-  double fs = 0;       // tangential force magnitude, springs and dashpot, N
+  double fn = 0;   // normal force, compression positive, springs and dashpot, N
+  double fs2 = 0;  // tangential force magnitude squared, springs and dashpot, N^2
+  double fs() const { return std::sqrt(fs2); }
   double elastic = 0;  // stored energy, J
 };
 
@@ -56,7 +58,8 @@ struct SphereBondLoad {
   SphereBondLoad l;
   const V3 dx = xj - xi;
   l.d = dx.norm();
-  l.n = dx / l.d;
+  const double inv_d = 1 / l.d;  // one division for n and the shear's d0 / d
+  l.n = dx * inv_d;
   l.stretch = l.d - s.d0;
   // The two copies of the bond's frame, and the rotation r = (w, v) from i's to j's.
   const Eigen::Quaterniond fi = qi * s.frame_i, fj = qj * s.frame_j;
@@ -72,7 +75,7 @@ struct SphereBondLoad {
   const double li0 = s.li0, lj0 = s.lj0();
   l.u = s.d0 * l.n - li0 * e1i - lj0 * e1j;
   const V3 ut = l.u - l.u.dot(l.n) * l.n;
-  const V3 shear = p.k_ps * (s.d0 / l.d) * ut;
+  const V3 shear = (p.k_ps * s.d0 * inv_d) * ut;
   l.force_on_i = p.k_pn * l.stretch * l.n + shear;
   // For a relative rotation by a about the unit axis u, the frames' axes a_k, b_k = R a_k
   // give sum_k a_k x b_k = 2 sin(a) u = 4 w v, so the twisting moment's
@@ -88,7 +91,7 @@ struct SphereBondLoad {
   l.fn = -p.k_pn * l.stretch;
   if (!p.damped()) {
     l.dashpot_on_i = l.dashpot_moment_i = l.dashpot_lever_i = l.dashpot_lever_j = V3::Zero();
-    l.fs = shear.norm();
+    l.fs2 = shear.squaredNorm();
     return l;
   }
   // Dashpots at the common point c, li0 d / d0 from i along n (lj0 d / d0 from j).
@@ -100,16 +103,18 @@ struct SphereBondLoad {
   l.dashpot_on_i = p.eta_pn * vn * l.n + p.eta_ps * vt;
   l.dashpot_moment_i = p.eta_pr * (wj - wi);
   l.fn -= p.eta_pn * vn;
-  l.fs = (shear + p.eta_ps * vt).norm();
+  l.fs2 = (shear + p.eta_ps * vt).squaredNorm();
   return l;
 }
 
 // Which criterion, if any, breaks the bond in the state l (beta first, then Coulomb).
 inline std::optional<BreakMode> sphere_bond_break(const PoreSpringSet& p, const PoreSpring<3>& s,
                                                   const SphereBondLoad& l) {
-  if (l.d / s.d0 > p.beta) return BreakMode::Tension;
+  if (l.d > p.beta * s.d0) return BreakMode::Tension;
   const double line = p.cohesion + p.mu * l.fn;
-  if (l.fs > line) return line < 0 ? BreakMode::Apex : BreakMode::Shear;
+  // |F_s| > line, without the square root: always past a negative line (the apex).
+  if (line < 0) return BreakMode::Apex;
+  if (l.fs2 > line * line) return BreakMode::Shear;
   return std::nullopt;
 }
 
