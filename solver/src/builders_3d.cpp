@@ -164,11 +164,17 @@ std::vector<ElementSpec<3>> polyhedron_fill(const std::vector<Vec<3>>& vertices,
         if (inside(e.x, r)) place(e.x, tk);
       continue;
     }
+    // Grid points by integer counts (far from the origin a coordinate plus a small pitch
+    // can round back to itself: a floating counter would never end).
     const double pitch = 0.5 * r;
-    for (double z = lo.z() + r; z <= hi.z() - r; z += pitch)
-      for (double y = lo.y() + r; y <= hi.y() - r; y += pitch)
-        for (double x = lo.x() + r; x <= hi.x() - r; x += pitch) {
-          const Vec<3> p(x, y, z);
+    auto count = [&](int k) {
+      return static_cast<long>(std::max(0.0, std::floor((hi[k] - lo[k] - 2 * r) / pitch))) + 1;
+    };
+    const long cx = count(0), cy = count(1), cz = count(2);
+    for (long kz = 0; kz < cz; ++kz)
+      for (long ky = 0; ky < cy; ++ky)
+        for (long kx = 0; kx < cx; ++kx) {
+          const Vec<3> p = lo + Vec<3>::Constant(r) + pitch * Vec<3>(kx, ky, kz);
           if (inside(p, r) && !overlaps(p, r) && (out.empty() || touches(p, r))) place(p, tk);
         }
   }
