@@ -195,7 +195,11 @@ void partition_irregular(std::vector<ElementSpec<D>>& out, double spacing,
       }
   }
   SplitMix rng{p.seed};
-  for (int attempt = 0; attempt < 1000; ++attempt) {
+  // Up to 1000 attempts, fewer for a large medium: each costs about cdes x n for its
+  // seeds, and the attempts together stay within about 4e9 of that.
+  const int attempts = static_cast<int>(
+      std::clamp(4e9 / (static_cast<double>(p.cdes) * static_cast<double>(n)), 1.0, 1000.0));
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     // Sizes: start at the minimum, hand out the rest one at a time at random.
     std::vector<int> size(p.cdes, p.min_size);
     for (int left = in_cdes - p.cdes * p.min_size; left > 0;) {
@@ -262,7 +266,8 @@ void partition_irregular(std::vector<ElementSpec<D>>& out, double spacing,
       return;
     }
   }
-  throw std::invalid_argument("no partition found in 1000 attempts; change the seed or sizes");
+  throw std::invalid_argument("no partition found in " + std::to_string(attempts) +
+                              " attempts; change the seed or sizes");
 }
 template void partition_irregular<2>(std::vector<ElementSpec<2>>&, double,
                                      const IrregularPartition&);
