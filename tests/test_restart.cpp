@@ -244,6 +244,34 @@ TEST(CrashSafety, SigintAndSigtermCheckpointExitNonZeroAndResumeExactly) {
   fs::remove_all(full);
 }
 
+// A second signal during a set-up that takes seconds (a random packing of 6,000 disks)
+// stops the run at once: it does not wait for the first step, and leaves nothing under a
+// final name. The set-up alone takes over 3 s (release; far longer under sanitizers), so
+// waiting for the first step would miss the deadline below.
+TEST(CrashSafety, SecondSignalDuringALongSetUpStopsAtOnce) {
+  const auto d = fresh_dir("sig_setup");
+  const auto scene = d.parent_path() / "sig_setup.yaml";
+  std::ofstream(scene) << "time: {dt: 1.0e-5, end: 0.001}\n"
+                          "materials:\n  m: {rho: 2500, k_en: 1.0e6, k_es: 5.0e5, mu: 0.5}\n"
+                          "generators:\n  - random_packing: {box: [[0, 0], [12, 12]], "
+                          "radii: {range: [0.05, 0.1]}, fraction: 0.8, material: m}\n";
+  const pid_t pid = spawn_edem({"run", scene.string(), "--out", d.string(), "-q"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  kill(pid, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const auto second = std::chrono::steady_clock::now();
+  kill(pid, SIGINT);
+  const int code = wait_exit(pid);
+  const double after =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - second).count();
+  EXPECT_EQ(code, 128 + SIGINT);
+  EXPECT_LT(after, 1.0);
+  EXPECT_FALSE(fs::exists(d / "summary.json"));
+  EXPECT_FALSE(fs::exists(d / "checkpoint"));
+  fs::remove_all(d);
+  fs::remove(scene);
+}
+
 // SIGKILL at any moment, into a directory holding an earlier complete run: what is left
 // is the earlier set (summary.json and all) or the new complete set; without summary.json
 // the set is marked incomplete, and every file under a final name is whole (the earlier

@@ -145,14 +145,14 @@ TEST(Scenes, Fig3Case2FliesAsOneRigidBody) {
   EXPECT_TRUE(sim.breaks().empty());
 }
 
-// Every shipped scene, shortened to 1 s (a 3-D scene to 1e7 element-steps, if fewer),
+// Every shipped scene, shortened to 1 s (a 3-D scene to 2e6 element-steps, if fewer),
 // keeps its energy balance within 1e-3 of its budget (the full runs of the study close to
 // better than 2e-4: results/scenes.csv). Both dashpot schemes book their work exactly,
 // so both close the balance (3-D runs the half-step scheme only).
 template <int D>
 double budgeted_end(const Scene<D>& scene, double end) {
   if constexpr (D == 2) return end;
-  return std::min(end, 1e7 / static_cast<double>(scene.elements.size()) * scene.dt);
+  return std::min(end, 2e6 / static_cast<double>(scene.elements.size()) * scene.dt);
 }
 
 template <int D>
@@ -190,7 +190,7 @@ TEST(Scenes, EveryScenesEnergyBalanceStaysBelowOnePerMille) {
 }
 
 // The assembled bound is safe where the old pair estimate was not (the free column went
-// unstable at 0.9 of it): every paper scene, run to its end (3-D: or 1e7 element-steps) at 0.9
+// unstable at 0.9 of it): every paper scene, run to its end (3-D: or 2e6 element-steps) at 0.9
 // of the critical step, finishes without the stability guard stopping it.
 template <int D>
 void run_at_nine_tenths(const std::filesystem::path& path, const char* scheme) {

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <csignal>
 #include <iostream>
 #include <optional>
 #include <set>
@@ -274,6 +275,11 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : edem::kExitBadInput;
   }
   try {
+    if (*check_cmd) {
+      // Nothing to checkpoint: a signal stops a check at once.
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+    }
     if (*check_cmd)
       return edem::scene_dimension(scene_path, overrides) == 3 ? check<3>(scene_path, overrides)
                                                                : check<2>(scene_path, overrides);

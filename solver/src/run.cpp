@@ -1,6 +1,7 @@
 #include "edem/run.hpp"
 
 #include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -120,7 +121,13 @@ void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<D>
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 
-extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+// The first SIGINT or SIGTERM is acted on between steps (a checkpoint, then exit). A
+// second one before that (a set-up that takes long, or a stuck one) stops at once: no
+// output has its final name yet, and what was half-written stays under a temporary name.
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop_signal != 0) _exit(128 + sig);
+  g_stop_signal = sig;
+}
 
 constexpr char kCheckpointTag[] = "edem-checkpoint-1";
 

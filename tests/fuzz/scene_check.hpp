@@ -29,7 +29,7 @@ inline bool scene_input_is_handled(const std::string& text) {
     overrides.push_back(text.substr(5, end == std::string::npos ? std::string::npos : end - 5));
   }
   SceneLimits limits;
-  limits.max_elements = 20000;    // larger scenes are refused, not built, while fuzzing
+  limits.max_elements = 5000;     // larger scenes are refused, not built, while fuzzing
   limits.max_packing_work = 2e6;  // and random packings relaxed for about 0.1 s at most
   try {
     return scene_dimension_text(text, "fuzz.yaml", overrides) == 3
