@@ -50,7 +50,7 @@ scene_overrides:
   fig3_case2_3d: [time.end=0.5, output.frame_interval=0.1]
   fig3_case3_3d: [time.end=0.5, output.frame_interval=0.1]
   fig4_3d: [time.end=0.1, output.frame_interval=0.025]
-  fig10_slope_3d: [time.end=0.05, output.frame_interval=0.0125]
+  fig10_slope_3d: [time.end=0.02, output.frame_interval=0.005]
 
 sweeps:
   table4_beta_between:

@@ -1,4 +1,4 @@
-// 3-D scenes built in code for the sphere tests (the YAML reader is 2-D so far).
+// 3-D scenes built in code for the sphere tests (scene files: tests/test_scenes_3d.cpp).
 #pragma once
 
 #include <cstdint>

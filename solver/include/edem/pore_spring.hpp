@@ -145,7 +145,7 @@ inline double bond_turn_step(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 // turns by less than pi between evaluations.
 template <int D>
 inline double bond_turn(const PoreSpring<D>& s, const Vec<D>& n) {
-  static_assert(D == 2, "pore-spring law is 2-D only so far");
+  static_assert(D == 2, "the 2-D pore-spring law (3-D: sphere_bond.hpp)");
   return s.turn_ref + bond_turn_step(s.n_ref, n);
 }
 
@@ -154,7 +154,7 @@ inline double bond_turn(const PoreSpring<D>& s, const Vec<D>& n) {
 // series term, and a bond that stays within 1/256 rad of its reference is never written.
 template <int D>
 inline double advance_turn(PoreSpring<D>& s, const Vec<D>& n) {
-  static_assert(D == 2, "pore-spring law is 2-D only so far");
+  static_assert(D == 2, "the 2-D pore-spring law (3-D: sphere_bond.hpp)");
   const TurnStep step = turn_step(s.n_ref, n);
   if (step.series) return s.turn_ref + step.angle;
   s.turn_ref += step.angle;
@@ -234,7 +234,7 @@ inline PoreSpringOutcome<D> pore_spring_evaluate(const PoreSpringSet& p, PoreSpr
                                                  const Spin<D>& rot_i, const Spin<D>& rot_j,
                                                  const Spin<D>& w_i, const Spin<D>& w_j, double R,
                                                  double dt, SpringTally& tally) {
-  static_assert(D == 2, "pore-spring law is 2-D only so far");
+  static_assert(D == 2, "the 2-D pore-spring law (3-D: sphere_bond.hpp)");
   PoreSpringOutcome<D> out;
   const double ratio = f.d / s.d0;
   const auto load = pore_spring_load(p, s, f, turn, rot_i, rot_j, w_i, w_j);
