@@ -16,6 +16,7 @@
 
 #include "edem/critical_step.hpp"
 #include "edem/errors.hpp"
+#include "edem/metrics.hpp"
 #include "edem/simulation.hpp"
 #include "edem/sphere_bond.hpp"
 #include "spheres.hpp"
@@ -256,6 +257,47 @@ TEST(SphereCde, SpunAndPushedTetrahedronMovesAsOneRigidBody) {
   // of mass stays w for this symmetric top, whose inertia is isotropic).
   for (int i = 0; i < 4; ++i) EXPECT_LT((s.omega[i] - w).norm(), 1e-2 * w.norm()) << i;
   EXPECT_LT(std::abs(sim.balance_error()), 1e-6);
+}
+
+TEST(SphereCde, RigidFitRecoversTheTurnItsAngleMisfitAndSpinDeviation) {
+  // The tetrahedron at rest, turned rigidly by a known quaternion about a known axis and
+  // moved: the Kabsch fit gives that quaternion, its angle, the new centre, no misfit and
+  // no spin deviation. A turn by more than pi is the same turn by 2 pi minus it about the
+  // reversed axis: the angle is reported in [0, pi].
+  const std::vector<int> all{0, 1, 2, 3};
+  const V3 axis = V3(1, -2, 0.5).normalized(), shift(0.3, -1.0, 2.0);
+  for (const double a : {0.0, 1e-6, 1.3, 2.9, 4.0}) {
+    Simulation<3> sim(tetrahedron(V3::Zero(), V3::Zero()));
+    auto& s = sim.state();
+    const V3 c0 = (s.x[0] + s.x[1] + s.x[2] + s.x[3]) / 4;
+    const Q q = turn(a, axis);
+    for (int i : all) {
+      s.x[i] = c0 + shift + q * (s.x[i] - c0);
+      s.rotation[i] = q;
+    }
+    auto fit = FractureMetrics<3>::rigid_fit(sim, all);
+    const double expected = a <= std::numbers::pi ? a : 2 * std::numbers::pi - a;
+    EXPECT_NEAR(fit.rotation, expected, 1e-12) << a;
+    EXPECT_NEAR(fit.turn.angularDistance(q), 0.0, 1e-12) << a;
+    EXPECT_LT((fit.centre - (c0 + shift)).norm(), 1e-15) << a;
+    EXPECT_LT(fit.misfit, 1e-14) << a;
+    EXPECT_LT(fit.spin_deviation, 1e-15) << a;
+    if (a != 2.9) continue;
+    // Element 3 pushed out from the centre by e along the tetrahedron's 3-fold axis and
+    // turned on its own by 0.1 about another axis: by that symmetry the fit keeps its turn,
+    // the centre moves e / 4 along the axis, the residuals are 3e/4 once and e/4 three
+    // times, so the rms misfit is e sqrt((9 + 3) / 16 / 4) = e sqrt(3) / 4; the spin
+    // deviation is 0.1.
+    const double e = 0.02;
+    const V3 out = (s.x[3] - (c0 + shift)).normalized();
+    s.x[3] += e * out;
+    s.rotation[3] = q * turn(0.1, V3(0.2, 1, -0.7));
+    fit = FractureMetrics<3>::rigid_fit(sim, all);
+    EXPECT_NEAR(fit.turn.angularDistance(q), 0.0, 1e-12);
+    EXPECT_LT((fit.centre - (c0 + shift + e / 4 * out)).norm(), 1e-15);
+    EXPECT_NEAR(fit.misfit, e * std::sqrt(3.0) / 4, 1e-14);
+    EXPECT_NEAR(fit.spin_deviation, 0.1, 1e-12);
+  }
 }
 
 TEST(SphereCde, DampedBondsDissipateAndKeepTheMomenta) {

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <csignal>
 #include <iostream>
-#include <optional>
 #include <set>
+#include <variant>
 
 #include "edem/bodies.hpp"
 #include "edem/build_info.hpp"
@@ -24,8 +24,7 @@
 namespace {
 
 template <int D>
-int check(const std::string& path, const std::vector<std::string>& overrides) {
-  const auto scene = edem::load_scene<D>(path, overrides);
+int check(const std::string& path, const edem::Scene<D>& scene) {
   const edem::Simulation<D> sim(scene);
   const auto& s = sim.state();
   std::size_t walls = 0;
@@ -103,43 +102,14 @@ struct RunArgs {
   double checkpoint_every = 0, stop_at = 0;
 };
 
+// A run from its resolved scene; on --resume, from the checkpoint `c` read once.
 template <int D>
-int run(const RunArgs& a, bool threads_given) {
-  std::optional<edem::Simulation<D>> sim;
+int run(const RunArgs& a, edem::ResolvedScene<D> resolved, const edem::CheckpointedRun* c) {
+  edem::Simulation<D> sim(std::move(resolved.scene));
   edem::RunOptions opt;
-  if (!a.resume.empty()) {
-    edem::CheckpointedRun c;
-    try {
-      c = edem::read_checkpoint_run(a.resume);
-    } catch (const std::runtime_error& e) {
-      // No checkpoint, another build's, or a damaged one: bad input, like a bad scene.
-      throw edem::ConfigError(a.resume, {}, "--resume", e.what());
-    }
-    if (threads_given && a.threads != c.threads)
-      throw edem::ConfigError(a.resume, {}, "--threads",
-                              "the run was started on " + std::to_string(c.threads) +
-                                  (c.threads == 1 ? " thread" : " threads") +
-                                  "; resume on the same count (outputs depend on it)");
-    // A staged run: --set on a resume changes what may change between stages (a later
-    // time.end, loads, coefficients, outputs), applied over the checkpoint's resolved scene.
-    for (const auto& o : a.overrides) {
-      const std::string key = o.substr(0, o.find('='));
-      const std::string head = key.substr(0, key.find('.'));
-      for (const char* fixed : {"elements", "generators", "pore_springs", "planar_walls",
-                                "dimension", "perturb", "neighbor"})
-        if (head == fixed)
-          throw edem::ConfigError("--set " + o, {}, key,
-                                  "cannot change on --resume: the model's elements, bonds and "
-                                  "walls are the checkpoint's");
-      if (key == "time.dt")
-        throw edem::ConfigError("--set " + o, {}, key,
-                                "cannot change on --resume: the step is the checkpoint's");
-    }
-    auto resolved =
-        edem::resolve_scene_text<D>(c.options.resolved_yaml, c.options.scene_path, a.overrides);
-    sim.emplace(std::move(resolved.scene));
-    sim->set_threads(c.threads);
-    opt = c.options;
+  if (c) {
+    sim.set_threads(c->threads);
+    opt = c->options;
     if (!a.overrides.empty()) {
       opt.overrides.insert(opt.overrides.end(), a.overrides.begin(), a.overrides.end());
       opt.resolved_yaml = resolved.yaml;
@@ -147,9 +117,7 @@ int run(const RunArgs& a, bool threads_given) {
     }
     if (a.checkpoint_every > 0) opt.checkpoint_every = a.checkpoint_every;
   } else {
-    auto resolved = edem::resolve_scene<D>(a.scene, a.overrides);
-    sim.emplace(std::move(resolved.scene));
-    sim->set_threads(a.threads);
+    sim.set_threads(a.threads);
     opt.out_dir = a.out;
     opt.scene_path = a.scene;
     opt.overrides = a.overrides;
@@ -162,28 +130,50 @@ int run(const RunArgs& a, bool threads_given) {
   opt.terminal = ::isatty(STDERR_FILENO) == 1;
   opt.stop_at = a.stop_at;
   if (!a.quiet) {
-    const auto& crit = sim->critical_step();
+    const auto& crit = sim.critical_step();
     std::cerr << "edem: critical time step " << crit.dt << " s (" << crit.limited_by << "), dt "
-              << sim->scene().dt << " s" << (opt.resume ? ", resuming" : "") << "\n";
+              << sim.scene().dt << " s" << (opt.resume ? ", resuming" : "") << "\n";
   }
-  edem::run_to_directory(*sim, opt, std::cerr);
+  edem::run_to_directory(sim, opt, std::cerr);
   return 0;
 }
 
-// The scene's dimension picks the solver: the file's, or on --resume the checkpoint's.
+// The scene file, or on --resume the checkpoint, is read and parsed once; its dimension
+// picks the solver.
 int run_any(const RunArgs& a, bool threads_given) {
-  int dim = 2;
-  if (!a.resume.empty()) {
-    try {
-      const auto c = edem::read_checkpoint_run(a.resume);
-      dim = edem::scene_dimension_text(c.options.resolved_yaml, c.options.scene_path);
-    } catch (const std::runtime_error&) {
-      // run<2> reports the missing or damaged checkpoint.
-    }
-  } else {
-    dim = edem::scene_dimension(a.scene, a.overrides);
+  if (a.resume.empty())
+    return std::visit([&](auto&& r) { return run(a, std::move(r), nullptr); },
+                      edem::resolve_any_scene(a.scene, a.overrides));
+  edem::CheckpointedRun c;
+  try {
+    c = edem::read_checkpoint_run(a.resume);
+  } catch (const std::runtime_error& e) {
+    // No checkpoint, another build's, or a damaged one: bad input, like a bad scene.
+    throw edem::ConfigError(a.resume, {}, "--resume", e.what());
   }
-  return dim == 3 ? run<3>(a, threads_given) : run<2>(a, threads_given);
+  if (threads_given && a.threads != c.threads)
+    throw edem::ConfigError(a.resume, {}, "--threads",
+                            "the run was started on " + std::to_string(c.threads) +
+                                (c.threads == 1 ? " thread" : " threads") +
+                                "; resume on the same count (outputs depend on it)");
+  // A staged run: --set on a resume changes what may change between stages (a later
+  // time.end, loads, coefficients, outputs), applied over the checkpoint's resolved scene.
+  for (const auto& o : a.overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    const std::string head = key.substr(0, key.find('.'));
+    for (const char* fixed : {"elements", "generators", "pore_springs", "planar_walls", "dimension",
+                              "perturb", "neighbor"})
+      if (head == fixed)
+        throw edem::ConfigError("--set " + o, {}, key,
+                                "cannot change on --resume: the model's elements, bonds and "
+                                "walls are the checkpoint's");
+    if (key == "time.dt")
+      throw edem::ConfigError("--set " + o, {}, key,
+                              "cannot change on --resume: the step is the checkpoint's");
+  }
+  return std::visit(
+      [&](auto&& r) { return run(a, std::move(r), &c); },
+      edem::resolve_any_scene_text(c.options.resolved_yaml, c.options.scene_path, a.overrides));
 }
 
 }  // namespace
@@ -281,8 +271,8 @@ int main(int argc, char** argv) {
       std::signal(SIGTERM, SIG_DFL);
     }
     if (*check_cmd)
-      return edem::scene_dimension(scene_path, overrides) == 3 ? check<3>(scene_path, overrides)
-                                                               : check<2>(scene_path, overrides);
+      return std::visit([&](const auto& r) { return check(scene_path, r.scene); },
+                        edem::resolve_any_scene(scene_path, overrides));
     return run_any(ra, threads_opt->count() > 0);
   } catch (const edem::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -395,13 +395,9 @@ class SceneBuilder {
   }
 
   ElementTemplateOf<D> element_template(const YAML::Node& n, const std::string& key) {
-    ElementTemplateOf<D> t;
-    t.r = in_.positive(n, key, "r");
-    t.material = material_ref(n, key);
-    t.group = group_def(n, key);
-    t.wall = in_.boolean(n, key, "wall", false);
-    if (n["v"]) t.v = in_.template vec<D>(n["v"], key + ".v");
-    t.mark = mark_of(n);
+    const double r = in_.positive(n, key, "r");  // first, so that its error is the first
+    ElementTemplateOf<D> t = element_template_without_r(n, key);
+    t.r = r;
     return t;
   }
 
@@ -447,7 +443,6 @@ class SceneBuilder {
         if (const auto n = item["polyhedron"]) polyhedron(n, key + ".polyhedron");
         if (const auto n = item["irregular_blocks"]) irregular3(n, key + ".irregular_blocks");
       });
-      return;
     } else {
       read_generators_2d();
     }
@@ -1554,10 +1549,16 @@ void to_json(std::ostream& o, const YAML::Node& n) {
   }
 }
 
+int dimension_of(const SceneTree& tree) {
+  const YAML::Node d = tree.root["dimension"];
+  // Anything but a 3 is read as 2-D, whose reader then names what is wrong with it.
+  return d && d.IsScalar() && d.Scalar() == "3" ? 3 : 2;
+}
+
 template <int D>
-ResolvedScene<D> resolve(const std::string& text, const std::string& name,
-                         const std::vector<std::string>& overrides, const SceneLimits& limits) {
-  const SceneTree loaded = load_tree(text, name, overrides);
+ResolvedScene<D> resolve_tree(const SceneTree& loaded, const std::string& text,
+                              const std::string& name, const std::vector<std::string>& overrides,
+                              const SceneLimits& limits) {
   ResolvedScene<D> r{build_scene<D>(loaded, name, limits), fnv1a64(text), {}, {}};
   const YAML::Node tree = resolved_tree(YAML::Clone(loaded.root), r.scene);
   YAML::Emitter e;
@@ -1572,6 +1573,19 @@ ResolvedScene<D> resolve(const std::string& text, const std::string& name,
   to_json(js, tree);
   r.json = js.str();
   return r;
+}
+
+template <int D>
+ResolvedScene<D> resolve(const std::string& text, const std::string& name,
+                         const std::vector<std::string>& overrides, const SceneLimits& limits) {
+  return resolve_tree<D>(load_tree(text, name, overrides), text, name, overrides, limits);
+}
+
+AnyResolvedScene resolve_any(const std::string& text, const std::string& name,
+                             const std::vector<std::string>& overrides, const SceneLimits& limits) {
+  const SceneTree loaded = load_tree(text, name, overrides);
+  if (dimension_of(loaded) == 3) return resolve_tree<3>(loaded, text, name, overrides, limits);
+  return resolve_tree<2>(loaded, text, name, overrides, limits);
 }
 
 }  // namespace
@@ -1601,12 +1615,21 @@ ResolvedScene<D> resolve_scene(const std::string& path, const std::vector<std::s
   return resolve<D>(read_file(path), path, overrides, limits);
 }
 
+AnyResolvedScene resolve_any_scene(const std::string& path,
+                                   const std::vector<std::string>& overrides,
+                                   const SceneLimits& limits) {
+  return resolve_any(read_file(path), path, overrides, limits);
+}
+
+AnyResolvedScene resolve_any_scene_text(const std::string& yaml_text, const std::string& name,
+                                        const std::vector<std::string>& overrides,
+                                        const SceneLimits& limits) {
+  return resolve_any(yaml_text, name, overrides, limits);
+}
+
 int scene_dimension_text(const std::string& yaml_text, const std::string& name,
                          const std::vector<std::string>& overrides) {
-  const SceneTree tree = load_tree(yaml_text, name, overrides);
-  const YAML::Node d = tree.root["dimension"];
-  // Anything but a 3 is read as 2-D, whose reader then names what is wrong with it.
-  return d && d.IsScalar() && d.Scalar() == "3" ? 3 : 2;
+  return dimension_of(load_tree(yaml_text, name, overrides));
 }
 
 int scene_dimension(const std::string& path, const std::vector<std::string>& overrides) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "edem/scene.hpp"
@@ -57,5 +58,15 @@ template <int D = 2>
 ResolvedScene<D> resolve_scene_text(const std::string& yaml_text, const std::string& name,
                                     const std::vector<std::string>& overrides = {},
                                     const SceneLimits& limits = {});
+
+// The scene of either dimension, its file read and parsed once: the alternative its
+// `dimension` names (3 when it says 3, else 2). What `edem run` and `edem check` use.
+using AnyResolvedScene = std::variant<ResolvedScene<2>, ResolvedScene<3>>;
+AnyResolvedScene resolve_any_scene(const std::string& path,
+                                   const std::vector<std::string>& overrides = {},
+                                   const SceneLimits& limits = {});
+AnyResolvedScene resolve_any_scene_text(const std::string& yaml_text, const std::string& name,
+                                        const std::vector<std::string>& overrides = {},
+                                        const SceneLimits& limits = {});
 
 }  // namespace edem
