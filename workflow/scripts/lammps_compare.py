@@ -43,7 +43,13 @@ for n in snakemake.params.sizes:  # noqa: F821
             out = subprocess.run([lmp, "-in", str(deck), *variables, "-log", "none"], cwd=work,
                                  capture_output=True, text=True, check=True, env=env).stdout
         print(out, file=log)
-        loop = float(re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for 200 steps", out)[-1])
+        loop, atoms = re.findall(
+            r"Loop time of ([0-9.eE+-]+) on 1 procs for 200 steps with ([0-9]+) atoms", out)[-1]
+        loop = float(loop)
+        # The same scene or no comparison: LAMMPS must hold edem's elements, no more, no fewer.
+        if int(atoms) != row["elements"]:
+            raise SystemExit(f"lammps_compare: the deck made {atoms} atoms, edem's scene has "
+                             f"{row['elements']} elements")
         rates["lammps"].append(row["elements"] * 200 / loop)
         for threads in (1, 2):
             res = subprocess.run([str(bench), f"--benchmark_filter=^{benchmark}/{n}/{threads}/",

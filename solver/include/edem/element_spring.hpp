@@ -47,7 +47,11 @@ inline PairFrame<D> pair_frame(const Vec<D>& xi, const Vec<D>& xj, const Vec<D>&
   PairFrame<D> f;
   const Vec<D> dx = xj - xi;
   f.d = dx.norm();
-  f.n = dx / f.d;
+  if constexpr (D == 3) {
+    f.n = dx * (1 / f.d);  // one division, not three (2-D keeps its bits)
+  } else {
+    f.n = dx / f.d;
+  }
   f.li = 0.5 * (f.d + ri - rj);
   f.lj = f.d - f.li;
   const Vec<D> vrel = (vj + cross(wj, Vec<D>(-f.lj * f.n))) - (vi + cross(wi, Vec<D>(f.li * f.n)));

@@ -97,8 +97,11 @@ inline void advance_rotation(Eigen::Quaterniond& q, const Eigen::Vector3d& w, do
   // the library's sincos.
   double c, s;  // cos(a / 2), sin(a / 2) / a
   if (a2 < 1.0 / 4096) {
-    c = 1 - a2 / 8 * (1 - a2 / 48);
-    s = 0.5 * (1 - a2 / 24 * (1 - a2 / 80));
+    // By the reciprocals, as products: a division per term is most of this function's
+    // time, and the constants' rounding is 1e-16 of terms that are themselves < 1e-4.
+    constexpr double k48 = 1.0 / 48, k24 = 1.0 / 24, k80 = 1.0 / 80;
+    c = 1 - a2 * 0.125 * (1 - a2 * k48);
+    s = 0.5 * (1 - a2 * k24 * (1 - a2 * k80));
   } else {
     const double a = std::sqrt(a2);
     c = std::cos(0.5 * a), s = std::sin(0.5 * a) / a;
