@@ -6,6 +6,8 @@ solver: build/release/solver/edem
 # The throughput benchmark runs lattices of 1e3, 1e4, ... elements up to this.
 throughput_max_elements: 10000
 throughput_repetitions: 1
+# One round of each peer comparison (LAMMPS, YADE): the rules run, the ratios are rough.
+peer_rounds: 1
 
 # Each paper scene's fracture process as a GIF (workflow/rules/animations.smk).
 animation: {frames: 10, fps: 10, dpi: 50}

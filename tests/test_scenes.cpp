@@ -2,6 +2,8 @@
 // exact rigid-body answer of Fig. 3 case 2, and the energy balance of every scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -149,10 +151,18 @@ TEST(Scenes, Fig3Case2FliesAsOneRigidBody) {
 // keeps its energy balance within 1e-3 of its budget (the full runs of the study close to
 // better than 2e-4: results/scenes.csv). Both dashpot schemes book their work exactly,
 // so both close the balance (3-D runs the half-step scheme only).
+// EDEM_SCENE_TEST_SCALE (default 1) shortens these runs further: the sanitizer build sets
+// it (CMakePresets.json), where these runs look for memory errors along every scene's
+// code paths, which the release build has already run to their full length.
 template <int D>
 double budgeted_end(const Scene<D>& scene, double end) {
+  static const double scale = [] {
+    const char* v = std::getenv("EDEM_SCENE_TEST_SCALE");
+    return v ? std::clamp(std::atof(v), 1e-3, 1.0) : 1.0;
+  }();
+  end *= scale;
   if constexpr (D == 2) return end;
-  return std::min(end, 2e6 / static_cast<double>(scene.elements.size()) * scene.dt);
+  return std::min(end, 2e6 * scale / static_cast<double>(scene.elements.size()) * scene.dt);
 }
 
 template <int D>

@@ -101,7 +101,7 @@ rule lammps_compare:
         f"{RESULTS}/studies/lammps.csv",
     params:
         sizes=[n for n in (10000, 100000) if n <= config.get("throughput_max_elements", 10**6)] or [1000],
-        rounds=7,
+        rounds=config.get("peer_rounds", 7),
         benchmark="BM_Settling",
         dimension=2,
     log:
@@ -124,7 +124,7 @@ use rule lammps_compare as lammps_compare_3d with:
         f"{RESULTS}/studies/lammps_3d.csv",
     params:
         sizes=[n for n in (10000, 100000) if n <= config.get("throughput_max_elements", 10**6)] or [1000],
-        rounds=5,
+        rounds=config.get("peer_rounds", 5),
         benchmark="BM_Settling3D",
         dimension=3,
     log:
@@ -140,7 +140,7 @@ rule yade_compare:
         f"{RESULTS}/studies/yade.csv",
     params:
         sizes=[10000] if config.get("throughput_max_elements", 10**6) >= 10000 else [1000],
-        rounds=5,
+        rounds=config.get("peer_rounds", 5),
         benchmark="BM_SettlingBonded",
         dimension=2,
     log:
@@ -162,7 +162,7 @@ use rule yade_compare as yade_compare_3d with:
         f"{RESULTS}/studies/yade_3d.csv",
     params:
         sizes=[10000] if config.get("throughput_max_elements", 10**6) >= 10000 else [1000],
-        rounds=3,
+        rounds=config.get("peer_rounds", 3),
         benchmark="BM_Settling3DBonded",
         dimension=3,
     log:

@@ -39,6 +39,10 @@ properties:
     minimum: 1
     default: 3
     description: runs of each throughput benchmark, interleaved at random; their median is plotted
+  peer_rounds:
+    type: integer
+    minimum: 1
+    description: interleaved rounds of each comparison with LAMMPS and YADE (by default 7 for lammps_compare, 5 for lammps_compare_3d and yade_compare, 3 for yade_compare_3d); the CSVs compare medians
   animation:
     type: object
     additionalProperties: false
