@@ -44,18 +44,18 @@ CriticalStep pair_estimate(const Scene<D>& scene) {
   };
   for (const auto& a : scene.materials)
     for (const auto& b : scene.materials) {
-      const auto law = ContactLaw::between(a, b);
+      const PairStiffness law = ContactLaw::between(a, b).stiffness();
       const std::string name = a.name == b.name ? a.name : a.name + "/" + b.name;
-      keep(contact_n, law.kn, law.eta_n, "element-spring " + name);
-      keep(contact_t, law.ks, law.eta_s, "element-spring " + name);
+      keep(contact_n, law.normal.k, law.normal.c, "element-spring " + name);
+      keep(contact_t, law.shear.k, law.shear.c, "element-spring " + name);
     }
   if (!scene.pore_spring_rules.empty())
     for (const auto& p : scene.pore_spring_sets) {
-      keep(pore_n, p.k_pn, p.eta_pn, "pore-spring " + p.name);
-      keep(pore_t, p.k_ps, p.eta_ps, "pore-spring " + p.name);
-      const double k_r = D == 2 ? p.rotational_stiffness(r, r)
-                                : std::max(p.bending_stiffness(r, r), p.twisting_stiffness(r, r));
-      keep(pore_r, k_r, p.eta_pr, "pore-spring " + p.name);
+      const PairStiffness law = pore_spring_stiffness<D>(p, r, r);
+      keep(pore_n, law.normal.k, law.normal.c, "pore-spring " + p.name);
+      keep(pore_t, law.shear.k, law.shear.c, "pore-spring " + p.name);
+      // The stiffer of the rotations' modes (3-D: bending or twisting; both with eta_pr).
+      keep(pore_r, std::max(law.rotation.k, law.twist.k), law.rotation.c, "pore-spring " + p.name);
     }
   auto consider = [&](const Stiffest& c, const Stiffest& p, double inv, const char* mode) {
     const double dt = oscillator_critical_dt(c.k + p.k, inv, c.eta + p.eta);
@@ -97,19 +97,18 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
   // theta moves it by theta x (l n), along t by theta.(n x t) l); rotational on the two
   // rotations (3-D: bending across the line, twisting about it). Only |g| enters the
   // bounds below, so signs are left out.
-  struct Rotational {
-    double k = 0, c = 0;    // 2-D: the rotational spring; 3-D: bending
-    double kt = 0, ct = 0;  // 3-D: twisting
-  };
-  auto pair_terms = [&](int i, int j, const Vec<D>& nv, double li, double lj, double kn, double cn,
-                        double ks, double cs, const Rotational& rot) {
+  auto pair_terms = [&](int i, int j, const Vec<D>& nv, double li, double lj,
+                        const PairStiffness& law) {
+    const auto [kn, cn] = law.normal;
+    const auto [ks, cs] = law.shear;
     std::array<int, 2 * N> dof{};
     for (int c = 0; c < N; ++c) dof[c] = N * i + c, dof[N + c] = N * j + c;
     if constexpr (D == 2) {
       const Vec<D> t(-nv.y(), nv.x());
       f(dof, std::array<double, 6>{-nv.x(), -nv.y(), 0, nv.x(), nv.y(), 0}, kn, cn);
       f(dof, std::array<double, 6>{-t.x(), -t.y(), -li, t.x(), t.y(), -lj}, ks, cs);
-      if (rot.k > 0 || rot.c > 0) f(dof, std::array<double, 6>{0, 0, -1, 0, 0, 1}, rot.k, rot.c);
+      if (law.rotational())
+        f(dof, std::array<double, 6>{0, 0, -1, 0, 0, 1}, law.rotation.k, law.rotation.c);
     } else {
       auto g = [](const Vec<D>& a, const Vec<D>& b, const Vec<D>& c, const Vec<D>& d) {
         return std::array<double, 12>{a.x(), a.y(), a.z(), b.x(), b.y(), b.z(),
@@ -121,9 +120,9 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
       for (const Vec<D>& t : {t1, t2}) {
         const Vec<D> c = nv.cross(t);
         f(dof, g(-t, Vec<D>(-li * c), t, Vec<D>(-lj * c)), ks, cs);
-        if (rot.k > 0 || rot.c > 0) f(dof, g(zero, -t, zero, t), rot.k, rot.c);
+        if (law.rotational()) f(dof, g(zero, -t, zero, t), law.rotation.k, law.rotation.c);
       }
-      if (rot.kt > 0 || rot.ct > 0) f(dof, g(zero, -nv, zero, nv), rot.kt, rot.ct);
+      if (law.twisting()) f(dof, g(zero, -nv, zero, nv), law.twist.k, law.twist.c);
     }
   };
   std::size_t bonds = 0, touching = 0;
@@ -133,12 +132,7 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
     const auto& set = scene.pore_spring_sets[p.set];
     // The bond's line in the state given (at set-up, its rest direction).
     const Vec<D> n = (s.x[p.j] - s.x[p.i]).normalized();
-    Rotational rot;
-    if constexpr (D == 2)
-      rot = {p.k_r, set.eta_pr, 0, 0};
-    else
-      rot = {p.k_pb, set.eta_pr, p.k_pt, set.eta_pr};
-    pair_terms(p.i, p.j, n, p.li0, p.lj0(), set.k_pn, set.eta_pn, set.k_ps, set.eta_ps, rot);
+    pair_terms(p.i, p.j, n, p.li0, p.lj0(), pore_spring_stiffness(set, p));
     ++bonds;
     if (!set.element_springs) bonded_without_contact.emplace(p.i, p.j);
   }
@@ -152,8 +146,7 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
     const auto law =
         ContactLaw::between(scene.materials[s.material[i]], scene.materials[s.material[j]]);
     const double li = 0.5 * (d + s.radius[i] - s.radius[j]);
-    pair_terms(i, j, Vec<D>(dx / d), li, d - li, law.kn, law.eta_n, law.ks, law.eta_s,
-               Rotational{});
+    pair_terms(i, j, Vec<D>(dx / d), li, d - li, law.stiffness());
     ++touching;
   }
   for (const auto& w : scene.planar_walls)
@@ -164,22 +157,24 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
       const double d = plane ? (s.x[e] - w.a).dot(w.normal) : (s.x[e] - c).norm();
       if (d >= s.radius[e] + touch || d <= 0) continue;
       const Vec<D> nv = plane ? w.normal : Vec<D>((s.x[e] - c) / d);
-      const auto law =
-          ContactLaw::between(scene.materials[w.material], scene.materials[s.material[e]]);
+      const PairStiffness law =
+          ContactLaw::between(scene.materials[w.material], scene.materials[s.material[e]])
+              .stiffness();
+      const auto [kn, cn] = law.normal;
+      const auto [ks, cs] = law.shear;
       const int k = static_cast<int>(e);
       std::array<int, N> dof{};
       for (int q = 0; q < N; ++q) dof[q] = N * k + q;
       if constexpr (D == 2) {
         const Vec<D> t(-nv.y(), nv.x());
-        f(dof, std::array<double, 3>{nv.x(), nv.y(), 0}, law.kn, law.eta_n);
-        f(dof, std::array<double, 3>{t.x(), t.y(), -d}, law.ks, law.eta_s);
+        f(dof, std::array<double, 3>{nv.x(), nv.y(), 0}, kn, cn);
+        f(dof, std::array<double, 3>{t.x(), t.y(), -d}, ks, cs);
       } else {
-        f(dof, std::array<double, 6>{nv.x(), nv.y(), nv.z(), 0, 0, 0}, law.kn, law.eta_n);
+        f(dof, std::array<double, 6>{nv.x(), nv.y(), nv.z(), 0, 0, 0}, kn, cn);
         const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
         for (const Vec<D>& t : {t1, t2}) {
           const Vec<D> r = -d * nv.cross(t);
-          f(dof, std::array<double, 6>{t.x(), t.y(), t.z(), r.x(), r.y(), r.z()}, law.ks,
-            law.eta_s);
+          f(dof, std::array<double, 6>{t.x(), t.y(), t.z(), r.x(), r.y(), r.z()}, ks, cs);
         }
       }
       ++touching;

@@ -85,19 +85,21 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
     p.d0 = dx.norm();
     p.li0 = 0.5 * (p.d0 + s.radius[i] - s.radius[j]);
     const auto& set = scene.pore_spring_sets[p.set];
+    // The moment stiffnesses as the set declares them for this pair (pore_spring.hpp).
+    const PairStiffness law = pore_spring_stiffness<D>(set, s.radius[i], s.radius[j]);
     if constexpr (D == 2) {
       p.n_ref = dx / p.d0;
       p.rot_i0 = s.rotation[i];
       p.rot_j0 = s.rotation[j];
-      p.k_r = set.rotational_stiffness(s.radius[i], s.radius[j]);
+      p.k_r = law.rotation.k;
     } else {
       // The bond's frame, e1 along the line; each element keeps it in its own frame.
       const Eigen::Quaterniond f =
           Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), dx / p.d0);
       p.frame_i = (s.rotation[i].conjugate() * f).normalized();
       p.frame_j = (s.rotation[j].conjugate() * f).normalized();
-      p.k_pb = set.bending_stiffness(s.radius[i], s.radius[j]);
-      p.k_pt = set.twisting_stiffness(s.radius[i], s.radius[j]);
+      p.k_pb = law.rotation.k;
+      p.k_pt = law.twist.k;
     }
     springs.push_back(p);
   }

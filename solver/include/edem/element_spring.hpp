@@ -9,6 +9,7 @@
 #include "edem/energy.hpp"
 #include "edem/geometry.hpp"
 #include "edem/scene.hpp"
+#include "edem/stiffness.hpp"
 
 namespace edem {
 
@@ -26,6 +27,10 @@ struct ContactLaw {
     return {0.5 * (a.k_en + b.k_en), 0.5 * (a.k_es + b.k_es), 0.5 * (a.eta_en + b.eta_en),
             0.5 * (a.eta_es + b.eta_es), 0.5 * (a.mu + b.mu)};
   }
+
+  // For the time-step bound: the normal spring and dashpot, and the tangential ones (the
+  // slider only softens the contact). No moment is carried.
+  PairStiffness stiffness() const { return {{kn, eta_n}, {ks, eta_s}, {}, {}}; }
 };
 
 // Relative motion of a pair at its common point c, which lies on the line of centres

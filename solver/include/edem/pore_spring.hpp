@@ -19,6 +19,7 @@
 #include "edem/energy.hpp"
 #include "edem/scene.hpp"
 #include "edem/state.hpp"
+#include "edem/stiffness.hpp"
 
 namespace edem {
 
@@ -61,6 +62,33 @@ struct PoreSpring<3> {
   Eigen::Quaterniond frame_j = Eigen::Quaterniond::Identity();  // q_j(made)^-1 f
   double lj0() const { return d0 - li0; }
 };
+
+// For the time-step bound: the stiffnesses a spring of `set` was made with (2-D: the
+// rotational spring; 3-D: bending and twisting, resolved per spring), each with its set's
+// dashpot.
+inline PairStiffness pore_spring_stiffness(const PoreSpringSet& set, const PoreSpring<2>& p) {
+  return {{set.k_pn, set.eta_pn}, {set.k_ps, set.eta_ps}, {p.k_r, set.eta_pr}, {}};
+}
+inline PairStiffness pore_spring_stiffness(const PoreSpringSet& set, const PoreSpring<3>& p) {
+  return {
+      {set.k_pn, set.eta_pn}, {set.k_ps, set.eta_ps}, {p.k_pb, set.eta_pr}, {p.k_pt, set.eta_pr}};
+}
+
+// The same for a spring of `set` between radii ri and rj, as make_pore_springs resolves
+// it (the pair estimate of the critical step, before any spring exists).
+template <int D>
+PairStiffness pore_spring_stiffness(const PoreSpringSet& set, double ri, double rj) {
+  if constexpr (D == 2)
+    return {{set.k_pn, set.eta_pn},
+            {set.k_ps, set.eta_ps},
+            {set.rotational_stiffness(ri, rj), set.eta_pr},
+            {}};
+  else
+    return {{set.k_pn, set.eta_pn},
+            {set.k_ps, set.eta_ps},
+            {set.bending_stiffness(ri, rj), set.eta_pr},
+            {set.twisting_stiffness(ri, rj), set.eta_pr}};
+}
 
 // Pore-springs read in place from any contiguous array (D deduced from the other
 // arguments).
