@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "edem/element_spring.hpp"
 #include "edem/simulation.hpp"
 #include "spheres.hpp"
 
@@ -28,6 +29,30 @@ Oscillator linear_oscillator(double k, double eta, double m) {
   const double w0 = std::sqrt(k / m), zeta = eta / (2 * std::sqrt(k * m));
   const double wd = w0 * std::sqrt(1 - zeta * zeta);
   return {kPi / wd, std::exp(-zeta * w0 * kPi / wd)};
+}
+
+TEST(Spheres, PairFrameSeesNoSlipInARigidMotionAndTheSpinsAtTheCommonPoint) {
+  // Two overlapping spheres (r 0.1 and 0.15, centres 0.24 apart) in one rigid motion,
+  // v = V + W x x and spin W: the common point moves with both, so there is no relative
+  // velocity at it. Then each sphere spun alone about z, the line along x: the common
+  // point (l_i = 0.095 from i, l_j = 0.145 from j) moves by w x (c - x), so j's spin w
+  // gives j - i = -w l_j y and i's gives -w l_i y, exactly.
+  const double ri = 0.1, rj = 0.15;
+  const V3 xi(0.3, -0.2, 0.5), dir = V3(1, 2, -0.5).normalized(), xj = xi + 0.24 * dir;
+  const V3 V(0.4, -1.1, 0.3), W(2.0, -3.0, 1.5);
+  auto f = pair_frame<3>(xi, xj, V + W.cross(xi), V + W.cross(xj), W, W, ri, rj);
+  EXPECT_NEAR(f.d, 0.24, 1e-15);
+  EXPECT_NEAR(f.li, 0.095, 1e-15);
+  EXPECT_NEAR(f.lj, 0.145, 1e-15);
+  EXPECT_LT(std::abs(f.vn), 1e-14);
+  EXPECT_LT(f.vt.norm(), 1e-14);
+  const double w = 3.0;
+  const V3 a = V3::Zero(), b(0.24, 0, 0), spin(0, 0, w);
+  f = pair_frame<3>(a, b, V3::Zero(), V3::Zero(), V3::Zero(), spin, ri, rj);
+  EXPECT_LT((f.vt - V3(0, -w * 0.145, 0)).norm(), 1e-15);
+  EXPECT_EQ(f.vn, 0.0);
+  f = pair_frame<3>(a, b, V3::Zero(), V3::Zero(), spin, V3::Zero(), ri, rj);
+  EXPECT_LT((f.vt - V3(0, -w * 0.095, 0)).norm(), 1e-15);
 }
 
 TEST(Spheres, HeadOnImpactMatchesTheLinearOscillatorAndConservesMomentum) {

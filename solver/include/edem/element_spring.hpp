@@ -59,7 +59,13 @@ inline PairFrame<D> pair_frame(const Vec<D>& xi, const Vec<D>& xj, const Vec<D>&
   }
   f.li = 0.5 * (f.d + ri - rj);
   f.lj = f.d - f.li;
-  const Vec<D> vrel = (vj + cross(wj, Vec<D>(-f.lj * f.n))) - (vi + cross(wi, Vec<D>(f.li * f.n)));
+  Vec<D> vrel;
+  if constexpr (D == 3) {
+    // w_j x (-l_j n) - w_i x (l_i n) = n x (l_i w_i + l_j w_j): one cross product.
+    vrel = (vj - vi) + f.n.cross(f.li * wi + f.lj * wj);
+  } else {
+    vrel = (vj + cross(wj, Vec<D>(-f.lj * f.n))) - (vi + cross(wi, Vec<D>(f.li * f.n)));
+  }
   f.vn = vrel.dot(f.n);
   f.vt = vrel - f.vn * f.n;
   return f;
