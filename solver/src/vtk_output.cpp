@@ -157,10 +157,15 @@ void write_segments(const fs::path& path, const Segments<D>& s) {
     << "    <Piece NumberOfPoints=\"" << 2 * m << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << m
     << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
     << "      <CellData>\n";
-  for (const auto& [name, values] : s.ints)
-    data_array(o, "Int32", name, 1, m, [&](auto& out, auto k) { out << values[k]; });
-  for (const auto& [name, values] : s.reals)
-    data_array(o, "Float64", name, 1, m, [&](auto& out, auto k) { out << num(values[k]); });
+  // Pairs, not structured bindings: a lambda may not capture those before clang 16.
+  for (const auto& column : s.ints) {
+    const auto& values = column.second;
+    data_array(o, "Int32", column.first, 1, m, [&](auto& out, auto k) { out << values[k]; });
+  }
+  for (const auto& column : s.reals) {
+    const auto& values = column.second;
+    data_array(o, "Float64", column.first, 1, m, [&](auto& out, auto k) { out << num(values[k]); });
+  }
   o << "      </CellData>\n      <Points>\n";
   data_array(o, "Float64", "position", 3, 2 * m,
              [&](auto& out, auto q) { xyz<D>(out, q % 2 ? s.b[q / 2] : s.a[q / 2]); });
