@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "edem/config.hpp"
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
 #include "settling_lattice.hpp"
@@ -72,6 +73,49 @@ TEST(Advance, FusedStepsGiveTheStateOfSingleSteps) {
 // The bonded lattice at 1.2 x its exact critical step (forced), barely moving, so that the energy
 // check and not the tunnelling one stops it: stopped with a check every step and with the default
 // of every 10, never more than check_every steps later.
+TEST(Advance, FusedStepsGiveTheStateOfSingleStepsIn3D) {
+  // 3-D: a settling simple cubic lattice of 17^3 = 4,913 spheres on a floor (so two
+  // element blocks), unbonded, under mass damping, and bonded with and without dashpots
+  // (the next step's first pass inside the bond loop); 1 and 2 threads.
+  const std::string yaml = R"(dimension: 3
+time: {dt: 1.0e-4, end: 1}
+gravity: {magnitude: 9.81}
+materials:
+  rock: {rho: 2500, k_en: 6.0e7, k_es: 1.5e7, eta_en: 3.0e3, eta_es: 7.0e2, mu: 1.0}
+pore_spring_sets:
+  bond: {k_pn: 1.2e7, k_ps: 3.0e6, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
+generators:
+  - lattice: {origin: [0.1, 0.1, 0.1], nx: 17, ny: 17, nz: 17, r: 0.1, material: rock,
+              pattern: simple_cubic}
+planar_walls:
+  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: rock}
+)";
+  const std::string bonded = yaml + "pore_springs:\n  - {pairs: any, gap: 0.001, set: bond}\n";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {yaml, {}},
+      {yaml, {"damping.translational=2.0", "damping.rotational=1.0"}},
+      {bonded, {}},
+      {bonded, {"pore_spring_sets.bond.eta_pn=500", "pore_spring_sets.bond.eta_pr=1.0"}},
+  };
+  for (std::size_t c = 0; c < cases.size(); ++c)
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE("case " + std::to_string(c) + ", threads " + std::to_string(threads));
+      const auto scene = parse_scene<3>(cases[c].first, "lattice3d.yaml", cases[c].second);
+      Simulation<3> single(scene), fused(scene);
+      single.set_threads(threads);
+      fused.set_threads(threads);
+      const int chunks[] = {1, 7, 23, 2, 97, 10};
+      int k = 0;
+      while (fused.steps() < 300) {
+        fused.advance(std::min<int>(chunks[k++ % 6], 300 - static_cast<int>(fused.steps())));
+        while (single.steps() < fused.steps()) single.step();
+        test::expect_identical(single, fused);
+        if (HasFatalFailure()) return;
+      }
+      EXPECT_GT(fused.state().v[0].norm(), 0.0);
+    }
+}
+
 TEST(Advance, UnstableRunIsStoppedWithinCheckEverySteps) {
   auto stop_step = [&](int every) {
     auto scene =
