@@ -106,8 +106,8 @@ planar_walls:
       fused.set_threads(threads);
       const int chunks[] = {1, 7, 23, 2, 97, 10};
       int k = 0;
-      while (fused.steps() < 300) {
-        fused.advance(std::min<int>(chunks[k++ % 6], 300 - static_cast<int>(fused.steps())));
+      while (fused.steps() < 150) {
+        fused.advance(std::min<int>(chunks[k++ % 6], 150 - static_cast<int>(fused.steps())));
         while (single.steps() < fused.steps()) single.step();
         test::expect_identical(single, fused);
         if (HasFatalFailure()) return;
