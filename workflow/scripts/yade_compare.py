@@ -49,6 +49,12 @@ for n in snakemake.params.sizes:  # noqa: F821
         b = json.loads(res.stdout)["benchmarks"][0]
         rates["edem"].append(b["element_steps_per_s"])
         row["edem_pore_springs"] = int(b["pore_springs"])
+        # The same scene or no comparison: as many elements and as many bonds in each.
+        if (int(found[-1][1]) != round(b["elements"])
+                or row["yade_bonds"] != row["edem_pore_springs"]):
+            raise SystemExit(f"yade_compare: YADE has {found[-1][1]} elements and "
+                             f"{row['yade_bonds']} bonds, edem {round(b['elements'])} and "
+                             f"{row['edem_pore_springs']}: not the same scene")
     row["rounds"] = snakemake.params.rounds  # noqa: F821
     row["yade_element_steps_per_s"] = statistics.median(rates["yade"])
     row["edem_element_steps_per_s"] = statistics.median(rates["edem"])
