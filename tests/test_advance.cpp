@@ -74,9 +74,10 @@ TEST(Advance, FusedStepsGiveTheStateOfSingleSteps) {
 // check and not the tunnelling one stops it: stopped with a check every step and with the default
 // of every 10, never more than check_every steps later.
 TEST(Advance, FusedStepsGiveTheStateOfSingleStepsIn3D) {
-  // 3-D: a settling simple cubic lattice of 17^3 = 4,913 spheres on a floor (so two
-  // element blocks), unbonded, under mass damping, and bonded with and without dashpots
-  // (the next step's first pass inside the bond loop); 1 and 2 threads.
+  // 3-D: a settling simple cubic lattice of 17 x 17 x 15 = 4,335 spheres on a floor (so
+  // two element blocks of 4,096), unbonded, under mass damping, and bonded with and
+  // without dashpots (the next step's first pass inside the bond loop); 1 and 2 threads;
+  // 60 steps in uneven chunks (it runs under the sanitizers too).
   const std::string yaml = R"(dimension: 3
 time: {dt: 1.0e-4, end: 1}
 gravity: {magnitude: 9.81}
@@ -85,7 +86,7 @@ materials:
 pore_spring_sets:
   bond: {k_pn: 1.2e7, k_ps: 3.0e6, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
 generators:
-  - lattice: {origin: [0.1, 0.1, 0.1], nx: 17, ny: 17, nz: 17, r: 0.1, material: rock,
+  - lattice: {origin: [0.1, 0.1, 0.1], nx: 17, ny: 17, nz: 15, r: 0.1, material: rock,
               pattern: simple_cubic}
 planar_walls:
   - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: rock}
@@ -106,8 +107,8 @@ planar_walls:
       fused.set_threads(threads);
       const int chunks[] = {1, 7, 23, 2, 97, 10};
       int k = 0;
-      while (fused.steps() < 150) {
-        fused.advance(std::min<int>(chunks[k++ % 6], 150 - static_cast<int>(fused.steps())));
+      while (fused.steps() < 60) {
+        fused.advance(std::min<int>(chunks[k++ % 6], 60 - static_cast<int>(fused.steps())));
         while (single.steps() < fused.steps()) single.step();
         test::expect_identical(single, fused);
         if (HasFatalFailure()) return;
