@@ -51,11 +51,19 @@ for n in snakemake.params.sizes:  # noqa: F821
             raise SystemExit(f"lammps_compare: the deck made {atoms} atoms, edem's scene has "
                              f"{row['elements']} elements")
         rates["lammps"].append(row["elements"] * 200 / loop)
+        neighbors = int(re.findall(r"Total # of neighbors = ([0-9]+)", out)[-1])
         for threads in (1, 2):
             res = subprocess.run([str(bench), f"--benchmark_filter=^{benchmark}/{n}/{threads}/",
                                   "--benchmark_format=json"], capture_output=True, text=True,
                                  check=True)
-            rates[threads].append(json.loads(res.stdout)["benchmarks"][0]["element_steps_per_s"])
+            b = json.loads(res.stdout)["benchmarks"][0]
+            rates[threads].append(b["element_steps_per_s"])
+            # And the same pairs: both lists hold the pairs within the same skin, so a
+            # periodic box's pairs across its sides (edem's scene has free sides) show here.
+            if round(b["neighbor_pairs"]) != neighbors:
+                raise SystemExit(f"lammps_compare: LAMMPS lists {neighbors} neighbour pairs, "
+                                 f"edem {round(b['neighbor_pairs'])}: not the same scene")
+        row["neighbor_pairs"] = neighbors
     row["rounds"] = snakemake.params.rounds  # noqa: F821
     row["lammps_element_steps_per_s"] = statistics.median(rates["lammps"])
     row["lammps_best_element_steps_per_s"] = max(rates["lammps"])
