@@ -10,7 +10,7 @@ throughput_repetitions: 1
 peer_rounds: 1
 
 # Each paper scene's fracture process as a GIF (workflow/rules/animations.smk).
-animation: {frames: 10, fps: 10, dpi: 50}
+animation: {frames: 4, fps: 4, dpi: 50}
 
 # Two short columns of 10 grains' width.
 column_collapse:
