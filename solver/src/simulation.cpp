@@ -944,11 +944,18 @@ typename Simulation<D>::Kicks Simulation<D>::kicks() const {
 // stored once; the sums are zeroed for the coming force evaluation. Adds to p in element
 // order, so that a pass in pieces gives the bits of one pass. `flatten`: everything
 // called in the loop is inlined (the prediction makes the body too big for GCC's own
-// limit, and a call per element reloads every pointer).
+// limit, and a call per element reloads every pointer). Not under AddressSanitizer, where
+// speed is not the point: there the instrumented, flattened instances took GCC over five
+// minutes to compile, most of the sanitizer build (inlining moves no bit: no contraction
+// into FMA without -mfma).
+#if defined(__SANITIZE_ADDRESS__)
+#define EDEM_FLATTEN
+#else
+#define EDEM_FLATTEN __attribute__((flatten))
+#endif
 template <int D>
 template <bool Close, bool Damped, bool Predict>
-__attribute__((flatten)) void Simulation<D>::open_elements(std::size_t lo, std::size_t hi,
-                                                           StepPartial& p) {
+EDEM_FLATTEN void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, StepPartial& p) {
   auto& s = state_;
   const Kicks k = kicks();
   const double dt = scene_.dt;
