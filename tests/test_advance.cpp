@@ -78,20 +78,8 @@ TEST(Advance, FusedStepsGiveTheStateOfSingleStepsIn3D) {
   // two element blocks of 4,096), unbonded, under mass damping, and bonded with and
   // without dashpots (the next step's first pass inside the bond loop); 1 and 2 threads;
   // 60 steps in uneven chunks (it runs under the sanitizers too).
-  const std::string yaml = R"(dimension: 3
-time: {dt: 1.0e-4, end: 1}
-gravity: {magnitude: 9.81}
-materials:
-  rock: {rho: 2500, k_en: 6.0e7, k_es: 1.5e7, eta_en: 3.0e3, eta_es: 7.0e2, mu: 1.0}
-pore_spring_sets:
-  bond: {k_pn: 1.2e7, k_ps: 3.0e6, beta: 1.5, cohesion: 7.0e6, mu: 1.0}
-generators:
-  - lattice: {origin: [0.1, 0.1, 0.1], nx: 17, ny: 17, nz: 15, r: 0.1, material: rock,
-              pattern: simple_cubic}
-planar_walls:
-  - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: rock}
-)";
-  const std::string bonded = yaml + "pore_springs:\n  - {pairs: any, gap: 0.001, set: bond}\n";
+  const std::string yaml = test::settling_cube_yaml(17, 17, 15, false);
+  const std::string bonded = test::settling_cube_yaml(17, 17, 15, true);
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
       {yaml, {}},
       {yaml, {"damping.translational=2.0", "damping.rotational=1.0"}},
