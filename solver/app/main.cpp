@@ -269,10 +269,9 @@ int main(int argc, char** argv) {
       // Nothing to checkpoint: a signal stops a check at once.
       std::signal(SIGINT, SIG_DFL);
       std::signal(SIGTERM, SIG_DFL);
-    }
-    if (*check_cmd)
       return std::visit([&](const auto& r) { return check(scene_path, r.scene); },
                         edem::resolve_any_scene(scene_path, overrides));
+    }
     return run_any(ra, threads_opt->count() > 0);
   } catch (const edem::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "edem/config.hpp"
@@ -12,12 +14,21 @@
 
 namespace edem::fuzz {
 
-template <int D>
-bool resolved_scene_reads_back(const std::string& text, const std::vector<std::string>& overrides,
-                               const SceneLimits& limits) {
-  const auto r = resolve_scene_text<D>(text, "fuzz.yaml", overrides, limits);
-  const auto again = resolve_scene_text<D>(r.yaml, "fuzz.resolved.yaml", {}, limits);
-  return again.scene.elements.size() == r.scene.elements.size() && again.json == r.json;
+// The scene of either dimension, read and parsed once (its `dimension` picks which), and
+// its resolved form read back: the same dimension, element count and resolved JSON.
+inline bool resolved_scene_reads_back(const std::string& text,
+                                      const std::vector<std::string>& overrides,
+                                      const SceneLimits& limits) {
+  const auto r = resolve_any_scene_text(text, "fuzz.yaml", overrides, limits);
+  const auto yaml = std::visit([](const auto& s) { return s.yaml; }, r);
+  const auto again = resolve_any_scene_text(yaml, "fuzz.resolved.yaml", {}, limits);
+  if (again.index() != r.index()) return false;
+  return std::visit(
+      [&](const auto& a) {
+        const auto& b = std::get<std::decay_t<decltype(a)>>(again);
+        return b.scene.elements.size() == a.scene.elements.size() && b.json == a.json;
+      },
+      r);
 }
 
 // Returns false when the resolved scene does not reproduce the scene (2-D or 3-D, as the
@@ -32,9 +43,7 @@ inline bool scene_input_is_handled(const std::string& text) {
   limits.max_elements = 5000;     // larger scenes are refused, not built, while fuzzing
   limits.max_packing_work = 2e6;  // and random packings relaxed for about 0.1 s at most
   try {
-    return scene_dimension_text(text, "fuzz.yaml", overrides) == 3
-               ? resolved_scene_reads_back<3>(text, overrides, limits)
-               : resolved_scene_reads_back<2>(text, overrides, limits);
+    return resolved_scene_reads_back(text, overrides, limits);
   } catch (const ConfigError&) {
     return true;  // the expected answer to bad input
   }
