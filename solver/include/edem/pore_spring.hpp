@@ -63,31 +63,28 @@ struct PoreSpring<3> {
   double lj0() const { return d0 - li0; }
 };
 
-// For the time-step bound: the stiffnesses a spring of `set` was made with (2-D: the
-// rotational spring; 3-D: bending and twisting, resolved per spring), each with its set's
-// dashpot.
+// For the time-step bound: a pore-spring's modes, the set's normal and shear springs and
+// dashpots, and moment springs kr (2-D: rotational; 3-D: bending) and kt (3-D: twisting),
+// each with the set's eta_pr.
+template <int D>
+PairStiffness pore_spring_modes(const PoreSpringSet& set, double kr, double kt) {
+  PairStiffness law{{set.k_pn, set.eta_pn}, {set.k_ps, set.eta_ps}, {kr, set.eta_pr}, {}};
+  if constexpr (D == 3) law.twist = {kt, set.eta_pr};
+  return law;
+}
+// Those of a spring as it was made (its moment stiffnesses resolved per spring) ...
 inline PairStiffness pore_spring_stiffness(const PoreSpringSet& set, const PoreSpring<2>& p) {
-  return {{set.k_pn, set.eta_pn}, {set.k_ps, set.eta_ps}, {p.k_r, set.eta_pr}, {}};
+  return pore_spring_modes<2>(set, p.k_r, 0);
 }
 inline PairStiffness pore_spring_stiffness(const PoreSpringSet& set, const PoreSpring<3>& p) {
-  return {
-      {set.k_pn, set.eta_pn}, {set.k_ps, set.eta_ps}, {p.k_pb, set.eta_pr}, {p.k_pt, set.eta_pr}};
+  return pore_spring_modes<3>(set, p.k_pb, p.k_pt);
 }
-
-// The same for a spring of `set` between radii ri and rj, as make_pore_springs resolves
-// it (the pair estimate of the critical step, before any spring exists).
+// ... and of a spring of `set` between radii ri and rj, as make_pore_springs resolves it
+// (the pair estimate of the critical step, before any spring exists).
 template <int D>
 PairStiffness pore_spring_stiffness(const PoreSpringSet& set, double ri, double rj) {
-  if constexpr (D == 2)
-    return {{set.k_pn, set.eta_pn},
-            {set.k_ps, set.eta_ps},
-            {set.rotational_stiffness(ri, rj), set.eta_pr},
-            {}};
-  else
-    return {{set.k_pn, set.eta_pn},
-            {set.k_ps, set.eta_ps},
-            {set.bending_stiffness(ri, rj), set.eta_pr},
-            {set.twisting_stiffness(ri, rj), set.eta_pr}};
+  if constexpr (D == 2) return pore_spring_modes<2>(set, set.rotational_stiffness(ri, rj), 0);
+  return pore_spring_modes<3>(set, set.bending_stiffness(ri, rj), set.twisting_stiffness(ri, rj));
 }
 
 // Pore-springs read in place from any contiguous array (D deduced from the other
