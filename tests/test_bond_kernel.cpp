@@ -181,5 +181,55 @@ TEST(BondKernel, ThreadsShareTheLoopsWithoutChangingTheForces) {
   }
 }
 
+TEST(ContactKernel3D, VectorLoopGivesTheScalarLoopsStateToTheBit) {
+  // The 3-D contact law four touching entries at a time (AVX2) against one at a time:
+  // the same bits, energies included, on one thread and on two. The cases: a settling
+  // lattice thrown with spins and a sideways drift (contacts made, lost and sliding, with
+  // and without dashpots, one law), the 3-D column impacts and CDEs, and the 3-D slope
+  // (two materials, so a law per lane, and breaks between CDEs).
+  if (!Simulation<3>(parse_scene<3>(test::settling_cube_yaml(3, 3, 3, false), "c")).simd_kernels())
+    GTEST_SKIP() << "this processor (or build) has no AVX2 kernels";
+  auto thrown = [](const std::vector<std::string>& set) {
+    auto scene = parse_scene<3>(test::settling_cube_yaml(9, 9, 8, false), "lattice3d.yaml", set);
+    for (std::size_t k = 0; k < scene.elements.size(); ++k) {
+      const double a = static_cast<double>(k);
+      scene.elements[k].omega =
+          Eigen::Vector3d(30 * std::sin(1.3 * a), 30 * std::cos(0.7 * a), 30 * std::sin(2.1 * a));
+      scene.elements[k].v = Eigen::Vector3d(0.5 * std::sin(0.3 * a), 0.0, -1.0);
+    }
+    return scene;
+  };
+  struct Case {
+    std::string name;
+    Scene<3> scene;
+    int steps;
+  };
+  const std::vector<Case> cases = {
+      {"thrown lattice", thrown({}), 400},
+      {"thrown lattice, no dashpots",
+       thrown({"materials.rock.eta_en=0", "materials.rock.eta_es=0"}), 400},
+      {"fig3_case1_3d.yaml", load_scene<3>(kScenes + "fig3_case1_3d.yaml"), 600},
+      {"fig4_3d.yaml", load_scene<3>(kScenes + "fig4_3d.yaml"), 600},
+      {"fig10_slope_3d.yaml", load_scene<3>(kScenes + "fig10_slope_3d.yaml"), 300},
+  };
+  for (const auto& c : cases) {
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE(c.name + ", threads " + std::to_string(threads));
+      Simulation<3> vector(c.scene), scalar(c.scene);
+      scalar.use_simd_kernels(false);
+      ASSERT_TRUE(vector.simd_kernels());
+      ASSERT_FALSE(scalar.simd_kernels());
+      vector.set_threads(threads);
+      scalar.set_threads(threads);
+      vector.advance(c.steps);
+      scalar.advance(c.steps);
+      test::expect_identical(vector, scalar);
+      if (HasFatalFailure()) return;
+      // Not a vacuous comparison: contacts were loaded and slid.
+      EXPECT_GT(vector.energy().elastic_element, 0.0);
+      EXPECT_GT(vector.energy().dissipated, 0.0);
+    }
+  }
+}
 }  // namespace
 }  // namespace edem

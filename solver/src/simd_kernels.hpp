@@ -72,4 +72,32 @@ struct ContactLoop {
 
 void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop);
 
+// The 3-D contact law's inputs (the half-step scheme), for one block of touching entries
+// (Simulation::contacts_3d has screened the block: the entries listed touch, and the
+// others' histories are released). Layouts: entries are NeighborList<3>::Entry, 32 bytes
+// (i, j as int32, the tangential history ft as 3 doubles at 8); x, v and omega 3 doubles
+// an element; laws, material and radius as in ContactLoop; sum: ElementSum<3>, 12
+// doubles: force (0 .. 2), dashpot force (3 .. 5), moment (6 .. 8), dashpot moment
+// (9 .. 11).
+struct ContactLoop3 {
+  const double *x, *v, *omega, *radius;
+  const int* material;
+  int n_materials;
+  const double* laws;
+  unsigned char* entries;
+  double* sum;
+  double dt, max_overlap;
+  bool one_law, energy, dashpots;
+  const std::uint32_t* touching;  // the block's touching entries, in entry order
+  std::size_t count;
+  // In and out: the running sums, added to in the scalar loop's order (elastic only with
+  // `energy`; dissipated: slip), and the first entry too deep (`none` while there is
+  // none) with its overlap.
+  double elastic, dissipated;
+  std::size_t deep_at, none;
+  double deep_overlap;
+};
+
+void contacts_3d_avx2(ContactLoop3& loop);
+
 }  // namespace edem::simd

@@ -1,7 +1,7 @@
-// The AVX2 pair loops (simd_kernels.hpp): four pore-springs, or four neighbour entries, a
-// lane each, in the scalar kernels' operations (Simulation::pore_springs and contacts).
-// Compiled with -mavx2 only: without FMA no product and sum is fused, so each lane rounds
-// as the scalar code does.
+// The AVX2 pair loops (simd_kernels.hpp): four pore-springs, or four neighbour entries (2-D),
+// or four touching entries (3-D), a lane each, in the scalar kernels' operations
+// (Simulation::pore_springs and contacts). Compiled with -mavx2 only: without FMA no product and
+// sum is fused, so each lane rounds as the scalar code does.
 #include "simd_kernels.hpp"
 
 #if defined(__AVX2__) && !defined(__FMA__)
@@ -40,6 +40,20 @@ inline void lane_pairs(__m256d a, __m256d b, __m128d out[4]) {
   const __m256d hi = _mm256_unpackhi_pd(a, b);  // lanes 1, 3
   out[0] = _mm256_castpd256_pd128(lo), out[1] = _mm256_castpd256_pd128(hi);
   out[2] = _mm256_extractf128_pd(lo, 1), out[3] = _mm256_extractf128_pd(hi, 1);
+}
+
+// (a . b) as the scalar code sums it: (a_x b_x + a_y b_y) + a_z b_z.
+inline __m256d dot3(__m256d ax, __m256d ay, __m256d az, __m256d bx, __m256d by, __m256d bz) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ax, bx), _mm256_mul_pd(ay, by)),
+                       _mm256_mul_pd(az, bz));
+}
+
+// a x b, component by component as Eigen's cross.
+inline void cross3(__m256d ax, __m256d ay, __m256d az, __m256d bx, __m256d by, __m256d bz,
+                   __m256d& cx, __m256d& cy, __m256d& cz) {
+  cx = _mm256_sub_pd(_mm256_mul_pd(ay, bz), _mm256_mul_pd(az, by));
+  cy = _mm256_sub_pd(_mm256_mul_pd(az, bx), _mm256_mul_pd(ax, bz));
+  cz = _mm256_sub_pd(_mm256_mul_pd(ax, by), _mm256_mul_pd(ay, bx));
 }
 
 template <bool Energy, bool OneSet>
@@ -359,6 +373,211 @@ void contact_loop(std::size_t lo, std::size_t hi, ContactLoop& L) {
   L.deep_at = deep_at, L.deep_overlap = deep_overlap;
 }
 
+// The 3-D contact law over the touching entries of one block (ContactLoop3), four a
+// group, the last group's spare lanes a copy of its last entry (computed, not stored).
+template <bool Energy, bool OneLaw>
+void contact_loop_3d(ContactLoop3& L) {
+  const double* x = L.x;
+  const double* v = L.v;
+  const double* omega = L.omega;
+  const double* radius = L.radius;
+  const int* material = L.material;
+  const int nm = L.n_materials;
+  double* sum = L.sum;
+  const double dt = L.dt;
+  // Three doubles of a row (the fourth lane zero, never read: the last element's row
+  // may end the array).
+  const __m256i three = _mm256_setr_epi64x(-1, -1, -1, 0);
+  auto row3 = [three](const double* p) { return _mm256_maskload_pd(p, three); };
+  const __m256d sign = _mm256_set1_pd(-0.0), zero = _mm256_setzero_pd();
+  const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);
+  const __m256d max_overlap = _mm256_set1_pd(L.max_overlap);
+  const double* law0 = L.laws;
+  __m256d kn = _mm256_set1_pd(law0[0]), ksdt = _mm256_set1_pd(law0[1] * dt),
+          eta_n = _mm256_set1_pd(law0[2]), eta_s = _mm256_set1_pd(law0[3]),
+          mu = _mm256_set1_pd(law0[4]), inv_ks = _mm256_set1_pd(law0[5]);
+  double elastic = L.elastic, dissipated = L.dissipated;
+  std::size_t deep_at = L.deep_at;
+  double deep_overlap = L.deep_overlap;
+  const std::size_t n = L.count;
+  for (std::size_t g = 0; g < n; g += 4) {
+    const int lanes = n - g < 4 ? static_cast<int>(n - g) : 4;
+    int is[4], js[4];
+    std::size_t ks[4];
+    double* ent[4];
+    for (int m = 0; m < 4; ++m) {
+      ks[m] = L.touching[g + (m < lanes ? m : lanes - 1)];
+      ent[m] = reinterpret_cast<double*>(L.entries + 32 * ks[m]);
+      is[m] = reinterpret_cast<const int*>(ent[m])[0];
+      js[m] = reinterpret_cast<const int*>(ent[m])[1];
+    }
+    if constexpr (!OneLaw) {
+      const double* l[4];
+      for (int m = 0; m < 4; ++m) l[m] = L.laws + 6 * (material[is[m]] * nm + material[js[m]]);
+      kn = _mm256_set_pd(l[3][0], l[2][0], l[1][0], l[0][0]);
+      ksdt = _mm256_set_pd(l[3][1] * dt, l[2][1] * dt, l[1][1] * dt, l[0][1] * dt);
+      eta_n = _mm256_set_pd(l[3][2], l[2][2], l[1][2], l[0][2]);
+      eta_s = _mm256_set_pd(l[3][3], l[2][3], l[1][3], l[0][3]);
+      mu = _mm256_set_pd(l[3][4], l[2][4], l[1][4], l[0][4]);
+      inv_ks = _mm256_set_pd(l[3][5], l[2][5], l[1][5], l[0][5]);
+    }
+    // The pair frame (pair_frame<3>): dx, d, n = dx (1 / d), the lever arms, and the
+    // relative velocity at the common point (v_j - v_i) + n x (l_i w_i + l_j w_j).
+    __m256d dx, dy, dz, dvx, dvy, dvz, wix, wiy, wiz, wjx, wjy, wjz, rows, ftx, fty, ftz, unused;
+    transpose4(_mm256_sub_pd(row3(x + 3 * js[0]), row3(x + 3 * is[0])),
+               _mm256_sub_pd(row3(x + 3 * js[1]), row3(x + 3 * is[1])),
+               _mm256_sub_pd(row3(x + 3 * js[2]), row3(x + 3 * is[2])),
+               _mm256_sub_pd(row3(x + 3 * js[3]), row3(x + 3 * is[3])), dx, dy, dz, unused);
+    transpose4(_mm256_sub_pd(row3(v + 3 * js[0]), row3(v + 3 * is[0])),
+               _mm256_sub_pd(row3(v + 3 * js[1]), row3(v + 3 * is[1])),
+               _mm256_sub_pd(row3(v + 3 * js[2]), row3(v + 3 * is[2])),
+               _mm256_sub_pd(row3(v + 3 * js[3]), row3(v + 3 * is[3])), dvx, dvy, dvz, unused);
+    transpose4(row3(omega + 3 * is[0]), row3(omega + 3 * is[1]), row3(omega + 3 * is[2]),
+               row3(omega + 3 * is[3]), wix, wiy, wiz, unused);
+    transpose4(row3(omega + 3 * js[0]), row3(omega + 3 * js[1]), row3(omega + 3 * js[2]),
+               row3(omega + 3 * js[3]), wjx, wjy, wjz, unused);
+    // The entries whole: (i and j, ft): the first lane passes i and j through untouched.
+    transpose4(_mm256_loadu_pd(ent[0]), _mm256_loadu_pd(ent[1]), _mm256_loadu_pd(ent[2]),
+               _mm256_loadu_pd(ent[3]), rows, ftx, fty, ftz);
+    const __m256d ri = _mm256_set_pd(radius[is[3]], radius[is[2]], radius[is[1]], radius[is[0]]);
+    const __m256d rj = _mm256_set_pd(radius[js[3]], radius[js[2]], radius[js[1]], radius[js[0]]);
+    const __m256d reach = _mm256_add_pd(ri, rj);
+    const __m256d d = _mm256_sqrt_pd(dot3(dx, dy, dz, dx, dy, dz));
+    const __m256d inv_d = _mm256_div_pd(one, d);
+    const __m256d nx = _mm256_mul_pd(dx, inv_d), ny = _mm256_mul_pd(dy, inv_d),
+                  nz = _mm256_mul_pd(dz, inv_d);
+    const __m256d li = _mm256_mul_pd(half, _mm256_sub_pd(_mm256_add_pd(d, ri), rj));
+    const __m256d lj = _mm256_sub_pd(d, li);
+    const __m256d sx = _mm256_add_pd(_mm256_mul_pd(li, wix), _mm256_mul_pd(lj, wjx));
+    const __m256d sy = _mm256_add_pd(_mm256_mul_pd(li, wiy), _mm256_mul_pd(lj, wjy));
+    const __m256d sz = _mm256_add_pd(_mm256_mul_pd(li, wiz), _mm256_mul_pd(lj, wjz));
+    __m256d cx, cy, cz;
+    cross3(nx, ny, nz, sx, sy, sz, cx, cy, cz);
+    const __m256d vrx = _mm256_add_pd(dvx, cx), vry = _mm256_add_pd(dvy, cy),
+                  vrz = _mm256_add_pd(dvz, cz);
+    const __m256d vn = dot3(vrx, vry, vrz, nx, ny, nz);
+    const __m256d vtx = _mm256_sub_pd(vrx, _mm256_mul_pd(vn, nx));
+    const __m256d vty = _mm256_sub_pd(vry, _mm256_mul_pd(vn, ny));
+    const __m256d vtz = _mm256_sub_pd(vrz, _mm256_mul_pd(vn, nz));
+    const __m256d overlap = _mm256_sub_pd(reach, d);
+    if (deep_at == L.none) {
+      const int deep =
+          _mm256_movemask_pd(_mm256_cmp_pd(
+              overlap, _mm256_mul_pd(max_overlap, _mm256_min_pd(rj, ri)), _CMP_GT_OQ)) &
+          ((1 << lanes) - 1);
+      if (deep != 0) {
+        const int m = __builtin_ctz(static_cast<unsigned>(deep));
+        alignas(32) double o[4];
+        _mm256_store_pd(o, overlap);
+        deep_at = ks[m], deep_overlap = o[m];
+      }
+    }
+    // The law (element_spring_force<3>): normal spring and dashpot.
+    const __m256d dash_n = _mm256_mul_pd(eta_n, vn);
+    const __m256d fn = _mm256_sub_pd(_mm256_mul_pd(kn, overlap), dash_n);
+    const __m256d limit = _mm256_mul_pd(mu, _mm256_max_pd(zero, fn));  // (0 > fn) ? 0 : fn
+    // The history into the tangent plane (rotate_into_tangent_plane): unchanged when
+    // zero, zero when normal, else projected and rescaled to its length.
+    const __m256d b2 = dot3(ftx, fty, ftz, ftx, fty, ftz);
+    const __m256d along = dot3(ftx, fty, ftz, nx, ny, nz);
+    const __m256d px = _mm256_sub_pd(ftx, _mm256_mul_pd(along, nx));
+    const __m256d py = _mm256_sub_pd(fty, _mm256_mul_pd(along, ny));
+    const __m256d pz = _mm256_sub_pd(ftz, _mm256_mul_pd(along, nz));
+    const __m256d a2 = dot3(px, py, pz, px, py, pz);
+    const __m256d scale = _mm256_sqrt_pd(_mm256_div_pd(b2, a2));
+    const __m256d was_zero = _mm256_cmp_pd(b2, zero, _CMP_EQ_OQ);
+    const __m256d normal = _mm256_cmp_pd(a2, zero, _CMP_EQ_OQ);
+    auto turned = [&](__m256d f, __m256d p) {
+      return _mm256_blendv_pd(_mm256_andnot_pd(normal, _mm256_mul_pd(p, scale)), f, was_zero);
+    };
+    const __m256d bx = turned(ftx, px), by = turned(fty, py), bz = turned(ftz, pz);
+    // The trial spring and the Coulomb slider.
+    const __m256d tx = _mm256_add_pd(bx, _mm256_mul_pd(ksdt, vtx));
+    const __m256d ty = _mm256_add_pd(by, _mm256_mul_pd(ksdt, vty));
+    const __m256d tz = _mm256_add_pd(bz, _mm256_mul_pd(ksdt, vtz));
+    const __m256d t2 = dot3(tx, ty, tz, tx, ty, tz);
+    const __m256d slip_mask = _mm256_cmp_pd(t2, _mm256_mul_pd(limit, limit), _CMP_GT_OQ);
+    const int slip = _mm256_movemask_pd(slip_mask);
+    __m256d fx = tx, fy = ty, fz = tz;  // the new history
+    __m256d ux, uy, uz;                 // the tangential force
+    const __m256d edx = _mm256_mul_pd(eta_s, vtx), edy = _mm256_mul_pd(eta_s, vty),
+                  edz = _mm256_mul_pd(eta_s, vtz);
+    __m256d qx = _mm256_mul_pd(dash_n, nx), qy = _mm256_mul_pd(dash_n, ny),
+            qz = _mm256_mul_pd(dash_n, nz);  // the dashpots' force on i
+    alignas(32) double slipped[4], ea[4], eb[4];
+    if (slip != 0) {
+      const __m256d f = _mm256_div_pd(limit, _mm256_sqrt_pd(t2));
+      const __m256d capx = _mm256_mul_pd(tx, f), capy = _mm256_mul_pd(ty, f),
+                    capz = _mm256_mul_pd(tz, f);
+      _mm256_store_pd(
+          slipped,
+          _mm256_mul_pd(_mm256_mul_pd(half, dot3(_mm256_add_pd(capx, bx), _mm256_add_pd(capy, by),
+                                                 _mm256_add_pd(capz, bz), _mm256_sub_pd(tx, capx),
+                                                 _mm256_sub_pd(ty, capy), _mm256_sub_pd(tz, capz))),
+                        inv_ks));
+      fx = _mm256_blendv_pd(tx, capx, slip_mask);
+      fy = _mm256_blendv_pd(ty, capy, slip_mask);
+      fz = _mm256_blendv_pd(tz, capz, slip_mask);
+    }
+    // Sticking: the spring and its dashpot; sliding: the slider alone.
+    ux = _mm256_blendv_pd(_mm256_add_pd(fx, edx), fx, slip_mask);
+    uy = _mm256_blendv_pd(_mm256_add_pd(fy, edy), fy, slip_mask);
+    uz = _mm256_blendv_pd(_mm256_add_pd(fz, edz), fz, slip_mask);
+    qx = _mm256_blendv_pd(_mm256_add_pd(qx, edx), qx, slip_mask);
+    qy = _mm256_blendv_pd(_mm256_add_pd(qy, edy), qy, slip_mask);
+    qz = _mm256_blendv_pd(_mm256_add_pd(qz, edz), qz, slip_mask);
+    if constexpr (Energy) {
+      _mm256_store_pd(ea, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, kn), overlap), overlap));
+      _mm256_store_pd(eb, _mm256_mul_pd(_mm256_mul_pd(half, dot3(fx, fy, fz, fx, fy, fz)), inv_ks));
+    }
+    // On i: -fn n + the tangential force, at the common point (add_at_common_point):
+    // c = n x on_i turns i by l_i c and j by l_j c; the dashpots' share likewise.
+    const __m256d mfn = _mm256_xor_pd(fn, sign);
+    const __m256d ox = _mm256_add_pd(_mm256_mul_pd(mfn, nx), ux);
+    const __m256d oy = _mm256_add_pd(_mm256_mul_pd(mfn, ny), uy);
+    const __m256d oz = _mm256_add_pd(_mm256_mul_pd(mfn, nz), uz);
+    __m256d mx, my, mz;
+    cross3(nx, ny, nz, ox, oy, oz, mx, my, mz);
+    __m256d gx = zero, gy = zero, gz = zero;  // n x the dashpots' force
+    if (L.dashpots) {
+      cross3(nx, ny, nz, qx, qy, qz, gx, gy, gz);
+    } else {
+      qx = qy = qz = zero;  // their sums stay zero (the kicks do not read them)
+    }
+    // Each lane's rows of ElementSum<3> (force, dashpot force, moment, dashpot moment):
+    // i adds (on, q, l_i c, l_i g), j adds (-on, -q, l_j c, l_j g); a - b is a + (-b).
+    __m256d ai[4], bi[4], ci[4], bj[4], cj[4];
+    transpose4(ox, oy, oz, qx, ai[0], ai[1], ai[2], ai[3]);
+    transpose4(qy, qz, _mm256_mul_pd(li, mx), _mm256_mul_pd(li, my), bi[0], bi[1], bi[2], bi[3]);
+    transpose4(_mm256_mul_pd(li, mz), _mm256_mul_pd(li, gx), _mm256_mul_pd(li, gy),
+               _mm256_mul_pd(li, gz), ci[0], ci[1], ci[2], ci[3]);
+    transpose4(_mm256_xor_pd(qy, sign), _mm256_xor_pd(qz, sign), _mm256_mul_pd(lj, mx),
+               _mm256_mul_pd(lj, my), bj[0], bj[1], bj[2], bj[3]);
+    transpose4(_mm256_mul_pd(lj, mz), _mm256_mul_pd(lj, gx), _mm256_mul_pd(lj, gy),
+               _mm256_mul_pd(lj, gz), cj[0], cj[1], cj[2], cj[3]);
+    // The new histories with each entry's i and j.
+    __m256d out[4];
+    transpose4(rows, fx, fy, fz, out[0], out[1], out[2], out[3]);
+    // Lane by lane in entry order, as the scalar loop adds them.
+    for (int m = 0; m < lanes; ++m) {
+      if constexpr (Energy) elastic += ea[m];
+      if (slip >> m & 1) dissipated += slipped[m];
+      if constexpr (Energy) elastic += eb[m];
+      _mm256_storeu_pd(ent[m], out[m]);
+      double* si = sum + 12 * is[m];
+      double* sj = sum + 12 * js[m];
+      _mm256_storeu_pd(si, _mm256_add_pd(_mm256_loadu_pd(si), ai[m]));
+      _mm256_storeu_pd(si + 4, _mm256_add_pd(_mm256_loadu_pd(si + 4), bi[m]));
+      _mm256_storeu_pd(si + 8, _mm256_add_pd(_mm256_loadu_pd(si + 8), ci[m]));
+      _mm256_storeu_pd(sj, _mm256_sub_pd(_mm256_loadu_pd(sj), ai[m]));
+      _mm256_storeu_pd(sj + 4, _mm256_add_pd(_mm256_loadu_pd(sj + 4), bj[m]));
+      _mm256_storeu_pd(sj + 8, _mm256_add_pd(_mm256_loadu_pd(sj + 8), cj[m]));
+    }
+  }
+  L.elastic = elastic, L.dissipated = dissipated;
+  L.deep_at = deep_at, L.deep_overlap = deep_overlap;
+}
+
 }  // namespace
 
 void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop) {
@@ -367,6 +586,13 @@ void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop) {
   else
     loop.one_law ? contact_loop<false, true>(lo, hi, loop)
                  : contact_loop<false, false>(lo, hi, loop);
+}
+
+void contacts_3d_avx2(ContactLoop3& loop) {
+  if (loop.energy)
+    loop.one_law ? contact_loop_3d<true, true>(loop) : contact_loop_3d<true, false>(loop);
+  else
+    loop.one_law ? contact_loop_3d<false, true>(loop) : contact_loop_3d<false, false>(loop);
 }
 
 void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop) {
@@ -386,6 +612,7 @@ namespace edem::simd {
 bool avx2_available() { return false; }
 void pore_springs_avx2(std::size_t, std::size_t, const BondLoop&) { std::abort(); }
 void contacts_avx2(std::size_t, std::size_t, ContactLoop&) { std::abort(); }
+void contacts_3d_avx2(ContactLoop3&) { std::abort(); }
 }  // namespace edem::simd
 
 #endif

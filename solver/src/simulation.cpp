@@ -234,7 +234,7 @@ double Simulation<D>::load_weight(const Load<D>& load) const {
   return overlap <= 0 ? 0.0 : std::min(1.0, overlap / (hi - lo));
 }
 
-// Element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
+// 2-D element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
 // act on a pair at once, eq. 3), for neighbour-list entries [lo, hi). The hot loop: the
 // inputs are read through local pointers and the sums kept in locals, so that the
 // compiler need not reload them after every force write. Without `Energy` the stored
@@ -323,7 +323,7 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
       }
       continue;
     }
-    if constexpr (D == 2) {
+    {
       // The pair frame in scalars: t = perp(n); the relative velocity at the common point
       // is (v_j - v_i) - (w_j l_j + w_i l_i) t, and a force -fn n + ft t on i at that
       // point turns i by l_i ft and j by l_j ft (n x t = 1).
@@ -352,22 +352,109 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
         f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
       }
       add_2d(i, j, n, tan, li, lj, f, dashpots);
-    } else {
-      Vec<D> dashpot;
-      const auto f =
-          pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
-      const double overlap = reach - f.d;
-      if (overlap > max_overlap * std::min(radius[i], radius[j]) && deep_at == hi)
-        deep_at = k, deep_overlap = overlap;
-      apply_pair(out, i, j, f,
-                 element_spring_force<D>(law, overlap, f, dt, e.ft, elastic, dissipated, dashpot));
-      if (dashpots) apply_dashpot(out, i, j, f, dashpot);
     }
   }
   if constexpr (Energy) t.tally->elastic_element += elastic;
   t.tally->dissipated += dissipated;
   if (deep_at != hi && !t.deep->hit)
     *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
+}
+
+// 3-D element-springs at contacts (the half-step scheme) for neighbour-list entries
+// [lo, hi), a block at a time: first the screen, which lists the entries in contact and
+// releases the tangential spring of a contact lost; then the law over the block's
+// touching entries, one at a time or, with the vector loops, four at a time
+// (simd_kernels.hpp: the same operations and sums in the same order, so the same bits).
+// Most entries of a packing are not in contact (in the settled simple cubic lattice of
+// the benchmark, three in five): screened first, every lane of the law is a contact.
+// The slip and the release dissipation are summed apart, added at the end.
+template <int D>
+template <bool Energy, bool OneLaw>
+void Simulation<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target& t) {
+  if constexpr (D == 3) {
+    const auto& s = state_;
+    const double dt = scene_.dt, max_overlap = scene_.max_overlap;
+    const std::size_t nm = scene_.materials.size();
+    const Vec<D>* x = s.x.data();
+    const Vec<D>* v = s.v.data();
+    const Spin<D>* omega = s.omega.data();
+    const double* radius = s.radius.data();
+    const int* material = s.material.data();
+    const ContactLaw* laws = laws_.data();
+    const ContactLaw law0 = laws_[0];
+    const bool dashpots = dashpots_;
+    auto* entries = neighbors_.entries().data();
+    const Target out = t;
+    double elastic = 0, dissipated = 0, released = 0;
+    std::size_t deep_at = hi;
+    double deep_overlap = 0;
+    // Entry indices fit 32 bits: 2^32 entries would be 128 GiB of list.
+    constexpr std::size_t kBlock = 256;
+    std::uint32_t touching[kBlock];
+    simd::ContactLoop3 loop{};
+    if (simd_) {
+      static_assert(sizeof(typename NeighborList<3>::Entry) == 32 &&
+                    offsetof(typename NeighborList<3>::Entry, ft) == 8);
+      static_assert(sizeof(ElementSum<3>) == 96 && offsetof(ElementSum<3>, moment) == 48);
+      static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
+      loop.x = x->data(), loop.v = v->data(), loop.omega = omega->data();
+      loop.radius = radius, loop.material = material;
+      loop.n_materials = static_cast<int>(nm);
+      loop.laws = &laws_[0].kn;
+      loop.entries = reinterpret_cast<unsigned char*>(entries);
+      loop.sum = out.sum->force.data();
+      loop.dt = dt, loop.max_overlap = max_overlap;
+      loop.one_law = OneLaw, loop.energy = Energy, loop.dashpots = dashpots;
+      loop.touching = touching;
+      loop.none = hi;
+    }
+    for (std::size_t k = lo; k < hi;) {
+      std::size_t n = 0;
+      for (; k < hi && n < kBlock; ++k) {
+        auto& e = entries[k];
+        const double reach = radius[e.i] + radius[e.j];
+        // In contact unless d^2 >= reach^2 (a NaN distance counts as in contact).
+        const bool apart = (x[e.j] - x[e.i]).squaredNorm() >= reach * reach;
+        touching[n] = static_cast<std::uint32_t>(k);
+        n += apart ? 0 : 1;
+        if (apart && norm2(e.ft) != 0) {
+          // Contact lost: the tangential spring's stored energy is released.
+          const ContactLaw& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
+          released += 0.5 * norm2(e.ft) * law.inv_ks;
+          e.ft = zero_tangent<D>();
+        }
+      }
+      if (simd_) {
+        loop.count = n;
+        loop.elastic = elastic, loop.dissipated = dissipated;
+        loop.deep_at = deep_at, loop.deep_overlap = deep_overlap;
+        simd::contacts_3d_avx2(loop);
+        elastic = loop.elastic, dissipated = loop.dissipated;
+        deep_at = loop.deep_at, deep_overlap = loop.deep_overlap;
+        continue;
+      }
+      for (std::size_t m = 0; m < n; ++m) {
+        auto& e = entries[touching[m]];
+        const int i = e.i, j = e.j;
+        const ContactLaw& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
+        Vec<D> dashpot;
+        const auto f =
+            pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
+        const double overlap = radius[i] + radius[j] - f.d;
+        if (overlap > max_overlap * std::min(radius[i], radius[j]) && deep_at == hi)
+          deep_at = touching[m], deep_overlap = overlap;
+        apply_pair(
+            out, i, j, f,
+            element_spring_force<D>(law, overlap, f, dt, e.ft, elastic, dissipated, dashpot));
+        if (dashpots) apply_dashpot(out, i, j, f, dashpot);
+      }
+    }
+    if constexpr (Energy) t.tally->elastic_element += elastic;
+    t.tally->dissipated += dissipated;
+    t.tally->dissipated += released;
+    if (deep_at != hi && !t.deep->hit)
+      *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
+  }
 }
 
 // The Verlet list, and each planar wall's list of elements that can reach it before the
@@ -456,7 +543,7 @@ void Simulation<D>::wall_contacts(std::size_t part, std::size_t parts, const Tar
 
 template <int D>
 void Simulation<D>::use_simd_kernels(bool on) {
-  simd_ = on && D == 2 && simd::avx2_available();
+  simd_ = on && simd::avx2_available();
 }
 
 template <int D>
@@ -690,12 +777,15 @@ void Simulation<D>::contacts_avx2(std::size_t lo, std::size_t hi, const Target& 
 template <int D>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
   const bool one = laws_.size() == 1;
-  if constexpr (D == 2)
-    if (simd_ && !second_order_) {
-      contacts_avx2(lo, hi, t, energy, one);
-      return;
-    }
-  if (second_order_) {
+  if constexpr (D == 3) {
+    // 3-D runs the half-step scheme only.
+    if (energy)
+      one ? contacts_3d<true, true>(lo, hi, t) : contacts_3d<true, false>(lo, hi, t);
+    else
+      one ? contacts_3d<false, true>(lo, hi, t) : contacts_3d<false, false>(lo, hi, t);
+  } else if (simd_ && !second_order_) {
+    contacts_avx2(lo, hi, t, energy, one);
+  } else if (second_order_) {
     if (energy)
       one ? contacts<true, true, true>(lo, hi, t) : contacts<true, false, true>(lo, hi, t);
     else

@@ -156,6 +156,8 @@ class Simulation {
   void contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy);
   template <bool Energy, bool OneLaw, bool SecondOrder>
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
+  template <bool Energy, bool OneLaw>
+  void contacts_3d(std::size_t lo, std::size_t hi, const Target& t);
   void wall_contacts(std::size_t part, std::size_t parts, const Target& t);
   void rebuild_neighbors();
   void pore_springs(std::size_t lo, std::size_t hi, const Target& t, bool energy);
