@@ -181,12 +181,13 @@ TEST(BondKernel, ThreadsShareTheLoopsWithoutChangingTheForces) {
   }
 }
 
-TEST(ContactKernel3D, VectorLoopGivesTheScalarLoopsStateToTheBit) {
-  // The 3-D contact law four touching entries at a time (AVX2) against one at a time:
-  // the same bits, energies included, on one thread and on two. The cases: a settling
-  // lattice thrown with spins and a sideways drift (contacts made, lost and sliding, with
-  // and without dashpots, one law), the 3-D column impacts and CDEs, and the 3-D slope
-  // (two materials, so a law per lane, and breaks between CDEs).
+TEST(Kernels3D, VectorLoopsGiveTheScalarLoopsStateToTheBit) {
+  // The 3-D contact law four touching entries at a time and the element pass four
+  // elements at a time (AVX2) against one at a time: the same bits, energies included, on
+  // one thread and on two. The cases: a settling lattice thrown with spins (some beyond
+  // the quaternion series) and a sideways drift (contacts made, lost and sliding, with
+  // and without dashpots and mass damping, one law), the 3-D column impacts and CDEs, and
+  // the 3-D slope (two materials, so a law per lane, and breaks between CDEs).
   if (!Simulation<3>(parse_scene<3>(test::settling_cube_yaml(3, 3, 3, false), "c")).simd_kernels())
     GTEST_SKIP() << "this processor (or build) has no AVX2 kernels";
   auto thrown = [](const std::vector<std::string>& set) {
@@ -196,6 +197,8 @@ TEST(ContactKernel3D, VectorLoopGivesTheScalarLoopsStateToTheBit) {
       scene.elements[k].omega =
           Eigen::Vector3d(30 * std::sin(1.3 * a), 30 * std::cos(0.7 * a), 30 * std::sin(2.1 * a));
       scene.elements[k].v = Eigen::Vector3d(0.5 * std::sin(0.3 * a), 0.0, -1.0);
+      // Some turn by more than 1/64 rad a step, beyond the quaternion step's series.
+      if (k % 37 == 5) scene.elements[k].omega = Eigen::Vector3d(400, -50, 20);
     }
     return scene;
   };
@@ -206,6 +209,8 @@ TEST(ContactKernel3D, VectorLoopGivesTheScalarLoopsStateToTheBit) {
   };
   const std::vector<Case> cases = {
       {"thrown lattice", thrown({}), 400},
+      {"thrown lattice, damped", thrown({"damping.translational=2.0", "damping.rotational=1.0"}),
+       200},
       {"thrown lattice, no dashpots",
        thrown({"materials.rock.eta_en=0", "materials.rock.eta_es=0"}), 400},
       {"fig3_case1_3d.yaml", load_scene<3>(kScenes + "fig3_case1_3d.yaml"), 600},

@@ -100,4 +100,24 @@ struct ContactLoop3 {
 
 void contacts_3d_avx2(ContactLoop3& loop);
 
+// The 3-D first pass over the elements (Simulation::open_elements, undamped, every element
+// mobile): the last step's closing half-kick (`close`), the half-kick, the drift and the
+// quaternion step, the sums zeroed. Layouts: x, v, omega, x_at_build 3 doubles an element;
+// rotation 4 (Eigen's order: x, y, z, w); sum as in ContactLoop3.
+struct ElementPass3 {
+  double *x, *v, *omega, *rotation, *sum;
+  const double *x_at_build, *inv_mass, *inv_inertia;
+  double g[3];
+  double half, dt;  // half = dt / 2
+  bool close, dashpots;
+  // In and out: the dashpots' work in the closing and the opening half-kicks (added in
+  // element order), the largest step and drift since the list was built, squared.
+  double closing, lost, step2, disp2;
+};
+
+// Elements [k, end) (end - k a multiple of 4), four at a time; returns where it stopped:
+// end, or the first of a group with a turn beyond the quaternion step's series, left
+// untouched for the scalar pass.
+std::size_t open_elements_3d_avx2(std::size_t k, std::size_t end, ElementPass3& pass);
+
 }  // namespace edem::simd

@@ -1063,7 +1063,7 @@ EDEM_FLATTEN void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, S
   // them fewer than a separate fill.
   ElementSum<D>* __restrict clear = all_mobile_ ? sum_.data() : nullptr;
   double closing = p.closing, lost = p.lost, step2 = p.step2, disp2 = p.disp2;
-  for_mobile(lo, hi, [&](int i) {
+  auto element = [&](int i) {
     Vec<D> vi = v[i];
     Spin<D> wi = omega[i];
     const auto dvw = k.increments(i);
@@ -1094,7 +1094,32 @@ EDEM_FLATTEN void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, S
     step2 = std::max(step2, dx.squaredNorm());
     advance_rotation(rotation[i], wi, dt);
     disp2 = std::max(disp2, (xi - x0[i]).squaredNorm());
-  });
+  };
+  std::size_t from = lo;
+  if constexpr (D == 3 && !Damped && !Predict) {
+    // Four at a time (simd_kernels.hpp): the same operations and sums in the same order.
+    // A group with a turn beyond the quaternion step's series goes element by element.
+    if (simd_ && all_mobile_) {
+      static_assert(sizeof(Rotation<3>) == 32 && sizeof(Vec<3>) == 24);
+      simd::ElementPass3 pass;
+      pass.x = x->data(), pass.v = v->data(), pass.omega = omega->data();
+      pass.rotation = rotation->coeffs().data(), pass.sum = sum_.data()->force.data();
+      pass.x_at_build = x0->data(), pass.inv_mass = k.inv_mass, pass.inv_inertia = k.inv_inertia;
+      pass.g[0] = k.g.x(), pass.g[1] = k.g.y(), pass.g[2] = k.g.z();
+      pass.half = k.half, pass.dt = dt;
+      pass.close = Close, pass.dashpots = k.dashpots;
+      const std::size_t end = lo + (hi - lo) / 4 * 4;
+      while (from < end) {
+        pass.closing = closing, pass.lost = lost, pass.step2 = step2, pass.disp2 = disp2;
+        from = simd::open_elements_3d_avx2(from, end, pass);
+        closing = pass.closing, lost = pass.lost, step2 = pass.step2, disp2 = pass.disp2;
+        if (from == end) break;
+        for (std::size_t q = from; q < from + 4; ++q) element(static_cast<int>(q));
+        from += 4;
+      }
+    }
+  }
+  for_mobile(from, hi, element);
   p.closing = closing, p.lost = lost, p.step2 = step2, p.disp2 = disp2;
 }
 

@@ -107,11 +107,17 @@ inline void advance_rotation(Eigen::Quaterniond& q, const Eigen::Vector3d& w, do
     c = std::cos(0.5 * a), s = std::sin(0.5 * a) / a;
   }
   const Eigen::Vector3d v = (s * dt) * w;
-  const Eigen::Quaterniond turn(c, v.x(), v.y(), v.z());
-  q = turn * q;
+  // q <- (c, v) q, written out so that its sums have one order (the vector element pass,
+  // simd_kernels.hpp, repeats it lane by lane): (c q_w - v . q_v, c q_v + q_w v + v x q_v).
+  const double qx = q.x(), qy = q.y(), qz = q.z(), qw = q.w();
+  const double nw = c * qw - ((v.x() * qx + v.y() * qy) + v.z() * qz);
+  const double nx = (c * qx + qw * v.x()) + (v.y() * qz - v.z() * qy);
+  const double ny = (c * qy + qw * v.y()) + (v.z() * qx - v.x() * qz);
+  const double nz = (c * qz + qw * v.z()) + (v.x() * qy - v.y() * qx);
   // Renormalised by the first-order step towards |q| = 1, (3 - |q|^2) / 2: |q|^2 is 1 to
   // round-off, so this is exact to round-off without a square root.
-  q.coeffs() *= 0.5 * (3 - q.squaredNorm());
+  const double r = 0.5 * (3 - ((nx * nx + ny * ny) + (nz * nz + nw * nw)));
+  q = Eigen::Quaterniond(nw * r, nx * r, ny * r, nz * r);
 }
 
 inline double norm2(double a) { return a * a; }
