@@ -400,11 +400,25 @@ void contact_loop_3d(ContactLoop3& L) {
   std::size_t deep_at = L.deep_at;
   double deep_overlap = L.deep_overlap;
   const std::size_t n = L.count;
-  for (std::size_t g = 0; g < n; g += 4) {
-    const int lanes = n - g < 4 ? static_cast<int>(n - g) : 4;
+  const __m256d dash_on = L.dashpots ? _mm256_castsi256_pd(_mm256_set1_epi64x(-1)) : zero;
+  // One group's law, without a branch (so that two groups' chains of square roots and
+  // divisions can interleave: the loop is bound by their latency), into r; then its sums
+  // and histories, lane by lane.
+  struct Group {
+    int lanes, slip, deep;
     int is[4], js[4];
     std::size_t ks[4];
     double* ent[4];
+    __m256d ai[4], bi[4], ci[4], bj[4], cj[4], out[4];
+    alignas(32) double slipped[4], ea[4], eb[4], overlap[4];
+  };
+  auto compute = [&](std::size_t g, Group & r) __attribute__((always_inline)) {
+    const int lanes = n - g < 4 ? static_cast<int>(n - g) : 4;
+    r.lanes = lanes;
+    int* is = r.is;
+    int* js = r.js;
+    std::size_t* ks = r.ks;
+    double** ent = r.ent;
     for (int m = 0; m < 4; ++m) {
       ks[m] = L.touching[g + (m < lanes ? m : lanes - 1)];
       ent[m] = reinterpret_cast<double*>(L.entries + 32 * ks[m]);
@@ -460,18 +474,10 @@ void contact_loop_3d(ContactLoop3& L) {
     const __m256d vty = _mm256_sub_pd(vry, _mm256_mul_pd(vn, ny));
     const __m256d vtz = _mm256_sub_pd(vrz, _mm256_mul_pd(vn, nz));
     const __m256d overlap = _mm256_sub_pd(reach, d);
-    if (deep_at == L.none) {
-      const int deep =
-          _mm256_movemask_pd(_mm256_cmp_pd(
-              overlap, _mm256_mul_pd(max_overlap, _mm256_min_pd(rj, ri)), _CMP_GT_OQ)) &
-          ((1 << lanes) - 1);
-      if (deep != 0) {
-        const int m = __builtin_ctz(static_cast<unsigned>(deep));
-        alignas(32) double o[4];
-        _mm256_store_pd(o, overlap);
-        deep_at = ks[m], deep_overlap = o[m];
-      }
-    }
+    r.deep = _mm256_movemask_pd(_mm256_cmp_pd(
+                 overlap, _mm256_mul_pd(max_overlap, _mm256_min_pd(rj, ri)), _CMP_GT_OQ)) &
+             ((1 << lanes) - 1);
+    _mm256_store_pd(r.overlap, overlap);
     // The law (element_spring_force<3>): normal spring and dashpot.
     const __m256d dash_n = _mm256_mul_pd(eta_n, vn);
     const __m256d fn = _mm256_sub_pd(_mm256_mul_pd(kn, overlap), dash_n);
@@ -497,20 +503,19 @@ void contact_loop_3d(ContactLoop3& L) {
     const __m256d tz = _mm256_add_pd(bz, _mm256_mul_pd(ksdt, vtz));
     const __m256d t2 = dot3(tx, ty, tz, tx, ty, tz);
     const __m256d slip_mask = _mm256_cmp_pd(t2, _mm256_mul_pd(limit, limit), _CMP_GT_OQ);
-    const int slip = _mm256_movemask_pd(slip_mask);
+    r.slip = _mm256_movemask_pd(slip_mask);
     __m256d fx = tx, fy = ty, fz = tz;  // the new history
     __m256d ux, uy, uz;                 // the tangential force
     const __m256d edx = _mm256_mul_pd(eta_s, vtx), edy = _mm256_mul_pd(eta_s, vty),
                   edz = _mm256_mul_pd(eta_s, vtz);
     __m256d qx = _mm256_mul_pd(dash_n, nx), qy = _mm256_mul_pd(dash_n, ny),
             qz = _mm256_mul_pd(dash_n, nz);  // the dashpots' force on i
-    alignas(32) double slipped[4], ea[4], eb[4];
-    if (slip != 0) {
+    {
       const __m256d f = _mm256_div_pd(limit, _mm256_sqrt_pd(t2));
       const __m256d capx = _mm256_mul_pd(tx, f), capy = _mm256_mul_pd(ty, f),
                     capz = _mm256_mul_pd(tz, f);
       _mm256_store_pd(
-          slipped,
+          r.slipped,
           _mm256_mul_pd(_mm256_mul_pd(half, dot3(_mm256_add_pd(capx, bx), _mm256_add_pd(capy, by),
                                                  _mm256_add_pd(capz, bz), _mm256_sub_pd(tx, capx),
                                                  _mm256_sub_pd(ty, capy), _mm256_sub_pd(tz, capz))),
@@ -527,8 +532,10 @@ void contact_loop_3d(ContactLoop3& L) {
     qy = _mm256_blendv_pd(_mm256_add_pd(qy, edy), qy, slip_mask);
     qz = _mm256_blendv_pd(_mm256_add_pd(qz, edz), qz, slip_mask);
     if constexpr (Energy) {
-      _mm256_store_pd(ea, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, kn), overlap), overlap));
-      _mm256_store_pd(eb, _mm256_mul_pd(_mm256_mul_pd(half, dot3(fx, fy, fz, fx, fy, fz)), inv_ks));
+      _mm256_store_pd(r.ea,
+                      _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, kn), overlap), overlap));
+      _mm256_store_pd(r.eb,
+                      _mm256_mul_pd(_mm256_mul_pd(half, dot3(fx, fy, fz, fx, fy, fz)), inv_ks));
     }
     // On i: -fn n + the tangential force, at the common point (add_at_common_point):
     // c = n x on_i turns i by l_i c and j by l_j c; the dashpots' share likewise.
@@ -538,15 +545,14 @@ void contact_loop_3d(ContactLoop3& L) {
     const __m256d oz = _mm256_add_pd(_mm256_mul_pd(mfn, nz), uz);
     __m256d mx, my, mz;
     cross3(nx, ny, nz, ox, oy, oz, mx, my, mz);
-    __m256d gx = zero, gy = zero, gz = zero;  // n x the dashpots' force
-    if (L.dashpots) {
-      cross3(nx, ny, nz, qx, qy, qz, gx, gy, gz);
-    } else {
-      qx = qy = qz = zero;  // their sums stay zero (the kicks do not read them)
-    }
+    // Without dashpots their sums stay zero (the kicks do not read them).
+    qx = _mm256_and_pd(qx, dash_on), qy = _mm256_and_pd(qy, dash_on),
+    qz = _mm256_and_pd(qz, dash_on);
+    __m256d gx, gy, gz;  // n x the dashpots' force
+    cross3(nx, ny, nz, qx, qy, qz, gx, gy, gz);
     // Each lane's rows of ElementSum<3> (force, dashpot force, moment, dashpot moment):
     // i adds (on, q, l_i c, l_i g), j adds (-on, -q, l_j c, l_j g); a - b is a + (-b).
-    __m256d ai[4], bi[4], ci[4], bj[4], cj[4];
+    __m256d *ai = r.ai, *bi = r.bi, *ci = r.ci, *bj = r.bj, *cj = r.cj;
     transpose4(ox, oy, oz, qx, ai[0], ai[1], ai[2], ai[3]);
     transpose4(qy, qz, _mm256_mul_pd(li, mx), _mm256_mul_pd(li, my), bi[0], bi[1], bi[2], bi[3]);
     transpose4(_mm256_mul_pd(li, mz), _mm256_mul_pd(li, gx), _mm256_mul_pd(li, gy),
@@ -556,23 +562,40 @@ void contact_loop_3d(ContactLoop3& L) {
     transpose4(_mm256_mul_pd(lj, mz), _mm256_mul_pd(lj, gx), _mm256_mul_pd(lj, gy),
                _mm256_mul_pd(lj, gz), cj[0], cj[1], cj[2], cj[3]);
     // The new histories with each entry's i and j.
-    __m256d out[4];
-    transpose4(rows, fx, fy, fz, out[0], out[1], out[2], out[3]);
-    // Lane by lane in entry order, as the scalar loop adds them.
-    for (int m = 0; m < lanes; ++m) {
-      if constexpr (Energy) elastic += ea[m];
-      if (slip >> m & 1) dissipated += slipped[m];
-      if constexpr (Energy) elastic += eb[m];
-      _mm256_storeu_pd(ent[m], out[m]);
-      double* si = sum + 12 * is[m];
-      double* sj = sum + 12 * js[m];
-      _mm256_storeu_pd(si, _mm256_add_pd(_mm256_loadu_pd(si), ai[m]));
-      _mm256_storeu_pd(si + 4, _mm256_add_pd(_mm256_loadu_pd(si + 4), bi[m]));
-      _mm256_storeu_pd(si + 8, _mm256_add_pd(_mm256_loadu_pd(si + 8), ci[m]));
-      _mm256_storeu_pd(sj, _mm256_sub_pd(_mm256_loadu_pd(sj), ai[m]));
-      _mm256_storeu_pd(sj + 4, _mm256_add_pd(_mm256_loadu_pd(sj + 4), bj[m]));
-      _mm256_storeu_pd(sj + 8, _mm256_add_pd(_mm256_loadu_pd(sj + 8), cj[m]));
+    transpose4(rows, fx, fy, fz, r.out[0], r.out[1], r.out[2], r.out[3]);
+  };
+  auto scatter = [&](const Group& r) __attribute__((always_inline)) {
+    if (r.deep != 0 && deep_at == L.none) {
+      const int m = __builtin_ctz(static_cast<unsigned>(r.deep));
+      deep_at = r.ks[m], deep_overlap = r.overlap[m];
     }
+    // Lane by lane in entry order, as the scalar loop adds them.
+    for (int m = 0; m < r.lanes; ++m) {
+      if constexpr (Energy) elastic += r.ea[m];
+      if (r.slip >> m & 1) dissipated += r.slipped[m];
+      if constexpr (Energy) elastic += r.eb[m];
+      _mm256_storeu_pd(r.ent[m], r.out[m]);
+      double* si = sum + 12 * r.is[m];
+      double* sj = sum + 12 * r.js[m];
+      _mm256_storeu_pd(si, _mm256_add_pd(_mm256_loadu_pd(si), r.ai[m]));
+      _mm256_storeu_pd(si + 4, _mm256_add_pd(_mm256_loadu_pd(si + 4), r.bi[m]));
+      _mm256_storeu_pd(si + 8, _mm256_add_pd(_mm256_loadu_pd(si + 8), r.ci[m]));
+      _mm256_storeu_pd(sj, _mm256_sub_pd(_mm256_loadu_pd(sj), r.ai[m]));
+      _mm256_storeu_pd(sj + 4, _mm256_add_pd(_mm256_loadu_pd(sj + 4), r.bj[m]));
+      _mm256_storeu_pd(sj + 8, _mm256_add_pd(_mm256_loadu_pd(sj + 8), r.cj[m]));
+    }
+  };
+  Group a, b;
+  std::size_t g = 0;
+  for (; g + 8 <= n; g += 8) {
+    compute(g, a);
+    compute(g + 4, b);
+    scatter(a);
+    scatter(b);
+  }
+  for (; g < n; g += 4) {
+    compute(g, a);
+    scatter(a);
   }
   L.elastic = elastic, L.dissipated = dissipated;
   L.deep_at = deep_at, L.deep_overlap = deep_overlap;
