@@ -39,6 +39,7 @@ add_custom_target(edem_build_info
 add_library(edem_engine
   src/bodies.cpp
   src/simulation.cpp
+  src/pair_loops.cpp
   src/simd_kernels_avx2.cpp)
 # The vector loops: AVX2 without FMA (no product and sum fused, so each lane rounds as the
 # scalar code does), chosen at run time; elsewhere the unit only says it has none.
