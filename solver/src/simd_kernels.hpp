@@ -20,7 +20,7 @@ bool avx2_available();
 // law, which alone decides a break): the scalar and the vector kernel screen alike.
 inline constexpr double kBreakScreen = 1e-12;
 
-// The 2-D bond loop's inputs. Layouts (static_asserts in simulation.cpp):
+// The 2-D bond loop's inputs. Layouts (static_asserts in pair_loops.cpp):
 // - x: element centres as (x, y) pairs; rotation: one double per element;
 // - springs: PoreSpring<2>, 80 bytes: i, j (int32 at 0, 4), set (int32 at 8), intact
 //   (byte at 12), n_ref (2 doubles at 16), d0, li0, k_r, rot_i0, rot_j0, turn_ref
