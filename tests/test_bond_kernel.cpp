@@ -131,6 +131,22 @@ TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBit) {
   }
 }
 
+// `scene` run `steps` steps with the vector loops and with the scalar ones, on `threads`:
+// the same bits are expected. Returns the vector run's energies.
+template <int D>
+EnergyLedger expect_vector_loops_match(const Scene<D>& scene, int steps, int threads) {
+  Simulation<D> vector(scene), scalar(scene);
+  scalar.use_simd_kernels(false);
+  EXPECT_TRUE(vector.simd_kernels());
+  EXPECT_FALSE(scalar.simd_kernels());
+  vector.set_threads(threads);
+  scalar.set_threads(threads);
+  vector.advance(steps);
+  scalar.advance(steps);
+  test::expect_identical(vector, scalar);
+  return vector.energy();
+}
+
 TEST(BondKernel, VectorLoopGivesTheScalarLoopsStateToTheBit) {
   // The AVX2 contact and bond loops (four pairs a lane each) against the scalar ones: the
   // same bits, breaks and energies included, on one thread and on two (kKernelCases).
@@ -139,16 +155,7 @@ TEST(BondKernel, VectorLoopGivesTheScalarLoopsStateToTheBit) {
   for (const auto& c : kKernelCases) {
     for (int threads : {1, 2}) {
       SCOPED_TRACE(std::string(c.scene) + ", threads " + std::to_string(threads));
-      Simulation<2> vector(kernel_case_scene(c));
-      Simulation<2> scalar(kernel_case_scene(c));
-      scalar.use_simd_kernels(false);
-      ASSERT_TRUE(vector.simd_kernels());
-      ASSERT_FALSE(scalar.simd_kernels());
-      vector.set_threads(threads);
-      scalar.set_threads(threads);
-      vector.advance(c.steps);
-      scalar.advance(c.steps);
-      test::expect_identical(vector, scalar);
+      expect_vector_loops_match(kernel_case_scene(c), c.steps, threads);
       if (HasFatalFailure()) return;
     }
   }
@@ -220,19 +227,11 @@ TEST(Kernels3D, VectorLoopsGiveTheScalarLoopsStateToTheBit) {
   for (const auto& c : cases) {
     for (int threads : {1, 2}) {
       SCOPED_TRACE(c.name + ", threads " + std::to_string(threads));
-      Simulation<3> vector(c.scene), scalar(c.scene);
-      scalar.use_simd_kernels(false);
-      ASSERT_TRUE(vector.simd_kernels());
-      ASSERT_FALSE(scalar.simd_kernels());
-      vector.set_threads(threads);
-      scalar.set_threads(threads);
-      vector.advance(c.steps);
-      scalar.advance(c.steps);
-      test::expect_identical(vector, scalar);
+      const auto vector = expect_vector_loops_match(c.scene, c.steps, threads);
       if (HasFatalFailure()) return;
       // Not a vacuous comparison: contacts were loaded and slid.
-      EXPECT_GT(vector.energy().elastic_element, 0.0);
-      EXPECT_GT(vector.energy().dissipated, 0.0);
+      EXPECT_GT(vector.elastic_element, 0.0);
+      EXPECT_GT(vector.dissipated, 0.0);
     }
   }
 }

@@ -50,6 +50,25 @@ inline void Simulation<D>::apply_dashpot(const Target& t, int i, int j, const Pa
                          f, on_i);
 }
 
+// The vector contact loops' inputs (simd_kernels.hpp), for the sums of `t`.
+template <int D>
+void Simulation<D>::contact_inputs(simd::ContactInputs& in, const Target& t, bool energy,
+                                   bool one_law) {
+  const auto& s = state_;
+  in.x = s.x.data()->data(), in.v = s.v.data()->data();
+  if constexpr (D == 3)
+    in.omega = s.omega.data()->data();
+  else
+    in.omega = s.omega.data();
+  in.radius = s.radius.data(), in.material = s.material.data();
+  in.n_materials = static_cast<int>(scene_.materials.size());
+  in.laws = &laws_[0].kn;
+  in.entries = reinterpret_cast<unsigned char*>(neighbors_.entries().data());
+  in.sum = t.sum->force.data();
+  in.dt = scene_.dt, in.max_overlap = scene_.max_overlap;
+  in.one_law = one_law, in.energy = energy, in.dashpots = dashpots_;
+}
+
 // 2-D element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
 // act on a pair at once, eq. 3), for neighbour-list entries [lo, hi). The hot loop: the
 // inputs are read through local pointers and the sums kept in locals, so that the
@@ -213,14 +232,7 @@ void Simulation<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target& t)
                     offsetof(typename NeighborList<3>::Entry, ft) == 8);
       static_assert(sizeof(ElementSum<3>) == 96 && offsetof(ElementSum<3>, moment) == 48);
       static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
-      loop.x = x->data(), loop.v = v->data(), loop.omega = omega->data();
-      loop.radius = radius, loop.material = material;
-      loop.n_materials = static_cast<int>(nm);
-      loop.laws = &laws_[0].kn;
-      loop.entries = reinterpret_cast<unsigned char*>(entries);
-      loop.sum = out.sum->force.data();
-      loop.dt = dt, loop.max_overlap = max_overlap;
-      loop.one_law = OneLaw, loop.energy = Energy, loop.dashpots = dashpots;
+      contact_inputs(loop, out, Energy, OneLaw);
       loop.touching = touching;
       loop.none = hi;
     }
@@ -534,20 +546,9 @@ void Simulation<D>::contacts_avx2(std::size_t lo, std::size_t hi, const Target& 
                   offsetof(typename NeighborList<2>::Entry, ft) == 8);
     static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
     if (lo == hi) return;
-    const auto& s = state_;
     simd::ContactLoop loop;
-    loop.x = s.x.data()->data();
-    loop.v = s.v.data()->data();
-    loop.omega = s.omega.data();
-    loop.radius = s.radius.data();
-    loop.material = s.material.data();
-    loop.n_materials = static_cast<int>(scene_.materials.size());
-    loop.laws = &laws_[0].kn;
-    loop.entries = reinterpret_cast<unsigned char*>(neighbors_.entries().data());
-    loop.sum = t.sum->force.data();
-    loop.dt = scene_.dt, loop.max_overlap = scene_.max_overlap;
+    contact_inputs(loop, t, energy, one_law);
     loop.deep_screen = scene_.max_overlap * r_min_;
-    loop.one_law = one_law, loop.energy = energy, loop.dashpots = dashpots_;
     simd::contacts_avx2(lo, hi, loop);
     if (energy) t.tally->elastic_element += loop.elastic;
     t.tally->dissipated += loop.dissipated;

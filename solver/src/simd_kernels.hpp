@@ -49,20 +49,26 @@ struct BondLoop {
 
 void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop);
 
-// The 2-D contact loop's inputs (the half-step dashpot scheme). Layouts: entries are
-// NeighborList<2>::Entry, 16 bytes (i, j as int32, the tangential history ft as a
-// double at 8); laws are ContactLaw, 6 doubles (kn, ks, eta_n, eta_s, mu, inv_ks), one
-// per material pair (material[i] x n_materials + material[j]); v as x; omega and radius
-// one double per element; sum as in BondLoop.
-struct ContactLoop {
+// The contact loops' inputs, in either dimension (the half-step dashpot scheme): the
+// state, the laws, ContactLaw's 6 doubles (kn, ks, eta_n, eta_s, mu, inv_ks) one per
+// material pair (material[i] x n_materials + material[j]), the neighbour entries and the
+// sums.
+struct ContactInputs {
   const double *x, *v, *omega, *radius;
   const int* material;
   int n_materials;
   const double* laws;
   unsigned char* entries;
   double* sum;
-  double dt, max_overlap, deep_screen;
+  double dt, max_overlap;
   bool one_law, energy, dashpots;
+};
+
+// The 2-D contact loop's inputs. Layouts: entries are NeighborList<2>::Entry, 16 bytes
+// (i, j as int32, the tangential history ft as a double at 8); x and v (x, y) pairs;
+// omega and radius one double per element; sum as in BondLoop.
+struct ContactLoop : ContactInputs {
+  double deep_screen;
   // Out: the stored and slipped energy added (elastic only with `energy`), and the first
   // entry too deep (hi: none) with its overlap.
   double elastic, dissipated;
@@ -76,18 +82,10 @@ void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop);
 // (Simulation::contacts_3d has screened the block: the entries listed touch, and the
 // others' histories are released). Layouts: entries are NeighborList<3>::Entry, 32 bytes
 // (i, j as int32, the tangential history ft as 3 doubles at 8); x, v and omega 3 doubles
-// an element; laws, material and radius as in ContactLoop; sum: ElementSum<3>, 12
+// an element; sum: ElementSum<3>, 12
 // doubles: force (0 .. 2), dashpot force (3 .. 5), moment (6 .. 8), dashpot moment
 // (9 .. 11).
-struct ContactLoop3 {
-  const double *x, *v, *omega, *radius;
-  const int* material;
-  int n_materials;
-  const double* laws;
-  unsigned char* entries;
-  double* sum;
-  double dt, max_overlap;
-  bool one_law, energy, dashpots;
+struct ContactLoop3 : ContactInputs {
   const std::uint32_t* touching;  // the block's touching entries, in entry order
   std::size_t count;
   // In and out: the running sums, added to in the scalar loop's order (elastic only with

@@ -56,6 +56,31 @@ inline void cross3(__m256d ax, __m256d ay, __m256d az, __m256d bx, __m256d by, _
   cz = _mm256_sub_pd(_mm256_mul_pd(ax, by), _mm256_mul_pd(ay, bx));
 }
 
+// The element-spring coefficients a lane each (ContactInputs::laws): kn, ks dt, eta_n,
+// eta_s, mu and 1 / ks, of the first law, or of each lane's pair (`lanes`).
+struct LaneLaws {
+  __m256d kn, ksdt, eta_n, eta_s, mu, inv_ks;
+  LaneLaws(const double* law, double dt)
+      : kn(_mm256_set1_pd(law[0])),
+        ksdt(_mm256_set1_pd(law[1] * dt)),
+        eta_n(_mm256_set1_pd(law[2])),
+        eta_s(_mm256_set1_pd(law[3])),
+        mu(_mm256_set1_pd(law[4])),
+        inv_ks(_mm256_set1_pd(law[5])) {}
+  void lanes(const ContactInputs& L, const int* is, const int* js) {
+    const double* l[4];
+    for (int m = 0; m < 4; ++m)
+      l[m] = L.laws + 6 * (L.material[is[m]] * L.n_materials + L.material[js[m]]);
+    const double dt = L.dt;
+    kn = _mm256_set_pd(l[3][0], l[2][0], l[1][0], l[0][0]);
+    ksdt = _mm256_set_pd(l[3][1] * dt, l[2][1] * dt, l[1][1] * dt, l[0][1] * dt);
+    eta_n = _mm256_set_pd(l[3][2], l[2][2], l[1][2], l[0][2]);
+    eta_s = _mm256_set_pd(l[3][3], l[2][3], l[1][3], l[0][3]);
+    mu = _mm256_set_pd(l[3][4], l[2][4], l[1][4], l[0][4]);
+    inv_ks = _mm256_set_pd(l[3][5], l[2][5], l[1][5], l[0][5]);
+  }
+};
+
 template <bool Energy, bool OneSet>
 void bond_loop(std::size_t lo, std::size_t hi, const BondLoop& L) {
   const double* x = L.x;
@@ -215,9 +240,9 @@ void contact_loop(std::size_t lo, std::size_t hi, ContactLoop& L) {
   const double dt = L.dt;
   const bool dashpots = L.dashpots;
   const double* law0 = L.laws;
-  __m256d kn = _mm256_set1_pd(law0[0]), ksdt = _mm256_set1_pd(law0[1] * dt),
-          eta_n = _mm256_set1_pd(law0[2]), eta_s = _mm256_set1_pd(law0[3]),
-          mu = _mm256_set1_pd(law0[4]), inv_ks = _mm256_set1_pd(law0[5]);
+  LaneLaws coef(L.laws, dt);
+  __m256d &kn = coef.kn, &ksdt = coef.ksdt, &eta_n = coef.eta_n, &eta_s = coef.eta_s, &mu = coef.mu,
+          &inv_ks = coef.inv_ks;
   double elastic = 0, dissipated = 0;
   std::size_t deep_at = hi;
   double deep_overlap = 0;
@@ -260,16 +285,7 @@ void contact_loop(std::size_t lo, std::size_t hi, ContactLoop& L) {
       for (int m = 0; m < lanes; ++m) release(m);
       return;
     }
-    if constexpr (!OneLaw) {
-      const double* l[4];
-      for (int m = 0; m < 4; ++m) l[m] = L.laws + 6 * (material[is[m]] * nm + material[js[m]]);
-      kn = _mm256_set_pd(l[3][0], l[2][0], l[1][0], l[0][0]);
-      ksdt = _mm256_set_pd(l[3][1] * dt, l[2][1] * dt, l[1][1] * dt, l[0][1] * dt);
-      eta_n = _mm256_set_pd(l[3][2], l[2][2], l[1][2], l[0][2]);
-      eta_s = _mm256_set_pd(l[3][3], l[2][3], l[1][3], l[0][3]);
-      mu = _mm256_set_pd(l[3][4], l[2][4], l[1][4], l[0][4]);
-      inv_ks = _mm256_set_pd(l[3][5], l[2][5], l[1][5], l[0][5]);
-    }
+    if constexpr (!OneLaw) coef.lanes(L, is, js);
     const __m256d d = _mm256_sqrt_pd(d2);
     const __m256d nx = _mm256_div_pd(dxx, d), ny = _mm256_div_pd(dxy, d);
     const __m256d mny = _mm256_xor_pd(ny, sign);  // t = (-n_y, n_x)
@@ -381,8 +397,6 @@ void contact_loop_3d(ContactLoop3& L) {
   const double* v = L.v;
   const double* omega = L.omega;
   const double* radius = L.radius;
-  const int* material = L.material;
-  const int nm = L.n_materials;
   double* sum = L.sum;
   const double dt = L.dt;
   // Three doubles of a row (the fourth lane zero, never read: the last element's row
@@ -392,10 +406,9 @@ void contact_loop_3d(ContactLoop3& L) {
   const __m256d sign = _mm256_set1_pd(-0.0), zero = _mm256_setzero_pd();
   const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1.0);
   const __m256d max_overlap = _mm256_set1_pd(L.max_overlap);
-  const double* law0 = L.laws;
-  __m256d kn = _mm256_set1_pd(law0[0]), ksdt = _mm256_set1_pd(law0[1] * dt),
-          eta_n = _mm256_set1_pd(law0[2]), eta_s = _mm256_set1_pd(law0[3]),
-          mu = _mm256_set1_pd(law0[4]), inv_ks = _mm256_set1_pd(law0[5]);
+  LaneLaws coef(L.laws, dt);
+  __m256d &kn = coef.kn, &ksdt = coef.ksdt, &eta_n = coef.eta_n, &eta_s = coef.eta_s, &mu = coef.mu,
+          &inv_ks = coef.inv_ks;
   double elastic = L.elastic, dissipated = L.dissipated;
   std::size_t deep_at = L.deep_at;
   double deep_overlap = L.deep_overlap;
@@ -425,16 +438,7 @@ void contact_loop_3d(ContactLoop3& L) {
       is[m] = reinterpret_cast<const int*>(ent[m])[0];
       js[m] = reinterpret_cast<const int*>(ent[m])[1];
     }
-    if constexpr (!OneLaw) {
-      const double* l[4];
-      for (int m = 0; m < 4; ++m) l[m] = L.laws + 6 * (material[is[m]] * nm + material[js[m]]);
-      kn = _mm256_set_pd(l[3][0], l[2][0], l[1][0], l[0][0]);
-      ksdt = _mm256_set_pd(l[3][1] * dt, l[2][1] * dt, l[1][1] * dt, l[0][1] * dt);
-      eta_n = _mm256_set_pd(l[3][2], l[2][2], l[1][2], l[0][2]);
-      eta_s = _mm256_set_pd(l[3][3], l[2][3], l[1][3], l[0][3]);
-      mu = _mm256_set_pd(l[3][4], l[2][4], l[1][4], l[0][4]);
-      inv_ks = _mm256_set_pd(l[3][5], l[2][5], l[1][5], l[0][5]);
-    }
+    if constexpr (!OneLaw) coef.lanes(L, is, js);
     // The pair frame (pair_frame<3>): dx, d, n = dx (1 / d), the lever arms, and the
     // relative velocity at the common point (v_j - v_i) + n x (l_i w_i + l_j w_j).
     __m256d dx, dy, dz, dvx, dvy, dvz, wix, wiy, wiz, wjx, wjy, wjz, rows, ftx, fty, ftz, unused;

@@ -17,6 +17,10 @@
 #include "edem/scene.hpp"
 #include "edem/state.hpp"
 
+namespace edem::simd {
+struct ContactInputs;  // the vector contact loops' inputs (src/simd_kernels.hpp)
+}  // namespace edem::simd
+
 namespace edem {
 
 // What the pair loops add up on one element: the force and moment (eq. 3), and the
@@ -166,6 +170,7 @@ class Simulation {
   template <bool Energy>
   void pore_spring_reference(std::size_t k, double turn, const Target& t, SpringTally& tally);
   void contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy, bool one_law);
+  void contact_inputs(simd::ContactInputs& in, const Target& t, bool energy, bool one_law);
   void pore_springs_scalar(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                            bool one_set);
   void pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
