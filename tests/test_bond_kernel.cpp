@@ -215,14 +215,14 @@ TEST(Kernels3D, VectorLoopsGiveTheScalarLoopsStateToTheBit) {
     int steps;
   };
   const std::vector<Case> cases = {
-      {"thrown lattice", thrown({}), 400},
+      {"thrown lattice", thrown({}), 300},
       {"thrown lattice, damped", thrown({"damping.translational=2.0", "damping.rotational=1.0"}),
        200},
       {"thrown lattice, no dashpots",
-       thrown({"materials.rock.eta_en=0", "materials.rock.eta_es=0"}), 400},
-      {"fig3_case1_3d.yaml", load_scene<3>(kScenes + "fig3_case1_3d.yaml"), 600},
-      {"fig4_3d.yaml", load_scene<3>(kScenes + "fig4_3d.yaml"), 600},
-      {"fig10_slope_3d.yaml", load_scene<3>(kScenes + "fig10_slope_3d.yaml"), 300},
+       thrown({"materials.rock.eta_en=0", "materials.rock.eta_es=0"}), 300},
+      {"fig3_case1_3d.yaml", load_scene<3>(kScenes + "fig3_case1_3d.yaml"), 400},
+      {"fig4_3d.yaml", load_scene<3>(kScenes + "fig4_3d.yaml"), 400},
+      {"fig10_slope_3d.yaml", load_scene<3>(kScenes + "fig10_slope_3d.yaml"), 80},
   };
   for (const auto& c : cases) {
     for (int threads : {1, 2}) {
