@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <string>
 
+#include "edem/config.hpp"
 #include "edem/errors.hpp"
 #include "edem/integrator.hpp"
 #include "support.hpp"
@@ -280,5 +283,35 @@ elements:
   }
 }
 
+TEST(Extremes, SphereImpactTooFastIsStoppedAtTheSameStepByBothContactLoops) {
+  // 3-D: the overlap passes half a radius -> stopped, by the vector contact law (one lane
+  // of a group in use) and by the scalar one at the same step, with the same message.
+  const auto scene = parse_scene<3>(R"(
+dimension: 3
+time: {dt: 1.0e-4, end: 1}
+materials:
+  m: {rho: 100, k_en: 1.0e3, mu: 0}
+elements:
+  - {id: 0, x: [-0.6, 0.1, 0], r: 0.5, material: m, v: [20, 0, 0]}
+  - {id: 1, x: [0.6, 0, 0], r: 0.5, material: m, v: [-20, 0, 0]}
+)",
+                                    "deep3d.yaml");
+  std::string message[2];
+  std::int64_t stopped[2] = {-1, -1};
+  for (int k = 0; k < 2; ++k) {
+    Simulation<3> sim(scene);
+    sim.use_simd_kernels(k == 0);
+    try {
+      while (sim.steps() < 10000) sim.step();
+    } catch (const StabilityError& e) {
+      message[k] = e.what();
+      stopped[k] = sim.steps();
+    }
+    EXPECT_NE(message[k].find("stability.max_overlap"), std::string::npos) << message[k];
+  }
+  EXPECT_GT(stopped[0], 0);
+  EXPECT_EQ(stopped[0], stopped[1]);
+  EXPECT_EQ(message[0], message[1]);
+}
 }  // namespace
 }  // namespace edem

@@ -493,7 +493,7 @@ void Simulation<D>::pore_springs_scalar(std::size_t lo, std::size_t hi, const Ta
 template <int D>
 void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                                       bool one_set) {
-  // 2-D only (the vector loops).
+  // 2-D (the 3-D bond loop is the reference law, pore_springs).
   if constexpr (D == 2) {
     static_assert(sizeof(PoreSpring<2>) == 80 && offsetof(PoreSpring<2>, set) == 8 &&
                   offsetof(PoreSpring<2>, intact) == 12 && offsetof(PoreSpring<2>, n_ref) == 16 &&
@@ -535,12 +535,11 @@ void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Targ
   }
 }
 
-// The contact loop four entries at a time (simd_kernels.hpp; the half-step scheme): the
-// scalar loop's operations and sums in its order, so the same bits.
+// The 2-D contact loop four entries at a time (simd_kernels.hpp; the half-step scheme):
+// the scalar loop's operations and sums in its order, so the same bits. (3-D: contacts_3d.)
 template <int D>
 void Simulation<D>::contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                                   bool one_law) {
-  // 2-D only (the vector loops).
   if constexpr (D == 2) {
     static_assert(sizeof(typename NeighborList<2>::Entry) == 16 &&
                   offsetof(typename NeighborList<2>::Entry, ft) == 8);
