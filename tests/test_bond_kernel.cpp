@@ -2,7 +2,9 @@
 // and the bond turn kept without atan2 against the exact angle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -224,10 +226,14 @@ TEST(Kernels3D, VectorLoopsGiveTheScalarLoopsStateToTheBit) {
       {"fig4_3d.yaml", load_scene<3>(kScenes + "fig4_3d.yaml"), 400},
       {"fig10_slope_3d.yaml", load_scene<3>(kScenes + "fig10_slope_3d.yaml"), 80},
   };
+  // The sanitizer build shortens the runs (EDEM_SCENE_TEST_SCALE, as for the scene tests).
+  const char* scale_text = std::getenv("EDEM_SCENE_TEST_SCALE");
+  const double scale = scale_text ? std::clamp(std::atof(scale_text), 0.05, 1.0) : 1.0;
   for (const auto& c : cases) {
     for (int threads : {1, 2}) {
       SCOPED_TRACE(c.name + ", threads " + std::to_string(threads));
-      const auto vector = expect_vector_loops_match(c.scene, c.steps, threads);
+      const int steps = std::max(20, static_cast<int>(scale * c.steps));
+      const auto vector = expect_vector_loops_match(c.scene, steps, threads);
       if (HasFatalFailure()) return;
       // Not a vacuous comparison: contacts were loaded and slid.
       EXPECT_GT(vector.elastic_element, 0.0);
