@@ -82,9 +82,8 @@ void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop);
 // (Simulation::contacts_3d has screened the block: the entries listed touch, and the
 // others' histories are released). Layouts: entries are NeighborList<3>::Entry, 32 bytes
 // (i, j as int32, the tangential history ft as 3 doubles at 8); x, v and omega 3 doubles
-// an element; sum: ElementSum<3>, 12
-// doubles: force (0 .. 2), dashpot force (3 .. 5), moment (6 .. 8), dashpot moment
-// (9 .. 11).
+// an element; sum: ElementSum<3>, 12 doubles: force (0 .. 2), dashpot force (3 .. 5),
+// moment (6 .. 8), dashpot moment (9 .. 11).
 struct ContactLoop3 : ContactInputs {
   const std::uint32_t* touching;  // the block's touching entries, in entry order
   std::size_t count;

@@ -508,33 +508,37 @@ void contact_loop_3d(ContactLoop3& L) {
     const __m256d t2 = dot3(tx, ty, tz, tx, ty, tz);
     const __m256d slip_mask = _mm256_cmp_pd(t2, _mm256_mul_pd(limit, limit), _CMP_GT_OQ);
     r.slip = _mm256_movemask_pd(slip_mask);
-    __m256d fx = tx, fy = ty, fz = tz;  // the new history
-    __m256d ux, uy, uz;                 // the tangential force
+    // Sliding: the spring held at the Coulomb limit, and what the slider dissipates
+    // (computed in every lane, the stick lanes' discarded: no branch).
+    const __m256d f = _mm256_div_pd(limit, _mm256_sqrt_pd(t2));
+    const __m256d capx = _mm256_mul_pd(tx, f), capy = _mm256_mul_pd(ty, f),
+                  capz = _mm256_mul_pd(tz, f);
+    _mm256_store_pd(
+        r.slipped,
+        _mm256_mul_pd(_mm256_mul_pd(half, dot3(_mm256_add_pd(capx, bx), _mm256_add_pd(capy, by),
+                                               _mm256_add_pd(capz, bz), _mm256_sub_pd(tx, capx),
+                                               _mm256_sub_pd(ty, capy), _mm256_sub_pd(tz, capz))),
+                      inv_ks));
+    // The new history.
+    const __m256d fx = _mm256_blendv_pd(tx, capx, slip_mask),
+                  fy = _mm256_blendv_pd(ty, capy, slip_mask),
+                  fz = _mm256_blendv_pd(tz, capz, slip_mask);
+    // Sticking: the spring and its dashpot; sliding: the slider alone. The tangential
+    // force u, and the dashpots' force on i, q.
     const __m256d edx = _mm256_mul_pd(eta_s, vtx), edy = _mm256_mul_pd(eta_s, vty),
                   edz = _mm256_mul_pd(eta_s, vtz);
-    __m256d qx = _mm256_mul_pd(dash_n, nx), qy = _mm256_mul_pd(dash_n, ny),
-            qz = _mm256_mul_pd(dash_n, nz);  // the dashpots' force on i
-    {
-      const __m256d f = _mm256_div_pd(limit, _mm256_sqrt_pd(t2));
-      const __m256d capx = _mm256_mul_pd(tx, f), capy = _mm256_mul_pd(ty, f),
-                    capz = _mm256_mul_pd(tz, f);
-      _mm256_store_pd(
-          r.slipped,
-          _mm256_mul_pd(_mm256_mul_pd(half, dot3(_mm256_add_pd(capx, bx), _mm256_add_pd(capy, by),
-                                                 _mm256_add_pd(capz, bz), _mm256_sub_pd(tx, capx),
-                                                 _mm256_sub_pd(ty, capy), _mm256_sub_pd(tz, capz))),
-                        inv_ks));
-      fx = _mm256_blendv_pd(tx, capx, slip_mask);
-      fy = _mm256_blendv_pd(ty, capy, slip_mask);
-      fz = _mm256_blendv_pd(tz, capz, slip_mask);
-    }
-    // Sticking: the spring and its dashpot; sliding: the slider alone.
-    ux = _mm256_blendv_pd(_mm256_add_pd(fx, edx), fx, slip_mask);
-    uy = _mm256_blendv_pd(_mm256_add_pd(fy, edy), fy, slip_mask);
-    uz = _mm256_blendv_pd(_mm256_add_pd(fz, edz), fz, slip_mask);
-    qx = _mm256_blendv_pd(_mm256_add_pd(qx, edx), qx, slip_mask);
-    qy = _mm256_blendv_pd(_mm256_add_pd(qy, edy), qy, slip_mask);
-    qz = _mm256_blendv_pd(_mm256_add_pd(qz, edz), qz, slip_mask);
+    const __m256d ux = _mm256_blendv_pd(_mm256_add_pd(fx, edx), fx, slip_mask);
+    const __m256d uy = _mm256_blendv_pd(_mm256_add_pd(fy, edy), fy, slip_mask);
+    const __m256d uz = _mm256_blendv_pd(_mm256_add_pd(fz, edz), fz, slip_mask);
+    const __m256d pnx = _mm256_mul_pd(dash_n, nx), pny = _mm256_mul_pd(dash_n, ny),
+                  pnz = _mm256_mul_pd(dash_n, nz);
+    // Without dashpots their sums stay zero (the kicks do not read them).
+    const __m256d qx =
+        _mm256_and_pd(_mm256_blendv_pd(_mm256_add_pd(pnx, edx), pnx, slip_mask), dash_on);
+    const __m256d qy =
+        _mm256_and_pd(_mm256_blendv_pd(_mm256_add_pd(pny, edy), pny, slip_mask), dash_on);
+    const __m256d qz =
+        _mm256_and_pd(_mm256_blendv_pd(_mm256_add_pd(pnz, edz), pnz, slip_mask), dash_on);
     if constexpr (Energy) {
       _mm256_store_pd(r.ea,
                       _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, kn), overlap), overlap));
@@ -549,9 +553,6 @@ void contact_loop_3d(ContactLoop3& L) {
     const __m256d oz = _mm256_add_pd(_mm256_mul_pd(mfn, nz), uz);
     __m256d mx, my, mz;
     cross3(nx, ny, nz, ox, oy, oz, mx, my, mz);
-    // Without dashpots their sums stay zero (the kicks do not read them).
-    qx = _mm256_and_pd(qx, dash_on), qy = _mm256_and_pd(qy, dash_on),
-    qz = _mm256_and_pd(qz, dash_on);
     __m256d gx, gy, gz;  // n x the dashpots' force
     cross3(nx, ny, nz, qx, qy, qz, gx, gy, gz);
     // Each lane's rows of ElementSum<3> (force, dashpot force, moment, dashpot moment):
