@@ -418,7 +418,7 @@ void contact_loop_3d(ContactLoop3& L) {
   // divisions can interleave: the loop is bound by their latency), into r; then its sums
   // and histories, lane by lane.
   struct Group {
-    int lanes, slip, deep;
+    int lanes, deep;
     int is[4], js[4];
     std::size_t ks[4];
     double* ent[4];
@@ -507,18 +507,21 @@ void contact_loop_3d(ContactLoop3& L) {
     const __m256d tz = _mm256_add_pd(bz, _mm256_mul_pd(ksdt, vtz));
     const __m256d t2 = dot3(tx, ty, tz, tx, ty, tz);
     const __m256d slip_mask = _mm256_cmp_pd(t2, _mm256_mul_pd(limit, limit), _CMP_GT_OQ);
-    r.slip = _mm256_movemask_pd(slip_mask);
     // Sliding: the spring held at the Coulomb limit, and what the slider dissipates
-    // (computed in every lane, the stick lanes' discarded: no branch).
+    // (computed in every lane; a stick lane's is +0, whose sum adds nothing to the bit
+    // where the scalar loop adds nothing: no branch, in the law or in the scatter).
     const __m256d f = _mm256_div_pd(limit, _mm256_sqrt_pd(t2));
     const __m256d capx = _mm256_mul_pd(tx, f), capy = _mm256_mul_pd(ty, f),
                   capz = _mm256_mul_pd(tz, f);
     _mm256_store_pd(
         r.slipped,
-        _mm256_mul_pd(_mm256_mul_pd(half, dot3(_mm256_add_pd(capx, bx), _mm256_add_pd(capy, by),
-                                               _mm256_add_pd(capz, bz), _mm256_sub_pd(tx, capx),
-                                               _mm256_sub_pd(ty, capy), _mm256_sub_pd(tz, capz))),
-                      inv_ks));
+        _mm256_and_pd(
+            _mm256_mul_pd(
+                _mm256_mul_pd(half, dot3(_mm256_add_pd(capx, bx), _mm256_add_pd(capy, by),
+                                         _mm256_add_pd(capz, bz), _mm256_sub_pd(tx, capx),
+                                         _mm256_sub_pd(ty, capy), _mm256_sub_pd(tz, capz))),
+                inv_ks),
+            slip_mask));
     // The new history.
     const __m256d fx = _mm256_blendv_pd(tx, capx, slip_mask),
                   fy = _mm256_blendv_pd(ty, capy, slip_mask),
@@ -577,7 +580,7 @@ void contact_loop_3d(ContactLoop3& L) {
     // Lane by lane in entry order, as the scalar loop adds them.
     for (int m = 0; m < r.lanes; ++m) {
       if constexpr (Energy) elastic += r.ea[m];
-      if (r.slip >> m & 1) dissipated += r.slipped[m];
+      dissipated += r.slipped[m];
       if constexpr (Energy) elastic += r.eb[m];
       _mm256_storeu_pd(r.ent[m], r.out[m]);
       double* si = sum + 12 * r.is[m];

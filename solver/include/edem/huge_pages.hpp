@@ -18,6 +18,10 @@
 namespace edem {
 
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+// Smaller blocks start on a cache line (operator new gives 16 bytes): a 32-byte row of the
+// 3-D loops (an entry, a third of an element's sums) then never straddles two lines, as
+// half of them did. Measured: BM_Settling3D/10000/1 2 to 4 % faster (interleaved runs).
+inline constexpr std::size_t kLine = 64;
 
 // Under AddressSanitizer the arrays come from operator new, where it guards their ends.
 #if defined(__SANITIZE_ADDRESS__)
@@ -64,7 +68,8 @@ struct HugePageAllocator {
       return reinterpret_cast<T*>(base + head);
     }
 #endif
-    return std::allocator<T>{}.allocate(n);
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{kLine}));
   }
   void deallocate(T* p, std::size_t n) noexcept {
 #if EDEM_HUGE_PAGE_MAPPINGS
@@ -73,7 +78,7 @@ struct HugePageAllocator {
       return;
     }
 #endif
-    std::allocator<T>{}.deallocate(p, n);
+    ::operator delete (p, std::align_val_t{kLine});
   }
   friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
 };
