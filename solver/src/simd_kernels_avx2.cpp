@@ -414,9 +414,11 @@ void contact_loop_3d(ContactLoop3& L) {
   double deep_overlap = L.deep_overlap;
   const std::size_t n = L.count;
   const __m256d dash_on = L.dashpots ? _mm256_castsi256_pd(_mm256_set1_epi64x(-1)) : zero;
-  // One group's law, without a branch (so that two groups' chains of square roots and
-  // divisions can interleave: the loop is bound by their latency), into r; then its sums
-  // and histories, lane by lane.
+  // One group's law, without a branch, into r; then its sums and histories, lane by lane.
+  // Two groups are computed before either is scattered. Their chains of square roots and
+  // divisions are not what bounds the loop: one, two or three groups interleaved operation
+  // by operation ran at the same speed (2026-12-17); its instructions do (gathers,
+  // transposes and the scatter, which with the rows it builds is nearly half its time).
   struct Group {
     int lanes, deep;
     int is[4], js[4];
