@@ -3,6 +3,8 @@
 // steps, and still stop an unstable run within stability.check_every steps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -103,6 +105,33 @@ TEST(Advance, FusedStepsGiveTheStateOfSingleStepsIn3D) {
       }
       EXPECT_GT(fused.state().v[0].norm(), 0.0);
     }
+}
+
+// On 2 threads each thread takes the planar walls for its chunk of the elements, after the
+// pair loops: a floor and a side wall, whose elements (the bottom layer, the side layer)
+// lie along the whole index range, are held by them on both threads. Two runs on 2 threads
+// give the same bits; against 1 thread only the order of the sums differs.
+TEST(Advance, TwoThreadsHoldElementsAtPlanarWallsAsOneThreadDoes) {
+  const std::string yaml =
+      test::settling_cube_yaml(12, 12, 10, false) +
+      "  - {type: plane, point: [0, 0, 0], normal: [1, 0, 0], material: rock}\n";
+  auto scene = parse_scene<3>(yaml, "lattice3d.yaml", {"gravity.slope_deg=-20"});
+  ASSERT_EQ(scene.planar_walls.size(), 2u);
+  Simulation<3> one(scene), two(scene), again(scene);
+  two.set_threads(2), again.set_threads(2);
+  one.advance(400), two.advance(400), again.advance(400);
+  test::expect_identical(two, again);
+  double worst = 0;
+  for (std::size_t i = 0; i < one.state().size(); ++i)
+    worst = std::max(worst, (one.state().x[i] - two.state().x[i]).norm());
+  EXPECT_LT(worst, 1e-12);
+  // The walls carry the lattice: at rest against them, not through them.
+  double low = 1;
+  for (const auto& x : two.state().x) low = std::min({low, x.x(), x.z()});
+  EXPECT_GT(low, 0.09);
+  EXPECT_LT(low, 0.1);
+  EXPECT_NEAR(two.energy().mechanical(), one.energy().mechanical(),
+              1e-12 * std::abs(one.energy().mechanical()));
 }
 
 TEST(Advance, UnstableRunIsStoppedWithinCheckEverySteps) {

@@ -285,10 +285,10 @@ void Simulation<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target& t)
   }
 }
 
-// Planar walls, for this thread's share (part of parts) of each wall's nearby elements:
-// only scenes that name walls pay for this.
+// Planar walls, for each wall's nearby elements among elements [e0, e1) (the near lists are
+// in element order): only scenes that name walls pay for this.
 template <int D>
-void Simulation<D>::wall_contacts(std::size_t part, std::size_t parts, const Target& t) {
+void Simulation<D>::wall_contacts(std::size_t e0, std::size_t e1, const Target& t) {
   auto& s = state_;
   const double dt = scene_.dt;
   const std::size_t nm = scene_.materials.size();
@@ -297,7 +297,11 @@ void Simulation<D>::wall_contacts(std::size_t part, std::size_t parts, const Tar
     const auto& wall = scene_.planar_walls[w];
     auto& hist = wall_history_[w];
     const auto& near = wall_near_[w];
-    const std::size_t lo = near.size() * part / parts, hi = near.size() * (part + 1) / parts;
+    const auto first = [&near](std::size_t e) {
+      return static_cast<std::size_t>(
+          std::lower_bound(near.begin(), near.end(), static_cast<int>(e)) - near.begin());
+    };
+    const std::size_t lo = first(e0), hi = first(e1);
     for (std::size_t q = lo; q < hi; ++q) {
       const int i = near[q];
       const double gap = second_order_ ? gap_screen_ : 0.0;

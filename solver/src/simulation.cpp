@@ -128,8 +128,6 @@ void Simulation<D>::update_windows() {
   const auto T = static_cast<std::size_t>(threads_);
   const auto& entries = neighbors_.entries();
   std::size_t reach = 0;  // one past the last element the earlier threads touch
-  for (const auto& near : wall_near_)
-    for (const int i : near) reach = std::max(reach, static_cast<std::size_t>(i) + 1);
   for (std::size_t q = 0; q < T; ++q) {
     auto& k = sinks_[q];
     const std::size_t c0 = entries.size() * q / T, c1 = entries.size() * (q + 1) / T;
@@ -244,7 +242,7 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
     if (fill) std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
     const Target t{sum_.data(), &tally_, &breaks_, &deep};
     contacts(0, neighbors_.entries().size(), t, energy);
-    wall_contacts(0, 1, t);
+    wall_contacts(0, n, t);
     if (next == nullptr) {
       pore_springs(0, springs_.size(), t, energy);
     } else {
@@ -282,21 +280,21 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
       const auto [c0, c1] = chunk(neighbors_.entries().size());
       contacts(c0, k.split, shared, energy);
       contacts(k.split, c1, own, energy);
-      if (id == 0) wall_contacts(0, 1, own);
       const auto [p0, p1] = chunk(springs_.size());
       pore_springs(p0, k.spring_split, shared, energy);
       pore_springs(k.spring_split, p1, own, energy);
 #pragma omp barrier
-      // The shared parts into sum_, in thread order (a few rows of elements each).
-      if (id == 0)
-        for (std::size_t q = 1; q < T; ++q)
-          for (std::size_t i = sinks_[q].lo; i < sinks_[q].hi; ++i) {
-            const auto& add = sinks_[q].sum[i];
-            sum_[i].force += add.force;
-            sum_[i].moment += add.moment;
-            sum_[i].dashpot_force += add.dashpot_force;
-            sum_[i].dashpot_moment += add.dashpot_moment;
-          }
+      // For this thread's chunk of the elements: the shared parts into sum_, in thread
+      // order (a few rows of elements each), then the planar walls.
+      for (std::size_t q = 1; q < T; ++q)
+        for (std::size_t i = std::max(sinks_[q].lo, e0); i < std::min(sinks_[q].hi, e1); ++i) {
+          const auto& add = sinks_[q].sum[i];
+          sum_[i].force += add.force;
+          sum_[i].moment += add.moment;
+          sum_[i].dashpot_force += add.dashpot_force;
+          sum_[i].dashpot_moment += add.dashpot_moment;
+        }
+      wall_contacts(e0, e1, own);
     }
     // Tallies and breaks in thread order: the breaks come out in spring order, as with
     // one thread.

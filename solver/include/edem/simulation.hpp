@@ -121,7 +121,10 @@ class Simulation {
   // `spring_split` on) write into sum_ itself: no other thread writes there. Only the
   // pairs before the split, near the boundary with the earlier threads, go into the
   // thread's own array, whose window [lo, hi) is zeroed and added to sum_ after the loops,
-  // in thread order. Thread 0 writes everything into sum_ and takes the planar walls.
+  // in thread order. Thread 0 writes everything into sum_. Then each thread adds the
+  // windows and takes the planar walls for its chunk of the elements: a wall's elements
+  // (a floor's bottom layer) lie all along the index range, and were they loaded during the
+  // pair loops every later thread's window would span nearly its whole share.
   struct ThreadSink {
     std::vector<ElementSum<D>> sum;
     SpringTally tally;
@@ -162,7 +165,7 @@ class Simulation {
   void contacts(std::size_t lo, std::size_t hi, const Target& t);
   template <bool Energy, bool OneLaw>
   void contacts_3d(std::size_t lo, std::size_t hi, const Target& t);
-  void wall_contacts(std::size_t part, std::size_t parts, const Target& t);
+  void wall_contacts(std::size_t e0, std::size_t e1, const Target& t);
   void rebuild_neighbors();
   void pore_springs(std::size_t lo, std::size_t hi, const Target& t, bool energy);
   template <bool Energy, bool OneSet>
