@@ -78,7 +78,7 @@ struct HugePageAllocator {
       return;
     }
 #endif
-    ::operator delete (p, std::align_val_t{kLine});
+    ::operator delete (p, n * sizeof(T), std::align_val_t{kLine});
   }
   friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
 };
