@@ -71,14 +71,14 @@ struct HugePageAllocator {
     if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
     return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{kLine}));
   }
-  void deallocate(T* p, std::size_t n) noexcept {
+  void deallocate(T* p, [[maybe_unused]] std::size_t n) noexcept {
 #if EDEM_HUGE_PAGE_MAPPINGS
     if (n * sizeof(T) >= kHugePage) {
       munmap(p, mapped_bytes(n));
       return;
     }
 #endif
-    ::operator delete (p, n * sizeof(T), std::align_val_t{kLine});
+    ::operator delete (p, std::align_val_t{kLine});
   }
   friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
 };
