@@ -125,10 +125,11 @@ TEST(Advance, TwoThreadsHoldElementsAtPlanarWallsAsOneThreadDoes) {
   for (std::size_t i = 0; i < one.state().size(); ++i)
     worst = std::max(worst, (one.state().x[i] - two.state().x[i]).norm());
   EXPECT_LT(worst, 1e-12);
-  // The walls carry the lattice: at rest against them, not through them.
+  // The walls carry the lattice: pressed into them by far less than a millimetre (free,
+  // it would have fallen 8 mm in these 400 steps), not through them.
   double low = 1;
   for (const auto& x : two.state().x) low = std::min({low, x.x(), x.z()});
-  EXPECT_GT(low, 0.09);
+  EXPECT_GT(low, 0.099);
   EXPECT_LT(low, 0.1);
   EXPECT_NEAR(two.energy().mechanical(), one.energy().mechanical(),
               1e-12 * std::abs(one.energy().mechanical()));
