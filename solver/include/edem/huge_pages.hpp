@@ -52,6 +52,7 @@ struct HugePageAllocator {
     return (n * sizeof(T) + kHugePage - 1) / kHugePage * kHugePage;
   }
   T* allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
 #if EDEM_HUGE_PAGE_MAPPINGS
     if (n * sizeof(T) >= kHugePage) {
       const std::size_t bytes = mapped_bytes(n);
@@ -68,7 +69,6 @@ struct HugePageAllocator {
       return reinterpret_cast<T*>(base + head);
     }
 #endif
-    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
     return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{kLine}));
   }
   void deallocate(T* p, [[maybe_unused]] std::size_t n) noexcept {
