@@ -10,11 +10,10 @@
 #include <numbers>
 #include <string>
 
-#include "edem/config.hpp"
-#include "edem/errors.hpp"
-#include "edem/integrator.hpp"
-#include "edem/simulation.hpp"
+#include "core/errors.hpp"
+#include "engine/simulation.hpp"
 #include "impact.hpp"  // tests/: the impact as the tests measure it
+#include "scene/reader.hpp"
 
 namespace {
 

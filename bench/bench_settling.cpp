@@ -9,8 +9,8 @@
 #include <string>
 #include <utility>
 
-#include "edem/config.hpp"
-#include "edem/simulation.hpp"
+#include "engine/simulation.hpp"
+#include "scene/reader.hpp"
 #include "settling_lattice.hpp"  // tests/: the scene, shared with the kernel tests
 
 namespace {

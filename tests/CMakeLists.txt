@@ -23,7 +23,7 @@ add_executable(edem_tests
   test_spheres.cpp
   test_sphere_bonds.cpp
   test_scenes_3d.cpp)
-target_link_libraries(edem_tests PRIVATE edem_core GTest::gtest_main)
+target_link_libraries(edem_tests PRIVATE edem_lib GTest::gtest_main)
 target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               EDEM_CONFIGS="${PROJECT_SOURCE_DIR}/configs"
@@ -40,6 +40,9 @@ gtest_discover_tests(edem_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE"
 find_program(DEBIAN_PYTHON /usr/bin/python3 NO_DEFAULT_PATH)
 find_program(SNAKEMAKE snakemake)
 if(DEBIAN_PYTHON)
+  # The folders are libraries whose includes and links run one way (solver/CMakeLists.txt).
+  add_test(NAME layout.layers
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.py)
   # ParaView files read back with a real XML parser (and by pvpython where installed).
   add_test(NAME vtk.read_back
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk/test_vtk_readback.py

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "edem/simulation.hpp"
+#include "engine/simulation.hpp"
 
 namespace edem::test {
 

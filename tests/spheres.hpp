@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <numbers>
 
-#include "edem/scene.hpp"
+#include "model/scene.hpp"
 
 namespace edem::test {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "edem/config.hpp"
-#include "edem/simulation.hpp"
+#include "engine/simulation.hpp"
+#include "scene/reader.hpp"
 
 namespace edem::test {
 

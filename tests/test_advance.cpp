@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "edem/config.hpp"
-#include "edem/errors.hpp"
-#include "edem/integrator.hpp"
+#include "core/errors.hpp"
+#include "model/setup.hpp"
+#include "scene/reader.hpp"
 #include "settling_lattice.hpp"
 #include "support.hpp"
 
@@ -140,7 +140,7 @@ TEST(Advance, UnstableRunIsStoppedWithinCheckEverySteps) {
     auto scene =
         test::scene_from(test::kBondedLattice,
                          {"time.force_dt=true", "stability.check_every=" + std::to_string(every)});
-    const auto state = State<2>::from_scene(scene);
+    const auto state = make_state<2>(scene);
     scene.dt = 1.2 * dense_critical_dt(scene, state, make_pore_springs(scene, state));
     for (std::size_t k = 0; k < scene.elements.size(); ++k)
       scene.elements[k].v = {1e-6 * static_cast<double>(k % 3), 2e-6 * static_cast<double>(k % 5)};

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "edem/pore_spring.hpp"
+#include "model/laws/bond/pore_spring.hpp"
 #include "settling_lattice.hpp"
 #include "support.hpp"
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "edem/errors.hpp"
+#include "core/errors.hpp"
 #include "support.hpp"
 
 namespace edem {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "edem/element_spring.hpp"
 #include "impact.hpp"
+#include "model/laws/contact/element_spring.hpp"
 #include "support.hpp"
 
 namespace edem {

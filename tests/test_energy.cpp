@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "edem/integrator.hpp"
 #include "support.hpp"
 
 namespace edem {

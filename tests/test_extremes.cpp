@@ -8,9 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "edem/config.hpp"
-#include "edem/errors.hpp"
-#include "edem/integrator.hpp"
+#include "core/errors.hpp"
+#include "scene/reader.hpp"
 #include "support.hpp"
 
 namespace edem {

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "edem/config.hpp"
-#include "edem/errors.hpp"
+#include "core/errors.hpp"
 #include "fuzz/scene_check.hpp"
+#include "scene/reader.hpp"
 
 namespace edem {
 namespace {

@@ -9,8 +9,9 @@
 #include <fstream>
 #include <string>
 
-#include "edem/critical_step.hpp"
-#include "edem/errors.hpp"
+#include "core/errors.hpp"
+#include "model/critical_step.hpp"
+#include "model/setup.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
@@ -90,7 +91,7 @@ struct GrowthRun {
 
 GrowthRun run_falling_pair(double fraction, std::int64_t steps) {
   auto scene = parse_scene(kFallingPair, "pair.yaml");
-  const auto state = State<2>::from_scene(scene);
+  const auto state = make_state<2>(scene);
   scene.dt = fraction * dense_critical_dt(scene, state, make_pore_springs(scene, state));
   Simulation<2> sim(scene);
   GrowthRun r;

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <vector>
 
-#include "edem/huge_pages.hpp"
+#include "core/huge_pages.hpp"
 
 namespace edem {
 namespace {

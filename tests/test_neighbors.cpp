@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "edem/bodies.hpp"
-#include "edem/neighbor_grid.hpp"
+#include "analysis/bodies.hpp"
+#include "engine/neighbor_list.hpp"
 #include "support.hpp"
 
 namespace edem {

@@ -7,7 +7,8 @@
 #include <cstdio>
 #include <map>
 
-#include "edem/errors.hpp"
+#include "core/errors.hpp"
+#include "model/setup.hpp"
 #include "support.hpp"
 
 namespace edem {
@@ -27,8 +28,8 @@ TEST(Perturb, SeededBoundedAndReproducible) {
   const auto a = load_scene(kScene, {"perturb.seed=3", "perturb.amplitude=0.004"});
   const auto again = load_scene(kScene, {"perturb.seed=3", "perturb.amplitude=0.004"});
   const auto other = load_scene(kScene, {"perturb.seed=4", "perturb.amplitude=0.004"});
-  const auto s0 = State<2>::from_scene(base), s1 = State<2>::from_scene(a),
-             s2 = State<2>::from_scene(again), s3 = State<2>::from_scene(other);
+  const auto s0 = make_state<2>(base), s1 = make_state<2>(a), s2 = make_state<2>(again),
+             s3 = make_state<2>(other);
   double mean = 0;
   int mobile = 0, differs = 0;
   for (std::size_t i = 0; i < s0.size(); ++i) {
@@ -49,7 +50,7 @@ TEST(Perturb, SeededBoundedAndReproducible) {
   // The draw belongs to the element (its id), not to its place in the list.
   auto reversed = a;
   std::reverse(reversed.elements.begin(), reversed.elements.end());
-  const auto sr = State<2>::from_scene(reversed);
+  const auto sr = make_state<2>(reversed);
   std::map<std::int64_t, Eigen::Vector2d> at;
   for (std::size_t i = 0; i < s1.size(); ++i) at[s1.id[i]] = s1.x[i];
   for (std::size_t i = 0; i < sr.size(); ++i) EXPECT_EQ(sr.x[i], at[sr.id[i]]);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "edem/pore_spring.hpp"
+#include "model/laws/bond/pore_spring.hpp"
 #include "support.hpp"
 
 namespace edem {

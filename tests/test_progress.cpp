@@ -5,7 +5,7 @@
 #include <sstream>
 #include <thread>
 
-#include "edem/progress.hpp"
+#include "io/progress.hpp"
 
 namespace edem {
 namespace {

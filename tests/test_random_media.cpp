@@ -11,8 +11,8 @@
 #include <set>
 #include <string>
 
-#include "edem/bodies.hpp"
-#include "edem/errors.hpp"
+#include "analysis/bodies.hpp"
+#include "core/errors.hpp"
 #include "support.hpp"
 
 namespace edem {

@@ -9,10 +9,11 @@
 #include <cstdio>
 #include <numbers>
 
-#include "edem/bodies.hpp"
-#include "edem/config.hpp"
-#include "edem/critical_step.hpp"
-#include "edem/metrics.hpp"
+#include "analysis/bodies.hpp"
+#include "analysis/metrics.hpp"
+#include "model/critical_step.hpp"
+#include "model/setup.hpp"
+#include "scene/reader.hpp"
 #include "support.hpp"
 
 namespace edem {
@@ -362,7 +363,7 @@ TEST(RotationalBond, PaperCdesHaveNoFloppyModes) {
       auto scene = load_scene(std::string(EDEM_CONFIGS) + "/scenes/" + c.scene);
       if (zero)
         for (auto& p : scene.pore_spring_sets) p.k_pr_auto = false, p.k_pr = 0;
-      const auto state = State<2>::from_scene(scene);
+      const auto state = make_state<2>(scene);
       const auto springs = make_pore_springs(scene, state);
       std::vector<int> label(state.size(), -1);
       int labels = 0;
@@ -414,7 +415,7 @@ pore_springs:
   - {pairs: same_cde, set: inside}
 )")});
   for (const auto& c : cases) {
-    const auto state = State<2>::from_scene(c.scene);
+    const auto state = make_state<2>(c.scene);
     const auto springs = make_pore_springs(c.scene, state);
     const auto bound = critical_time_step(c.scene, state, springs);
     const double exact = dense_critical_dt(c.scene, state, springs);

@@ -8,8 +8,9 @@
 #include <map>
 #include <set>
 
-#include "edem/bodies.hpp"
-#include "edem/builders.hpp"
+#include "analysis/bodies.hpp"
+#include "model/setup.hpp"
+#include "scene/generators.hpp"
 #include "support.hpp"
 
 namespace edem {
@@ -205,7 +206,7 @@ TEST(Scenes, EveryScenesEnergyBalanceStaysBelowOnePerMille) {
 template <int D>
 void run_at_nine_tenths(const std::filesystem::path& path, const char* scheme) {
   auto scene = load_scene<D>(path.string(), {std::string("time.dashpots=") + scheme});
-  const auto state = State<D>::from_scene(scene);
+  const auto state = make_state<D>(scene);
   scene.dt = 0.9 * critical_time_step(scene, state, make_pore_springs(scene, state)).dt;
   scene.force_dt = true;
   scene.t_end = budgeted_end(scene, scene.t_end);

@@ -10,11 +10,11 @@
 #include <set>
 #include <sstream>
 
-#include "edem/builders.hpp"
-#include "edem/config.hpp"
-#include "edem/errors.hpp"
-#include "edem/planar_wall.hpp"
-#include "edem/simulation.hpp"
+#include "core/errors.hpp"
+#include "engine/simulation.hpp"
+#include "model/planar_wall.hpp"
+#include "scene/generators.hpp"
+#include "scene/reader.hpp"
 #include "support.hpp"
 
 namespace edem {

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "edem/critical_step.hpp"
 #include "impact.hpp"
+#include "model/critical_step.hpp"
 #include "support.hpp"
 
 namespace edem {

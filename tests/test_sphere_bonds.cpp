@@ -14,11 +14,12 @@
 #include <sstream>
 #include <vector>
 
-#include "edem/critical_step.hpp"
-#include "edem/errors.hpp"
-#include "edem/metrics.hpp"
-#include "edem/simulation.hpp"
-#include "edem/sphere_bond.hpp"
+#include "analysis/metrics.hpp"
+#include "core/errors.hpp"
+#include "engine/simulation.hpp"
+#include "model/critical_step.hpp"
+#include "model/laws/bond/sphere_bond.hpp"
+#include "model/setup.hpp"
 #include "spheres.hpp"
 #include "support.hpp"
 
@@ -402,7 +403,7 @@ TEST(SphereCde, BondedClustersHaveNoFloppyModesUnlessTheBondsCarryNoMoment) {
   // rigid body. A pair bonded without bending and twisting stiffness keeps 3 more: it can
   // twist, and turn both spheres alike across the line, at no cost.
   auto count = [](const Scene<3>& scene) {
-    const auto state = State<3>::from_scene(scene);
+    const auto state = make_state<3>(scene);
     const auto springs = make_pore_springs(scene, state);
     return floppy_modes(scene, state, PoreSpringView<3>(springs), std::vector<int>(state.size(), 0),
                         1, 100)[0];
@@ -433,7 +434,7 @@ TEST(SphereCde, AssembledCriticalStepBoundsTheExactOne) {
   scene.planar_walls = {test::floor_plane()};
   scene.gravity = V3(0, 0, -9.81);
   test::bond_all(scene, 4e6, 1e6, 0.01);
-  const auto state = State<3>::from_scene(scene);
+  const auto state = make_state<3>(scene);
   const auto springs = make_pore_springs(scene, state);
   const auto bound = critical_time_step(scene, state, PoreSpringView<3>(springs));
   const double exact = dense_critical_dt(scene, state, PoreSpringView<3>(springs));

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "edem/element_spring.hpp"
-#include "edem/simulation.hpp"
+#include "engine/simulation.hpp"
+#include "model/laws/contact/element_spring.hpp"
 #include "spheres.hpp"
 
 namespace edem {

@@ -13,13 +13,12 @@
 #include <set>
 #include <variant>
 
-#include "edem/bodies.hpp"
-#include "edem/build_info.hpp"
-#include "edem/config.hpp"
-#include "edem/errors.hpp"
-#include "edem/integrator.hpp"
-#include "edem/run.hpp"
-#include "edem/simulation.hpp"
+#include "analysis/bodies.hpp"
+#include "core/errors.hpp"
+#include "engine/simulation.hpp"
+#include "io/build_info.hpp"
+#include "io/run.hpp"
+#include "scene/reader.hpp"
 
 namespace {
 

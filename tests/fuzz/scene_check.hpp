@@ -9,8 +9,8 @@
 #include <variant>
 #include <vector>
 
-#include "edem/config.hpp"
-#include "edem/errors.hpp"
+#include "core/errors.hpp"
+#include "scene/reader.hpp"
 
 namespace edem::fuzz {
 

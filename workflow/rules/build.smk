@@ -7,11 +7,13 @@ rule build_solver:
     input:
         "CMakeLists.txt",
         "CMakePresets.json",
-        "solver/CMakeLists.txt",
-        "solver/cmake/build_info.cmake",
         "bench/CMakeLists.txt",
-        sorted(glob.glob("solver/include/edem/*.hpp") + glob.glob("solver/src/*.cpp")),
-        "solver/app/main.cpp",
+        # Every library folder's sources, headers and build files (solver/*/, laws too).
+        sorted(
+            glob.glob("solver/**/*.[ch]pp", recursive=True)
+            + glob.glob("solver/**/CMakeLists.txt", recursive=True)
+            + glob.glob("solver/**/*.cmake", recursive=True)
+        ),
         sorted(glob.glob("bench/*.cpp")),
     output:
         SOLVER,

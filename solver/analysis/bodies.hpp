@@ -1,0 +1,20 @@
+// Bodies: the connected components of mobile elements joined by intact pore-springs.
+// A CDE is one body until a crack splits it; wall elements belong to no body (-1).
+#pragma once
+
+#include <vector>
+
+#include "core/state.hpp"
+#include "model/laws/bond/pore_spring.hpp"
+
+namespace edem {
+
+struct Bodies {
+  std::vector<int> body_of;  // per element; bodies numbered by their lowest element index
+  int count = 0;
+};
+
+template <int D>
+Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs);
+
+}  // namespace edem

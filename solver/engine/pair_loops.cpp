@@ -1,0 +1,670 @@
+// The pair loops of Fig. 6's force step (Simulation, simulation.hpp): element-springs at
+// contacts between elements (2-D, and 3-D screened first) and with planar walls, and
+// pore-springs, each loop in its scalar form and, where the processor has AVX2, four
+// pairs at a time (simd_kernels.hpp, the same bits). The step, the element passes, the
+// ledger and the stability checks are in simulation.cpp.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "engine/simd_kernels.hpp"
+#include "engine/simulation.hpp"
+#include "model/laws/bond/sphere_bond.hpp"
+#include "model/planar_wall.hpp"
+
+namespace edem {
+
+namespace {
+// A force on i at the pair's common point, its opposite on j, into the force and moment
+// sums given: i turns by l_i n x on_i, j by l_j n x on_i (3-D: one cross product for both).
+template <int D>
+[[gnu::always_inline]] inline void add_at_common_point(Vec<D>& fi, Vec<D>& fj, Spin<D>& mi,
+                                                       Spin<D>& mj, const PairFrame<D>& f,
+                                                       const Vec<D>& on_i) {
+  fi += on_i;
+  fj -= on_i;
+  if constexpr (D == 3) {
+    const Vec<D> c = f.n.cross(on_i);
+    mi += f.li * c;
+    mj += f.lj * c;
+  } else {
+    mi += cross(Vec<D>(f.li * f.n), on_i);
+    mj += cross(Vec<D>(f.lj * f.n), on_i);
+  }
+}
+}  // namespace
+
+template <int D>
+inline void Simulation<D>::apply_pair(const Target& t, int i, int j, const PairFrame<D>& f,
+                                      const Vec<D>& on_i) {
+  auto &si = t.sum[i], &sj = t.sum[j];
+  add_at_common_point<D>(si.force, sj.force, si.moment, sj.moment, f, on_i);
+}
+
+template <int D>
+inline void Simulation<D>::apply_dashpot(const Target& t, int i, int j, const PairFrame<D>& f,
+                                         const Vec<D>& on_i) {
+  auto &si = t.sum[i], &sj = t.sum[j];
+  add_at_common_point<D>(si.dashpot_force, sj.dashpot_force, si.dashpot_moment, sj.dashpot_moment,
+                         f, on_i);
+}
+
+// The vector contact loops' inputs (simd_kernels.hpp), for the sums of `t`.
+template <int D>
+void Simulation<D>::contact_inputs(simd::ContactInputs& in, const Target& t, bool energy,
+                                   bool one_law) {
+  const auto& s = state_;
+  in.x = s.x.data()->data(), in.v = s.v.data()->data();
+  if constexpr (D == 3)
+    in.omega = s.omega.data()->data();
+  else
+    in.omega = s.omega.data();
+  in.radius = s.radius.data(), in.material = s.material.data();
+  in.n_materials = static_cast<int>(scene_.materials.size());
+  in.laws = &laws_[0].kn;
+  in.entries = reinterpret_cast<unsigned char*>(neighbors_.entries().data());
+  in.sum = t.sum->force.data();
+  in.dt = scene_.dt, in.max_overlap = scene_.max_overlap;
+  in.one_law = one_law, in.energy = energy, in.dashpots = dashpots_;
+}
+
+// 2-D element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
+// act on a pair at once, eq. 3), for neighbour-list entries [lo, hi). The hot loop: the
+// inputs are read through local pointers and the sums kept in locals, so that the
+// compiler need not reload them after every force write. Without `Energy` the stored
+// energy is left out (the compiler drops its sum); slip dissipation is always booked.
+template <int D>
+template <bool Energy, bool OneLaw, bool SecondOrder>
+void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
+  const auto& s = state_;
+  const double dt = scene_.dt, max_overlap = scene_.max_overlap;
+  // No pair can overlap by more than max_overlap x its smaller radius without exceeding
+  // max_overlap x the smallest radius: one comparison screens almost every pair.
+  const double deep_screen = max_overlap * r_min_;
+  const std::size_t nm = scene_.materials.size();
+  const Vec<D>* x = s.x.data();
+  const Vec<D>* v = s.v.data();
+  const Spin<D>* omega = s.omega.data();
+  // The dashpots' velocities: predicted at the full step in the second-order scheme.
+  const Vec<D>* v_dash = SecondOrder ? v_full_.data() : v;
+  const Spin<D>* omega_dash = SecondOrder ? omega_full_.data() : omega;
+  // Pairs apart by less than this may come into contact within the step's time cell.
+  const double reach_screen = SecondOrder ? gap_screen_ : 0.0;
+  const double* radius = s.radius.data();
+  const int* material = s.material.data();
+  const ContactLaw* laws = laws_.data();
+  // One parameter set (the common case, `OneLaw`): its law in a local, which no force
+  // write can alias, so it stays in registers.
+  const ContactLaw law0 = laws_[0];
+  const bool dashpots = dashpots_;
+  auto* entries = neighbors_.entries().data();
+  const Target out = t;  // a local copy: its pointers stay in registers
+  double elastic = 0, dissipated = 0;
+  // A 2-D pair's force -fn n + ft t on i at the common point, and its dashpot share (when
+  // `dash`), onto both elements: i turns by l_i ft and j by l_j ft (n x t = 1).
+  // (Generic, so that a 3-D instance never compiles its body.)
+  auto add_2d = [&out](int i, int j, const Vec<D>& n, const Vec<D>& tan, double li, double lj,
+                       const auto& f, bool dash) {
+    const Vec<D> on_i = f.ft * tan - f.fn * n;
+    auto& si = out.sum[i];
+    auto& sj = out.sum[j];
+    si.force += on_i;
+    sj.force -= on_i;
+    si.moment += li * f.ft;
+    sj.moment += lj * f.ft;
+    if (dash) {
+      const Vec<D> d = f.dashpot_n * n + f.dashpot_t * tan;
+      si.dashpot_force += d;
+      sj.dashpot_force -= d;
+      si.dashpot_moment += li * f.dashpot_t;
+      sj.dashpot_moment += lj * f.dashpot_t;
+    }
+  };
+  // The first pair too deep (hi: none), named after the loop: keeping the entry index
+  // rather than the pair keeps i and j in plain integer registers.
+  std::size_t deep_at = hi;
+  double deep_overlap = 0;
+  for (std::size_t k = lo; k < hi; ++k) {
+    auto& e = entries[k];
+    const int i = e.i, j = e.j;
+    const double reach = radius[i] + radius[j];
+    const double d2 = (x[j] - x[i]).squaredNorm();
+    const ContactLaw& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
+    if (d2 >= reach * reach) {
+      if (norm2(e.ft) != 0) {
+        // Contact lost: the tangential spring's stored energy is released.
+        dissipated += 0.5 * norm2(e.ft) * law.inv_ks;
+        e.ft = zero_tangent<D>();
+      }
+      if constexpr (SecondOrder && D == 2) {
+        // Apart now, but in contact for part of the time cell (just before the contact
+        // begins, just after it ends): the dashpots' share of that part.
+        const double outer = reach + reach_screen;
+        if (!dashpots || d2 >= outer * outer) continue;
+        const double d = std::sqrt(d2);
+        const Vec<D> n = (x[j] - x[i]) / d;
+        const Vec<D> tan(-n.y(), n.x());
+        const double li = 0.5 * (d + radius[i] - radius[j]), lj = d - li;
+        const Vec<D> dvf = v_dash[j] - v_dash[i];
+        const double vnf = dvf.dot(n);
+        const double cell = contact_fractions(reach - d, vnf, 0.0, dt).cell;
+        if (cell == 0) continue;
+        const double vtf = dvf.dot(tan) - (omega_dash[j] * lj + omega_dash[i] * li);
+        double none = 0;
+        const auto f =
+            element_spring_2d(law, 0.0, vnf, vtf, cell, 0.0, 0.0, dt, none, elastic, dissipated);
+        add_2d(i, j, n, tan, li, lj, f, true);
+      }
+      continue;
+    }
+    {
+      // The pair frame in scalars: t = perp(n); the relative velocity at the common point
+      // is (v_j - v_i) - (w_j l_j + w_i l_i) t, and a force -fn n + ft t on i at that
+      // point turns i by l_i ft and j by l_j ft (n x t = 1).
+      const double d = std::sqrt(d2);
+      const Vec<D> n = (x[j] - x[i]) / d;
+      const Vec<D> tan(-n.y(), n.x());
+      const double li = 0.5 * (d + radius[i] - radius[j]), lj = d - li;
+      const Vec<D> dv = v[j] - v[i];
+      const double vn = dv.dot(n);
+      const double vt = dv.dot(tan) - (omega[j] * lj + omega[i] * li);
+      const double overlap = reach - d;
+      if (overlap > deep_screen && overlap > max_overlap * std::min(radius[i], radius[j]) &&
+          deep_at == hi)
+        deep_at = k, deep_overlap = overlap;
+      ElementSpring2D f;
+      if constexpr (SecondOrder) {
+        const Vec<D> dvf = v_dash[j] - v_dash[i];
+        const double vnf = dvf.dot(n);
+        const double vtf = dvf.dot(tan) - (omega_dash[j] * lj + omega_dash[i] * li);
+        // The onset within the step from the full-step normal velocity too: its O(dt^2)
+        // difference from the half-step one moves only a first increment, by O(dt^3).
+        const auto c = contact_fractions(overlap, vnf, vnf, dt);
+        f = element_spring_2d(law, overlap, vnf, vtf, c.cell, vt, c.step, dt, e.ft, elastic,
+                              dissipated);
+      } else {
+        f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
+      }
+      add_2d(i, j, n, tan, li, lj, f, dashpots);
+    }
+  }
+  if constexpr (Energy) t.tally->elastic_element += elastic;
+  t.tally->dissipated += dissipated;
+  if (deep_at != hi && !t.deep->hit)
+    *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
+}
+
+// 3-D element-springs at contacts (the half-step scheme) for neighbour-list entries
+// [lo, hi), a block at a time: first the screen, which lists the entries in contact and
+// releases the tangential spring of a contact lost; then the law over the block's
+// touching entries, one at a time or, with the vector loops, four at a time
+// (simd_kernels.hpp: the same operations and sums in the same order, so the same bits).
+// Most entries of a packing are not in contact (in the settled simple cubic lattice of
+// the benchmark, three in five): screened first, every lane of the law is a contact.
+// The slip and the release dissipation are summed apart, added at the end.
+template <int D>
+template <bool Energy, bool OneLaw>
+void Simulation<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target& t) {
+  if constexpr (D == 3) {
+    const auto& s = state_;
+    const double dt = scene_.dt, max_overlap = scene_.max_overlap;
+    const std::size_t nm = scene_.materials.size();
+    const Vec<D>* x = s.x.data();
+    const Vec<D>* v = s.v.data();
+    const Spin<D>* omega = s.omega.data();
+    const double* radius = s.radius.data();
+    const int* material = s.material.data();
+    const ContactLaw* laws = laws_.data();
+    const ContactLaw law0 = laws_[0];
+    const bool dashpots = dashpots_;
+    auto* entries = neighbors_.entries().data();
+    const Target out = t;
+    double elastic = 0, dissipated = 0, released = 0;
+    std::size_t deep_at = hi;
+    double deep_overlap = 0;
+    // Entry indices fit 32 bits: 2^32 entries would be 128 GiB of list.
+    constexpr std::size_t kBlock = 256;
+    std::uint32_t touching[kBlock];
+    simd::ContactLoop3 loop{};
+    if (simd_) {
+      static_assert(sizeof(typename NeighborList<3>::Entry) == 32 &&
+                    offsetof(typename NeighborList<3>::Entry, ft) == 8);
+      static_assert(sizeof(ElementSum<3>) == 96 && offsetof(ElementSum<3>, moment) == 48);
+      static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
+      contact_inputs(loop, out, Energy, OneLaw);
+      loop.touching = touching;
+      loop.none = hi;
+    }
+    for (std::size_t k = lo; k < hi;) {
+      std::size_t n = 0;
+      for (; k < hi && n < kBlock; ++k) {
+        auto& e = entries[k];
+        const double reach = radius[e.i] + radius[e.j];
+        // In contact unless d^2 >= reach^2 (a NaN distance counts as in contact).
+        const bool apart = (x[e.j] - x[e.i]).squaredNorm() >= reach * reach;
+        touching[n] = static_cast<std::uint32_t>(k);
+        n += apart ? 0 : 1;
+        if (apart && norm2(e.ft) != 0) {
+          // Contact lost: the tangential spring's stored energy is released.
+          const ContactLaw& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
+          released += 0.5 * norm2(e.ft) * law.inv_ks;
+          e.ft = zero_tangent<D>();
+        }
+      }
+      if (simd_) {
+        loop.count = n;
+        loop.elastic = elastic, loop.dissipated = dissipated;
+        loop.deep_at = deep_at, loop.deep_overlap = deep_overlap;
+        simd::contacts_3d_avx2(loop);
+        elastic = loop.elastic, dissipated = loop.dissipated;
+        deep_at = loop.deep_at, deep_overlap = loop.deep_overlap;
+        continue;
+      }
+      for (std::size_t m = 0; m < n; ++m) {
+        auto& e = entries[touching[m]];
+        const int i = e.i, j = e.j;
+        const ContactLaw& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
+        Vec<D> dashpot;
+        const auto f =
+            pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
+        const double overlap = radius[i] + radius[j] - f.d;
+        if (overlap > max_overlap * std::min(radius[i], radius[j]) && deep_at == hi)
+          deep_at = touching[m], deep_overlap = overlap;
+        apply_pair(
+            out, i, j, f,
+            element_spring_force<D>(law, overlap, f, dt, e.ft, elastic, dissipated, dashpot));
+        if (dashpots) apply_dashpot(out, i, j, f, dashpot);
+      }
+    }
+    if constexpr (Energy) t.tally->elastic_element += elastic;
+    t.tally->dissipated += dissipated;
+    t.tally->dissipated += released;
+    if (deep_at != hi && !t.deep->hit)
+      *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
+  }
+}
+
+// Planar walls, for each wall's nearby elements among elements [e0, e1) (the near lists are
+// in element order): only scenes that name walls pay for this.
+template <int D>
+void Simulation<D>::wall_contacts(std::size_t e0, std::size_t e1, const Target& t) {
+  auto& s = state_;
+  const double dt = scene_.dt;
+  const std::size_t nm = scene_.materials.size();
+  Vec<D> dashpot;
+  for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
+    const auto& wall = scene_.planar_walls[w];
+    auto& hist = wall_history_[w];
+    const auto& near = wall_near_[w];
+    const auto first = [&near](std::size_t e) {
+      return static_cast<std::size_t>(
+          std::lower_bound(near.begin(), near.end(), static_cast<int>(e)) - near.begin());
+    };
+    const std::size_t lo = first(e0), hi = first(e1);
+    for (std::size_t q = lo; q < hi; ++q) {
+      const int i = near[q];
+      const double gap = second_order_ ? gap_screen_ : 0.0;
+      const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i], gap);
+      const auto& law = wall_laws_[w * nm + s.material[i]];
+      if (!hit || hit->second <= 0) {
+        if (norm2(hist[i]) != 0) {
+          t.tally->dissipated += 0.5 * norm2(hist[i]) * law.inv_ks;
+          hist[i] = zero_tangent<D>();
+        }
+        if (!hit) continue;
+      }
+      const auto& [f, overlap] = *hit;
+      if (overlap > scene_.max_overlap * s.radius[i] && !t.deep->hit)
+        *t.deep = {true, i, -1, overlap};
+      Vec<D> on_wall;
+      if (second_order_) {
+        // The dashpots at the full-step velocity, the contact's onset and end within the
+        // step; apart now but in contact for part of the cell: the dashpots only.
+        const auto full = wall_frame<D>(wall, s.x[i], v_full_[i], omega_full_[i], s.radius[i], gap);
+        const auto c = contact_fractions(overlap, full->first.vn, f.vn, dt);
+        if (overlap <= 0 && (c.cell == 0 || !dashpots_)) continue;
+        Tangent<D> none = zero_tangent<D>();
+        on_wall = element_spring_force<D>(law, overlap, f, full->first, c, dt,
+                                          overlap > 0 ? hist[i] : none, t.tally->elastic_element,
+                                          t.tally->dissipated, dashpot);
+      } else {
+        on_wall = element_spring_force<D>(law, overlap, f, dt, hist[i], t.tally->elastic_element,
+                                          t.tally->dissipated, dashpot);
+      }
+      t.sum[i].force -= on_wall;
+      t.sum[i].moment += cross(Vec<D>(f.lj * f.n), on_wall);
+      if (dashpots_) {
+        t.sum[i].dashpot_force -= dashpot;
+        t.sum[i].dashpot_moment += cross(Vec<D>(f.lj * f.n), dashpot);
+      }
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::use_simd_kernels(bool on) {
+  simd_ = on && simd::avx2_available();
+}
+
+template <int D>
+void Simulation<D>::use_reference_bond_law(bool on) {
+  // Sets whose springs the hot loop's short kernel evaluates (pore_springs()).
+  lean_sets_.clear();
+  set_k_pn_.clear(), set_k_ps_.clear(), set_beta_.clear(), set_cohesion_.clear(), set_mu_.clear();
+  for (const auto& p : scene_.pore_spring_sets) {
+    lean_sets_.push_back(!on && !p.damped() && !p.beta_bending ? 1 : 0);
+    // The short kernel's coefficients per set, for the vector loop; beta with its margin.
+    set_k_pn_.push_back(p.k_pn), set_k_ps_.push_back(p.k_ps);
+    set_beta_.push_back(p.beta * (1 - simd::kBreakScreen));
+    set_cohesion_.push_back(p.cohesion), set_mu_.push_back(p.mu);
+  }
+}
+
+// The reference law for spring k, whose line has turned by `turn` (pore_springs()): a
+// damped spring, one of a set with the bending criterion, or one near a break. Out of
+// line, so that the short kernel's loop keeps its values in registers.
+template <int D>
+template <bool Energy>
+[[gnu::noinline]] void Simulation<D>::pore_spring_reference(std::size_t k, double turn,
+                                                            const Target& t, SpringTally& tally) {
+  const auto& s = state_;
+  // Velocities enter only the dashpots (the springs are in total form): predicted at the
+  // full step in the second-order scheme.
+  const auto& v = second_order_ ? v_full_ : s.v;
+  const auto& omega = second_order_ ? omega_full_ : s.omega;
+  auto& p = springs_[k];
+  const int i = p.i, j = p.j;
+  const auto f =
+      pair_frame<D>(s.x[i], s.x[j], v[i], v[j], omega[i], omega[j], s.radius[i], s.radius[j]);
+  const PoreSpringSet& set = scene_.pore_spring_sets[p.set];
+  const double R = std::min(s.radius[i], s.radius[j]);
+  auto load = pore_spring_evaluate<D, Energy>(set, p, f, turn, s.rotation[i], s.rotation[j],
+                                              omega[i], omega[j], R, scene_.dt, tally);
+  if (load.broke) {
+    load.broke->time = time_;
+    load.broke->step = steps_;
+    load.broke->spring = k;
+    t.breaks->push_back(*load.broke);
+    return;
+  }
+  t.sum[i].force += load.force_on_i;
+  t.sum[j].force -= load.force_on_i;
+  t.sum[i].moment += load.moment_i;
+  t.sum[j].moment += load.moment_j;
+  if (set.damped()) {
+    apply_pair(t, i, j, f, load.dashpot_on_i);
+    t.sum[i].moment += load.dashpot_moment_i;
+    t.sum[j].moment -= load.dashpot_moment_i;
+    if (dashpots_) {
+      apply_dashpot(t, i, j, f, load.dashpot_on_i);
+      t.sum[i].dashpot_moment += load.dashpot_moment_i;
+      t.sum[j].dashpot_moment -= load.dashpot_moment_i;
+    }
+  }
+}
+
+// Pore-springs [lo, hi), with their fracture checks. The state is read through local
+// pointers and the tallies kept in a local copy (the same additions in the same order),
+// so that nothing is reloaded after each force write. Without `Energy` the stored energy
+// is left out, as in contacts(). `OneSet`: every spring is of set 0, one the short
+// kernel takes, whose coefficients stay in registers.
+//
+// Each spring's turn is found first (advance_turn, which moves its reference only when
+// the line has left the series' range). An undamped spring of a set without the bending
+// criterion, clear of both break criteria by a relative 1e-12, is then evaluated here:
+// the reference law's operations in its order (pore_spring_evaluate), without the
+// velocities (its dashpots are zero) and the break event (it does not break), so its
+// forces are the reference's to the bit. Every other spring (damped, bending criterion,
+// or near a break) goes through the reference law, which alone decides a break.
+template <int D>
+template <bool Energy, bool OneSet>
+void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t) {
+  const auto& s = state_;
+  const Vec<D>* x = s.x.data();
+  const Rotation<D>* rotation = s.rotation.data();
+  const PoreSpringSet* sets = scene_.pore_spring_sets.data();
+  const std::uint8_t* lean = lean_sets_.data();
+  // beta screened by a product (d > beta' d0), not the reference's quotient d / d0 > beta:
+  // beta' = beta (1 - kBreakScreen) (set_beta_) flags every spring the quotient would
+  // break, and a few more.
+  constexpr double kMargin = simd::kBreakScreen;
+  const double* set_beta = set_beta_.data();
+  const double k_pn0 = sets[0].k_pn, k_ps0 = sets[0].k_ps, beta0 = set_beta[0];
+  const double cohesion0 = sets[0].cohesion, mu0 = sets[0].mu;
+  PoreSpring<D>* springs = springs_.data();
+  ElementSum<D>* sum = t.sum;
+  SpringTally tally = *t.tally;
+  for (std::size_t k = lo; k < hi; ++k) {
+    // The springs are read in order: ask for them well ahead (the hardware
+    // prefetcher alone leaves the loop waiting on them from 1e5 elements).
+    __builtin_prefetch(springs + k + 16, 0);
+    auto& p = springs[k];
+    if (!p.intact) continue;
+    const int i = p.i, j = p.j;
+    const Vec<D> dx = x[j] - x[i];
+    const double d = dx.norm();
+    const Vec<D> n = dx / d;
+    const double turn = advance_turn(p, n);
+    if (OneSet || lean[p.set] != 0) {
+      const PoreSpringSet& set = sets[p.set];
+      const double k_pn = OneSet ? k_pn0 : set.k_pn, k_ps = OneSet ? k_ps0 : set.k_ps;
+      const double beta = OneSet ? beta0 : set_beta[p.set];
+      const double cohesion = OneSet ? cohesion0 : set.cohesion, mu = OneSet ? mu0 : set.mu;
+      const double turn_i = rotation[i] - p.rot_i0, turn_j = rotation[j] - p.rot_j0;
+      const double stretch = d - p.d0;
+      const double lj0 = p.lj0();
+      const double u = p.li0 * (turn - turn_i) + lj0 * (turn - turn_j);
+      const double delta = turn_j - turn_i;
+      const double fs = k_ps * u;
+      const double ft = fs * (p.d0 / d);
+      const double line = cohesion + mu * (-k_pn * stretch);
+      if (!(d > beta * p.d0 || std::abs(ft) * (1 + kMargin) > line)) {
+        if constexpr (Energy)
+          tally.elastic_pore +=
+              0.5 * k_pn * stretch * stretch + 0.5 * k_ps * u * u + 0.5 * p.k_r * delta * delta;
+        const double mr = p.k_r * delta;
+        const Vec<D> on_i = k_pn * stretch * n + ft * Vec<D>(-n.y(), n.x());
+        sum[i].force += on_i;
+        sum[j].force -= on_i;
+        sum[i].moment += fs * p.li0 + mr;
+        sum[j].moment += fs * lj0 - mr;
+        continue;
+      }
+    }
+    pore_spring_reference<Energy>(k, turn, t, tally);
+  }
+  *t.tally = tally;
+}
+
+// The scalar bond loop's instances.
+template <int D>
+void Simulation<D>::pore_springs_scalar(std::size_t lo, std::size_t hi, const Target& t,
+                                        bool energy, bool one_set) {
+  // The 2-D kernels (between spheres, pore_springs calls sphere_bond_load).
+  if constexpr (D == 2) {
+    if (energy)
+      one_set ? pore_springs<true, true>(lo, hi, t) : pore_springs<true, false>(lo, hi, t);
+    else
+      one_set ? pore_springs<false, true>(lo, hi, t) : pore_springs<false, false>(lo, hi, t);
+  }
+}
+
+// The bond loop four springs at a time (simd_kernels.hpp): the same operations in the same
+// order as the scalar kernel above, so the same bits. Groups it does not take (a broken
+// spring, a reference direction to move) go to the scalar kernel, and springs not lean
+// or near a break to the reference law, in spring order.
+template <int D>
+void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
+                                      bool one_set) {
+  // 2-D (the 3-D bond loop is the reference law, pore_springs).
+  if constexpr (D == 2) {
+    static_assert(sizeof(PoreSpring<2>) == 80 && offsetof(PoreSpring<2>, set) == 8 &&
+                  offsetof(PoreSpring<2>, intact) == 12 && offsetof(PoreSpring<2>, n_ref) == 16 &&
+                  offsetof(PoreSpring<2>, d0) == 32 && offsetof(PoreSpring<2>, li0) == 40 &&
+                  offsetof(PoreSpring<2>, k_r) == 48 && offsetof(PoreSpring<2>, rot_i0) == 56 &&
+                  offsetof(PoreSpring<2>, rot_j0) == 64 && offsetof(PoreSpring<2>, turn_ref) == 72);
+    static_assert(sizeof(ElementSum<2>) == 48 && offsetof(ElementSum<2>, dashpot_force) == 16 &&
+                  offsetof(ElementSum<2>, moment) == 32);
+    struct Context {
+      Simulation* sim;
+      Target target;  // with the loop's own tally
+      bool energy, one_set;
+    };
+    SpringTally tally = *t.tally;
+    Context c{this, t, energy, one_set};
+    c.target.tally = &tally;
+    simd::BondLoop loop;
+    loop.x = state_.x.data()->data();
+    loop.rotation = state_.rotation.data();
+    loop.springs = reinterpret_cast<unsigned char*>(springs_.data());
+    loop.sum = t.sum->force.data();
+    loop.k_pn = set_k_pn_.data(), loop.k_ps = set_k_ps_.data(), loop.beta = set_beta_.data();
+    loop.cohesion = set_cohesion_.data(), loop.mu = set_mu_.data();
+    loop.lean = lean_sets_.data();
+    loop.one_set = one_set, loop.energy = energy;
+    loop.elastic_pore = &tally.elastic_pore;
+    loop.context = &c;
+    loop.scalar = [](void* p, std::size_t a, std::size_t b) {
+      auto& c = *static_cast<Context*>(p);
+      c.sim->pore_springs_scalar(a, b, c.target, c.energy, c.one_set);
+    };
+    loop.reference = [](void* p, std::size_t k, double turn) {
+      auto& c = *static_cast<Context*>(p);
+      c.energy ? c.sim->template pore_spring_reference<true>(k, turn, c.target, *c.target.tally)
+               : c.sim->template pore_spring_reference<false>(k, turn, c.target, *c.target.tally);
+    };
+    simd::pore_springs_avx2(lo, hi, loop);
+    *t.tally = tally;
+  }
+}
+
+// The 2-D contact loop four entries at a time (simd_kernels.hpp; the half-step scheme):
+// the scalar loop's operations and sums in its order, so the same bits. (3-D: contacts_3d.)
+template <int D>
+void Simulation<D>::contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
+                                  bool one_law) {
+  if constexpr (D == 2) {
+    static_assert(sizeof(typename NeighborList<2>::Entry) == 16 &&
+                  offsetof(typename NeighborList<2>::Entry, ft) == 8);
+    static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
+    if (lo == hi) return;
+    simd::ContactLoop loop;
+    contact_inputs(loop, t, energy, one_law);
+    loop.deep_screen = scene_.max_overlap * r_min_;
+    simd::contacts_avx2(lo, hi, loop);
+    if (energy) t.tally->elastic_element += loop.elastic;
+    t.tally->dissipated += loop.dissipated;
+    if (loop.deep_at != hi && !t.deep->hit) {
+      const auto& e = neighbors_.entries()[loop.deep_at];
+      *t.deep = {true, e.i, e.j, loop.deep_overlap};
+    }
+  }
+}
+
+// The pair loops' instances, chosen once per force evaluation.
+template <int D>
+void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
+  const bool one = laws_.size() == 1;
+  if constexpr (D == 3) {
+    // 3-D runs the half-step scheme only.
+    if (energy)
+      one ? contacts_3d<true, true>(lo, hi, t) : contacts_3d<true, false>(lo, hi, t);
+    else
+      one ? contacts_3d<false, true>(lo, hi, t) : contacts_3d<false, false>(lo, hi, t);
+  } else if (simd_ && !second_order_) {
+    contacts_avx2(lo, hi, t, energy, one);
+  } else if (second_order_) {
+    if (energy)
+      one ? contacts<true, true, true>(lo, hi, t) : contacts<true, false, true>(lo, hi, t);
+    else
+      one ? contacts<false, true, true>(lo, hi, t) : contacts<false, false, true>(lo, hi, t);
+  } else if (energy) {
+    one ? contacts<true, true, false>(lo, hi, t) : contacts<true, false, false>(lo, hi, t);
+  } else {
+    one ? contacts<false, true, false>(lo, hi, t) : contacts<false, false, false>(lo, hi, t);
+  }
+}
+
+template <int D>
+void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t, bool energy) {
+  if constexpr (D == 3) {
+    // Between spheres: the reference law (sphere_bond.hpp), a spring at a time.
+    const auto& s = state_;
+    SpringTally tally = *t.tally;
+    for (std::size_t k = lo; k < hi; ++k) {
+      auto& p = springs_[k];
+      if (!p.intact) continue;
+      const int i = p.i, j = p.j;
+      const PoreSpringSet& set = scene_.pore_spring_sets[p.set];
+      const auto l = sphere_bond_load(set, p, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
+                                      s.v[j], s.omega[i], s.omega[j]);
+      if (const auto mode = sphere_bond_break(set, p, l)) {
+        // Its stored energy is released: booked as dissipated by fracture. As in 2-D
+        // (pore_spring_evaluate), the spring carried its previous force through half of
+        // this step, so what it releases is the mean of the energy it stored before the
+        // step (the pair moved back by its half-step velocities and spins) and now.
+        Eigen::Quaterniond qi = s.rotation[i], qj = s.rotation[j];
+        advance_rotation(qi, s.omega[i], -scene_.dt);
+        advance_rotation(qj, s.omega[j], -scene_.dt);
+        const Vec<D> zero = Vec<D>::Zero();
+        const double before =
+            sphere_bond_load(set, p, s.x[i] - scene_.dt * s.v[i], s.x[j] - scene_.dt * s.v[j], qi,
+                             qj, zero, zero, zero, zero)
+                .elastic;
+        tally.dissipated += 0.5 * (before + l.elastic);
+        p.intact = false;
+        BreakEvent e;
+        e.time = time_, e.step = steps_, e.spring = k;
+        e.i = i, e.j = j, e.set = p.set, e.mode = *mode;
+        e.ratio = l.d / p.d0, e.fn = l.fn, e.fs = l.fs();
+        t.breaks->push_back(e);
+        continue;
+      }
+      if (energy) tally.elastic_pore += l.elastic;
+      auto& si = t.sum[i];
+      auto& sj = t.sum[j];
+      si.force += l.force_on_i;
+      sj.force -= l.force_on_i;
+      si.moment += l.moment_i;
+      sj.moment += l.moment_j;
+      if (set.damped()) {
+        const Vec<D> mi = l.dashpot_lever_i.cross(l.dashpot_on_i) + l.dashpot_moment_i;
+        const Vec<D> mj = l.dashpot_lever_j.cross(Vec<D>(-l.dashpot_on_i)) - l.dashpot_moment_i;
+        si.force += l.dashpot_on_i;
+        sj.force -= l.dashpot_on_i;
+        si.moment += mi;
+        sj.moment += mj;
+        if (dashpots_) {
+          si.dashpot_force += l.dashpot_on_i;
+          sj.dashpot_force -= l.dashpot_on_i;
+          si.dashpot_moment += mi;
+          sj.dashpot_moment += mj;
+        }
+      }
+    }
+    *t.tally = tally;
+  } else {
+    if (lo == hi) return;
+    // One set whose springs the short kernel takes: no per-spring set lookup.
+    const bool one = scene_.pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
+    if (simd_) {
+      pore_springs_avx2(lo, hi, t, energy, one);
+      return;
+    }
+    pore_springs_scalar(lo, hi, t, energy, one);
+  }
+}
+
+// The members simulation.cpp calls, for both dimensions (the loops' instances follow).
+#define EDEM_PAIR_LOOPS(D)                                                                  \
+  template void Simulation<D>::contacts(std::size_t, std::size_t, const Target&, bool);     \
+  template void Simulation<D>::pore_springs(std::size_t, std::size_t, const Target&, bool); \
+  template void Simulation<D>::wall_contacts(std::size_t, std::size_t, const Target&);      \
+  template void Simulation<D>::use_simd_kernels(bool);                                      \
+  template void Simulation<D>::use_reference_bond_law(bool);
+EDEM_PAIR_LOOPS(2)
+EDEM_PAIR_LOOPS(3)
+#undef EDEM_PAIR_LOOPS
+
+}  // namespace edem

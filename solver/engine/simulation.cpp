@@ -1,0 +1,904 @@
+#include "engine/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <type_traits>
+#include <utility>
+
+#include "core/errors.hpp"
+#include "engine/simd_kernels.hpp"
+#include "model/laws/bond/sphere_bond.hpp"
+#include "model/planar_wall.hpp"
+#include "model/setup.hpp"
+
+namespace edem {
+
+template <int D>
+Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
+  state_ = make_state<D>(scene_);
+  const std::size_t nm = scene_.materials.size();
+  laws_.resize(nm * nm);
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b)
+      laws_[a * nm + b] = ContactLaw::between(scene_.materials[a], scene_.materials[b]);
+  for (const auto& w : scene_.planar_walls) {
+    for (std::size_t b = 0; b < nm; ++b)
+      wall_laws_.push_back(ContactLaw::between(scene_.materials[w.material], scene_.materials[b]));
+    wall_history_.emplace_back(state_.size(), zero_tangent<D>());
+  }
+  for (const auto& load : scene_.loads) {
+    std::vector<int> members;
+    for (std::size_t i = 0; i < state_.size(); ++i)
+      if (state_.group[i] == load.group && !state_.wall[i]) members.push_back(static_cast<int>(i));
+    load_members_.push_back(std::move(members));
+  }
+  for (std::size_t i = 0; i < state_.size(); ++i)
+    if (!state_.wall[i]) mobile_.push_back(static_cast<int>(i));
+  all_mobile_ = mobile_.size() == state_.size();
+
+  if constexpr (D == 3) {
+    // What the 3-D bond law (sphere_bond.hpp) and the 3-D contact law do not model yet.
+    for (const auto& p : scene_.pore_spring_sets)
+      if (p.beta_bending && !scene_.pore_spring_rules.empty())
+        throw std::invalid_argument("beta_bending between spheres (3-D) is not built yet");
+    if (scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder)
+      throw std::invalid_argument("the second-order dashpot scheme in 3-D is not built yet");
+  }
+  {
+    const auto made = make_pore_springs(scene_, state_);
+    springs_.assign(made.begin(), made.end());
+  }
+  // Where each block of kOpenBlock elements' springs start (the springs are sorted by i),
+  // for the bond loop that makes the next step's first pass (compute_forces); left empty
+  // unless every spring has i < j.
+  if (!springs_.empty() &&
+      std::all_of(springs_.begin(), springs_.end(), [](const auto& p) { return p.i < p.j; })) {
+    for (std::size_t e = 0, k = 0;; e += kOpenBlock) {
+      while (k < springs_.size() && static_cast<std::size_t>(springs_[k].i) < e) ++k;
+      spring_blocks_.push_back(k);
+      if (e >= state_.size()) break;
+    }
+  }
+  for (const auto& p : springs_)
+    bonds_without_contacts_ |= !scene_.pore_spring_sets[p.set].element_springs;
+  for (const auto& m : scene_.materials) dashpots_ |= m.eta_en > 0 || m.eta_es > 0;
+  if (!springs_.empty())
+    for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.damped();
+  use_reference_bond_law(false);
+  use_simd_kernels(true);
+  sum_.assign(state_.size(), ElementSum<D>::zero());
+  second_order_ = scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder;
+  if (second_order_) v_full_ = state_.v, omega_full_ = state_.omega;
+
+  r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
+  skin_ = scene_.skin > 0 ? scene_.skin : automatic_skin(scene_);
+  wall_near_.resize(scene_.planar_walls.size());
+  partial_.assign(threads_, StepPartial{});
+  load_before_.resize(scene_.loads.size());
+  rebuild_neighbors();
+  compute_forces(true, nullptr);
+  if (second_order_) {
+    // The first step extrapolates from a force that has not changed yet.
+    dv_prev_.resize(state_.size());
+    dw_prev_.resize(state_.size());
+    for (std::size_t i = 0; i < state_.size(); ++i) {
+      dv_prev_[i] = 0.5 * scene_.dt * (state_.inv_mass[i] * sum_[i].force + scene_.gravity);
+      dw_prev_[i] = 0.5 * scene_.dt * state_.inv_inertia[i] * sum_[i].moment;
+    }
+  }
+  update_energy_totals();
+  initial_gravitational_ = energy_.gravitational;
+  initial_stored_ = energy_.kinetic_translational + energy_.kinetic_rotational +
+                    energy_.elastic_element + energy_.elastic_pore;
+  initial_balance_ = energy_.balance();
+  budget_ = initial_stored_;
+  // A model at rest has a budget of round-off only: energies are judged against the
+  // kinetic energy of every element moving one mean radius per critical time step.
+  critical_ = critical_time_step(scene_, state_, springs_);
+  const auto& crit = critical_;
+  double mass = 0, r_sum = 0;
+  for (int i : mobile_) mass += state_.mass[i], r_sum += state_.radius[i];
+  if (!mobile_.empty() && std::isfinite(crit.dt)) {
+    const double speed = r_sum / static_cast<double>(mobile_.size()) / crit.dt;
+    energy_scale_ = 0.5 * mass * speed * speed;
+  }
+}
+
+template <int D>
+void Simulation<D>::set_threads(int n) {
+  threads_ = std::max(1, n);
+  partial_.assign(threads_, StepPartial{});
+  sinks_.clear();
+  windows_stale_ = true;
+  if (threads_ == 1) return;
+  sinks_.resize(threads_);
+  for (std::size_t q = 1; q < sinks_.size(); ++q)
+    sinks_[q].sum.assign(state_.size(), ElementSum<D>::zero());
+}
+
+// Each thread's splits and window (ThreadSink), for the static chunks compute_forces()
+// uses.
+template <int D>
+void Simulation<D>::update_windows() {
+  windows_stale_ = false;
+  const auto T = static_cast<std::size_t>(threads_);
+  const auto& entries = neighbors_.entries();
+  std::size_t reach = 0;  // one past the last element the earlier threads touch
+  for (std::size_t q = 0; q < T; ++q) {
+    auto& k = sinks_[q];
+    const std::size_t c0 = entries.size() * q / T, c1 = entries.size() * (q + 1) / T;
+    const std::size_t p0 = springs_.size() * q / T, p1 = springs_.size() * (q + 1) / T;
+    std::size_t lo = state_.size(), hi = 0, last = 0;
+    auto take = [&](int i, int j, bool shared) {
+      last = std::max(last, static_cast<std::size_t>(std::max(i, j)) + 1);
+      if (!shared) return;
+      lo = std::min(lo, static_cast<std::size_t>(std::min(i, j)));
+      hi = std::max(hi, static_cast<std::size_t>(std::max(i, j)) + 1);
+    };
+    k.split = q == 0 ? c0 : c1;
+    for (std::size_t e = c0; e < c1; ++e) {
+      if (q > 0 && k.split == c1 && static_cast<std::size_t>(entries[e].i) >= reach) k.split = e;
+      take(entries[e].i, entries[e].j, e < k.split);
+    }
+    k.spring_split = q == 0 ? p0 : p1;
+    for (std::size_t e = p0; e < p1; ++e) {
+      const auto& p = springs_[e];
+      const auto first = static_cast<std::size_t>(std::min(p.i, p.j));
+      if (q > 0 && k.spring_split == p1 && first >= reach) k.spring_split = e;
+      take(p.i, p.j, e < k.spring_split);
+    }
+    k.lo = std::min(lo, hi);
+    k.hi = hi;
+    reach = std::max(reach, last);
+  }
+}
+
+// f(lo, hi, thread) over [0, n) in static chunks, one per thread, in parallel.
+template <int D>
+template <class F>
+void Simulation<D>::in_chunks(std::size_t n, F&& f) {
+  if (threads_ == 1) {
+    f(std::size_t{0}, n, 0);
+    return;
+  }
+  const auto T = static_cast<std::size_t>(threads_);
+#pragma omp parallel num_threads(threads_)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    f(n * t / T, n * (t + 1) / T, static_cast<int>(t));
+  }
+}
+
+// f(i) for the mobile elements [lo, hi) of mobile_; a scene without wall elements (all
+// mobile) runs the plain index loop, which the compiler keeps tighter.
+template <int D>
+template <class F>
+void Simulation<D>::for_mobile(std::size_t lo, std::size_t hi, F&& f) const {
+  if (all_mobile_) {
+    for (std::size_t i = lo; i < hi; ++i) f(static_cast<int>(i));
+  } else {
+    const int* mobile = mobile_.data();
+    for (std::size_t q = lo; q < hi; ++q) f(mobile[q]);
+  }
+}
+
+// A load's share of the time cell that the force sampled now stands for in the kicks:
+// [t - dt/2, t + dt/2] (only [0, dt/2] at t = 0). Weighting by it makes the impulse of a
+// pulse exactly m a (t1 - t0), wherever its ends fall.
+template <int D>
+double Simulation<D>::load_weight(const Load<D>& load) const {
+  const double dt = scene_.dt;
+  const double lo = std::max(0.0, time_ - 0.5 * dt), hi = time_ + 0.5 * dt;
+  const double overlap = std::min(hi, load.t1) - std::max(lo, load.t0);
+  return overlap <= 0 ? 0.0 : std::min(1.0, overlap / (hi - lo));
+}
+
+// The Verlet list, and each planar wall's list of elements that can reach it before the
+// next build (no element moves more than skin / 2 until then).
+template <int D>
+void Simulation<D>::rebuild_neighbors() {
+  const auto& s = state_;
+  // Bonded pairs whose set turns element-springs off meet only through the pore-spring
+  // while it holds: they stay out of the list (a break asks for a rebuild).
+  std::vector<std::pair<int, int>> bonded_only;
+  if (bonds_without_contacts_) {
+    for (const auto& p : springs_)
+      if (p.intact && !scene_.pore_spring_sets[p.set].element_springs)
+        bonded_only.emplace_back(std::min(p.i, p.j), std::max(p.i, p.j));
+    std::sort(bonded_only.begin(), bonded_only.end());
+  }
+  neighbors_.build(s, skin_, bonded_only);
+  rebuild_pending_ = false;
+  windows_stale_ = true;
+  for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
+    const auto& wall = scene_.planar_walls[w];
+    auto& near = wall_near_[w];
+    near.clear();
+    for (int i : mobile_) {
+      const double reach = s.radius[i] + skin_;
+      const double d = wall.kind == PlanarWall<D>::Kind::Plane
+                           ? (s.x[i] - wall.a).dot(wall.normal)
+                           : (s.x[i] - nearest_point(wall, s.x[i])).norm();
+      if (d < reach) near.push_back(i);
+    }
+  }
+}
+
+template <int D>
+void Simulation<D>::compute_forces(bool energy, const Opening* next) {
+  auto& s = state_;
+  tally_ = SpringTally{};
+  const std::size_t breaks_before = breaks_.size();
+  DeepOverlap deep;
+  const std::size_t n = s.size();
+  // When every element is mobile, step_once's first pass has zeroed the sums (and the
+  // constructor made them zero).
+  const bool fill = !all_mobile_;
+  if (threads_ == 1) {
+    if (fill) std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
+    const Target t{sum_.data(), &tally_, &breaks_, &deep};
+    contacts(0, neighbors_.entries().size(), t, energy);
+    wall_contacts(0, n, t);
+    if (next == nullptr) {
+      pore_springs(0, springs_.size(), t, energy);
+    } else {
+      // Before anything of the next step is done.
+      if (deep.hit) stop_deep_overlap(deep.i, deep.j, deep.overlap);
+      // The bonds a block of elements at a time; then the block's first pass of the next
+      // step, while its sums, centres and rotations are still in cache. Every spring has
+      // i < j, so once the springs of the elements before the block's end are done, no
+      // spring is left to load those elements.
+      auto& p = partial_[0];
+      p.closing = p.lost = p.step2 = p.disp2 = 0;
+      for (std::size_t b = 0; b + 1 < spring_blocks_.size(); ++b) {
+        pore_springs(spring_blocks_[b], spring_blocks_[b + 1], t, energy);
+        open_elements(b * kOpenBlock, std::min(n, (b + 1) * kOpenBlock), *next, p);
+      }
+    }
+  } else {
+    const auto T = static_cast<std::size_t>(threads_);
+    if (windows_stale_) update_windows();
+#pragma omp parallel num_threads(threads_)
+    {
+      const auto id = static_cast<std::size_t>(omp_get_thread_num());
+      auto& k = sinks_[id];
+      auto chunk = [&](std::size_t m) { return std::pair{m * id / T, m * (id + 1) / T}; };
+      const auto [e0, e1] = chunk(n);
+      if (fill) std::fill(sum_.begin() + e0, sum_.begin() + e1, ElementSum<D>::zero());
+      if (id > 0) std::fill(k.sum.begin() + k.lo, k.sum.begin() + k.hi, ElementSum<D>::zero());
+      k.tally = SpringTally{};
+      k.breaks.clear();
+      k.deep = DeepOverlap{};
+      const Target own{sum_.data(), &k.tally, &k.breaks, &k.deep};
+      const Target shared{id > 0 ? k.sum.data() : sum_.data(), &k.tally, &k.breaks, &k.deep};
+#pragma omp barrier
+      // In entry and spring order: the shared part, then the thread's own.
+      const auto [c0, c1] = chunk(neighbors_.entries().size());
+      contacts(c0, k.split, shared, energy);
+      contacts(k.split, c1, own, energy);
+      const auto [p0, p1] = chunk(springs_.size());
+      pore_springs(p0, k.spring_split, shared, energy);
+      pore_springs(k.spring_split, p1, own, energy);
+#pragma omp barrier
+      // For this thread's chunk of the elements: the shared parts into sum_, in thread
+      // order (a few rows of elements each), then the planar walls.
+      for (std::size_t q = 1; q < T; ++q)
+        for (std::size_t i = std::max(sinks_[q].lo, e0); i < std::min(sinks_[q].hi, e1); ++i) {
+          const auto& add = sinks_[q].sum[i];
+          sum_[i].force += add.force;
+          sum_[i].moment += add.moment;
+          sum_[i].dashpot_force += add.dashpot_force;
+          sum_[i].dashpot_moment += add.dashpot_moment;
+        }
+      wall_contacts(e0, e1, own);
+    }
+    // Tallies and breaks in thread order: the breaks come out in spring order, as with
+    // one thread.
+    for (auto& k : sinks_) {
+      tally_.elastic_element += k.tally.elastic_element;
+      tally_.elastic_pore += k.tally.elastic_pore;
+      tally_.dissipated += k.tally.dissipated;
+      breaks_.insert(breaks_.end(), k.breaks.begin(), k.breaks.end());
+      if (k.deep.hit && !deep.hit) deep = k.deep;
+    }
+  }
+  if (deep.hit) stop_deep_overlap(deep.i, deep.j, deep.overlap);
+  // A broken bond of a set without element-springs: the pair may touch from now on.
+  if (bonds_without_contacts_)
+    for (std::size_t b = breaks_before; b < breaks_.size(); ++b)
+      rebuild_pending_ |= !scene_.pore_spring_sets[breaks_[b].set].element_springs;
+
+  // Body forces of eq. (3); gravity is added in the kicks, as an acceleration.
+  for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
+    const double w = load_weight(scene_.loads[l]);
+    if (w == 0) continue;
+    const Vec<D> a = w * scene_.loads[l].acceleration;
+    for (int i : load_members_[l]) sum_[i].force += s.mass[i] * a;
+  }
+}
+
+template <int D>
+void Simulation<D>::advance(std::int64_t n) {
+  for (std::int64_t k = 1; k <= n; ++k) {
+    const bool check = (steps_ + 1) % scene_.check_every == 0;
+    step_once(check || k == n, check);
+  }
+}
+
+// One velocity-Verlet step: (damp, kick) half, drift, forces, (kick, damp) half. Unless
+// `whole`, the closing half is left pending and done at the start of the next step's
+// pass over the elements: the same operations in the same order as step by step, so the
+// results are identical, for one pass over the elements fewer. Energies are summed, and
+// the balance checked, only on `whole` steps; `check` steps also sample the budget.
+// The kicks and the damping of one element, from the step's constants (step_once's
+// passes). They read and write through plain pointers, so that nothing is reloaded per
+// element.
+template <int D>
+struct Simulation<D>::Kicks {
+  const double *mass, *inv_mass, *inv_inertia, *radius;
+  const ElementSum<D>* sum;
+  Vec<D> g;
+  double half, fv, fw;
+  bool dashpots;
+  // The mass-proportional damping of eqs. (1), (2) as its exact solution,
+  // v *= exp(-C/m dt/2), around the velocity-Verlet step (Strang splitting: second
+  // order); returns the kinetic energy it took, which is what it dissipates.
+  double damp(int i, Vec<D>& vi, Spin<D>& wi) const {
+    const double ke_v = mass[i] * vi.squaredNorm();
+    const double ke_w = spin_dot(wi, wi) * Dim<D>::inertia(mass[i], radius[i]);
+    vi *= fv;
+    wi *= fw;
+    return 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
+  }
+  // The velocity increments of a half-kick of element i (the same for both halves of a
+  // step: the force is sampled once).
+  std::pair<Vec<D>, Spin<D>> increments(int i) const {
+    const ElementSum<D>& f = sum[i];
+    return {half * (inv_mass[i] * f.force + g), half * inv_inertia[i] * f.moment};
+  }
+  // Half-kick of element i's velocities by its increments; returns the kinetic energy
+  // the dashpot forces take out, exactly: velocity Verlet changes KE by
+  // (dt/2) F . (v_before + v_after) / 2.
+  double kick(int i, Vec<D>& vi, Spin<D>& wi, const std::pair<Vec<D>, Spin<D>>& dvw) const {
+    const Vec<D> v0 = vi;
+    const Spin<D> w0 = wi;
+    vi += dvw.first;
+    wi += dvw.second;
+    if (!dashpots) return 0.0;
+    const ElementSum<D>& f = sum[i];
+    return -0.5 * half * (f.dashpot_force.dot(v0 + vi) + spin_dot(f.dashpot_moment, w0 + wi));
+  }
+};
+
+template <int D>
+typename Simulation<D>::Kicks Simulation<D>::kicks() const {
+  const auto& s = state_;
+  const double half = 0.5 * scene_.dt;
+  return {s.mass.data(),
+          s.inv_mass.data(),
+          s.inv_inertia.data(),
+          s.radius.data(),
+          sum_.data(),
+          scene_.gravity,
+          half,
+          std::exp(-scene_.damping_translational * half),
+          std::exp(-scene_.damping_rotational * half),
+          dashpots_};
+}
+
+// The step's first pass over the mobile elements [lo, hi): (the last step's closing
+// half-kick, then) damping, half-kick and drift, each element's velocities loaded and
+// stored once; the sums are zeroed for the coming force evaluation. Adds to p in element
+// order, so that a pass in pieces gives the bits of one pass. `flatten`: everything
+// called in the loop is inlined (the prediction makes the body too big for GCC's own
+// limit, and a call per element reloads every pointer). Not under AddressSanitizer, where
+// speed is not the point: there the instrumented, flattened instances took GCC over five
+// minutes to compile, most of the sanitizer build (inlining moves no bit: no contraction
+// into FMA without -mfma).
+#if defined(__SANITIZE_ADDRESS__)
+#define EDEM_FLATTEN
+#else
+#define EDEM_FLATTEN __attribute__((flatten))
+#endif
+template <int D>
+template <bool Close, bool Damped, bool Predict>
+EDEM_FLATTEN void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, StepPartial& p) {
+  auto& s = state_;
+  const Kicks k = kicks();
+  const double dt = scene_.dt;
+  const Vec<D>* x0 = neighbors_.positions_at_build().data();
+  Vec<D>* x = s.x.data();
+  Vec<D>* v = s.v.data();
+  Spin<D>* omega = s.omega.data();
+  Rotation<D>* rotation = s.rotation.data();
+  Vec<D>* __restrict v_full = v_full_.data();
+  Spin<D>* __restrict omega_full = omega_full_.data();
+  Vec<D>* __restrict dv_prev = dv_prev_.data();
+  Spin<D>* __restrict dw_prev = dw_prev_.data();
+  // The sums, read for the last time this step, are zeroed here for the coming force
+  // evaluation (every element is mobile, so this pass reaches them all): one pass over
+  // them fewer than a separate fill.
+  ElementSum<D>* __restrict clear = all_mobile_ ? sum_.data() : nullptr;
+  double closing = p.closing, lost = p.lost, step2 = p.step2, disp2 = p.disp2;
+  auto element = [&](int i) {
+    Vec<D> vi = v[i];
+    Spin<D> wi = omega[i];
+    const auto dvw = k.increments(i);
+    if constexpr (Close) {
+      closing += k.kick(i, vi, wi, dvw);
+      if constexpr (Damped) closing += k.damp(i, vi, wi);
+    }
+    if constexpr (Damped) lost += k.damp(i, vi, wi);
+    lost += k.kick(i, vi, wi, dvw);
+    v[i] = vi;
+    omega[i] = wi;
+    if (clear) clear[i] = ElementSum<D>::zero();
+    if constexpr (Predict) {
+      // The second-order scheme's dashpot velocities at the new whole step, predicted
+      // from the half-step ones: v + dt/2 (2 a_n - a_(n-1)) (the force extrapolated over
+      // the half step: an error O(dt^2) smaller than v + dt/2 a_n's), damped as the
+      // closing half of the step damps. dvw is dt/2 (a_n + g) and dv_prev the last
+      // step's, so the prediction is v + 2 dv_n - dv_(n-1). Here, in the drift loop, it
+      // reuses its loads.
+      v_full[i] = k.fv * (vi + 2.0 * dvw.first - dv_prev[i]);
+      omega_full[i] = k.fw * (wi + 2.0 * dvw.second - dw_prev[i]);
+      dv_prev[i] = dvw.first;
+      dw_prev[i] = dvw.second;
+    }
+    const Vec<D> dx = dt * vi;
+    const Vec<D> xi = x[i] + dx;
+    x[i] = xi;
+    step2 = std::max(step2, dx.squaredNorm());
+    advance_rotation(rotation[i], wi, dt);
+    disp2 = std::max(disp2, (xi - x0[i]).squaredNorm());
+  };
+  std::size_t from = lo;
+  if constexpr (D == 3 && !Damped && !Predict) {
+    // Four at a time (simd_kernels.hpp): the same operations and sums in the same order.
+    // A group with a turn beyond the quaternion step's series goes element by element.
+    if (simd_ && all_mobile_) {
+      static_assert(sizeof(Rotation<3>) == 32 && sizeof(Vec<3>) == 24);
+      simd::ElementPass3 pass;
+      pass.x = x->data(), pass.v = v->data(), pass.omega = omega->data();
+      pass.rotation = rotation->coeffs().data(), pass.sum = sum_.data()->force.data();
+      pass.x_at_build = x0->data(), pass.inv_mass = k.inv_mass, pass.inv_inertia = k.inv_inertia;
+      pass.g[0] = k.g.x(), pass.g[1] = k.g.y(), pass.g[2] = k.g.z();
+      pass.half = k.half, pass.dt = dt;
+      pass.close = Close, pass.dashpots = k.dashpots;
+      const std::size_t end = lo + (hi - lo) / 4 * 4;
+      while (from < end) {
+        pass.closing = closing, pass.lost = lost, pass.step2 = step2, pass.disp2 = disp2;
+        from = simd::open_elements_3d_avx2(from, end, pass);
+        closing = pass.closing, lost = pass.lost, step2 = pass.step2, disp2 = pass.disp2;
+        if (from == end) break;
+        for (std::size_t q = from; q < from + 4; ++q) element(static_cast<int>(q));
+        from += 4;
+      }
+    }
+  }
+  for_mobile(from, hi, element);
+  p.closing = closing, p.lost = lost, p.step2 = step2, p.disp2 = disp2;
+}
+
+// The eight instances, so that no test runs per element.
+template <int D>
+void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, const Opening& o,
+                                  StepPartial& p) {
+  auto run = [&](auto close, auto damped) {
+    o.predict ? open_elements<decltype(close)::value, decltype(damped)::value, true>(lo, hi, p)
+              : open_elements<decltype(close)::value, decltype(damped)::value, false>(lo, hi, p);
+  };
+  if (o.close)
+    o.damped ? run(std::true_type{}, std::true_type{}) : run(std::true_type{}, std::false_type{});
+  else
+    o.damped ? run(std::false_type{}, std::true_type{}) : run(std::false_type{}, std::false_type{});
+}
+
+// One velocity-Verlet step: (damp, kick) half, drift, forces, (kick, damp) half. Unless
+// `whole`, the closing half is left pending and done in the next step's first pass over
+// the elements: the same operations in the same order as step by step, so the results
+// are identical, for one pass over the elements fewer. With one thread that pass is made
+// inside this step's bond loop (compute_forces), element by element once no pore-spring
+// is left to load it. Energies are summed, and the balance checked, only on `whole`
+// steps; `check` steps also sample the budget.
+template <int D>
+void Simulation<D>::step_once(bool whole, bool check) {
+  auto& s = state_;
+  const double dt = scene_.dt;
+
+  // Work of the external loads by the trapezoid rule over this step's displacement.
+  for (std::size_t l = 0; l < scene_.loads.size(); ++l)
+    load_before_[l] = load_weight(scene_.loads[l]) * scene_.loads[l].acceleration;
+
+  const bool damped = scene_.damping_translational > 0 || scene_.damping_rotational > 0;
+  // Each pass works on its own elements; sums and maxima go through per-thread slots
+  // combined in thread order, so results do not depend on scheduling.
+  if (!opened_)
+    in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+      auto& p = partial_[t];
+      p.closing = p.lost = p.step2 = p.disp2 = 0;
+      open_elements(lo, hi, Opening{pending_close_, damped, second_order_}, p);
+    });
+  opened_ = false;
+  // Dissipation is booked in the order step-by-step stepping books it.
+  if (pending_close_)
+    for (const auto& p : partial_) energy_.dissipated += p.closing;
+  pending_close_ = false;
+  double step2 = 0;  // largest displacement this step, squared
+  for (const auto& p : partial_) {
+    energy_.dissipated += p.lost;
+    step2 = std::max(step2, p.step2);
+    max_disp2_ = std::max(max_disp2_, p.disp2);
+  }
+  time_ = static_cast<double>(steps_ + 1) * dt;
+  ++steps_;
+  // An element that moves more than half the smallest radius in one step can pass
+  // through another without ever overlapping it (tunnelling): stop rather than miss it.
+  if (step2 > 0.25 * r_min_ * r_min_) {
+    std::ostringstream msg;
+    msg << "unstable: an element moved " << std::sqrt(step2) << " m in one step at t = " << time_
+        << " s (step " << steps_ << "), more than half the smallest radius " << r_min_
+        << " m: contacts could be missed; reduce time.dt";
+    throw StabilityError(msg.str());
+  }
+
+  for (std::size_t l = 0; l < scene_.loads.size(); ++l) {
+    const auto& load = scene_.loads[l];
+    const Vec<D> a_after = load_weight(load) * load.acceleration;
+    Vec<D> m_dx = Vec<D>::Zero();
+    for (int i : load_members_[l]) m_dx += s.mass[i] * dt * s.v[i];
+    energy_.external_work += 0.5 * (load_before_[l] + a_after).dot(m_dx);
+  }
+
+  if (max_disp2_ > neighbors_.rebuild_threshold2() || rebuild_pending_) {
+    rebuild_neighbors();
+    max_disp2_ = 0;
+  }
+  // Pairs within one step's largest displacement (x 1.5) of touching can be in contact
+  // for part of the coming time cell (second-order scheme).
+  gap_screen_ = 1.5 * std::sqrt(step2);
+  // The next step's first pass inside this one's bond loop: one thread, a step that
+  // leaves its closing half pending, and nothing added to the sums after the bonds.
+  const bool fuse = !whole && threads_ == 1 && all_mobile_ && scene_.loads.empty() &&
+                    !second_order_ && !spring_blocks_.empty();
+  const Opening next{true, damped, false};
+  compute_forces(whole, fuse ? &next : nullptr);
+  energy_.dissipated += tally_.dissipated;
+  if (!whole) {
+    pending_close_ = true;
+    opened_ = fuse;
+    return;
+  }
+
+  // Kick, and the energies at the new whole step in the same pass.
+  in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+    const Kicks k = kicks();  // local: its values stay in registers
+    double lost = 0, kt = 0, kr = 0, pg = 0;
+    const Vec<D>* x = s.x.data();
+    Vec<D>* v = s.v.data();
+    Spin<D>* omega = s.omega.data();
+    for_mobile(lo, hi, [&](int i) {
+      Vec<D> vi = v[i];
+      Spin<D> wi = omega[i];
+      lost += k.kick(i, vi, wi, k.increments(i));
+      if (damped) lost += k.damp(i, vi, wi);
+      v[i] = vi;
+      omega[i] = wi;
+      const double m = k.mass[i];
+      kt += 0.5 * m * vi.squaredNorm();
+      kr += 0.5 * Dim<D>::inertia(m, k.radius[i]) * spin_dot(wi, wi);
+      pg -= m * k.g.dot(x[i]);
+    });
+    partial_[t].lost = lost;
+    partial_[t].energy = {kt, kr, pg};
+  });
+  for (const auto& p : partial_) energy_.dissipated += p.lost;
+  set_energy_totals();
+  check_stability(check);
+}
+
+template <int D>
+void Simulation<D>::update_energy_totals() {
+  const auto& s = state_;
+  in_chunks(mobile_.size(), [&](std::size_t lo, std::size_t hi, int t) {
+    double kt = 0, kr = 0, pg = 0;
+    for (std::size_t q = lo; q < hi; ++q) {
+      const int i = mobile_[q];
+      const double m = s.mass[i];
+      kt += 0.5 * m * s.v[i].squaredNorm();
+      kr += 0.5 * Dim<D>::inertia(m, s.radius[i]) * spin_dot(s.omega[i], s.omega[i]);
+      pg -= m * scene_.gravity.dot(s.x[i]);
+    }
+    partial_[t].energy = {kt, kr, pg};
+  });
+  set_energy_totals();
+}
+
+// Kinetic and gravitational energy from per-thread partial sums (in thread order), the
+// elastic energies from the last force evaluation.
+template <int D>
+void Simulation<D>::set_energy_totals() {
+  double kt = 0, kr = 0, pg = 0;
+  for (const auto& p : partial_) kt += p.energy[0], kr += p.energy[1], pg += p.energy[2];
+  energy_.kinetic_translational = kt;
+  energy_.kinetic_rotational = kr;
+  energy_.gravitational = pg;
+  energy_.elastic_element = tally_.elastic_element;
+  energy_.elastic_pore = tally_.elastic_pore;
+}
+
+// The run's energy scale: what it started with, the loads' work, the gravity released
+// and what was dissipated; the largest value sampled at check steps, and now.
+template <int D>
+double Simulation<D>::budget_now() const {
+  return std::max(budget_, initial_stored_ + std::abs(energy_.external_work) +
+                               std::abs(energy_.gravitational - initial_gravitational_) +
+                               energy_.dissipated);
+}
+
+template <int D>
+double Simulation<D>::balance_error() const {
+  const double residual = energy_.balance() - initial_balance_;
+  const double reference = std::max(budget_now(), 1e-6 * energy_scale_);
+  return reference > 0 ? std::abs(residual) / reference : 0.0;
+}
+
+template <int D>
+void Simulation<D>::check_stability(bool sample) {
+  const double stored = energy_.kinetic_translational + energy_.kinetic_rotational;
+  if (!std::isfinite(stored) || !std::isfinite(energy_.elastic_element) ||
+      !std::isfinite(energy_.elastic_pore)) {
+    std::ostringstream msg;
+    msg << "unstable: non-finite state at t = " << time_ << " s (step " << steps_
+        << "); reduce time.dt";
+    throw StabilityError(msg.str());
+  }
+  const double budget = budget_now();
+  if (sample) budget_ = budget;
+  // The quantity the outputs report as energy_error: energy created (> 0) or lost without
+  // a dissipative mechanism booking it (< 0). Either is a failed run, not a result.
+  const double residual = energy_.balance() - initial_balance_;
+  const double error = balance_error();
+  if (error > scene_.energy_growth && std::abs(residual) > 1e-12 * energy_scale_) {
+    std::ostringstream msg;
+    msg << "unstable: energy " << (residual > 0 ? "grew" : "vanished") << " by "
+        << std::abs(residual) << " J, " << error << " of the run's energy budget (" << budget
+        << " J), more than stability.energy_growth = " << scene_.energy_growth
+        << ", at t = " << time_ << " s (step " << steps_ << "); reduce time.dt";
+    throw StabilityError(msg.str());
+  }
+  if (sample) check_growth(error, budget);
+}
+
+// A growing oscillation, caught long before it is a fraction energy_growth of the budget:
+// a large budget (a body dropped from high up, say) can hide a residual that grows for
+// thousands of steps before it gets there. The balance error's running maximum is
+// followed at check steps: an explicit scheme past its stability limit makes it grow
+// geometrically, doubling at check after check, whereas an accurate run's error jumps
+// at events (an impact, a break) and then stays, relative to a budget that grows with
+// the motion. kGrowthDoublings doublings, each within kGrowthPatience checks of the
+// last, above a floor well clear of round-off (1e-7 of the budget, and 1e-10 of the
+// energy scale: see energy_scale_), stop it.
+template <int D>
+void Simulation<D>::check_growth(double error, double budget) {
+  if (error <= 1e-7 || std::abs(energy_.balance() - initial_balance_) <= 1e-10 * energy_scale_)
+    return;
+  const double residual = error;
+  if (growth_level_ > 0 && residual >= 2 * growth_level_) {
+    growth_level_ = residual;
+    growth_checks_ = 0;
+    if (++growth_doublings_ < kGrowthDoublings) return;
+  } else {
+    // A first level, or the last doubling is too long ago: count afresh from the
+    // running maximum.
+    if (growth_level_ > 0 && ++growth_checks_ <= kGrowthPatience) return;
+    growth_level_ = std::max(growth_level_, residual);
+    growth_start_ = {time_, growth_level_};
+    growth_doublings_ = 0;
+    growth_checks_ = 0;
+    return;
+  }
+  std::ostringstream msg;
+  msg << "unstable: the energy balance error doubled " << growth_doublings_
+      << " times in a row, from " << growth_start_[1] << " at t = " << growth_start_[0] << " s to "
+      << residual << " of the budget (" << budget << " J) at t = " << time_ << " s (step " << steps_
+      << "): an oscillation is growing; reduce time.dt";
+  throw StabilityError(msg.str());
+}
+
+template <int D>
+void Simulation<D>::stop_deep_overlap(int i, int j, double overlap) const {
+  const auto& s = state_;
+  std::ostringstream msg;
+  msg << "unstable: element " << s.id[i] << " overlaps "
+      << (j >= 0 ? "element " + std::to_string(s.id[j]) : std::string("a planar wall")) << " by "
+      << overlap << " m at t = " << time_ << " s (step " << steps_ << "), more than "
+      << scene_.max_overlap << " of the smaller radius (stability.max_overlap): the impact is "
+      << "too fast for the element-spring; reduce time.dt or raise k_en";
+  throw StabilityError(msg.str());
+}
+
+template <int D>
+std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
+  {
+    const auto& s = state_;
+    const std::size_t nm = scene_.materials.size();
+    std::vector<PairForce<D>> out;
+    double elastic = 0, dissipated = 0;  // not booked: the state is only read
+    // The law at the current state with dt = 0: the force of the history as it stands.
+    for (const auto& e : neighbors_.entries()) {
+      const int i = e.i, j = e.j;
+      const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
+                                   s.radius[i], s.radius[j]);
+      const double overlap = s.radius[i] + s.radius[j] - f.d;
+      if (overlap <= 0) continue;
+      Tangent<D> ft = e.ft;
+      Vec<D> dashpot;
+      const Vec<D> on_i =
+          element_spring_force<D>(laws_[s.material[i] * nm + s.material[j]], overlap, f, 0.0, ft,
+                                  elastic, dissipated, dashpot);
+      out.push_back({PairForce<D>::Kind::ElementSpring, i, j, Vec<D>(s.x[i] + f.li * f.n),
+                     -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm()});
+    }
+    for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w)
+      for (int i : wall_near_[w]) {
+        const auto hit =
+            wall_frame<D>(scene_.planar_walls[w], s.x[i], s.v[i], s.omega[i], s.radius[i]);
+        if (!hit) continue;
+        const auto& [f, overlap] = *hit;
+        Tangent<D> ft = wall_history_[w][i];
+        Vec<D> dashpot;
+        const Vec<D> on_wall = element_spring_force<D>(wall_laws_[w * nm + s.material[i]], overlap,
+                                                       f, 0.0, ft, elastic, dissipated, dashpot);
+        out.push_back({PairForce<D>::Kind::PlanarWall, i, static_cast<int>(w),
+                       Vec<D>(s.x[i] - f.lj * f.n), -on_wall.dot(f.n),
+                       (on_wall - on_wall.dot(f.n) * f.n).norm()});
+      }
+    for (const auto& p : springs_) {
+      if (!p.intact) continue;
+      if constexpr (D == 2) {
+        const auto f = pair_frame<D>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i],
+                                     s.omega[p.j], s.radius[p.i], s.radius[p.j]);
+        const auto l =
+            pore_spring_load(scene_.pore_spring_sets[p.set], p, f, bond_turn(p, f.n),
+                             s.rotation[p.i], s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
+        out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, Vec<D>(s.x[p.i] + f.li * f.n),
+                       l.fn, l.tangential.norm()});
+      } else {
+        const auto l =
+            sphere_bond_load(scene_.pore_spring_sets[p.set], p, s.x[p.i], s.x[p.j], s.rotation[p.i],
+                             s.rotation[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j]);
+        // At the common point, li0 d / d0 from i (where the dashpots act).
+        out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j,
+                       Vec<D>(s.x[p.i] + p.li0 * (l.d / p.d0) * l.n), l.fn, l.fs()});
+      }
+    }
+    return out;
+  }
+}
+
+template <int D>
+double Simulation<D>::max_speed() const {
+  double v2 = 0;
+  for (int i : mobile_) v2 = std::max(v2, state_.v[i].squaredNorm());
+  return std::sqrt(v2);
+}
+
+namespace {
+template <class T, class A>
+std::size_t bytes(const std::vector<T, A>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+template <int D>
+std::size_t Simulation<D>::memory_bytes() const {
+  const auto& s = state_;
+  std::size_t b = bytes(s.x) + bytes(s.v) + bytes(sum_) + bytes(s.rotation) + bytes(s.omega) +
+                  bytes(s.radius) + bytes(s.mass) + bytes(s.inv_mass) + bytes(s.inv_inertia) +
+                  bytes(s.material) + bytes(s.group) + bytes(s.cde) + bytes(s.wall) + bytes(s.id);
+  b += bytes(neighbors_.entries()) + bytes(neighbors_.positions_at_build());
+  b += bytes(springs_) + bytes(breaks_) + bytes(mobile_);
+  for (const auto& h : wall_history_) b += bytes(h);
+  for (const auto& m : load_members_) b += bytes(m);
+  return b;
+}
+
+template <int D>
+void Simulation<D>::save(CheckpointWriter& out) const {
+  const auto& s = state_;
+  out.vec(s.x);
+  out.vec(s.v);
+  out.vec(s.rotation);
+  out.vec(s.omega);
+  out.vec(springs_);
+  out.vec(breaks_);
+  neighbors_.save(out);
+  out.pod(static_cast<std::uint64_t>(wall_history_.size()));
+  for (const auto& h : wall_history_) out.vec(h);
+  for (const auto& near : wall_near_) out.vec(near);
+  out.vec(sum_);
+  out.vec(dv_prev_);
+  out.vec(dw_prev_);
+  out.pod(max_disp2_);
+  out.pod(rebuild_pending_);
+  out.pod(time_);
+  out.pod(steps_);
+  out.pod(energy_);
+  out.pod(tally_);
+  out.pod(initial_balance_);
+  out.pod(budget_);
+  out.pod(initial_gravitational_);
+  out.pod(initial_stored_);
+  out.pod(energy_scale_);
+  out.pod(growth_level_);
+  out.pod(growth_start_);
+  out.pod(growth_doublings_);
+  out.pod(growth_checks_);
+}
+
+template <int D>
+void Simulation<D>::restore(CheckpointReader& in) {
+  auto& s = state_;
+  const std::size_t n = s.size();
+  auto exact = [&](auto& v, std::size_t size) {
+    in.vec(v, size);
+    if (v.size() != size) throw std::runtime_error("checkpoint does not match the scene");
+  };
+  exact(s.x, n);
+  exact(s.v, n);
+  exact(s.rotation, n);
+  exact(s.omega, n);
+  {
+    // A staged run may change a set's coefficients: the springs' state (rest geometry,
+    // turn, intact) comes from the checkpoint, their resolved stiffness from the scene.
+    std::vector<double> a(springs_.size()), b(D == 3 ? springs_.size() : 0);
+    for (std::size_t k = 0; k < springs_.size(); ++k) {
+      if constexpr (D == 2)
+        a[k] = springs_[k].k_r;
+      else
+        a[k] = springs_[k].k_pb, b[k] = springs_[k].k_pt;
+    }
+    exact(springs_, springs_.size());
+    for (std::size_t k = 0; k < springs_.size(); ++k) {
+      if constexpr (D == 2)
+        springs_[k].k_r = a[k];
+      else
+        springs_[k].k_pb = a[k], springs_[k].k_pt = b[k];
+    }
+  }
+  in.vec(breaks_, springs_.size());
+  neighbors_.restore(in, n);
+  windows_stale_ = true;
+  if (in.pod<std::uint64_t>() != wall_history_.size())
+    throw std::runtime_error("checkpoint does not match the scene");
+  for (auto& h : wall_history_) exact(h, n);
+  for (auto& near : wall_near_) in.vec(near, n);
+  exact(sum_, n);
+  exact(dv_prev_, dv_prev_.size());
+  exact(dw_prev_, dw_prev_.size());
+  in.pod(max_disp2_);
+  in.pod(rebuild_pending_);
+  in.pod(time_);
+  in.pod(steps_);
+  in.pod(energy_);
+  in.pod(tally_);
+  in.pod(initial_balance_);
+  in.pod(budget_);
+  in.pod(initial_gravitational_);
+  in.pod(initial_stored_);
+  in.pod(energy_scale_);
+  in.pod(growth_level_);
+  in.pod(growth_start_);
+  in.pod(growth_doublings_);
+  in.pod(growth_checks_);
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace edem

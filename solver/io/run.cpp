@@ -1,0 +1,569 @@
+#include "io/run.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <optional>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/bodies.hpp"
+#include "analysis/metrics.hpp"
+#include "core/errors.hpp"
+#include "core/output.hpp"
+#include "io/build_info.hpp"
+#include "io/progress.hpp"
+#include "io/vtk_output.hpp"
+
+namespace edem {
+
+namespace {
+
+struct SpringCounts {
+  std::vector<long> intact, broken;
+};
+
+template <int D>
+SpringCounts count_springs(const Simulation<D>& sim) {
+  const std::size_t n = sim.scene().pore_spring_sets.size();
+  SpringCounts c{std::vector<long>(n, 0), std::vector<long>(n, 0)};
+  for (const auto& p : sim.pore_springs()) ++(p.intact ? c.intact : c.broken)[p.set];
+  return c;
+}
+
+template <int D>
+void write_series_header(std::ostream& o, const Scene<D>& scene) {
+  o << "time,step,ke_translational,ke_rotational,pe_gravity,elastic_element,elastic_pore,"
+       "external_work,dissipated,energy_error";
+  for (const auto& s : scene.pore_spring_sets) o << ",intact_" << s.name;
+  for (const auto& s : scene.pore_spring_sets) o << ",broken_" << s.name;
+  o << ",bodies,max_speed\n";
+}
+
+template <int D>
+void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies) {
+  const auto& e = sim.energy();
+  o << num(sim.time()) << ',' << sim.steps() << ',' << num(e.kinetic_translational) << ','
+    << num(e.kinetic_rotational) << ',' << num(e.gravitational) << ',' << num(e.elastic_element)
+    << ',' << num(e.elastic_pore) << ',' << num(e.external_work) << ',' << num(e.dissipated) << ','
+    << num(sim.balance_error());
+  const auto c = count_springs(sim);
+  for (long k : c.intact) o << ',' << k;
+  for (long k : c.broken) o << ',' << k;
+  o << ',' << bodies.count << ',' << num(sim.max_speed()) << '\n';
+}
+
+// frames.csv's columns: 2-D time,id,x,y,rotation,vx,vy,omega,body; 3-D the position, the
+// orientation quaternion (qw, qx, qy, qz: from the set-up frame), the velocity and the
+// spin as 3-vectors.
+template <int D>
+const char* frame_header() {
+  return D == 2 ? "time,id,x,y,rotation,vx,vy,omega,body\n"
+                : "time,id,x,y,z,qw,qx,qy,qz,vx,vy,vz,omega_x,omega_y,omega_z,body\n";
+}
+
+template <int D>
+void write_frame(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies) {
+  const auto& s = sim.state();
+  const std::string t = num(sim.time());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if constexpr (D == 2) {
+      o << t << ',' << s.id[i] << ',' << num(s.x[i].x()) << ',' << num(s.x[i].y()) << ','
+        << num(s.rotation[i]) << ',' << num(s.v[i].x()) << ',' << num(s.v[i].y()) << ','
+        << num(s.omega[i]) << ',' << bodies.body_of[i] << '\n';
+    } else {
+      const auto& q = s.rotation[i];
+      o << t << ',' << s.id[i];
+      for (int k = 0; k < 3; ++k) o << ',' << num(s.x[i][k]);
+      o << ',' << num(q.w()) << ',' << num(q.x()) << ',' << num(q.y()) << ',' << num(q.z());
+      for (int k = 0; k < 3; ++k) o << ',' << num(s.v[i][k]);
+      for (int k = 0; k < 3; ++k) o << ',' << num(s.omega[i][k]);
+      o << ',' << bodies.body_of[i] << '\n';
+    }
+  }
+}
+
+// "[a, b]" or "[a, b, c]".
+template <int D>
+std::string json_vector(const Vec<D>& v) {
+  std::string out = "[";
+  for (int k = 0; k < D; ++k) out += (k ? ", " : "") + num(v[k]);
+  return out + "]";
+}
+
+// What does not change during a run: each element's size and labels, each pore-spring's
+// pair and set (its break time, if any, is in breaks.csv).
+template <int D>
+void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<D>& sim) {
+  const auto& s = sim.state();
+  const auto& scene = sim.scene();
+  el << "id,r,mass,material,group,cde,wall\n";
+  for (std::size_t i = 0; i < s.size(); ++i)
+    el << s.id[i] << ',' << num(s.radius[i]) << ',' << num(s.mass[i]) << ','
+       << scene.materials[s.material[i]].name << ','
+       << (s.group[i] >= 0 ? scene.groups[s.group[i]] : std::string()) << ',' << s.cde[i] << ','
+       << int(s.wall[i]) << '\n';
+  ps << "spring,id_i,id_j,set,inside_cde,d0\n";
+  const auto& springs = sim.pore_springs();
+  for (std::size_t k = 0; k < springs.size(); ++k) {
+    const auto& p = springs[k];
+    ps << k << ',' << s.id[p.i] << ',' << s.id[p.j] << ',' << scene.pore_spring_sets[p.set].name
+       << ',' << int(s.cde[p.i] >= 0 && s.cde[p.i] == s.cde[p.j]) << ',' << num(p.d0) << '\n';
+  }
+}
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+// The first SIGINT or SIGTERM is acted on between steps (a checkpoint, then exit). A
+// second one before that (a set-up that takes long, or a stuck one) stops at once: no
+// output has its final name yet, and what was half-written stays under a temporary name.
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop_signal != 0) _exit(128 + sig);
+  g_stop_signal = sig;
+}
+
+constexpr char kCheckpointTag[] = "edem-checkpoint-1";
+
+// The outputs that grow during a run, and what a checkpoint keeps of them.
+struct GrowingOutputs {
+  AtomicFile& series;
+  AtomicFile& frames;
+  AtomicFile& metrics;
+  AtomicFile& cdes;
+  AtomicFile& contacts;  // header only unless output.contacts
+  static constexpr std::array<const char*, 5> names{"series.csv", "frames.csv", "metrics.csv",
+                                                    "cdes.csv", "contacts.csv"};
+  std::array<AtomicFile*, 5> all() { return {&series, &frames, &metrics, &cdes, &contacts}; }
+};
+
+// Every pair force at a frame time (output.contacts): element-springs at contacts, with
+// planar walls, and intact pore-springs; one row each.
+template <int D>
+void write_contacts(std::ostream& o, const Simulation<D>& sim) {
+  const auto& s = sim.state();
+  const std::string t = num(sim.time());
+  for (const auto& f : sim.pair_forces()) {
+    const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
+    o << t << ','
+      << (wall                                       ? "planar_wall"
+          : f.kind == PairForce<D>::Kind::PoreSpring ? "pore_spring"
+                                                     : "element_spring")
+      << ',' << s.id[f.i] << ',' << (wall ? -1 - f.j : s.id[f.j]);
+    for (int k = 0; k < D; ++k) o << ',' << num(f.point[k]);
+    o << ',' << num(f.fn) << ',' << num(f.ft) << '\n';
+  }
+}
+
+// DIR/checkpoint/ is replaced as a whole: written as checkpoint.partial/, then the old
+// one is moved aside and the new one renamed into place, so a kill at any moment leaves
+// a complete checkpoint (new, or the previous one as checkpoint.old).
+// The final checkpoint of a finished run (`final_stage`) is taken before the last
+// record and goes into checkpoint.final/ (renamed to checkpoint/ once the outputs are
+// committed): instead of copies of the growing outputs it keeps their lengths then, for
+// the finished files hold those bytes as their beginning.
+template <int D>
+void write_checkpoint(const RunOptions& opt, const Simulation<D>& sim,
+                      const FractureMetrics<D>& metrics, const RunResult& result,
+                      GrowingOutputs& outputs, const std::optional<VtkSeries>& vtk,
+                      bool final_stage = false) {
+  namespace fs = std::filesystem;
+  const fs::path final_dir = opt.out_dir / "checkpoint", old = opt.out_dir / "checkpoint.old",
+                 temp = opt.out_dir / (final_stage ? "checkpoint.final" : "checkpoint.partial");
+  fs::remove_all(temp);
+  fs::create_directories(temp);
+  {
+    std::ofstream meta(temp / "run.bin", std::ios::binary);
+    CheckpointWriter w(meta);
+    w.str(kCheckpointTag);
+    w.str(kBuildInfo.git_commit);
+    w.str(opt.scene_path);
+    w.pod(static_cast<std::uint64_t>(opt.overrides.size()));
+    for (const auto& o : opt.overrides) w.str(o);
+    w.str(opt.scene_hash);
+    w.str(opt.resolved_yaml);
+    w.str(opt.resolved_json);
+    w.pod(opt.checkpoint_every);
+    w.pod(sim.threads());
+    meta.close();
+    if (!meta) throw std::runtime_error("cannot write " + (temp / "run.bin").string());
+  }
+  {
+    std::ofstream state(temp / "state.bin", std::ios::binary);
+    CheckpointWriter w(state);
+    sim.save(w);
+    metrics.save(w);
+    w.pod(result.max_balance_error);
+    w.pod(result.bodies);
+    w.pod(result.wall_seconds);
+    w.pod(static_cast<std::uint8_t>(vtk.has_value()));
+    if (vtk) vtk->save(w, temp / "vtk");
+    state.close();
+    if (!state) throw std::runtime_error("cannot write " + (temp / "state.bin").string());
+  }
+  auto files = outputs.all();
+  if (final_stage) {
+    std::ofstream lengths(temp / "lengths.bin", std::ios::binary);
+    CheckpointWriter w(lengths);
+    for (auto* f : files) w.pod(static_cast<std::uint64_t>(fs::file_size(f->flushed())));
+    lengths.close();
+    if (!lengths) throw std::runtime_error("cannot write " + (temp / "lengths.bin").string());
+    return;
+  }
+  for (std::size_t k = 0; k < files.size(); ++k)
+    fs::copy_file(files[k]->flushed(), temp / GrowingOutputs::names[k]);
+  fs::remove_all(old);
+  if (fs::exists(final_dir)) fs::rename(final_dir, old);
+  fs::rename(temp, final_dir);
+  fs::remove_all(old);
+}
+
+std::filesystem::path checkpoint_dir(const std::filesystem::path& out_dir) {
+  namespace fs = std::filesystem;
+  // A kill between the two renames of write_checkpoint leaves only checkpoint.old.
+  if (fs::exists(out_dir / "checkpoint" / "state.bin")) return out_dir / "checkpoint";
+  if (fs::exists(out_dir / "checkpoint.old" / "state.bin")) return out_dir / "checkpoint.old";
+  throw std::runtime_error(
+      "no checkpoint in " + out_dir.string() +
+      " (edem run --stop-at T or --checkpoint-every T writes one, and so do SIGINT, SIGTERM "
+      "and the end of a run)");
+}
+
+void append_file(std::ostream& out, const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("checkpoint is missing " + p.string());
+  out << in.rdbuf();
+}
+
+template <int D>
+RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log) {
+  const auto& scene = sim.scene();
+  const auto& crit = sim.critical_step();
+  const std::int64_t n_steps = step_count(scene);
+  const std::int64_t series_every =
+      std::max<std::int64_t>(1, std::llround(scene.series_interval / scene.dt));
+  const std::int64_t frame_every =
+      std::max<std::int64_t>(1, std::llround(scene.frame_interval / scene.dt));
+  const std::int64_t checkpoint_every =
+      opt.checkpoint_every > 0
+          ? std::max<std::int64_t>(1, std::llround(opt.checkpoint_every / scene.dt))
+          : 0;
+  const std::int64_t stop_step = opt.stop_at > 0 ? std::llround(opt.stop_at / scene.dt) : -1;
+
+  AtomicFile series(opt.out_dir / "series.csv"), frames(opt.out_dir / "frames.csv"),
+      breaks(opt.out_dir / "breaks.csv"), summary(opt.out_dir / "summary.json"),
+      metrics_csv(opt.out_dir / "metrics.csv"), cdes_csv(opt.out_dir / "cdes.csv"),
+      elements_csv(opt.out_dir / "elements.csv"), springs_csv(opt.out_dir / "pore_springs.csv"),
+      contacts_csv(opt.out_dir / "contacts.csv");
+  GrowingOutputs growing{series, frames, metrics_csv, cdes_csv, contacts_csv};
+  std::optional<AtomicFile> resolved;
+  if (!opt.resolved_yaml.empty()) {
+    resolved.emplace(opt.out_dir / "scene.resolved.yaml");
+    resolved->out() << opt.resolved_yaml;
+  }
+  std::optional<VtkSeries> vtk;
+  if (scene.vtk) vtk.emplace(opt.out_dir / "vtk");
+  write_static_tables(elements_csv.out(), springs_csv.out(), sim);
+  FractureMetrics<D> metrics(sim);
+  RunResult result;
+  bool resumed_final = false;  // from a finished run's final checkpoint
+  if (opt.resume) {
+    // The state goes back where it was; the growing outputs get their bytes so far.
+    const auto dir = checkpoint_dir(opt.out_dir);
+    std::ifstream state(dir / "state.bin", std::ios::binary);
+    CheckpointReader r(state);
+    sim.restore(r);
+    metrics.restore(r);
+    r.pod(result.max_balance_error);
+    r.pod(result.bodies);
+    r.pod(result.wall_seconds);
+    if (r.pod<std::uint8_t>() != (vtk ? 1 : 0))
+      throw std::runtime_error("checkpoint does not match the scene (output.vtk)");
+    if (vtk) vtk->restore(r, dir / "vtk");
+    if (sim.steps() > n_steps) {
+      std::ostringstream msg;
+      msg << "time.end = " << scene.t_end << " s is before the checkpoint's time " << sim.time()
+          << " s: a later stage must end later";
+      throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
+    }
+    auto files = growing.all();
+    resumed_final = std::filesystem::exists(dir / "lengths.bin");
+    if (resumed_final) {
+      // A finished run's final checkpoint: the outputs so far are the beginnings of its
+      // finished files, and the new stage must go past its end.
+      if (sim.steps() >= n_steps) {
+        std::ostringstream msg;
+        msg << "the run already ended at t = " << sim.time()
+            << " s; continue it with a later time.end (--set time.end=...)";
+        throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
+      }
+      std::ifstream lengths(dir / "lengths.bin", std::ios::binary);
+      CheckpointReader lr(lengths);
+      for (std::size_t k = 0; k < files.size(); ++k) {
+        const auto n = lr.pod<std::uint64_t>();
+        std::ifstream in(opt.out_dir / GrowingOutputs::names[k], std::ios::binary);
+        std::string head(n, '\0');
+        if (!in.read(head.data(), static_cast<std::streamsize>(n)))
+          throw std::runtime_error("the finished run's " + std::string(GrowingOutputs::names[k]) +
+                                   " is shorter than its checkpoint says");
+        files[k]->out() << head;
+      }
+    } else {
+      for (std::size_t k = 0; k < files.size(); ++k)
+        append_file(files[k]->out(), dir / GrowingOutputs::names[k]);
+    }
+  } else {
+    write_series_header(series.out(), scene);
+    FractureMetrics<D>::write_header(metrics_csv.out(), cdes_csv.out());
+    frames.out() << frame_header<D>();
+    // id_j of a planar wall is -1 - its index in planar_walls.
+    contacts_csv.out() << (D == 2 ? "time,kind,id_i,id_j,x,y,fn,ft\n"
+                                  : "time,kind,id_i,id_j,x,y,z,fn,ft\n");
+  }
+
+  auto record = [&](bool frame) {
+    const Bodies b = find_bodies(sim.state(), sim.pore_springs());
+    write_series_row(series.out(), sim, b);
+    if (frame) write_frame(frames.out(), sim, b);
+    if (frame && scene.contacts) write_contacts(contacts_csv.out(), sim);
+    if (frame && vtk) vtk->write_frame(sim, b);
+    metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
+    result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
+    result.bodies = b.count;
+  };
+  // Wall time is summed over the parts of a resumed run (the checkpoint carries the
+  // earlier parts'), so that the rate divides all the steps by all their time.
+  const double wall_before = result.wall_seconds;
+  const auto start = std::chrono::steady_clock::now();
+  auto wall_now = [&] {
+    return wall_before +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto checkpoint = [&] {
+    result.wall_seconds = wall_now();
+    write_checkpoint(opt, sim, metrics, result, growing, vtk);
+  };
+  if (!opt.resume && !opt.quiet && std::abs(n_steps * scene.dt - scene.t_end) > 1e-9 * scene.t_end)
+    log << "edem: time.end = " << scene.t_end << " s is not a whole number of steps of " << scene.dt
+        << " s: the run ends at " << n_steps * scene.dt << " s (" << n_steps << " steps)\n";
+  Progress progress(log, opt.terminal && !opt.quiet, n_steps, scene.dt, opt.quiet ? 1e300 : 5.0);
+  if (!opt.resume) record(true);
+  // The final checkpoint was taken before the finished run's last record; a longer run
+  // records there only where its intervals fall.
+  if (resumed_final) {
+    const bool frame = sim.steps() % frame_every == 0;
+    if (frame || sim.steps() % series_every == 0) record(frame);
+  }
+  while (sim.steps() < n_steps) {
+    // A signal is acted on between whole steps, when the state and outputs agree.
+    if (const int sig = g_stop_signal) {
+      checkpoint();
+      std::ostringstream msg;
+      msg << (sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)")
+          << " at t = " << sim.time() << " s (step " << sim.steps() << "); checkpoint in "
+          << (opt.out_dir / "checkpoint").string() << "; continue with: edem run --resume "
+          << opt.out_dir.string();
+      throw Interrupted(sig, msg.str());
+    }
+    if (sim.steps() == stop_step) {
+      checkpoint();
+      result.stopped = true;
+      result.steps = sim.steps();
+      if (!opt.quiet)
+        log << "edem: stopped at t = " << sim.time() << " s (step " << sim.steps()
+            << "); continue with: edem run --resume " << opt.out_dir.string() << "\n";
+      return result;
+    }
+    // Steps up to the next moment the state is read (an output, a checkpoint, a stop) run
+    // as one advance(), whose inner steps fuse their half-kicks; it also ends at every
+    // stability check, so that a signal waits at most check_every steps.
+    const std::int64_t now = sim.steps();
+    auto next_multiple = [now](std::int64_t every) { return (now / every + 1) * every; };
+    std::int64_t next = std::min({n_steps, next_multiple(series_every), next_multiple(frame_every),
+                                  next_multiple(scene.check_every)});
+    if (checkpoint_every) next = std::min(next, next_multiple(checkpoint_every));
+    if (stop_step > now) next = std::min(next, stop_step);
+    sim.advance(next - now);
+    progress.update(sim.steps());
+    const bool last = sim.steps() == n_steps;
+    const bool frame = last || sim.steps() % frame_every == 0;
+    // The state a later stage continues from: before the last record, which a longer run
+    // would write only where its intervals fall.
+    if (last) {
+      result.wall_seconds = wall_now();
+      write_checkpoint(opt, sim, metrics, result, growing, vtk, true);
+    }
+    if (frame || sim.steps() % series_every == 0) record(frame);
+    if (checkpoint_every && !last && sim.steps() % checkpoint_every == 0) checkpoint();
+  }
+  progress.finish(sim.steps());
+  result.wall_seconds = wall_now();
+  result.steps = sim.steps();
+  result.breaks = sim.breaks().size();
+
+  auto& bo = breaks.out();
+  bo << "time,step,id_i,id_j,set,mode,ratio,fn,fs\n";
+  for (const auto& e : sim.breaks())
+    bo << num(e.time) << ',' << e.step << ',' << sim.state().id[e.i] << ',' << sim.state().id[e.j]
+       << ',' << scene.pore_spring_sets[e.set].name << ',' << to_string(e.mode) << ','
+       << num(e.ratio) << ',' << num(e.fn) << ',' << num(e.fs) << '\n';
+
+  const auto counts = count_springs(sim);
+  std::size_t walls = 0;
+  for (auto w : sim.state().wall) walls += w;
+  auto& js = summary.out();
+  const auto& b = kBuildInfo;
+  js << "{\n  \"solver\": \"edem\",\n  \"version\": " << json_string(b.version)
+     << ",\n  \"build\": {\"git_commit\": " << json_string(b.git_commit)
+     << ", \"git_dirty\": " << (b.git_dirty ? "true" : "false")
+     << ", \"compiler\": " << json_string(b.compiler)
+     << ", \"build_type\": " << json_string(b.build_type)
+     << ", \"cxx_flags\": " << json_string(b.cxx_flags)
+     << "},\n  \"scene\": " << json_string(opt.scene_path)
+     << ",\n  \"scene_hash\": " << json_string(opt.scene_hash) << ",\n  \"overrides\": [";
+  for (std::size_t k = 0; k < opt.overrides.size(); ++k)
+    js << (k ? ", " : "") << json_string(opt.overrides[k]);
+  js << "],\n  \"resolved_scene\": " << (opt.resolved_json.empty() ? "null" : opt.resolved_json)
+     << ",\n  \"threads\": " << sim.threads()
+     << ",\n  \"pair_kernels\": " << (sim.simd_kernels() ? "\"avx2\"" : "\"scalar\"")
+     << ",\n  \"dimension\": " << D << ",\n  \"elements\": " << sim.state().size()
+     << ",\n  \"wall_elements\": " << walls
+     << ",\n  \"planar_walls\": " << scene.planar_walls.size()
+     << ",\n  \"planar_wall_geometry\": [";
+  for (std::size_t k = 0; k < scene.planar_walls.size(); ++k) {
+    const auto& w = scene.planar_walls[k];
+    using Kind = typename PlanarWall<D>::Kind;
+    js << (k ? ", " : "");
+    switch (w.kind) {
+      case Kind::Plane:
+        js << "{\"type\": \"plane\", \"point\": " << json_vector<D>(w.a)
+           << ", \"normal\": " << json_vector<D>(w.normal) << "}";
+        break;
+      case Kind::Segment:
+        js << "{\"type\": \"segment\", \"from\": " << json_vector<D>(w.a)
+           << ", \"to\": " << json_vector<D>(w.b) << "}";
+        break;
+      case Kind::Rectangle:
+        js << "{\"type\": \"rectangle\", \"corner\": " << json_vector<D>(w.a) << ", \"edges\": ["
+           << json_vector<D>(w.b) << ", " << json_vector<D>(w.c) << "]}";
+        break;
+      case Kind::Triangle:
+        js << "{\"type\": \"triangle\", \"vertices\": [" << json_vector<D>(w.a) << ", "
+           << json_vector<D>(w.b) << ", " << json_vector<D>(w.c) << "]}";
+        break;
+    }
+  }
+  // What the reporting generators made (random_packing): counts and packing fractions.
+  js << "],\n  \"generated\": [";
+  for (std::size_t k = 0; k < scene.generated.size(); ++k) {
+    const auto& g = scene.generated[k];
+    js << (k ? ", " : "") << "{\"generator\": " << json_string(g.key)
+       << ", \"elements\": " << g.elements << ", \"packing_fraction\": " << num(g.packing_fraction)
+       << ", \"max_overlap\": " << num(g.max_overlap) << ", \"regions\": " << g.regions
+       << ", \"region_moves\": " << g.region_moves << "}";
+  }
+  js << "],\n  \"pore_springs\": " << sim.pore_springs().size()
+     << ",\n  \"gravity\": " << json_vector<D>(scene.gravity) << ",\n  \"dt\": " << num(scene.dt)
+     << ",\n  \"critical_dt\": " << num(crit.dt)
+     << ",\n  \"critical_dt_limited_by\": " << json_string(crit.limited_by)
+     << ",\n  \"t_end\": " << num(sim.time()) << ",\n  \"t_end_requested\": " << num(scene.t_end)
+     << ",\n  \"steps\": " << result.steps
+     << ",\n  \"neighbor_list_builds\": " << sim.neighbors().builds() << ",\n  \"final\": {"
+     << "\n    \"bodies\": " << result.bodies << ",\n    \"breaks\": " << result.breaks
+     << ",\n    \"max_energy_error\": " << num(result.max_balance_error);
+  for (std::size_t k = 0; k < scene.pore_spring_sets.size(); ++k)
+    js << ",\n    \"intact_" << scene.pore_spring_sets[k].name << "\": " << counts.intact[k]
+       << ",\n    \"broken_" << scene.pore_spring_sets[k].name << "\": " << counts.broken[k];
+  const double element_steps = static_cast<double>(sim.state().size()) * result.steps;
+  js << "\n  },\n  \"metrics\": ";
+  metrics.write_json(js, sim);
+  js << ",\n  \"timing\": {\n    \"wall_time_s\": " << num(result.wall_seconds)
+     << ",\n    \"element_steps_per_second\": "
+     << num(result.wall_seconds > 0 ? element_steps / result.wall_seconds : 0.0) << "\n  }\n}\n";
+
+  // summary.json last: its presence marks a complete run. An older run's summary.json
+  // goes first, so that no mix of old and new files ever looks complete.
+  std::filesystem::remove(opt.out_dir / "summary.json");
+  series.commit();
+  frames.commit();
+  breaks.commit();
+  metrics_csv.commit();
+  elements_csv.commit();
+  springs_csv.commit();
+  cdes_csv.commit();
+  contacts_csv.commit();
+  if (resolved) resolved->commit();
+  if (vtk) vtk->commit();
+  summary.commit();
+  // The finished run's final checkpoint takes the place of any earlier one.
+  std::filesystem::remove_all(opt.out_dir / "checkpoint");
+  std::filesystem::remove_all(opt.out_dir / "checkpoint.old");
+  if (std::filesystem::exists(opt.out_dir / "checkpoint.final"))
+    std::filesystem::rename(opt.out_dir / "checkpoint.final", opt.out_dir / "checkpoint");
+  if (!opt.quiet)
+    log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "
+        << result.bodies << " bodies, " << result.breaks << " breaks, max energy error "
+        << result.max_balance_error << "\n";
+  return result;
+}
+
+}  // namespace
+
+CheckpointedRun read_checkpoint_run(const std::filesystem::path& out_dir) {
+  const auto dir = checkpoint_dir(out_dir);
+  std::ifstream meta(dir / "run.bin", std::ios::binary);
+  if (!meta) throw std::runtime_error("cannot read " + (dir / "run.bin").string());
+  CheckpointReader r(meta);
+  if (r.str(64) != kCheckpointTag)
+    throw std::runtime_error((dir / "run.bin").string() + " is not an edem checkpoint");
+  const std::string commit = r.str(64);
+  if (commit != kBuildInfo.git_commit)
+    throw std::runtime_error("the checkpoint in " + dir.string() + " was written by edem " +
+                             commit + ", this is " + kBuildInfo.git_commit +
+                             ": resume with the binary that started the run");
+  CheckpointedRun c;
+  c.options.out_dir = out_dir;
+  c.options.scene_path = r.str();
+  const auto n = r.pod<std::uint64_t>();
+  if (n > 100000) throw std::runtime_error("checkpoint is corrupt");
+  for (std::uint64_t k = 0; k < n; ++k) c.options.overrides.push_back(r.str());
+  c.options.scene_hash = r.str();
+  c.options.resolved_yaml = r.str();
+  c.options.resolved_json = r.str();
+  r.pod(c.options.checkpoint_every);
+  r.pod(c.threads);
+  c.options.resume = true;
+  return c;
+}
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+template <int D>
+RunResult run_to_directory(Simulation<D>& sim, const RunOptions& opt, std::ostream& log) {
+  namespace fs = std::filesystem;
+  const bool created = fs::create_directories(opt.out_dir);
+  try {
+    return run_into(sim, opt, log);
+  } catch (...) {
+    // The partial files are gone with their AtomicFiles; a directory this run made goes too.
+    std::error_code ec;
+    if (created && fs::is_empty(opt.out_dir, ec)) fs::remove(opt.out_dir, ec);
+    throw;
+  }
+}
+
+template RunResult run_to_directory<2>(Simulation<2>&, const RunOptions&, std::ostream&);
+template RunResult run_to_directory<3>(Simulation<3>&, const RunOptions&, std::ostream&);
+
+}  // namespace edem

@@ -1,0 +1,61 @@
+// Runs a simulation to its end time and writes its outputs into a directory:
+// series.csv, frames.csv, breaks.csv, metrics.csv, cdes.csv, elements.csv,
+// pore_springs.csv, scene.resolved.yaml, vtk/ (when output.vtk is on) and, last,
+// summary.json (see README, "Outputs").
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "engine/simulation.hpp"
+
+namespace edem {
+
+struct RunOptions {
+  std::filesystem::path out_dir;
+  std::string scene_path;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  bool terminal = false;      // the log is a terminal: a live progress line
+  std::string scene_hash;     // provenance (see ResolvedScene)
+  std::string resolved_yaml;  // written as scene.resolved.yaml when not empty
+  std::string resolved_json;  // written into summary.json when not empty
+  // Checkpoints into out_dir/checkpoint/ every this many simulated seconds (0: only when
+  // stopped by a signal or by stop_at).
+  double checkpoint_every = 0;
+  double stop_at = 0;   // > 0: checkpoint at this simulated time and stop there
+  bool resume = false;  // continue from out_dir/checkpoint/ (see read_checkpoint_run)
+};
+
+struct RunResult {
+  bool stopped = false;  // ended at RunOptions::stop_at with a checkpoint, no outputs
+  std::int64_t steps = 0;
+  double wall_seconds = 0;
+  double max_balance_error = 0;
+  int bodies = 0;
+  std::size_t breaks = 0;
+};
+
+// Throws StabilityError (and leaves no new outputs) when the run goes unstable, and
+// Interrupted (after writing a checkpoint) when SIGINT or SIGTERM arrived. The outputs
+// appear together at the end: summary.json, renamed into place last, marks a complete
+// set; an older set is retired (its summary.json first) only once the new one is written.
+template <int D>
+RunResult run_to_directory(Simulation<D>& sim, const RunOptions& options, std::ostream& log);
+
+// What `edem run --resume DIR` needs to rebuild the run: the options it was started with
+// (resolved scene included) and its thread count. Throws std::runtime_error naming the
+// problem when DIR holds no usable checkpoint.
+struct CheckpointedRun {
+  RunOptions options;
+  int threads = 1;
+};
+CheckpointedRun read_checkpoint_run(const std::filesystem::path& out_dir);
+
+// SIGINT and SIGTERM ask the run loop to checkpoint and stop after the current step.
+void install_stop_handlers();
+
+}  // namespace edem

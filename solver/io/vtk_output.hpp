@@ -1,0 +1,48 @@
+// ParaView output (VTK XML): one PolyData file (.vtp) per frame time, with the elements
+// as points and the pore-springs as lines, and a collection (frames.pvd) giving each
+// file's time; per frame also every pair force as a line (contacts_*.vtp, contacts.pvd),
+// and the planar walls once (planar_walls.vtp). tools/paraview/open_run.py opens them. The files go
+// into `<dir>.partial` and the directory is renamed into place when the run completes, like every
+// other output.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analysis/bodies.hpp"
+#include "engine/simulation.hpp"
+
+namespace edem {
+
+class VtkSeries {
+ public:
+  explicit VtkSeries(std::filesystem::path dir);
+  VtkSeries(const VtkSeries&) = delete;
+  VtkSeries& operator=(const VtkSeries&) = delete;
+  ~VtkSeries();
+
+  // Point data: radius, velocity, angular_velocity, rotation (2-D: the angle; 3-D: the
+  // orientation quaternion w, x, y, z), body, material (parameter set index), cde, wall,
+  // id. Cell data of the lines (one per pore-spring, broken ones included): set,
+  // normal_force (compression positive), tangential_force, moment (2-D: about z; 3-D: its
+  // magnitude on i), intact.
+  template <int D>
+  void write_frame(const Simulation<D>& sim, const Bodies& bodies);
+  void commit();
+  // Checkpoints: the frames written so far are copied into / back from `dir`.
+  void save(CheckpointWriter& out, const std::filesystem::path& dir) const;
+  void restore(CheckpointReader& in, const std::filesystem::path& dir);
+
+ private:
+  std::filesystem::path final_, temp_;
+  template <int D>
+  void write_contacts(const Simulation<D>& sim);
+  template <int D>
+  void write_planar_walls(const Simulation<D>& sim);
+  std::vector<std::pair<double, std::string>> frames_;    // time, file name
+  std::vector<std::pair<double, std::string>> contacts_;  // time, file name
+  bool committed_ = false;
+};
+
+}  // namespace edem

@@ -1,0 +1,321 @@
+#include "model/critical_step.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+#include "core/grid.hpp"
+#include "model/laws/contact/element_spring.hpp"
+#include "model/planar_wall.hpp"
+#include "model/setup.hpp"
+
+namespace edem {
+
+namespace {
+
+// The stiffest spring on the lightest mobile element, for a pair of such elements:
+// normal modes see 1/m + 1/m, tangential modes also the two rotations (r^2 / I each),
+// the rotational spring 1/I + 1/I. A bonded pair in contact has its element-spring and
+// its pore-spring in parallel, so their stiffnesses (and dashpots) add.
+template <int D>
+CriticalStep pair_estimate(const Scene<D>& scene) {
+  CriticalStep out;
+  double m = std::numeric_limits<double>::infinity(), r = 0;
+  for (const auto& e : scene.elements) {
+    if (e.wall) continue;
+    const double me = Dim<D>::mass(scene.materials[e.material].rho, e.r);
+    if (me < m) m = me, r = e.r;
+  }
+  if (!std::isfinite(m)) return out;
+  out.lightest_mass = m;
+  const double I = Dim<D>::inertia(m, r);
+
+  struct Stiffest {
+    double k = 0, eta = 0;
+    std::string name;
+  } contact_n, contact_t, pore_n, pore_t, pore_r;
+  auto keep = [](Stiffest& s, double k, double eta, const std::string& name) {
+    if (k > s.k || (k == s.k && eta > s.eta)) s = {k, eta, name};
+  };
+  for (const auto& a : scene.materials)
+    for (const auto& b : scene.materials) {
+      const PairStiffness law = ContactLaw::between(a, b).stiffness();
+      const std::string name = a.name == b.name ? a.name : a.name + "/" + b.name;
+      keep(contact_n, law.normal.k, law.normal.c, "element-spring " + name);
+      keep(contact_t, law.shear.k, law.shear.c, "element-spring " + name);
+    }
+  if (!scene.pore_spring_rules.empty())
+    for (const auto& p : scene.pore_spring_sets) {
+      const PairStiffness law = pore_spring_stiffness<D>(p, r, r);
+      keep(pore_n, law.normal.k, law.normal.c, "pore-spring " + p.name);
+      keep(pore_t, law.shear.k, law.shear.c, "pore-spring " + p.name);
+      // The stiffer of the rotations' modes (3-D: bending or twisting; both with eta_pr).
+      keep(pore_r, std::max(law.rotation.k, law.twist.k), law.rotation.c, "pore-spring " + p.name);
+    }
+  auto consider = [&](const Stiffest& c, const Stiffest& p, double inv, const char* mode) {
+    const double dt = oscillator_critical_dt(c.k + p.k, inv, c.eta + p.eta);
+    if (dt < out.dt) {
+      std::string by = c.name;
+      if (p.k > 0) by += (by.empty() ? "" : " + ") + p.name;
+      out.dt = dt, out.limited_by = std::string(mode) + ": " + by;
+    }
+  };
+  consider(contact_n, pore_n, 2 / m, "normal");
+  consider(contact_t, pore_t, 2 / m + 2 * r * r / I, "tangential");
+  consider(Stiffest{}, pore_r, 2 / I, "rotational");
+  out.pair_dt = out.dt;
+  return out;
+}
+
+// Degrees of freedom per element: x, y, rotation (2-D); x, y, z and three rotations (3-D).
+template <int D>
+constexpr int kDofs = D == 2 ? 3 : 6;
+template <int D>
+const char* dof_name(int c) {
+  static constexpr const char* k2[] = {"x", "y", "rotation"};
+  static constexpr const char* k3[] = {"x", "y", "z", "rotation x", "rotation y", "rotation z"};
+  return D == 2 ? k2[c] : k3[c];
+}
+
+// Calls f(dof, g, k, c) for each rank-one spring term k g g^T (dashpot c g g^T) of the
+// linearised system at set-up, dof the global degrees of freedom g is over (3 per element
+// in 2-D: x, y, rotation): every intact pore-spring's normal, tangential and rotational
+// parts and, with `contacts`, the element-springs of the pairs touching now (to
+// round-off) and of the elements touching a planar wall. Returns the numbers of
+// pore-springs and element-springs visited.
+template <int D, class F>
+std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const State<D>& s,
+                                                 PoreSpringView<D> springs, bool contacts, F&& f) {
+  constexpr int N = kDofs<D>;
+  // A pair's terms: normal along n; tangential along t with the lever arms (the common
+  // point's displacement t.(u_j - u_i) - li theta_i - lj theta_j in 2-D; in 3-D a turn
+  // theta moves it by theta x (l n), along t by theta.(n x t) l); rotational on the two
+  // rotations (3-D: bending across the line, twisting about it). Only |g| enters the
+  // bounds below, so signs are left out.
+  auto pair_terms = [&](int i, int j, const Vec<D>& nv, double li, double lj,
+                        const PairStiffness& law) {
+    const auto [kn, cn] = law.normal;
+    const auto [ks, cs] = law.shear;
+    std::array<int, 2 * N> dof{};
+    for (int c = 0; c < N; ++c) dof[c] = N * i + c, dof[N + c] = N * j + c;
+    if constexpr (D == 2) {
+      const Vec<D> t(-nv.y(), nv.x());
+      f(dof, std::array<double, 6>{-nv.x(), -nv.y(), 0, nv.x(), nv.y(), 0}, kn, cn);
+      f(dof, std::array<double, 6>{-t.x(), -t.y(), -li, t.x(), t.y(), -lj}, ks, cs);
+      if (law.rotational())
+        f(dof, std::array<double, 6>{0, 0, -1, 0, 0, 1}, law.rotation.k, law.rotation.c);
+    } else {
+      auto g = [](const Vec<D>& a, const Vec<D>& b, const Vec<D>& c, const Vec<D>& d) {
+        return std::array<double, 12>{a.x(), a.y(), a.z(), b.x(), b.y(), b.z(),
+                                      c.x(), c.y(), c.z(), d.x(), d.y(), d.z()};
+      };
+      const Vec<D> zero = Vec<D>::Zero();
+      const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
+      f(dof, g(-nv, zero, nv, zero), kn, cn);
+      for (const Vec<D>& t : {t1, t2}) {
+        const Vec<D> c = nv.cross(t);
+        f(dof, g(-t, Vec<D>(-li * c), t, Vec<D>(-lj * c)), ks, cs);
+        if (law.rotational()) f(dof, g(zero, -t, zero, t), law.rotation.k, law.rotation.c);
+      }
+      if (law.twisting()) f(dof, g(zero, -nv, zero, nv), law.twist.k, law.twist.c);
+    }
+  };
+  std::size_t bonds = 0, touching = 0;
+  std::set<std::pair<int, int>> bonded_without_contact;
+  for (const auto& p : springs) {
+    if (!p.intact) continue;
+    const auto& set = scene.pore_spring_sets[p.set];
+    // The bond's line in the state given (at set-up, its rest direction).
+    const Vec<D> n = (s.x[p.j] - s.x[p.i]).normalized();
+    pair_terms(p.i, p.j, n, p.li0, p.lj0(), pore_spring_stiffness(set, p));
+    ++bonds;
+    if (!set.element_springs) bonded_without_contact.emplace(p.i, p.j);
+  }
+  if (!contacts || s.size() == 0) return {bonds, touching};
+  const double touch = 1e-9 * *std::min_element(s.radius.begin(), s.radius.end());
+  for (const auto& [i, j] : pairs_within(s, touch)) {
+    if (bonded_without_contact.count({i, j})) continue;
+    const Vec<D> dx = s.x[j] - s.x[i];
+    const double d = dx.norm();
+    if (d == 0) continue;
+    const auto law =
+        ContactLaw::between(scene.materials[s.material[i]], scene.materials[s.material[j]]);
+    const double li = 0.5 * (d + s.radius[i] - s.radius[j]);
+    pair_terms(i, j, Vec<D>(dx / d), li, d - li, law.stiffness());
+    ++touching;
+  }
+  for (const auto& w : scene.planar_walls)
+    for (std::size_t e = 0; e < s.size(); ++e) {
+      if (s.wall[e]) continue;
+      const Vec<D> c = nearest_point(w, s.x[e]);
+      const bool plane = w.kind == PlanarWall<D>::Kind::Plane;
+      const double d = plane ? (s.x[e] - w.a).dot(w.normal) : (s.x[e] - c).norm();
+      if (d >= s.radius[e] + touch || d <= 0) continue;
+      const Vec<D> nv = plane ? w.normal : Vec<D>((s.x[e] - c) / d);
+      const PairStiffness law =
+          ContactLaw::between(scene.materials[w.material], scene.materials[s.material[e]])
+              .stiffness();
+      const auto [kn, cn] = law.normal;
+      const auto [ks, cs] = law.shear;
+      const int k = static_cast<int>(e);
+      std::array<int, N> dof{};
+      for (int q = 0; q < N; ++q) dof[q] = N * k + q;
+      if constexpr (D == 2) {
+        const Vec<D> t(-nv.y(), nv.x());
+        f(dof, std::array<double, 3>{nv.x(), nv.y(), 0}, kn, cn);
+        f(dof, std::array<double, 3>{t.x(), t.y(), -d}, ks, cs);
+      } else {
+        f(dof, std::array<double, 6>{nv.x(), nv.y(), nv.z(), 0, 0, 0}, kn, cn);
+        const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
+        for (const Vec<D>& t : {t1, t2}) {
+          const Vec<D> r = -d * nv.cross(t);
+          f(dof, std::array<double, 6>{t.x(), t.y(), t.z(), r.x(), r.y(), r.z()}, ks, cs);
+        }
+      }
+      ++touching;
+    }
+  return {bonds, touching};
+}
+
+// M^-1/2 per degree of freedom (x, y, rotation): 1 / sqrt(mass or inertia), 0 for wall
+// elements, which never move.
+template <int D>
+std::vector<double> mass_scale(const State<D>& s) {
+  constexpr int N = kDofs<D>;
+  std::vector<double> scale(N * s.size(), 0.0);
+  for (std::size_t e = 0; e < s.size(); ++e)
+    for (int c = 0; c < N; ++c)
+      scale[N * e + c] = std::sqrt(c < D ? s.inv_mass[e] : s.inv_inertia[e]);
+  return scale;
+}
+
+}  // namespace
+
+template <int D>
+CriticalStep critical_time_step(const Scene<D>& scene, const State<D>& s,
+                                PoreSpringView<D> springs) {
+  CriticalStep out = pair_estimate(scene);
+  const std::size_t n = s.size();
+  if (n == 0) return out;
+  // Gershgorin row sums of the mass-scaled stiffness and damping: a term k g g^T adds
+  // k |h_a| sum_b |h_b| to row a, h = M^-1/2 g (zero on wall elements, which never move).
+  std::vector<double> row_k(kDofs<D> * n, 0.0), row_c(kDofs<D> * n, 0.0);
+  const auto scale = mass_scale(s);
+  const auto [bonds, touching] = spring_terms(
+      scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double c) {
+        constexpr std::size_t N = std::tuple_size_v<std::decay_t<decltype(dof)>>;
+        std::array<double, N> h{};
+        double sum = 0;
+        for (std::size_t a = 0; a < N; ++a) sum += h[a] = std::abs(g[a]) * scale[dof[a]];
+        for (std::size_t a = 0; a < N; ++a) {
+          row_k[dof[a]] += k * h[a] * sum;
+          row_c[dof[a]] += c * h[a] * sum;
+        }
+      });
+  const auto top = std::max_element(row_k.begin(), row_k.end());
+  const double lambda_k = *top;
+  const double lambda_c = *std::max_element(row_c.begin(), row_c.end());
+  if (lambda_k <= 0) {
+    out.limited_by = "pair estimate, " + out.limited_by;
+    return out;
+  }
+  out.assembled_dt = 2 / (std::sqrt(lambda_k + 0.25 * lambda_c * lambda_c) + 0.5 * lambda_c);
+  if (out.assembled_dt < out.dt) {
+    const auto row = static_cast<std::size_t>(top - row_k.begin());
+    out.dt = out.assembled_dt;
+    out.limited_by = "assembled system: Gershgorin bound over " + std::to_string(bonds) +
+                     " pore-springs and " + std::to_string(touching) +
+                     " element-springs at set-up, largest row: element " +
+                     std::to_string(s.id[row / kDofs<D>]) + " " + dof_name<D>(row % kDofs<D>);
+  } else {
+    out.limited_by = "pair estimate, " + out.limited_by;
+  }
+  return out;
+}
+
+template <int D>
+double dense_critical_dt(const Scene<D>& scene, const State<D>& s, PoreSpringView<D> springs) {
+  const auto m = static_cast<Eigen::Index>(kDofs<D> * s.size());
+  const auto scale = mass_scale(s);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);  // M^-1/2 K M^-1/2
+  spring_terms(scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double) {
+    for (std::size_t a = 0; a < dof.size(); ++a)
+      for (std::size_t b = 0; b < dof.size(); ++b)
+        A(dof[a], dof[b]) += k * g[a] * g[b] * scale[dof[a]] * scale[dof[b]];
+  });
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A, Eigen::EigenvaluesOnly);
+  const double top = eig.eigenvalues().maxCoeff();
+  return top > 0 ? 2 / std::sqrt(top) : std::numeric_limits<double>::infinity();
+}
+
+template <int D>
+std::vector<int> floppy_modes(const Scene<D>& scene, const State<D>& s, PoreSpringView<D> springs,
+                              const std::vector<int>& label_of, int labels, std::size_t max_size) {
+  const auto& body_of = label_of;
+  const int bodies = labels;
+  std::vector<std::vector<int>> members(bodies);
+  for (std::size_t e = 0; e < s.size(); ++e)
+    if (body_of[e] >= 0) members[body_of[e]].push_back(static_cast<int>(e));
+  // Local index of each element's degrees of freedom within its body.
+  std::vector<int> local(s.size(), -1);
+  std::vector<Eigen::MatrixXd> K(bodies);
+  for (int b = 0; b < bodies; ++b) {
+    if (members[b].size() > max_size) continue;
+    for (std::size_t q = 0; q < members[b].size(); ++q) local[members[b][q]] = static_cast<int>(q);
+    const auto m = static_cast<Eigen::Index>(kDofs<D> * members[b].size());
+    K[b] = Eigen::MatrixXd::Zero(m, m);
+  }
+  // Bond terms only, in length-scaled coordinates (rotations times the element radius) so
+  // that the eigenvalues share one unit. A term whose two elements carry different labels
+  // (a bond between CDEs, or to a wall element) is left out: each group counts as free.
+  constexpr int N = kDofs<D>;
+  spring_terms(scene, s, springs, false, [&](const auto& dof, const auto& g, double k, double) {
+    const int e0 = dof[0] / N, e1 = dof[N] / N;
+    const int b = body_of[e0];
+    if (b < 0 || b != body_of[e1] || K[b].size() == 0 || k <= 0) return;
+    Eigen::Matrix<double, 2 * N, 1> v;
+    std::array<Eigen::Index, 2 * N> at{};
+    for (int a = 0; a < 2 * N; ++a) {
+      const int e = dof[a] / N, c = dof[a] % N;
+      v[a] = g[a] * (c >= D ? 1 / s.radius[e] : 1.0);
+      at[a] = N * local[e] + c;
+    }
+    for (int a = 0; a < 2 * N; ++a)
+      for (int c = 0; c < 2 * N; ++c) K[b](at[a], at[c]) += k * v[a] * v[c];
+  });
+  std::vector<int> out(bodies, -1);
+  for (int b = 0; b < bodies; ++b) {
+    if (K[b].size() == 0) continue;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(K[b], Eigen::EigenvaluesOnly);
+    const auto& ev = eig.eigenvalues();
+    const double tol = 1e-9 * std::max(ev.maxCoeff(), 1e-300);
+    int zero = 0;
+    for (Eigen::Index a = 0; a < ev.size(); ++a) zero += ev[a] < tol;
+    out[b] = zero - (D == 2 ? 3 : 6);  // a free body's rigid motions
+  }
+  return out;
+}
+
+template <int D>
+CriticalStep critical_time_step(const Scene<D>& scene) {
+  const auto state = make_state<D>(scene);
+  return critical_time_step(scene, state, make_pore_springs(scene, state));
+}
+
+template CriticalStep critical_time_step<2>(const Scene<2>&);
+template CriticalStep critical_time_step<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
+template CriticalStep critical_time_step<3>(const Scene<3>&);
+template CriticalStep critical_time_step<3>(const Scene<3>&, const State<3>&, PoreSpringView<3>);
+template double dense_critical_dt<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>);
+template double dense_critical_dt<3>(const Scene<3>&, const State<3>&, PoreSpringView<3>);
+template std::vector<int> floppy_modes<2>(const Scene<2>&, const State<2>&, PoreSpringView<2>,
+                                          const std::vector<int>&, int, std::size_t);
+template std::vector<int> floppy_modes<3>(const Scene<3>&, const State<3>&, PoreSpringView<3>,
+                                          const std::vector<int>&, int, std::size_t);
+
+}  // namespace edem

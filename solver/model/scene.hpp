@@ -1,0 +1,285 @@
+// The plain scene description: what a YAML file says, after validation and after the
+// generators have been expanded into elements. No behaviour lives here.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/geometry.hpp"
+
+namespace edem {
+
+// Element and element-spring parameters of one parameter set (paper Tables 1, 3, 4).
+struct Material {
+  std::string name;
+  double rho = 0;     // density, kg/m^3 (2-D: per metre of thickness)
+  double k_en = 0;    // element-spring normal stiffness, N/m
+  double k_es = 0;    // element-spring tangential stiffness, N/m
+  double eta_en = 0;  // element-spring normal dashpot, Ns/m
+  double eta_es = 0;  // element-spring tangential dashpot, Ns/m
+  double mu = 0;      // contact friction coefficient
+};
+
+// Pore-spring parameters of one parameter set (Table 4: inside and between CDEs).
+struct PoreSpringSet {
+  std::string name;
+  double k_pn = 0, k_ps = 0;      // N/m
+  double eta_pn = 0, eta_ps = 0;  // Ns/m
+  double beta = 1.5;              // breaks when d / d0 > beta
+  double cohesion = 0;            // C_EDEM, N: shear breaks when |F_s| > C + mu F_n
+  double mu = 0;
+  // Rotational spring against the pair's relative rotation (Meguro's model transmits
+  // moment; the paper gives no value). k_pr_auto: k_pr = k_pn R^2 / 3 with R the smaller
+  // radius, k_pn spread over a bond of width 2R (a parallel bond's I / A). N m/rad.
+  bool k_pr_auto = true;
+  double k_pr = 0;
+  double eta_pr = 0;  // N m s/rad
+  // Off by default (the paper's beta is a centre-distance ratio): with it, the extreme
+  // fibre's stretch (d - d0 + R |delta|) / d0 is also held to beta - 1.
+  bool beta_bending = false;
+  // Element-springs act beside the pore-spring on a bonded pair that touches (eq. 3 has
+  // both); false leaves the pair to the pore-spring alone until it breaks.
+  bool element_springs = true;
+  bool damped() const { return eta_pn > 0 || eta_ps > 0 || eta_pr > 0; }
+  // The rotational stiffness of a spring of this set between radii ri and rj.
+  double rotational_stiffness(double ri, double rj) const {
+    if (!k_pr_auto) return k_pr;
+    const double R = ri < rj ? ri : rj;
+    return k_pn * R * R / 3;
+  }
+  // 3-D (sphere_bond.hpp): bending and twisting stiffnesses, N m/rad. Auto: those of a
+  // circular bond of radius R = min(ri, rj) with k_pn and k_ps spread over its section,
+  // k_pb = k_pn I / A = k_pn R^2 / 4 and k_pt = k_ps J / A = k_ps R^2 / 2.
+  bool k_pb_auto = true, k_pt_auto = true;
+  double k_pb = 0, k_pt = 0;
+  double bending_stiffness(double ri, double rj) const {
+    const double R = ri < rj ? ri : rj;
+    return k_pb_auto ? k_pn * R * R / 4 : k_pb;
+  }
+  double twisting_stiffness(double ri, double rj) const {
+    const double R = ri < rj ? ri : rj;
+    return k_pt_auto ? k_ps * R * R / 2 : k_pt;
+  }
+};
+
+// How one coefficient of a parameter set is read from a scene file and written back
+// resolved: each key is declared once, here, and the reader's allowed keys, its checks
+// and the resolved writer all come from these tables. A key absent from a file keeps the
+// struct's default (the member initialisers above are the defaults).
+template <class T>
+struct ParameterKey {
+  enum class Kind { Number, Flag, NumberOrAuto };
+  const char* name;
+  Kind kind;
+  double T::*number = nullptr;  // Number, NumberOrAuto: the value
+  bool T::*flag = nullptr;      // Flag: the value; NumberOrAuto: true when `auto`
+  bool required = false;
+  double min = 0;             // the smallest value allowed ...
+  bool above_min = false;     // ... exclusive (> min) rather than inclusive (>= min)
+  const char* why = nullptr;  // said instead of the value when out of range
+  int dimensions = 4 | 8;     // the scenes that take it: bit 1 << D
+};
+
+using MaterialKey = ParameterKey<Material>;
+inline constexpr MaterialKey kMaterialKeys[] = {
+    {"rho", MaterialKey::Kind::Number, &Material::rho, nullptr, true, 0, true},
+    {"k_en", MaterialKey::Kind::Number, &Material::k_en, nullptr, true, 0, true},
+    {"k_es", MaterialKey::Kind::Number, &Material::k_es},
+    {"eta_en", MaterialKey::Kind::Number, &Material::eta_en},
+    {"eta_es", MaterialKey::Kind::Number, &Material::eta_es},
+    {"mu", MaterialKey::Kind::Number, &Material::mu},
+};
+
+using SetKey = ParameterKey<PoreSpringSet>;
+inline constexpr SetKey kPoreSpringSetKeys[] = {
+    {"k_pn", SetKey::Kind::Number, &PoreSpringSet::k_pn, nullptr, true, 0, true},
+    {"k_ps", SetKey::Kind::Number, &PoreSpringSet::k_ps},
+    {"eta_pn", SetKey::Kind::Number, &PoreSpringSet::eta_pn},
+    {"eta_ps", SetKey::Kind::Number, &PoreSpringSet::eta_ps},
+    {"beta", SetKey::Kind::Number, &PoreSpringSet::beta, nullptr, true, 1, false,
+     "a ratio of distances"},
+    {"cohesion", SetKey::Kind::Number, &PoreSpringSet::cohesion, nullptr, true},
+    {"mu", SetKey::Kind::Number, &PoreSpringSet::mu},
+    // 2-D: one rotational spring; 3-D: bending and twisting (sphere_bond.hpp).
+    {"k_pr", SetKey::Kind::NumberOrAuto, &PoreSpringSet::k_pr, &PoreSpringSet::k_pr_auto, false, 0,
+     false, nullptr, 4},
+    {"k_pb", SetKey::Kind::NumberOrAuto, &PoreSpringSet::k_pb, &PoreSpringSet::k_pb_auto, false, 0,
+     false, nullptr, 8},
+    {"k_pt", SetKey::Kind::NumberOrAuto, &PoreSpringSet::k_pt, &PoreSpringSet::k_pt_auto, false, 0,
+     false, nullptr, 8},
+    {"eta_pr", SetKey::Kind::Number, &PoreSpringSet::eta_pr},
+    {"beta_bending", SetKey::Kind::Flag, nullptr, &PoreSpringSet::beta_bending, false, 0, false,
+     nullptr, 4},
+    {"element_springs", SetKey::Kind::Flag, nullptr, &PoreSpringSet::element_springs},
+};
+
+struct GeneratorReport {
+  std::string key;
+  std::size_t elements = 0;
+  double packing_fraction = 0;  // the disks' area over the region's
+  double max_overlap = 0;       // largest overlap left by the relaxation, x the smaller radius
+  int regions = 0;              // CDEs cut from it (0: no regions)
+  int region_moves = 0;         // elements moved to another region or left single
+  int sweeps = 0;               // relaxation sweeps the packing took
+};
+
+template <int D>
+struct ElementSpec {
+  std::int64_t id = 0;
+  Vec<D> x = Vec<D>::Zero();
+  Vec<D> v = Vec<D>::Zero();
+  Spin<D> omega = zero_spin<D>();
+  double r = 0;
+  int material = 0;
+  int group = -1;  // index into Scene::groups, -1 = none
+  int cde = -1;    // CDE label, -1 = independent element
+  bool wall = false;
+  SourceMark mark;
+};
+
+// How pore-springs are created at set-up. Candidate pairs are those whose surface gap
+// is at most `gap`; a pair takes the first rule that matches it.
+struct PoreSpringRule {
+  enum class Pairs { SameCde, DifferentCde, Any, List };
+  Pairs pairs = Pairs::SameCde;
+  int group_a = -1, group_b = -1;  // optional filter: one element in each (-1 = any)
+  double gap = 0;
+  int set = 0;
+  std::vector<std::pair<std::int64_t, std::int64_t>> list;  // Pairs::List only
+  SourceMark mark;
+};
+
+// A planar wall: a half-space boundary (point + normal into the model); in 2-D a segment;
+// in 3-D a rectangle or a triangle. The finite ones are two-sided: an element is pushed
+// away from its nearest point on them.
+template <int D>
+struct PlanarWall {
+  enum class Kind { Plane, Segment, Rectangle, Triangle };
+  Kind kind = Kind::Plane;
+  Vec<D> a = Vec<D>::Zero();       // plane: a point on it; segment, triangle: first end or
+                                   // vertex; rectangle: a corner
+  Vec<D> b = Vec<D>::Zero();       // segment: second end; triangle: second vertex;
+                                   // rectangle: the first edge (a vector)
+  Vec<D> c = Vec<D>::Zero();       // triangle: third vertex; rectangle: the second edge,
+                                   // perpendicular to the first
+  Vec<D> normal = Vec<D>::Zero();  // plane: unit normal pointing into the model
+  int material = 0;
+  SourceMark mark;
+};
+
+// An external acceleration a(t) on every element of a group (paper eq. 3): constant
+// when t0 = 0 and t1 = inf, a pulse on [t0, t1) otherwise (Simulation::load_weight
+// samples it exactly on the integrator's time cells).
+template <int D>
+struct Load {
+  int group = -1;
+  Vec<D> acceleration = Vec<D>::Zero();
+  double t0 = 0;
+  double t1 = std::numeric_limits<double>::infinity();
+};
+
+// A seeded jitter of the initial positions (`perturb`), for ensembles of a chaotic run:
+// each mobile element moves to a point drawn uniformly in a disc of radius amplitude x r
+// about its place, from a hash of (seed, element id), so that the draw does not depend
+// on element order. Pore-springs are chosen by their rules on the unperturbed places and
+// are stress-free at the perturbed ones.
+struct Perturbation {
+  std::uint64_t seed = 0;
+  double amplitude = 0;  // fraction of each element's radius; 0: none
+};
+
+// The displacement of element `id` of radius r under p (zero when p.amplitude is 0).
+template <int D>
+Vec<D> perturbation_of(const Perturbation& p, std::int64_t id, double r) {
+  if (p.amplitude == 0) return Vec<D>::Zero();
+  // splitmix64 of (seed, id): two independent uniforms in [0, 1).
+  auto mix = [](std::uint64_t z) {
+    z += 0x9e3779b97f4a7c15ull;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  const std::uint64_t h = mix(mix(p.seed) ^ static_cast<std::uint64_t>(id));
+  const double u1 = static_cast<double>(h >> 11) * 0x1.0p-53;
+  const double u2 = static_cast<double>(mix(h) >> 11) * 0x1.0p-53;
+  if constexpr (D == 2) {
+    // Uniform in the disc of radius amplitude x r.
+    const double rho = p.amplitude * r * std::sqrt(u1), phi = 2 * 3.14159265358979323846 * u2;
+    return Vec<D>(rho * std::cos(phi), rho * std::sin(phi));
+  } else {
+    // Uniform in the ball: a third uniform for the radius, cos(polar angle) uniform.
+    const double u3 = static_cast<double>(mix(mix(h)) >> 11) * 0x1.0p-53;
+    const double rho = p.amplitude * r * std::cbrt(u3), phi = 2 * 3.14159265358979323846 * u2;
+    const double c = 2 * u1 - 1, sn = std::sqrt(std::max(0.0, 1 - c * c));
+    return Vec<D>(rho * sn * std::cos(phi), rho * sn * std::sin(phi), rho * c);
+  }
+}
+
+template <int D>
+struct Scene {
+  std::string source;  // file it was read from
+  std::vector<Material> materials;
+  std::vector<PoreSpringSet> pore_spring_sets;
+  std::vector<std::string> groups;
+  std::vector<ElementSpec<D>> elements;
+  std::vector<PoreSpringRule> pore_spring_rules;
+  std::vector<PlanarWall<D>> planar_walls;
+  std::vector<Load<D>> loads;
+  // What the generators that report made (random_packing): for `edem check` and
+  // summary.json.
+  std::vector<GeneratorReport> generated;
+
+  Vec<D> gravity = Vec<D>::Zero();
+  double damping_translational = 0;  // C / m, 1/s (eq. 1, mass-proportional)
+  double damping_rotational = 0;     // D / I, 1/s (eq. 2)
+  Perturbation perturb;
+
+  double dt = 0;
+  double t_end = 0;
+  // How dashpot forces are sampled (time.dashpots). HalfStep: at the half-step velocity,
+  // and whole steps in contact (first order in dt for damped contacts). SecondOrder: at
+  // a velocity predicted at the full step, v + dt/2 a_previous, with a contact's onset
+  // and end resolved within the step (element_spring.hpp): second order.
+  enum class DashpotScheme { HalfStep, SecondOrder };
+  DashpotScheme dashpots = DashpotScheme::HalfStep;
+  double dt_safety = 1.0;  // refuse dt > dt_safety * critical dt ...
+  bool force_dt = false;   // ... unless the scene forces it
+  double series_interval = 0;
+  double frame_interval = 0;
+  bool vtk = false;       // also write ParaView files (vtk/*.vtp, vtk/frames.pvd) at frame times
+  bool contacts = false;  // every pair force at frame times into contacts.csv (large)
+  double skin = 0;        // neighbour-list skin, m (0: automatic_skin)
+  double overlap_tolerance = 0.01;  // initial overlap allowed, fraction of the smaller radius
+  double energy_growth = 0.5;       // stop when created energy exceeds this fraction of the budget
+  double max_overlap = 0.5;         // stop when two elements overlap by more than this x smaller r
+  // Steps between energy-balance checks (and at every output): the kinetic and elastic
+  // sums cost a pass over elements and contacts, which the steps in between skip.
+  int check_every = 10;
+};
+
+// Steps to time.end: the nearest whole number when t_end is one (to round-off), else
+// rounded up, so that a run never stops short of its end; the end reached is then
+// steps x dt (reported by the run).
+template <int D>
+std::int64_t step_count(const Scene<D>& scene) {
+  const double n = scene.t_end / scene.dt;
+  const double whole = std::round(n);
+  return static_cast<std::int64_t>(std::abs(n - whole) <= 1e-9 * whole ? whole : std::ceil(n));
+}
+
+// The neighbour-list skin a scene gets unless it names one: a quarter of the mean radius.
+template <int D>
+double automatic_skin(const Scene<D>& scene) {
+  if (scene.elements.empty()) return 0;
+  double r_sum = 0;
+  for (const auto& e : scene.elements) r_sum += e.r;
+  return 0.25 * r_sum / static_cast<double>(scene.elements.size());
+}
+
+}  // namespace edem

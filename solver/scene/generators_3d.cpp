@@ -1,0 +1,193 @@
+// Generators of sphere models (3-D): lattices, wall planes, a convex polyhedron filled
+// with spheres of several radii (Fig. 4) and irregular blocks. Each returns its elements
+// in a fixed order, so the same scene gives the same model.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+#include "scene/generators.hpp"
+
+namespace edem {
+
+namespace {
+
+// Spheres already placed, hashed by cells of side `h` (at least the largest centre
+// distance asked about), so that a candidate looks at 27 cells, not at every sphere.
+class SphereHash {
+ public:
+  explicit SphereHash(double h) : h_(h) {}
+  void add(const Vec<3>& x, int index) { cells_[key(cell(x))].push_back(index); }
+  template <class F>
+  bool any_near(const Vec<3>& x, F f) const {
+    const auto c = cell(x);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find(key({c[0] + dx, c[1] + dy, c[2] + dz}));
+          if (it == cells_.end()) continue;
+          for (int i : it->second)
+            if (f(i)) return true;
+        }
+    return false;
+  }
+
+ private:
+  std::array<std::int64_t, 3> cell(const Vec<3>& x) const {
+    return {static_cast<std::int64_t>(std::floor(x.x() / h_)),
+            static_cast<std::int64_t>(std::floor(x.y() / h_)),
+            static_cast<std::int64_t>(std::floor(x.z() / h_))};
+  }
+  static std::int64_t key(const std::array<std::int64_t, 3>& c) {
+    return (c[0] * 73856093) ^ (c[1] * 19349663) ^ (c[2] * 83492791);
+  }
+  double h_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+};
+
+}  // namespace
+
+std::vector<ElementSpec<3>> sphere_lattice(const Vec<3>& origin, int nx, int ny, int nz,
+                                           double spacing, SphereLattice pattern,
+                                           const ElementTemplateOf<3>& t, std::int64_t first_id) {
+  std::vector<ElementSpec<3>> out;
+  out.reserve(static_cast<std::size_t>(nx) * ny * nz);
+  const bool cubic = pattern == SphereLattice::SimpleCubic;
+  const double s = spacing;
+  const double dy = cubic ? s : s * std::sqrt(3.0) / 2, dz = cubic ? s : s * std::sqrt(2.0 / 3.0);
+  // The close-packed layers' offsets: A, B, C (B over the centres of A's triangles).
+  const std::array<Vec<3>, 3> abc{Vec<3>(0, 0, 0), Vec<3>(0.5 * s, s * std::sqrt(3.0) / 6, 0),
+                                  Vec<3>(0, s * std::sqrt(3.0) / 3, 0)};
+  for (int layer = 0; layer < nz; ++layer) {
+    const Vec<3> shift = cubic                           ? Vec<3>::Zero()
+                         : pattern == SphereLattice::Fcc ? abc[layer % 3]
+                                                         : abc[layer % 2];
+    for (int row = 0; row < ny; ++row) {
+      const double row_shift = !cubic && row % 2 == 1 ? 0.5 * s : 0.0;
+      for (int col = 0; col < nx; ++col)
+        out.push_back(
+            element_of<3>(t, origin + shift + Vec<3>(col * s + row_shift, row * dy, layer * dz),
+                          first_id + static_cast<std::int64_t>(out.size())));
+    }
+  }
+  return out;
+}
+
+std::vector<ElementSpec<3>> element_plane(const Vec<3>& origin, const Vec<3>& u, const Vec<3>& v,
+                                          double spacing, const ElementTemplateOf<3>& t,
+                                          std::int64_t first_id) {
+  auto gaps = [&](const Vec<3>& e) {
+    return std::max(1, static_cast<int>(std::ceil(e.norm() / spacing - 1e-9)));
+  };
+  const int nu = gaps(u), nv = gaps(v);
+  std::vector<ElementSpec<3>> out;
+  out.reserve(static_cast<std::size_t>(nu + 1) * (nv + 1));
+  for (int b = 0; b <= nv; ++b)
+    for (int a = 0; a <= nu; ++a)
+      out.push_back(element_of<3>(
+          t, origin + u * (static_cast<double>(a) / nu) + v * (static_cast<double>(b) / nv),
+          first_id + static_cast<std::int64_t>(out.size())));
+  return out;
+}
+
+std::vector<HalfSpace> convex_hull_faces(const std::vector<Vec<3>>& vertices) {
+  // Every plane through three vertices with all the others on one side is a face plane
+  // (O(n^4); a polyhedron in a scene has tens of vertices).
+  const std::size_t n = vertices.size();
+  Vec<3> lo = vertices[0], hi = vertices[0];
+  for (const auto& v : vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const double tol = 1e-9 * (hi - lo).norm();
+  std::vector<HalfSpace> faces;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      for (std::size_t c = b + 1; c < n; ++c) {
+        Vec<3> normal = (vertices[b] - vertices[a]).cross(vertices[c] - vertices[a]);
+        if (normal.norm() <= tol * (hi - lo).norm()) continue;
+        normal.normalize();
+        bool above = false, below = false;
+        for (const auto& v : vertices) {
+          const double h = (v - vertices[a]).dot(normal);
+          above |= h > tol;
+          below |= h < -tol;
+        }
+        if (above && below) continue;
+        if (above) normal = -normal;  // outward: every vertex on the inner side
+        const double offset = vertices[a].dot(normal);
+        const bool seen = std::any_of(faces.begin(), faces.end(), [&](const HalfSpace& f) {
+          return (f.normal - normal).norm() < 1e-9 && std::abs(f.point.dot(normal) - offset) <= tol;
+        });
+        if (!seen) faces.push_back({vertices[a], normal});
+      }
+  if (faces.size() < 4) throw std::invalid_argument("the vertices span no volume");
+  return faces;
+}
+
+std::vector<ElementSpec<3>> polyhedron_fill(const std::vector<Vec<3>>& vertices,
+                                            const std::vector<double>& radii, double bond_reach,
+                                            const ElementTemplateOf<3>& t, std::int64_t first_id) {
+  const auto faces = convex_hull_faces(vertices);
+  Vec<3> lo = vertices[0], hi = vertices[0];
+  for (const auto& v : vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  std::vector<ElementSpec<3>> out;
+  SphereHash hash(2 * radii[0] + bond_reach);
+  auto inside = [&](const Vec<3>& x, double r) {
+    for (const auto& f : faces)
+      if ((f.point - x).dot(f.normal) < r * (1 - 1e-9)) return false;
+    return true;
+  };
+  auto overlaps = [&](const Vec<3>& x, double r) {
+    return hash.any_near(
+        x, [&](int i) { return (out[i].x - x).norm() < (out[i].r + r) * (1 - 1e-9); });
+  };
+  auto touches = [&](const Vec<3>& x, double r) {
+    return hash.any_near(x,
+                         [&](int i) { return (out[i].x - x).norm() <= out[i].r + r + bond_reach; });
+  };
+  auto place = [&](const Vec<3>& x, const ElementTemplateOf<3>& tk) {
+    hash.add(x, static_cast<int>(out.size()));
+    out.push_back(element_of<3>(tk, x, first_id + static_cast<std::int64_t>(out.size())));
+  };
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    ElementTemplateOf<3> tk = t;
+    tk.r = radii[k];
+    const double r = radii[k];
+    if (k == 0) {
+      // The largest radius close packed (FCC, pitch 2r) over the bounding box.
+      const double s = 2 * r;
+      const int nx = static_cast<int>((hi.x() - lo.x()) / s) + 2;
+      const int ny = static_cast<int>((hi.y() - lo.y()) / (s * std::sqrt(3.0) / 2)) + 2;
+      const int nz = static_cast<int>((hi.z() - lo.z()) / (s * std::sqrt(2.0 / 3.0))) + 2;
+      for (const auto& e :
+           sphere_lattice(lo + Vec<3>::Constant(r), nx, ny, nz, s, SphereLattice::Fcc, tk, 0))
+        if (inside(e.x, r)) place(e.x, tk);
+      continue;
+    }
+    // Grid points by integer counts (far from the origin a coordinate plus a small pitch
+    // can round back to itself: a floating counter would never end).
+    const double pitch = 0.5 * r;
+    auto count = [&](int k) {
+      return static_cast<long>(std::max(0.0, std::floor((hi[k] - lo[k] - 2 * r) / pitch))) + 1;
+    };
+    const long cx = count(0), cy = count(1), cz = count(2);
+    for (long kz = 0; kz < cz; ++kz)
+      for (long ky = 0; ky < cy; ++ky)
+        for (long kx = 0; kx < cx; ++kx) {
+          const Vec<3> p = lo + Vec<3>::Constant(r) + pitch * Vec<3>(kx, ky, kz);
+          if (inside(p, r) && !overlaps(p, r) && (out.empty() || touches(p, r))) place(p, tk);
+        }
+  }
+  return out;
+}
+
+std::vector<ElementSpec<3>> irregular_blocks(const Vec<3>& origin, int nx, int ny, int nz,
+                                             double spacing, SphereLattice pattern,
+                                             const IrregularPartition& p,
+                                             const ElementTemplateOf<3>& t, std::int64_t first_id) {
+  auto out = sphere_lattice(origin, nx, ny, nz, spacing, pattern, t, first_id);
+  partition_irregular<3>(out, spacing, p);
+  return out;
+}
+
+}  // namespace edem
