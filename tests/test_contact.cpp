@@ -57,20 +57,22 @@ TEST(ElementSpring, DampedImpactMatchesLinearOscillator) {
 // tangentially at constant speed: the tangential force grows as k_es * u and stops at
 // mu * F_n exactly, first exceeding it in the step the analysis predicts.
 TEST(ElementSpring, CoulombSliderSticksBelowMuFnAndSlidesAbove) {
-  ContactLaw law{1.0e6, 2.0e5, 0.0, 0.0, 0.4};
+  Material m;
+  m.k_en = 1.0e6, m.k_es = 2.0e5, m.mu = 0.4;
+  const ContactCoef law = ElementSpring::between(m, m);
   const double overlap = 1.0e-3, dt = 1.0e-4, vt = 0.01;  // F_n = 1000 N, limit 400 N
   PairFrame<2> f{{0, 1}, 1.0, 0.5, 0.5, 0.0, {vt, 0}};
-  double ft = 0;
-  const double limit = law.mu * law.kn * overlap;
+  auto ft = ContactHistory<2>::zero();
+  const double limit = law.tangential.mu * law.normal.kn * overlap;
   // k_es * vt * dt * n > 400  <=>  n > 2000
   for (int n = 1; n <= 2500; ++n) {
     SpringTally tally;
     Eigen::Vector2d dashpot;
     const Eigen::Vector2d force = element_spring_force<2>(
         law, overlap, f, dt, ft, tally.elastic_element, tally.dissipated, dashpot);
-    const double expected = std::min(law.ks * vt * dt * n, limit);
+    const double expected = std::min(law.tangential.ks * vt * dt * n, limit);
     ASSERT_NEAR(force.x(), expected, 1e-9 * limit) << "step " << n;
-    ASSERT_NEAR(force.y(), -law.kn * overlap, 1e-9);
+    ASSERT_NEAR(force.y(), -law.normal.kn * overlap, 1e-9);
     if (n <= 2000) ASSERT_EQ(tally.dissipated, 0.0) << "slid before the limit, step " << n;
     if (n > 2001) ASSERT_GT(tally.dissipated, 0.0) << "no slip dissipation, step " << n;
   }

@@ -17,7 +17,7 @@ void NeighborList<D>::build(const State<D>& s, double skin,
     if (skip != exclude.end() && *skip == std::pair{i, j}) continue;
     while (old != entries_.end() && (old->i < i || (old->i == i && old->j < j))) ++old;
     const bool kept = old != entries_.end() && old->i == i && old->j == j;
-    next.push_back({i, j, kept ? old->ft : zero_tangent<D>()});
+    next.push_back({i, j, kept ? old->history : ContactHistory<D>::zero()});
   }
   entries_ = std::move(next);
   x_at_build_.assign(s.x.begin(), s.x.end());

@@ -9,15 +9,18 @@
 #include "core/checkpoint.hpp"
 #include "core/grid.hpp"
 #include "core/state.hpp"
+#include "model/laws/contact/element_spring.hpp"
 
 namespace edem {
 
 template <int D>
 class NeighborList {
  public:
+  // A pair in reach and its element-spring's history (the contact law's, element_spring.hpp;
+  // zero while the pair is not in contact). Plain data: checkpoints write it as it is.
   struct Entry {
     int i, j;
-    Tangent<D> ft;  // element-spring tangential history; zero while not in contact
+    ContactHistory<D> history;
   };
 
   // Rebuild the list, keeping the history of pairs that stay in it; the pairs of

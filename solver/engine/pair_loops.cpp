@@ -62,18 +62,28 @@ void Simulation<D>::contact_inputs(simd::ContactInputs& in, const Target& t, boo
     in.omega = s.omega.data();
   in.radius = s.radius.data(), in.material = s.material.data();
   in.n_materials = static_cast<int>(scene_.materials.size());
-  in.laws = &laws_[0].kn;
+  in.laws = reinterpret_cast<const double*>(laws_.data());
   in.entries = reinterpret_cast<unsigned char*>(neighbors_.entries().data());
   in.sum = t.sum->force.data();
   in.dt = scene_.dt, in.max_overlap = scene_.max_overlap;
   in.one_law = one_law, in.energy = energy, in.dashpots = dashpots_;
 }
 
+// A contact's ledger terms, in the order every loop books them: stored (normal), slipped,
+// stored (tangential). Without `Energy` the stored energy is left out (the compiler drops
+// its sum); slip dissipation is always booked.
+template <bool Energy, int D>
+[[gnu::always_inline]] inline void book(const law::ContactForce<double, D>& f, double& elastic,
+                                        double& dissipated) {
+  if constexpr (Energy) elastic += f.stored_normal;
+  if (f.slip) dissipated += f.slipped;
+  if constexpr (Energy) elastic += f.stored_tangential;
+}
+
 // 2-D element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
 // act on a pair at once, eq. 3), for neighbour-list entries [lo, hi). The hot loop: the
 // inputs are read through local pointers and the sums kept in locals, so that the
-// compiler need not reload them after every force write. Without `Energy` the stored
-// energy is left out (the compiler drops its sum); slip dissipation is always booked.
+// compiler need not reload them after every force write.
 template <int D>
 template <bool Energy, bool OneLaw, bool SecondOrder>
 void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
@@ -93,10 +103,10 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   const double reach_screen = SecondOrder ? gap_screen_ : 0.0;
   const double* radius = s.radius.data();
   const int* material = s.material.data();
-  const ContactLaw* laws = laws_.data();
+  const ContactCoef* laws = laws_.data();
   // One parameter set (the common case, `OneLaw`): its law in a local, which no force
   // write can alias, so it stays in registers.
-  const ContactLaw law0 = laws_[0];
+  const ContactCoef law0 = laws_[0];
   const bool dashpots = dashpots_;
   auto* entries = neighbors_.entries().data();
   const Target out = t;  // a local copy: its pointers stay in registers
@@ -104,21 +114,21 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
   // A 2-D pair's force -fn n + ft t on i at the common point, and its dashpot share (when
   // `dash`), onto both elements: i turns by l_i ft and j by l_j ft (n x t = 1).
   // (Generic, so that a 3-D instance never compiles its body.)
-  auto add_2d = [&out](int i, int j, const Vec<D>& n, const Vec<D>& tan, double li, double lj,
-                       const auto& f, bool dash) {
-    const Vec<D> on_i = f.ft * tan - f.fn * n;
+  auto add_2d = [&out](int i, int j, const auto& g, const auto& f, bool dash) {
+    const Vec<D> on_i = force_on_i<double, D>(f, g.n);
     auto& si = out.sum[i];
     auto& sj = out.sum[j];
     si.force += on_i;
     sj.force -= on_i;
-    si.moment += li * f.ft;
-    sj.moment += lj * f.ft;
+    si.moment += g.li * f.ft;
+    sj.moment += g.lj * f.ft;
     if (dash) {
-      const Vec<D> d = f.dashpot_n * n + f.dashpot_t * tan;
+      const Vec<D> d = dashpot_on_i<double, D>(f, g.n);
+      const double dash_t = f.slip ? 0.0 : f.dash_t;
       si.dashpot_force += d;
       sj.dashpot_force -= d;
-      si.dashpot_moment += li * f.dashpot_t;
-      sj.dashpot_moment += lj * f.dashpot_t;
+      si.dashpot_moment += g.li * dash_t;
+      sj.dashpot_moment += g.lj * dash_t;
     }
   };
   // The first pair too deep (hi: none), named after the loop: keeping the entry index
@@ -129,64 +139,58 @@ void Simulation<D>::contacts(std::size_t lo, std::size_t hi, const Target& t) {
     auto& e = entries[k];
     const int i = e.i, j = e.j;
     const double reach = radius[i] + radius[j];
-    const double d2 = (x[j] - x[i]).squaredNorm();
-    const ContactLaw& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
+    const Vec<D> dx = x[j] - x[i];
+    const double d2 = dx.squaredNorm();
+    const ContactCoef& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
     if (d2 >= reach * reach) {
-      if (norm2(e.ft) != 0) {
-        // Contact lost: the tangential spring's stored energy is released.
-        dissipated += 0.5 * norm2(e.ft) * law.inv_ks;
-        e.ft = zero_tangent<D>();
+      if (ElementSpring::holds(e.history)) {
+        // Contact lost: the springs' stored energy is released.
+        dissipated += ElementSpring::released(law, e.history);
+        e.history = ContactHistory<D>::zero();
       }
       if constexpr (SecondOrder && D == 2) {
         // Apart now, but in contact for part of the time cell (just before the contact
         // begins, just after it ends): the dashpots' share of that part.
         const double outer = reach + reach_screen;
         if (!dashpots || d2 >= outer * outer) continue;
-        const double d = std::sqrt(d2);
-        const Vec<D> n = (x[j] - x[i]) / d;
-        const Vec<D> tan(-n.y(), n.x());
-        const double li = 0.5 * (d + radius[i] - radius[j]), lj = d - li;
+        auto g = law::frame_geometry<double, D>(dx, d2, radius[i], radius[j]);
         const Vec<D> dvf = v_dash[j] - v_dash[i];
-        const double vnf = dvf.dot(n);
-        const double cell = contact_fractions(reach - d, vnf, 0.0, dt).cell;
+        const double vnf = dvf.dot(g.n);
+        const double cell = contact_fractions(reach - g.d, vnf, 0.0, dt).cell;
         if (cell == 0) continue;
-        const double vtf = dvf.dot(tan) - (omega_dash[j] * lj + omega_dash[i] * li);
-        double none = 0;
-        const auto f =
-            element_spring_2d(law, 0.0, vnf, vtf, cell, 0.0, 0.0, dt, none, elastic, dissipated);
-        add_2d(i, j, n, tan, li, lj, f, true);
+        law::relative_velocity(g, dvf, omega_dash[i], omega_dash[j]);
+        auto none = ContactHistory<D>::zero();
+        const law::ContactMotion<double, D> m{0.0, g.vn, g.vt, 0.0, g.n};
+        const auto f = ElementSpring::evaluate(law, m, dt, law::Fractions<double>{cell, 0.0}, none);
+        book<true>(f, elastic, dissipated);
+        add_2d(i, j, g, f, true);
       }
       continue;
     }
     {
-      // The pair frame in scalars: t = perp(n); the relative velocity at the common point
-      // is (v_j - v_i) - (w_j l_j + w_i l_i) t, and a force -fn n + ft t on i at that
-      // point turns i by l_i ft and j by l_j ft (n x t = 1).
-      const double d = std::sqrt(d2);
-      const Vec<D> n = (x[j] - x[i]) / d;
-      const Vec<D> tan(-n.y(), n.x());
-      const double li = 0.5 * (d + radius[i] - radius[j]), lj = d - li;
-      const Vec<D> dv = v[j] - v[i];
-      const double vn = dv.dot(n);
-      const double vt = dv.dot(tan) - (omega[j] * lj + omega[i] * li);
-      const double overlap = reach - d;
+      // The pair frame: t = perp(n); the relative velocity at the common point is
+      // (v_j - v_i) - (w_j l_j + w_i l_i) t (law::relative_velocity).
+      const auto g = law::frame_of<double, D>(dx, d2, Vec<D>(v[j] - v[i]), omega[i], omega[j],
+                                              radius[i], radius[j]);
+      const double overlap = reach - g.d;
       if (overlap > deep_screen && overlap > max_overlap * std::min(radius[i], radius[j]) &&
           deep_at == hi)
         deep_at = k, deep_overlap = overlap;
-      ElementSpring2D f;
+      law::ContactForce<double, D> f;
       if constexpr (SecondOrder) {
-        const Vec<D> dvf = v_dash[j] - v_dash[i];
-        const double vnf = dvf.dot(n);
-        const double vtf = dvf.dot(tan) - (omega_dash[j] * lj + omega_dash[i] * li);
+        auto full = g;
+        law::relative_velocity(full, Vec<D>(v_dash[j] - v_dash[i]), omega_dash[i], omega_dash[j]);
         // The onset within the step from the full-step normal velocity too: its O(dt^2)
         // difference from the half-step one moves only a first increment, by O(dt^3).
-        const auto c = contact_fractions(overlap, vnf, vnf, dt);
-        f = element_spring_2d(law, overlap, vnf, vtf, c.cell, vt, c.step, dt, e.ft, elastic,
-                              dissipated);
+        const auto c = contact_fractions(overlap, full.vn, full.vn, dt);
+        const law::ContactMotion<double, D> m{overlap, full.vn, full.vt, g.vt, g.n};
+        f = ElementSpring::evaluate(law, m, dt, law::Fractions<double>{c.cell, c.step}, e.history);
       } else {
-        f = element_spring_2d(law, overlap, vn, vt, dt, e.ft, elastic, dissipated);
+        const law::ContactMotion<double, D> m{overlap, g.vn, g.vt, g.vt, g.n};
+        f = ElementSpring::evaluate(law, m, dt, law::Whole{}, e.history);
       }
-      add_2d(i, j, n, tan, li, lj, f, dashpots);
+      book<true>(f, elastic, dissipated);
+      add_2d(i, j, g, f, dashpots);
     }
   }
   if constexpr (Energy) t.tally->elastic_element += elastic;
@@ -215,8 +219,8 @@ void Simulation<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target& t)
     const Spin<D>* omega = s.omega.data();
     const double* radius = s.radius.data();
     const int* material = s.material.data();
-    const ContactLaw* laws = laws_.data();
-    const ContactLaw law0 = laws_[0];
+    const ContactCoef* laws = laws_.data();
+    const ContactCoef law0 = laws_[0];
     const bool dashpots = dashpots_;
     auto* entries = neighbors_.entries().data();
     const Target out = t;
@@ -229,9 +233,9 @@ void Simulation<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target& t)
     simd::ContactLoop3 loop{};
     if (simd_) {
       static_assert(sizeof(typename NeighborList<3>::Entry) == 32 &&
-                    offsetof(typename NeighborList<3>::Entry, ft) == 8);
+                    offsetof(typename NeighborList<3>::Entry, history) == 8);
       static_assert(sizeof(ElementSum<3>) == 96 && offsetof(ElementSum<3>, moment) == 48);
-      static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
+      static_assert(sizeof(ContactCoef) == 48);
       contact_inputs(loop, out, Energy, OneLaw);
       loop.touching = touching;
       loop.none = hi;
@@ -245,11 +249,11 @@ void Simulation<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target& t)
         const bool apart = (x[e.j] - x[e.i]).squaredNorm() >= reach * reach;
         touching[n] = static_cast<std::uint32_t>(k);
         n += apart ? 0 : 1;
-        if (apart && norm2(e.ft) != 0) {
-          // Contact lost: the tangential spring's stored energy is released.
-          const ContactLaw& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
-          released += 0.5 * norm2(e.ft) * law.inv_ks;
-          e.ft = zero_tangent<D>();
+        if (apart && ElementSpring::holds(e.history)) {
+          // Contact lost: the springs' stored energy is released.
+          const ContactCoef& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
+          released += ElementSpring::released(law, e.history);
+          e.history = ContactHistory<D>::zero();
         }
       }
       if (simd_) {
@@ -264,17 +268,19 @@ void Simulation<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target& t)
       for (std::size_t m = 0; m < n; ++m) {
         auto& e = entries[touching[m]];
         const int i = e.i, j = e.j;
-        const ContactLaw& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
-        Vec<D> dashpot;
-        const auto f =
-            pair_frame<D>(x[i], x[j], v[i], v[j], omega[i], omega[j], radius[i], radius[j]);
-        const double overlap = radius[i] + radius[j] - f.d;
+        const ContactCoef& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
+        const Vec<D> dx = x[j] - x[i];
+        const auto g = law::frame_of<double, D>(dx, dx.squaredNorm(), Vec<D>(v[j] - v[i]), omega[i],
+                                                omega[j], radius[i], radius[j]);
+        const double overlap = radius[i] + radius[j] - g.d;
         if (overlap > max_overlap * std::min(radius[i], radius[j]) && deep_at == hi)
           deep_at = touching[m], deep_overlap = overlap;
-        apply_pair(
-            out, i, j, f,
-            element_spring_force<D>(law, overlap, f, dt, e.ft, elastic, dissipated, dashpot));
-        if (dashpots) apply_dashpot(out, i, j, f, dashpot);
+        const law::ContactMotion<double, D> motion{overlap, g.vn, g.vt, g.vt, g.n};
+        const auto f = ElementSpring::evaluate(law, motion, dt, law::Whole{}, e.history);
+        book<true>(f, elastic, dissipated);
+        const PairFrame<D> frame{g.n, g.d, g.li, g.lj, g.vn, g.vt};
+        apply_pair(out, i, j, frame, force_on_i<double, D>(f, g.n));
+        if (dashpots) apply_dashpot(out, i, j, frame, dashpot_on_i<double, D>(f, g.n));
       }
     }
     if constexpr (Energy) t.tally->elastic_element += elastic;
@@ -308,9 +314,9 @@ void Simulation<D>::wall_contacts(std::size_t e0, std::size_t e1, const Target& 
       const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i], gap);
       const auto& law = wall_laws_[w * nm + s.material[i]];
       if (!hit || hit->second <= 0) {
-        if (norm2(hist[i]) != 0) {
-          t.tally->dissipated += 0.5 * norm2(hist[i]) * law.inv_ks;
-          hist[i] = zero_tangent<D>();
+        if (ElementSpring::holds(hist[i])) {
+          t.tally->dissipated += ElementSpring::released(law, hist[i]);
+          hist[i] = ContactHistory<D>::zero();
         }
         if (!hit) continue;
       }
@@ -324,7 +330,7 @@ void Simulation<D>::wall_contacts(std::size_t e0, std::size_t e1, const Target& 
         const auto full = wall_frame<D>(wall, s.x[i], v_full_[i], omega_full_[i], s.radius[i], gap);
         const auto c = contact_fractions(overlap, full->first.vn, f.vn, dt);
         if (overlap <= 0 && (c.cell == 0 || !dashpots_)) continue;
-        Tangent<D> none = zero_tangent<D>();
+        auto none = ContactHistory<D>::zero();
         on_wall = element_spring_force<D>(law, overlap, f, full->first, c, dt,
                                           overlap > 0 ? hist[i] : none, t.tally->elastic_element,
                                           t.tally->dissipated, dashpot);
@@ -546,8 +552,8 @@ void Simulation<D>::contacts_avx2(std::size_t lo, std::size_t hi, const Target& 
                                   bool one_law) {
   if constexpr (D == 2) {
     static_assert(sizeof(typename NeighborList<2>::Entry) == 16 &&
-                  offsetof(typename NeighborList<2>::Entry, ft) == 8);
-    static_assert(sizeof(ContactLaw) == 48 && offsetof(ContactLaw, inv_ks) == 40);
+                  offsetof(typename NeighborList<2>::Entry, history) == 8);
+    static_assert(sizeof(ContactCoef) == 48);
     if (lo == hi) return;
     simd::ContactLoop loop;
     contact_inputs(loop, t, energy, one_law);

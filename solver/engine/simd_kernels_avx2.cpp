@@ -62,8 +62,8 @@ struct LaneLaws {
   __m256d kn, ksdt, eta_n, eta_s, mu, inv_ks;
   LaneLaws(const double* law, double dt)
       : kn(_mm256_set1_pd(law[0])),
-        ksdt(_mm256_set1_pd(law[1] * dt)),
-        eta_n(_mm256_set1_pd(law[2])),
+        ksdt(_mm256_set1_pd(law[2] * dt)),
+        eta_n(_mm256_set1_pd(law[1])),
         eta_s(_mm256_set1_pd(law[3])),
         mu(_mm256_set1_pd(law[4])),
         inv_ks(_mm256_set1_pd(law[5])) {}
@@ -73,8 +73,8 @@ struct LaneLaws {
       l[m] = L.laws + 6 * (L.material[is[m]] * L.n_materials + L.material[js[m]]);
     const double dt = L.dt;
     kn = _mm256_set_pd(l[3][0], l[2][0], l[1][0], l[0][0]);
-    ksdt = _mm256_set_pd(l[3][1] * dt, l[2][1] * dt, l[1][1] * dt, l[0][1] * dt);
-    eta_n = _mm256_set_pd(l[3][2], l[2][2], l[1][2], l[0][2]);
+    ksdt = _mm256_set_pd(l[3][2] * dt, l[2][2] * dt, l[1][2] * dt, l[0][2] * dt);
+    eta_n = _mm256_set_pd(l[3][1], l[2][1], l[1][1], l[0][1]);
     eta_s = _mm256_set_pd(l[3][3], l[2][3], l[1][3], l[0][3]);
     mu = _mm256_set_pd(l[3][4], l[2][4], l[1][4], l[0][4]);
     inv_ks = _mm256_set_pd(l[3][5], l[2][5], l[1][5], l[0][5]);

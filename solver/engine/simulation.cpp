@@ -24,11 +24,12 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   laws_.resize(nm * nm);
   for (std::size_t a = 0; a < nm; ++a)
     for (std::size_t b = 0; b < nm; ++b)
-      laws_[a * nm + b] = ContactLaw::between(scene_.materials[a], scene_.materials[b]);
+      laws_[a * nm + b] = ElementSpring::between(scene_.materials[a], scene_.materials[b]);
   for (const auto& w : scene_.planar_walls) {
     for (std::size_t b = 0; b < nm; ++b)
-      wall_laws_.push_back(ContactLaw::between(scene_.materials[w.material], scene_.materials[b]));
-    wall_history_.emplace_back(state_.size(), zero_tangent<D>());
+      wall_laws_.push_back(
+          ElementSpring::between(scene_.materials[w.material], scene_.materials[b]));
+    wall_history_.emplace_back(state_.size(), ContactHistory<D>::zero());
   }
   for (const auto& load : scene_.loads) {
     std::vector<int> members;
@@ -736,11 +737,10 @@ std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
                                    s.radius[i], s.radius[j]);
       const double overlap = s.radius[i] + s.radius[j] - f.d;
       if (overlap <= 0) continue;
-      Tangent<D> ft = e.ft;
+      auto h = e.history;
       Vec<D> dashpot;
-      const Vec<D> on_i =
-          element_spring_force<D>(laws_[s.material[i] * nm + s.material[j]], overlap, f, 0.0, ft,
-                                  elastic, dissipated, dashpot);
+      const Vec<D> on_i = element_spring_force<D>(laws_[s.material[i] * nm + s.material[j]],
+                                                  overlap, f, 0.0, h, elastic, dissipated, dashpot);
       out.push_back({PairForce<D>::Kind::ElementSpring, i, j, Vec<D>(s.x[i] + f.li * f.n),
                      -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm()});
     }
@@ -750,10 +750,10 @@ std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
             wall_frame<D>(scene_.planar_walls[w], s.x[i], s.v[i], s.omega[i], s.radius[i]);
         if (!hit) continue;
         const auto& [f, overlap] = *hit;
-        Tangent<D> ft = wall_history_[w][i];
+        auto h = wall_history_[w][i];
         Vec<D> dashpot;
         const Vec<D> on_wall = element_spring_force<D>(wall_laws_[w * nm + s.material[i]], overlap,
-                                                       f, 0.0, ft, elastic, dissipated, dashpot);
+                                                       f, 0.0, h, elastic, dissipated, dashpot);
         out.push_back({PairForce<D>::Kind::PlanarWall, i, static_cast<int>(w),
                        Vec<D>(s.x[i] - f.lj * f.n), -on_wall.dot(f.n),
                        (on_wall - on_wall.dot(f.n) * f.n).norm()});

@@ -194,15 +194,15 @@ class Simulation {
   State<D> state_;
   CriticalStep critical_;
   int threads_ = 1;
-  std::vector<ThreadSink> sinks_;      // one per thread when threads_ > 1
-  std::vector<StepPartial> partial_;   // one per thread, reused every step
-  std::vector<Vec<D>> load_before_;    // each load's acceleration at the step's start
-  std::vector<ContactLaw> laws_;       // materials x materials
-  std::vector<ContactLaw> wall_laws_;  // per planar wall x materials
+  std::vector<ThreadSink> sinks_;       // one per thread when threads_ > 1
+  std::vector<StepPartial> partial_;    // one per thread, reused every step
+  std::vector<Vec<D>> load_before_;     // each load's acceleration at the step's start
+  std::vector<ContactCoef> laws_;       // materials x materials
+  std::vector<ContactCoef> wall_laws_;  // per planar wall x materials
   HugeVector<PoreSpring<D>> springs_;
   std::vector<BreakEvent> breaks_;
   NeighborList<D> neighbors_;
-  std::vector<std::vector<Tangent<D>>> wall_history_;  // per planar wall, per element
+  std::vector<std::vector<ContactHistory<D>>> wall_history_;  // per planar wall, per element
   // Per planar wall, the mobile elements within r + skin of it at the last neighbour-list
   // build: until the next build nothing else can reach it.
   std::vector<std::vector<int>> wall_near_;

@@ -44,7 +44,7 @@ CriticalStep pair_estimate(const Scene<D>& scene) {
   };
   for (const auto& a : scene.materials)
     for (const auto& b : scene.materials) {
-      const PairStiffness law = ContactLaw::between(a, b).stiffness();
+      const PairStiffness law = ElementSpring::stiffness(ElementSpring::between(a, b));
       const std::string name = a.name == b.name ? a.name : a.name + "/" + b.name;
       keep(contact_n, law.normal.k, law.normal.c, "element-spring " + name);
       keep(contact_t, law.shear.k, law.shear.c, "element-spring " + name);
@@ -143,10 +143,10 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
     const Vec<D> dx = s.x[j] - s.x[i];
     const double d = dx.norm();
     if (d == 0) continue;
-    const auto law =
-        ContactLaw::between(scene.materials[s.material[i]], scene.materials[s.material[j]]);
+    const PairStiffness law = ElementSpring::stiffness(
+        ElementSpring::between(scene.materials[s.material[i]], scene.materials[s.material[j]]));
     const double li = 0.5 * (d + s.radius[i] - s.radius[j]);
-    pair_terms(i, j, Vec<D>(dx / d), li, d - li, law.stiffness());
+    pair_terms(i, j, Vec<D>(dx / d), li, d - li, law);
     ++touching;
   }
   for (const auto& w : scene.planar_walls)
@@ -157,25 +157,33 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
       const double d = plane ? (s.x[e] - w.a).dot(w.normal) : (s.x[e] - c).norm();
       if (d >= s.radius[e] + touch || d <= 0) continue;
       const Vec<D> nv = plane ? w.normal : Vec<D>((s.x[e] - c) / d);
-      const PairStiffness law =
-          ContactLaw::between(scene.materials[w.material], scene.materials[s.material[e]])
-              .stiffness();
+      const PairStiffness law = ElementSpring::stiffness(
+          ElementSpring::between(scene.materials[w.material], scene.materials[s.material[e]]));
       const auto [kn, cn] = law.normal;
       const auto [ks, cs] = law.shear;
       const int k = static_cast<int>(e);
       std::array<int, N> dof{};
       for (int q = 0; q < N; ++q) dof[q] = N * k + q;
+      // As a pair's terms with the wall fixed: normal, shear with the lever arm d, and
+      // a contact law's moment modes (rolling, twisting) on the element's rotation alone.
       if constexpr (D == 2) {
         const Vec<D> t(-nv.y(), nv.x());
         f(dof, std::array<double, 3>{nv.x(), nv.y(), 0}, kn, cn);
         f(dof, std::array<double, 3>{t.x(), t.y(), -d}, ks, cs);
+        if (law.rotational())
+          f(dof, std::array<double, 3>{0, 0, 1}, law.rotation.k, law.rotation.c);
       } else {
         f(dof, std::array<double, 6>{nv.x(), nv.y(), nv.z(), 0, 0, 0}, kn, cn);
         const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
         for (const Vec<D>& t : {t1, t2}) {
           const Vec<D> r = -d * nv.cross(t);
           f(dof, std::array<double, 6>{t.x(), t.y(), t.z(), r.x(), r.y(), r.z()}, ks, cs);
+          if (law.rotational())
+            f(dof, std::array<double, 6>{0, 0, 0, t.x(), t.y(), t.z()}, law.rotation.k,
+              law.rotation.c);
         }
+        if (law.twisting())
+          f(dof, std::array<double, 6>{0, 0, 0, nv.x(), nv.y(), nv.z()}, law.twist.k, law.twist.c);
       }
       ++touching;
     }

@@ -1,0 +1,162 @@
+// A contact law composed of slots (paper Sec. 2, the element-spring): normal, damping,
+// tangential, rolling and twisting, called in turn, as LAMMPS's GranularModel calls its
+// sub-models. Each slot is one file under model/laws/contact/ and declares, once:
+// - `Coef<T>`: its coefficients for a pair of materials (`between(a, b)`: the mean of
+//   each, equal sets giving that set's values exactly), all of number type T;
+// - `History<T, D>`: what it carries from step to step per contact (empty if nothing);
+// - `evaluate`: its share of the force, a template over T (double, or lanes in the vector
+//   loops: core/lanes.hpp), with the ledger terms it books;
+// - `stiffness`: its modes for the critical step (model/stiffness.hpp).
+// A slot that is off (NoRolling, NoTwisting) has empty coefficients and history and
+// evaluates to nothing: its loops compile without it and cost nothing.
+//
+// The velocities the dashpots and the spring's increment see, and their weights, come
+// from the dashpot scheme (Scene::DashpotScheme): `Whole` for the half-step scheme,
+// `Fractions` for the second-order one (element_spring.hpp, contact_fractions).
+#pragma once
+
+#include <cstddef>
+#include <cstring>
+#include <type_traits>
+
+#include "core/geometry.hpp"
+#include "core/lanes.hpp"
+#include "model/scene.hpp"
+#include "model/stiffness.hpp"
+
+namespace edem::law {
+
+// The half-step scheme: every dashpot and the spring's increment count whole.
+struct Whole {
+  template <class T>
+  T cell(const T& x) const {
+    return x;
+  }
+  template <class T>
+  T step(const T& x) const {
+    return x;
+  }
+};
+// The second-order scheme: a dashpot coefficient weighted by the fraction of the step's
+// time cell the pair is in contact (`cell_`), the spring's increment by the fraction of
+// the step (`step_`).
+template <class T>
+struct Fractions {
+  T cell_, step_;
+  T cell(const T& x) const { return cell_ * x; }
+  T step(const T& x) const { return x * step_; }
+};
+
+// A contact's relative motion, in the pair's frame (pair_frame.hpp).
+template <class T, int D>
+struct ContactMotion {
+  T overlap;            // r_i + r_j - d: > 0 in contact
+  T vn;                 // normal relative velocity the dashpots see, > 0 separating
+  Tan<T, D> vt;         // tangential relative velocity at the common point the dashpots see
+  Tan<T, D> vt_spring;  // ... and the tangential spring's increment (the half-step one)
+  V<T, D> n;            // unit normal from i to j (3-D: the history is kept in its tangent plane)
+};
+
+// What a contact law gives back: the force on i as a normal part (compression positive)
+// and a tangential one, the dashpots' shares of them (booked in the kicks), and the
+// ledger terms in the order the loops book them.
+template <class T, int D>
+struct ContactForce {
+  T fn;                 // normal: on i, -fn n (springs and dashpot)
+  Tan<T, D> ft;         // tangential force on i (spring and dashpot, or the slider)
+  T dash_n;             // the normal dashpot's share: on i, dash_n n
+  Tan<T, D> dash_t;     // the tangential dashpot while sticking (none while sliding: `slip`)
+  Mask<T> slip;         // the slider holds the tangential spring at the Coulomb limit
+  T stored_normal;      // J: the normal spring's energy now
+  T slipped;            // J: dissipated by the slider this step (0 while sticking)
+  T stored_tangential;  // J: the tangential spring's energy now
+};
+
+// Plain data of one number type: a slot's coefficients or history, all fields T.
+template <class S, class T>
+inline constexpr std::size_t fields_of = sizeof(S) / sizeof(T);
+
+template <class Normal, class Damping, class Tangential, class Rolling, class Twisting>
+struct ContactModel {
+  using Slots = std::tuple<Normal, Damping, Tangential, Rolling, Twisting>;
+
+  template <class T>
+  struct Coef {
+    [[no_unique_address]] typename Normal::template Coef<T> normal;
+    [[no_unique_address]] typename Damping::template Coef<T> damping;
+    [[no_unique_address]] typename Tangential::template Coef<T> tangential;
+    [[no_unique_address]] typename Rolling::template Coef<T> rolling;
+    [[no_unique_address]] typename Twisting::template Coef<T> twisting;
+  };
+  template <class T, int D>
+  struct History {
+    [[no_unique_address]] typename Tangential::template History<T, D> tangential;
+    [[no_unique_address]] typename Rolling::template History<T, D> rolling;
+    [[no_unique_address]] typename Twisting::template History<T, D> twisting;
+    static History zero() {
+      return {Tangential::template History<T, D>::zero(), Rolling::template History<T, D>::zero(),
+              Twisting::template History<T, D>::zero()};
+    }
+  };
+
+  // Two parameter sets in contact (an element of material a on one of b).
+  static Coef<double> between(const Material& a, const Material& b) {
+    return {Normal::between(a, b), Damping::between(a, b), Tangential::between(a, b),
+            Rolling::between(a, b), Twisting::between(a, b)};
+  }
+
+  // The law at one contact (or W at once): the normal spring and its dashpot, then the
+  // tangential spring limited by the slider (it needs the normal force), then rolling and
+  // twisting. `h` is updated in place; `dt` is the step.
+  template <class T, int D, class W>
+  [[gnu::always_inline]] static ContactForce<T, D> evaluate(const Coef<T>& c,
+                                                            const ContactMotion<T, D>& k,
+                                                            const T& dt, const W& w,
+                                                            History<T, D>& h) {
+    ContactForce<T, D> out;
+    out.dash_n = Damping::force(c.damping, k.vn, w);
+    out.fn = Normal::force(c.normal, k.overlap) - out.dash_n;
+    out.stored_normal = Normal::energy(c.normal, k.overlap);
+    Tangential::evaluate(c.tangential, k, out.fn, dt, w, h.tangential, out);
+    Rolling::evaluate(c.rolling, k, out.fn, dt, w, h.rolling, out);
+    Twisting::evaluate(c.twisting, k, out.fn, dt, w, h.twisting, out);
+    return out;
+  }
+
+  // A contact lost: what its springs held is released (dissipated) and their histories
+  // cleared. Whether anything is held (`holds`), and how much.
+  template <class T, int D>
+  static Mask<T> holds(const History<T, D>& h) {
+    return Tangential::holds(h.tangential);
+  }
+  template <class T, int D>
+  static T released(const Coef<T>& c, const History<T, D>& h) {
+    return Tangential::released(c.tangential, h.tangential);
+  }
+
+  // The modes the critical step sees (model/critical_step.cpp).
+  static PairStiffness stiffness(const Coef<double>& c) {
+    PairStiffness s;
+    Normal::stiffness(c.normal, s);
+    Damping::stiffness(c.damping, s);
+    Tangential::stiffness(c.tangential, s);
+    Rolling::stiffness(c.rolling, s);
+    Twisting::stiffness(c.twisting, s);
+    return s;
+  }
+};
+
+// W pairs' coefficients (or histories) as lanes, from each pair's plain doubles: field k
+// of lane m is field k of pair m. S<double> and S<L> hold their fields in one order.
+template <class L, class S, class Gather>
+S gather_fields(Gather&& field) {
+  constexpr std::size_t n = sizeof(S) / sizeof(L);
+  static_assert(std::is_trivially_copyable_v<S> && sizeof(S) == n * sizeof(L));
+  L lanes[n > 0 ? n : 1];
+  for (std::size_t k = 0; k < n; ++k) lanes[k] = field(k);
+  S out;
+  if constexpr (n > 0) std::memcpy(static_cast<void*>(&out), lanes, sizeof(S));
+  return out;
+}
+
+}  // namespace edem::law

@@ -1,0 +1,146 @@
+// Tangential slot `coulomb`: the element-spring's incremental tangential spring k_es and
+// dashpot eta_es, limited by a Coulomb slider mu F_n (Cundall-Strack). Its history is
+// the spring's force: a signed number along t = perp(n) in 2-D, which turns with the
+// pair; a vector in 3-D, turned into each step's tangent plane at its length.
+#pragma once
+
+#include "core/lanes.hpp"
+#include "model/laws/contact/contact_model.hpp"
+#include "model/scene.hpp"
+#include "model/stiffness.hpp"
+
+namespace edem::law {
+
+// The tangential quantities' arithmetic in each dimension, as the scalar code has summed
+// it (the 2-D and 3-D forms of a product or a bound round differently, so each keeps its
+// own): whether a spring force t exceeds `limit`, t held at the limit, half a dot product,
+// the squared magnitude, and the history moved into the current tangent plane.
+template <int D>
+struct TangentAlgebra;
+template <>
+struct TangentAlgebra<2> {
+  template <class T>
+  static Mask<T> exceeds(const T& t, const T& limit) {
+    return abs(t) > limit;
+  }
+  template <class T>
+  static T cap(const T& t, const T& limit) {
+    return copysign(limit, t);
+  }
+  template <class T>
+  static T half_dot(const T& a, const T& b) {
+    return T(0.5) * a * b;
+  }
+  template <class T>
+  static T norm2(const T& a) {
+    return a * a;
+  }
+  template <class T>
+  static T turned(const T& ft, const V<T, 2>&) {
+    return ft;
+  }
+  template <class T>
+  static T zero() {
+    return T(0.0);
+  }
+};
+template <>
+struct TangentAlgebra<3> {
+  template <class T>
+  static Mask<T> exceeds(const V<T, 3>& t, const T& limit) {
+    return squared_norm(t) > limit * limit;
+  }
+  // The spring held at the limit, along itself: only ever taken past the limit, where
+  // |t| > limit >= 0.
+  template <class T>
+  static V<T, 3> cap(const V<T, 3>& t, const T& limit) {
+    return t * (limit / sqrt(squared_norm(t)));
+  }
+  template <class T>
+  static T half_dot(const V<T, 3>& a, const V<T, 3>& b) {
+    return T(0.5) * dot(a, b);
+  }
+  template <class T>
+  static T norm2(const V<T, 3>& a) {
+    return squared_norm(a);
+  }
+  // The pair has turned since the last step: the history's normal part dropped and its
+  // magnitude kept (zero stays zero; a history along the normal becomes zero).
+  template <class T>
+  static V<T, 3> turned(const V<T, 3>& ft, const V<T, 3>& n) {
+    const T before = squared_norm(ft);
+    if (!maybe(before != T(0.0))) return ft;
+    const V<T, 3> projected = ft - dot(ft, n) * n;
+    const T after = squared_norm(projected);
+    const V<T, 3> zero = V<T, 3>::Zero();
+    const V<T, 3> scaled = projected * sqrt(before / after);
+    return select(before == T(0.0), ft, select(after == T(0.0), zero, scaled));
+  }
+  template <class T>
+  static V<T, 3> zero() {
+    return V<T, 3>::Zero();
+  }
+};
+
+struct CoulombFriction {
+  template <class T>
+  struct Coef {
+    T ks;      // N/m
+    T eta_s;   // N s/m
+    T mu;      // friction coefficient
+    T inv_ks;  // 1 / k_es (0 without a tangential spring): no division per contact
+  };
+  template <class T, int D>
+  struct History {
+    Tan<T, D> ft;  // the spring's force on i; zero while not in contact
+    static History zero() { return {TangentAlgebra<D>::template zero<T>()}; }
+  };
+  static Coef<double> between(const Material& a, const Material& b) {
+    const double ks = 0.5 * (a.k_es + b.k_es);
+    return {ks, 0.5 * (a.eta_es + b.eta_es), 0.5 * (a.mu + b.mu), ks > 0 ? 1 / ks : 0};
+  }
+
+  // The spring grows by k_es dt vt (weighted by the scheme's increment), from its history
+  // turned into the tangent plane; past mu max(F_n, 0) the slider holds it at the limit
+  // and there is no dashpot. The slider dissipates the work put into the spring over the
+  // step (by the trapezoid rule, as the integrator applies it) less the change of its
+  // stored energy: (F_cap + F_before) . (F_trial - F_cap) / (2 k_es); zero while sticking.
+  template <class T, int D, class W>
+  [[gnu::always_inline]] static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k,
+                                              const T& fn, const T& dt, const W& w,
+                                              History<T, D>& h, ContactForce<T, D>& out) {
+    using A = TangentAlgebra<D>;
+    const T limit = c.mu * max(fn, T(0.0));
+    const Tan<T, D> before = A::template turned<T>(h.ft, k.n);
+    const Tan<T, D> trial = before + w.step(c.ks * dt) * k.vt_spring;
+    out.slip = A::template exceeds<T>(trial, limit);
+    Tan<T, D> capped = trial;
+    out.slipped = T(0.0);
+    if (maybe(out.slip)) {
+      capped = A::template cap<T>(trial, limit);
+      out.slipped = select(
+          out.slip,
+          A::template half_dot<T>(Tan<T, D>(capped + before), Tan<T, D>(trial - capped)) * c.inv_ks,
+          T(0.0));
+    }
+    h.ft = select(out.slip, capped, trial);
+    out.dash_t = w.cell(c.eta_s) * k.vt;
+    out.ft = select(out.slip, h.ft, Tan<T, D>(h.ft + out.dash_t));
+    out.stored_tangential = A::template half_dot<T>(h.ft, h.ft) * c.inv_ks;
+  }
+
+  // A contact lost: the spring's stored energy is released.
+  template <class T, int D>
+  static Mask<T> holds(const History<T, D>& h) {
+    return TangentAlgebra<D>::template norm2<T>(h.ft) != T(0.0);
+  }
+  template <class T, int D>
+  static T released(const Coef<T>& c, const History<T, D>& h) {
+    return T(0.5) * TangentAlgebra<D>::template norm2<T>(h.ft) * c.inv_ks;
+  }
+
+  // The tangential spring and dashpot (the slider only softens the contact).
+  static void stiffness(const Coef<double>& c, PairStiffness& s) { s.shear = {c.ks, c.eta_s}; }
+};
+
+}  // namespace edem::law
