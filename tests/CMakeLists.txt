@@ -43,6 +43,10 @@ if(DEBIAN_PYTHON)
   # The folders are libraries whose includes and links run one way (solver/CMakeLists.txt).
   add_test(NAME layout.layers
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.py)
+  # Nothing the AVX2 unit compiles can stand in for baseline code at link time.
+  add_test(NAME simd.avx2_symbols
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_avx2_symbols.py
+                   $<TARGET_OBJECTS:edem_simd_avx2>)
   # ParaView files read back with a real XML parser (and by pvpython where installed).
   add_test(NAME vtk.read_back
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk/test_vtk_readback.py

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "engine/simd_kernels.hpp"
+#include "engine/simd/kernels.hpp"
 #include "engine/simulation.hpp"
 #include "model/laws/bond/sphere_bond.hpp"
 #include "model/planar_wall.hpp"
@@ -50,9 +50,9 @@ inline void Simulation<D>::apply_dashpot(const Target& t, int i, int j, const Pa
                          f, on_i);
 }
 
-// The vector contact loops' inputs (simd_kernels.hpp), for the sums of `t`.
+// The vector contact loops' inputs (engine/simd/kernels.hpp), for the sums of `t`.
 template <int D>
-void Simulation<D>::contact_inputs(simd::ContactInputs& in, const Target& t, bool energy,
+void Simulation<D>::contact_inputs(simd::ContactInputs<D>& in, const Target& t, bool energy,
                                    bool one_law) {
   const auto& s = state_;
   in.x = s.x.data()->data(), in.v = s.v.data()->data();
@@ -62,9 +62,9 @@ void Simulation<D>::contact_inputs(simd::ContactInputs& in, const Target& t, boo
     in.omega = s.omega.data();
   in.radius = s.radius.data(), in.material = s.material.data();
   in.n_materials = static_cast<int>(scene_.materials.size());
-  in.laws = reinterpret_cast<const double*>(laws_.data());
-  in.entries = reinterpret_cast<unsigned char*>(neighbors_.entries().data());
-  in.sum = t.sum->force.data();
+  in.laws = laws_.data();
+  in.entries = neighbors_.entries().data();
+  in.sum = t.sum;
   in.dt = scene_.dt, in.max_overlap = scene_.max_overlap;
   in.one_law = one_law, in.energy = energy, in.dashpots = dashpots_;
 }
@@ -232,10 +232,6 @@ void Simulation<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target& t)
     std::uint32_t touching[kBlock];
     simd::ContactLoop3 loop{};
     if (simd_) {
-      static_assert(sizeof(typename NeighborList<3>::Entry) == 32 &&
-                    offsetof(typename NeighborList<3>::Entry, history) == 8);
-      static_assert(sizeof(ElementSum<3>) == 96 && offsetof(ElementSum<3>, moment) == 48);
-      static_assert(sizeof(ContactCoef) == 48);
       contact_inputs(loop, out, Energy, OneLaw);
       loop.touching = touching;
       loop.none = hi;
@@ -551,9 +547,6 @@ template <int D>
 void Simulation<D>::contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                                   bool one_law) {
   if constexpr (D == 2) {
-    static_assert(sizeof(typename NeighborList<2>::Entry) == 16 &&
-                  offsetof(typename NeighborList<2>::Entry, history) == 8);
-    static_assert(sizeof(ContactCoef) == 48);
     if (lo == hi) return;
     simd::ContactLoop loop;
     contact_inputs(loop, t, energy, one_law);

@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "core/errors.hpp"
-#include "engine/simd_kernels.hpp"
+#include "engine/simd/kernels.hpp"
 #include "model/laws/bond/sphere_bond.hpp"
 #include "model/planar_wall.hpp"
 #include "model/setup.hpp"

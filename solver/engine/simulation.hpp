@@ -10,6 +10,7 @@
 #include "core/checkpoint.hpp"
 #include "core/huge_pages.hpp"
 #include "core/state.hpp"
+#include "engine/element_sum.hpp"
 #include "engine/neighbor_list.hpp"
 #include "model/critical_step.hpp"
 #include "model/energy.hpp"
@@ -18,25 +19,11 @@
 #include "model/scene.hpp"
 
 namespace edem::simd {
-struct ContactInputs;  // the vector contact loops' inputs (src/simd_kernels.hpp)
+template <int D>
+struct ContactInputs;  // the vector contact loops' inputs (engine/simd/kernels.hpp)
 }  // namespace edem::simd
 
 namespace edem {
-
-// What the pair loops add up on one element: the force and moment (eq. 3), and the
-// dashpots' share of them, kept for their exact energy booking in the kicks. One record
-// per element, so that the hot loops reach all four through one pointer and one cache
-// line.
-template <int D>
-struct ElementSum {
-  Vec<D> force;
-  Vec<D> dashpot_force;
-  Spin<D> moment;
-  Spin<D> dashpot_moment;
-  static ElementSum zero() {
-    return {Vec<D>::Zero(), Vec<D>::Zero(), zero_spin<D>(), zero_spin<D>()};
-  }
-};
 
 // One force between a pair at the current state, for outputs (contacts.csv, force
 // chains): an element-spring at a contact (with another element or a planar wall) or an
@@ -173,7 +160,7 @@ class Simulation {
   template <bool Energy>
   void pore_spring_reference(std::size_t k, double turn, const Target& t, SpringTally& tally);
   void contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy, bool one_law);
-  void contact_inputs(simd::ContactInputs& in, const Target& t, bool energy, bool one_law);
+  void contact_inputs(simd::ContactInputs<D>& in, const Target& t, bool energy, bool one_law);
   void pore_springs_scalar(std::size_t lo, std::size_t hi, const Target& t, bool energy,
                            bool one_set);
   void pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,

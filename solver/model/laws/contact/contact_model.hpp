@@ -15,9 +15,12 @@
 // `Fractions` for the second-order one (element_spring.hpp, contact_fractions).
 #pragma once
 
+#include <array>
+#include <bit>
 #include <cstddef>
-#include <cstring>
+#include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "core/geometry.hpp"
 #include "core/lanes.hpp"
@@ -146,17 +149,17 @@ struct ContactModel {
   }
 };
 
-// W pairs' coefficients (or histories) as lanes, from each pair's plain doubles: field k
-// of lane m is field k of pair m. S<double> and S<L> hold their fields in one order.
-template <class L, class S, class Gather>
-S gather_fields(Gather&& field) {
+// W pairs' coefficients (or histories) as lanes, from a function giving field k of every
+// lane: S<double> and S<L> hold their fields, all of their number type, in one order.
+template <class L, class S, class Field, std::size_t... K>
+[[gnu::always_inline]] inline S gather_fields(Field&& field, std::index_sequence<K...>) {
+  return std::bit_cast<S>(std::array<L, sizeof...(K)>{field(K)...});
+}
+template <class L, class S, class Field>
+[[gnu::always_inline]] inline S gather_fields(Field&& field) {
   constexpr std::size_t n = sizeof(S) / sizeof(L);
   static_assert(std::is_trivially_copyable_v<S> && sizeof(S) == n * sizeof(L));
-  L lanes[n > 0 ? n : 1];
-  for (std::size_t k = 0; k < n; ++k) lanes[k] = field(k);
-  S out;
-  if constexpr (n > 0) std::memcpy(static_cast<void*>(&out), lanes, sizeof(S));
-  return out;
+  return gather_fields<L, S>(field, std::make_index_sequence<n>{});
 }
 
 }  // namespace edem::law

@@ -59,6 +59,24 @@ template <class T, int D, class W>
   return f;
 }
 
+// How a force on i at the common point (and its opposite on j) turns the two elements:
+// 3-D, i by li n x F and j by lj n x F; 2-D, for F = -fn n + ft t, by li ft and lj ft
+// (n x t = 1).
+template <class T, int D>
+struct Turns {
+  Tan<T, D> i, j;
+};
+template <class T>
+[[gnu::always_inline]] inline Turns<T, 3> turns_at_common_point(const Frame<T, 3>& f,
+                                                                const V<T, 3>& on_i) {
+  const V<T, 3> c = cross(f.n, on_i);
+  return {V<T, 3>(f.li * c), V<T, 3>(f.lj * c)};
+}
+template <class T>
+[[gnu::always_inline]] inline Turns<T, 2> turns_at_common_point(const Frame<T, 2>& f, const T& ft) {
+  return {f.li * ft, f.lj * ft};
+}
+
 }  // namespace law
 
 // The frame of the scalar code's vector forms (planar walls, bonds, outputs), with vt a

@@ -10,6 +10,10 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "engine/element_sum.hpp"
+#include "engine/neighbor_list.hpp"
+#include "model/laws/contact/element_spring.hpp"
+
 namespace edem::simd {
 
 // Whether this build has the AVX2 kernels and this processor runs them.
@@ -49,25 +53,25 @@ struct BondLoop {
 
 void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop);
 
-// The contact loops' inputs, in either dimension (the half-step dashpot scheme): the
-// state, the laws, ContactLaw's 6 doubles (kn, ks, eta_n, eta_s, mu, inv_ks) one per
-// material pair (material[i] x n_materials + material[j]), the neighbour entries and the
-// sums.
+// The contact loops' inputs in dimension D (the half-step dashpot scheme): the state as
+// arrays of doubles (x, v: D an element; omega: 1 in 2-D, 3 in 3-D), the contact law's
+// coefficients per material pair (material[i] x n_materials + material[j]), the
+// neighbour entries and the sums. The loops run the contact law (element_spring.hpp) on
+// lanes: its operations in the scalar loops' order, so the same bits.
+template <int D>
 struct ContactInputs {
   const double *x, *v, *omega, *radius;
   const int* material;
   int n_materials;
-  const double* laws;
-  unsigned char* entries;
-  double* sum;
+  const ContactCoef* laws;
+  typename NeighborList<D>::Entry* entries;
+  ElementSum<D>* sum;
   double dt, max_overlap;
   bool one_law, energy, dashpots;
 };
 
-// The 2-D contact loop's inputs. Layouts: entries are NeighborList<2>::Entry, 16 bytes
-// (i, j as int32, the tangential history ft as a double at 8); x and v (x, y) pairs;
-// omega and radius one double per element; sum as in BondLoop.
-struct ContactLoop : ContactInputs {
+// The 2-D contact loop over entries [lo, hi) (Simulation::contacts).
+struct ContactLoop : ContactInputs<2> {
   double deep_screen;
   // Out: the stored and slipped energy added (elastic only with `energy`), and the first
   // entry too deep (hi: none) with its overlap.
@@ -78,13 +82,9 @@ struct ContactLoop : ContactInputs {
 
 void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop);
 
-// The 3-D contact law's inputs (the half-step scheme), for one block of touching entries
-// (Simulation::contacts_3d has screened the block: the entries listed touch, and the
-// others' histories are released). Layouts: entries are NeighborList<3>::Entry, 32 bytes
-// (i, j as int32, the tangential history ft as 3 doubles at 8); x, v and omega 3 doubles
-// an element; sum: ElementSum<3>, 12 doubles: force (0 .. 2), dashpot force (3 .. 5),
-// moment (6 .. 8), dashpot moment (9 .. 11).
-struct ContactLoop3 : ContactInputs {
+// The 3-D contact law over one block of touching entries (Simulation::contacts_3d has
+// screened the block: the entries listed touch, and the others' histories are released).
+struct ContactLoop3 : ContactInputs<3> {
   const std::uint32_t* touching;  // the block's touching entries, in entry order
   std::size_t count;
   // In and out: the running sums, added to in the scalar loop's order (elastic only with
