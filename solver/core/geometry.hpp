@@ -120,6 +120,12 @@ inline void advance_rotation(Eigen::Quaterniond& q, const Eigen::Vector3d& w, do
   q = Eigen::Quaterniond(nw * r, nx * r, ny * r, nz * r);
 }
 
+// a reduced to [-pi, pi]. remainder(a, 2 pi) is a itself for |a| < pi (the quotient
+// rounds to 0), the common case: the library call is made only beyond.
+inline double wrap_angle(double a) {
+  return std::abs(a) < std::numbers::pi ? a : std::remainder(a, 2 * std::numbers::pi);
+}
+
 inline double norm2(double a) { return a * a; }
 inline double norm2(const Eigen::Vector3d& a) { return a.squaredNorm(); }
 

@@ -50,66 +50,64 @@ inline bool maybe(bool m) { return m; }
 inline bool any(bool m) { return m; }
 inline bool all(bool m) { return m; }
 
-// A D-vector of lanes: component k of every lane in one lane value.
+// A D-vector of lanes: component k of every lane in one lane value. Named members, not
+// an array, so that the compiler keeps each component in its register when a vector is
+// copied (an array member is copied through memory, and read back in pieces).
 template <class T, int D>
 struct LaneVec;
 template <class T>
 struct LaneVec<T, 2> {
-  T c[2];
+  T cx, cy;
   LaneVec() = default;
-  LaneVec(T x, T y) : c{x, y} {}
+  LaneVec(T x, T y) : cx(x), cy(y) {}
   static LaneVec Zero() { return {T(0.0), T(0.0)}; }
-  T x() const { return c[0]; }
-  T y() const { return c[1]; }
-  T operator[](int k) const { return c[k]; }
+  T x() const { return cx; }
+  T y() const { return cy; }
+  template <class F>
+  static LaneVec map(F&& f) {
+    return {f(0), f(1)};
+  }
+  T operator[](int k) const { return k == 0 ? cx : cy; }
 };
 template <class T>
 struct LaneVec<T, 3> {
-  T c[3];
+  T cx, cy, cz;
   LaneVec() = default;
-  LaneVec(T x, T y, T z) : c{x, y, z} {}
+  LaneVec(T x, T y, T z) : cx(x), cy(y), cz(z) {}
   static LaneVec Zero() { return {T(0.0), T(0.0), T(0.0)}; }
-  T x() const { return c[0]; }
-  T y() const { return c[1]; }
-  T z() const { return c[2]; }
-  T operator[](int k) const { return c[k]; }
+  T x() const { return cx; }
+  T y() const { return cy; }
+  T z() const { return cz; }
+  template <class F>
+  static LaneVec map(F&& f) {
+    return {f(0), f(1), f(2)};
+  }
+  T operator[](int k) const { return k == 0 ? cx : k == 1 ? cy : cz; }
 };
 
 template <class T, int D>
 LaneVec<T, D> operator+(const LaneVec<T, D>& a, const LaneVec<T, D>& b) {
-  LaneVec<T, D> r;
-  for (int k = 0; k < D; ++k) r.c[k] = a.c[k] + b.c[k];
-  return r;
+  return LaneVec<T, D>::map([&](int k) { return a[k] + b[k]; });
 }
 template <class T, int D>
 LaneVec<T, D> operator-(const LaneVec<T, D>& a, const LaneVec<T, D>& b) {
-  LaneVec<T, D> r;
-  for (int k = 0; k < D; ++k) r.c[k] = a.c[k] - b.c[k];
-  return r;
+  return LaneVec<T, D>::map([&](int k) { return a[k] - b[k]; });
 }
 template <class T, int D>
 LaneVec<T, D> operator-(const LaneVec<T, D>& a) {
-  LaneVec<T, D> r;
-  for (int k = 0; k < D; ++k) r.c[k] = -a.c[k];
-  return r;
+  return LaneVec<T, D>::map([&](int k) { return -a[k]; });
 }
 template <class T, int D>
 LaneVec<T, D> operator*(const T& s, const LaneVec<T, D>& a) {
-  LaneVec<T, D> r;
-  for (int k = 0; k < D; ++k) r.c[k] = s * a.c[k];
-  return r;
+  return LaneVec<T, D>::map([&](int k) { return s * a[k]; });
 }
 template <class T, int D>
 LaneVec<T, D> operator*(const LaneVec<T, D>& a, const T& s) {
-  LaneVec<T, D> r;
-  for (int k = 0; k < D; ++k) r.c[k] = a.c[k] * s;
-  return r;
+  return LaneVec<T, D>::map([&](int k) { return a[k] * s; });
 }
 template <class T, int D>
 LaneVec<T, D> operator/(const LaneVec<T, D>& a, const T& s) {
-  LaneVec<T, D> r;
-  for (int k = 0; k < D; ++k) r.c[k] = a.c[k] / s;
-  return r;
+  return LaneVec<T, D>::map([&](int k) { return a[k] / s; });
 }
 template <class T, int D>
 LaneVec<T, D>& operator+=(LaneVec<T, D>& a, const LaneVec<T, D>& b) {
@@ -118,17 +116,16 @@ LaneVec<T, D>& operator+=(LaneVec<T, D>& a, const LaneVec<T, D>& b) {
 // Eigen's sums: (a_x b_x + a_y b_y) + a_z b_z.
 template <class T>
 T dot(const LaneVec<T, 2>& a, const LaneVec<T, 2>& b) {
-  return a.c[0] * b.c[0] + a.c[1] * b.c[1];
+  return a.cx * b.cx + a.cy * b.cy;
 }
 template <class T>
 T dot(const LaneVec<T, 3>& a, const LaneVec<T, 3>& b) {
-  return (a.c[0] * b.c[0] + a.c[1] * b.c[1]) + a.c[2] * b.c[2];
+  return (a.cx * b.cx + a.cy * b.cy) + a.cz * b.cz;
 }
 // Component by component as Eigen's cross.
 template <class T>
 LaneVec<T, 3> cross(const LaneVec<T, 3>& a, const LaneVec<T, 3>& b) {
-  return {a.c[1] * b.c[2] - a.c[2] * b.c[1], a.c[2] * b.c[0] - a.c[0] * b.c[2],
-          a.c[0] * b.c[1] - a.c[1] * b.c[0]};
+  return {a.cy * b.cz - a.cz * b.cy, a.cz * b.cx - a.cx * b.cz, a.cx * b.cy - a.cy * b.cx};
 }
 template <class T, int D>
 T squared_norm(const LaneVec<T, D>& a) {
@@ -136,9 +133,7 @@ T squared_norm(const LaneVec<T, D>& a) {
 }
 template <class T, int D>
 LaneVec<T, D> select(const Mask<T>& m, const LaneVec<T, D>& a, const LaneVec<T, D>& b) {
-  LaneVec<T, D> r;
-  for (int k = 0; k < D; ++k) r.c[k] = select(m, a.c[k], b.c[k]);
-  return r;
+  return LaneVec<T, D>::map([&](int k) { return select(m, a[k], b[k]); });
 }
 
 // The vector type of a law in number type T: Eigen's for double, LaneVec for lanes.

@@ -351,15 +351,13 @@ void Simulation<D>::use_simd_kernels(bool on) {
 
 template <int D>
 void Simulation<D>::use_reference_bond_law(bool on) {
-  // Sets whose springs the hot loop's short kernel evaluates (pore_springs()).
+  // Sets whose springs the hot loop's short kernel evaluates (pore_springs()), and the
+  // kernel's coefficients per set.
   lean_sets_.clear();
-  set_k_pn_.clear(), set_k_ps_.clear(), set_beta_.clear(), set_cohesion_.clear(), set_mu_.clear();
+  bond_coefs_.clear();
   for (const auto& p : scene_.pore_spring_sets) {
     lean_sets_.push_back(!on && !p.damped() && !p.beta_bending ? 1 : 0);
-    // The short kernel's coefficients per set, for the vector loop; beta with its margin.
-    set_k_pn_.push_back(p.k_pn), set_k_ps_.push_back(p.k_ps);
-    set_beta_.push_back(p.beta * (1 - simd::kBreakScreen));
-    set_cohesion_.push_back(p.cohesion), set_mu_.push_back(p.mu);
+    bond_coefs_.push_back(law::bond_coef(p));
   }
 }
 
@@ -422,61 +420,44 @@ template <bool Energy>
 template <int D>
 template <bool Energy, bool OneSet>
 void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t) {
-  const auto& s = state_;
-  const Vec<D>* x = s.x.data();
-  const Rotation<D>* rotation = s.rotation.data();
-  const PoreSpringSet* sets = scene_.pore_spring_sets.data();
-  const std::uint8_t* lean = lean_sets_.data();
-  // beta screened by a product (d > beta' d0), not the reference's quotient d / d0 > beta:
-  // beta' = beta (1 - kBreakScreen) (set_beta_) flags every spring the quotient would
-  // break, and a few more.
-  constexpr double kMargin = simd::kBreakScreen;
-  const double* set_beta = set_beta_.data();
-  const double k_pn0 = sets[0].k_pn, k_ps0 = sets[0].k_ps, beta0 = set_beta[0];
-  const double cohesion0 = sets[0].cohesion, mu0 = sets[0].mu;
-  PoreSpring<D>* springs = springs_.data();
-  ElementSum<D>* sum = t.sum;
-  SpringTally tally = *t.tally;
-  for (std::size_t k = lo; k < hi; ++k) {
-    // The springs are read in order: ask for them well ahead (the hardware
-    // prefetcher alone leaves the loop waiting on them from 1e5 elements).
-    __builtin_prefetch(springs + k + 16, 0);
-    auto& p = springs[k];
-    if (!p.intact) continue;
-    const int i = p.i, j = p.j;
-    const Vec<D> dx = x[j] - x[i];
-    const double d = dx.norm();
-    const Vec<D> n = dx / d;
-    const double turn = advance_turn(p, n);
-    if (OneSet || lean[p.set] != 0) {
-      const PoreSpringSet& set = sets[p.set];
-      const double k_pn = OneSet ? k_pn0 : set.k_pn, k_ps = OneSet ? k_ps0 : set.k_ps;
-      const double beta = OneSet ? beta0 : set_beta[p.set];
-      const double cohesion = OneSet ? cohesion0 : set.cohesion, mu = OneSet ? mu0 : set.mu;
-      const double turn_i = rotation[i] - p.rot_i0, turn_j = rotation[j] - p.rot_j0;
-      const double stretch = d - p.d0;
-      const double lj0 = p.lj0();
-      const double u = p.li0 * (turn - turn_i) + lj0 * (turn - turn_j);
-      const double delta = turn_j - turn_i;
-      const double fs = k_ps * u;
-      const double ft = fs * (p.d0 / d);
-      const double line = cohesion + mu * (-k_pn * stretch);
-      if (!(d > beta * p.d0 || std::abs(ft) * (1 + kMargin) > line)) {
-        if constexpr (Energy)
-          tally.elastic_pore +=
-              0.5 * k_pn * stretch * stretch + 0.5 * k_ps * u * u + 0.5 * p.k_r * delta * delta;
-        const double mr = p.k_r * delta;
-        const Vec<D> on_i = k_pn * stretch * n + ft * Vec<D>(-n.y(), n.x());
-        sum[i].force += on_i;
-        sum[j].force -= on_i;
-        sum[i].moment += fs * p.li0 + mr;
-        sum[j].moment += fs * lj0 - mr;
-        continue;
+  if constexpr (D == 2) {
+    const auto& s = state_;
+    const Vec<D>* x = s.x.data();
+    const Rotation<D>* rotation = s.rotation.data();
+    const std::uint8_t* lean = lean_sets_.data();
+    const law::BondCoef<double>* coefs = bond_coefs_.data();
+    const law::BondCoef<double> coef0 = bond_coefs_[0];
+    PoreSpring<D>* springs = springs_.data();
+    ElementSum<D>* sum = t.sum;
+    SpringTally tally = *t.tally;
+    for (std::size_t k = lo; k < hi; ++k) {
+      // The springs are read in order: ask for them well ahead (the hardware
+      // prefetcher alone leaves the loop waiting on them from 1e5 elements).
+      __builtin_prefetch(springs + k + 16, 0);
+      auto& p = springs[k];
+      if (!p.intact) continue;
+      const int i = p.i, j = p.j;
+      const Vec<D> dx = x[j] - x[i];
+      const auto line = law::line_of<double, D>(dx, dx.squaredNorm());
+      const double turn = advance_turn(p, line.n);
+      if (OneSet || lean[p.set] != 0) {
+        const law::BondCoef<double>& c = OneSet ? coef0 : coefs[p.set];
+        const law::BondRest<double> rest = law::bond_rest(p);
+        const auto f =
+            law::bond_springs<double>(c, rest, line.d, line.n, turn, rotation[i], rotation[j]);
+        if (law::clear_of_breaks<double>(c, rest, f, line.d)) {
+          if constexpr (Energy) tally.elastic_pore += f.elastic;
+          sum[i].force += f.on_i;
+          sum[j].force -= f.on_i;
+          sum[i].moment += f.moment_i;
+          sum[j].moment += f.moment_j;
+          continue;
+        }
       }
+      pore_spring_reference<Energy>(k, turn, t, tally);
     }
-    pore_spring_reference<Energy>(k, turn, t, tally);
+    *t.tally = tally;
   }
-  *t.tally = tally;
 }
 
 // The scalar bond loop's instances.
@@ -501,13 +482,6 @@ void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Targ
                                       bool one_set) {
   // 2-D (the 3-D bond loop is the reference law, pore_springs).
   if constexpr (D == 2) {
-    static_assert(sizeof(PoreSpring<2>) == 80 && offsetof(PoreSpring<2>, set) == 8 &&
-                  offsetof(PoreSpring<2>, intact) == 12 && offsetof(PoreSpring<2>, n_ref) == 16 &&
-                  offsetof(PoreSpring<2>, d0) == 32 && offsetof(PoreSpring<2>, li0) == 40 &&
-                  offsetof(PoreSpring<2>, k_r) == 48 && offsetof(PoreSpring<2>, rot_i0) == 56 &&
-                  offsetof(PoreSpring<2>, rot_j0) == 64 && offsetof(PoreSpring<2>, turn_ref) == 72);
-    static_assert(sizeof(ElementSum<2>) == 48 && offsetof(ElementSum<2>, dashpot_force) == 16 &&
-                  offsetof(ElementSum<2>, moment) == 32);
     struct Context {
       Simulation* sim;
       Target target;  // with the loop's own tally
@@ -519,10 +493,9 @@ void Simulation<D>::pore_springs_avx2(std::size_t lo, std::size_t hi, const Targ
     simd::BondLoop loop;
     loop.x = state_.x.data()->data();
     loop.rotation = state_.rotation.data();
-    loop.springs = reinterpret_cast<unsigned char*>(springs_.data());
-    loop.sum = t.sum->force.data();
-    loop.k_pn = set_k_pn_.data(), loop.k_ps = set_k_ps_.data(), loop.beta = set_beta_.data();
-    loop.cohesion = set_cohesion_.data(), loop.mu = set_mu_.data();
+    loop.springs = springs_.data();
+    loop.sum = t.sum;
+    loop.coefs = bond_coefs_.data();
     loop.lean = lean_sets_.data();
     loop.one_set = one_set, loop.energy = energy;
     loop.elastic_pore = &tally.elastic_pore;
@@ -599,19 +572,9 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
       const auto l = sphere_bond_load(set, p, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
                                       s.v[j], s.omega[i], s.omega[j]);
       if (const auto mode = sphere_bond_break(set, p, l)) {
-        // Its stored energy is released: booked as dissipated by fracture. As in 2-D
-        // (pore_spring_evaluate), the spring carried its previous force through half of
-        // this step, so what it releases is the mean of the energy it stored before the
-        // step (the pair moved back by its half-step velocities and spins) and now.
-        Eigen::Quaterniond qi = s.rotation[i], qj = s.rotation[j];
-        advance_rotation(qi, s.omega[i], -scene_.dt);
-        advance_rotation(qj, s.omega[j], -scene_.dt);
-        const Vec<D> zero = Vec<D>::Zero();
-        const double before =
-            sphere_bond_load(set, p, s.x[i] - scene_.dt * s.v[i], s.x[j] - scene_.dt * s.v[j], qi,
-                             qj, zero, zero, zero, zero)
-                .elastic;
-        tally.dissipated += 0.5 * (before + l.elastic);
+        tally.dissipated +=
+            sphere_bond_released(set, p, l, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
+                                 s.v[j], s.omega[i], s.omega[j], scene_.dt);
         p.intact = false;
         BreakEvent e;
         e.time = time_, e.step = steps_, e.spring = k;
@@ -628,8 +591,7 @@ void Simulation<D>::pore_springs(std::size_t lo, std::size_t hi, const Target& t
       si.moment += l.moment_i;
       sj.moment += l.moment_j;
       if (set.damped()) {
-        const Vec<D> mi = l.dashpot_lever_i.cross(l.dashpot_on_i) + l.dashpot_moment_i;
-        const Vec<D> mj = l.dashpot_lever_j.cross(Vec<D>(-l.dashpot_on_i)) - l.dashpot_moment_i;
+        const auto [mi, mj] = sphere_bond_dashpot_moments(l);
         si.force += l.dashpot_on_i;
         sj.force -= l.dashpot_on_i;
         si.moment += mi;

@@ -14,7 +14,8 @@
 #include "engine/neighbor_list.hpp"
 #include "model/critical_step.hpp"
 #include "model/energy.hpp"
-#include "model/laws/bond/pore_spring.hpp"
+#include "model/laws/bond/pore_spring_2d.hpp"
+#include "model/laws/bond/sphere_bond.hpp"
 #include "model/laws/contact/element_spring.hpp"
 #include "model/scene.hpp"
 
@@ -216,7 +217,7 @@ class Simulation {
   bool bonds_without_contacts_ = false;
   std::vector<std::uint8_t> lean_sets_;  // per set: undamped, no bending criterion
   // Per set, the short kernel's coefficients (beta with its margin).
-  std::vector<double> set_k_pn_, set_k_ps_, set_beta_, set_cohesion_, set_mu_;
+  std::vector<law::BondCoef<double>> bond_coefs_;
   // The bond loop that makes the next step's first pass (compute_forces) takes the
   // elements kOpenBlock at a time: a block's sums, centres and rotations (about 300 kB)
   // stay in the core's cache from its springs to its pass. spring_blocks_[b] is the first

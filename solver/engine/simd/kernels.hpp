@@ -12,6 +12,7 @@
 
 #include "engine/element_sum.hpp"
 #include "engine/neighbor_list.hpp"
+#include "model/laws/bond/pore_spring_2d.hpp"
 #include "model/laws/contact/element_spring.hpp"
 
 namespace edem::simd {
@@ -19,26 +20,16 @@ namespace edem::simd {
 // Whether this build has the AVX2 kernels and this processor runs them.
 bool avx2_available();
 
-// The short bond law takes a spring only when it is clear of both break criteria by this
-// relative margin (d > beta (1 - m) d0, |F_s| (1 + m) > C + mu F_n send it to the reference
-// law, which alone decides a break): the scalar and the vector kernel screen alike.
-inline constexpr double kBreakScreen = 1e-12;
-
-// The 2-D bond loop's inputs. Layouts (static_asserts in pair_loops.cpp):
-// - x: element centres as (x, y) pairs; rotation: one double per element;
-// - springs: PoreSpring<2>, 80 bytes: i, j (int32 at 0, 4), set (int32 at 8), intact
-//   (byte at 12), n_ref (2 doubles at 16), d0, li0, k_r, rot_i0, rot_j0, turn_ref
-//   (doubles at 32 .. 72);
-// - sum: ElementSum<2>, 6 doubles: force (0, 1), dashpot force (2, 3), moment (4), dashpot
-//   moment (5);
-// - per set: k_pn, k_ps, beta (1 - kBreakScreen), cohesion, mu, and `lean` (the set's
-//   springs may take the short law).
+// The 2-D bond loop's inputs: the centres and rotations as arrays of doubles, the
+// springs, the sums, and per set the short kernel's coefficients and whether the set's
+// springs may take it (`lean`: undamped, no bending criterion). The loop runs the
+// pore-spring's springs (pore_spring_2d.hpp) on lanes.
 struct BondLoop {
   const double* x;
   const double* rotation;
-  unsigned char* springs;
-  double* sum;
-  const double *k_pn, *k_ps, *beta, *cohesion, *mu;
+  PoreSpring<2>* springs;
+  ElementSum<2>* sum;
+  const law::BondCoef<double>* coefs;
   const std::uint8_t* lean;
   bool one_set;  // every spring is of set 0, a lean one
   bool energy;   // add the stored energy to *elastic_pore

@@ -9,6 +9,7 @@
 
 #include <type_traits>
 
+#include "engine/simd/bond_loops.hpp"
 #include "engine/simd/contact_loops.hpp"
 #include "engine/simd/lanes_avx2.hpp"
 
@@ -30,147 +31,6 @@ inline void cross3(__m256d ax, __m256d ay, __m256d az, __m256d bx, __m256d by, _
   cx = _mm256_sub_pd(_mm256_mul_pd(ay, bz), _mm256_mul_pd(az, by));
   cy = _mm256_sub_pd(_mm256_mul_pd(az, bx), _mm256_mul_pd(ax, bz));
   cz = _mm256_sub_pd(_mm256_mul_pd(ax, by), _mm256_mul_pd(ay, bx));
-}
-
-template <bool Energy, bool OneSet>
-void bond_loop(std::size_t lo, std::size_t hi, const BondLoop& L) {
-  const double* x = L.x;
-  const double* rotation = L.rotation;
-  double* sum = L.sum;
-  const __m256d sign = _mm256_set1_pd(-0.0);
-  const __m256d zero = _mm256_setzero_pd();
-  const __m256d series_limit = _mm256_set1_pd(1.0 / 256);
-  const __m256d c6 = _mm256_set1_pd(1.0 / 6), c40 = _mm256_set1_pd(3.0 / 40),
-                c112 = _mm256_set1_pd(5.0 / 112);
-  const __m256d half = _mm256_set1_pd(0.5), margin = _mm256_set1_pd(1 + kBreakScreen);
-  __m256d k_pn = _mm256_set1_pd(L.k_pn[0]), k_ps = _mm256_set1_pd(L.k_ps[0]),
-          beta = _mm256_set1_pd(L.beta[0]), cohesion = _mm256_set1_pd(L.cohesion[0]),
-          mu = _mm256_set1_pd(L.mu[0]);
-  double elastic = Energy ? *L.elastic_pore : 0.0;
-  // A callback adds to the tally itself: hand it the running sum and take it back.
-  auto scalar = [&](std::size_t a, std::size_t b) {
-    if constexpr (Energy) *L.elastic_pore = elastic;
-    L.scalar(L.context, a, b);
-    if constexpr (Energy) elastic = *L.elastic_pore;
-  };
-  const std::size_t end = lo + (hi - lo) / 4 * 4;
-  for (std::size_t k = lo; k < end; k += 4) {
-    unsigned char* base = L.springs + 80 * k;
-    // Read in order: ask for the springs ahead, as the scalar loop does.
-    for (int c = 0; c < 5; ++c)
-      _mm_prefetch(reinterpret_cast<const char*>(base + 80 * 16 + 64 * c), _MM_HINT_T0);
-    double* s0 = reinterpret_cast<double*>(base);
-    double* s1 = s0 + 10;
-    double* s2 = s0 + 20;
-    double* s3 = s0 + 30;
-    const int* q0 = reinterpret_cast<const int*>(s0);
-    const int* q1 = reinterpret_cast<const int*>(s1);
-    const int* q2 = reinterpret_cast<const int*>(s2);
-    const int* q3 = reinterpret_cast<const int*>(s3);
-    if (!(base[12] & base[80 + 12] & base[160 + 12] & base[240 + 12])) {
-      scalar(k, k + 4);  // a broken spring among them
-      continue;
-    }
-    const int i0 = q0[0], j0 = q0[1], i1 = q1[0], j1 = q1[1];
-    const int i2 = q2[0], j2 = q2[1], i3 = q3[0], j3 = q3[1];
-    // The frame: dx, d = |dx|, n = dx / d.
-    __m256d dxx, dxy;
-    split_xy(_mm_sub_pd(_mm_loadu_pd(x + 2 * j0), _mm_loadu_pd(x + 2 * i0)),
-             _mm_sub_pd(_mm_loadu_pd(x + 2 * j1), _mm_loadu_pd(x + 2 * i1)),
-             _mm_sub_pd(_mm_loadu_pd(x + 2 * j2), _mm_loadu_pd(x + 2 * i2)),
-             _mm_sub_pd(_mm_loadu_pd(x + 2 * j3), _mm_loadu_pd(x + 2 * i3)), dxx, dxy);
-    const __m256d d =
-        _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dxx, dxx), _mm256_mul_pd(dxy, dxy)));
-    const __m256d nx = _mm256_div_pd(dxx, d), ny = _mm256_div_pd(dxy, d);
-    // The spring's fields, four rows of (n_ref, d0, li0) and (k_r, rot_i0, rot_j0,
-    // turn_ref).
-    __m256d nlx, nly, d0, li0, k_r, rot_i0, rot_j0, turn;
-    transpose4(_mm256_loadu_pd(s0 + 2), _mm256_loadu_pd(s1 + 2), _mm256_loadu_pd(s2 + 2),
-               _mm256_loadu_pd(s3 + 2), nlx, nly, d0, li0);
-    transpose4(_mm256_loadu_pd(s0 + 6), _mm256_loadu_pd(s1 + 6), _mm256_loadu_pd(s2 + 6),
-               _mm256_loadu_pd(s3 + 6), k_r, rot_i0, rot_j0, turn);
-    // The turn (advance_turn): the asin series where every lane is in its range (then no
-    // reference moves and nothing is written back); else the group goes scalar.
-    const __m256d sn = _mm256_sub_pd(_mm256_mul_pd(nlx, ny), _mm256_mul_pd(nly, nx));
-    const __m256d cs = _mm256_add_pd(_mm256_mul_pd(nlx, nx), _mm256_mul_pd(nly, ny));
-    const __m256d in_series =
-        _mm256_and_pd(_mm256_cmp_pd(cs, zero, _CMP_GT_OQ),
-                      _mm256_cmp_pd(_mm256_andnot_pd(sign, sn), series_limit, _CMP_LT_OQ));
-    if (_mm256_movemask_pd(in_series) != 0xF) {
-      scalar(k, k + 4);  // a reference to move
-      continue;
-    }
-    const __m256d sq = _mm256_mul_pd(sn, sn);
-    const __m256d poly =
-        _mm256_add_pd(c6, _mm256_mul_pd(sq, _mm256_add_pd(c40, _mm256_mul_pd(sq, c112))));
-    turn = _mm256_add_pd(turn, _mm256_add_pd(sn, _mm256_mul_pd(_mm256_mul_pd(sn, sq), poly)));
-    if constexpr (!OneSet) {
-      const int a = q0[2], b = q1[2], c = q2[2], e = q3[2];
-      k_pn = _mm256_set_pd(L.k_pn[e], L.k_pn[c], L.k_pn[b], L.k_pn[a]);
-      k_ps = _mm256_set_pd(L.k_ps[e], L.k_ps[c], L.k_ps[b], L.k_ps[a]);
-      beta = _mm256_set_pd(L.beta[e], L.beta[c], L.beta[b], L.beta[a]);
-      cohesion = _mm256_set_pd(L.cohesion[e], L.cohesion[c], L.cohesion[b], L.cohesion[a]);
-      mu = _mm256_set_pd(L.mu[e], L.mu[c], L.mu[b], L.mu[a]);
-    }
-    // The law (Simulation::pore_springs' short kernel, operation for operation).
-    const __m256d rot_i = _mm256_set_pd(rotation[i3], rotation[i2], rotation[i1], rotation[i0]);
-    const __m256d rot_j = _mm256_set_pd(rotation[j3], rotation[j2], rotation[j1], rotation[j0]);
-    const __m256d turn_i = _mm256_sub_pd(rot_i, rot_i0), turn_j = _mm256_sub_pd(rot_j, rot_j0);
-    const __m256d stretch = _mm256_sub_pd(d, d0);
-    const __m256d lj0 = _mm256_sub_pd(d0, li0);
-    const __m256d u = _mm256_add_pd(_mm256_mul_pd(li0, _mm256_sub_pd(turn, turn_i)),
-                                    _mm256_mul_pd(lj0, _mm256_sub_pd(turn, turn_j)));
-    const __m256d delta = _mm256_sub_pd(turn_j, turn_i);
-    const __m256d fs = _mm256_mul_pd(k_ps, u);
-    const __m256d ft = _mm256_mul_pd(fs, _mm256_div_pd(d0, d));
-    const __m256d line = _mm256_add_pd(
-        cohesion, _mm256_mul_pd(mu, _mm256_mul_pd(_mm256_xor_pd(k_pn, sign), stretch)));
-    const __m256d broken = _mm256_or_pd(
-        _mm256_cmp_pd(d, _mm256_mul_pd(beta, d0), _CMP_GT_OQ),
-        _mm256_cmp_pd(_mm256_mul_pd(_mm256_andnot_pd(sign, ft), margin), line, _CMP_GT_OQ));
-    int take = ~_mm256_movemask_pd(broken) & 0xF;  // lanes the short law takes
-    if constexpr (!OneSet)
-      take &= (L.lean[q0[2]] ? 1 : 0) | (L.lean[q1[2]] ? 2 : 0) | (L.lean[q2[2]] ? 4 : 0) |
-              (L.lean[q3[2]] ? 8 : 0);
-    const __m256d mr = _mm256_mul_pd(k_r, delta);
-    const __m256d fn = _mm256_mul_pd(k_pn, stretch);
-    // on_i = k_pn stretch n + ft perp(n), perp(n) = (-n_y, n_x).
-    const __m256d fx =
-        _mm256_add_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(ft, _mm256_xor_pd(ny, sign)));
-    const __m256d fy = _mm256_add_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(ft, nx));
-    alignas(32) double mi[4], mj[4], e[4];
-    _mm256_store_pd(mi, _mm256_add_pd(_mm256_mul_pd(fs, li0), mr));
-    _mm256_store_pd(mj, _mm256_sub_pd(_mm256_mul_pd(fs, lj0), mr));
-    if constexpr (Energy) {
-      const __m256d en = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, k_pn), stretch), stretch);
-      const __m256d es = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, k_ps), u), u);
-      const __m256d er = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(half, k_r), delta), delta);
-      _mm256_store_pd(e, _mm256_add_pd(_mm256_add_pd(en, es), er));
-    }
-    __m128d on[4];  // on_i, a lane each
-    lane_pairs(fx, fy, on);
-    const int is[4] = {i0, i1, i2, i3}, js[4] = {j0, j1, j2, j3};
-    // The scatter, a lane at a time in spring order (as the scalar loop adds them).
-    for (int m = 0; m < 4; ++m) {
-      if (!(take >> m & 1)) {
-        if constexpr (Energy) *L.elastic_pore = elastic;
-        alignas(32) double turns[4];
-        _mm256_store_pd(turns, turn);
-        L.reference(L.context, k + m, turns[m]);
-        if constexpr (Energy) elastic = *L.elastic_pore;
-        continue;
-      }
-      if constexpr (Energy) elastic += e[m];
-      double* si = sum + 6 * is[m];
-      double* sj = sum + 6 * js[m];
-      _mm_storeu_pd(si, _mm_add_pd(_mm_loadu_pd(si), on[m]));
-      _mm_storeu_pd(sj, _mm_sub_pd(_mm_loadu_pd(sj), on[m]));
-      si[4] += mi[m];
-      sj[4] += mj[m];
-    }
-  }
-  if constexpr (Energy) *L.elastic_pore = elastic;
-  if (end < hi) L.scalar(L.context, end, hi);
 }
 
 // Four consecutive 3-vectors (12 doubles at p) as their x, y and z rows, and back.
@@ -337,9 +197,11 @@ std::size_t open_elements_3d_avx2(std::size_t k, std::size_t end, ElementPass3& 
 
 void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop) {
   if (loop.energy)
-    loop.one_set ? bond_loop<true, true>(lo, hi, loop) : bond_loop<true, false>(lo, hi, loop);
+    loop.one_set ? bond_loop_2d<F4, true, true>(lo, hi, loop)
+                 : bond_loop_2d<F4, true, false>(lo, hi, loop);
   else
-    loop.one_set ? bond_loop<false, true>(lo, hi, loop) : bond_loop<false, false>(lo, hi, loop);
+    loop.one_set ? bond_loop_2d<F4, false, true>(lo, hi, loop)
+                 : bond_loop_2d<F4, false, false>(lo, hi, loop);
 }
 
 }  // namespace edem::simd

@@ -30,7 +30,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <optional>
+#include <utility>
 
+#include "core/geometry.hpp"
+#include "model/laws/bond/breaks.hpp"
 #include "model/laws/bond/pore_spring.hpp"
 #include "model/scene.hpp"
 
@@ -111,11 +114,36 @@ struct SphereBondLoad {
 inline std::optional<BreakMode> sphere_bond_break(const PoreSpringSet& p, const PoreSpring<3>& s,
                                                   const SphereBondLoad& l) {
   if (l.d > p.beta * s.d0) return BreakMode::Tension;
-  const double line = p.cohesion + p.mu * l.fn;
   // |F_s| > line, without the square root: always past a negative line (the apex).
-  if (line < 0) return BreakMode::Apex;
-  if (l.fs2 > line * line) return BreakMode::Shear;
-  return std::nullopt;
+  return coulomb_break(p.cohesion + p.mu * l.fn,
+                       [&](double line) { return line < 0 || l.fs2 > line * line; });
+}
+
+// What a bond that breaks at this step releases: its stored energy, booked as dissipated
+// by fracture. As in 2-D (pore_spring_evaluate), the spring carried its previous force
+// through half of this step, so what it releases is the mean of the energy it stored
+// before the step (the pair moved back by its half-step velocities and spins) and now.
+inline double sphere_bond_released(const PoreSpringSet& p, const PoreSpring<3>& s,
+                                   const SphereBondLoad& now, const Eigen::Vector3d& xi,
+                                   const Eigen::Vector3d& xj, const Eigen::Quaterniond& qi,
+                                   const Eigen::Quaterniond& qj, const Eigen::Vector3d& vi,
+                                   const Eigen::Vector3d& vj, const Eigen::Vector3d& wi,
+                                   const Eigen::Vector3d& wj, double dt) {
+  Eigen::Quaterniond qi0 = qi, qj0 = qj;
+  advance_rotation(qi0, wi, -dt);
+  advance_rotation(qj0, wj, -dt);
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  const double before =
+      sphere_bond_load(p, s, xi - dt * vi, xj - dt * vj, qi0, qj0, zero, zero, zero, zero).elastic;
+  return 0.5 * (before + now.elastic);
+}
+
+// The dashpots' moments on i and j: their force acts at the common point (the levers),
+// and eta_pr (w_j - w_i) on i, its opposite on j.
+inline std::pair<Eigen::Vector3d, Eigen::Vector3d> sphere_bond_dashpot_moments(
+    const SphereBondLoad& l) {
+  return {l.dashpot_lever_i.cross(l.dashpot_on_i) + l.dashpot_moment_i,
+          l.dashpot_lever_j.cross(Eigen::Vector3d(-l.dashpot_on_i)) - l.dashpot_moment_i};
 }
 
 }  // namespace edem

@@ -21,16 +21,34 @@ struct Frame {
   T d, li, lj, vn;
   Tan<T, D> vt;
 };
+// The line of centres: its length d and unit direction n, from dx and d2 = |dx|^2.
+// (Written into its destination: a Line copied into a Frame member by member went
+// through memory, in 64-bit pieces, in GCC 12's vector loops: a fifth slower.)
+template <class T, int D>
+struct Line {
+  T d;
+  V<T, D> n;
+};
+template <class T, int D>
+[[gnu::always_inline]] inline void line_into(const V<T, D>& dx, const T& d2, T& d, V<T, D>& n) {
+  d = sqrt(d2);
+  if constexpr (D == 2)
+    n = dx / d;
+  else
+    n = dx * (T(1.0) / d);  // one division, not three
+}
+template <class T, int D>
+[[gnu::always_inline]] inline Line<T, D> line_of(const V<T, D>& dx, const T& d2) {
+  Line<T, D> l;
+  line_into<T, D>(dx, d2, l.d, l.n);
+  return l;
+}
 // The frame's geometry (n, d, li, lj), from dx and d2.
 template <class T, int D>
 [[gnu::always_inline]] inline Frame<T, D> frame_geometry(const V<T, D>& dx, const T& d2,
                                                          const T& ri, const T& rj) {
   Frame<T, D> f;
-  f.d = sqrt(d2);
-  if constexpr (D == 2)
-    f.n = dx / f.d;
-  else
-    f.n = dx * (T(1.0) / f.d);  // one division, not three
+  line_into<T, D>(dx, d2, f.d, f.n);
   f.li = T(0.5) * (f.d + ri - rj);
   f.lj = f.d - f.li;
   return f;
