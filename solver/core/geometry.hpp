@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/rotation.hpp"
+
 namespace edem {
 
 template <int D>
@@ -84,40 +86,12 @@ Rotation<D> identity_rotation() {
     return Rotation<D>::Identity();
 }
 
-// An element's orientation after turning at spin w (world frame) for dt. 2-D: the angle
-// grows by w dt. 3-D: q <- exp(w dt / 2) q, the exact rotation by the angle |w| dt about
-// w, renormalised so that round-off does not shrink or grow q.
-inline void advance_rotation(double& a, double w, double dt) { a += dt * w; }
+// An element's orientation after turning at spin w (world frame) for dt (rotation.hpp).
+inline void advance_rotation(double& a, double w, double dt) {
+  law::advance_rotation<double>(a, w, dt);
+}
 inline void advance_rotation(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
-  const double a2 = w.squaredNorm() * dt * dt;  // the turn's angle, squared
-  if (a2 == 0) return;
-  // exp(w dt / 2) = (cos(a / 2), sin(a / 2) / a  w dt). A step turns an element by far
-  // less than 1/64 rad, where the series to a^4 are exact to round-off (the first terms
-  // left out, a^6 / 46080 and a^6 / 322560, are below 1e-15 of the leading ones); beyond,
-  // the library's sincos.
-  double c, s;  // cos(a / 2), sin(a / 2) / a
-  if (a2 < 1.0 / 4096) {
-    // By the reciprocals, as products: a division per term is most of this function's
-    // time, and the constants' rounding is 1e-16 of terms that are themselves < 1e-4.
-    constexpr double k48 = 1.0 / 48, k24 = 1.0 / 24, k80 = 1.0 / 80;
-    c = 1 - a2 * 0.125 * (1 - a2 * k48);
-    s = 0.5 * (1 - a2 * k24 * (1 - a2 * k80));
-  } else {
-    const double a = std::sqrt(a2);
-    c = std::cos(0.5 * a), s = std::sin(0.5 * a) / a;
-  }
-  const Eigen::Vector3d v = (s * dt) * w;
-  // q <- (c, v) q, written out so that its sums have one order (the vector element pass,
-  // simd_kernels.hpp, repeats it lane by lane): (c q_w - v . q_v, c q_v + q_w v + v x q_v).
-  const double qx = q.x(), qy = q.y(), qz = q.z(), qw = q.w();
-  const double nw = c * qw - ((v.x() * qx + v.y() * qy) + v.z() * qz);
-  const double nx = (c * qx + qw * v.x()) + (v.y() * qz - v.z() * qy);
-  const double ny = (c * qy + qw * v.y()) + (v.z() * qx - v.x() * qz);
-  const double nz = (c * qz + qw * v.z()) + (v.x() * qy - v.y() * qx);
-  // Renormalised by the first-order step towards |q| = 1, (3 - |q|^2) / 2: |q|^2 is 1 to
-  // round-off, so this is exact to round-off without a square root.
-  const double r = 0.5 * (3 - ((nx * nx + ny * ny) + (nz * nz + nw * nw)));
-  q = Eigen::Quaterniond(nw * r, nx * r, ny * r, nz * r);
+  law::advance_rotation<double>(q, w, dt);
 }
 
 // a reduced to [-pi, pi]. remainder(a, 2 pi) is a itself for |a| < pi (the quotient

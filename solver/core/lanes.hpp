@@ -166,6 +166,10 @@ Eigen::Matrix<double, D, 1> select(bool m, const Eigen::Matrix<double, D, 1>& a,
   return m ? a : b;
 }
 
+// An axial quantity (a spin, a moment, a turn): a number in 2-D (about the out-of-plane
+// axis), a vector in 3-D (Dim<D>::Spin).
+template <class T, int D>
+using Axial = std::conditional_t<D == 2, T, V<T, 3>>;
 // A contact's tangential quantities (its spring's history, relative velocity, force): a
 // signed number along t = perp(n) in 2-D, which turns with the pair; a vector in the
 // tangent plane in 3-D (Dim<D>::Tangent).

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/errors.hpp"
+#include "engine/element_step.hpp"
 #include "engine/simd/kernels.hpp"
 #include "model/laws/bond/sphere_bond.hpp"
 #include "model/planar_wall.hpp"
@@ -87,8 +88,11 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     dv_prev_.resize(state_.size());
     dw_prev_.resize(state_.size());
     for (std::size_t i = 0; i < state_.size(); ++i) {
-      dv_prev_[i] = 0.5 * scene_.dt * (state_.inv_mass[i] * sum_[i].force + scene_.gravity);
-      dw_prev_[i] = 0.5 * scene_.dt * state_.inv_inertia[i] * sum_[i].moment;
+      const auto inc =
+          law::increments<double, D>(sum_[i].force, sum_[i].moment, state_.inv_mass[i],
+                                     state_.inv_inertia[i], scene_.gravity, 0.5 * scene_.dt);
+      dv_prev_[i] = inc.dv;
+      dw_prev_[i] = inc.dw;
     }
   }
   update_energy_totals();
@@ -345,33 +349,19 @@ struct Simulation<D>::Kicks {
   Vec<D> g;
   double half, fv, fw;
   bool dashpots;
-  // The mass-proportional damping of eqs. (1), (2) as its exact solution,
-  // v *= exp(-C/m dt/2), around the velocity-Verlet step (Strang splitting: second
-  // order); returns the kinetic energy it took, which is what it dissipates.
+  // The element step's parts (element_step.hpp) for element i: the damping (the kinetic
+  // energy it took), the increments of a half-kick, and a half-kick (the kinetic energy
+  // its dashpot forces take out).
   double damp(int i, Vec<D>& vi, Spin<D>& wi) const {
-    const double ke_v = mass[i] * vi.squaredNorm();
-    const double ke_w = spin_dot(wi, wi) * Dim<D>::inertia(mass[i], radius[i]);
-    vi *= fv;
-    wi *= fw;
-    return 0.5 * (ke_v * (1 - fv * fv) + ke_w * (1 - fw * fw));
+    return law::damp<double, D>(vi, wi, mass[i], Dim<D>::inertia(mass[i], radius[i]), fv, fw);
   }
-  // The velocity increments of a half-kick of element i (the same for both halves of a
-  // step: the force is sampled once).
-  std::pair<Vec<D>, Spin<D>> increments(int i) const {
-    const ElementSum<D>& f = sum[i];
-    return {half * (inv_mass[i] * f.force + g), half * inv_inertia[i] * f.moment};
+  law::Increments<double, D> increments(int i) const {
+    return law::increments<double, D>(sum[i].force, sum[i].moment, inv_mass[i], inv_inertia[i], g,
+                                      half);
   }
-  // Half-kick of element i's velocities by its increments; returns the kinetic energy
-  // the dashpot forces take out, exactly: velocity Verlet changes KE by
-  // (dt/2) F . (v_before + v_after) / 2.
-  double kick(int i, Vec<D>& vi, Spin<D>& wi, const std::pair<Vec<D>, Spin<D>>& dvw) const {
-    const Vec<D> v0 = vi;
-    const Spin<D> w0 = wi;
-    vi += dvw.first;
-    wi += dvw.second;
-    if (!dashpots) return 0.0;
-    const ElementSum<D>& f = sum[i];
-    return -0.5 * half * (f.dashpot_force.dot(v0 + vi) + spin_dot(f.dashpot_moment, w0 + wi));
+  double kick(int i, Vec<D>& vi, Spin<D>& wi, const law::Increments<double, D>& dvw) const {
+    return law::kick<double, D>(vi, wi, dvw, sum[i].dashpot_force, sum[i].dashpot_moment, half,
+                                dashpots);
   }
 };
 
@@ -445,17 +435,12 @@ EDEM_FLATTEN void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, S
       // closing half of the step damps. dvw is dt/2 (a_n + g) and dv_prev the last
       // step's, so the prediction is v + 2 dv_n - dv_(n-1). Here, in the drift loop, it
       // reuses its loads.
-      v_full[i] = k.fv * (vi + 2.0 * dvw.first - dv_prev[i]);
-      omega_full[i] = k.fw * (wi + 2.0 * dvw.second - dw_prev[i]);
-      dv_prev[i] = dvw.first;
-      dw_prev[i] = dvw.second;
+      v_full[i] = k.fv * (vi + 2.0 * dvw.dv - dv_prev[i]);
+      omega_full[i] = k.fw * (wi + 2.0 * dvw.dw - dw_prev[i]);
+      dv_prev[i] = dvw.dv;
+      dw_prev[i] = dvw.dw;
     }
-    const Vec<D> dx = dt * vi;
-    const Vec<D> xi = x[i] + dx;
-    x[i] = xi;
-    step2 = std::max(step2, dx.squaredNorm());
-    advance_rotation(rotation[i], wi, dt);
-    disp2 = std::max(disp2, (xi - x0[i]).squaredNorm());
+    law::drift<double, D>(x[i], rotation[i], vi, wi, x0[i], dt, step2, disp2);
   };
   std::size_t from = lo;
   if constexpr (D == 3 && !Damped && !Predict) {
@@ -465,7 +450,7 @@ EDEM_FLATTEN void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, S
       static_assert(sizeof(Rotation<3>) == 32 && sizeof(Vec<3>) == 24);
       simd::ElementPass3 pass;
       pass.x = x->data(), pass.v = v->data(), pass.omega = omega->data();
-      pass.rotation = rotation->coeffs().data(), pass.sum = sum_.data()->force.data();
+      pass.rotation = rotation->coeffs().data(), pass.sum = sum_.data();
       pass.x_at_build = x0->data(), pass.inv_mass = k.inv_mass, pass.inv_inertia = k.inv_inertia;
       pass.g[0] = k.g.x(), pass.g[1] = k.g.y(), pass.g[2] = k.g.z();
       pass.half = k.half, pass.dt = dt;

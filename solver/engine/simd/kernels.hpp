@@ -90,10 +90,11 @@ void contacts_3d_avx2(ContactLoop3& loop);
 
 // The 3-D first pass over the elements (Simulation::open_elements, undamped, every element
 // mobile): the last step's closing half-kick (`close`), the half-kick, the drift and the
-// quaternion step, the sums zeroed. Layouts: x, v, omega, x_at_build 3 doubles an element;
-// rotation 4 (Eigen's order: x, y, z, w); sum as in ContactLoop3.
+// quaternion step, the sums zeroed. The state as arrays of doubles: x, v, omega,
+// x_at_build 3 an element; rotation 4 (Eigen's order: x, y, z, w).
 struct ElementPass3 {
-  double *x, *v, *omega, *rotation, *sum;
+  double *x, *v, *omega, *rotation;
+  ElementSum<3>* sum;
   const double *x_at_build, *inv_mass, *inv_inertia;
   double g[3];
   double half, dt;  // half = dt / 2

@@ -184,6 +184,33 @@ struct Move4 {
     transpose4(a.v, b.v, c.v, d.v, rows[0], rows[1], rows[2], rows[3]);
   }
   static void records2(F4 a, F4 b, Row2 (&rows)[4]) { lane_pairs(a.v, b.v, rows); }
+  // Four consecutive 3-vectors (12 doubles at p) as a vector of lanes, and back.
+  static law::LaneVec<F4, 3> vectors3(const double* p) {
+    const __m256d a0 = _mm256_loadu_pd(p);      // x0 y0 z0 x1
+    const __m256d a1 = _mm256_loadu_pd(p + 4);  // y1 z1 x2 y2
+    const __m256d a2 = _mm256_loadu_pd(p + 8);  // z2 x3 y3 z3
+    return {
+        F4(_mm256_permute4x64_pd(_mm256_blend_pd(_mm256_blend_pd(a0, a1, 0b0100), a2, 0b0010),
+                                 0x6C)),
+        F4(_mm256_permute_pd(_mm256_blend_pd(_mm256_blend_pd(a0, a1, 0b1001), a2, 0b0100), 0b0101)),
+        F4(_mm256_permute4x64_pd(_mm256_blend_pd(_mm256_blend_pd(a0, a1, 0b0010), a2, 0b1001),
+                                 0xC6))};
+  }
+  static void put_vectors3(double* p, const law::LaneVec<F4, 3>& v) {
+    const __m256d xs = _mm256_permute4x64_pd(v.x().v, 0x6C);  // x0 x3 x2 x1
+    const __m256d ys = _mm256_permute_pd(v.y().v, 0b0101);    // y1 y0 y3 y2
+    const __m256d zs = _mm256_permute4x64_pd(v.z().v, 0xC6);  // z2 z1 z0 z3
+    _mm256_storeu_pd(p, _mm256_blend_pd(_mm256_blend_pd(xs, ys, 0b0010), zs, 0b0100));
+    _mm256_storeu_pd(p + 4, _mm256_blend_pd(_mm256_blend_pd(ys, zs, 0b0010), xs, 0b0100));
+    _mm256_storeu_pd(p + 8, _mm256_blend_pd(_mm256_blend_pd(zs, xs, 0b0010), ys, 0b0100));
+  }
+  // Lane m's value of a to its maximum with `into` (std::max's order, lane by lane).
+  static double max_of(F4 a, double into) {
+    alignas(32) double v[4];
+    _mm256_store_pd(v, a.v);
+    for (int m = 0; m < 4; ++m) into = v[m] > into ? v[m] : into;
+    return into;
+  }
   // A record added to (or taken from) the doubles at p.
   static void add(double* p, Row4 r) { _mm256_storeu_pd(p, _mm256_add_pd(_mm256_loadu_pd(p), r)); }
   static void sub(double* p, Row4 r) { _mm256_storeu_pd(p, _mm256_sub_pd(_mm256_loadu_pd(p), r)); }
