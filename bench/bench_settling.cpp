@@ -55,7 +55,10 @@ edem::Simulation<3> settling_cube(int n, bool bonded) {
   const int side = static_cast<int>(std::lround(std::cbrt(static_cast<double>(n))));
   edem::Scene<3> scene;
   scene.source = "bench (3-D)";
-  scene.materials.push_back({"rock", 2500, 6.0e7, 1.5e7, 3.0e3, 7.0e2, 1.0});
+  edem::Material rock;
+  rock.name = "rock", rock.rho = 2500, rock.k_en = 6.0e7, rock.k_es = 1.5e7;
+  rock.eta_en = 3.0e3, rock.eta_es = 7.0e2, rock.mu = 1.0;
+  scene.materials.push_back(rock);
   scene.dt = 1.0e-4;
   scene.t_end = 1.0;
   scene.gravity = V3(0, 0, -9.81);

@@ -43,6 +43,10 @@ if(DEBIAN_PYTHON)
   # The folders are libraries whose includes and links run one way (solver/CMakeLists.txt).
   add_test(NAME layout.layers
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.py)
+  # The README's table of the laws' parameters is the declarations' (edem keys).
+  add_test(NAME docs.key_table
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_key_table.py
+                   $<TARGET_FILE:edem> ${PROJECT_SOURCE_DIR}/README.md)
   # Nothing the AVX2 unit compiles can stand in for baseline code at link time.
   add_test(NAME simd.avx2_symbols
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_avx2_symbols.py

@@ -14,7 +14,9 @@ using V3 = Eigen::Vector3d;
 inline Scene<3> sphere_scene(double k, double eta, double mu, double dt, double t_end) {
   Scene<3> s;
   s.source = "test (3-D)";
-  s.materials.push_back({"m", 2500, k, k, eta, eta, mu});
+  Material m;
+  m.name = "m", m.rho = 2500, m.k_en = m.k_es = k, m.eta_en = m.eta_es = eta, m.mu = mu;
+  s.materials.push_back(m);
   s.dt = dt;
   s.t_end = t_end;
   s.check_every = 100;

@@ -18,6 +18,7 @@
 #include "engine/simulation.hpp"
 #include "io/build_info.hpp"
 #include "io/run.hpp"
+#include "scene/keys.hpp"
 #include "scene/reader.hpp"
 
 namespace {
@@ -214,6 +215,11 @@ int main(int argc, char** argv) {
   check_cmd->add_option("scene", scene_path, "Scene YAML file")->required();
   check_cmd->add_option("--set", overrides, "Override a scene value: key.path=value (YAML)");
 
+  auto* keys_cmd = app.add_subcommand(
+      "keys",
+      "Print every parameter of the laws a scene's materials and pore_spring_sets take: key,\n"
+      "unit, default, the dimensions that take it and what it is (a Markdown table).");
+
   RunArgs ra;
   auto* run_cmd = app.add_subcommand(
       "run",
@@ -264,6 +270,10 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : edem::kExitBadInput;
   }
   try {
+    if (*keys_cmd) {
+      edem::write_key_table(std::cout);
+      return 0;
+    }
     if (*check_cmd) {
       // Nothing to checkpoint: a signal stops a check at once.
       std::signal(SIGINT, SIG_DFL);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -12,112 +13,32 @@
 
 #include "core/errors.hpp"
 #include "core/geometry.hpp"
+#include "model/laws/bond/pore_spring_set.hpp"
+#include "model/laws/contact/element_spring.hpp"
+#include "model/parameters.hpp"
 
 namespace edem {
 
-// Element and element-spring parameters of one parameter set (paper Tables 1, 3, 4).
-struct Material {
+// Element and element-spring parameters of one parameter set (paper Tables 1, 3, 4): the
+// element's density, and the contact law's slots' parameters (element_spring.hpp: each
+// slot declares its own, with its keys).
+struct Material : ElementSpring::Params {
   std::string name;
-  double rho = 0;     // density, kg/m^3 (2-D: per metre of thickness)
-  double k_en = 0;    // element-spring normal stiffness, N/m
-  double k_es = 0;    // element-spring tangential stiffness, N/m
-  double eta_en = 0;  // element-spring normal dashpot, Ns/m
-  double eta_es = 0;  // element-spring tangential dashpot, Ns/m
-  double mu = 0;      // contact friction coefficient
-};
-
-// Pore-spring parameters of one parameter set (Table 4: inside and between CDEs).
-struct PoreSpringSet {
-  std::string name;
-  double k_pn = 0, k_ps = 0;      // N/m
-  double eta_pn = 0, eta_ps = 0;  // Ns/m
-  double beta = 1.5;              // breaks when d / d0 > beta
-  double cohesion = 0;            // C_EDEM, N: shear breaks when |F_s| > C + mu F_n
-  double mu = 0;
-  // Rotational spring against the pair's relative rotation (Meguro's model transmits
-  // moment; the paper gives no value). k_pr_auto: k_pr = k_pn R^2 / 3 with R the smaller
-  // radius, k_pn spread over a bond of width 2R (a parallel bond's I / A). N m/rad.
-  bool k_pr_auto = true;
-  double k_pr = 0;
-  double eta_pr = 0;  // N m s/rad
-  // Off by default (the paper's beta is a centre-distance ratio): with it, the extreme
-  // fibre's stretch (d - d0 + R |delta|) / d0 is also held to beta - 1.
-  bool beta_bending = false;
-  // Element-springs act beside the pore-spring on a bonded pair that touches (eq. 3 has
-  // both); false leaves the pair to the pore-spring alone until it breaks.
-  bool element_springs = true;
-  bool damped() const { return eta_pn > 0 || eta_ps > 0 || eta_pr > 0; }
-  // The rotational stiffness of a spring of this set between radii ri and rj.
-  double rotational_stiffness(double ri, double rj) const {
-    if (!k_pr_auto) return k_pr;
-    const double R = ri < rj ? ri : rj;
-    return k_pn * R * R / 3;
-  }
-  // 3-D (sphere_bond.hpp): bending and twisting stiffnesses, N m/rad. Auto: those of a
-  // circular bond of radius R = min(ri, rj) with k_pn and k_ps spread over its section,
-  // k_pb = k_pn I / A = k_pn R^2 / 4 and k_pt = k_ps J / A = k_ps R^2 / 2.
-  bool k_pb_auto = true, k_pt_auto = true;
-  double k_pb = 0, k_pt = 0;
-  double bending_stiffness(double ri, double rj) const {
-    const double R = ri < rj ? ri : rj;
-    return k_pb_auto ? k_pn * R * R / 4 : k_pb;
-  }
-  double twisting_stiffness(double ri, double rj) const {
-    const double R = ri < rj ? ri : rj;
-    return k_pt_auto ? k_ps * R * R / 2 : k_pt;
-  }
-};
-
-// How one coefficient of a parameter set is read from a scene file and written back
-// resolved: each key is declared once, here, and the reader's allowed keys, its checks
-// and the resolved writer all come from these tables. A key absent from a file keeps the
-// struct's default (the member initialisers above are the defaults).
-template <class T>
-struct ParameterKey {
-  enum class Kind { Number, Flag, NumberOrAuto };
-  const char* name;
-  Kind kind;
-  double T::*number = nullptr;  // Number, NumberOrAuto: the value
-  bool T::*flag = nullptr;      // Flag: the value; NumberOrAuto: true when `auto`
-  bool required = false;
-  double min = 0;             // the smallest value allowed ...
-  bool above_min = false;     // ... exclusive (> min) rather than inclusive (>= min)
-  const char* why = nullptr;  // said instead of the value when out of range
-  int dimensions = 4 | 8;     // the scenes that take it: bit 1 << D
+  double rho = 0;  // density, kg/m^3 (2-D: per metre of thickness)
 };
 
 using MaterialKey = ParameterKey<Material>;
-inline constexpr MaterialKey kMaterialKeys[] = {
-    {"rho", MaterialKey::Kind::Number, &Material::rho, nullptr, true, 0, true},
-    {"k_en", MaterialKey::Kind::Number, &Material::k_en, nullptr, true, 0, true},
-    {"k_es", MaterialKey::Kind::Number, &Material::k_es},
-    {"eta_en", MaterialKey::Kind::Number, &Material::eta_en},
-    {"eta_es", MaterialKey::Kind::Number, &Material::eta_es},
-    {"mu", MaterialKey::Kind::Number, &Material::mu},
-};
-
-using SetKey = ParameterKey<PoreSpringSet>;
-inline constexpr SetKey kPoreSpringSetKeys[] = {
-    {"k_pn", SetKey::Kind::Number, &PoreSpringSet::k_pn, nullptr, true, 0, true},
-    {"k_ps", SetKey::Kind::Number, &PoreSpringSet::k_ps},
-    {"eta_pn", SetKey::Kind::Number, &PoreSpringSet::eta_pn},
-    {"eta_ps", SetKey::Kind::Number, &PoreSpringSet::eta_ps},
-    {"beta", SetKey::Kind::Number, &PoreSpringSet::beta, nullptr, true, 1, false,
-     "a ratio of distances"},
-    {"cohesion", SetKey::Kind::Number, &PoreSpringSet::cohesion, nullptr, true},
-    {"mu", SetKey::Kind::Number, &PoreSpringSet::mu},
-    // 2-D: one rotational spring; 3-D: bending and twisting (sphere_bond.hpp).
-    {"k_pr", SetKey::Kind::NumberOrAuto, &PoreSpringSet::k_pr, &PoreSpringSet::k_pr_auto, false, 0,
-     false, nullptr, 4},
-    {"k_pb", SetKey::Kind::NumberOrAuto, &PoreSpringSet::k_pb, &PoreSpringSet::k_pb_auto, false, 0,
-     false, nullptr, 8},
-    {"k_pt", SetKey::Kind::NumberOrAuto, &PoreSpringSet::k_pt, &PoreSpringSet::k_pt_auto, false, 0,
-     false, nullptr, 8},
-    {"eta_pr", SetKey::Kind::Number, &PoreSpringSet::eta_pr},
-    {"beta_bending", SetKey::Kind::Flag, nullptr, &PoreSpringSet::beta_bending, false, 0, false,
-     nullptr, 4},
-    {"element_springs", SetKey::Kind::Flag, nullptr, &PoreSpringSet::element_springs},
-};
+inline constexpr std::array<MaterialKey, 1> kElementKeys{{
+    {.name = "rho",
+     .kind = MaterialKey::Kind::Number,
+     .number = &Material::rho,
+     .required = true,
+     .above_min = true,
+     .unit = "kg/m^3",
+     .doc = "element density (2-D: per metre of thickness)"},
+}};
+// A material's keys: the element's, then the contact law's slots' (by rank).
+inline constexpr auto kMaterialKeys = parameter_table<Material>(kElementKeys, ElementSpring::keys);
 
 struct GeneratorReport {
   std::string key;

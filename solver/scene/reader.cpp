@@ -335,7 +335,7 @@ class SceneBuilder {
   // One parameter set's coefficients, by its key table (scene.hpp).
   template <class T, std::size_t N>
   void read_parameters(const YAML::Node& n, const std::string& key,
-                       const ParameterKey<T> (&keys)[N], T& out) {
+                       const std::array<ParameterKey<T>, N>& keys, T& out) {
     std::vector<const char*> allowed;
     for (const auto& k : keys)
       if (k.dimensions & (1 << D)) allowed.push_back(k.name);
@@ -356,7 +356,7 @@ class SceneBuilder {
         if (v.IsScalar() && v.Scalar() == "auto") continue;
         double x = 0;
         if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !std::isfinite(x) || x < 0)
-          in_.fail(v, where, "must be a number >= 0 (N m/rad) or auto");
+          in_.fail(v, where, std::string("must be a number >= 0 (") + k.unit + ") or auto");
         out.*k.flag = false;
         out.*k.number = x;
       } else {
@@ -1467,7 +1467,7 @@ YAML::Node flow_vector(const Vec<D>& v) {
 // it is expanded by the same code, so it gives the same elements.
 // A parameter set's every coefficient, by its key table, as it resolved.
 template <int D, class T, std::size_t N>
-void write_parameters(YAML::Node n, const ParameterKey<T> (&keys)[N], const T& value) {
+void write_parameters(YAML::Node n, const std::array<ParameterKey<T>, N>& keys, const T& value) {
   using Kind = typename ParameterKey<T>::Kind;
   for (const auto& k : keys) {
     if (!(k.dimensions & (1 << D))) continue;

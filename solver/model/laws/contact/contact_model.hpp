@@ -24,7 +24,7 @@
 
 #include "core/geometry.hpp"
 #include "core/lanes.hpp"
-#include "model/scene.hpp"
+#include "model/parameters.hpp"
 #include "model/stiffness.hpp"
 
 namespace edem::law {
@@ -83,6 +83,15 @@ template <class Normal, class Damping, class Tangential, class Rolling, class Tw
 struct ContactModel {
   using Slots = std::tuple<Normal, Damping, Tangential, Rolling, Twisting>;
 
+  // The slots' parameters, as one material holds them, and their keys.
+  struct Params : Normal::Params,
+                  Damping::Params,
+                  Tangential::Params,
+                  Rolling::Params,
+                  Twisting::Params {};
+  static constexpr auto keys = parameter_table<Params>(
+      Normal::keys, Damping::keys, Tangential::keys, Rolling::keys, Twisting::keys);
+
   template <class T>
   struct Coef {
     [[no_unique_address]] typename Normal::template Coef<T> normal;
@@ -103,7 +112,7 @@ struct ContactModel {
   };
 
   // Two parameter sets in contact (an element of material a on one of b).
-  static Coef<double> between(const Material& a, const Material& b) {
+  static Coef<double> between(const Params& a, const Params& b) {
     return {Normal::between(a, b), Damping::between(a, b), Tangential::between(a, b),
             Rolling::between(a, b), Twisting::between(a, b)};
   }

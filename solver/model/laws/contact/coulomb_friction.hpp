@@ -4,9 +4,11 @@
 // pair; a vector in 3-D, turned into each step's tangent plane at its length.
 #pragma once
 
+#include <array>
+
 #include "core/lanes.hpp"
 #include "model/laws/contact/contact_model.hpp"
-#include "model/scene.hpp"
+#include "model/parameters.hpp"
 #include "model/stiffness.hpp"
 
 namespace edem::law {
@@ -83,6 +85,29 @@ struct TangentAlgebra<3> {
 };
 
 struct CoulombFriction {
+  struct Params {
+    double k_es = 0, eta_es = 0, mu = 0;
+  };
+  using Key = ParameterKey<Params>;
+  static constexpr std::array<Key, 3> keys{{
+      {.name = "k_es",
+       .kind = Key::Kind::Number,
+       .number = &Params::k_es,
+       .unit = "N/m",
+       .doc = "element-spring tangential stiffness (0: no tangential force)",
+       .rank = 1},
+      {.name = "eta_es",
+       .kind = Key::Kind::Number,
+       .number = &Params::eta_es,
+       .unit = "N s/m",
+       .doc = "element-spring tangential dashpot (none while sliding)",
+       .rank = 2},
+      {.name = "mu",
+       .kind = Key::Kind::Number,
+       .number = &Params::mu,
+       .doc = "contact friction coefficient of the Coulomb slider",
+       .rank = 3},
+  }};
   template <class T>
   struct Coef {
     T ks;      // N/m
@@ -95,7 +120,7 @@ struct CoulombFriction {
     Tan<T, D> ft;  // the spring's force on i; zero while not in contact
     static History zero() { return {TangentAlgebra<D>::template zero<T>()}; }
   };
-  static Coef<double> between(const Material& a, const Material& b) {
+  static Coef<double> between(const Params& a, const Params& b) {
     const double ks = 0.5 * (a.k_es + b.k_es);
     return {ks, 0.5 * (a.eta_es + b.eta_es), 0.5 * (a.mu + b.mu), ks > 0 ? 1 / ks : 0};
   }

@@ -3,8 +3,10 @@
 // evaluated: a model with them compiles to the loops without them.
 #pragma once
 
+#include <array>
+
 #include "core/lanes.hpp"
-#include "model/scene.hpp"
+#include "model/parameters.hpp"
 #include "model/stiffness.hpp"
 
 namespace edem::law {
@@ -18,13 +20,15 @@ struct ContactForce;
 // table of coefficients ([[no_unique_address]] members of one type could not overlap).
 template <class Tag>
 struct SlotOff {
+  struct Params {};
+  static constexpr std::array<ParameterKey<Params>, 0> keys{};
   template <class T>
   struct Coef {};
   template <class T, int D>
   struct History {
     static History zero() { return {}; }
   };
-  static Coef<double> between(const Material&, const Material&) { return {}; }
+  static Coef<double> between(const Params&, const Params&) { return {}; }
   template <class T, int D, class W>
   static void evaluate(const Coef<T>&, const ContactMotion<T, D>&, const T&, const T&, const W&,
                        History<T, D>&, ContactForce<T, D>&) {}

@@ -3,18 +3,31 @@
 // linear-oscillator contact time and restitution).
 #pragma once
 
+#include <array>
+
 #include "core/lanes.hpp"
-#include "model/scene.hpp"
+#include "model/parameters.hpp"
 #include "model/stiffness.hpp"
 
 namespace edem::law {
 
 struct ViscousDamping {
+  struct Params {
+    double eta_en = 0;
+  };
+  static constexpr std::array<ParameterKey<Params>, 1> keys{{
+      {.name = "eta_en",
+       .kind = ParameterKey<Params>::Kind::Number,
+       .number = &Params::eta_en,
+       .unit = "N s/m",
+       .doc = "element-spring normal dashpot",
+       .rank = 2},
+  }};
   template <class T>
   struct Coef {
     T eta_n;  // N s/m
   };
-  static Coef<double> between(const Material& a, const Material& b) {
+  static Coef<double> between(const Params& a, const Params& b) {
     return {0.5 * (a.eta_en + b.eta_en)};
   }
   // The dashpot's force, against the normal relative velocity vn (> 0 separating), with
