@@ -96,21 +96,17 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     }
   }
   update_energy_totals();
-  initial_gravitational_ = energy_.gravitational;
-  initial_stored_ = energy_.kinetic_translational + energy_.kinetic_rotational +
-                    energy_.elastic_element + energy_.elastic_pore;
-  initial_balance_ = energy_.balance();
-  budget_ = initial_stored_;
   // A model at rest has a budget of round-off only: energies are judged against the
   // kinetic energy of every element moving one mean radius per critical time step.
   critical_ = critical_time_step(scene_, state_, springs_);
   const auto& crit = critical_;
-  double mass = 0, r_sum = 0;
+  double mass = 0, r_sum = 0, energy_scale = 0;
   for (int i : mobile_) mass += state_.mass[i], r_sum += state_.radius[i];
   if (!mobile_.empty() && std::isfinite(crit.dt)) {
     const double speed = r_sum / static_cast<double>(mobile_.size()) / crit.dt;
-    energy_scale_ = 0.5 * mass * speed * speed;
+    energy_scale = 0.5 * mass * speed * speed;
   }
+  guard_.start(energy_, energy_scale);
 }
 
 template <int D>
@@ -584,7 +580,7 @@ void Simulation<D>::step_once(bool whole, bool check) {
   });
   for (const auto& p : partial_) energy_.dissipated += p.lost;
   set_energy_totals();
-  check_stability(check);
+  guard_.check(energy_, scene_.energy_growth, check, time_, steps_);
 }
 
 template <int D>
@@ -617,83 +613,9 @@ void Simulation<D>::set_energy_totals() {
   energy_.elastic_pore = tally_.elastic_pore;
 }
 
-// The run's energy scale: what it started with, the loads' work, the gravity released
-// and what was dissipated; the largest value sampled at check steps, and now.
-template <int D>
-double Simulation<D>::budget_now() const {
-  return std::max(budget_, initial_stored_ + std::abs(energy_.external_work) +
-                               std::abs(energy_.gravitational - initial_gravitational_) +
-                               energy_.dissipated);
-}
-
 template <int D>
 double Simulation<D>::balance_error() const {
-  const double residual = energy_.balance() - initial_balance_;
-  const double reference = std::max(budget_now(), 1e-6 * energy_scale_);
-  return reference > 0 ? std::abs(residual) / reference : 0.0;
-}
-
-template <int D>
-void Simulation<D>::check_stability(bool sample) {
-  const double stored = energy_.kinetic_translational + energy_.kinetic_rotational;
-  if (!std::isfinite(stored) || !std::isfinite(energy_.elastic_element) ||
-      !std::isfinite(energy_.elastic_pore)) {
-    std::ostringstream msg;
-    msg << "unstable: non-finite state at t = " << time_ << " s (step " << steps_
-        << "); reduce time.dt";
-    throw StabilityError(msg.str());
-  }
-  const double budget = budget_now();
-  if (sample) budget_ = budget;
-  // The quantity the outputs report as energy_error: energy created (> 0) or lost without
-  // a dissipative mechanism booking it (< 0). Either is a failed run, not a result.
-  const double residual = energy_.balance() - initial_balance_;
-  const double error = balance_error();
-  if (error > scene_.energy_growth && std::abs(residual) > 1e-12 * energy_scale_) {
-    std::ostringstream msg;
-    msg << "unstable: energy " << (residual > 0 ? "grew" : "vanished") << " by "
-        << std::abs(residual) << " J, " << error << " of the run's energy budget (" << budget
-        << " J), more than stability.energy_growth = " << scene_.energy_growth
-        << ", at t = " << time_ << " s (step " << steps_ << "); reduce time.dt";
-    throw StabilityError(msg.str());
-  }
-  if (sample) check_growth(error, budget);
-}
-
-// A growing oscillation, caught long before it is a fraction energy_growth of the budget:
-// a large budget (a body dropped from high up, say) can hide a residual that grows for
-// thousands of steps before it gets there. The balance error's running maximum is
-// followed at check steps: an explicit scheme past its stability limit makes it grow
-// geometrically, doubling at check after check, whereas an accurate run's error jumps
-// at events (an impact, a break) and then stays, relative to a budget that grows with
-// the motion. kGrowthDoublings doublings, each within kGrowthPatience checks of the
-// last, above a floor well clear of round-off (1e-7 of the budget, and 1e-10 of the
-// energy scale: see energy_scale_), stop it.
-template <int D>
-void Simulation<D>::check_growth(double error, double budget) {
-  if (error <= 1e-7 || std::abs(energy_.balance() - initial_balance_) <= 1e-10 * energy_scale_)
-    return;
-  const double residual = error;
-  if (growth_level_ > 0 && residual >= 2 * growth_level_) {
-    growth_level_ = residual;
-    growth_checks_ = 0;
-    if (++growth_doublings_ < kGrowthDoublings) return;
-  } else {
-    // A first level, or the last doubling is too long ago: count afresh from the
-    // running maximum.
-    if (growth_level_ > 0 && ++growth_checks_ <= kGrowthPatience) return;
-    growth_level_ = std::max(growth_level_, residual);
-    growth_start_ = {time_, growth_level_};
-    growth_doublings_ = 0;
-    growth_checks_ = 0;
-    return;
-  }
-  std::ostringstream msg;
-  msg << "unstable: the energy balance error doubled " << growth_doublings_
-      << " times in a row, from " << growth_start_[1] << " at t = " << growth_start_[0] << " s to "
-      << residual << " of the budget (" << budget << " J) at t = " << time_ << " s (step " << steps_
-      << "): an oscillation is growing; reduce time.dt";
-  throw StabilityError(msg.str());
+  return guard_.balance_error(energy_);
 }
 
 template <int D>
@@ -815,15 +737,7 @@ void Simulation<D>::save(CheckpointWriter& out) const {
   out.pod(steps_);
   out.pod(energy_);
   out.pod(tally_);
-  out.pod(initial_balance_);
-  out.pod(budget_);
-  out.pod(initial_gravitational_);
-  out.pod(initial_stored_);
-  out.pod(energy_scale_);
-  out.pod(growth_level_);
-  out.pod(growth_start_);
-  out.pod(growth_doublings_);
-  out.pod(growth_checks_);
+  guard_.save(out);
 }
 
 template <int D>
@@ -872,15 +786,7 @@ void Simulation<D>::restore(CheckpointReader& in) {
   in.pod(steps_);
   in.pod(energy_);
   in.pod(tally_);
-  in.pod(initial_balance_);
-  in.pod(budget_);
-  in.pod(initial_gravitational_);
-  in.pod(initial_stored_);
-  in.pod(energy_scale_);
-  in.pod(growth_level_);
-  in.pod(growth_start_);
-  in.pod(growth_doublings_);
-  in.pod(growth_checks_);
+  guard_.restore(in);
 }
 
 template class Simulation<2>;

@@ -12,6 +12,7 @@
 #include "core/state.hpp"
 #include "engine/element_sum.hpp"
 #include "engine/neighbor_list.hpp"
+#include "engine/stability_guard.hpp"
 #include "model/critical_step.hpp"
 #include "model/energy.hpp"
 #include "model/laws/bond/pore_spring_2d.hpp"
@@ -173,9 +174,6 @@ class Simulation {
   double load_weight(const Load<D>& load) const;
   void update_energy_totals();
   void set_energy_totals();
-  double budget_now() const;
-  void check_stability(bool sample);
-  void check_growth(double error, double budget);
   [[noreturn]] void stop_deep_overlap(int i, int j, double overlap) const;
 
   Scene<D> scene_;
@@ -237,23 +235,7 @@ class Simulation {
   std::int64_t steps_ = 0;
   EnergyLedger energy_;
   SpringTally tally_;
-  double initial_balance_ = 0;
-  // Largest energy scale at check steps: initial + work + released + dissipated.
-  double budget_ = 0;
-  double initial_gravitational_ = 0;
-  double initial_stored_ = 0;
-  // Kinetic energy of every element moving one mean radius per critical step: the scale
-  // below which energies are round-off (1e-12 of it) or too small to normalise by (1e-6).
-  double energy_scale_ = 0;
-  // The growth test of check_growth(): the balance error's running maximum at the last
-  // doubling, where (time, error) the count started, doublings so far, and checks
-  // since the last one.
-  static constexpr int kGrowthDoublings = 8;
-  static constexpr int kGrowthPatience = 20;
-  double growth_level_ = 0;
-  std::array<double, 2> growth_start_{};
-  int growth_doublings_ = 0;
-  int growth_checks_ = 0;
+  StabilityGuard guard_;
 };
 
 }  // namespace edem
