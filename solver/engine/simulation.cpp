@@ -21,17 +21,7 @@ namespace edem {
 template <int D>
 Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   state_ = make_state<D>(scene_);
-  const std::size_t nm = scene_.materials.size();
-  laws_.resize(nm * nm);
-  for (std::size_t a = 0; a < nm; ++a)
-    for (std::size_t b = 0; b < nm; ++b)
-      laws_[a * nm + b] = ElementSpring::between(scene_.materials[a], scene_.materials[b]);
-  for (const auto& w : scene_.planar_walls) {
-    for (std::size_t b = 0; b < nm; ++b)
-      wall_laws_.push_back(
-          ElementSpring::between(scene_.materials[w.material], scene_.materials[b]));
-    wall_history_.emplace_back(state_.size(), ContactHistory<D>::zero());
-  }
+  contacts_.emplace(scene_, state_.size());
   for (const auto& load : scene_.loads) {
     std::vector<int> members;
     for (std::size_t i = 0; i < state_.size(); ++i)
@@ -50,27 +40,10 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     if (scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder)
       throw std::invalid_argument("the second-order dashpot scheme in 3-D is not built yet");
   }
-  {
-    const auto made = make_pore_springs(scene_, state_);
-    springs_.assign(made.begin(), made.end());
-  }
-  // Where each block of kOpenBlock elements' springs start (the springs are sorted by i),
-  // for the bond loop that makes the next step's first pass (compute_forces); left empty
-  // unless every spring has i < j.
-  if (!springs_.empty() &&
-      std::all_of(springs_.begin(), springs_.end(), [](const auto& p) { return p.i < p.j; })) {
-    for (std::size_t e = 0, k = 0;; e += kOpenBlock) {
-      while (k < springs_.size() && static_cast<std::size_t>(springs_[k].i) < e) ++k;
-      spring_blocks_.push_back(k);
-      if (e >= state_.size()) break;
-    }
-  }
-  for (const auto& p : springs_)
-    bonds_without_contacts_ |= !scene_.pore_spring_sets[p.set].element_springs;
+  bonds_.emplace(scene_, state_);
   for (const auto& m : scene_.materials) dashpots_ |= m.eta_en > 0 || m.eta_es > 0;
-  if (!springs_.empty())
+  if (!bonds_->springs().empty())
     for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.damped();
-  use_reference_bond_law(false);
   use_simd_kernels(true);
   sum_.assign(state_.size(), ElementSum<D>::zero());
   second_order_ = scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder;
@@ -78,7 +51,6 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
 
   r_min_ = state_.size() ? *std::min_element(state_.radius.begin(), state_.radius.end()) : 0.0;
   skin_ = scene_.skin > 0 ? scene_.skin : automatic_skin(scene_);
-  wall_near_.resize(scene_.planar_walls.size());
   partial_.assign(threads_, StepPartial{});
   load_before_.resize(scene_.loads.size());
   rebuild_neighbors();
@@ -98,7 +70,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   update_energy_totals();
   // A model at rest has a budget of round-off only: energies are judged against the
   // kinetic energy of every element moving one mean radius per critical time step.
-  critical_ = critical_time_step(scene_, state_, springs_);
+  critical_ = critical_time_step(scene_, state_, bonds_->springs());
   const auto& crit = critical_;
   double mass = 0, r_sum = 0, energy_scale = 0;
   for (int i : mobile_) mass += state_.mass[i], r_sum += state_.radius[i];
@@ -127,12 +99,13 @@ template <int D>
 void Simulation<D>::update_windows() {
   windows_stale_ = false;
   const auto T = static_cast<std::size_t>(threads_);
-  const auto& entries = neighbors_.entries();
+  const auto& entries = contacts_->neighbors().entries();
+  const auto& springs = bonds_->springs();
   std::size_t reach = 0;  // one past the last element the earlier threads touch
   for (std::size_t q = 0; q < T; ++q) {
     auto& k = sinks_[q];
     const std::size_t c0 = entries.size() * q / T, c1 = entries.size() * (q + 1) / T;
-    const std::size_t p0 = springs_.size() * q / T, p1 = springs_.size() * (q + 1) / T;
+    const std::size_t p0 = springs.size() * q / T, p1 = springs.size() * (q + 1) / T;
     std::size_t lo = state_.size(), hi = 0, last = 0;
     auto take = [&](int i, int j, bool shared) {
       last = std::max(last, static_cast<std::size_t>(std::max(i, j)) + 1);
@@ -147,7 +120,7 @@ void Simulation<D>::update_windows() {
     }
     k.spring_split = q == 0 ? p0 : p1;
     for (std::size_t e = p0; e < p1; ++e) {
-      const auto& p = springs_[e];
+      const auto& p = springs[e];
       const auto first = static_cast<std::size_t>(std::min(p.i, p.j));
       if (q > 0 && k.spring_split == p1 && first >= reach) k.spring_split = e;
       take(p.i, p.j, e < k.spring_split);
@@ -199,34 +172,30 @@ double Simulation<D>::load_weight(const Load<D>& load) const {
 }
 
 // The Verlet list, and each planar wall's list of elements that can reach it before the
-// next build (no element moves more than skin / 2 until then).
+// next build (no element moves more than skin / 2 until then). Bonded pairs whose set
+// turns element-springs off meet only through the pore-spring while it holds: they stay
+// out of the list (a break asks for a rebuild).
 template <int D>
 void Simulation<D>::rebuild_neighbors() {
-  const auto& s = state_;
-  // Bonded pairs whose set turns element-springs off meet only through the pore-spring
-  // while it holds: they stay out of the list (a break asks for a rebuild).
-  std::vector<std::pair<int, int>> bonded_only;
-  if (bonds_without_contacts_) {
-    for (const auto& p : springs_)
-      if (p.intact && !scene_.pore_spring_sets[p.set].element_springs)
-        bonded_only.emplace_back(std::min(p.i, p.j), std::max(p.i, p.j));
-    std::sort(bonded_only.begin(), bonded_only.end());
-  }
-  neighbors_.build(s, skin_, bonded_only);
+  contacts_->rebuild(context(), skin_, bonds_->bonded_only(scene_), mobile_);
   rebuild_pending_ = false;
   windows_stale_ = true;
-  for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w) {
-    const auto& wall = scene_.planar_walls[w];
-    auto& near = wall_near_[w];
-    near.clear();
-    for (int i : mobile_) {
-      const double reach = s.radius[i] + skin_;
-      const double d = wall.kind == PlanarWall<D>::Kind::Plane
-                           ? (s.x[i] - wall.a).dot(wall.normal)
-                           : (s.x[i] - nearest_point(wall, s.x[i])).norm();
-      if (d < reach) near.push_back(i);
-    }
-  }
+}
+
+// What the pair loops read of the step (pair_target.hpp).
+template <int D>
+PairContext<D> Simulation<D>::context() const {
+  return {&scene_,
+          &state_,
+          second_order_ ? v_full_.data() : nullptr,
+          second_order_ ? omega_full_.data() : nullptr,
+          gap_screen_,
+          r_min_,
+          dashpots_,
+          simd_,
+          second_order_,
+          time_,
+          steps_};
 }
 
 template <int D>
@@ -236,16 +205,17 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
   const std::size_t breaks_before = breaks_.size();
   DeepOverlap deep;
   const std::size_t n = s.size();
+  const PairContext<D> c = context();
   // When every element is mobile, step_once's first pass has zeroed the sums (and the
   // constructor made them zero).
   const bool fill = !all_mobile_;
   if (threads_ == 1) {
     if (fill) std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
-    const Target t{sum_.data(), &tally_, &breaks_, &deep};
-    contacts(0, neighbors_.entries().size(), t, energy);
-    wall_contacts(0, n, t);
+    const Target<D> t{sum_.data(), &tally_, &breaks_, &deep};
+    contacts_->between_elements(0, contacts_->neighbors().entries().size(), t, energy, c);
+    contacts_->with_walls(0, n, t, c);
     if (next == nullptr) {
-      pore_springs(0, springs_.size(), t, energy);
+      bonds_->forces(0, bonds_->springs().size(), t, energy, c);
     } else {
       // Before anything of the next step is done.
       if (deep.hit) stop_deep_overlap(deep.i, deep.j, deep.overlap);
@@ -255,9 +225,11 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
       // spring is left to load those elements.
       auto& p = partial_[0];
       p.closing = p.lost = p.step2 = p.disp2 = 0;
-      for (std::size_t b = 0; b + 1 < spring_blocks_.size(); ++b) {
-        pore_springs(spring_blocks_[b], spring_blocks_[b + 1], t, energy);
-        open_elements(b * kOpenBlock, std::min(n, (b + 1) * kOpenBlock), *next, p);
+      const auto& blocks = bonds_->blocks();
+      constexpr std::size_t kBlock = Bonds<D>::kOpenBlock;
+      for (std::size_t b = 0; b + 1 < blocks.size(); ++b) {
+        bonds_->forces(blocks[b], blocks[b + 1], t, energy, c);
+        open_elements(b * kBlock, std::min(n, (b + 1) * kBlock), *next, p);
       }
     }
   } else {
@@ -274,16 +246,16 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
       k.tally = SpringTally{};
       k.breaks.clear();
       k.deep = DeepOverlap{};
-      const Target own{sum_.data(), &k.tally, &k.breaks, &k.deep};
-      const Target shared{id > 0 ? k.sum.data() : sum_.data(), &k.tally, &k.breaks, &k.deep};
+      const Target<D> own{sum_.data(), &k.tally, &k.breaks, &k.deep};
+      const Target<D> shared{id > 0 ? k.sum.data() : sum_.data(), &k.tally, &k.breaks, &k.deep};
 #pragma omp barrier
       // In entry and spring order: the shared part, then the thread's own.
-      const auto [c0, c1] = chunk(neighbors_.entries().size());
-      contacts(c0, k.split, shared, energy);
-      contacts(k.split, c1, own, energy);
-      const auto [p0, p1] = chunk(springs_.size());
-      pore_springs(p0, k.spring_split, shared, energy);
-      pore_springs(k.spring_split, p1, own, energy);
+      const auto [c0, c1] = chunk(contacts_->neighbors().entries().size());
+      contacts_->between_elements(c0, k.split, shared, energy, c);
+      contacts_->between_elements(k.split, c1, own, energy, c);
+      const auto [p0, p1] = chunk(bonds_->springs().size());
+      bonds_->forces(p0, k.spring_split, shared, energy, c);
+      bonds_->forces(k.spring_split, p1, own, energy, c);
 #pragma omp barrier
       // For this thread's chunk of the elements: the shared parts into sum_, in thread
       // order (a few rows of elements each), then the planar walls.
@@ -295,7 +267,7 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
           sum_[i].dashpot_force += add.dashpot_force;
           sum_[i].dashpot_moment += add.dashpot_moment;
         }
-      wall_contacts(e0, e1, own);
+      contacts_->with_walls(e0, e1, own, c);
     }
     // Tallies and breaks in thread order: the breaks come out in spring order, as with
     // one thread.
@@ -309,7 +281,7 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
   }
   if (deep.hit) stop_deep_overlap(deep.i, deep.j, deep.overlap);
   // A broken bond of a set without element-springs: the pair may touch from now on.
-  if (bonds_without_contacts_)
+  if (bonds_->without_contacts())
     for (std::size_t b = breaks_before; b < breaks_.size(); ++b)
       rebuild_pending_ |= !scene_.pore_spring_sets[breaks_[b].set].element_springs;
 
@@ -397,7 +369,7 @@ EDEM_FLATTEN void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, S
   auto& s = state_;
   const Kicks k = kicks();
   const double dt = scene_.dt;
-  const Vec<D>* x0 = neighbors_.positions_at_build().data();
+  const Vec<D>* x0 = contacts_->neighbors().positions_at_build().data();
   Vec<D>* x = s.x.data();
   Vec<D>* v = s.v.data();
   Spin<D>* omega = s.omega.data();
@@ -536,7 +508,7 @@ void Simulation<D>::step_once(bool whole, bool check) {
     energy_.external_work += 0.5 * (load_before_[l] + a_after).dot(m_dx);
   }
 
-  if (max_disp2_ > neighbors_.rebuild_threshold2() || rebuild_pending_) {
+  if (max_disp2_ > contacts_->neighbors().rebuild_threshold2() || rebuild_pending_) {
     rebuild_neighbors();
     max_disp2_ = 0;
   }
@@ -546,7 +518,7 @@ void Simulation<D>::step_once(bool whole, bool check) {
   // The next step's first pass inside this one's bond loop: one thread, a step that
   // leaves its closing half pending, and nothing added to the sums after the bonds.
   const bool fuse = !whole && threads_ == 1 && all_mobile_ && scene_.loads.empty() &&
-                    !second_order_ && !spring_blocks_.empty();
+                    !second_order_ && !bonds_->blocks().empty();
   const Opening next{true, damped, false};
   compute_forces(whole, fuse ? &next : nullptr);
   energy_.dissipated += tally_.dissipated;
@@ -632,60 +604,35 @@ void Simulation<D>::stop_deep_overlap(int i, int j, double overlap) const {
 
 template <int D>
 std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
-  {
-    const auto& s = state_;
-    const std::size_t nm = scene_.materials.size();
-    std::vector<PairForce<D>> out;
-    double elastic = 0, dissipated = 0;  // not booked: the state is only read
-    // The law at the current state with dt = 0: the force of the history as it stands.
-    for (const auto& e : neighbors_.entries()) {
-      const int i = e.i, j = e.j;
-      const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
-                                   s.radius[i], s.radius[j]);
-      const double overlap = s.radius[i] + s.radius[j] - f.d;
-      if (overlap <= 0) continue;
-      auto h = e.history;
-      Vec<D> dashpot;
-      const Vec<D> on_i = element_spring_force<D>(laws_[s.material[i] * nm + s.material[j]],
-                                                  overlap, f, 0.0, h, elastic, dissipated, dashpot);
-      out.push_back({PairForce<D>::Kind::ElementSpring, i, j, Vec<D>(s.x[i] + f.li * f.n),
-                     -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm()});
-    }
-    for (std::size_t w = 0; w < scene_.planar_walls.size(); ++w)
-      for (int i : wall_near_[w]) {
-        const auto hit =
-            wall_frame<D>(scene_.planar_walls[w], s.x[i], s.v[i], s.omega[i], s.radius[i]);
-        if (!hit) continue;
-        const auto& [f, overlap] = *hit;
-        auto h = wall_history_[w][i];
-        Vec<D> dashpot;
-        const Vec<D> on_wall = element_spring_force<D>(wall_laws_[w * nm + s.material[i]], overlap,
-                                                       f, 0.0, h, elastic, dissipated, dashpot);
-        out.push_back({PairForce<D>::Kind::PlanarWall, i, static_cast<int>(w),
-                       Vec<D>(s.x[i] - f.lj * f.n), -on_wall.dot(f.n),
-                       (on_wall - on_wall.dot(f.n) * f.n).norm()});
-      }
-    for (const auto& p : springs_) {
-      if (!p.intact) continue;
-      if constexpr (D == 2) {
-        const auto f = pair_frame<D>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i],
-                                     s.omega[p.j], s.radius[p.i], s.radius[p.j]);
-        const auto l =
-            pore_spring_load(scene_.pore_spring_sets[p.set], p, f, bond_turn(p, f.n),
-                             s.rotation[p.i], s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
-        out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, Vec<D>(s.x[p.i] + f.li * f.n),
-                       l.fn, l.tangential.norm()});
-      } else {
-        const auto l =
-            sphere_bond_load(scene_.pore_spring_sets[p.set], p, s.x[p.i], s.x[p.j], s.rotation[p.i],
-                             s.rotation[p.j], s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j]);
-        // At the common point, li0 d / d0 from i (where the dashpots act).
-        out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j,
-                       Vec<D>(s.x[p.i] + p.li0 * (l.d / p.d0) * l.n), l.fn, l.fs()});
-      }
-    }
-    return out;
-  }
+  std::vector<PairForce<D>> out;
+  contacts_->pair_forces(context(), out);
+  bonds_->pair_forces(context(), out);
+  return out;
+}
+
+template <int D>
+std::vector<typename Bonds<D>::Output> Simulation<D>::pore_spring_forces() const {
+  return bonds_->outputs(context());
+}
+
+template <int D>
+const HugeVector<PoreSpring<D>>& Simulation<D>::pore_springs() const {
+  return bonds_->springs();
+}
+
+template <int D>
+const NeighborList<D>& Simulation<D>::neighbors() const {
+  return contacts_->neighbors();
+}
+
+template <int D>
+void Simulation<D>::use_reference_bond_law(bool on) {
+  bonds_->use_reference_law(on, scene_);
+}
+
+template <int D>
+void Simulation<D>::use_simd_kernels(bool on) {
+  simd_ = on && simd::avx2_available();
 }
 
 template <int D>
@@ -708,9 +655,8 @@ std::size_t Simulation<D>::memory_bytes() const {
   std::size_t b = bytes(s.x) + bytes(s.v) + bytes(sum_) + bytes(s.rotation) + bytes(s.omega) +
                   bytes(s.radius) + bytes(s.mass) + bytes(s.inv_mass) + bytes(s.inv_inertia) +
                   bytes(s.material) + bytes(s.group) + bytes(s.cde) + bytes(s.wall) + bytes(s.id);
-  b += bytes(neighbors_.entries()) + bytes(neighbors_.positions_at_build());
-  b += bytes(springs_) + bytes(breaks_) + bytes(mobile_);
-  for (const auto& h : wall_history_) b += bytes(h);
+  b += contacts_->memory_bytes() + bonds_->memory_bytes();
+  b += bytes(breaks_) + bytes(mobile_);
   for (const auto& m : load_members_) b += bytes(m);
   return b;
 }
@@ -722,12 +668,9 @@ void Simulation<D>::save(CheckpointWriter& out) const {
   out.vec(s.v);
   out.vec(s.rotation);
   out.vec(s.omega);
-  out.vec(springs_);
+  bonds_->save(out);
   out.vec(breaks_);
-  neighbors_.save(out);
-  out.pod(static_cast<std::uint64_t>(wall_history_.size()));
-  for (const auto& h : wall_history_) out.vec(h);
-  for (const auto& near : wall_near_) out.vec(near);
+  contacts_->save(out);
   out.vec(sum_);
   out.vec(dv_prev_);
   out.vec(dw_prev_);
@@ -752,31 +695,10 @@ void Simulation<D>::restore(CheckpointReader& in) {
   exact(s.v, n);
   exact(s.rotation, n);
   exact(s.omega, n);
-  {
-    // A staged run may change a set's coefficients: the springs' state (rest geometry,
-    // turn, intact) comes from the checkpoint, their resolved stiffness from the scene.
-    std::vector<double> a(springs_.size()), b(D == 3 ? springs_.size() : 0);
-    for (std::size_t k = 0; k < springs_.size(); ++k) {
-      if constexpr (D == 2)
-        a[k] = springs_[k].k_r;
-      else
-        a[k] = springs_[k].k_pb, b[k] = springs_[k].k_pt;
-    }
-    exact(springs_, springs_.size());
-    for (std::size_t k = 0; k < springs_.size(); ++k) {
-      if constexpr (D == 2)
-        springs_[k].k_r = a[k];
-      else
-        springs_[k].k_pb = a[k], springs_[k].k_pt = b[k];
-    }
-  }
-  in.vec(breaks_, springs_.size());
-  neighbors_.restore(in, n);
+  bonds_->restore(in);
+  in.vec(breaks_, bonds_->springs().size());
+  contacts_->restore(in, n);
   windows_stale_ = true;
-  if (in.pod<std::uint64_t>() != wall_history_.size())
-    throw std::runtime_error("checkpoint does not match the scene");
-  for (auto& h : wall_history_) exact(h, n);
-  for (auto& near : wall_near_) in.vec(near, n);
   exact(sum_, n);
   exact(dv_prev_, dv_prev_.size());
   exact(dw_prev_, dw_prev_.size());

@@ -5,11 +5,14 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/checkpoint.hpp"
 #include "core/huge_pages.hpp"
 #include "core/state.hpp"
+#include "engine/bonds.hpp"
+#include "engine/contacts.hpp"
 #include "engine/element_sum.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/stability_guard.hpp"
@@ -20,25 +23,7 @@
 #include "model/laws/contact/element_spring.hpp"
 #include "model/scene.hpp"
 
-namespace edem::simd {
-template <int D>
-struct ContactInputs;  // the vector contact loops' inputs (engine/simd/kernels.hpp)
-}  // namespace edem::simd
-
 namespace edem {
-
-// One force between a pair at the current state, for outputs (contacts.csv, force
-// chains): an element-spring at a contact (with another element or a planar wall) or an
-// intact pore-spring. Normal force compression positive, dashpots included.
-template <int D>
-struct PairForce {
-  enum class Kind { ElementSpring, PlanarWall, PoreSpring };
-  Kind kind = Kind::ElementSpring;
-  int i = 0;
-  int j = 0;                      // element index; for a planar wall, the wall's index
-  Vec<D> point = Vec<D>::Zero();  // where the force acts
-  double fn = 0, ft = 0;          // normal (compression positive), tangential magnitude, N
-};
 
 template <int D>
 class Simulation {
@@ -75,14 +60,16 @@ class Simulation {
   const EnergyLedger& energy() const { return energy_; }
   // Energy balance residual relative to the energy budget of the run so far.
   double balance_error() const;
-  const HugeVector<PoreSpring<D>>& pore_springs() const { return springs_; }
+  const HugeVector<PoreSpring<D>>& pore_springs() const;
   const std::vector<BreakEvent>& breaks() const { return breaks_; }
-  const NeighborList<D>& neighbors() const { return neighbors_; }
+  const NeighborList<D>& neighbors() const;
   double skin() const { return skin_; }
   double max_speed() const;
   // Every force between pairs now: element-springs at contacts (elements and planar walls)
   // and intact pore-springs. Reads the state only (the histories are not advanced).
   std::vector<PairForce<D>> pair_forces() const;
+  // Each pore-spring's force now (bonds.hpp), for the ParaView files.
+  std::vector<typename Bonds<D>::Output> pore_spring_forces() const;
   // Bytes the run holds: element arrays, neighbour list, pore-springs, histories.
   std::size_t memory_bytes() const;
 
@@ -92,18 +79,6 @@ class Simulation {
   void restore(CheckpointReader& in);
 
  private:
-  // Where a thread's pair loops put their forces (the state itself with one thread).
-  struct DeepOverlap {
-    bool hit = false;
-    int i = 0, j = 0;
-    double overlap = 0;
-  };
-  struct Target {
-    ElementSum<D>* sum;
-    SpringTally* tally;
-    std::vector<BreakEvent>* breaks;
-    DeepOverlap* deep;
-  };
   // A thread's share of the pair loops. The entries and springs are sorted by element and
   // each thread has a contiguous share, so the pairs of thread q whose first element lies
   // beyond every element an earlier thread touches (from entry `split`, spring
@@ -149,28 +124,8 @@ class Simulation {
   // The forces of the current state into sum_. With `next`, the next step's first pass
   // is made too, block by block inside the bond loop (one thread only).
   void compute_forces(bool energy, const Opening* next);
-  void contacts(std::size_t lo, std::size_t hi, const Target& t, bool energy);
-  template <bool Energy, bool OneLaw, bool SecondOrder>
-  void contacts(std::size_t lo, std::size_t hi, const Target& t);
-  template <bool Energy, bool OneLaw>
-  void contacts_3d(std::size_t lo, std::size_t hi, const Target& t);
-  void wall_contacts(std::size_t e0, std::size_t e1, const Target& t);
   void rebuild_neighbors();
-  void pore_springs(std::size_t lo, std::size_t hi, const Target& t, bool energy);
-  template <bool Energy, bool OneSet>
-  void pore_springs(std::size_t lo, std::size_t hi, const Target& t);
-  template <bool Energy>
-  void pore_spring_reference(std::size_t k, double turn, const Target& t, SpringTally& tally);
-  void contacts_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy, bool one_law);
-  void contact_inputs(simd::ContactInputs<D>& in, const Target& t, bool energy, bool one_law);
-  void pore_springs_scalar(std::size_t lo, std::size_t hi, const Target& t, bool energy,
-                           bool one_set);
-  void pore_springs_avx2(std::size_t lo, std::size_t hi, const Target& t, bool energy,
-                         bool one_set);
-  [[gnu::always_inline]] inline void apply_pair(const Target& t, int i, int j,
-                                                const PairFrame<D>& f, const Vec<D>& on_i);
-  [[gnu::always_inline]] inline void apply_dashpot(const Target& t, int i, int j,
-                                                   const PairFrame<D>& f, const Vec<D>& on_i);
+  PairContext<D> context() const;
   double load_weight(const Load<D>& load) const;
   void update_energy_totals();
   void set_energy_totals();
@@ -180,18 +135,13 @@ class Simulation {
   State<D> state_;
   CriticalStep critical_;
   int threads_ = 1;
-  std::vector<ThreadSink> sinks_;       // one per thread when threads_ > 1
-  std::vector<StepPartial> partial_;    // one per thread, reused every step
-  std::vector<Vec<D>> load_before_;     // each load's acceleration at the step's start
-  std::vector<ContactCoef> laws_;       // materials x materials
-  std::vector<ContactCoef> wall_laws_;  // per planar wall x materials
-  HugeVector<PoreSpring<D>> springs_;
+  std::vector<ThreadSink> sinks_;     // one per thread when threads_ > 1
+  std::vector<StepPartial> partial_;  // one per thread, reused every step
+  std::vector<Vec<D>> load_before_;   // each load's acceleration at the step's start
   std::vector<BreakEvent> breaks_;
-  NeighborList<D> neighbors_;
-  std::vector<std::vector<ContactHistory<D>>> wall_history_;  // per planar wall, per element
-  // Per planar wall, the mobile elements within r + skin of it at the last neighbour-list
-  // build: until the next build nothing else can reach it.
-  std::vector<std::vector<int>> wall_near_;
+  // The element-springs and the pore-springs (made once the state is).
+  std::optional<Contacts<D>> contacts_;
+  std::optional<Bonds<D>> bonds_;
   std::vector<std::vector<int>> load_members_;
   std::vector<int> mobile_;  // indices of the elements that move
   bool all_mobile_ = false;  // no wall elements: mobile_[q] == q
@@ -209,20 +159,7 @@ class Simulation {
   HugeVector<Spin<D>> dw_prev_;
   double gap_screen_ = 0;
   double skin_ = 0;
-  double max_disp2_ = 0;  // since the last neighbour-list build
-  // Some pore-spring set turns element-springs off for its bonded pairs; a bond of such a
-  // set broke in the last force evaluation, so the list must admit the pair.
-  bool bonds_without_contacts_ = false;
-  std::vector<std::uint8_t> lean_sets_;  // per set: undamped, no bending criterion
-  // Per set, the short kernel's coefficients (beta with its margin).
-  std::vector<law::BondCoef<double>> bond_coefs_;
-  // The bond loop that makes the next step's first pass (compute_forces) takes the
-  // elements kOpenBlock at a time: a block's sums, centres and rotations (about 300 kB)
-  // stay in the core's cache from its springs to its pass. spring_blocks_[b] is the first
-  // spring of element block b (b = 0 .. blocks, the last one past the end); empty
-  // without springs, or unless every spring has i < j.
-  static constexpr std::size_t kOpenBlock = 4096;
-  std::vector<std::size_t> spring_blocks_;
+  double max_disp2_ = 0;       // since the last neighbour-list build
   bool opened_ = false;        // the step's first pass was made in the last step's bond loop
   bool simd_ = false;          // the vector loops (simd_kernels.hpp), where the processor has them
   bool windows_stale_ = true;  // the threads' windows, after a rebuild, restore or set_threads

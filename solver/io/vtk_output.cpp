@@ -6,8 +6,6 @@
 #include <system_error>
 
 #include "core/output.hpp"
-#include "model/laws/bond/pore_spring.hpp"
-#include "model/laws/bond/sphere_bond.hpp"
 
 namespace edem {
 
@@ -59,34 +57,16 @@ template <int D>
 void VtkSeries::write_frame(const Simulation<D>& sim, const Bodies& bodies) {
   const auto& s = sim.state();
   const auto& springs = sim.pore_springs();
-  const auto& sets = sim.scene().pore_spring_sets;
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06zu.vtp", frames_.size());
   std::ofstream o(temp_ / name, std::ios::binary);
   if (!o) throw std::runtime_error("cannot write " + (temp_ / name).string());
 
-  // Forces of each pore-spring now; zero for a broken one.
-  std::vector<double> fn(springs.size(), 0.0), fs_(springs.size(), 0.0), mr(springs.size(), 0.0);
-  for (std::size_t k = 0; k < springs.size(); ++k) {
-    const auto& p = springs[k];
-    if (!p.intact) continue;
-    if constexpr (D == 2) {
-      const auto f = pair_frame<2>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i],
-                                   s.omega[p.j], s.radius[p.i], s.radius[p.j]);
-      const auto load = pore_spring_load<2>(sets[p.set], p, f, bond_turn(p, f.n), s.rotation[p.i],
-                                            s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
-      fn[k] = load.fn;
-      fs_[k] = load.tangential.dot(load.t);
-      mr[k] = load.moment;
-    } else {
-      const auto load =
-          sphere_bond_load(sets[p.set], p, s.x[p.i], s.x[p.j], s.rotation[p.i], s.rotation[p.j],
-                           s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j]);
-      fn[k] = load.fn;
-      fs_[k] = load.fs();
-      mr[k] = load.moment_i.norm();
-    }
-  }
+  // Forces of each pore-spring now (the bond law's, bonds.hpp); zero for a broken one.
+  const auto loads = sim.pore_spring_forces();
+  std::vector<double> fn(springs.size()), fs_(springs.size()), mr(springs.size());
+  for (std::size_t k = 0; k < springs.size(); ++k)
+    fn[k] = loads[k].fn, fs_[k] = loads[k].fs, mr[k] = loads[k].moment;
 
   const std::size_t n = s.size(), m = springs.size();
   o << "<?xml version=\"1.0\"?>\n"

@@ -1,0 +1,346 @@
+#include "engine/bonds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/simd/kernels.hpp"
+#include "model/setup.hpp"
+
+namespace edem {
+
+template <int D>
+Bonds<D>::Bonds(const Scene<D>& scene, const State<D>& state) {
+  {
+    const auto made = make_pore_springs(scene, state);
+    springs_.assign(made.begin(), made.end());
+  }
+  // Where each block of kOpenBlock elements' springs start (the springs are sorted by i),
+  // for the bond loop that makes the next step's first pass; left empty unless every
+  // spring has i < j.
+  if (!springs_.empty() &&
+      std::all_of(springs_.begin(), springs_.end(), [](const auto& p) { return p.i < p.j; })) {
+    for (std::size_t e = 0, k = 0;; e += kOpenBlock) {
+      while (k < springs_.size() && static_cast<std::size_t>(springs_[k].i) < e) ++k;
+      blocks_.push_back(k);
+      if (e >= state.size()) break;
+    }
+  }
+  for (const auto& p : springs_)
+    without_contacts_ |= !scene.pore_spring_sets[p.set].element_springs;
+  use_reference_law(false, scene);
+}
+
+template <int D>
+void Bonds<D>::use_reference_law(bool on, const Scene<D>& scene) {
+  // Sets whose springs the hot loop's short kernel evaluates, and the kernel's
+  // coefficients per set.
+  lean_sets_.clear();
+  coefs_.clear();
+  for (const auto& p : scene.pore_spring_sets) {
+    lean_sets_.push_back(!on && !p.damped() && !p.beta_bending ? 1 : 0);
+    coefs_.push_back(law::bond_coef(p));
+  }
+}
+
+template <int D>
+std::vector<std::pair<int, int>> Bonds<D>::bonded_only(const Scene<D>& scene) const {
+  std::vector<std::pair<int, int>> out;
+  if (!without_contacts_) return out;
+  for (const auto& p : springs_)
+    if (p.intact && !scene.pore_spring_sets[p.set].element_springs)
+      out.emplace_back(std::min(p.i, p.j), std::max(p.i, p.j));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The reference law for spring k, whose line has turned by `turn` (2-D): a damped spring,
+// one of a set with the bending criterion, or one near a break. Out of line, so that the
+// short kernel's loop keeps its values in registers.
+template <int D>
+template <bool Energy>
+[[gnu::noinline]] void Bonds<D>::reference(std::size_t k, double turn, const Target<D>& t,
+                                           SpringTally& tally, const PairContext<D>& c) {
+  if constexpr (D == 2) {
+    const auto& s = *c.state;
+    // Velocities enter only the dashpots (the springs are in total form): predicted at the
+    // full step in the second-order scheme.
+    const Vec<D>* v = c.second_order ? c.v_full : s.v.data();
+    const Spin<D>* omega = c.second_order ? c.omega_full : s.omega.data();
+    auto& p = springs_[k];
+    const int i = p.i, j = p.j;
+    const auto f =
+        pair_frame<D>(s.x[i], s.x[j], v[i], v[j], omega[i], omega[j], s.radius[i], s.radius[j]);
+    const PoreSpringSet& set = c.scene->pore_spring_sets[p.set];
+    const double R = std::min(s.radius[i], s.radius[j]);
+    auto load = pore_spring_evaluate<D, Energy>(set, p, f, turn, s.rotation[i], s.rotation[j],
+                                                omega[i], omega[j], R, c.scene->dt, tally);
+    if (load.broke) {
+      load.broke->time = c.time;
+      load.broke->step = c.steps;
+      load.broke->spring = k;
+      t.breaks->push_back(*load.broke);
+      return;
+    }
+    t.sum[i].force += load.force_on_i;
+    t.sum[j].force -= load.force_on_i;
+    t.sum[i].moment += load.moment_i;
+    t.sum[j].moment += load.moment_j;
+    if (set.damped()) {
+      apply_pair(t, i, j, f, load.dashpot_on_i);
+      t.sum[i].moment += load.dashpot_moment_i;
+      t.sum[j].moment -= load.dashpot_moment_i;
+      if (c.dashpots) {
+        apply_dashpot(t, i, j, f, load.dashpot_on_i);
+        t.sum[i].dashpot_moment += load.dashpot_moment_i;
+        t.sum[j].dashpot_moment -= load.dashpot_moment_i;
+      }
+    }
+  }
+}
+
+// 2-D springs [lo, hi), with their fracture checks. The state is read through local
+// pointers and the tallies kept in a local copy (the same additions in the same order),
+// so that nothing is reloaded after each force write. Without `Energy` the stored energy
+// is left out, as in the contact loops. `OneSet`: every spring is of set 0, one the short
+// kernel takes, whose coefficients stay in registers.
+//
+// Each spring's turn is found first (advance_turn, which moves its reference only when
+// the line has left the series' range). An undamped spring of a set without the bending
+// criterion, clear of both break criteria by a relative 1e-12, is then evaluated here by
+// the law's springs alone (pore_spring_2d.hpp: the reference law's operations, without
+// the dashpots, which are zero, and the break event, which cannot happen), so its forces
+// are the reference's to the bit. Every other spring goes through the reference law.
+template <int D>
+template <bool Energy, bool OneSet>
+void Bonds<D>::short_kernel(std::size_t lo, std::size_t hi, const Target<D>& t,
+                            const PairContext<D>& c) {
+  if constexpr (D == 2) {
+    const auto& s = *c.state;
+    const Vec<D>* x = s.x.data();
+    const Rotation<D>* rotation = s.rotation.data();
+    const std::uint8_t* lean = lean_sets_.data();
+    const law::BondCoef<double>* coefs = coefs_.data();
+    const law::BondCoef<double> coef0 = coefs_[0];
+    PoreSpring<D>* springs = springs_.data();
+    ElementSum<D>* sum = t.sum;
+    SpringTally tally = *t.tally;
+    for (std::size_t k = lo; k < hi; ++k) {
+      // The springs are read in order: ask for them well ahead (the hardware
+      // prefetcher alone leaves the loop waiting on them from 1e5 elements).
+      __builtin_prefetch(springs + k + 16, 0);
+      auto& p = springs[k];
+      if (!p.intact) continue;
+      const int i = p.i, j = p.j;
+      const Vec<D> dx = x[j] - x[i];
+      const auto line = law::line_of<double, D>(dx, dx.squaredNorm());
+      const double turn = advance_turn(p, line.n);
+      if (OneSet || lean[p.set] != 0) {
+        const law::BondCoef<double>& coef = OneSet ? coef0 : coefs[p.set];
+        const law::BondRest<double> rest = law::bond_rest(p);
+        const auto f =
+            law::bond_springs<double>(coef, rest, line.d, line.n, turn, rotation[i], rotation[j]);
+        if (law::clear_of_breaks<double>(coef, rest, f, line.d)) {
+          if constexpr (Energy) tally.elastic_pore += f.elastic;
+          sum[i].force += f.on_i;
+          sum[j].force -= f.on_i;
+          sum[i].moment += f.moment_i;
+          sum[j].moment += f.moment_j;
+          continue;
+        }
+      }
+      reference<Energy>(k, turn, t, tally, c);
+    }
+    *t.tally = tally;
+  }
+}
+
+// The scalar bond loop's instances.
+template <int D>
+void Bonds<D>::scalar(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_set,
+                      const PairContext<D>& c) {
+  if (energy)
+    one_set ? short_kernel<true, true>(lo, hi, t, c) : short_kernel<true, false>(lo, hi, t, c);
+  else
+    one_set ? short_kernel<false, true>(lo, hi, t, c) : short_kernel<false, false>(lo, hi, t, c);
+}
+
+// The 2-D bond loop on lanes (engine/simd/bond_loops.hpp): the scalar kernel's operations
+// in its order, so the same bits. Groups it does not take (a broken spring, a reference
+// direction to move) go to the scalar kernel, and springs not lean or near a break to the
+// reference law, in spring order.
+template <int D>
+void Bonds<D>::vector(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_set,
+                      const PairContext<D>& c) {
+  if constexpr (D == 2) {
+    struct Callback {
+      Bonds* bonds;
+      Target<D> target;  // with the loop's own tally
+      bool energy, one_set;
+      const PairContext<D>* context;
+    };
+    SpringTally tally = *t.tally;
+    Callback cb{this, t, energy, one_set, &c};
+    cb.target.tally = &tally;
+    simd::BondLoop loop;
+    loop.x = c.state->x.data()->data();
+    loop.rotation = c.state->rotation.data();
+    loop.springs = springs_.data();
+    loop.sum = t.sum;
+    loop.coefs = coefs_.data();
+    loop.lean = lean_sets_.data();
+    loop.one_set = one_set, loop.energy = energy;
+    loop.elastic_pore = &tally.elastic_pore;
+    loop.context = &cb;
+    loop.scalar = [](void* p, std::size_t a, std::size_t b) {
+      auto& cb = *static_cast<Callback*>(p);
+      cb.bonds->scalar(a, b, cb.target, cb.energy, cb.one_set, *cb.context);
+    };
+    loop.reference = [](void* p, std::size_t k, double turn) {
+      auto& cb = *static_cast<Callback*>(p);
+      cb.energy
+          ? cb.bonds->template reference<true>(k, turn, cb.target, *cb.target.tally, *cb.context)
+          : cb.bonds->template reference<false>(k, turn, cb.target, *cb.target.tally, *cb.context);
+    };
+    simd::pore_springs_avx2(lo, hi, loop);
+    *t.tally = tally;
+  }
+}
+
+// Between spheres: the reference law (sphere_bond.hpp), a spring at a time.
+template <int D>
+void Bonds<D>::spheres(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
+                       const PairContext<D>& c) {
+  if constexpr (D == 3) {
+    const auto& s = *c.state;
+    SpringTally tally = *t.tally;
+    for (std::size_t k = lo; k < hi; ++k) {
+      auto& p = springs_[k];
+      if (!p.intact) continue;
+      const int i = p.i, j = p.j;
+      const PoreSpringSet& set = c.scene->pore_spring_sets[p.set];
+      const auto l = sphere_bond_load(set, p, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
+                                      s.v[j], s.omega[i], s.omega[j]);
+      if (const auto mode = sphere_bond_break(set, p, l)) {
+        tally.dissipated +=
+            sphere_bond_released(set, p, l, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
+                                 s.v[j], s.omega[i], s.omega[j], c.scene->dt);
+        p.intact = false;
+        BreakEvent e;
+        e.time = c.time, e.step = c.steps, e.spring = k;
+        e.i = i, e.j = j, e.set = p.set, e.mode = *mode;
+        e.ratio = l.d / p.d0, e.fn = l.fn, e.fs = l.fs();
+        t.breaks->push_back(e);
+        continue;
+      }
+      if (energy) tally.elastic_pore += l.elastic;
+      auto& si = t.sum[i];
+      auto& sj = t.sum[j];
+      si.force += l.force_on_i;
+      sj.force -= l.force_on_i;
+      si.moment += l.moment_i;
+      sj.moment += l.moment_j;
+      if (set.damped()) {
+        const auto [mi, mj] = sphere_bond_dashpot_moments(l);
+        si.force += l.dashpot_on_i;
+        sj.force -= l.dashpot_on_i;
+        si.moment += mi;
+        sj.moment += mj;
+        if (c.dashpots) {
+          si.dashpot_force += l.dashpot_on_i;
+          sj.dashpot_force -= l.dashpot_on_i;
+          si.dashpot_moment += mi;
+          sj.dashpot_moment += mj;
+        }
+      }
+    }
+    *t.tally = tally;
+  }
+}
+
+template <int D>
+void Bonds<D>::forces(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
+                      const PairContext<D>& c) {
+  if constexpr (D == 3) {
+    spheres(lo, hi, t, energy, c);
+  } else {
+    if (lo == hi) return;
+    // One set whose springs the short kernel takes: no per-spring set lookup.
+    const bool one = c.scene->pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
+    if (c.simd)
+      vector(lo, hi, t, energy, one, c);
+    else
+      scalar(lo, hi, t, energy, one, c);
+  }
+}
+
+template <int D>
+std::vector<typename Bonds<D>::Output> Bonds<D>::outputs(const PairContext<D>& c) const {
+  const auto& s = *c.state;
+  const auto& sets = c.scene->pore_spring_sets;
+  std::vector<Output> out(springs_.size());
+  for (std::size_t k = 0; k < springs_.size(); ++k) {
+    const auto& p = springs_[k];
+    if (!p.intact) continue;
+    auto& o = out[k];
+    if constexpr (D == 2) {
+      const auto f = pair_frame<2>(s.x[p.i], s.x[p.j], s.v[p.i], s.v[p.j], s.omega[p.i],
+                                   s.omega[p.j], s.radius[p.i], s.radius[p.j]);
+      const auto load = pore_spring_load<2>(sets[p.set], p, f, bond_turn(p, f.n), s.rotation[p.i],
+                                            s.rotation[p.j], s.omega[p.i], s.omega[p.j]);
+      o.fn = load.fn;
+      o.fs = load.tangential.dot(load.t);
+      o.fs_magnitude = load.tangential.norm();
+      o.moment = load.moment;
+      o.point = s.x[p.i] + f.li * f.n;
+    } else {
+      const auto load =
+          sphere_bond_load(sets[p.set], p, s.x[p.i], s.x[p.j], s.rotation[p.i], s.rotation[p.j],
+                           s.v[p.i], s.v[p.j], s.omega[p.i], s.omega[p.j]);
+      o.fn = load.fn;
+      o.fs = o.fs_magnitude = load.fs();
+      o.moment = load.moment_i.norm();
+      // At the common point, li0 d / d0 from i (where the dashpots act).
+      o.point = s.x[p.i] + p.li0 * (load.d / p.d0) * load.n;
+    }
+  }
+  return out;
+}
+
+template <int D>
+void Bonds<D>::pair_forces(const PairContext<D>& c, std::vector<PairForce<D>>& out) const {
+  const auto loads = outputs(c);
+  for (std::size_t k = 0; k < springs_.size(); ++k) {
+    const auto& p = springs_[k];
+    if (!p.intact) continue;
+    out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, loads[k].point, loads[k].fn,
+                   loads[k].fs_magnitude});
+  }
+}
+
+template <int D>
+void Bonds<D>::restore(CheckpointReader& in) {
+  // A staged run may change a set's coefficients: the springs' state (rest geometry,
+  // turn, intact) comes from the checkpoint, their resolved stiffness from the scene.
+  std::vector<double> a(springs_.size()), b(D == 3 ? springs_.size() : 0);
+  for (std::size_t k = 0; k < springs_.size(); ++k) {
+    if constexpr (D == 2)
+      a[k] = springs_[k].k_r;
+    else
+      a[k] = springs_[k].k_pb, b[k] = springs_[k].k_pt;
+  }
+  const std::size_t n = springs_.size();
+  in.vec(springs_, n);
+  if (springs_.size() != n) throw std::runtime_error("checkpoint does not match the scene");
+  for (std::size_t k = 0; k < springs_.size(); ++k) {
+    if constexpr (D == 2)
+      springs_[k].k_r = a[k];
+    else
+      springs_[k].k_pb = a[k], springs_[k].k_pt = b[k];
+  }
+}
+
+template class Bonds<2>;
+template class Bonds<3>;
+
+}  // namespace edem

@@ -1,0 +1,469 @@
+#include "engine/contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "engine/simd/kernels.hpp"
+#include "model/planar_wall.hpp"
+
+namespace edem {
+
+template <int D>
+Contacts<D>::Contacts(const Scene<D>& scene, std::size_t elements) {
+  const std::size_t nm = scene.materials.size();
+  laws_.resize(nm * nm);
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b)
+      laws_[a * nm + b] = ElementSpring::between(scene.materials[a], scene.materials[b]);
+  for (const auto& w : scene.planar_walls) {
+    for (std::size_t b = 0; b < nm; ++b)
+      wall_laws_.push_back(ElementSpring::between(scene.materials[w.material], scene.materials[b]));
+    wall_history_.emplace_back(elements, ContactHistory<D>::zero());
+  }
+  wall_near_.resize(scene.planar_walls.size());
+}
+
+template <int D>
+void Contacts<D>::rebuild(const PairContext<D>& c, double skin,
+                          const std::vector<std::pair<int, int>>& exclude,
+                          const std::vector<int>& mobile) {
+  const auto& s = *c.state;
+  neighbors_.build(s, skin, exclude);
+  for (std::size_t w = 0; w < c.scene->planar_walls.size(); ++w) {
+    const auto& wall = c.scene->planar_walls[w];
+    auto& near = wall_near_[w];
+    near.clear();
+    for (int i : mobile) {
+      const double reach = s.radius[i] + skin;
+      const double d = wall.kind == PlanarWall<D>::Kind::Plane
+                           ? (s.x[i] - wall.a).dot(wall.normal)
+                           : (s.x[i] - nearest_point(wall, s.x[i])).norm();
+      if (d < reach) near.push_back(i);
+    }
+  }
+}
+
+// The vector contact loops' inputs (engine/simd/kernels.hpp), for the sums of `t`.
+template <int D>
+void Contacts<D>::contact_inputs(simd::ContactInputs<D>& in, const Target<D>& t, bool energy,
+                                 bool one_law, const PairContext<D>& c) {
+  const auto& s = *c.state;
+  in.x = s.x.data()->data(), in.v = s.v.data()->data();
+  if constexpr (D == 3)
+    in.omega = s.omega.data()->data();
+  else
+    in.omega = s.omega.data();
+  in.radius = s.radius.data(), in.material = s.material.data();
+  in.n_materials = static_cast<int>(c.scene->materials.size());
+  in.laws = laws_.data();
+  in.entries = neighbors_.entries().data();
+  in.sum = t.sum;
+  in.dt = c.scene->dt, in.max_overlap = c.scene->max_overlap;
+  in.one_law = one_law, in.energy = energy, in.dashpots = c.dashpots;
+}
+
+// A contact's ledger terms, in the order every loop books them: stored (normal), slipped,
+// stored (tangential). Without `Energy` the stored energy is left out (the compiler drops
+// its sum); slip dissipation is always booked.
+template <bool Energy, int D>
+[[gnu::always_inline]] inline void book(const law::ContactForce<double, D>& f, double& elastic,
+                                        double& dissipated) {
+  if constexpr (Energy) elastic += f.stored_normal;
+  if (f.slip) dissipated += f.slipped;
+  if constexpr (Energy) elastic += f.stored_tangential;
+}
+
+// 2-D element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
+// act on a pair at once, eq. 3), for neighbour-list entries [lo, hi). The hot loop: the
+// inputs are read through local pointers and the sums kept in locals, so that the
+// compiler need not reload them after every force write.
+template <int D>
+template <bool Energy, bool OneLaw, bool SecondOrder>
+void Contacts<D>::contacts_2d(std::size_t lo, std::size_t hi, const Target<D>& t,
+                              const PairContext<D>& c) {
+  const auto& s = *c.state;
+  const double dt = c.scene->dt, max_overlap = c.scene->max_overlap;
+  // No pair can overlap by more than max_overlap x its smaller radius without exceeding
+  // max_overlap x the smallest radius: one comparison screens almost every pair.
+  const double deep_screen = max_overlap * c.r_min;
+  const std::size_t nm = c.scene->materials.size();
+  const Vec<D>* x = s.x.data();
+  const Vec<D>* v = s.v.data();
+  const Spin<D>* omega = s.omega.data();
+  // The dashpots' velocities: predicted at the full step in the second-order scheme.
+  const Vec<D>* v_dash = SecondOrder ? c.v_full : v;
+  const Spin<D>* omega_dash = SecondOrder ? c.omega_full : omega;
+  // Pairs apart by less than this may come into contact within the step's time cell.
+  const double reach_screen = SecondOrder ? c.gap_screen : 0.0;
+  const double* radius = s.radius.data();
+  const int* material = s.material.data();
+  const ContactCoef* laws = laws_.data();
+  // One parameter set (the common case, `OneLaw`): its law in a local, which no force
+  // write can alias, so it stays in registers.
+  const ContactCoef law0 = laws_[0];
+  const bool dashpots = c.dashpots;
+  auto* entries = neighbors_.entries().data();
+  const Target<D> out = t;  // a local copy: its pointers stay in registers
+  double elastic = 0, dissipated = 0;
+  // A 2-D pair's force -fn n + ft t on i at the common point, and its dashpot share (when
+  // `dash`), onto both elements: i turns by l_i ft and j by l_j ft (n x t = 1).
+  // (Generic, so that a 3-D instance never compiles its body.)
+  auto add_2d = [&out](int i, int j, const auto& g, const auto& f, bool dash) {
+    const Vec<D> on_i = force_on_i<double, D>(f, g.n);
+    auto& si = out.sum[i];
+    auto& sj = out.sum[j];
+    si.force += on_i;
+    sj.force -= on_i;
+    si.moment += g.li * f.ft;
+    sj.moment += g.lj * f.ft;
+    if (dash) {
+      const Vec<D> d = dashpot_on_i<double, D>(f, g.n);
+      const double dash_t = f.slip ? 0.0 : f.dash_t;
+      si.dashpot_force += d;
+      sj.dashpot_force -= d;
+      si.dashpot_moment += g.li * dash_t;
+      sj.dashpot_moment += g.lj * dash_t;
+    }
+  };
+  // The first pair too deep (hi: none), named after the loop: keeping the entry index
+  // rather than the pair keeps i and j in plain integer registers.
+  std::size_t deep_at = hi;
+  double deep_overlap = 0;
+  for (std::size_t k = lo; k < hi; ++k) {
+    auto& e = entries[k];
+    const int i = e.i, j = e.j;
+    const double reach = radius[i] + radius[j];
+    const Vec<D> dx = x[j] - x[i];
+    const double d2 = dx.squaredNorm();
+    const ContactCoef& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
+    if (d2 >= reach * reach) {
+      if (ElementSpring::holds(e.history)) {
+        // Contact lost: the springs' stored energy is released.
+        dissipated += ElementSpring::released(law, e.history);
+        e.history = ContactHistory<D>::zero();
+      }
+      if constexpr (SecondOrder && D == 2) {
+        // Apart now, but in contact for part of the time cell (just before the contact
+        // begins, just after it ends): the dashpots' share of that part.
+        const double outer = reach + reach_screen;
+        if (!dashpots || d2 >= outer * outer) continue;
+        auto g = law::frame_geometry<double, D>(dx, d2, radius[i], radius[j]);
+        const Vec<D> dvf = v_dash[j] - v_dash[i];
+        const double vnf = dvf.dot(g.n);
+        const double cell = contact_fractions(reach - g.d, vnf, 0.0, dt).cell;
+        if (cell == 0) continue;
+        law::relative_velocity(g, dvf, omega_dash[i], omega_dash[j]);
+        auto none = ContactHistory<D>::zero();
+        const law::ContactMotion<double, D> m{0.0, g.vn, g.vt, 0.0, g.n};
+        const auto f = ElementSpring::evaluate(law, m, dt, law::Fractions<double>{cell, 0.0}, none);
+        book<true>(f, elastic, dissipated);
+        add_2d(i, j, g, f, true);
+      }
+      continue;
+    }
+    {
+      // The pair frame: t = perp(n); the relative velocity at the common point is
+      // (v_j - v_i) - (w_j l_j + w_i l_i) t (law::relative_velocity).
+      const auto g = law::frame_of<double, D>(dx, d2, Vec<D>(v[j] - v[i]), omega[i], omega[j],
+                                              radius[i], radius[j]);
+      const double overlap = reach - g.d;
+      if (overlap > deep_screen && overlap > max_overlap * std::min(radius[i], radius[j]) &&
+          deep_at == hi)
+        deep_at = k, deep_overlap = overlap;
+      law::ContactForce<double, D> f;
+      if constexpr (SecondOrder) {
+        auto full = g;
+        law::relative_velocity(full, Vec<D>(v_dash[j] - v_dash[i]), omega_dash[i], omega_dash[j]);
+        // The onset within the step from the full-step normal velocity too: its O(dt^2)
+        // difference from the half-step one moves only a first increment, by O(dt^3).
+        const auto fr = contact_fractions(overlap, full.vn, full.vn, dt);
+        const law::ContactMotion<double, D> m{overlap, full.vn, full.vt, g.vt, g.n};
+        f = ElementSpring::evaluate(law, m, dt, law::Fractions<double>{fr.cell, fr.step},
+                                    e.history);
+      } else {
+        const law::ContactMotion<double, D> m{overlap, g.vn, g.vt, g.vt, g.n};
+        f = ElementSpring::evaluate(law, m, dt, law::Whole{}, e.history);
+      }
+      book<true>(f, elastic, dissipated);
+      add_2d(i, j, g, f, dashpots);
+    }
+  }
+  if constexpr (Energy) t.tally->elastic_element += elastic;
+  t.tally->dissipated += dissipated;
+  if (deep_at != hi && !t.deep->hit)
+    *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
+}
+
+// 3-D element-springs at contacts (the half-step scheme) for neighbour-list entries
+// [lo, hi), a block at a time: first the screen, which lists the entries in contact and
+// releases the tangential spring of a contact lost; then the law over the block's
+// touching entries, one at a time or, with the vector loops, four at a time
+// (simd_kernels.hpp: the same operations and sums in the same order, so the same bits).
+// Most entries of a packing are not in contact (in the settled simple cubic lattice of
+// the benchmark, three in five): screened first, every lane of the law is a contact.
+// The slip and the release dissipation are summed apart, added at the end.
+template <int D>
+template <bool Energy, bool OneLaw>
+void Contacts<D>::contacts_3d(std::size_t lo, std::size_t hi, const Target<D>& t,
+                              const PairContext<D>& c) {
+  if constexpr (D == 3) {
+    const auto& s = *c.state;
+    const double dt = c.scene->dt, max_overlap = c.scene->max_overlap;
+    const std::size_t nm = c.scene->materials.size();
+    const Vec<D>* x = s.x.data();
+    const Vec<D>* v = s.v.data();
+    const Spin<D>* omega = s.omega.data();
+    const double* radius = s.radius.data();
+    const int* material = s.material.data();
+    const ContactCoef* laws = laws_.data();
+    const ContactCoef law0 = laws_[0];
+    const bool dashpots = c.dashpots;
+    auto* entries = neighbors_.entries().data();
+    const Target<D> out = t;
+    double elastic = 0, dissipated = 0, released = 0;
+    std::size_t deep_at = hi;
+    double deep_overlap = 0;
+    // Entry indices fit 32 bits: 2^32 entries would be 128 GiB of list.
+    constexpr std::size_t kBlock = 256;
+    std::uint32_t touching[kBlock];
+    simd::ContactLoop3 loop{};
+    if (c.simd) {
+      contact_inputs(loop, out, Energy, OneLaw, c);
+      loop.touching = touching;
+      loop.none = hi;
+    }
+    for (std::size_t k = lo; k < hi;) {
+      std::size_t n = 0;
+      for (; k < hi && n < kBlock; ++k) {
+        auto& e = entries[k];
+        const double reach = radius[e.i] + radius[e.j];
+        // In contact unless d^2 >= reach^2 (a NaN distance counts as in contact).
+        const bool apart = (x[e.j] - x[e.i]).squaredNorm() >= reach * reach;
+        touching[n] = static_cast<std::uint32_t>(k);
+        n += apart ? 0 : 1;
+        if (apart && ElementSpring::holds(e.history)) {
+          // Contact lost: the springs' stored energy is released.
+          const ContactCoef& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
+          released += ElementSpring::released(law, e.history);
+          e.history = ContactHistory<D>::zero();
+        }
+      }
+      if (c.simd) {
+        loop.count = n;
+        loop.elastic = elastic, loop.dissipated = dissipated;
+        loop.deep_at = deep_at, loop.deep_overlap = deep_overlap;
+        simd::contacts_3d_avx2(loop);
+        elastic = loop.elastic, dissipated = loop.dissipated;
+        deep_at = loop.deep_at, deep_overlap = loop.deep_overlap;
+        continue;
+      }
+      for (std::size_t m = 0; m < n; ++m) {
+        auto& e = entries[touching[m]];
+        const int i = e.i, j = e.j;
+        const ContactCoef& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
+        const Vec<D> dx = x[j] - x[i];
+        const auto g = law::frame_of<double, D>(dx, dx.squaredNorm(), Vec<D>(v[j] - v[i]), omega[i],
+                                                omega[j], radius[i], radius[j]);
+        const double overlap = radius[i] + radius[j] - g.d;
+        if (overlap > max_overlap * std::min(radius[i], radius[j]) && deep_at == hi)
+          deep_at = touching[m], deep_overlap = overlap;
+        const law::ContactMotion<double, D> motion{overlap, g.vn, g.vt, g.vt, g.n};
+        const auto f = ElementSpring::evaluate(law, motion, dt, law::Whole{}, e.history);
+        book<true>(f, elastic, dissipated);
+        const PairFrame<D> frame{g.n, g.d, g.li, g.lj, g.vn, g.vt};
+        apply_pair(out, i, j, frame, force_on_i<double, D>(f, g.n));
+        if (dashpots) apply_dashpot(out, i, j, frame, dashpot_on_i<double, D>(f, g.n));
+      }
+    }
+    if constexpr (Energy) t.tally->elastic_element += elastic;
+    t.tally->dissipated += dissipated;
+    t.tally->dissipated += released;
+    if (deep_at != hi && !t.deep->hit)
+      *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
+  }
+}
+
+// Planar walls, for each wall's nearby elements among elements [e0, e1) (the near lists are
+// in element order): only scenes that name walls pay for this.
+template <int D>
+void Contacts<D>::with_walls(std::size_t e0, std::size_t e1, const Target<D>& t,
+                             const PairContext<D>& c) {
+  const auto& s = *c.state;
+  const double dt = c.scene->dt;
+  const std::size_t nm = c.scene->materials.size();
+  Vec<D> dashpot;
+  for (std::size_t w = 0; w < c.scene->planar_walls.size(); ++w) {
+    const auto& wall = c.scene->planar_walls[w];
+    auto& hist = wall_history_[w];
+    const auto& near = wall_near_[w];
+    const auto first = [&near](std::size_t e) {
+      return static_cast<std::size_t>(
+          std::lower_bound(near.begin(), near.end(), static_cast<int>(e)) - near.begin());
+    };
+    const std::size_t lo = first(e0), hi = first(e1);
+    for (std::size_t q = lo; q < hi; ++q) {
+      const int i = near[q];
+      const double gap = c.second_order ? c.gap_screen : 0.0;
+      const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i], gap);
+      const auto& law = wall_laws_[w * nm + s.material[i]];
+      if (!hit || hit->second <= 0) {
+        if (ElementSpring::holds(hist[i])) {
+          t.tally->dissipated += ElementSpring::released(law, hist[i]);
+          hist[i] = ContactHistory<D>::zero();
+        }
+        if (!hit) continue;
+      }
+      const auto& [f, overlap] = *hit;
+      if (overlap > c.scene->max_overlap * s.radius[i] && !t.deep->hit)
+        *t.deep = {true, i, -1, overlap};
+      Vec<D> on_wall;
+      if (c.second_order) {
+        // The dashpots at the full-step velocity, the contact's onset and end within the
+        // step; apart now but in contact for part of the cell: the dashpots only.
+        const auto full =
+            wall_frame<D>(wall, s.x[i], c.v_full[i], c.omega_full[i], s.radius[i], gap);
+        const auto fr = contact_fractions(overlap, full->first.vn, f.vn, dt);
+        if (overlap <= 0 && (fr.cell == 0 || !c.dashpots)) continue;
+        auto none = ContactHistory<D>::zero();
+        on_wall = element_spring_force<D>(law, overlap, f, full->first, fr, dt,
+                                          overlap > 0 ? hist[i] : none, t.tally->elastic_element,
+                                          t.tally->dissipated, dashpot);
+      } else {
+        on_wall = element_spring_force<D>(law, overlap, f, dt, hist[i], t.tally->elastic_element,
+                                          t.tally->dissipated, dashpot);
+      }
+      t.sum[i].force -= on_wall;
+      t.sum[i].moment += cross(Vec<D>(f.lj * f.n), on_wall);
+      if (c.dashpots) {
+        t.sum[i].dashpot_force -= dashpot;
+        t.sum[i].dashpot_moment += cross(Vec<D>(f.lj * f.n), dashpot);
+      }
+    }
+  }
+}
+
+// The 2-D contact loop four entries at a time (simd_kernels.hpp; the half-step scheme):
+// the scalar loop's operations and sums in its order, so the same bits. (3-D: contacts_3d.)
+template <int D>
+void Contacts<D>::contacts_avx2(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
+                                bool one_law, const PairContext<D>& c) {
+  if constexpr (D == 2) {
+    if (lo == hi) return;
+    simd::ContactLoop loop;
+    contact_inputs(loop, t, energy, one_law, c);
+    loop.deep_screen = c.scene->max_overlap * c.r_min;
+    simd::contacts_avx2(lo, hi, loop);
+    if (energy) t.tally->elastic_element += loop.elastic;
+    t.tally->dissipated += loop.dissipated;
+    if (loop.deep_at != hi && !t.deep->hit) {
+      const auto& e = neighbors_.entries()[loop.deep_at];
+      *t.deep = {true, e.i, e.j, loop.deep_overlap};
+    }
+  }
+}
+
+// The loops' instances, chosen once per force evaluation.
+template <int D>
+void Contacts<D>::between_elements(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
+                                   const PairContext<D>& c) {
+  const bool one = laws_.size() == 1;
+  if constexpr (D == 3) {
+    // 3-D runs the half-step scheme only.
+    if (energy)
+      one ? contacts_3d<true, true>(lo, hi, t, c) : contacts_3d<true, false>(lo, hi, t, c);
+    else
+      one ? contacts_3d<false, true>(lo, hi, t, c) : contacts_3d<false, false>(lo, hi, t, c);
+  } else if (c.simd && !c.second_order) {
+    contacts_avx2(lo, hi, t, energy, one, c);
+  } else if (c.second_order) {
+    if (energy)
+      one ? contacts_2d<true, true, true>(lo, hi, t, c)
+          : contacts_2d<true, false, true>(lo, hi, t, c);
+    else
+      one ? contacts_2d<false, true, true>(lo, hi, t, c)
+          : contacts_2d<false, false, true>(lo, hi, t, c);
+  } else if (energy) {
+    one ? contacts_2d<true, true, false>(lo, hi, t, c)
+        : contacts_2d<true, false, false>(lo, hi, t, c);
+  } else {
+    one ? contacts_2d<false, true, false>(lo, hi, t, c)
+        : contacts_2d<false, false, false>(lo, hi, t, c);
+  }
+}
+
+template <int D>
+void Contacts<D>::pair_forces(const PairContext<D>& c, std::vector<PairForce<D>>& out) const {
+  const auto& s = *c.state;
+  const auto& scene = *c.scene;
+  const std::size_t nm = scene.materials.size();
+  double elastic = 0, dissipated = 0;  // not booked: the state is only read
+  // The law at the current state with dt = 0: the force of the history as it stands.
+  for (const auto& e : neighbors_.entries()) {
+    const int i = e.i, j = e.j;
+    const auto f = pair_frame<D>(s.x[i], s.x[j], s.v[i], s.v[j], s.omega[i], s.omega[j],
+                                 s.radius[i], s.radius[j]);
+    const double overlap = s.radius[i] + s.radius[j] - f.d;
+    if (overlap <= 0) continue;
+    auto h = e.history;
+    Vec<D> dashpot;
+    const Vec<D> on_i = element_spring_force<D>(laws_[s.material[i] * nm + s.material[j]], overlap,
+                                                f, 0.0, h, elastic, dissipated, dashpot);
+    out.push_back({PairForce<D>::Kind::ElementSpring, i, j, Vec<D>(s.x[i] + f.li * f.n),
+                   -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm()});
+  }
+  for (std::size_t w = 0; w < scene.planar_walls.size(); ++w)
+    for (int i : wall_near_[w]) {
+      const auto hit =
+          wall_frame<D>(scene.planar_walls[w], s.x[i], s.v[i], s.omega[i], s.radius[i]);
+      if (!hit) continue;
+      const auto& [f, overlap] = *hit;
+      auto h = wall_history_[w][i];
+      Vec<D> dashpot;
+      const Vec<D> on_wall = element_spring_force<D>(wall_laws_[w * nm + s.material[i]], overlap, f,
+                                                     0.0, h, elastic, dissipated, dashpot);
+      out.push_back({PairForce<D>::Kind::PlanarWall, i, static_cast<int>(w),
+                     Vec<D>(s.x[i] - f.lj * f.n), -on_wall.dot(f.n),
+                     (on_wall - on_wall.dot(f.n) * f.n).norm()});
+    }
+}
+
+namespace {
+template <class T, class A>
+std::size_t bytes(const std::vector<T, A>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+template <int D>
+std::size_t Contacts<D>::memory_bytes() const {
+  std::size_t b = bytes(neighbors_.entries()) + bytes(neighbors_.positions_at_build());
+  for (const auto& h : wall_history_) b += bytes(h);
+  return b;
+}
+
+template <int D>
+void Contacts<D>::save(CheckpointWriter& out) const {
+  neighbors_.save(out);
+  out.pod(static_cast<std::uint64_t>(wall_history_.size()));
+  for (const auto& h : wall_history_) out.vec(h);
+  for (const auto& near : wall_near_) out.vec(near);
+}
+
+template <int D>
+void Contacts<D>::restore(CheckpointReader& in, std::size_t n) {
+  neighbors_.restore(in, n);
+  if (in.pod<std::uint64_t>() != wall_history_.size())
+    throw std::runtime_error("checkpoint does not match the scene");
+  for (auto& h : wall_history_) {
+    in.vec(h, n);
+    if (h.size() != n) throw std::runtime_error("checkpoint does not match the scene");
+  }
+  for (auto& near : wall_near_) in.vec(near, n);
+}
+
+template class Contacts<2>;
+template class Contacts<3>;
+
+}  // namespace edem
