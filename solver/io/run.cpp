@@ -240,84 +240,35 @@ void append_file(std::ostream& out, const std::filesystem::path& p) {
   out << in.rdbuf();
 }
 
+// Every output file of a run, under its temporary name until commit().
 template <int D>
-RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log) {
-  const auto& scene = sim.scene();
-  const auto& crit = sim.critical_step();
-  const std::int64_t n_steps = step_count(scene);
-  const std::int64_t series_every =
-      std::max<std::int64_t>(1, std::llround(scene.series_interval / scene.dt));
-  const std::int64_t frame_every =
-      std::max<std::int64_t>(1, std::llround(scene.frame_interval / scene.dt));
-  const std::int64_t checkpoint_every =
-      opt.checkpoint_every > 0
-          ? std::max<std::int64_t>(1, std::llround(opt.checkpoint_every / scene.dt))
-          : 0;
-  const std::int64_t stop_step = opt.stop_at > 0 ? std::llround(opt.stop_at / scene.dt) : -1;
-
-  AtomicFile series(opt.out_dir / "series.csv"), frames(opt.out_dir / "frames.csv"),
-      breaks(opt.out_dir / "breaks.csv"), summary(opt.out_dir / "summary.json"),
-      metrics_csv(opt.out_dir / "metrics.csv"), cdes_csv(opt.out_dir / "cdes.csv"),
-      elements_csv(opt.out_dir / "elements.csv"), springs_csv(opt.out_dir / "pore_springs.csv"),
-      contacts_csv(opt.out_dir / "contacts.csv");
-  GrowingOutputs growing{series, frames, metrics_csv, cdes_csv, contacts_csv};
+struct RunFiles {
+  AtomicFile series, frames, breaks, summary, metrics_csv, cdes_csv, elements_csv, springs_csv,
+      contacts_csv;
   std::optional<AtomicFile> resolved;
-  if (!opt.resolved_yaml.empty()) {
-    resolved.emplace(opt.out_dir / "scene.resolved.yaml");
-    resolved->out() << opt.resolved_yaml;
-  }
   std::optional<VtkSeries> vtk;
-  if (scene.vtk) vtk.emplace(opt.out_dir / "vtk");
-  write_static_tables(elements_csv.out(), springs_csv.out(), sim);
-  FractureMetrics<D> metrics(sim);
-  RunResult result;
-  bool resumed_final = false;  // from a finished run's final checkpoint
-  if (opt.resume) {
-    // The state goes back where it was; the growing outputs get their bytes so far.
-    const auto dir = checkpoint_dir(opt.out_dir);
-    std::ifstream state(dir / "state.bin", std::ios::binary);
-    CheckpointReader r(state);
-    sim.restore(r);
-    metrics.restore(r);
-    r.pod(result.max_balance_error);
-    r.pod(result.bodies);
-    r.pod(result.wall_seconds);
-    if (r.pod<std::uint8_t>() != (vtk ? 1 : 0))
-      throw std::runtime_error("checkpoint does not match the scene (output.vtk)");
-    if (vtk) vtk->restore(r, dir / "vtk");
-    if (sim.steps() > n_steps) {
-      std::ostringstream msg;
-      msg << "time.end = " << scene.t_end << " s is before the checkpoint's time " << sim.time()
-          << " s: a later stage must end later";
-      throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
+  GrowingOutputs growing{series, frames, metrics_csv, cdes_csv, contacts_csv};
+
+  RunFiles(const Simulation<D>& sim, const RunOptions& opt)
+      : series(opt.out_dir / "series.csv"),
+        frames(opt.out_dir / "frames.csv"),
+        breaks(opt.out_dir / "breaks.csv"),
+        summary(opt.out_dir / "summary.json"),
+        metrics_csv(opt.out_dir / "metrics.csv"),
+        cdes_csv(opt.out_dir / "cdes.csv"),
+        elements_csv(opt.out_dir / "elements.csv"),
+        springs_csv(opt.out_dir / "pore_springs.csv"),
+        contacts_csv(opt.out_dir / "contacts.csv") {
+    if (!opt.resolved_yaml.empty()) {
+      resolved.emplace(opt.out_dir / "scene.resolved.yaml");
+      resolved->out() << opt.resolved_yaml;
     }
-    auto files = growing.all();
-    resumed_final = std::filesystem::exists(dir / "lengths.bin");
-    if (resumed_final) {
-      // A finished run's final checkpoint: the outputs so far are the beginnings of its
-      // finished files, and the new stage must go past its end.
-      if (sim.steps() >= n_steps) {
-        std::ostringstream msg;
-        msg << "the run already ended at t = " << sim.time()
-            << " s; continue it with a later time.end (--set time.end=...)";
-        throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
-      }
-      std::ifstream lengths(dir / "lengths.bin", std::ios::binary);
-      CheckpointReader lr(lengths);
-      for (std::size_t k = 0; k < files.size(); ++k) {
-        const auto n = lr.pod<std::uint64_t>();
-        std::ifstream in(opt.out_dir / GrowingOutputs::names[k], std::ios::binary);
-        std::string head(n, '\0');
-        if (!in.read(head.data(), static_cast<std::streamsize>(n)))
-          throw std::runtime_error("the finished run's " + std::string(GrowingOutputs::names[k]) +
-                                   " is shorter than its checkpoint says");
-        files[k]->out() << head;
-      }
-    } else {
-      for (std::size_t k = 0; k < files.size(); ++k)
-        append_file(files[k]->out(), dir / GrowingOutputs::names[k]);
-    }
-  } else {
+    if (sim.scene().vtk) vtk.emplace(opt.out_dir / "vtk");
+    write_static_tables(elements_csv.out(), springs_csv.out(), sim);
+  }
+
+  // The growing outputs' headers, for a run from its start.
+  void write_headers(const Scene<D>& scene) {
     write_series_header(series.out(), scene);
     FractureMetrics<D>::write_header(metrics_csv.out(), cdes_csv.out());
     frames.out() << frame_header<D>();
@@ -326,97 +277,114 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
                                   : "time,kind,id_i,id_j,x,y,z,fn,ft\n");
   }
 
-  auto record = [&](bool frame) {
+  // One sample of the state: a row of the series and the metrics, and at frame times the
+  // frames, the contacts (output.contacts), the ParaView files and the CDEs.
+  void record(const Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result,
+              bool frame) {
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
     write_series_row(series.out(), sim, b);
     if (frame) write_frame(frames.out(), sim, b);
-    if (frame && scene.contacts) write_contacts(contacts_csv.out(), sim);
+    if (frame && sim.scene().contacts) write_contacts(contacts_csv.out(), sim);
     if (frame && vtk) vtk->write_frame(sim, b);
     metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
     result.bodies = b.count;
-  };
-  // Wall time is summed over the parts of a resumed run (the checkpoint carries the
-  // earlier parts'), so that the rate divides all the steps by all their time.
-  const double wall_before = result.wall_seconds;
-  const auto start = std::chrono::steady_clock::now();
-  auto wall_now = [&] {
-    return wall_before +
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  auto checkpoint = [&] {
-    result.wall_seconds = wall_now();
-    write_checkpoint(opt, sim, metrics, result, growing, vtk);
-  };
-  if (!opt.resume && !opt.quiet && std::abs(n_steps * scene.dt - scene.t_end) > 1e-9 * scene.t_end)
-    log << "edem: time.end = " << scene.t_end << " s is not a whole number of steps of " << scene.dt
-        << " s: the run ends at " << n_steps * scene.dt << " s (" << n_steps << " steps)\n";
-  Progress progress(log, opt.terminal && !opt.quiet, n_steps, scene.dt, opt.quiet ? 1e300 : 5.0);
-  if (!opt.resume) record(true);
-  // The final checkpoint was taken before the finished run's last record; a longer run
-  // records there only where its intervals fall.
-  if (resumed_final) {
-    const bool frame = sim.steps() % frame_every == 0;
-    if (frame || sim.steps() % series_every == 0) record(frame);
   }
-  while (sim.steps() < n_steps) {
-    // A signal is acted on between whole steps, when the state and outputs agree.
-    if (const int sig = g_stop_signal) {
-      checkpoint();
-      std::ostringstream msg;
-      msg << (sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)")
-          << " at t = " << sim.time() << " s (step " << sim.steps() << "); checkpoint in "
-          << (opt.out_dir / "checkpoint").string() << "; continue with: edem run --resume "
-          << opt.out_dir.string();
-      throw Interrupted(sig, msg.str());
-    }
-    if (sim.steps() == stop_step) {
-      checkpoint();
-      result.stopped = true;
-      result.steps = sim.steps();
-      if (!opt.quiet)
-        log << "edem: stopped at t = " << sim.time() << " s (step " << sim.steps()
-            << "); continue with: edem run --resume " << opt.out_dir.string() << "\n";
-      return result;
-    }
-    // Steps up to the next moment the state is read (an output, a checkpoint, a stop) run
-    // as one advance(), whose inner steps fuse their half-kicks; it also ends at every
-    // stability check, so that a signal waits at most check_every steps.
-    const std::int64_t now = sim.steps();
-    auto next_multiple = [now](std::int64_t every) { return (now / every + 1) * every; };
-    std::int64_t next = std::min({n_steps, next_multiple(series_every), next_multiple(frame_every),
-                                  next_multiple(scene.check_every)});
-    if (checkpoint_every) next = std::min(next, next_multiple(checkpoint_every));
-    if (stop_step > now) next = std::min(next, stop_step);
-    sim.advance(next - now);
-    progress.update(sim.steps());
-    const bool last = sim.steps() == n_steps;
-    const bool frame = last || sim.steps() % frame_every == 0;
-    // The state a later stage continues from: before the last record, which a longer run
-    // would write only where its intervals fall.
-    if (last) {
-      result.wall_seconds = wall_now();
-      write_checkpoint(opt, sim, metrics, result, growing, vtk, true);
-    }
-    if (frame || sim.steps() % series_every == 0) record(frame);
-    if (checkpoint_every && !last && sim.steps() % checkpoint_every == 0) checkpoint();
-  }
-  progress.finish(sim.steps());
-  result.wall_seconds = wall_now();
-  result.steps = sim.steps();
-  result.breaks = sim.breaks().size();
 
-  auto& bo = breaks.out();
+  // Every file into place, summary.json last: its presence marks a complete run. An
+  // older run's summary.json goes first, so that no mix of old and new files ever looks
+  // complete. The finished run's final checkpoint takes the place of any earlier one.
+  void commit(const std::filesystem::path& out_dir) {
+    std::filesystem::remove(out_dir / "summary.json");
+    series.commit();
+    frames.commit();
+    breaks.commit();
+    metrics_csv.commit();
+    elements_csv.commit();
+    springs_csv.commit();
+    cdes_csv.commit();
+    contacts_csv.commit();
+    if (resolved) resolved->commit();
+    if (vtk) vtk->commit();
+    summary.commit();
+    std::filesystem::remove_all(out_dir / "checkpoint");
+    std::filesystem::remove_all(out_dir / "checkpoint.old");
+    if (std::filesystem::exists(out_dir / "checkpoint.final"))
+      std::filesystem::rename(out_dir / "checkpoint.final", out_dir / "checkpoint");
+  }
+};
+
+// A resumed run: the state goes back where the checkpoint has it; the growing outputs get
+// their bytes so far. Returns whether it was a finished run's final checkpoint.
+template <int D>
+bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, RunFiles<D>& files,
+            const RunOptions& opt, std::int64_t n_steps) {
+  const auto& scene = sim.scene();
+  const auto dir = checkpoint_dir(opt.out_dir);
+  std::ifstream state(dir / "state.bin", std::ios::binary);
+  CheckpointReader r(state);
+  sim.restore(r);
+  metrics.restore(r);
+  r.pod(result.max_balance_error);
+  r.pod(result.bodies);
+  r.pod(result.wall_seconds);
+  if (r.pod<std::uint8_t>() != (files.vtk ? 1 : 0))
+    throw std::runtime_error("checkpoint does not match the scene (output.vtk)");
+  if (files.vtk) files.vtk->restore(r, dir / "vtk");
+  if (sim.steps() > n_steps) {
+    std::ostringstream msg;
+    msg << "time.end = " << scene.t_end << " s is before the checkpoint's time " << sim.time()
+        << " s: a later stage must end later";
+    throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
+  }
+  auto growing = files.growing.all();
+  if (!std::filesystem::exists(dir / "lengths.bin")) {
+    for (std::size_t k = 0; k < growing.size(); ++k)
+      append_file(growing[k]->out(), dir / GrowingOutputs::names[k]);
+    return false;
+  }
+  // A finished run's final checkpoint: the outputs so far are the beginnings of its
+  // finished files, and the new stage must go past its end.
+  if (sim.steps() >= n_steps) {
+    std::ostringstream msg;
+    msg << "the run already ended at t = " << sim.time()
+        << " s; continue it with a later time.end (--set time.end=...)";
+    throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
+  }
+  std::ifstream lengths(dir / "lengths.bin", std::ios::binary);
+  CheckpointReader lr(lengths);
+  for (std::size_t k = 0; k < growing.size(); ++k) {
+    const auto n = lr.pod<std::uint64_t>();
+    std::ifstream in(opt.out_dir / GrowingOutputs::names[k], std::ios::binary);
+    std::string head(n, '\0');
+    if (!in.read(head.data(), static_cast<std::streamsize>(n)))
+      throw std::runtime_error("the finished run's " + std::string(GrowingOutputs::names[k]) +
+                               " is shorter than its checkpoint says");
+    growing[k]->out() << head;
+  }
+  return true;
+}
+
+// breaks.csv: every break of the run, in the order they happened.
+template <int D>
+void write_breaks(std::ostream& bo, const Simulation<D>& sim) {
   bo << "time,step,id_i,id_j,set,mode,ratio,fn,fs\n";
   for (const auto& e : sim.breaks())
     bo << num(e.time) << ',' << e.step << ',' << sim.state().id[e.i] << ',' << sim.state().id[e.j]
-       << ',' << scene.pore_spring_sets[e.set].name << ',' << to_string(e.mode) << ','
+       << ',' << sim.scene().pore_spring_sets[e.set].name << ',' << to_string(e.mode) << ','
        << num(e.ratio) << ',' << num(e.fn) << ',' << num(e.fs) << '\n';
+}
 
+// summary.json: provenance, the scene as it ran, the counts, the stepping, the final
+// state and the fracture metrics, and the run's cost (README, "Outputs").
+template <int D>
+void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions& opt,
+                   const RunResult& result, const FractureMetrics<D>& metrics) {
+  const auto& scene = sim.scene();
+  const auto& crit = sim.critical_step();
   const auto counts = count_springs(sim);
   std::size_t walls = 0;
   for (auto w : sim.state().wall) walls += w;
-  auto& js = summary.out();
   const auto& b = kBuildInfo;
   js << "{\n  \"solver\": \"edem\",\n  \"version\": " << json_string(b.version)
      << ",\n  \"build\": {\"git_commit\": " << json_string(b.git_commit)
@@ -485,26 +453,104 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
   js << ",\n  \"timing\": {\n    \"wall_time_s\": " << num(result.wall_seconds)
      << ",\n    \"element_steps_per_second\": "
      << num(result.wall_seconds > 0 ? element_steps / result.wall_seconds : 0.0) << "\n  }\n}\n";
+}
 
-  // summary.json last: its presence marks a complete run. An older run's summary.json
-  // goes first, so that no mix of old and new files ever looks complete.
-  std::filesystem::remove(opt.out_dir / "summary.json");
-  series.commit();
-  frames.commit();
-  breaks.commit();
-  metrics_csv.commit();
-  elements_csv.commit();
-  springs_csv.commit();
-  cdes_csv.commit();
-  contacts_csv.commit();
-  if (resolved) resolved->commit();
-  if (vtk) vtk->commit();
-  summary.commit();
-  // The finished run's final checkpoint takes the place of any earlier one.
-  std::filesystem::remove_all(opt.out_dir / "checkpoint");
-  std::filesystem::remove_all(opt.out_dir / "checkpoint.old");
-  if (std::filesystem::exists(opt.out_dir / "checkpoint.final"))
-    std::filesystem::rename(opt.out_dir / "checkpoint.final", opt.out_dir / "checkpoint");
+// The run loop: from the start (or a checkpoint) to time.end, recording at the output
+// intervals, checkpointing when asked, stopping at --stop-at or on a signal.
+template <int D>
+RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log) {
+  const auto& scene = sim.scene();
+  const std::int64_t n_steps = step_count(scene);
+  const std::int64_t series_every =
+      std::max<std::int64_t>(1, std::llround(scene.series_interval / scene.dt));
+  const std::int64_t frame_every =
+      std::max<std::int64_t>(1, std::llround(scene.frame_interval / scene.dt));
+  const std::int64_t checkpoint_every =
+      opt.checkpoint_every > 0
+          ? std::max<std::int64_t>(1, std::llround(opt.checkpoint_every / scene.dt))
+          : 0;
+  const std::int64_t stop_step = opt.stop_at > 0 ? std::llround(opt.stop_at / scene.dt) : -1;
+
+  RunFiles<D> files(sim, opt);
+  FractureMetrics<D> metrics(sim);
+  RunResult result;
+  bool resumed_final = false;  // from a finished run's final checkpoint
+  if (opt.resume)
+    resumed_final = resume(sim, metrics, result, files, opt, n_steps);
+  else
+    files.write_headers(scene);
+  // Wall time is summed over the parts of a resumed run (the checkpoint carries the
+  // earlier parts'), so that the rate divides all the steps by all their time.
+  const double wall_before = result.wall_seconds;
+  const auto start = std::chrono::steady_clock::now();
+  auto wall_now = [&] {
+    return wall_before +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto checkpoint = [&] {
+    result.wall_seconds = wall_now();
+    write_checkpoint(opt, sim, metrics, result, files.growing, files.vtk);
+  };
+  if (!opt.resume && !opt.quiet && std::abs(n_steps * scene.dt - scene.t_end) > 1e-9 * scene.t_end)
+    log << "edem: time.end = " << scene.t_end << " s is not a whole number of steps of " << scene.dt
+        << " s: the run ends at " << n_steps * scene.dt << " s (" << n_steps << " steps)\n";
+  Progress progress(log, opt.terminal && !opt.quiet, n_steps, scene.dt, opt.quiet ? 1e300 : 5.0);
+  if (!opt.resume) files.record(sim, metrics, result, true);
+  // The final checkpoint was taken before the finished run's last record; a longer run
+  // records there only where its intervals fall.
+  if (resumed_final) {
+    const bool frame = sim.steps() % frame_every == 0;
+    if (frame || sim.steps() % series_every == 0) files.record(sim, metrics, result, frame);
+  }
+  while (sim.steps() < n_steps) {
+    // A signal is acted on between whole steps, when the state and outputs agree.
+    if (const int sig = g_stop_signal) {
+      checkpoint();
+      std::ostringstream msg;
+      msg << (sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)")
+          << " at t = " << sim.time() << " s (step " << sim.steps() << "); checkpoint in "
+          << (opt.out_dir / "checkpoint").string() << "; continue with: edem run --resume "
+          << opt.out_dir.string();
+      throw Interrupted(sig, msg.str());
+    }
+    if (sim.steps() == stop_step) {
+      checkpoint();
+      result.stopped = true;
+      result.steps = sim.steps();
+      if (!opt.quiet)
+        log << "edem: stopped at t = " << sim.time() << " s (step " << sim.steps()
+            << "); continue with: edem run --resume " << opt.out_dir.string() << "\n";
+      return result;
+    }
+    // Steps up to the next moment the state is read (an output, a checkpoint, a stop) run
+    // as one advance(), whose inner steps fuse their half-kicks; it also ends at every
+    // stability check, so that a signal waits at most check_every steps.
+    const std::int64_t now = sim.steps();
+    auto next_multiple = [now](std::int64_t every) { return (now / every + 1) * every; };
+    std::int64_t next = std::min({n_steps, next_multiple(series_every), next_multiple(frame_every),
+                                  next_multiple(scene.check_every)});
+    if (checkpoint_every) next = std::min(next, next_multiple(checkpoint_every));
+    if (stop_step > now) next = std::min(next, stop_step);
+    sim.advance(next - now);
+    progress.update(sim.steps());
+    const bool last = sim.steps() == n_steps;
+    const bool frame = last || sim.steps() % frame_every == 0;
+    // The state a later stage continues from: before the last record, which a longer run
+    // would write only where its intervals fall.
+    if (last) {
+      result.wall_seconds = wall_now();
+      write_checkpoint(opt, sim, metrics, result, files.growing, files.vtk, true);
+    }
+    if (frame || sim.steps() % series_every == 0) files.record(sim, metrics, result, frame);
+    if (checkpoint_every && !last && sim.steps() % checkpoint_every == 0) checkpoint();
+  }
+  progress.finish(sim.steps());
+  result.wall_seconds = wall_now();
+  result.steps = sim.steps();
+  result.breaks = sim.breaks().size();
+  write_breaks(files.breaks.out(), sim);
+  write_summary(files.summary.out(), sim, opt, result, metrics);
+  files.commit(opt.out_dir);
   if (!opt.quiet)
     log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "
         << result.bodies << " bodies, " << result.breaks << " breaks, max energy error "
