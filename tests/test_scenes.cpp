@@ -10,7 +10,7 @@
 
 #include "analysis/bodies.hpp"
 #include "model/setup.hpp"
-#include "scene/generators.hpp"
+#include "scene/builders.hpp"
 #include "support.hpp"
 
 namespace edem {

@@ -13,7 +13,7 @@
 #include "core/errors.hpp"
 #include "engine/simulation.hpp"
 #include "model/planar_wall.hpp"
-#include "scene/generators.hpp"
+#include "scene/builders.hpp"
 #include "scene/reader.hpp"
 #include "support.hpp"
 

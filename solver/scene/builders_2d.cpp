@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "scene/generators.hpp"
+#include "scene/builders.hpp"
 
 namespace edem {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "scene/generators.hpp"
+#include "scene/builders.hpp"
 
 namespace edem {
 
