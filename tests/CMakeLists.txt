@@ -1,28 +1,30 @@
+# The solver's tests, a folder per library (solver/): core, model (the laws), scene,
+# engine (the step and its loops), io (the command line and the run's files).
 add_executable(edem_tests
-  test_contact.cpp
-  test_pore_spring.cpp
-  test_rigid_body.cpp
-  test_energy.cpp
-  test_config_errors.cpp
-  test_cli.cpp
-  test_neighbors.cpp
-  test_loads.cpp
-  test_scenes.cpp
-  test_extremes.cpp
-  test_progress.cpp
-  test_restart.cpp
-  test_fuzz_regressions.cpp
-  test_advance.cpp
-  test_rotational_bond.cpp
-  test_guards.cpp
-  test_schemes.cpp
-  test_perturb.cpp
-  test_bond_kernel.cpp
-  test_random_media.cpp
-  test_huge_pages.cpp
-  test_spheres.cpp
-  test_sphere_bonds.cpp
-  test_scenes_3d.cpp)
+  core/test_huge_pages.cpp
+  core/test_neighbors.cpp
+  model/test_contact.cpp
+  model/test_pore_spring.cpp
+  model/test_rotational_bond.cpp
+  model/test_sphere_bonds.cpp
+  scene/test_config_errors.cpp
+  scene/test_fuzz_regressions.cpp
+  scene/test_perturb.cpp
+  scene/test_random_media.cpp
+  scene/test_scenes.cpp
+  scene/test_scenes_3d.cpp
+  engine/test_advance.cpp
+  engine/test_bond_kernel.cpp
+  engine/test_energy.cpp
+  engine/test_extremes.cpp
+  engine/test_guards.cpp
+  engine/test_loads.cpp
+  engine/test_rigid_body.cpp
+  engine/test_schemes.cpp
+  engine/test_spheres.cpp
+  io/test_cli.cpp
+  io/test_progress.cpp
+  io/test_restart.cpp)
 target_link_libraries(edem_tests PRIVATE edem_lib GTest::gtest_main)
 target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -53,7 +55,7 @@ if(DEBIAN_PYTHON)
                    $<TARGET_OBJECTS:edem_simd_avx2>)
   # ParaView files read back with a real XML parser (and by pvpython where installed).
   add_test(NAME vtk.read_back
-           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk/test_vtk_readback.py
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/vtk/test_vtk_readback.py
                    $<TARGET_FILE:edem>)
   # The figure and sweep helpers (framing, colours, time labels, units, spellings).
   add_test(NAME workflow.figure_helpers

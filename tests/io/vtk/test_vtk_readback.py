@@ -16,7 +16,7 @@ import unittest
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 EDEM = sys.argv.pop(1) if len(sys.argv) > 1 else str(ROOT / "build/release/solver/edem")
 SCENE = ROOT / "configs/scenes/fig5_medium.yaml"  # CDEs that crack while they settle
 TYPES = {"radius": ("Float64", 1), "velocity": ("Float64", 3),
