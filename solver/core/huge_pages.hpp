@@ -87,4 +87,10 @@ struct HugePageAllocator {
 template <class T>
 using HugeVector = std::vector<T, HugePageAllocator<T>>;
 
+// What a vector holds in memory (its capacity), for the runs' memory figures.
+template <class T, class A>
+std::size_t bytes_held(const std::vector<T, A>& v) {
+  return v.capacity() * sizeof(T);
+}
+
 }  // namespace edem

@@ -57,7 +57,7 @@ class Bonds {
   std::vector<Output> outputs(const PairContext<D>& c) const;
   void pair_forces(const PairContext<D>& c, std::vector<PairForce<D>>& out) const;
 
-  std::size_t memory_bytes() const { return springs_.capacity() * sizeof(PoreSpring<D>); }
+  std::size_t memory_bytes() const { return bytes_held(springs_); }
   void save(CheckpointWriter& out) const { out.vec(springs_); }
   void restore(CheckpointReader& in);
 

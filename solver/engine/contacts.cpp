@@ -429,17 +429,10 @@ void Contacts<D>::pair_forces(const PairContext<D>& c, std::vector<PairForce<D>>
     }
 }
 
-namespace {
-template <class T, class A>
-std::size_t bytes(const std::vector<T, A>& v) {
-  return v.capacity() * sizeof(T);
-}
-}  // namespace
-
 template <int D>
 std::size_t Contacts<D>::memory_bytes() const {
-  std::size_t b = bytes(neighbors_.entries()) + bytes(neighbors_.positions_at_build());
-  for (const auto& h : wall_history_) b += bytes(h);
+  std::size_t b = bytes_held(neighbors_.entries()) + bytes_held(neighbors_.positions_at_build());
+  for (const auto& h : wall_history_) b += bytes_held(h);
   return b;
 }
 

@@ -642,22 +642,16 @@ double Simulation<D>::max_speed() const {
   return std::sqrt(v2);
 }
 
-namespace {
-template <class T, class A>
-std::size_t bytes(const std::vector<T, A>& v) {
-  return v.capacity() * sizeof(T);
-}
-}  // namespace
-
 template <int D>
 std::size_t Simulation<D>::memory_bytes() const {
   const auto& s = state_;
-  std::size_t b = bytes(s.x) + bytes(s.v) + bytes(sum_) + bytes(s.rotation) + bytes(s.omega) +
-                  bytes(s.radius) + bytes(s.mass) + bytes(s.inv_mass) + bytes(s.inv_inertia) +
-                  bytes(s.material) + bytes(s.group) + bytes(s.cde) + bytes(s.wall) + bytes(s.id);
+  std::size_t b = bytes_held(s.x) + bytes_held(s.v) + bytes_held(sum_) + bytes_held(s.rotation) +
+                  bytes_held(s.omega) + bytes_held(s.radius) + bytes_held(s.mass) +
+                  bytes_held(s.inv_mass) + bytes_held(s.inv_inertia) + bytes_held(s.material) +
+                  bytes_held(s.group) + bytes_held(s.cde) + bytes_held(s.wall) + bytes_held(s.id);
   b += contacts_->memory_bytes() + bonds_->memory_bytes();
-  b += bytes(breaks_) + bytes(mobile_);
-  for (const auto& m : load_members_) b += bytes(m);
+  b += bytes_held(breaks_) + bytes_held(mobile_);
+  for (const auto& m : load_members_) b += bytes_held(m);
   return b;
 }
 

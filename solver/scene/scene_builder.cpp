@@ -62,31 +62,34 @@ void SceneBuilder<D>::read_generators() {
   });
 }
 
+// A section of named parameter sets (materials, pore_spring_sets), each by its key table.
 template <int D>
-void SceneBuilder<D>::read_materials() {
-  const YAML::Node m = root_["materials"];
-  if (!m) in.fail(root_, "materials", "is required (at least one parameter set)");
-  in.expect_map(m, "materials");
-  if (m.size() == 0) in.fail(m, "materials", "must name at least one parameter set");
+template <class T, std::size_t N>
+void SceneBuilder<D>::read_sets(const char* section, bool required,
+                                const std::array<ParameterKey<T>, N>& keys, std::vector<T>& out) {
+  const YAML::Node m = root_[section];
+  if (!m) {
+    if (required) in.fail(root_, section, "is required (at least one parameter set)");
+    return;
+  }
+  in.expect_map(m, section);
+  if (required && m.size() == 0) in.fail(m, section, "must name at least one parameter set");
   for (const auto& kv : m) {
-    Material mat;
-    mat.name = kv.first.as<std::string>();
-    read_parameters(kv.second, "materials." + mat.name, kMaterialKeys, mat);
-    scene.materials.push_back(mat);
+    T set;
+    set.name = kv.first.as<std::string>();
+    read_parameters(kv.second, std::string(section) + "." + set.name, keys, set);
+    out.push_back(set);
   }
 }
 
 template <int D>
+void SceneBuilder<D>::read_materials() {
+  read_sets("materials", true, kMaterialKeys, scene.materials);
+}
+
+template <int D>
 void SceneBuilder<D>::read_pore_spring_sets() {
-  const YAML::Node m = root_["pore_spring_sets"];
-  if (!m) return;
-  in.expect_map(m, "pore_spring_sets");
-  for (const auto& kv : m) {
-    PoreSpringSet p;
-    p.name = kv.first.as<std::string>();
-    read_parameters(kv.second, "pore_spring_sets." + p.name, kPoreSpringSetKeys, p);
-    scene.pore_spring_sets.push_back(p);
-  }
+  read_sets("pore_spring_sets", false, kPoreSpringSetKeys, scene.pore_spring_sets);
 }
 
 template <int D>

@@ -238,6 +238,9 @@ class SceneBuilder {
   }
 
  private:
+  template <class T, std::size_t N>
+  void read_sets(const char* section, bool required, const std::array<ParameterKey<T>, N>& keys,
+                 std::vector<T>& out);
   void read_materials();
   void read_pore_spring_sets();
   void read_elements();
