@@ -5,12 +5,16 @@ with another unit (a law instantiated on doubles, an Eigen or std helper), could
 copy the linker keeps, and the baseline code would then run AVX2 instructions on a
 processor without them. So the unit may define, with external linkage, only its entry
 points (edem::simd::*_avx2 and avx2_available): no weak, unique or other global symbol.
+The one exception is the compiler's DW.ref.<personality> word (a pointer the unwind tables
+use, emitted by every unit that can throw, e.g. under the sanitizers): it holds data, no
+code, so whichever copy the linker keeps is the same eight bytes.
 Usage: check_avx2_symbols.py OBJECT..."""
 import re
 import subprocess
 import sys
 
 ENTRY = re.compile(r"^edem::simd::([a-z0-9_]+_avx2|avx2_available)\(")
+UNWIND_WORD = re.compile(r"^DW\.ref\.__gxx_personality_v0$")
 
 
 def main():
@@ -27,6 +31,8 @@ def main():
                 continue
             if kind == "T" and ENTRY.match(name):
                 entries += 1
+                continue
+            if kind in "VW" and UNWIND_WORD.match(name):
                 continue
             problems.append(f"{obj}: {kind} {name}")
     for p in problems:
