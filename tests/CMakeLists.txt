@@ -32,6 +32,11 @@ target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 target_include_directories(edem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(edem_tests edem)
+# Unity units of eight test files: each file parses GoogleTest, Eigen and the engine, and
+# instantiates the engine's templates, once a unit (270 s of CPU as 24 units in a release
+# build, 114 s as three). The files' helpers share a namespace within a unit, so two files
+# may not give them the same name: shared ones live in support.hpp.
+set_target_properties(edem_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 include(GoogleTest)
 # ctest runs tests side by side, and some run 2 threads each: OpenMP threads that spin
 # at a barrier on an oversubscribed machine hold up the one they wait for, so they sleep.

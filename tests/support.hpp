@@ -18,6 +18,10 @@
 
 namespace edem::test {
 
+// The shipped scenes (configs/scenes/), and the one the run-file tests use.
+inline const std::string kScenes = std::string(EDEM_CONFIGS) + "/scenes/";
+inline const std::string kFig10 = kScenes + "fig10_irregular.yaml";
+
 // 5 x 5 elements 1 % apart (no contacts) bonded into one CDE by undamped pore-springs
 // over the gap: the lattice of the energy and stepping tests.
 inline const char* kBondedLattice = R"(

@@ -8,3 +8,8 @@ edem_library(edem_scene
   generators/polygon.cpp generators/assembly.cpp generators/irregular_blocks.cpp
   generators/random_packing.cpp)
 target_link_libraries(edem_scene PUBLIC edem_model yaml-cpp)
+# Built as one unity unit: each file parses yaml-cpp, Eigen and the scene headers, which
+# were most of the library's compile time (183 s of CPU in a release build as 17 units,
+# 30 s as one; 308 s under the sanitizers). A file's helpers live in its own unnamed
+# namespace, and two files may not give them the same name.
+set_target_properties(edem_scene PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)

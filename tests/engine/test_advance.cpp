@@ -17,7 +17,7 @@
 namespace edem {
 namespace {
 
-const std::string kScenes = std::string(EDEM_CONFIGS) + "/scenes/";
+using test::kScenes;
 
 struct Case {
   const char* scene;  // a file in configs/scenes, or the settling lattice's YAML

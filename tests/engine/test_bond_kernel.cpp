@@ -17,7 +17,7 @@
 namespace edem {
 namespace {
 
-const std::string kScenes = std::string(EDEM_CONFIGS) + "/scenes/";
+using test::kScenes;
 
 TEST(BondKernel, TurnStepIsTheExactAngle) {
   // From every start direction, turns from 1e-14 rad to just short of pi either way: the

@@ -20,14 +20,14 @@ const test::DampedImpactExact kExact;
 const double kRestitution = kExact.restitution;
 const double kContactTime = kExact.contact_time;
 
-struct Impact {
+struct ImpactErrors {
   double restitution_error, time_error;
 };
 
 // One impact at dt = fraction x critical, the contact beginning at `phase` (0..1) of a
 // step: the errors of restitution and of the contact time, the time interpolated within
 // the steps where the gap changes sign.
-Impact impact(Scheme scheme, double fraction, double phase) {
+ImpactErrors impact(Scheme scheme, double fraction, double phase) {
   auto scene = parse_scene(kImpact, "impact.yaml");
   scene.dashpots = scheme;
   scene.dt = fraction * critical_time_step(scene).dt;
@@ -43,8 +43,8 @@ Impact impact(Scheme scheme, double fraction, double phase) {
 
 // Mean errors over contact onsets spread across a step: a single onset's error depends on
 // where in the step the contact begins, and the order shows in the mean.
-Impact mean_impact(Scheme scheme, double fraction) {
-  Impact m{0, 0};
+ImpactErrors mean_impact(Scheme scheme, double fraction) {
+  ImpactErrors m{0, 0};
   const int n = 16;
   for (int k = 0; k < n; ++k) {
     const auto e = impact(scheme, fraction, (k + 0.5) / n);

@@ -25,7 +25,7 @@ namespace {
 using test::fresh_dir;
 using test::slurp;
 
-const std::string kScene = std::string(EDEM_CONFIGS) + "/scenes/fig10_irregular.yaml";
+using test::kFig10;
 const char* kGrowing[] = {"series.csv",  "frames.csv", "breaks.csv",
                           "metrics.csv", "cdes.csv",   "contacts.csv"};
 
@@ -67,7 +67,7 @@ int wait_exit(pid_t pid) {
 }
 
 std::vector<std::string> run_args(const fs::path& out, const std::string& end, int threads) {
-  return {"run",       kScene,
+  return {"run",       kFig10,
           "--out",     out.string(),
           "--set",     "time.end=" + end,
           "--set",     "output.vtk=true",
@@ -122,7 +122,7 @@ TEST(Restart, TwoStagesEqualOneRunAndALaterStageMayChangeParameters) {
   const auto one = fresh_dir("stage_one"), two = fresh_dir("stage_two"),
              changed = fresh_dir("stage_changed");
   auto run = [](const fs::path& out, const std::string& end) {
-    return std::vector<std::string>{"run",        kScene,  "--out",
+    return std::vector<std::string>{"run",        kFig10,  "--out",
                                     out.string(), "--set", "time.end=" + end};
   };
   ASSERT_EQ(wait_exit(spawn_edem(run(one, "2.0"))), 0);
@@ -183,7 +183,7 @@ double timing_of(const fs::path& dir, const std::string& key) {
 TEST(Restart, ResumedTimingCoversEveryPart) {
   const auto full = fresh_dir("tfull"), parts = fresh_dir("tparts");
   auto args = [&](const fs::path& out) {
-    return std::vector<std::string>{"run", kScene, "--out", out.string(), "--set", "time.end=2.0"};
+    return std::vector<std::string>{"run", kFig10, "--out", out.string(), "--set", "time.end=2.0"};
   };
   ASSERT_EQ(wait_exit(spawn_edem(args(full))), 0);
   auto stop = args(parts);

@@ -14,7 +14,7 @@
 namespace edem {
 namespace {
 
-const std::string kScene = std::string(EDEM_CONFIGS) + "/scenes/fig10_irregular.yaml";
+using test::kFig10;
 
 std::vector<std::pair<std::int64_t, std::int64_t>> bonded_ids(const Simulation<2>& sim) {
   std::vector<std::pair<std::int64_t, std::int64_t>> ids;
@@ -24,10 +24,10 @@ std::vector<std::pair<std::int64_t, std::int64_t>> bonded_ids(const Simulation<2
 }
 
 TEST(Perturb, SeededBoundedAndReproducible) {
-  const auto base = load_scene(kScene);
-  const auto a = load_scene(kScene, {"perturb.seed=3", "perturb.amplitude=0.004"});
-  const auto again = load_scene(kScene, {"perturb.seed=3", "perturb.amplitude=0.004"});
-  const auto other = load_scene(kScene, {"perturb.seed=4", "perturb.amplitude=0.004"});
+  const auto base = load_scene(kFig10);
+  const auto a = load_scene(kFig10, {"perturb.seed=3", "perturb.amplitude=0.004"});
+  const auto again = load_scene(kFig10, {"perturb.seed=3", "perturb.amplitude=0.004"});
+  const auto other = load_scene(kFig10, {"perturb.seed=4", "perturb.amplitude=0.004"});
   const auto s0 = make_state<2>(base), s1 = make_state<2>(a), s2 = make_state<2>(again),
              s3 = make_state<2>(other);
   double mean = 0;
@@ -57,13 +57,13 @@ TEST(Perturb, SeededBoundedAndReproducible) {
 }
 
 TEST(Perturb, KeepsEveryBondAndStartsItStressFree) {
-  Simulation<2> base(load_scene(kScene));
-  Simulation<2> jittered(load_scene(kScene, {"perturb.seed=1", "perturb.amplitude=0.004"}));
+  Simulation<2> base(load_scene(kFig10));
+  Simulation<2> jittered(load_scene(kFig10, {"perturb.seed=1", "perturb.amplitude=0.004"}));
   EXPECT_EQ(bonded_ids(base), bonded_ids(jittered));
   EXPECT_EQ(jittered.energy().elastic_pore, 0);
   EXPECT_NE(base.state().x[60], jittered.state().x[60]);
   // Amplitude 0 is the unperturbed scene, whatever the seed.
-  Simulation<2> zero(load_scene(kScene, {"perturb.seed=9", "perturb.amplitude=0"}));
+  Simulation<2> zero(load_scene(kFig10, {"perturb.seed=9", "perturb.amplitude=0"}));
   EXPECT_EQ(zero.state().x, base.state().x);
 }
 
@@ -91,7 +91,7 @@ TEST(Perturb, TheEnsemblesJitterLoadsNothingAtTheStart) {
 TEST(Perturb, BadValuesAreRefusedWithTheirKey) {
   auto message = [](const std::string& set) {
     try {
-      load_scene(kScene, {set});
+      load_scene(kFig10, {set});
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }

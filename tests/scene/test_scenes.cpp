@@ -16,7 +16,7 @@
 namespace edem {
 namespace {
 
-const std::string kScenes = std::string(EDEM_CONFIGS) + "/scenes/";
+using test::kScenes;
 
 // Every CDE label's elements form one body through their intact pore-springs.
 void expect_cdes_connected(const Simulation<2>& sim) {
