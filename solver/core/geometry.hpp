@@ -20,9 +20,6 @@ struct Dim<2> {
   using Vec = Eigen::Vector2d;
   using Spin = double;
   using Rotation = double;
-  // A contact's tangential spring: signed force along the tangent perp(n) = (-n_y, n_x),
-  // which turns with the pair, so its history needs no rotation step.
-  using Tangent = double;
   static double mass(double rho, double r) { return rho * std::numbers::pi * r * r; }
   static double inertia(double m, double r) { return 0.5 * m * r * r; }
 };
@@ -34,7 +31,6 @@ struct Dim<3> {
   using Vec = Eigen::Vector3d;
   using Spin = Eigen::Vector3d;
   using Rotation = Eigen::Quaterniond;
-  using Tangent = Eigen::Vector3d;  // rotated into each step's tangent plane
   static double mass(double rho, double r) {
     return rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   }
@@ -45,8 +41,6 @@ template <int D>
 using Vec = typename Dim<D>::Vec;
 template <int D>
 using Spin = typename Dim<D>::Spin;
-template <int D>
-using Tangent = typename Dim<D>::Tangent;
 template <int D>
 using Rotation = typename Dim<D>::Rotation;
 
@@ -72,13 +66,6 @@ Spin<D> zero_spin() {
 }
 
 template <int D>
-Tangent<D> zero_tangent() {
-  if constexpr (D == 2)
-    return 0.0;
-  else
-    return Tangent<D>::Zero();
-}
-template <int D>
 Rotation<D> identity_rotation() {
   if constexpr (D == 2)
     return 0.0;
@@ -102,17 +89,5 @@ inline double wrap_angle(double a) {
 
 inline double norm2(double a) { return a * a; }
 inline double norm2(const Eigen::Vector3d& a) { return a.squaredNorm(); }
-
-// Keep an incremental tangential force in the current tangent plane (the pair has
-// rotated since the last step): drop its normal part and keep its magnitude.
-template <class V>
-[[gnu::always_inline]] inline V rotate_into_tangent_plane(const V& ft, const V& n) {
-  const double before = ft.squaredNorm();
-  if (before == 0.0) return ft;
-  V projected = ft - ft.dot(n) * n;
-  const double after = projected.squaredNorm();
-  if (after == 0.0) return V::Zero();
-  return projected * std::sqrt(before / after);
-}
 
 }  // namespace edem

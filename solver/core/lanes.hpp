@@ -171,8 +171,9 @@ Eigen::Matrix<double, D, 1> select(bool m, const Eigen::Matrix<double, D, 1>& a,
 template <class T, int D>
 using Axial = std::conditional_t<D == 2, T, V<T, 3>>;
 // A contact's tangential quantities (its spring's history, relative velocity, force): a
-// signed number along t = perp(n) in 2-D, which turns with the pair; a vector in the
-// tangent plane in 3-D (Dim<D>::Tangent).
+// signed number along t = perp(n) = (-n_y, n_x) in 2-D, which turns with the pair, so its
+// history needs no rotation step; a vector in the tangent plane in 3-D, turned into each
+// step's plane.
 template <class T, int D>
 using Tan = std::conditional_t<D == 2, T, V<T, 3>>;
 
