@@ -19,6 +19,7 @@ add_executable(edem_tests
   engine/test_energy.cpp
   engine/test_extremes.cpp
   engine/test_guards.cpp
+  engine/test_laboratory.cpp
   engine/test_loads.cpp
   engine/test_rigid_body.cpp
   engine/test_schemes.cpp

@@ -16,7 +16,7 @@ if(EDEM_HAS_AVX2_FLAG AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   target_compile_options(edem_simd_avx2 PRIVATE -mavx2 -mno-fma -ffp-contract=off)
 endif()
 
-edem_library(edem_engine simulation.cpp contacts.cpp bonds.cpp neighbor_list.cpp stability_guard.cpp
+edem_library(edem_engine simulation.cpp contacts.cpp bonds.cpp neighbor_list.cpp stability_guard.cpp walls.cpp
              $<TARGET_OBJECTS:edem_simd_avx2>)
 target_link_libraries(edem_engine PUBLIC edem_model PRIVATE OpenMP::OpenMP_CXX)
 # sqrt without the errno branch: nothing here reads errno.

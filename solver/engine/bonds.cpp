@@ -293,6 +293,7 @@ std::vector<typename Bonds<D>::Output> Bonds<D>::outputs(const PairContext<D>& c
       o.fs_magnitude = load.tangential.norm();
       o.moment = load.moment;
       o.point = s.x[p.i] + f.li * f.n;
+      o.on_i = -load.fn * f.n + load.tangential;
     } else {
       const auto load =
           sphere_bond_load(sets[p.set], p, s.x[p.i], s.x[p.j], s.rotation[p.i], s.rotation[p.j],
@@ -302,6 +303,7 @@ std::vector<typename Bonds<D>::Output> Bonds<D>::outputs(const PairContext<D>& c
       o.moment = load.moment_i.norm();
       // At the common point, li0 d / d0 from i (where the dashpots act).
       o.point = s.x[p.i] + p.li0 * (load.d / p.d0) * load.n;
+      o.on_i = load.force_on_i + load.dashpot_on_i;
     }
   }
   return out;
@@ -314,7 +316,7 @@ void Bonds<D>::pair_forces(const PairContext<D>& c, std::vector<PairForce<D>>& o
     const auto& p = springs_[k];
     if (!p.intact) continue;
     out.push_back({PairForce<D>::Kind::PoreSpring, p.i, p.j, loads[k].point, loads[k].fn,
-                   loads[k].fs_magnitude});
+                   loads[k].fs_magnitude, loads[k].on_i});
   }
 }
 

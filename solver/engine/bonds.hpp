@@ -53,6 +53,7 @@ class Bonds {
   struct Output {
     double fn = 0, fs = 0, fs_magnitude = 0, moment = 0;
     Vec<D> point = Vec<D>::Zero();
+    Vec<D> on_i = Vec<D>::Zero();  // the force on i (springs and dashpots)
   };
   std::vector<Output> outputs(const PairContext<D>& c) const;
   void pair_forces(const PairContext<D>& c, std::vector<PairForce<D>>& out) const;

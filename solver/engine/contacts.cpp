@@ -19,9 +19,12 @@ ContactsOf<D, M>::ContactsOf(const Scene<D>& scene, std::size_t elements) {
       laws_[a * nm + b] =
           M::between(scene.materials[a], scene.materials[b], scene.contact_law.options);
   for (const auto& w : scene.planar_walls) {
-    for (std::size_t b = 0; b < nm; ++b)
-      wall_laws_.push_back(
-          M::between(scene.materials[w.material], scene.materials[b], scene.contact_law.options));
+    for (std::size_t b = 0; b < nm; ++b) {
+      // A wall's own friction (planar_walls[].mu): both sides' mu set to it, so their mean is.
+      Material mw = scene.materials[w.material], mb = scene.materials[b];
+      if (w.mu >= 0) mw.mu = mb.mu = w.mu;
+      wall_laws_.push_back(M::between(mw, mb, scene.contact_law.options));
+    }
     wall_history_.emplace_back(elements, History::zero());
   }
   wall_near_.resize(scene.planar_walls.size());
@@ -363,6 +366,13 @@ void ContactsOf<D, M>::with_walls(std::size_t e0, std::size_t e1, const Target<D
       }
       t.sum[i].force -= on_wall;
       t.sum[i].moment += cross(Vec<D>(f.lj * f.n), on_wall);
+      if (t.walls) {
+        auto& load = t.walls[w];
+        load.force += on_wall;
+        if (c.dashpots) load.dashpot += dashpot;
+        if (overlap > 0) load.stiffness += M::normal_stiffness(law, s.radius[i], overlap);
+        load.contacts += overlap > 0;
+      }
       if constexpr (M::couples) t.sum[i].moment -= couple;
       if (c.dashpots) {
         t.sum[i].dashpot_force -= dashpot;
@@ -444,7 +454,7 @@ void ContactsOf<D, M>::pair_forces(const PairContext<D>& c, std::vector<PairForc
         element_spring_force<M, D>(laws_[s.material[i] * nm + s.material[j]], overlap, f, 0.0, h, p,
                                    elastic, dissipated, dashpot, couple, dash_couple);
     out.push_back({PairForce<D>::Kind::ElementSpring, i, j, Vec<D>(s.x[i] + f.li * f.n),
-                   -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm()});
+                   -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm(), on_i});
   }
   for (std::size_t w = 0; w < scene.planar_walls.size(); ++w)
     for (int i : wall_near_[w]) {
@@ -461,8 +471,26 @@ void ContactsOf<D, M>::pair_forces(const PairContext<D>& c, std::vector<PairForc
                                      elastic, dissipated, dashpot, couple, dash_couple);
       out.push_back({PairForce<D>::Kind::PlanarWall, i, static_cast<int>(w),
                      Vec<D>(s.x[i] - f.lj * f.n), -on_wall.dot(f.n),
-                     (on_wall - on_wall.dot(f.n) * f.n).norm()});
+                     (on_wall - on_wall.dot(f.n) * f.n).norm(), Vec<D>(-on_wall)});
     }
+}
+
+template <int D, class M>
+std::pair<int, double> ContactsOf<D, M>::touching_stiffness(const std::vector<std::uint8_t>& member,
+                                                            const PairContext<D>& c) const {
+  const auto& s = *c.state;
+  const std::size_t nm = c.scene->materials.size();
+  int count = 0;
+  double k = 0;
+  for (const auto& e : neighbors_.entries()) {
+    if (member[e.i] == member[e.j]) continue;
+    const double overlap = s.radius[e.i] + s.radius[e.j] - (s.x[e.j] - s.x[e.i]).norm();
+    if (overlap <= 0) continue;
+    const double r_eff = s.radius[e.i] * s.radius[e.j] / (s.radius[e.i] + s.radius[e.j]);
+    k += M::normal_stiffness(laws_[s.material[e.i] * nm + s.material[e.j]], r_eff, overlap);
+    ++count;
+  }
+  return {count, k};
 }
 
 template <int D, class M>

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -51,6 +52,12 @@ class ContactsOf {
   // Every contact's force now (elements and planar walls), for outputs: the law at the
   // state with dt = 0 (the histories are not advanced).
   void pair_forces(const PairContext<D>& c, std::vector<PairForce<D>>& out) const;
+
+  // The touching element-springs between the elements marked in `member` (a group of
+  // wall elements) and the others: their count and summed normal stiffness (a servo's
+  // gain, walls.hpp).
+  std::pair<int, double> touching_stiffness(const std::vector<std::uint8_t>& member,
+                                            const PairContext<D>& c) const;
 
   const Neighbors& neighbors() const { return neighbors_; }
   std::size_t memory_bytes() const;
@@ -109,6 +116,10 @@ class Contacts {
   }
   void pair_forces(const PairContext<D>& c, std::vector<PairForce<D>>& out) const {
     visit([&](const auto& k) { k.pair_forces(c, out); });
+  }
+  std::pair<int, double> touching_stiffness(const std::vector<std::uint8_t>& member,
+                                            const PairContext<D>& c) const {
+    return visit([&](const auto& k) { return k.touching_stiffness(member, c); });
   }
   // The Verlet list's size, build count, positions at the last build and rebuild threshold.
   std::size_t pair_count() const {

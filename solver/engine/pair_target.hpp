@@ -22,14 +22,29 @@ struct DeepOverlap {
   double overlap = 0;
 };
 
+// What the elements put on one planar wall in a force evaluation: the force, its dashpot
+// share (for the wall's work and the dashpots' true loss when it moves, walls.hpp), and
+// the touching contacts with their normal stiffness (a servo's gain).
+template <int D>
+struct WallLoad {
+  Vec<D> force = Vec<D>::Zero();
+  Vec<D> dashpot = Vec<D>::Zero();
+  double stiffness = 0;
+  int contacts = 0;
+  void add(const WallLoad& o) {
+    force += o.force, dashpot += o.dashpot, stiffness += o.stiffness, contacts += o.contacts;
+  }
+};
+
 // Where a thread's pair loops put their forces (the state's sums with one thread), their
-// energies, their breaks and a deep overlap.
+// energies, their breaks, a deep overlap and the planar walls' loads (one per wall).
 template <int D>
 struct Target {
   ElementSum<D>* sum;
   SpringTally* tally;
   std::vector<BreakEvent>* breaks;
   DeepOverlap* deep;
+  WallLoad<D>* walls = nullptr;
 };
 
 // What a force evaluation reads besides the pairs: the scene and the state, the
@@ -60,6 +75,7 @@ struct PairForce {
   int j = 0;                      // element index; for a planar wall, the wall's index
   Vec<D> point = Vec<D>::Zero();  // where the force acts
   double fn = 0, ft = 0;          // normal (compression positive), tangential magnitude, N
+  Vec<D> on_i = Vec<D>::Zero();   // the force on i, N (on j: its opposite)
 };
 
 // A force on i at the pair's common point, its opposite on j, into the force and moment

@@ -40,6 +40,8 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
     if (scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder)
       throw std::invalid_argument("the second-order dashpot scheme in 3-D is not built yet");
   }
+  walls_ = Walls<D>(scene_, state_);
+  wall_loads_.resize(scene_.planar_walls.size());
   bonds_.emplace(scene_, state_);
   for (const auto& m : scene_.materials) dashpots_ |= scene_.contact_law.damped(m);
   if (!bonds_->springs().empty())
@@ -55,6 +57,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   load_before_.resize(scene_.loads.size());
   rebuild_neighbors();
   compute_forces(true, nullptr);
+  measure_walls(false);
   if (second_order_) {
     // The first step extrapolates from a force that has not changed yet.
     dv_prev_.resize(state_.size());
@@ -91,6 +94,7 @@ void Simulation<D>::set_threads(int n) {
   sinks_.resize(threads_);
   for (std::size_t q = 1; q < sinks_.size(); ++q)
     sinks_[q].sum.assign(state_.size(), ElementSum<D>::zero());
+  for (auto& k : sinks_) k.walls.resize(scene_.planar_walls.size());
 }
 
 // Each thread's splits and window (ThreadSink), for the static chunks compute_forces()
@@ -181,6 +185,7 @@ double Simulation<D>::load_weight(const Load<D>& load) const {
 template <int D>
 void Simulation<D>::rebuild_neighbors() {
   contacts_->rebuild(context(), skin_, bonds_->bonded_only(scene_), mobile_);
+  walls_.list_rebuilt();
   rebuild_pending_ = false;
   windows_stale_ = true;
 }
@@ -212,9 +217,10 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
   // When every element is mobile, step_once's first pass has zeroed the sums (and the
   // constructor made them zero).
   const bool fill = !all_mobile_;
+  std::fill(wall_loads_.begin(), wall_loads_.end(), WallLoad<D>{});
   if (threads_ == 1) {
     if (fill) std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
-    const Target<D> t{sum_.data(), &tally_, &breaks_, &deep};
+    const Target<D> t{sum_.data(), &tally_, &breaks_, &deep, wall_loads_.data()};
     contacts_->between_elements(0, contacts_->pair_count(), t, energy, c);
     contacts_->with_walls(0, n, t, c);
     if (next == nullptr) {
@@ -249,8 +255,10 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
       k.tally = SpringTally{};
       k.breaks.clear();
       k.deep = DeepOverlap{};
-      const Target<D> own{sum_.data(), &k.tally, &k.breaks, &k.deep};
-      const Target<D> shared{id > 0 ? k.sum.data() : sum_.data(), &k.tally, &k.breaks, &k.deep};
+      std::fill(k.walls.begin(), k.walls.end(), WallLoad<D>{});
+      const Target<D> own{sum_.data(), &k.tally, &k.breaks, &k.deep, k.walls.data()};
+      const Target<D> shared{id > 0 ? k.sum.data() : sum_.data(), &k.tally, &k.breaks, &k.deep,
+                             k.walls.data()};
 #pragma omp barrier
       // In entry and spring order: the shared part, then the thread's own.
       const auto [c0, c1] = chunk(contacts_->pair_count());
@@ -279,6 +287,7 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
       tally_.elastic_pore += k.tally.elastic_pore;
       tally_.dissipated += k.tally.dissipated;
       breaks_.insert(breaks_.end(), k.breaks.begin(), k.breaks.end());
+      for (std::size_t w = 0; w < wall_loads_.size(); ++w) wall_loads_[w].add(k.walls[w]);
       if (k.deep.hit && !deep.hit) deep = k.deep;
     }
   }
@@ -491,6 +500,12 @@ void Simulation<D>::step_once(bool whole, bool check) {
     step2 = std::max(step2, p.step2);
     max_disp2_ = std::max(max_disp2_, p.disp2);
   }
+  if (!walls_.empty()) {
+    // The walls' drift, at their velocities over the same time cell.
+    const auto moved = walls_.move(scene_, state_, time_, dt, steps_ + 1);
+    step2 = std::max(step2, moved.step2);
+    max_disp2_ = std::max(max_disp2_, moved.since_build2);
+  }
   time_ = static_cast<double>(steps_ + 1) * dt;
   ++steps_;
   // An element that moves more than half the smallest radius in one step can pass
@@ -521,9 +536,10 @@ void Simulation<D>::step_once(bool whole, bool check) {
   // The next step's first pass inside this one's bond loop: one thread, a step that
   // leaves its closing half pending, and nothing added to the sums after the bonds.
   const bool fuse = !whole && threads_ == 1 && all_mobile_ && scene_.loads.empty() &&
-                    !second_order_ && !bonds_->blocks().empty();
+                    walls_.empty() && !second_order_ && !bonds_->blocks().empty();
   const Opening next{true, damped, false};
   compute_forces(whole, fuse ? &next : nullptr);
+  measure_walls(true);
   energy_.dissipated += tally_.dissipated;
   if (!whole) {
     pending_close_ = true;
@@ -556,6 +572,15 @@ void Simulation<D>::step_once(bool whole, bool check) {
   for (const auto& p : partial_) energy_.dissipated += p.lost;
   set_energy_totals();
   guard_.check(energy_, scene_.energy_growth, check, time_, steps_);
+}
+
+template <int D>
+void Simulation<D>::measure_walls(bool book) {
+  if (walls_.empty()) return;
+  walls_.measure(
+      wall_loads_, sum_.data(),
+      [&](int w) { return contacts_->touching_stiffness(walls_.members_mask(w), context()); },
+      energy_, book);
 }
 
 template <int D>
@@ -678,6 +703,7 @@ void Simulation<D>::save(CheckpointWriter& out) const {
   out.pod(energy_);
   out.pod(tally_);
   guard_.save(out);
+  walls_.save(out, scene_);
 }
 
 template <int D>
@@ -706,6 +732,7 @@ void Simulation<D>::restore(CheckpointReader& in) {
   in.pod(energy_);
   in.pod(tally_);
   guard_.restore(in);
+  walls_.restore(in, scene_, state_);
 }
 
 template class Simulation<2>;

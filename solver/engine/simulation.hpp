@@ -16,6 +16,7 @@
 #include "engine/element_sum.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/stability_guard.hpp"
+#include "engine/walls.hpp"
 #include "model/critical_step.hpp"
 #include "model/energy.hpp"
 #include "model/laws/bond/pore_spring_2d.hpp"
@@ -65,6 +66,8 @@ class Simulation {
   // The element-springs: their Verlet list's size (pair_count) and builds (builds).
   const Contacts<D>& neighbors() const;
   double skin() const { return skin_; }
+  // The moving walls (moving_walls): what each is doing now.
+  const Walls<D>& walls() const { return walls_; }
   double max_speed() const;
   // Every force between pairs now: element-springs at contacts (elements and planar walls)
   // and intact pore-springs. Reads the state only (the histories are not advanced).
@@ -95,6 +98,7 @@ class Simulation {
     SpringTally tally;
     std::vector<BreakEvent> breaks;
     DeepOverlap deep;
+    std::vector<WallLoad<D>> walls;
     std::size_t split = 0, spring_split = 0;
     std::size_t lo = 0, hi = 0;
   };
@@ -126,6 +130,8 @@ class Simulation {
   // is made too, block by block inside the bond loop (one thread only).
   void compute_forces(bool energy, const Opening* next);
   void rebuild_neighbors();
+  // The moving walls' forces from the evaluation just made, and their work (`book`).
+  void measure_walls(bool book);
   PairContext<D> context() const;
   double load_weight(const Load<D>& load) const;
   void update_energy_totals();
@@ -144,8 +150,10 @@ class Simulation {
   std::optional<Contacts<D>> contacts_;
   std::optional<Bonds<D>> bonds_;
   std::vector<std::vector<int>> load_members_;
-  std::vector<int> mobile_;  // indices of the elements that move
-  bool all_mobile_ = false;  // no wall elements: mobile_[q] == q
+  Walls<D> walls_;
+  std::vector<WallLoad<D>> wall_loads_;  // per planar wall, from the last force evaluation
+  std::vector<int> mobile_;              // indices of the elements that move
+  bool all_mobile_ = false;              // no wall elements: mobile_[q] == q
   // Scenes with dashpots book their work exactly in the kicks (see step()); without,
   // the dashpot shares stay zero and are never read.
   bool dashpots_ = false;

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "analysis/bodies.hpp"
+#include "analysis/laboratory.hpp"
 #include "analysis/metrics.hpp"
 #include "core/errors.hpp"
 #include "core/output.hpp"
@@ -43,11 +44,32 @@ void write_series_header(std::ostream& o, const Scene<D>& scene) {
        "external_work,dissipated,energy_error";
   for (const auto& s : scene.pore_spring_sets) o << ",intact_" << s.name;
   for (const auto& s : scene.pore_spring_sets) o << ",broken_" << s.name;
-  o << ",bodies,max_speed\n";
+  o << ",bodies,max_speed";
+  // The virtual laboratory (model/laboratory.hpp): each moving wall, then the measurements.
+  const char* axes = "xyz";
+  for (const auto& w : scene.moving_walls) {
+    for (int k = 0; k < D; ++k) o << ',' << w.name << '_' << axes[k];
+    for (const char* c : {"u", "v", "force", "stress", "area", "contacts"})
+      o << ',' << w.name << '_' << c;
+  }
+  if (scene.measure.on) {
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) o << ",stress_" << axes[a] << axes[b];
+    o << ",porosity,coordination,rattlers";
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b) o << ",fabric_" << axes[a] << axes[b];
+    for (const auto& e : scene.measure.strains) o << ",strain_" << e.name;
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b) o << ",fit_strain_" << axes[a] << axes[b];
+    for (auto mode : {BreakMode::Tension, BreakMode::Shear, BreakMode::Apex, BreakMode::Bending})
+      o << ",cracks_" << to_string(mode);
+  }
+  o << '\n';
 }
 
 template <int D>
-void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies) {
+void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies,
+                      const Laboratory<D>* laboratory) {
   const auto& e = sim.energy();
   o << num(sim.time()) << ',' << sim.steps() << ',' << num(e.kinetic_translational) << ','
     << num(e.kinetic_rotational) << ',' << num(e.gravitational) << ',' << num(e.elastic_element)
@@ -56,7 +78,30 @@ void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& b
   const auto c = count_springs(sim);
   for (long k : c.intact) o << ',' << k;
   for (long k : c.broken) o << ',' << k;
-  o << ',' << bodies.count << ',' << num(sim.max_speed()) << '\n';
+  o << ',' << bodies.count << ',' << num(sim.max_speed());
+  const auto& scene = sim.scene();
+  for (std::size_t w = 0; w < scene.moving_walls.size(); ++w) {
+    const auto r = sim.walls().reading(static_cast<int>(w), sim.state(), scene);
+    for (int k = 0; k < D; ++k) o << ',' << num(r.position[k]);
+    o << ',' << num(r.u) << ',' << num(r.v) << ','
+      << num(-r.force.dot(scene.moving_walls[w].direction)) << ',' << num(r.stress) << ','
+      << num(r.area) << ',' << r.contacts;
+  }
+  if (laboratory) {
+    const auto lab = laboratory->sample(sim);
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) o << ',' << num(lab.stress(a, b));
+    o << ',' << num(lab.porosity) << ',' << num(lab.coordination) << ',' << lab.rattlers;
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b) o << ',' << num(lab.fabric(a, b));
+    for (double e : lab.strains) o << ',' << num(e);
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b) o << ',' << num(lab.fit_strain(a, b));
+    std::array<long, 4> cracks{};
+    for (const auto& b : sim.breaks()) ++cracks[static_cast<int>(b.mode)];
+    for (long c : cracks) o << ',' << c;
+  }
+  o << '\n';
 }
 
 // frames.csv's columns: 2-D time,id,x,y,rotation,vx,vy,omega,body; 3-D the position, the
@@ -247,6 +292,7 @@ struct RunFiles {
       contacts_csv;
   std::optional<AtomicFile> resolved;
   std::optional<VtkSeries> vtk;
+  std::optional<Laboratory<D>> laboratory;  // the scene's `measure`
   GrowingOutputs growing{series, frames, metrics_csv, cdes_csv, contacts_csv};
 
   RunFiles(const Simulation<D>& sim, const RunOptions& opt)
@@ -264,6 +310,7 @@ struct RunFiles {
       resolved->out() << opt.resolved_yaml;
     }
     if (sim.scene().vtk) vtk.emplace(opt.out_dir / "vtk");
+    if (sim.scene().measure.on) laboratory.emplace(sim);
     write_static_tables(elements_csv.out(), springs_csv.out(), sim);
   }
 
@@ -282,7 +329,7 @@ struct RunFiles {
   void record(const Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result,
               bool frame) {
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
-    write_series_row(series.out(), sim, b);
+    write_series_row(series.out(), sim, b, laboratory ? &*laboratory : nullptr);
     if (frame) write_frame(frames.out(), sim, b);
     if (frame && sim.scene().contacts) write_contacts(contacts_csv.out(), sim);
     if (frame && vtk) vtk->write_frame(sim, b);

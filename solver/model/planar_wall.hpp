@@ -1,6 +1,7 @@
 // Contact of an element with a planar wall: the exact, cheap ground for a flat floor or
-// slope. The wall is a body at rest; the element-spring is the same law as between
-// elements, with the normal from the wall's nearest point to the element's centre.
+// slope. The wall is a rigid body, at rest or translating at its velocity (moving_walls);
+// the element-spring is the same law as between elements, with the normal from the
+// wall's nearest point to the element's centre and the velocity relative to the wall.
 #pragma once
 
 #include <algorithm>
@@ -79,7 +80,7 @@ inline std::optional<std::pair<PairFrame<D>, double>> wall_frame(const PlanarWal
   f.d = d;
   f.lj = r - 0.5 * overlap;  // common point midway into the overlap
   f.li = 0;
-  const Vec<D> vrel = v + cross(omega, Vec<D>(-f.lj * n));
+  const Vec<D> vrel = v - w.velocity + cross(omega, Vec<D>(-f.lj * n));
   f.vn = vrel.dot(n);
   f.vt = vrel - f.vn * n;
   return std::make_pair(f, overlap);

@@ -13,6 +13,7 @@
 
 #include "core/errors.hpp"
 #include "core/geometry.hpp"
+#include "model/laboratory.hpp"
 #include "model/laws/bond/pore_spring_set.hpp"
 #include "model/laws/contact/element_spring.hpp"
 #include "model/parameters.hpp"
@@ -83,14 +84,16 @@ template <int D>
 struct PlanarWall {
   enum class Kind { Plane, Segment, Rectangle, Triangle };
   Kind kind = Kind::Plane;
-  Vec<D> a = Vec<D>::Zero();       // plane: a point on it; segment, triangle: first end or
-                                   // vertex; rectangle: a corner
-  Vec<D> b = Vec<D>::Zero();       // segment: second end; triangle: second vertex;
-                                   // rectangle: the first edge (a vector)
-  Vec<D> c = Vec<D>::Zero();       // triangle: third vertex; rectangle: the second edge,
-                                   // perpendicular to the first
-  Vec<D> normal = Vec<D>::Zero();  // plane: unit normal pointing into the model
+  Vec<D> a = Vec<D>::Zero();         // plane: a point on it; segment, triangle: first end or
+                                     // vertex; rectangle: a corner
+  Vec<D> b = Vec<D>::Zero();         // segment: second end; triangle: second vertex;
+                                     // rectangle: the first edge (a vector)
+  Vec<D> c = Vec<D>::Zero();         // triangle: third vertex; rectangle: the second edge,
+                                     // perpendicular to the first
+  Vec<D> normal = Vec<D>::Zero();    // plane: unit normal pointing into the model
+  Vec<D> velocity = Vec<D>::Zero();  // a moving wall's (moving_walls), else at rest
   int material = 0;
+  double mu = -1;  // the friction of its contacts, if given (a frictionless platen: 0)
   SourceMark mark;
 };
 
@@ -153,6 +156,8 @@ struct Scene {
   std::vector<PoreSpringRule> pore_spring_rules;
   std::vector<PlanarWall<D>> planar_walls;
   std::vector<Load<D>> loads;
+  std::vector<MovingWall<D>> moving_walls;
+  Measurement<D> measure;
   // What the generators that report made (random_packing): for `edem check` and
   // summary.json.
   std::vector<GeneratorReport> generated;

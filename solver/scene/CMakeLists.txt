@@ -2,7 +2,7 @@
 # reader per generator (generators/, with the table from key to reader), the geometry
 # builders, the checks and the resolved writer. No OpenMP: the fuzz build uses it alone.
 edem_library(edem_scene
-  reader.cpp values.cpp scene_builder.cpp resolved.cpp keys.cpp builders_2d.cpp builders_3d.cpp
+  reader.cpp values.cpp scene_builder.cpp laboratory.cpp resolved.cpp keys.cpp builders_2d.cpp builders_3d.cpp
   generators/lattice.cpp generators/element_line.cpp generators/element_polyline.cpp
   generators/element_plane.cpp generators/polyhedron.cpp generators/hollow_square.cpp
   generators/polygon.cpp generators/assembly.cpp generators/irregular_blocks.cpp

@@ -17,10 +17,11 @@ namespace edem {
 
 template <int D>
 Scene<D> SceneBuilder<D>::build() {
-  in.only_keys(root_, "",
-               {"description", "dimension", "time", "output", "gravity", "damping", "contact_law",
-                "materials", "pore_spring_sets", "elements", "generators", "planar_walls",
-                "pore_springs", "loads", "neighbor", "stability", "perturb"});
+  in.only_keys(
+      root_, "",
+      {"description", "dimension", "time", "output", "gravity", "damping", "contact_law",
+       "materials", "pore_spring_sets", "elements", "generators", "planar_walls", "pore_springs",
+       "loads", "neighbor", "stability", "perturb", "moving_walls", "measure"});
   const YAML::Node d = root_["dimension"];
   const auto dim = d ? in.integer(d, "dimension") : 2;
   if (dim != 2 && dim != 3) in.fail(d, "dimension", "must be 2 or 3");
@@ -37,6 +38,8 @@ Scene<D> SceneBuilder<D>::build() {
   if (scene.elements.empty()) in.fail(root_, "elements", "the scene has no elements");
   check_elements();
   read_planar_walls();
+  read_moving_walls();
+  read_measurement();
   read_pore_spring_rules();
   read_loads();
   read_gravity_and_damping();
@@ -200,16 +203,18 @@ template <int D>
 void SceneBuilder<D>::read_planar_walls() {
   each_item("planar_walls", [&](const YAML::Node& n, const std::string& key) {
     if constexpr (D == 2) {
-      in.only_keys(n, key, {"type", "point", "normal", "from", "to", "material"});
+      in.only_keys(n, key, {"type", "point", "normal", "from", "to", "material", "mu"});
     } else {
       in.expect_map(n, key);
       if (const auto t = n["type"]; t && t.IsScalar() && t.Scalar() == "segment")
         in.fail(t, key + ".type", "'segment' is 2-D only; in 3-D use 'rectangle' or 'triangle'");
-      in.only_keys(n, key, {"type", "point", "normal", "corner", "edges", "vertices", "material"});
+      in.only_keys(n, key,
+                   {"type", "point", "normal", "corner", "edges", "vertices", "material", "mu"});
     }
     PlanarWall<D> w;
     w.mark = mark_of(n);
     w.material = material_ref(n, key);
+    if (n["mu"]) w.mu = in.non_negative_or(n, key, "mu", 0);
     const std::string type = n["type"] ? in.text(n["type"], key + ".type") : "";
     if (type == "plane") {
       if (!n["point"] || !n["normal"]) in.fail(n, key, "a plane needs 'point' and 'normal'");

@@ -267,6 +267,8 @@ class SceneBuilder {
   void read_elements();
   void check_elements();
   void read_planar_walls();
+  void read_moving_walls();  // laboratory.cpp
+  void read_measurement();
   void read_pore_spring_rules();
   void read_loads();
   void read_gravity_and_damping();

@@ -40,6 +40,46 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 
 TEST(ConfigErrors, GoodSceneLoads) { EXPECT_EQ(error_of(kGood), "(no error)"); }
 
+// The laboratory's sections (moving_walls, measure): kGood between two planes.
+const std::string kLab = std::string(kGood) + R"(planar_walls:
+  - {type: plane, point: [0, -0.5], normal: [0, 1], material: m}
+  - {type: plane, point: [0, 0.5], normal: [0, -1], material: m}
+moving_walls:
+  - {name: bottom, planar_wall: 0, velocity: 0, area: 2}
+  - {name: top, planar_wall: 1, servo: {stress: 1.0e3, max_speed: 0.1}, area: 2}
+)";
+
+TEST(ConfigErrors, LaboratoryInputIsRefusedWithItsKey) {
+  EXPECT_EQ(error_of(kLab), "(no error)");
+  EXPECT_EQ(
+      error_of(replaced(kLab, "servo: {stress: 1.0e3, max_speed: 0.1}", "servo: {max_speed: 0.1}")),
+      "test.yaml:16:40: key 'moving_walls[1].servo.stress': is required (the target "
+      "stress, Pa, compression positive)");
+  EXPECT_EQ(error_of(replaced(kLab, "max_speed: 0.1}", "max_speed: 0.1, gain_factor: 1.5}")),
+            "test.yaml:16:85: key 'moving_walls[1].servo.gain_factor': must be in (0, 1]: above "
+            "1 the servo overshoots its target every step, above 2 it diverges");
+  EXPECT_EQ(error_of(replaced(kLab, "{name: bottom, planar_wall: 0, velocity: 0, area: 2}",
+                              "{name: bottom, planar_wall: 0, velocity: 0}")),
+            "test.yaml:15:5: key 'moving_walls[0]': must give either 'area' (m, per metre of "
+            "thickness) or 'span' (the moving walls across it)");
+  // A wall that starts inside the elements.
+  EXPECT_EQ(error_of(replaced(kLab, "point: [0, 0.5]", "point: [0, 0.3]")),
+            "test.yaml:13:5: key 'planar_walls[1]': element 0 overlaps planar_walls[1] by 0.2 m "
+            "at the start (more than stability.overlap_tolerance = 0.01 of its radius)");
+  // A region that holds no element.
+  EXPECT_EQ(error_of(kLab + "measure: {region: {box: [[5, 5], [6, 6]]}}\n"),
+            "test.yaml:17:19: key 'measure.region': contains no element (by centre) at the "
+            "start");
+  EXPECT_EQ(error_of(kLab + "measure: {region: {walls: [bottom, top]}}\n"),
+            "test.yaml:17:27: key 'measure.region.walls': must name 4 walls, two along each axis");
+  // A group that holds an element that is not a wall element.
+  EXPECT_EQ(error_of(replaced(
+                replaced(kLab, "material: m}\n  - {id: 1", "material: m, group: g}\n  - {id: 1"),
+                "planar_wall: 0, velocity: 0", "group: g, direction: [0, 1], velocity: 0")),
+            "test.yaml:15:27: key 'moving_walls[0].group': element 0 of the group is not a wall "
+            "element (wall: true): a moving wall moves wall elements only");
+}
+
 TEST(ConfigErrors, UnknownKeyNamesLineColumnAndKey) {
   EXPECT_EQ(error_of(replaced(kGood, "k_es: 1.5e5,", "k_ess: 1.5e5,")),
             "test.yaml:3:30: key 'materials.m.k_ess': unknown key (expected one of: rho, "
@@ -47,7 +87,8 @@ TEST(ConfigErrors, UnknownKeyNamesLineColumnAndKey) {
   EXPECT_EQ(error_of(std::string(kGood) + "gravty: {magnitude: 9.81}\n"),
             "test.yaml:11:1: key 'gravty': unknown key (expected one of: description, dimension, "
             "time, output, gravity, damping, contact_law, materials, pore_spring_sets, elements, "
-            "generators, planar_walls, pore_springs, loads, neighbor, stability, perturb)");
+            "generators, planar_walls, pore_springs, loads, neighbor, stability, perturb, "
+            "moving_walls, measure)");
 }
 
 TEST(ConfigErrors, WrongTypeIsNamed) {

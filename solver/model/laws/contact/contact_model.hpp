@@ -201,6 +201,13 @@ struct ContactModel {
       return Tangential::released(c.tangential, h.tangential);
   }
 
+  // The normal spring's tangent stiffness at an overlap (a servo wall's gain, walls.hpp).
+  static double normal_stiffness(const Coef<double>& c, double r_eff, double overlap) {
+    PairStiffness s;
+    Normal::stiffness(c.normal, PairScale{r_eff, overlap, 0, 0}, s);
+    return s.normal.k;
+  }
+
   // The modes the critical step sees (model/critical_step.cpp), at the pair's scale.
   static PairStiffness stiffness(const Coef<double>& c, const PairScale& p) {
     PairStiffness s;
