@@ -247,3 +247,54 @@ measure:
 
 }  // namespace laboratory_test
 }  // namespace edem
+
+namespace edem {
+namespace laboratory_test {
+
+TEST(Laboratory, GroupOfWallElementsPressesAndServoHolds) {
+  // A disk on a floor under a platen of three wall elements moved down by 1 mm and held:
+  // at rest, both contacts (k_en each, in series) carry k_en / 2 x 1 mm; then a servo on
+  // the same platen to 2e4 N over an area of 1 holds it.
+  const std::string base = R"(
+time: {dt: 1.0e-4, end: 1.0}
+damping: {translational: 50}
+materials:
+  m: {rho: 100, k_en: 1.0e6}
+elements:
+  - {id: 0, x: [0, 0.5], r: 0.5, material: m}
+  - {id: 1, x: [-1, 1.5], r: 0.5, material: m, wall: true, group: platen}
+  - {id: 2, x: [0, 1.5], r: 0.5, material: m, wall: true, group: platen}
+  - {id: 3, x: [1, 1.5], r: 0.5, material: m, wall: true, group: platen}
+planar_walls:
+  - {type: plane, point: [0, 0], normal: [0, 1], material: m}
+)";
+  Simulation<2> pressed(test::scene_from(base + R"(moving_walls:
+  - {name: platen, group: platen, direction: [0, -1], area: 1,
+     velocity: [[0, 0.01], [0.1, 0.01], [0.1001, 0]]}
+)"));
+  pressed.advance(10000);
+  const auto r = pressed.walls().reading(0, pressed.state(), pressed.scene());
+  // The table's area: 0.01 m/s for 0.1 s, and the ramp to rest over 1e-4 s.
+  const double u = 0.01 * 0.1 + 0.5 * 0.01 * 1.0e-4;
+  EXPECT_NEAR(r.u, u, 1e-12);
+  EXPECT_NEAR(r.stress / (0.5e6 * u), 1.0, 1e-6);
+  EXPECT_NEAR(pressed.state().x[2].y(), 1.5 - u, 1e-12);
+  EXPECT_LT(std::abs(pressed.balance_error()), 1e-3);
+  // The wall's work is the energy the springs hold plus what the damping took.
+  const auto& e = pressed.energy();
+  EXPECT_NEAR(e.external_work, e.elastic_element + e.dissipated + e.kinetic_translational,
+              1e-3 * e.external_work);
+
+  Simulation<2> servo(test::scene_from(base + R"(moving_walls:
+  - {name: platen, group: platen, direction: [0, -1], area: 1,
+     servo: {stress: 2.0e2, max_speed: 0.01}}
+)"));
+  servo.advance(10000);
+  const auto s = servo.walls().reading(0, servo.state(), servo.scene());
+  EXPECT_NEAR(s.stress / 2.0e2, 1.0, 0.01);
+  EXPECT_EQ(s.contacts, 1);
+  EXPECT_NEAR(s.stiffness, 1.0e6, 1e-6);
+}
+
+}  // namespace laboratory_test
+}  // namespace edem
