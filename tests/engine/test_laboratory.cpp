@@ -84,6 +84,15 @@ Plane plane_constants(double exx, double eyy, double sxx, double syy) {
   return {4 * mu * (lambda + mu) / (lambda + 2 * mu), lambda / (lambda + 2 * mu)};
 }
 
+// The relative errors against the closed forms, in the test's XML record
+// (--gtest_output=xml).
+void record_errors(const Plane& p, double kn, double ks) {
+  ::testing::Test::RecordProperty(
+      "E_error", std::to_string(p.E / (2 * std::sqrt(3.0) * kn * (kn + ks) / (3 * kn + ks)) - 1));
+  ::testing::Test::RecordProperty("nu_error",
+                                  std::to_string(p.nu / ((kn - ks) / (3 * kn + ks)) - 1));
+}
+
 // The interior's E and nu: its strain fitted to its elements, its stress by Love-Weber
 // over its elements, with each element's own cell (sqrt(3)/2 d^2, strained) as its volume:
 // counted by centre, the box holds a whole number of cells, not its own area.
@@ -102,6 +111,7 @@ TEST(Laboratory, HexagonalLatticeElasticConstantsArePoreSpringsAlone) {
   Simulation<2> sim(test::scene_from(biaxial_lattice(false, 0.001, 1.0e4)));
   const auto p = measured(sim);
   const double kn = 4.5e7, ks = 2.25e7;
+  record_errors(p, kn, ks);
   EXPECT_NEAR(p.E / (2 * std::sqrt(3.0) * kn * (kn + ks) / (3 * kn + ks)), 1.0, 0.01);
   EXPECT_NEAR(p.nu / ((kn - ks) / (3 * kn + ks)), 1.0, 0.01);
 }
@@ -134,6 +144,7 @@ TEST(Laboratory, HexagonalLatticeInCompressionAddsTheElementSprings) {
       b.fit_strain(0, 0) - a.fit_strain(0, 0), b.fit_strain(1, 1) - a.fit_strain(1, 1),
       cell_stress(b, 0) - cell_stress(a, 0), cell_stress(b, 1) - cell_stress(a, 1));
   const double kn = 4.5e7 + 9.0e7, ks = 2.25e7 + 4.5e7;
+  record_errors(p, kn, ks);
   EXPECT_NEAR(p.E / (2 * std::sqrt(3.0) * kn * (kn + ks) / (3 * kn + ks)), 1.0, 0.01);
   EXPECT_NEAR(p.nu / ((kn - ks) / (3 * kn + ks)), 1.0, 0.01);
 }
@@ -153,6 +164,9 @@ TEST(Laboratory, LoveWeberStressIsTheWallsStressAtRestAndSymmetric) {
              bottom = w.reading(0, sim.state(), sim.scene());
   const auto left = w.reading(2, sim.state(), sim.scene()),
              right = w.reading(3, sim.state(), sim.scene());
+  ::testing::Test::RecordProperty("yy_vs_top", std::to_string(s.stress(1, 1) / top.stress - 1));
+  ::testing::Test::RecordProperty("xx_vs_left", std::to_string(s.stress(0, 0) / left.stress - 1));
+  ::testing::Test::RecordProperty("servo_error", std::to_string(left.stress / 1.0e5 - 1));
   EXPECT_NEAR(s.stress(1, 1) / top.stress, 1.0, 1e-3);
   EXPECT_NEAR(s.stress(1, 1) / bottom.stress, 1.0, 1e-3);
   EXPECT_NEAR(s.stress(0, 0) / left.stress, 1.0, 1e-3);
@@ -238,6 +252,8 @@ measure:
   // Love-Weber over the 216 cells, strained.
   const double cells = 216 * d * d * d * (1 - ezz);
   const double szz = s.stress(2, 2) * s.volume / cells;
+  ::testing::Test::RecordProperty("E_error", std::to_string(szz / ezz / (kn / d) - 1));
+  ::testing::Test::RecordProperty("nu", std::to_string(exx / ezz));
   EXPECT_NEAR(szz / ezz / (kn / d), 1.0, 0.01);
   EXPECT_LT(std::abs(exx), 1e-3 * ezz);
   // Both walls see what the medium holds: F / A with A the sample's cross-section.
