@@ -79,6 +79,7 @@ template <bool Energy>
       load.broke->time = c.time;
       load.broke->step = c.steps;
       load.broke->spring = k;
+      for (int a = 0; a < D; ++a) load.broke->at[a] = 0.5 * (s.x[i][a] + s.x[j][a]);
       t.breaks->push_back(*load.broke);
       return;
     }
@@ -230,6 +231,7 @@ void Bonds<D>::spheres(std::size_t lo, std::size_t hi, const Target<D>& t, bool 
         e.time = c.time, e.step = c.steps, e.spring = k;
         e.i = i, e.j = j, e.set = p.set, e.mode = *mode;
         e.ratio = l.d / p.d0, e.fn = l.fn, e.fs = l.fs();
+        for (int a = 0; a < 3; ++a) e.at[a] = 0.5 * (s.x[i][a] + s.x[j][a]);
         t.breaks->push_back(e);
         continue;
       }

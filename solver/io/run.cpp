@@ -415,11 +415,15 @@ bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, 
 // breaks.csv: every break of the run, in the order they happened.
 template <int D>
 void write_breaks(std::ostream& bo, const Simulation<D>& sim) {
-  bo << "time,step,id_i,id_j,set,mode,ratio,fn,fs\n";
-  for (const auto& e : sim.breaks())
+  bo << (D == 2 ? "time,step,id_i,id_j,set,mode,ratio,fn,fs,x,y\n"
+                : "time,step,id_i,id_j,set,mode,ratio,fn,fs,x,y,z\n");
+  for (const auto& e : sim.breaks()) {
     bo << num(e.time) << ',' << e.step << ',' << sim.state().id[e.i] << ',' << sim.state().id[e.j]
        << ',' << sim.scene().pore_spring_sets[e.set].name << ',' << to_string(e.mode) << ','
-       << num(e.ratio) << ',' << num(e.fn) << ',' << num(e.fs) << '\n';
+       << num(e.ratio) << ',' << num(e.fn) << ',' << num(e.fs);
+    for (int a = 0; a < D; ++a) bo << ',' << num(e.at[a]);
+    bo << '\n';
+  }
 }
 
 // summary.json: provenance, the scene as it ran, the counts, the stepping, the final

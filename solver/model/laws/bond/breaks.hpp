@@ -41,6 +41,7 @@ struct BreakEvent {
   double ratio = 0;  // d / d0 at the break
   double fn = 0;     // normal force, compression positive, N
   double fs = 0;     // tangential force magnitude, N
+  double at[3] = {0, 0, 0};  // where: the midpoint of the two centres (x, y; z in 3-D), m
 };
 
 // The Coulomb criterion on the bond's own line C + mu F_n (F_n compressive positive):
