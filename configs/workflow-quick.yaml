@@ -77,3 +77,17 @@ sweeps:
     parameters:
       pore_spring_sets.between.beta: [1.001, 1.1]
     metrics: [broken_between, bodies]
+
+# The virtual laboratory, small: one specimen per test, shortened, two rates, two
+# stiffness ratios, two betas.
+laboratory:
+  tests: [lab_biaxial, lab_ucs, lab_brazilian, lab_triaxial_3d, lab_lattice]
+  seeds: [7]
+  overrides:
+    lab_biaxial: [time.end=11]
+    lab_ucs: [time.end=6]
+    lab_brazilian: [time.end=6]
+    lab_triaxial_3d: [time.end=3]
+  rate: {test: lab_ucs, velocities: [0.1, 0.05]}
+  stiffness: {tests: [lab_lattice], ratios: [0.25, 1.0]}
+  strength: {tests: [lab_ucs, lab_brazilian], beta: [1.005, 1.02], cohesion: [10000]}

@@ -143,3 +143,18 @@ sweeps:
       pore_spring_sets.table3.k_ps: [3.0e+6, 1.5e+6, 7.5e+5, 3.75e+5, 1.875e+5, 3.0e+4, 3.0e+3]
       time.dt: [1.0e-4, 1.414214e-4, 2.0e-4, 2.828427e-4, 4.0e-4, 1.0e-3, 3.162278e-3]
     metrics: [max_runout, cdes_rotated_over_45deg, bodies]
+
+# The virtual laboratory (issue 30): the lab scenes on three specimens each (packing
+# seeds 7, 8, 9), the loading-rate study (the UCS test's platen from 0.4 m/s down, halved
+# until the peak changes by less than 2 %), and the calibration sweeps: k_ps / k_pn of
+# every set to E and nu (the lattice against its closed form, the biaxial medium as
+# measured), and the weak set's beta and cohesion to the UCS and the tensile strength.
+laboratory:
+  tests: [lab_biaxial, lab_ucs, lab_brazilian, lab_triaxial_3d, lab_lattice]
+  seeds: [7, 8, 9]
+  rate: {test: lab_ucs, velocities: [0.4, 0.2, 0.1, 0.05, 0.025, 0.0125], tolerance: 0.02}
+  stiffness: {tests: [lab_lattice, lab_biaxial], ratios: [0, 0.1, 0.25, 0.5, 0.75, 1.0]}
+  strength:
+    tests: [lab_ucs, lab_brazilian]
+    beta: [1.002, 1.005, 1.01, 1.02, 1.05]
+    cohesion: [5000, 10000, 20000, 40000]

@@ -72,6 +72,10 @@ if(DEBIAN_PYTHON)
   add_test(NAME python.run_reader
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_edem_run.py
                    $<TARGET_FILE:edem>)
+  # The laboratory's properties (python/edem_lab.py) against exact answers and a real run.
+  add_test(NAME python.lab_properties
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_edem_lab.py
+                   $<TARGET_FILE:edem>)
   # A scene of 1e6 elements: loads, validates, runs three steps; prints its peak memory.
   add_test(NAME large.million_elements
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/large/test_million_elements.py

@@ -55,7 +55,7 @@ void write_series_header(std::ostream& o, const Scene<D>& scene) {
   if (scene.measure.on) {
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) o << ",stress_" << axes[a] << axes[b];
-    o << ",porosity,coordination,rattlers";
+    o << ",region_elements,porosity,coordination,rattlers";
     for (int a = 0; a < D; ++a)
       for (int b = a; b < D; ++b) o << ",fabric_" << axes[a] << axes[b];
     for (const auto& e : scene.measure.strains) o << ",strain_" << e.name;
@@ -91,7 +91,8 @@ void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& b
     const auto lab = laboratory->sample(sim);
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) o << ',' << num(lab.stress(a, b));
-    o << ',' << num(lab.porosity) << ',' << num(lab.coordination) << ',' << lab.rattlers;
+    o << ',' << lab.elements << ',' << num(lab.porosity) << ',' << num(lab.coordination) << ','
+      << lab.rattlers;
     for (int a = 0; a < D; ++a)
       for (int b = a; b < D; ++b) o << ',' << num(lab.fabric(a, b));
     for (double e : lab.strains) o << ',' << num(e);

@@ -196,7 +196,7 @@ TEST(Scenes, EveryScenesEnergyBalanceStaysBelowOnePerMille) {
       ++scenes;
       check_balance<2>(f.path(), scheme);
     }
-    EXPECT_EQ(scenes, std::string(scheme) == "half_step" ? 22 : 15);
+    EXPECT_EQ(scenes, std::string(scheme) == "half_step" ? 23 : 16);
   }
 }
 

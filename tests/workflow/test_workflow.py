@@ -64,6 +64,19 @@ class DryRun(unittest.TestCase):
         self.assertEqual(jobs["column_collapse_figure"], 2)
         self.assertEqual(jobs["repose"], 1)
         self.assertEqual(jobs["repose_figure"], 1)
+        # The laboratory: each test on each seed, each rate, each stiffness ratio (on each
+        # seed but for the lattice), each strength point on each seed; one table, one set
+        # of figures.
+        lab = config["laboratory"]
+        seeds = len(lab["seeds"])
+        expected = (len(lab["tests"]) * seeds + len(lab["rate"]["velocities"])
+                    + sum(len(lab["stiffness"]["ratios"]) * (1 if t == "lab_lattice" else seeds)
+                          for t in lab["stiffness"]["tests"])
+                    + len(lab["strength"]["tests"]) * len(lab["strength"]["beta"])
+                    * len(lab["strength"]["cohesion"]) * seeds)
+        self.assertEqual(jobs["lab_run"], expected)
+        self.assertEqual(jobs["lab_collect"], 1)
+        self.assertEqual(jobs["lab_figures"], 1)
 
 
 class SweepConfig(unittest.TestCase):
@@ -160,7 +173,7 @@ class QuickRun(unittest.TestCase):
                  "fig03_cases_3d", "fig04_3d", "fig10_slope_3d", "fig11b_velocity_3d"]
         names += [f"sweep_{s}" for s in self.config["sweeps"]]
         names += ["speed_accuracy", "throughput", "column_collapse", "column_collapse_3d",
-                  "angle_of_repose"]
+                  "angle_of_repose", "lab_stress_strain", "lab_failure", "lab_calibration"]
         for name in names:
             for ext in ("png", "pdf"):
                 path = figures / f"{name}.{ext}"
@@ -211,6 +224,30 @@ class QuickRun(unittest.TestCase):
             self.assertEqual(pd.read_csv(run / "metrics.csv").columns[:3].tolist(),
                              ["time", "bodies", "broken_inside_tension"])
             self.assertTrue((self.results / "benchmarks" / "run_scene" / f"{scene}.tsv").is_file())
+
+    def test_laboratory_tables(self):
+        studies = self.results / "studies"
+        lab = pd.read_csv(studies / "laboratory.csv")
+        tests = set(self.config["laboratory"]["tests"])
+        self.assertEqual(set(lab["test"]), tests)
+        for col in ("E", "nu", "peak", "peak_strain", "residual", "cracks", "plane_angle",
+                    "inertial_number", "tensile_strength", "wall_seconds"):
+            self.assertIn(col, lab.columns)
+        # The lattice against its closed form, within 1 %, at every stiffness ratio.
+        lat = lab[lab["test"] == "lab_lattice"]
+        self.assertTrue(((lat["E"] / lat["E_exact"] - 1).abs() < 0.01).all(), lat)
+        self.assertTrue(((lat["nu"] - lat["nu_exact"]).abs() < 0.01).all(), lat)
+        # Quasi-static: each test's own loading has an inertial number below 1e-3 (the rate
+        # study goes faster on purpose).
+        own = lab[lab["variant"].str.fullmatch(r"seed=[0-9]+")]
+        self.assertTrue((own["inertial_number"].dropna() < 1e-3).all())
+        props = pd.read_csv(studies / "laboratory_properties.csv")
+        self.assertIn("peak_mean", props.columns)
+        rate = pd.read_csv(studies / "laboratory_rate.csv")
+        self.assertEqual(len(rate), len(self.config["laboratory"]["rate"]["velocities"]))
+        for col in ("v", "peak", "change_from_half", "error_vs_slowest", "wall_seconds",
+                    "converged"):
+            self.assertIn(col, rate.columns)
 
     def test_studies_have_their_tables(self):
         studies = self.results / "studies"
@@ -296,10 +333,12 @@ class QuickRun(unittest.TestCase):
             self.assertIn(name, html)
         # One caption per figure: 18 paper figures (the force chains, the random medium's
         # two and the four 3-D ones too), the sweeps, 5 studies (speed and accuracy,
-        # throughput, the column collapse in 2-D and 3-D, the angle of repose), the
-        # animations.
+        # throughput, the column collapse in 2-D and 3-D, the angle of repose), the 3
+        # laboratory figures (stress-strain, failure, calibration), the animations.
+        for name in ["lab_stress_strain.png", "lab_failure.png", "lab_calibration.png"]:
+            self.assertIn(name, html)
         self.assertEqual(html.count('"caption": "<p>'),
-                         18 + len(self.config["sweeps"]) + 5 + len(self.config["scenes"]))
+                         18 + len(self.config["sweeps"]) + 5 + 3 + len(self.config["scenes"]))
         self.assertIn("workflow-quick.yaml", html)
 
     def test_second_run_does_nothing(self):

@@ -215,3 +215,79 @@ def collapse_runs(study):
         for a in c.get("aspect_ratios", [])
         for seed in c.get("seeds", [1])
     ]
+
+
+# The virtual laboratory (rules in laboratory.smk): its runs as (test, variant) pairs, a
+# variant naming its parameters as key=value joined by "__": seed (the specimen's packing
+# seed), v (the top platen's speed, m/s: the run's end and series interval scale as 1/v,
+# so that every rate reaches the same strain), kratio (k_ps / k_pn of every set), beta and
+# cohesion (of the weak `between` set).
+LAB = config.get("laboratory", {"tests": [], "seeds": []})
+
+
+def lab_variant(**parts):
+    return "__".join(f"{k}={format_value(v)}" for k, v in parts.items())
+
+
+def _lab_runs():
+    runs = []
+    seeded = lambda test: test != "lab_lattice"  # noqa: E731  (a lattice has no packing)
+    for test in LAB["tests"]:
+        for seed in LAB["seeds"]:
+            runs.append((test, lab_variant(seed=seed)))
+    rate = LAB.get("rate")
+    if rate:
+        for v in rate["velocities"]:
+            runs.append((rate["test"], lab_variant(v=v, seed=LAB["seeds"][0])))
+    stiffness = LAB.get("stiffness")
+    if stiffness:
+        for test in stiffness["tests"]:
+            for k in stiffness["ratios"]:
+                for seed in (LAB["seeds"] if seeded(test) else [None]):
+                    runs.append((test, lab_variant(kratio=k) if seed is None
+                                 else lab_variant(kratio=k, seed=seed)))
+    strength = LAB.get("strength")
+    if strength:
+        for test in strength["tests"]:
+            for beta in strength["beta"]:
+                for c in strength["cohesion"]:
+                    for seed in LAB["seeds"]:
+                        runs.append((test, lab_variant(beta=beta, cohesion=c, seed=seed)))
+    return list(dict.fromkeys(runs))
+
+
+LAB_RUNS = _lab_runs()
+
+
+def lab_overrides(test, variant):
+    """The --set arguments of a laboratory run: the config's for its test, then its
+    variant's."""
+    with open(scene_file(test)) as f:
+        scene = yaml.safe_load(f)
+    sets = list(LAB.get("overrides", {}).get(test, []))
+    end = next((float(o.split("=", 1)[1]) for o in sets if o.startswith("time.end=")),
+               float(scene["time"]["end"]))
+    parts = dict(p.split("=", 1) for p in variant.split("__"))
+    packing = next((k for k, g in enumerate(scene.get("generators", []))
+                    if "random_packing" in g), None)
+    if "seed" in parts and packing is not None:
+        sets.append(f"generators.{packing}.random_packing.seed={parts['seed']}")
+    if "v" in parts:
+        walls = [w["name"] for w in scene["moving_walls"]]
+        top = walls.index("top")
+        v0 = float(scene["moving_walls"][top]["velocity"])
+        v = float(parts["v"])
+        series = float(scene["output"]["series_interval"])
+        sets = [o for o in sets if not o.startswith("time.end=")]
+        sets += [f"moving_walls.{top}.velocity={parts['v']}",
+                 f"time.end={format_value(end * v0 / v)}",
+                 f"output.series_interval={format_value(series * v0 / v)}",
+                 f"output.frame_interval={format_value(end * v0 / v / 4)}"]
+    if "kratio" in parts:
+        for name, s in scene["pore_spring_sets"].items():
+            sets.append(f"pore_spring_sets.{name}.k_ps="
+                        f"{format_value(float(parts['kratio']) * float(s['k_pn']))}")
+    for key in ("beta", "cohesion"):
+        if key in parts:
+            sets.append(f"pore_spring_sets.between.{key}={parts[key]}")
+    return " ".join(f"--set {o}" for o in sets)

@@ -19,6 +19,8 @@ rule accuracy_study:
 rule accuracy_figure:
     input:
         f"{RESULTS}/studies/accuracy.csv",
+        # The laboratory's loading-rate study (laboratory.smk), when configured.
+        lab_rate=f"{RESULTS}/studies/laboratory_rate.csv" if LAB.get("rate") else [],
     output:
         figures=[
             report(

@@ -27,6 +27,59 @@ properties:
   repose:
     $ref: "#/definitions/collapse_study"
     description: the 2-D heap, released to both sides, whose slopes give the angle of repose (rule repose)
+  laboratory:
+    type: object
+    additionalProperties: false
+    description: >-
+      the virtual laboratory (rules lab_run, lab_collect, lab_figures): the lab scenes on
+      specimens of several packing seeds, the loading-rate study and the calibration sweeps
+    properties:
+      tests:
+        type: array
+        items: {type: string, pattern: "^lab_[a-z0-9_]+$"}
+        description: the lab scenes (configs/scenes/lab_*.yaml) run on every seed
+      seeds:
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 0}
+        description: the specimens' packing seeds (the replicates; the scenes' own is 7)
+      elastic:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, minimum: 0, maximum: 1}
+        description: the share of the peak between which E and nu are fitted (default [0.1, 0.5])
+      overrides:
+        type: object
+        additionalProperties: {type: array, items: {type: string}}
+        description: --set overrides per lab scene (the quick variant shortens)
+      rate:
+        type: object
+        additionalProperties: false
+        properties:
+          test: {type: string}
+          velocities: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0}}
+          tolerance: {type: number, exclusiveMinimum: 0, default: 0.02}
+        required: [test, velocities]
+        description: the loading-rate study, the top platen's speeds (each run to the same strain)
+      stiffness:
+        type: object
+        additionalProperties: false
+        properties:
+          tests: {type: array, items: {type: string}}
+          ratios: {type: array, items: {type: number, minimum: 0}}
+        required: [tests, ratios]
+        description: k_ps / k_pn of every set, mapped to E and nu
+      strength:
+        type: object
+        additionalProperties: false
+        properties:
+          tests: {type: array, items: {type: string}}
+          beta: {type: array, items: {type: number, minimum: 1}}
+          cohesion: {type: array, items: {type: number, minimum: 0}}
+        required: [tests, beta, cohesion]
+        description: the weak set's beta and cohesion, mapped to the UCS and the tensile strength
+    required: [tests, seeds]
   throughput_repetitions:
     type: integer
     minimum: 1

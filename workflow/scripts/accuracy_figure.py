@@ -1,7 +1,10 @@
 """The speed/accuracy trade, for both dashpot schemes (time.dashpots): each reference
 problem's error against dt / dt_critical and against wall time (the Pareto front), with
 the observed order fitted per problem and scheme, and the largest dt that keeps the
-error under the tolerance at that dt and every smaller one."""
+error under the tolerance at that dt and every smaller one. With the laboratory's
+loading-rate study (laboratory_rate.csv), a third panel: a lab test's peak strength
+error against its cost as the platen's speed is halved, the other trade of a DEM
+laboratory (quasi-static only when loaded slowly)."""
 
 import math
 import sys
@@ -41,7 +44,13 @@ if "scheme" not in table:
     table["scheme"] = "half_step"
 tol = snakemake.params.tolerance  # noqa: F821
 rows = []
-fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5))
+lab_rate = snakemake.input.get("lab_rate") if hasattr(snakemake.input, "get") else None  # noqa: F821
+if isinstance(lab_rate, list):
+    lab_rate = lab_rate[0] if lab_rate else None
+if lab_rate:
+    fig, (left, right, lab) = plt.subplots(1, 3, figsize=(19, 5))
+else:
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5))
 colours = {}
 for (problem, scheme), part in table.groupby(["problem", "scheme"], sort=False):
     part = part.sort_values("dt_fraction")
@@ -76,6 +85,25 @@ right.set_xlabel("wall time (s)")
 left.legend(fontsize=6.5, loc="lower right")
 left.set_title("error against the time step (solid: half_step, dashed: second_order)")
 right.set_title("error against the cost (Pareto front)")
+if lab_rate:
+    rate = pd.read_csv(lab_rate)
+    # Against the slowest rate run: its own error is unknown, so it is left off.
+    shown = rate.iloc[1:] if len(rate) > 1 else rate
+    lab.loglog(shown["wall_seconds"], shown["error_vs_slowest"].clip(lower=1e-6), "o-",
+               color="C0", label="peak against the slowest rate")
+    lab.loglog(rate["wall_seconds"].iloc[1:], rate["change_from_half"].iloc[1:].clip(lower=1e-6),
+               "s--", color="C1", label="change when the rate is halved")
+    for _, r in rate.iterrows():
+        lab.annotate(f"v = {r['v']:g} m/s\nI = {r['inertial_number']:.1e}",
+                     (r["wall_seconds"], max(r["error_vs_slowest"], 1e-6)), fontsize=6,
+                     textcoords="offset points", xytext=(4, 4))
+    lab.axhline(0.02, color="0.5", ls="--", lw=0.8)
+    lab.grid(alpha=0.3, which="both")
+    lab.set_xlabel("wall time (s)")
+    lab.set_ylabel("relative change of the peak strength")
+    lab.set_title(f"laboratory: {rate['test'].iloc[0]}'s peak against the loading rate's cost",
+                  fontsize=9)
+    lab.legend(fontsize=7)
 fig.tight_layout()
 edem_plot.save(fig, snakemake.output.figures)  # noqa: F821
 pd.DataFrame(rows).to_csv(snakemake.output.table, index=False)  # noqa: F821

@@ -1,0 +1,162 @@
+"""What a laboratory run (configs/scenes/lab_*.yaml) measured: its stress-strain curve and
+the macroscopic properties a rock or soil laboratory reports.
+
+    import sys; sys.path.insert(0, "python")
+    from edem_run import Run
+    from edem_lab import curve, properties
+
+    run = Run("results/laboratory/lab_biaxial/seed=1")
+    c = curve(run)                 # axial strain, deviator, lateral strain, cracks, ...
+    properties(run)                # E, nu, peak, strain at peak, residual, cracks, angle, I
+
+Conventions: compression positive, strains from the walls (series.csv's strain_axial and
+strain_lateral*) or, where no wall is across the specimen (UCS), fitted to the elements
+(fit_strain_xx). The axial stress is the top platen's; the lateral one the servos' (0 in
+UCS). The Brazilian test (a `diametral` strain) reports sigma_t = 2 F / (pi D t) at its
+first peak instead of a deviator. Only pandas and numpy are needed.
+"""
+
+import math
+
+import numpy as np
+import pandas as pd
+
+MODES = ("tension", "shear", "apex", "bending")
+
+
+def _lateral_walls(series):
+    return [c[: -len("_stress")] for c in series.columns
+            if c.endswith("_stress") and not c.startswith(("top", "bottom", "stress"))]
+
+
+def curve(run):
+    """One row per series sample: axial strain and stress, lateral stress (the mean of the
+    servo walls'), deviator q, lateral and volumetric strain, cracks by mode and in all."""
+    s = run.series
+    out = pd.DataFrame({"time": s["time"]})
+    lateral = _lateral_walls(s)
+    brazilian = "strain_diametral" in s
+    out["axial_strain"] = s["strain_diametral" if brazilian else "strain_axial"]
+    out["axial_stress"] = s["top_stress"]
+    out["force"] = s["top_force"]
+    out["lateral_stress"] = s[[f"{w}_stress" for w in lateral]].mean(axis=1) if lateral else 0.0
+    out["deviator"] = out["axial_stress"] - out["lateral_stress"]
+    strains = [c for c in s.columns if c.startswith("strain_lateral")]
+    dim = 3 if "stress_zz" in s else 2
+    if strains:
+        out["lateral_strain"] = s[strains].mean(axis=1)
+    else:
+        out["lateral_strain"] = s["fit_strain_xx"] if dim == 2 else 0.5 * (
+            s["fit_strain_xx"] + s["fit_strain_yy"])
+    out["volumetric_strain"] = out["axial_strain"] + (dim - 1) * out["lateral_strain"]
+    for m in MODES:
+        out[f"cracks_{m}"] = s[f"cracks_{m}"]
+    out["cracks"] = s[[f"cracks_{m}" for m in MODES]].sum(axis=1)
+    return out
+
+
+def _first_peak(x, y, knee=0.2, window=5):
+    """The Brazilian test's peak: the bonded disk's first maximum, where its rise ends. The
+    first sample after which y falls, or where its tangent slope over `window` samples
+    drops below `knee` x the initial slope (the slope over the first `window` samples),
+    whichever comes first; the largest y up to there. Past it the disk of Table 4's medium
+    is a granular aggregate of its blocks, crushed between the platens, and the force may
+    rise again without splitting it."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    n = len(y)
+    if n <= 2 * window:
+        return int(np.argmax(y))
+    s0 = (y[window] - y[0]) / (x[window] - x[0])
+    for k in range(window, n - window):
+        slope = (y[k + window] - y[k]) / (x[k + window] - x[k])
+        if slope < knee * s0:
+            return int(np.argmax(y[: k + 1]))
+    return int(np.argmax(y))
+
+
+def failure_plane(run, since=None):
+    """The angle (degrees from the horizontal, in [0, 180)) of the line the pore-springs
+    broken after `since` (the peak: where failure localises) lie along, by the principal
+    axis of their places (2-D; in 3-D the x-z projection), and the ratio of the cloud's
+    principal spreads. A ratio below 3 means no plane formed: the angle is then NaN."""
+    b = run.breaks
+    if since is not None:
+        b = b[b["time"] > since + 1e-12]
+    if len(b) < 5:
+        return math.nan, math.nan
+    y = b["z"] if "z" in b else b["y"]
+    pts = np.column_stack([b["x"], y])
+    pts = pts - pts.mean(axis=0)
+    w, v = np.linalg.eigh(pts.T @ pts / len(pts))
+    ratio = math.sqrt(w[1] / w[0]) if w[0] > 0 else math.inf
+    angle = math.degrees(math.atan2(v[1, 1], v[0, 1])) % 180
+    return (angle if ratio >= 3 else math.nan), ratio
+
+
+def _specimen(run):
+    """Mean diameter, density and the specimen's height and width at the start."""
+    first = run.state(run.times()[0])
+    specimen = first[first["wall"] == 0]
+    scene = run.resolved_scene
+    rho = float(next(iter(scene["materials"].values()))["rho"])
+    dim = int(scene.get("dimension", 2))
+    up = "z" if dim == 3 else "y"
+    height = float((specimen[up] + specimen["r"]).max() - (specimen[up] - specimen["r"]).min())
+    width = float((specimen["x"] + specimen["r"]).max() - (specimen["x"] - specimen["r"]).min())
+    return 2 * float(specimen["r"].mean()), rho, height, width
+
+
+def properties(run, elastic=(0.1, 0.5), residual=0.2):
+    """The macroscopic properties of a laboratory run, as a dict:
+    - E: the slope of the deviator against axial strain, fitted from `elastic[0]` to
+      `elastic[1]` of the peak (before it); nu: minus the slope of lateral against axial
+      strain over the same range (2-D: plane stress, per metre of thickness);
+    - peak: the peak deviator (the UCS at sigma_3 = 0), and its axial strain; Brazilian:
+      the tensile strength 2 F / (pi D t) at the first peak force;
+    - residual: the mean deviator over the last `residual` of the run's axial strain, if
+      past the peak (NaN otherwise);
+    - cracks at the peak, by mode and in all, and after it; the failure plane's angle
+      from the breaks after the peak;
+    - the inertial number I = strain rate x d x sqrt(rho / p) at the peak, p the mean
+      stress there (2-D: (sigma_1 + sigma_3) / 2; 3-D: (sigma_1 + 2 sigma_3) / 3), d the
+      mean diameter: I < 1e-3 is quasi-static;
+    - the run's wall time, s (summary.json)."""
+    c = curve(run)
+    d, rho, height, width = _specimen(run)
+    brazilian = "strain_diametral" in run.series
+    q = c["force"] if brazilian else c["deviator"]
+    k = _first_peak(c["axial_strain"], q) if brazilian else int(np.argmax(q.to_numpy()))
+    peak = float(q.iloc[k])
+    out = {"peak_strain": float(c["axial_strain"].iloc[k]), "peak_time": float(c["time"].iloc[k])}
+    if brazilian:
+        out["tensile_strength"] = 2 * peak / (math.pi * height * 1.0)
+        out["peak_force"] = peak
+    else:
+        out["peak"] = peak
+    pre = c.iloc[: k + 1]
+    band = pre[(q.iloc[: k + 1] >= elastic[0] * peak) & (q.iloc[: k + 1] <= elastic[1] * peak)]
+    if len(band) >= 3 and not brazilian:
+        slope = np.polyfit(band["axial_strain"], band["deviator"], 1)[0]
+        out["E"] = float(slope)
+        out["nu"] = float(-np.polyfit(band["axial_strain"], band["lateral_strain"], 1)[0])
+    else:
+        out["E"] = out["nu"] = math.nan
+    strain = c["axial_strain"]
+    tail = c[strain >= strain.iloc[-1] - residual * (strain.iloc[-1] - strain.iloc[0])]
+    out["residual"] = float(tail["deviator"].mean()) if k < tail.index[0] and not brazilian else math.nan
+    for m in MODES:
+        out[f"cracks_{m}"] = int(c[f"cracks_{m}"].iloc[k])
+    out["cracks"] = int(c["cracks"].iloc[k])
+    out["plane_angle"], out["plane_ratio"] = failure_plane(run, since=out["peak_time"])
+    out["cracks_after_peak"] = int(c["cracks"].iloc[-1] - c["cracks"].iloc[k])
+    # Strain rate over the loading (the platen's speed over the height).
+    t = c["time"].to_numpy()
+    rate = float(np.polyfit(t, strain, 1)[0]) if len(t) > 2 else math.nan
+    dim = 3 if "stress_zz" in run.series else 2
+    p = (c["axial_stress"].iloc[k] + (dim - 1) * c["lateral_stress"].iloc[k]) / dim
+    if brazilian:
+        p = out["tensile_strength"]
+    out["inertial_number"] = rate * d * math.sqrt(rho / p) if p > 0 else math.nan
+    out["strain_rate"] = rate
+    out["wall_seconds"] = float(run.summary.get("timing", {}).get("wall_time_s", math.nan))
+    return out

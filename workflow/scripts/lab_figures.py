@@ -1,0 +1,211 @@
+"""The virtual laboratory's figures and tables (rules in laboratory.smk):
+- lab_stress_strain: each test's deviator (the Brazilian test: 2 F / (pi D t)) against
+  axial strain, one line per specimen seed, with the cracks so far on a second axis;
+- lab_failure: each test's broken pore-springs where they broke, by mode, over the
+  specimen at the end, with the failure plane where one formed;
+- lab_calibration: E and nu against k_ps / k_pn (the lattice against its closed form, the
+  medium as measured), and the UCS and the tensile strength against the weak set's beta
+  and cohesion, with their ratio against rock's (about 10);
+- laboratory_properties.csv: each test's properties, mean and standard deviation over its
+  specimens; laboratory_rate.csv: the loading-rate study, the peak's change each halving.
+"""
+
+import math
+import sys
+from pathlib import Path
+
+sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.collections import EllipseCollection  # noqa: E402
+
+import edem_plot  # noqa: E402
+from edem_lab import curve, failure_plane  # noqa: E402
+from edem_run import Run  # noqa: E402
+
+sm = snakemake  # noqa: F821
+table = pd.read_csv(sm.input.table)
+# The runs' folder, laboratory/<test>/<variant>/, from the summaries the rule reads.
+results = Path(sm.input.summaries[0]).parents[2]
+tests = [t for t in sm.params.tests if t != "lab_lattice"]
+seeds = sm.params.seeds
+COLOURS = {"tension": "C3", "shear": "C0", "apex": "C2", "bending": "C4"}
+TITLES = {
+    "lab_biaxial": "2-D biaxial, sigma_3 = 20 kPa",
+    "lab_ucs": "2-D unconfined (UCS)",
+    "lab_brazilian": "2-D Brazilian",
+    "lab_triaxial_3d": "3-D triaxial, sigma_3 = 20 kPa",
+}
+
+
+def base(test):
+    """The test's runs on each specimen seed, with no other parameter changed."""
+    rows = table[(table["test"] == test) & table["variant"].str.fullmatch(r"seed=[0-9]+")]
+    return rows.sort_values("seed")
+
+
+def seed_dir(test, seed):
+    return results / test / f"seed={int(seed)}"
+
+
+# Properties: mean and standard deviation over the specimens.
+QUANTITIES = ["E", "nu", "peak", "peak_strain", "residual", "tensile_strength", "cracks",
+              "plane_angle", "inertial_number", "wall_seconds"]
+rows = []
+for test in tests:
+    part = base(test)
+    row = {"test": test, "specimens": len(part)}
+    for q in QUANTITIES:
+        if q in part and part[q].notna().any():
+            row[f"{q}_mean"] = part[q].mean()
+            row[f"{q}_sd"] = part[q].std(ddof=1) if part[q].notna().sum() > 1 else float("nan")
+    rows.append(row)
+pd.DataFrame(rows).to_csv(sm.output.properties, index=False)
+
+# Stress-strain curves with cracks.
+fig, axes = plt.subplots(1, len(tests), figsize=(4.2 * len(tests), 4), squeeze=False)
+for ax, test in zip(axes[0], tests):
+    twin = ax.twinx()
+    part = base(test)
+    for k, (_, r) in enumerate(part.iterrows()):
+        run = Run(seed_dir(test, r["seed"]))
+        c = curve(run)
+        brazilian = "strain_diametral" in run.series
+        y = c["force"] * r["tensile_strength"] / r["peak_force"] if brazilian else c["deviator"]
+        ax.plot(100 * c["axial_strain"], y / 1e6, color=f"C{k}", lw=1.2,
+                label=f"seed {int(r['seed'])}")
+        twin.plot(100 * c["axial_strain"], c["cracks"], color=f"C{k}", lw=0.8, ls=":")
+        at = r["peak_strain"]
+        peak = r["tensile_strength"] if brazilian else r["peak"]
+        ax.plot(100 * at, peak / 1e6, "v", color=f"C{k}", ms=5)
+    what = "tensile_strength" if test == "lab_brazilian" else "peak"
+    m = part[what].mean()
+    spread = f" +- {part[what].std(ddof=1) / 1e6:.2g}" if len(part) > 1 else ""
+    name = "sigma_t" if test == "lab_brazilian" else "peak q"
+    ax.set_title(f"{TITLES.get(test, test)}\n{name} = {m / 1e6:.3g}{spread} MPa "
+                 f"({len(part)} specimen{'s' if len(part) > 1 else ''})", fontsize=9)
+    ax.set_xlabel("diametral strain (%)" if test == "lab_brazilian" else "axial strain (%)")
+    ax.set_ylabel("2 F / (pi D t) (MPa)" if test == "lab_brazilian"
+                  else "deviator sigma_1 - sigma_3 (MPa)")
+    twin.set_ylabel("broken pore-springs (dotted)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="lower right")
+fig.tight_layout()
+edem_plot.save(fig, sm.output.curves)
+
+# Failure patterns: the first seed's specimen at the end, with its breaks by mode.
+fig, axes = plt.subplots(1, len(tests), figsize=(4.2 * len(tests), 5), squeeze=False)
+for ax, test in zip(axes[0], tests):
+    run = Run(seed_dir(test, seeds[0]))
+    last = run.state(run.times()[-1])
+    last = last[last["wall"] == 0]
+    three = "z" in last
+    up = "z" if three else "y"
+    ax.add_collection(EllipseCollection(
+        2 * last["r"], 2 * last["r"], 0, units="xy", offsets=np.column_stack([last["x"], last[up]]),
+        transOffset=ax.transData, facecolor="0.88", edgecolor="0.6", lw=0.3))
+    r0 = base(test).iloc[0]
+    b = run.breaks
+    for mode, part in b.groupby("mode"):
+        ax.scatter(part["x"], part["z" if three else "y"], s=6, color=COLOURS.get(mode, "k"),
+                   label=f"{mode} ({len(part)})", zorder=3)
+    angle, ratio = failure_plane(run, since=r0["peak_time"])
+    after = b[b["time"] > r0["peak_time"]]
+    if not math.isnan(angle) and len(after):
+        cx, cy = after["x"].mean(), after["z" if three else "y"].mean()
+        L = 0.6 * max(np.ptp(last["x"]), np.ptp(last[up]))
+        t = math.radians(angle)
+        ax.plot([cx - L * math.cos(t), cx + L * math.cos(t)],
+                [cy - L * math.sin(t), cy + L * math.sin(t)], "k--", lw=1)
+        plane = f"failure plane {angle:.0f} deg (spread ratio {ratio:.1f})"
+    else:
+        plane = f"no plane: the breaks after the peak spread (ratio {ratio:.1f} < 3)"
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.set_title(f"{TITLES.get(test, test)}, seed {seeds[0]}\n{plane}"
+                 + (" (x-z projection)" if three else ""), fontsize=9)
+    ax.legend(fontsize=7, loc="upper right")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel(f"{up} (m)")
+fig.tight_layout()
+edem_plot.save(fig, sm.output.failure)
+
+# Calibration maps.
+fig, (stiff, strength, ratio_ax) = plt.subplots(1, 3, figsize=(15, 4.5))
+lat = table[table["test"] == "lab_lattice"].sort_values("kratio")
+if len(lat):
+    stiff.plot(lat["kratio"], lat["E_exact"] / 1e6, "k-", lw=1, label="lattice, closed form E")
+    stiff.plot(lat["kratio"], lat["E"] / 1e6, "ko", ms=5, label="lattice, measured E")
+    nu_ax = stiff.twinx()
+    nu_ax.plot(lat["kratio"], lat["nu_exact"], "C3-", lw=1, label="closed form nu")
+    nu_ax.plot(lat["kratio"], lat["nu"], "C3s", ms=5, label="measured nu")
+    nu_ax.set_ylabel("nu (red)")
+    worst = max((lat["E"] / lat["E_exact"] - 1).abs().max(),
+                (lat["nu"] - lat["nu_exact"]).abs().max())
+    stiff.set_title(f"E and nu against k_ps / k_pn: lattice within {worst:.1e}", fontsize=9)
+medium = table[(table["test"] != "lab_lattice") & table["kratio"].notna()] \
+    if "kratio" in table else table.iloc[0:0]
+for test, part in medium.groupby("test"):
+    g = part.groupby("kratio")["E"]
+    stiff.errorbar(g.mean().index, g.mean() / 1e6, yerr=g.std(ddof=1).fillna(0) / 1e6,
+                   fmt="^-", color="C0", capsize=3, label=f"{test} medium, E (mean +- sd)")
+stiff.set_xlabel("k_ps / k_pn")
+stiff.set_ylabel("E (MPa, per metre of thickness)")
+stiff.set_yscale("log")
+stiff.grid(alpha=0.3)
+stiff.legend(fontsize=7, loc="upper left")
+if "beta" in table:
+    st = table[table["beta"].notna()]
+    for k, (c, part) in enumerate(st.groupby("cohesion")):
+        for test, marker, what in (("lab_ucs", "o-", "peak"),
+                                   ("lab_brazilian", "s--", "tensile_strength")):
+            p = part[part["test"] == test]
+            if not len(p):
+                continue
+            g = p.groupby("beta")[what]
+            strength.errorbar(g.mean().index - 1, g.mean() / 1e6, yerr=g.std(ddof=1).fillna(0) / 1e6,
+                              fmt=marker, color=f"C{k}", capsize=3, ms=4,
+                              label=f"{'UCS' if test == 'lab_ucs' else 'sigma_t'}, C = {c:g} N")
+        u = part[part["test"] == "lab_ucs"].groupby("beta")["peak"].mean()
+        t = part[part["test"] == "lab_brazilian"].groupby("beta")["tensile_strength"].mean()
+        both = u.index.intersection(t.index)
+        if len(both):
+            ratio_ax.plot(both - 1, u[both] / t[both], "o-", color=f"C{k}", label=f"C = {c:g} N")
+    strength.set_xscale("log")
+    strength.set_xlabel("beta - 1 of the weak `between` set (the stretch at a tension break)")
+    strength.set_ylabel("strength (MPa)")
+    strength.set_title("UCS (solid) and tensile strength (dashed) against beta and C",
+                       fontsize=9)
+    strength.grid(alpha=0.3, which="both")
+    strength.legend(fontsize=7)
+ratio_ax.axhspan(8, 15, color="0.85", label="rock: about 10")
+ratio_ax.set_xscale("log")
+ratio_ax.set_xlabel("beta - 1 of the weak `between` set")
+ratio_ax.set_ylabel("UCS / sigma_t")
+ratio_ax.set_title("UCS over tensile strength against rock's", fontsize=9)
+ratio_ax.grid(alpha=0.3)
+ratio_ax.legend(fontsize=7)
+fig.tight_layout()
+edem_plot.save(fig, sm.output.calibration)
+
+# The loading-rate study: the peak at each platen speed, its change from the next slower
+# one, and the fastest speed whose halving changes it by less than the tolerance.
+rate = sm.params.rate
+rows = []
+if rate:
+    part = table[(table["test"] == rate["test"]) & table["v"].notna()].sort_values("v")
+    what = "tensile_strength" if rate["test"] == "lab_brazilian" else "peak"
+    slowest = part[what].iloc[0]
+    for k, (_, r) in enumerate(part.iterrows()):
+        slower = part[what].iloc[k - 1] if k > 0 else float("nan")
+        rows.append({"test": rate["test"], "v": r["v"], "strain_rate": r["strain_rate"],
+                     "inertial_number": r["inertial_number"], "peak": r[what],
+                     "change_from_half": abs(r[what] / slower - 1) if k > 0 else float("nan"),
+                     "error_vs_slowest": abs(r[what] / slowest - 1),
+                     "wall_seconds": r["wall_seconds"]})
+out = pd.DataFrame(rows)
+if len(out):
+    ok = out[out["change_from_half"] < rate.get("tolerance", 0.02)]
+    out["converged"] = out["v"] == (ok["v"].max() if len(ok) else float("nan"))
+out.to_csv(sm.output.rate, index=False)
