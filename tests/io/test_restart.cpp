@@ -162,6 +162,35 @@ planar_walls:
   fs::remove_all(dir);
 }
 
+// The moving walls' state (each wall's displacement, velocity, force and contact
+// stiffness; a planar wall's place) is in the checkpoint: the biaxial test (servo sides,
+// a platen at constant speed, planar walls) and a 3-D triaxial one, stopped part way into
+// their loading and resumed, give the bytes of one run, the measurements included.
+TEST(Restart, MovingWallsAndServosResumeToTheSameBytes) {
+  const std::vector<std::vector<std::string>> scenes{
+      {test::kScenes + "lab_biaxial.yaml", "--set", "time.end=3.0", "2.0"},
+      {test::kScenes + "lab_triaxial_3d.yaml", "--set", "time.end=0.3", "0.15"}};
+  for (const auto& scene : scenes) {
+    const auto full = fresh_dir("lab_full"), half = fresh_dir("lab_half");
+    auto args = [&](const fs::path& out) {
+      std::vector<std::string> a{"run"};
+      a.insert(a.end(), scene.begin(), scene.end() - 1);
+      a.insert(a.end(), {"--out", out.string()});
+      return a;
+    };
+    ASSERT_EQ(wait_exit(spawn_edem(args(full))), 0) << scene[0];
+    auto stop = args(half);
+    stop.insert(stop.end(), {"--stop-at", scene.back()});
+    ASSERT_EQ(wait_exit(spawn_edem(stop)), 0) << scene[0];
+    ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", half.string()})), 0) << scene[0];
+    for (const char* f : {"series.csv", "frames.csv", "breaks.csv"})
+      EXPECT_EQ(slurp(full / f), slurp(half / f)) << scene[0] << " " << f;
+    EXPECT_EQ(summary_of(full), summary_of(half)) << scene[0];
+    fs::remove_all(full);
+    fs::remove_all(half);
+  }
+}
+
 // Staged runs: a run stopped at 0.5 s of a 1 s scene and resumed with --set time.end=2.0
 // gives the bytes of one run to 2 s. A later stage may change coefficients and loads (and
 // they act: Fig. 10 with friction 0.3 from 0.5 s runs differently), not the model's
