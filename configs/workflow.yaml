@@ -148,7 +148,8 @@ sweeps:
 # seeds 7, 8, 9), the loading-rate study (the UCS test's platen from 0.4 m/s down, halved
 # until the peak changes by less than 2 %), and the calibration sweeps: k_ps / k_pn of
 # every set to E and nu (the lattice against its closed form, the biaxial medium as
-# measured), and the weak set's beta and cohesion to the UCS and the tensile strength.
+# measured), and the weak set's beta and cohesion to the UCS and the tensile strength,
+# from Table 4's (1.005, 1e4 N) up to the strong set's (1.5, 1e6 N).
 laboratory:
   tests: [lab_biaxial, lab_ucs, lab_brazilian, lab_triaxial_3d, lab_lattice]
   seeds: [7, 8, 9]
@@ -156,5 +157,5 @@ laboratory:
   stiffness: {tests: [lab_lattice, lab_biaxial], ratios: [0, 0.1, 0.25, 0.5, 0.75, 1.0]}
   strength:
     tests: [lab_ucs, lab_brazilian]
-    beta: [1.002, 1.005, 1.01, 1.02, 1.05]
-    cohesion: [5000, 10000, 20000, 40000]
+    beta: [1.002, 1.005, 1.02, 1.1, 1.5]
+    cohesion: [10000, 100000, 1000000]

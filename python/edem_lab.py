@@ -12,8 +12,8 @@ the macroscopic properties a rock or soil laboratory reports.
 Conventions: compression positive, strains from the walls (series.csv's strain_axial and
 strain_lateral*) or, where no wall is across the specimen (UCS), fitted to the elements
 (fit_strain_xx). The axial stress is the top platen's; the lateral one the servos' (0 in
-UCS). The Brazilian test (a `diametral` strain) reports sigma_t = 2 F / (pi D t) at its
-first peak instead of a deviator. Only pandas and numpy are needed.
+UCS). The Brazilian test (a `diametral` strain) reports sigma_t = 2 F / (pi D t) at the
+largest load before its disk splits instead of a deviator. Only pandas and numpy are needed.
 """
 
 import math
@@ -38,7 +38,10 @@ def curve(run):
     brazilian = "strain_diametral" in s
     out["axial_strain"] = s["strain_diametral" if brazilian else "strain_axial"]
     out["axial_stress"] = s["top_stress"]
-    out["force"] = s["top_force"]
+    # The Brazilian disk starts clear of its platens: the load it carries across is the
+    # smaller of the two platens' forces (the top one alone also pushes it across the gap).
+    out["force"] = (np.minimum(s["top_force"], s["bottom_force"]) if brazilian and "bottom_force" in s
+                    else s["top_force"])
     out["lateral_stress"] = s[[f"{w}_stress" for w in lateral]].mean(axis=1) if lateral else 0.0
     out["deviator"] = out["axial_stress"] - out["lateral_stress"]
     strains = [c for c in s.columns if c.startswith("strain_lateral")]
@@ -55,23 +58,24 @@ def curve(run):
     return out
 
 
-def _first_peak(x, y, knee=0.2, window=5):
-    """The Brazilian test's peak: the bonded disk's first maximum, where its rise ends. The
-    first sample after which y falls, or where its tangent slope over `window` samples
-    drops below `knee` x the initial slope (the slope over the first `window` samples),
-    whichever comes first; the largest y up to there. Past it the disk of Table 4's medium
-    is a granular aggregate of its blocks, crushed between the platens, and the force may
-    rise again without splitting it."""
-    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
-    n = len(y)
-    if n <= 2 * window:
-        return int(np.argmax(y))
-    s0 = (y[window] - y[0]) / (x[window] - x[0])
-    for k in range(window, n - window):
-        slope = (y[k + window] - y[k]) / (x[k + window] - x[k])
-        if slope < knee * s0:
-            return int(np.argmax(y[: k + 1]))
-    return int(np.argmax(y))
+def _first_peak(y, drop=0.2):
+    """The Brazilian test's peak: the largest load before the disk splits, which is the
+    first time the load falls by `drop` of its largest so far (once it has passed a
+    twentieth of its largest); and whether it split. A
+    disk that does not split within the run gives its largest load (split False): past
+    the first cracks, Table 4's medium may go on carrying load as an aggregate of its
+    blocks."""
+    y = np.asarray(y, dtype=float)
+    # From where the load passes a twentieth of its largest: before, the platens are still
+    # closing the gap the packing left, and the load is the noise of first contacts.
+    start = int(np.argmax(y > 0.05 * y.max())) if len(y) and y.max() > 0 else 0
+    best = start
+    for k in range(start, len(y)):
+        if y[k] > y[best]:
+            best = k
+        elif y[best] > 0 and y[k] < (1 - drop) * y[best]:
+            return best, True
+    return best, False
 
 
 def failure_plane(run, since=None):
@@ -112,7 +116,8 @@ def properties(run, elastic=(0.1, 0.5), residual=0.2):
       `elastic[1]` of the peak (before it); nu: minus the slope of lateral against axial
       strain over the same range (2-D: plane stress, per metre of thickness);
     - peak: the peak deviator (the UCS at sigma_3 = 0), and its axial strain; Brazilian:
-      the tensile strength 2 F / (pi D t) at the first peak force;
+      the tensile strength 2 F / (pi D t) at the largest load before the disk splits
+      (the load falls by a fifth), and whether it split within the run;
     - residual: the mean deviator over the last `residual` of the run's axial strain, if
       past the peak (NaN otherwise);
     - cracks at the peak, by mode and in all, and after it; the failure plane's angle
@@ -125,12 +130,17 @@ def properties(run, elastic=(0.1, 0.5), residual=0.2):
     d, rho, height, width = _specimen(run)
     brazilian = "strain_diametral" in run.series
     q = c["force"] if brazilian else c["deviator"]
-    k = _first_peak(c["axial_strain"], q) if brazilian else int(np.argmax(q.to_numpy()))
+    split = None
+    if brazilian:
+        k, split = _first_peak(q)
+    else:
+        k = int(np.argmax(q.to_numpy()))
     peak = float(q.iloc[k])
     out = {"peak_strain": float(c["axial_strain"].iloc[k]), "peak_time": float(c["time"].iloc[k])}
     if brazilian:
         out["tensile_strength"] = 2 * peak / (math.pi * height * 1.0)
         out["peak_force"] = peak
+        out["split"] = split
     else:
         out["peak"] = peak
     pre = c.iloc[: k + 1]

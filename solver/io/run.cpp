@@ -452,8 +452,9 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
      << ",\n  \"threads\": " << sim.threads()
      << ",\n  \"pair_kernels\": " << (sim.simd_kernels() ? "\"avx2\"" : "\"scalar\"")
      << ",\n  \"dimension\": " << D << ",\n  \"elements\": " << sim.state().size()
-     << ",\n  \"wall_elements\": " << walls
-     << ",\n  \"planar_walls\": " << scene.planar_walls.size()
+     << ",\n  \"wall_elements\": " << walls << ",\n  \"planar_walls\": "
+     << scene.planar_walls.size()
+     // Where the planar walls are at the end (a moving wall's last place).
      << ",\n  \"planar_wall_geometry\": [";
   for (std::size_t k = 0; k < scene.planar_walls.size(); ++k) {
     const auto& w = scene.planar_walls[k];

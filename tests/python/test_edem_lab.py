@@ -33,6 +33,7 @@ class FakeRun:
         q = np.where(strain <= 0.01, E * strain, np.maximum(0.4 * E * 0.01, E * (0.02 - strain)))
         self.series = pd.DataFrame({
             "time": t, "top_stress": q + s3, "top_force": (q + s3) * 9,
+            "bottom_force": (q + s3) * 9,
             "left_stress": s3, "right_stress": s3, "stress_xx": s3, "stress_yy": q + s3,
             "strain_lateral": -nu * strain,
             **{f"cracks_{m}": (t > 5).astype(int) * (t * 10).astype(int) for m in edem_lab.MODES},
@@ -87,13 +88,21 @@ class Properties(unittest.TestCase):
         angle, _ = edem_lab.failure_plane(FakeRun(breaks=along), since=13.0)
         self.assertTrue(math.isnan(angle))
 
-    def test_brazilian_peak_is_the_end_of_the_first_rise(self):
+    def test_brazilian_peak_is_the_load_before_the_split(self):
         x = np.linspace(0, 0.03, 301)
-        # Linear to 1 %, flat to 1.5 %, then rising again (the crushed aggregate).
-        y = np.where(x < 0.01, 1e8 * x, np.where(x < 0.015, 1e6, 1e6 + 3e8 * (x - 0.015)))
-        k = edem_lab._first_peak(x, y)
-        self.assertAlmostEqual(x[k], 0.01, delta=2e-4)
-        self.assertEqual(edem_lab._first_peak(x, 1e8 * x), len(x) - 1)
+        # A rise with a dip of 10 % (a crack, not a split) at 1 %, a peak at 2 %, the split.
+        y = np.where(x < 0.01, 1e8 * x, np.where(x < 0.011, 0.9e6, 0.9e6 + 1e8 * (x - 0.011)))
+        y = np.where(x > 0.02, 0.1e6, y)
+        k, split = edem_lab._first_peak(y)
+        self.assertTrue(split)
+        self.assertAlmostEqual(x[k], 0.02, delta=2e-4)
+        # The noise of first contacts (a blip of 1e3 that falls back) is not a split.
+        noisy = y.copy()
+        noisy[2] = 1e3
+        self.assertAlmostEqual(x[edem_lab._first_peak(noisy)[0]], 0.02, delta=2e-4)
+        k, split = edem_lab._first_peak(1e8 * x)
+        self.assertFalse(split)
+        self.assertEqual(k, len(x) - 1)
 
 
 class RealRun(unittest.TestCase):

@@ -64,12 +64,12 @@ class DryRun(unittest.TestCase):
         self.assertEqual(jobs["column_collapse_figure"], 2)
         self.assertEqual(jobs["repose"], 1)
         self.assertEqual(jobs["repose_figure"], 1)
-        # The laboratory: each test on each seed, each rate, each stiffness ratio (on each
-        # seed but for the lattice), each strength point on each seed; one table, one set
-        # of figures.
+        # The laboratory: each test on each seed (the lattice, which has no packing, once),
+        # each rate, each stiffness ratio (on each seed but for the lattice), each strength
+        # point on each seed; one table, one set of figures.
         lab = config["laboratory"]
         seeds = len(lab["seeds"])
-        expected = (len(lab["tests"]) * seeds + len(lab["rate"]["velocities"])
+        expected = ((len(lab["tests"]) - 1) * seeds + 1 + len(lab["rate"]["velocities"])
                     + sum(len(lab["stiffness"]["ratios"]) * (1 if t == "lab_lattice" else seeds)
                           for t in lab["stiffness"]["tests"])
                     + len(lab["strength"]["tests"]) * len(lab["strength"]["beta"])

@@ -233,7 +233,7 @@ def _lab_runs():
     runs = []
     seeded = lambda test: test != "lab_lattice"  # noqa: E731  (a lattice has no packing)
     for test in LAB["tests"]:
-        for seed in LAB["seeds"]:
+        for seed in (LAB["seeds"] if seeded(test) else LAB["seeds"][:1]):
             runs.append((test, lab_variant(seed=seed)))
     rate = LAB.get("rate")
     if rate:

@@ -56,6 +56,11 @@ rows = []
 for test in tests:
     part = base(test)
     row = {"test": test, "specimens": len(part)}
+    if "split" in part and part["split"].notna().any():
+        # sigma_t over the disks that split; one that did not gives only a lower bound.
+        row["split"] = int(part["split"].astype(bool).sum())
+        part = part.assign(tensile_strength=part["tensile_strength"].where(
+            part["split"].astype(bool)))
     for q in QUANTITIES:
         if q in part and part[q].notna().any():
             row[f"{q}_mean"] = part[q].mean()
@@ -83,8 +88,11 @@ for ax, test in zip(axes[0], tests):
     m = part[what].mean()
     spread = f" +- {part[what].std(ddof=1) / 1e6:.2g}" if len(part) > 1 else ""
     name = "sigma_t" if test == "lab_brazilian" else "peak q"
+    split = ""
+    if test == "lab_brazilian" and "split" in part:
+        split = f", {int(part['split'].astype(bool).sum())} split"
     ax.set_title(f"{TITLES.get(test, test)}\n{name} = {m / 1e6:.3g}{spread} MPa "
-                 f"({len(part)} specimen{'s' if len(part) > 1 else ''})", fontsize=9)
+                 f"({len(part)} specimen{'s' if len(part) > 1 else ''}{split})", fontsize=9)
     ax.set_xlabel("diametral strain (%)" if test == "lab_brazilian" else "axial strain (%)")
     ax.set_ylabel("2 F / (pi D t) (MPa)" if test == "lab_brazilian"
                   else "deviator sigma_1 - sigma_3 (MPa)")
@@ -108,8 +116,13 @@ for ax, test in zip(axes[0], tests):
     r0 = base(test).iloc[0]
     b = run.breaks
     for mode, part in b.groupby("mode"):
-        ax.scatter(part["x"], part["z" if three else "y"], s=6, color=COLOURS.get(mode, "k"),
-                   label=f"{mode} ({len(part)})", zorder=3)
+        # Faint: broken before the peak; full: after it, where failure localises.
+        before = part[part["time"] <= r0["peak_time"]]
+        after_ = part[part["time"] > r0["peak_time"]]
+        ax.scatter(before["x"], before["z" if three else "y"], s=5, color=COLOURS.get(mode, "k"),
+                   alpha=0.3, zorder=3)
+        ax.scatter(after_["x"], after_["z" if three else "y"], s=8, color=COLOURS.get(mode, "k"),
+                   label=f"{mode} ({len(before)} before the peak, {len(after_)} after)", zorder=4)
     angle, ratio = failure_plane(run, since=r0["peak_time"])
     after = b[b["time"] > r0["peak_time"]]
     if not math.isnan(angle) and len(after):
@@ -119,13 +132,15 @@ for ax, test in zip(axes[0], tests):
         ax.plot([cx - L * math.cos(t), cx + L * math.cos(t)],
                 [cy - L * math.sin(t), cy + L * math.sin(t)], "k--", lw=1)
         plane = f"failure plane {angle:.0f} deg (spread ratio {ratio:.1f})"
+    elif math.isnan(ratio):
+        plane = "no plane: too few breaks after the peak"
     else:
         plane = f"no plane: the breaks after the peak spread (ratio {ratio:.1f} < 3)"
     ax.set_aspect("equal")
     ax.autoscale_view()
     ax.set_title(f"{TITLES.get(test, test)}, seed {seeds[0]}\n{plane}"
                  + (" (x-z projection)" if three else ""), fontsize=9)
-    ax.legend(fontsize=7, loc="upper right")
+    ax.legend(fontsize=6, loc="upper right")
     ax.set_xlabel("x (m)")
     ax.set_ylabel(f"{up} (m)")
 fig.tight_layout()
@@ -143,7 +158,8 @@ if len(lat):
     nu_ax.set_ylabel("nu (red)")
     worst = max((lat["E"] / lat["E_exact"] - 1).abs().max(),
                 (lat["nu"] - lat["nu_exact"]).abs().max())
-    stiff.set_title(f"E and nu against k_ps / k_pn: lattice within {worst:.1e}", fontsize=9)
+    stiff.set_title(f"E (black, blue) and nu (red) against k_ps / k_pn: the lattice within "
+                    f"{worst:.1e} of its closed form", fontsize=9)
 medium = table[(table["test"] != "lab_lattice") & table["kratio"].notna()] \
     if "kratio" in table else table.iloc[0:0]
 for test, part in medium.groupby("test"):
@@ -152,7 +168,7 @@ for test, part in medium.groupby("test"):
                    fmt="^-", color="C0", capsize=3, label=f"{test} medium, E (mean +- sd)")
 stiff.set_xlabel("k_ps / k_pn")
 stiff.set_ylabel("E (MPa, per metre of thickness)")
-stiff.set_yscale("log")
+stiff.set_ylim(bottom=0)
 stiff.grid(alpha=0.3)
 stiff.legend(fontsize=7, loc="upper left")
 if "beta" in table:
@@ -167,6 +183,12 @@ if "beta" in table:
             strength.errorbar(g.mean().index - 1, g.mean() / 1e6, yerr=g.std(ddof=1).fillna(0) / 1e6,
                               fmt=marker, color=f"C{k}", capsize=3, ms=4,
                               label=f"{'UCS' if test == 'lab_ucs' else 'sigma_t'}, C = {c:g} N")
+            if test == "lab_brazilian" and "split" in p:
+                # How many disks split (the others give their largest load: a lower bound).
+                n = p.groupby("beta")["split"].agg(lambda v: f"{int(v.astype(bool).sum())}/{len(v)}")
+                for b, label in n.items():
+                    strength.annotate(label, (b - 1, g.mean()[b] / 1e6), fontsize=6,
+                                      color=f"C{k}", textcoords="offset points", xytext=(3, -9))
         u = part[part["test"] == "lab_ucs"].groupby("beta")["peak"].mean()
         t = part[part["test"] == "lab_brazilian"].groupby("beta")["tensile_strength"].mean()
         both = u.index.intersection(t.index)
@@ -175,8 +197,8 @@ if "beta" in table:
     strength.set_xscale("log")
     strength.set_xlabel("beta - 1 of the weak `between` set (the stretch at a tension break)")
     strength.set_ylabel("strength (MPa)")
-    strength.set_title("UCS (solid) and tensile strength (dashed) against beta and C",
-                       fontsize=9)
+    strength.set_title("UCS (solid) and tensile strength (dashed; n/N: disks split) against "
+                       "beta and C", fontsize=9)
     strength.grid(alpha=0.3, which="both")
     strength.legend(fontsize=7)
 ratio_ax.axhspan(8, 15, color="0.85", label="rock: about 10")
