@@ -220,7 +220,7 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
   std::fill(wall_loads_.begin(), wall_loads_.end(), WallLoad<D>{});
   if (threads_ == 1) {
     if (fill) std::fill(sum_.begin(), sum_.end(), ElementSum<D>::zero());
-    const Target<D> t{sum_.data(), &tally_, &breaks_, &deep, wall_loads_.data()};
+    const Target<D> t{sum_.data(), &tally_, &breaks_, &deep, measured_walls()};
     contacts_->between_elements(0, contacts_->pair_count(), t, energy, c);
     contacts_->with_walls(0, n, t, c);
     if (next == nullptr) {
@@ -256,9 +256,10 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
       k.breaks.clear();
       k.deep = DeepOverlap{};
       std::fill(k.walls.begin(), k.walls.end(), WallLoad<D>{});
-      const Target<D> own{sum_.data(), &k.tally, &k.breaks, &k.deep, k.walls.data()};
+      WallLoad<D>* loads = walls_.empty() ? nullptr : k.walls.data();
+      const Target<D> own{sum_.data(), &k.tally, &k.breaks, &k.deep, loads};
       const Target<D> shared{id > 0 ? k.sum.data() : sum_.data(), &k.tally, &k.breaks, &k.deep,
-                             k.walls.data()};
+                             loads};
 #pragma omp barrier
       // In entry and spring order: the shared part, then the thread's own.
       const auto [c0, c1] = chunk(contacts_->pair_count());
@@ -703,7 +704,7 @@ void Simulation<D>::save(CheckpointWriter& out) const {
   out.pod(energy_);
   out.pod(tally_);
   guard_.save(out);
-  walls_.save(out, scene_);
+  walls_.save(out);
 }
 
 template <int D>
@@ -732,7 +733,7 @@ void Simulation<D>::restore(CheckpointReader& in) {
   in.pod(energy_);
   in.pod(tally_);
   guard_.restore(in);
-  walls_.restore(in, scene_, state_);
+  walls_.restore(in, scene_);
 }
 
 template class Simulation<2>;

@@ -132,6 +132,9 @@ class Simulation {
   void rebuild_neighbors();
   // The moving walls' forces from the evaluation just made, and their work (`book`).
   void measure_walls(bool book);
+  // Where the pair loops put the planar walls' loads: only a scene with moving walls
+  // reads them, so the others skip the sums.
+  WallLoad<D>* measured_walls() { return walls_.empty() ? nullptr : wall_loads_.data(); }
   PairContext<D> context() const;
   double load_weight(const Load<D>& load) const;
   void update_energy_totals();

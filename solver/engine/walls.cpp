@@ -138,7 +138,7 @@ typename Walls<D>::Reading Walls<D>::reading(int w, const State<D>& s,
 }
 
 template <int D>
-void Walls<D>::save(CheckpointWriter& out, const Scene<D>&) const {
+void Walls<D>::save(CheckpointWriter& out) const {
   for (const auto& m : walls_) {
     out.pod(m.u), out.pod(m.v), out.pod(m.u_build), out.pod(m.du);
     out.pod(m.force), out.pod(m.dashpot), out.pod(m.stiffness), out.pod(m.contacts);
@@ -146,12 +146,11 @@ void Walls<D>::save(CheckpointWriter& out, const Scene<D>&) const {
 }
 
 template <int D>
-void Walls<D>::restore(CheckpointReader& in, Scene<D>& scene, State<D>&) {
+void Walls<D>::restore(CheckpointReader& in, Scene<D>& scene) {
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     auto& m = walls_[w];
     in.pod(m.u), in.pod(m.v), in.pod(m.u_build), in.pod(m.du);
     in.pod(m.force), in.pod(m.dashpot), in.pod(m.stiffness), in.pod(m.contacts);
-    // The wall elements' places and velocities come with the state.
     if (specs_[w].planar_wall >= 0) {
       auto& p = scene.planar_walls[specs_[w].planar_wall];
       p = m.start;

@@ -81,8 +81,10 @@ class Walls {
   const std::vector<std::uint8_t>& members_mask(int w) const { return walls_[w].mask; }
   bool is_group(int w) const { return !walls_[w].members.empty(); }
 
-  void save(CheckpointWriter& out, const Scene<D>& scene) const;
-  void restore(CheckpointReader& in, Scene<D>& scene, State<D>& s);
+  // The walls' state; restore() also puts the planar walls back where they were (the
+  // wall elements' places come with the state).
+  void save(CheckpointWriter& out) const;
+  void restore(CheckpointReader& in, Scene<D>& scene);
 
  private:
   struct Wall {
