@@ -124,7 +124,7 @@ struct RandomPacking {
   double fraction = 0.8;
   double tolerance = 1e-3;
   int max_sweeps = 20000;
-  double max_work = 1e300;  // disks x sweeps: beyond, the relaxation gives up
+  double max_work = 1e300;  // disks x sweeps (2-D: x (1 + edges / 8)): beyond, it gives up
   std::uint64_t seed = 1;
 };
 struct PackingReport {

@@ -378,7 +378,11 @@ std::vector<ElementSpec<2>> random_packing(const std::vector<Eigen::Vector2d>& p
   int sweep = 0;
   double worst = 0;
   std::vector<double> rs(r.size());
-  const double work_sweeps = p.max_work / static_cast<double>(std::max<std::size_t>(1, r.size()));
+  // A disk-sweep's cost grows with the boundary's edges (each disk that crosses it is put
+  // back at its nearest point): a 48-gon's costs about seven times a box's.
+  const double per_disk = 1 + static_cast<double>(polygon.size()) / 8;
+  const double work_sweeps =
+      p.max_work / (per_disk * static_cast<double>(std::max<std::size_t>(1, r.size())));
   const int sweeps = static_cast<int>(std::min<double>(p.max_sweeps, work_sweeps));
   for (; sweep < sweeps; ++sweep) {
     const double scale = PackingRelaxation::scale(sweep);

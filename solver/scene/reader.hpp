@@ -14,8 +14,9 @@ namespace edem {
 // parser allocate without bound.
 struct SceneLimits {
   std::size_t max_elements = 20'000'000;  // about 6 GB of run state
-  // A random packing's relaxation, in disk-sweeps (disks x sweeps): unbounded but for
-  // the sweeps' own cap by default; the fuzzer bounds it.
+  // A random packing's relaxation, in disk-sweeps (disks x sweeps; in 2-D weighted by
+  // 1 + the region's edges / 8): unbounded but for the sweeps' own cap by default; the
+  // fuzzer bounds it.
   double max_packing_work = 1e300;
 };
 

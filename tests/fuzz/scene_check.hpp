@@ -40,8 +40,11 @@ inline bool scene_input_is_handled(const std::string& text) {
     overrides.push_back(text.substr(5, end == std::string::npos ? std::string::npos : end - 5));
   }
   SceneLimits limits;
-  limits.max_elements = 5000;     // larger scenes are refused, not built, while fuzzing
-  limits.max_packing_work = 2e6;  // and random packings relaxed for about 0.1 s at most
+  limits.max_elements = 5000;  // larger scenes are refused, not built, while fuzzing
+  // Random packings relaxed for a few seconds at most under the fuzz build's sanitizers
+  // (15 to 20 us a disk-sweep there; the lab scenes' packings, 6e5 to 1.5e6 disk-sweeps,
+  // took 11 to 66 s at the old 2e6, past libFuzzer's 10 s timeout).
+  limits.max_packing_work = 2e5;
   try {
     return resolved_scene_reads_back(text, overrides, limits);
   } catch (const ConfigError&) {
