@@ -10,6 +10,7 @@
 #include <cmath>
 #include <csignal>
 #include <iostream>
+#include <map>
 #include <set>
 #include <variant>
 
@@ -23,9 +24,44 @@
 
 namespace {
 
+// A scene whose CDE labels join nothing: each CDE of two or more mobile elements that no
+// pore-spring joins (inside it) moves as single elements, which a label almost never
+// means. Said on stderr by `check` and `run`; the run goes on.
+template <int D>
+void warn_unbonded_cdes(const edem::Simulation<D>& sim, std::ostream& out) {
+  const auto& s = sim.state();
+  std::map<int, int> members;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (!s.wall[i] && s.cde[i] >= 0) ++members[s.cde[i]];
+  std::set<int> bonded;
+  for (const auto& p : sim.pore_springs())
+    if (s.cde[p.i] >= 0 && s.cde[p.i] == s.cde[p.j]) bonded.insert(s.cde[p.i]);
+  int cdes = 0, unbonded = 0;
+  for (const auto& [label, n] : members) {
+    if (n < 2) continue;
+    ++cdes;
+    unbonded += !bonded.count(label);
+  }
+  if (unbonded == 0) return;
+  const auto& scene = sim.scene();
+  out << "warning: " << unbonded << " of " << cdes
+      << " CDEs have no pore-spring between their elements, so each of their elements moves "
+         "on its own; "
+      << (scene.pore_spring_rules.empty()
+              ? std::string("the scene has no pore_springs rules (add one, e.g. {pairs: "
+                            "same_cde, set: ") +
+                    (scene.pore_spring_sets.empty() ? std::string("NAME")
+                                                    : scene.pore_spring_sets[0].name) +
+                    "})"
+              : std::string("no rule reaches them (a rule's gap smaller than their spacing, "
+                            "or its groups?)"))
+      << "\n";
+}
+
 template <int D>
 int check(const std::string& path, const edem::Scene<D>& scene) {
   const edem::Simulation<D> sim(scene);
+  warn_unbonded_cdes(sim, std::cerr);
   const auto& s = sim.state();
   std::size_t walls = 0;
   double mass = 0, m_min = 1e300, m_max = 0;
@@ -106,6 +142,7 @@ struct RunArgs {
 template <int D>
 int run(const RunArgs& a, edem::ResolvedScene<D> resolved, const edem::CheckpointedRun* c) {
   edem::Simulation<D> sim(std::move(resolved.scene));
+  if (!c) warn_unbonded_cdes(sim, std::cerr);
   edem::RunOptions opt;
   if (c) {
     sim.set_threads(c->threads);

@@ -128,7 +128,7 @@ void SceneBuilder<D>::read_moving_walls() {
   // Spans: D - 1 pairs of opposite moving walls.
   auto wall_ref = [&](const YAML::Node& n, const std::string& key) {
     const int k = index_by_name(walls, in.text(n, key));
-    if (k < 0) in.fail(n, key, "no moving wall named '" + n.Scalar() + "'");
+    if (k < 0) in.fail(n, key, "no moving wall named '" + n.Scalar() + "'" + there_are(walls));
     return k;
   };
   auto opposite = [&](const YAML::Node& n, const std::string& key) {
@@ -171,7 +171,7 @@ void SceneBuilder<D>::read_measurement() {
   const auto& walls = scene.moving_walls;
   auto wall_ref = [&](const YAML::Node& n, const std::string& key) {
     const int k = index_by_name(walls, in.text(n, key));
-    if (k < 0) in.fail(n, key, "no moving wall named '" + n.Scalar() + "'");
+    if (k < 0) in.fail(n, key, "no moving wall named '" + n.Scalar() + "'" + there_are(walls));
     return k;
   };
   const YAML::Node r = m["region"];

@@ -273,7 +273,8 @@ void SceneBuilder<D>::read_pore_spring_rules() {
     const std::string set = in.text(n["set"], key + ".set");
     rule.set = index_by_name(scene.pore_spring_sets, set);
     if (rule.set < 0)
-      in.fail(n["set"], key + ".set", "no pore_spring_sets entry named '" + set + "'");
+      in.fail(n["set"], key + ".set",
+              "no pore_spring_sets entry named '" + set + "'" + there_are(scene.pore_spring_sets));
     if (const auto l = n["list"]) {
       if (n["pairs"] || n["groups"] || n["gap"])
         in.fail(n, key, "'list' cannot be combined with pairs, groups or gap");

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/output.hpp"
@@ -46,12 +47,27 @@ class SceneBuilder {
       f(list[k], std::string(name) + "[" + std::to_string(k) + "]");
   }
 
+  // "(there are: a, b)": the names a reference could have meant, for its error.
+  template <class T>
+  static std::string there_are(const std::vector<T>& items) {
+    std::string out;
+    for (const auto& i : items) {
+      if constexpr (std::is_same_v<T, std::string>)
+        out += (out.empty() ? "" : ", ") + i;
+      else
+        out += (out.empty() ? "" : ", ") + i.name;
+    }
+    return " (there are: " + (out.empty() ? std::string("none") : out) + ")";
+  }
+
   int material_ref(const YAML::Node& map, const std::string& parent) {
     const YAML::Node n = map["material"];
     if (!n) in.fail(map, Reader::join(parent, "material"), "is required");
     const std::string name = in.text(n, Reader::join(parent, "material"));
     const int k = index_by_name(scene.materials, name);
-    if (k < 0) in.fail(n, Reader::join(parent, "material"), "no material named '" + name + "'");
+    if (k < 0)
+      in.fail(n, Reader::join(parent, "material"),
+              "no material named '" + name + "'" + there_are(scene.materials));
     return k;
   }
 
@@ -68,7 +84,8 @@ class SceneBuilder {
   int group_ref(const YAML::Node& n, const std::string& key) {
     const std::string name = in.text(n, key);
     const auto it = std::find(scene.groups.begin(), scene.groups.end(), name);
-    if (it == scene.groups.end()) in.fail(n, key, "no element is in a group named '" + name + "'");
+    if (it == scene.groups.end())
+      in.fail(n, key, "no element is in a group named '" + name + "'" + there_are(scene.groups));
     return static_cast<int>(it - scene.groups.begin());
   }
 

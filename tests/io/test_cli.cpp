@@ -106,6 +106,38 @@ TEST(Cli, VersionAndPlainMessages) {
       << material.output;
 }
 
+// CDE labels that no pore-spring joins are said, not silently run as single elements:
+// two CDEs and no pore_springs rules (check and run both say so, and run on); with the rule,
+// nothing is said.
+TEST(Cli, CdesThatNoPoreSpringJoinsAreWarnedOf) {
+  const auto dir = test::fresh_dir("unbonded_cdes");
+  std::filesystem::create_directories(dir);
+  const auto scene = dir / "cdes.yaml";
+  const std::string base = R"(time: {dt: 1.0e-4, end: 0.001}
+materials:
+  m: {rho: 100, k_en: 3.0e5}
+pore_spring_sets:
+  glue: {k_pn: 3.0e5, beta: 1.5, cohesion: 1.0e6}
+generators:
+  - lattice: {origin: [0, 0], nx: 3, ny: 1, r: 0.5, material: m, cde: 1}
+  - lattice: {origin: [0, 3], nx: 3, ny: 1, r: 0.5, material: m, cde: 2}
+)";
+  std::ofstream(scene) << base;
+  const auto check = test::run_edem("check " + scene.string());
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_NE(check.output.find("warning: 2 of 2 CDEs have no pore-spring between their elements"),
+            std::string::npos)
+      << check.output;
+  EXPECT_NE(check.output.find("{pairs: same_cde, set: glue}"), std::string::npos) << check.output;
+  const auto run = test::run_edem("run " + scene.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("warning: 2 of 2 CDEs"), std::string::npos) << run.output;
+  std::ofstream(scene) << base << "pore_springs:\n  - {pairs: same_cde, set: glue}\n";
+  const auto bonded = test::run_edem("check " + scene.string());
+  EXPECT_EQ(bonded.output.find("warning"), std::string::npos) << bonded.output;
+  std::filesystem::remove_all(dir);
+}
+
 // One thread is "1 thread".
 TEST(Cli, ResumeOnAnotherThreadCountSaysThreadInTheSingular) {
   const auto out = fresh_dir("singular");

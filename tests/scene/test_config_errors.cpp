@@ -72,6 +72,13 @@ TEST(ConfigErrors, LaboratoryInputIsRefusedWithItsKey) {
             "start");
   EXPECT_EQ(error_of(kLab + "measure: {region: {walls: [bottom, top]}}\n"),
             "test.yaml:17:27: key 'measure.region.walls': must name 4 walls, two along each axis");
+  // A name that names nothing lists the names there are.
+  EXPECT_EQ(error_of(replaced(kLab, "velocity: 0, area: 2}", "velocity: 0, span: [top, side]}")),
+            "test.yaml:15:61: key 'moving_walls[0].span[1]': no moving wall named 'side' (there "
+            "are: bottom, top)");
+  EXPECT_EQ(error_of(replaced(kLab, "planar_wall: 0, velocity: 0", "group: g, velocity: 0")),
+            "test.yaml:15:27: key 'moving_walls[0].group': no element is in a group named 'g' "
+            "(there are: none)");
   // A group that holds an element that is not a wall element.
   EXPECT_EQ(error_of(replaced(
                 replaced(kLab, "material: m}\n  - {id: 1", "material: m, group: g}\n  - {id: 1"),
@@ -125,9 +132,10 @@ TEST(ConfigErrors, DuplicateIdsAndOverlapsAreRefused) {
 TEST(ConfigErrors, ReferencesAndSyntax) {
   EXPECT_EQ(error_of(replaced(kGood, "r: 0.5, material: m}\n  - {id: 1",
                               "r: 0.5, material: x}\n  - {id: 1")),
-            "test.yaml:7:42: key 'elements[0].material': no material named 'x'");
+            "test.yaml:7:42: key 'elements[0].material': no material named 'x' (there are: m)");
   EXPECT_EQ(error_of(replaced(kGood, "set: bond", "set: glue")),
-            "test.yaml:10:23: key 'pore_springs[0].set': no pore_spring_sets entry named 'glue'");
+            "test.yaml:10:23: key 'pore_springs[0].set': no pore_spring_sets entry named 'glue' "
+            "(there are: bond)");
   EXPECT_EQ(error_of(replaced(kGood, "time: {dt", "time: {dt: [")).rfind("test.yaml:1:", 0), 0u);
 }
 
