@@ -226,7 +226,15 @@ class SceneBuilder {
     std::vector<const char*> allowed;
     in.expect_map(n, key);
     for (const auto& k : keys) {
-      if (!(k.dimensions & (1 << D))) continue;
+      if (!(k.dimensions & (1 << D))) {
+        // A key of the other dimension's law says so (k_pb in a 2-D scene, k_pr in 3-D).
+        if (const YAML::Node v = n[k.name])
+          in.fail(v, key + "." + k.name,
+                  std::string("is a ") + (D == 2 ? "3-D" : "2-D") + " key (" + k.doc +
+                      "); this is a " + std::to_string(D) + "-D scene" +
+                      (D == 2 ? " (dimension: 3 for spheres)" : ""));
+        continue;
+      }
       if (k.law == 0 || (k.law & law))
         allowed.push_back(k.name);
       else if (const YAML::Node v = n[k.name])

@@ -98,6 +98,13 @@ TEST(ConfigErrors, UnknownKeyNamesLineColumnAndKey) {
             "moving_walls, measure)");
 }
 
+TEST(ConfigErrors, AKeyOfTheOtherDimensionSaysSo) {
+  // k_pb (the 3-D bond's bending stiffness) in a 2-D scene; k_pr (2-D) in a 3-D one.
+  EXPECT_EQ(error_of(replaced(kGood, "cohesion: 7.0e6}", "cohesion: 7.0e6, k_pb: 1}")),
+            "test.yaml:5:70: key 'pore_spring_sets.bond.k_pb': is a 3-D key (bending stiffness "
+            "(3-D); auto: k_pn R^2 / 4); this is a 2-D scene (dimension: 3 for spheres)");
+}
+
 TEST(ConfigErrors, WrongTypeIsNamed) {
   EXPECT_EQ(error_of(replaced(kGood, "rho: 100", "rho: heavy")),
             "test.yaml:3:12: key 'materials.m.rho': must be a number (got 'heavy')");

@@ -225,9 +225,11 @@ TEST(Scenes3D, ErrorsNameTheDimension) {
             "test.yaml:8:5: key 'generators[0].polygon': unknown key (expected one of: lattice, "
             "element_line, element_plane, polyhedron, irregular_blocks, random_packing)");
   const std::string one = "elements:\n  - {id: 0, x: [0, 0, 0], r: 0.1, material: m}\n";
-  EXPECT_NE(
-      error3(one, {"pore_spring_sets.b.k_pr=1"}).find("key 'pore_spring_sets.b.k_pr': unknown key"),
-      std::string::npos);
+  // The 2-D bond's rotational stiffness in a 3-D scene says it is a 2-D key.
+  EXPECT_NE(error3(one, {"pore_spring_sets.b.k_pr=1"})
+                .find("key 'pore_spring_sets.b.k_pr': is a 2-D key (rotational stiffness (2-D)"),
+            std::string::npos)
+      << error3(one, {"pore_spring_sets.b.k_pr=1"});
   EXPECT_NE(error3("elements:\n  - {id: 0, x: [0, 0, 0], r: 0.1, material: m}\n"
                    "planar_walls:\n  - {type: rectangle, corner: [0, 0, 0], edges: [[1, 0, 0], "
                    "[1, 1, 0]], material: m}\n")
