@@ -59,6 +59,18 @@ SceneTree load_tree(const std::string& yaml_text, const std::string& name,
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
+    // YAML indents with spaces only: a tab in a line's indentation at or before the error
+    // is the likely cause, and is named where it is.
+    std::istringstream lines(yaml_text);
+    std::string line;
+    for (int k = 1; std::getline(lines, line) && k <= e.mark.line + 1; ++k) {
+      const auto indent = line.find_first_not_of(" \t");
+      const auto tab = line.find('\t');
+      if (tab != std::string::npos && (indent == std::string::npos || tab < indent))
+        throw ConfigError(name, {k, static_cast<int>(tab) + 1}, "",
+                          "invalid YAML: a tab in the indentation (YAML indents with spaces "
+                          "only)");
+    }
     throw ConfigError(name, {e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(name, mark_of(root), "", "a scene must be a YAML mapping");

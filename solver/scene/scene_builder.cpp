@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "core/errors.hpp"
@@ -34,6 +35,7 @@ Scene<D> SceneBuilder<D>::build() {
   read_materials();
   read_pore_spring_sets();
   read_elements();
+  listed_elements_ = scene.elements.size();
   read_generators();
   if (scene.elements.empty()) in.fail(root_, "elements", "the scene has no elements");
   check_elements();
@@ -176,12 +178,20 @@ void SceneBuilder<D>::read_elements() {
 // masses).
 template <int D>
 void SceneBuilder<D>::check_elements() {
-  std::unordered_set<std::int64_t> seen;
+  std::unordered_map<std::int64_t, std::size_t> seen;  // id -> its first element
   seen.reserve(scene.elements.size());
-  for (const auto& e : scene.elements) {
+  // The `elements` list comes first in scene.elements, then the generators' (build()).
+  auto where = [&](std::size_t k) {
+    return k < listed_elements_ ? "elements[" + std::to_string(k) + "]"
+                                : std::string("a generator's element");
+  };
+  for (std::size_t k = 0; k < scene.elements.size(); ++k) {
+    const auto& e = scene.elements[k];
     const std::string id = "element " + std::to_string(e.id);
-    if (!seen.insert(e.id).second)
-      in.fail(e.mark, "id", "duplicate element id " + std::to_string(e.id));
+    if (const auto [at, fresh] = seen.emplace(e.id, k); !fresh)
+      in.fail(e.mark, k < listed_elements_ ? where(k) + ".id" : "id",
+              "duplicate element id " + std::to_string(e.id) + " (also " + where(at->second) +
+                  ", line " + std::to_string(scene.elements[at->second].mark.line) + ")");
     if (!(e.r >= 1e-9 && e.r <= 1e9))
       in.fail(e.mark, "r", id + ": radius " + num(e.r) + " m is outside [1e-9, 1e9] m");
     if (!(e.x.cwiseAbs().maxCoeff() <= 1e12))

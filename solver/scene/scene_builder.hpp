@@ -304,6 +304,7 @@ class SceneBuilder {
   void read_generators();
 
   YAML::Node root_;
+  std::size_t listed_elements_ = 0;  // the `elements` list's share of scene.elements
 };
 
 }  // namespace edem

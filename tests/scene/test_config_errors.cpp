@@ -129,11 +129,23 @@ TEST(ConfigErrors, ImpossibleValuesAreRefused) {
 }
 
 TEST(ConfigErrors, DuplicateIdsAndOverlapsAreRefused) {
+  // The duplicate's list index, and where the first one is.
   EXPECT_EQ(error_of(replaced(kGood, "{id: 1,", "{id: 0,")),
-            "test.yaml:8:5: key 'id': duplicate element id 0");
+            "test.yaml:8:5: key 'elements[1].id': duplicate element id 0 (also elements[0], "
+            "line 7)");
+  // A generator's element that takes a listed id.
+  EXPECT_EQ(error_of(std::string(kGood) + "generators:\n  - lattice: {origin: [5, 5], nx: 1, ny: "
+                                          "1, r: 0.5, material: m, first_id: 1}\n"),
+            "test.yaml:12:14: key 'id': duplicate element id 1 (also elements[1], line 8)");
   const auto overlap = error_of(replaced(kGood, "x: [1, 0]", "x: [0.9, 0]"));
   EXPECT_EQ(overlap.rfind("test.yaml:8:5: key 'elements': elements 0 and 1 overlap by 0.1", 0), 0u)
       << overlap;
+}
+
+TEST(ConfigErrors, ATabInTheIndentationIsNamed) {
+  EXPECT_EQ(error_of(replaced(kGood, "  m: {rho", "\tm: {rho")),
+            "test.yaml:3:1: invalid YAML: a tab in the indentation (YAML indents with spaces "
+            "only)");
 }
 
 TEST(ConfigErrors, ReferencesAndSyntax) {
