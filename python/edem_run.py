@@ -11,8 +11,11 @@
     run.breaks.groupby(["set", "mode"]).size()    # breaks by set and mode
 
 Tables (each read when first used): series, frames, breaks, metrics, cdes, elements,
-bonds (pore_springs.csv). Only pandas is needed. A directory without summary.json is an
-incomplete run (edem writes summary.json last) and is refused.
+bonds (pore_springs.csv), contacts (contacts.csv, with output.contacts). It needs pandas:
+run it with Debian's Python (/usr/bin/python3, with python3-pandas), not another python3
+on PATH. A directory without summary.json is an incomplete run (edem writes summary.json
+last) and is refused; a run stopped by --stop-at or a signal (stopped.json) is read with
+Run(DIR, partial=True): its outputs up to the stop.
 """
 
 import json
@@ -30,17 +33,26 @@ TABLES = {
     "cdes": "cdes.csv",
     "elements": "elements.csv",
     "bonds": "pore_springs.csv",
+    "contacts": "contacts.csv",
 }
 
 
 class Run:
     """The outputs of one `edem run --out DIR`."""
 
-    def __init__(self, directory):
+    def __init__(self, directory, partial=False):
         self.directory = Path(directory)
         self.name = self.directory.name
         path = self.directory / "summary.json"
+        stopped = self.directory / "stopped.json"
+        if not path.is_file() and partial and stopped.is_file():
+            self.summary = json.loads(stopped.read_text())
+            return
         if not path.is_file():
+            if stopped.is_file():
+                t = json.loads(stopped.read_text())["t_end"]
+                raise FileNotFoundError(f"{self.directory}: the run stopped at t = {t} s (stopped.json); "
+                                        "Run(DIR, partial=True) reads its outputs so far")
             raise FileNotFoundError(f"{self.directory}: no summary.json, so not a complete edem run")
         self.summary = json.loads(path.read_text())
         if self.summary.get("status", "ok") != "ok":
@@ -56,6 +68,7 @@ class Run:
     cdes = cached_property(lambda self: self._table("cdes"))
     elements = cached_property(lambda self: self._table("elements"))
     bonds = cached_property(lambda self: self._table("bonds"))
+    contacts = cached_property(lambda self: self._table("contacts"))
 
     @property
     def resolved_scene(self):

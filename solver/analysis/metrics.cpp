@@ -20,7 +20,7 @@ double front(const State<D>& s, const Vec<D>& d) {
   return f;
 }
 
-std::string json_number(double v) { return std::isfinite(v) ? num(v) : "null"; }
+std::string json_time(double t, double dt) { return std::isfinite(t) ? num_time(t, dt) : "null"; }
 
 }  // namespace
 
@@ -173,7 +173,7 @@ void FractureMetrics<D>::sample(const Simulation<D>& sim, const Bodies& bodies, 
     if (std::abs(fit.rotation) > std::numbers::pi / 4) ++toppled;
     max_rot = std::max(max_rot, std::abs(fit.rotation));
     if (cdes) {
-      *cdes << num(sim.time()) << ',' << c << ',' << members.size();
+      *cdes << num_time(sim.time(), sim.scene().dt) << ',' << c << ',' << members.size();
       for (int k = 0; k < D; ++k) *cdes << ',' << num(fit.centre[k]);
       *cdes << ',' << num(fit.rotation) << ',' << parts.size() << ',' << num(fit.misfit) << ','
             << num(fit.spin_deviation) << '\n';
@@ -187,7 +187,7 @@ void FractureMetrics<D>::sample(const Simulation<D>& sim, const Bodies& bodies, 
   max_energy_error_ = std::max(max_energy_error_, sim.balance_error());
   max_misfit_ = std::max(max_misfit_, misfit);
   max_spin_deviation_ = std::max(max_spin_deviation_, spin_dev);
-  m << num(sim.time()) << ',' << bodies.count;
+  m << num_time(sim.time(), sim.scene().dt) << ',' << bodies.count;
   for (long b : broken) m << ',' << b;
   m << ',' << split << ',' << num(runout) << ',' << num(max_rot) << ',' << num(misfit) << ','
     << num(spin_dev) << ',' << num(sim.balance_error()) << '\n';
@@ -214,8 +214,8 @@ void FractureMetrics<D>::write_json(std::ostream& js, const Simulation<D>& sim) 
     for (std::size_t k = 0; k < modes; ++k)
       js << ",\n    \"broken_" << (w == 0 ? "inside" : "between") << '_'
          << to_string(kBreakModes[k]) << "\": " << by_mode[w * modes + k];
-  js << ",\n    \"first_inside_break_time\": " << json_number(first_inside)
-     << ",\n    \"first_cde_split_time\": " << json_number(first_split_)
+  js << ",\n    \"first_inside_break_time\": " << json_time(first_inside, sim.scene().dt)
+     << ",\n    \"first_cde_split_time\": " << json_time(first_split_, sim.scene().dt)
      << ",\n    \"max_split_cdes\": " << max_split_cdes_
      << ",\n    \"cdes_rotated_over_45deg\": " << toppled_
      << ",\n    \"max_runout\": " << num(max_runout_)

@@ -133,7 +133,7 @@ int check(const std::string& path, const edem::Scene<D>& scene) {
 struct RunArgs {
   std::string scene, out, resume;
   std::vector<std::string> overrides;
-  bool quiet = false;
+  bool quiet = false, final_checkpoint = false, overwrite = false;
   int threads = 1;
   double checkpoint_every = 0, stop_at = 0;
 };
@@ -153,6 +153,20 @@ int run(const RunArgs& a, edem::ResolvedScene<D> resolved, const edem::Checkpoin
       opt.resolved_json = resolved.json;
     }
     if (a.checkpoint_every > 0) opt.checkpoint_every = a.checkpoint_every;
+    // The output intervals are the first stage's (its scene, resolved, holds them): a
+    // later end does not rescale its end / 100 and end / 10 defaults.
+    bool new_end = false, intervals = false;
+    for (const auto& o : a.overrides) {
+      new_end |= o.rfind("time.end=", 0) == 0;
+      intervals |= o.rfind("output.series_interval=", 0) == 0 ||
+                   o.rfind("output.frame_interval=", 0) == 0;
+    }
+    if (new_end && !intervals && !a.quiet)
+      std::cerr << "edem: the output intervals stay the first stage's: series every "
+                << sim.scene().series_interval << " s, frames every "
+                << sim.scene().frame_interval
+                << " s (a staged run gives the bytes of one run when both set "
+                   "output.series_interval and output.frame_interval)\n";
   } else {
     sim.set_threads(a.threads);
     opt.out_dir = a.out;
@@ -164,6 +178,8 @@ int run(const RunArgs& a, edem::ResolvedScene<D> resolved, const edem::Checkpoin
     opt.checkpoint_every = a.checkpoint_every;
   }
   opt.quiet = a.quiet;
+  opt.final_checkpoint = a.final_checkpoint;
+  opt.overwrite = a.overwrite;
   opt.terminal = ::isatty(STDERR_FILENO) == 1;
   opt.stop_at = a.stop_at;
   if (!a.quiet) {
@@ -262,7 +278,8 @@ int main(int argc, char** argv) {
       "run",
       "Run a scene and write its outputs (series.csv, frames.csv, breaks.csv, metrics.csv,\n"
       "cdes.csv, elements.csv, pore_springs.csv, scene.resolved.yaml, summary.json) into\n"
-      "--out. SIGINT/SIGTERM write a checkpoint and stop; --resume continues.\n"
+      "--out. SIGINT/SIGTERM write a checkpoint and the outputs so far (stopped.json) and\n"
+      "stop; --resume continues.\n"
       "Examples:\n"
       "  edem run configs/examples/settling.yaml --out results/settling\n"
       "  edem run configs/scenes/fig10_irregular.yaml --out r/f10 --checkpoint-every 0.5\n"
@@ -285,8 +302,15 @@ int main(int argc, char** argv) {
       ->check(positive_time);
   run_cmd
       ->add_option("--stop-at", ra.stop_at,
-                   "Write a checkpoint at this simulated time and stop there (no outputs)")
+                   "Stop at this simulated time: a checkpoint, and the outputs so far with "
+                   "stopped.json in place of summary.json")
       ->check(positive_time);
+  run_cmd->add_flag("--final-checkpoint", ra.final_checkpoint,
+                    "Keep the finished run's state in DIR/checkpoint/, so that a later stage can "
+                    "continue it (--resume DIR --set time.end=...)");
+  run_cmd->add_flag("--overwrite", ra.overwrite,
+                    "Remove an earlier run's outputs from DIR (default: move them to "
+                    "DIR/previous/)");
   auto* resume_opt = run_cmd->add_option(
       "--resume", ra.resume,
       "Continue the run checkpointed in this output directory (scene, overrides and thread "

@@ -34,6 +34,11 @@ class AtomicFile {
 // Shortest decimal form that reads back to the same double.
 std::string num(double v);
 
+// A time on the step grid, t = n dt, written as the exact decimal product of n and dt's
+// shortest form: 33000 steps of 2.5e-05 s are "0.825", where num(n * dt) would give
+// "0.8250000000000001". A time off the grid is written by num().
+std::string num_time(double t, double dt);
+
 // A JSON string literal.
 std::string json_string(const std::string& s);
 

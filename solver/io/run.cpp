@@ -9,6 +9,7 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -71,7 +72,7 @@ template <int D>
 void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies,
                       const Laboratory<D>* laboratory) {
   const auto& e = sim.energy();
-  o << num(sim.time()) << ',' << sim.steps() << ',' << num(e.kinetic_translational) << ','
+  o << num_time(sim.time(), sim.scene().dt) << ',' << sim.steps() << ',' << num(e.kinetic_translational) << ','
     << num(e.kinetic_rotational) << ',' << num(e.gravitational) << ',' << num(e.elastic_element)
     << ',' << num(e.elastic_pore) << ',' << num(e.external_work) << ',' << num(e.dissipated) << ','
     << num(sim.balance_error());
@@ -117,7 +118,7 @@ const char* frame_header() {
 template <int D>
 void write_frame(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies) {
   const auto& s = sim.state();
-  const std::string t = num(sim.time());
+  const std::string t = num_time(sim.time(), sim.scene().dt);
   for (std::size_t i = 0; i < s.size(); ++i) {
     if constexpr (D == 2) {
       o << t << ',' << s.id[i] << ',' << num(s.x[i].x()) << ',' << num(s.x[i].y()) << ','
@@ -176,24 +177,26 @@ extern "C" void on_stop_signal(int sig) {
 
 constexpr char kCheckpointTag[] = "edem-checkpoint-1";
 
-// The outputs that grow during a run, and what a checkpoint keeps of them.
+// The outputs that grow during a run (contacts.csv only with output.contacts), by name:
+// what a checkpoint keeps of them.
 struct GrowingOutputs {
-  AtomicFile& series;
-  AtomicFile& frames;
-  AtomicFile& metrics;
-  AtomicFile& cdes;
-  AtomicFile& contacts;  // header only unless output.contacts
-  static constexpr std::array<const char*, 5> names{"series.csv", "frames.csv", "metrics.csv",
-                                                    "cdes.csv", "contacts.csv"};
-  std::array<AtomicFile*, 5> all() { return {&series, &frames, &metrics, &cdes, &contacts}; }
+  std::vector<std::pair<std::string, AtomicFile*>> files;
 };
+
+// Every name a run writes into its directory, temporary names aside: what a fresh run
+// moves out of the way (retire_earlier_outputs).
+constexpr std::array<const char*, 16> kRunOutputs{
+    "summary.json",        "stopped.json",      "series.csv", "frames.csv",
+    "breaks.csv",          "metrics.csv",       "cdes.csv",   "elements.csv",
+    "pore_springs.csv",    "contacts.csv",      "vtk",        "scene.resolved.yaml",
+    "checkpoint",          "checkpoint.old",    "checkpoint.final", "checkpoint.partial"};
 
 // Every pair force at a frame time (output.contacts): element-springs at contacts, with
 // planar walls, and intact pore-springs; one row each.
 template <int D>
 void write_contacts(std::ostream& o, const Simulation<D>& sim) {
   const auto& s = sim.state();
-  const std::string t = num(sim.time());
+  const std::string t = num_time(sim.time(), sim.scene().dt);
   for (const auto& f : sim.pair_forces()) {
     const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
     o << t << ','
@@ -252,17 +255,19 @@ void write_checkpoint(const RunOptions& opt, const Simulation<D>& sim,
     state.close();
     if (!state) throw std::runtime_error("cannot write " + (temp / "state.bin").string());
   }
-  auto files = outputs.all();
   if (final_stage) {
     std::ofstream lengths(temp / "lengths.bin", std::ios::binary);
     CheckpointWriter w(lengths);
-    for (auto* f : files) w.pod(static_cast<std::uint64_t>(fs::file_size(f->flushed())));
+    w.pod(static_cast<std::uint64_t>(outputs.files.size()));
+    for (auto& [name, f] : outputs.files) {
+      w.str(name);
+      w.pod(static_cast<std::uint64_t>(fs::file_size(f->flushed())));
+    }
     lengths.close();
     if (!lengths) throw std::runtime_error("cannot write " + (temp / "lengths.bin").string());
     return;
   }
-  for (std::size_t k = 0; k < files.size(); ++k)
-    fs::copy_file(files[k]->flushed(), temp / GrowingOutputs::names[k]);
+  for (auto& [name, f] : outputs.files) fs::copy_file(f->flushed(), temp / name);
   fs::remove_all(old);
   if (fs::exists(final_dir)) fs::rename(final_dir, old);
   fs::rename(temp, final_dir);
@@ -276,8 +281,8 @@ std::filesystem::path checkpoint_dir(const std::filesystem::path& out_dir) {
   if (fs::exists(out_dir / "checkpoint.old" / "state.bin")) return out_dir / "checkpoint.old";
   throw std::runtime_error(
       "no checkpoint in " + out_dir.string() +
-      " (edem run --stop-at T or --checkpoint-every T writes one, and so do SIGINT, SIGTERM "
-      "and the end of a run)");
+      " (edem run --stop-at T or --checkpoint-every T writes one, and so do SIGINT and "
+      "SIGTERM; --final-checkpoint keeps one at the end of a run)");
 }
 
 void append_file(std::ostream& out, const std::filesystem::path& p) {
@@ -289,12 +294,12 @@ void append_file(std::ostream& out, const std::filesystem::path& p) {
 // Every output file of a run, under its temporary name until commit().
 template <int D>
 struct RunFiles {
-  AtomicFile series, frames, breaks, summary, metrics_csv, cdes_csv, elements_csv, springs_csv,
-      contacts_csv;
+  AtomicFile series, frames, breaks, summary, metrics_csv, cdes_csv, elements_csv, springs_csv;
+  std::optional<AtomicFile> contacts_csv;  // output.contacts
   std::optional<AtomicFile> resolved;
   std::optional<VtkSeries> vtk;
   std::optional<Laboratory<D>> laboratory;  // the scene's `measure`
-  GrowingOutputs growing{series, frames, metrics_csv, cdes_csv, contacts_csv};
+  GrowingOutputs growing;
 
   RunFiles(const Simulation<D>& sim, const RunOptions& opt)
       : series(opt.out_dir / "series.csv"),
@@ -304,8 +309,15 @@ struct RunFiles {
         metrics_csv(opt.out_dir / "metrics.csv"),
         cdes_csv(opt.out_dir / "cdes.csv"),
         elements_csv(opt.out_dir / "elements.csv"),
-        springs_csv(opt.out_dir / "pore_springs.csv"),
-        contacts_csv(opt.out_dir / "contacts.csv") {
+        springs_csv(opt.out_dir / "pore_springs.csv") {
+    growing.files = {{"series.csv", &series},
+                     {"frames.csv", &frames},
+                     {"metrics.csv", &metrics_csv},
+                     {"cdes.csv", &cdes_csv}};
+    if (sim.scene().contacts) {
+      contacts_csv.emplace(opt.out_dir / "contacts.csv");
+      growing.files.emplace_back("contacts.csv", &*contacts_csv);
+    }
     if (!opt.resolved_yaml.empty()) {
       resolved.emplace(opt.out_dir / "scene.resolved.yaml");
       resolved->out() << opt.resolved_yaml;
@@ -320,9 +332,12 @@ struct RunFiles {
     write_series_header(series.out(), scene);
     FractureMetrics<D>::write_header(metrics_csv.out(), cdes_csv.out());
     frames.out() << frame_header<D>();
-    // id_j of a planar wall is -1 - its index in planar_walls.
-    contacts_csv.out() << (D == 2 ? "time,kind,id_i,id_j,x,y,fn,ft\n"
-                                  : "time,kind,id_i,id_j,x,y,z,fn,ft\n");
+    if (contacts_csv) write_contacts_header();
+  }
+  // id_j of a planar wall is -1 - its index in planar_walls.
+  void write_contacts_header() {
+    contacts_csv->out() << (D == 2 ? "time,kind,id_i,id_j,x,y,fn,ft\n"
+                                   : "time,kind,id_i,id_j,x,y,z,fn,ft\n");
   }
 
   // One sample of the state: a row of the series and the metrics, and at frame times the
@@ -332,18 +347,52 @@ struct RunFiles {
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
     write_series_row(series.out(), sim, b, laboratory ? &*laboratory : nullptr);
     if (frame) write_frame(frames.out(), sim, b);
-    if (frame && sim.scene().contacts) write_contacts(contacts_csv.out(), sim);
+    if (frame && contacts_csv) write_contacts(contacts_csv->out(), sim);
     if (frame && vtk) vtk->write_frame(sim, b);
     metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
     result.bodies = b.count;
   }
+  // A frame alone, where the series has its row already (a stop between frames).
+  void record_frame(const Simulation<D>& sim) {
+    const Bodies b = find_bodies(sim.state(), sim.pore_springs());
+    write_frame(frames.out(), sim, b);
+    if (contacts_csv) write_contacts(contacts_csv->out(), sim);
+    if (vtk) vtk->write_frame(sim, b);
+  }
 
   // Every file into place, summary.json last: its presence marks a complete run. An
-  // older run's summary.json goes first, so that no mix of old and new files ever looks
-  // complete. The finished run's final checkpoint takes the place of any earlier one.
+  // older stage's summary.json or stopped.json goes first, so that no mix of old and new
+  // files ever looks complete. The finished run's final checkpoint (--final-checkpoint)
+  // takes the place of any earlier one; without it the run's checkpoints are removed.
   void commit(const std::filesystem::path& out_dir) {
-    std::filesystem::remove(out_dir / "summary.json");
+    namespace fs = std::filesystem;
+    fs::remove(out_dir / "summary.json");
+    fs::remove(out_dir / "stopped.json");
+    if (!contacts_csv) fs::remove(out_dir / "contacts.csv");  // an earlier stage's
+    commit_outputs();
+    summary.commit();
+    fs::remove_all(out_dir / "checkpoint");
+    fs::remove_all(out_dir / "checkpoint.old");
+    if (fs::exists(out_dir / "checkpoint.final"))
+      fs::rename(out_dir / "checkpoint.final", out_dir / "checkpoint");
+  }
+
+  // A stopped run (--stop-at, SIGINT, SIGTERM): the outputs up to the stop, and
+  // stopped.json (written into `summary`'s place as another file) in place of
+  // summary.json, which a stopped run never has. The checkpoint stays, for --resume.
+  void commit_stopped(const std::filesystem::path& out_dir, const std::string& stopped_json) {
+    namespace fs = std::filesystem;
+    fs::remove(out_dir / "summary.json");
+    fs::remove(out_dir / "stopped.json");
+    commit_outputs();
+    AtomicFile stopped(out_dir / "stopped.json");
+    stopped.out() << stopped_json;
+    stopped.commit();
+  }
+
+ private:
+  void commit_outputs() {
     series.commit();
     frames.commit();
     breaks.commit();
@@ -351,14 +400,9 @@ struct RunFiles {
     elements_csv.commit();
     springs_csv.commit();
     cdes_csv.commit();
-    contacts_csv.commit();
+    if (contacts_csv) contacts_csv->commit();
     if (resolved) resolved->commit();
     if (vtk) vtk->commit();
-    summary.commit();
-    std::filesystem::remove_all(out_dir / "checkpoint");
-    std::filesystem::remove_all(out_dir / "checkpoint.old");
-    if (std::filesystem::exists(out_dir / "checkpoint.final"))
-      std::filesystem::rename(out_dir / "checkpoint.final", out_dir / "checkpoint");
   }
 };
 
@@ -385,10 +429,15 @@ bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, 
         << " s: a later stage must end later";
     throw ConfigError(opt.out_dir.string(), {}, "time.end", msg.str());
   }
-  auto growing = files.growing.all();
+  // An output a later stage turns on (output.contacts) starts at its header.
+  auto& growing = files.growing.files;
   if (!std::filesystem::exists(dir / "lengths.bin")) {
-    for (std::size_t k = 0; k < growing.size(); ++k)
-      append_file(growing[k]->out(), dir / GrowingOutputs::names[k]);
+    for (auto& [name, f] : growing) {
+      if (name == "contacts.csv" && !std::filesystem::exists(dir / name))
+        files.write_contacts_header();
+      else
+        append_file(f->out(), dir / name);
+    }
     return false;
   }
   // A finished run's final checkpoint: the outputs so far are the beginnings of its
@@ -401,14 +450,24 @@ bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, 
   }
   std::ifstream lengths(dir / "lengths.bin", std::ios::binary);
   CheckpointReader lr(lengths);
-  for (std::size_t k = 0; k < growing.size(); ++k) {
-    const auto n = lr.pod<std::uint64_t>();
-    std::ifstream in(opt.out_dir / GrowingOutputs::names[k], std::ios::binary);
-    std::string head(n, '\0');
-    if (!in.read(head.data(), static_cast<std::streamsize>(n)))
-      throw std::runtime_error("the finished run's " + std::string(GrowingOutputs::names[k]) +
+  std::map<std::string, std::uint64_t> length;
+  const auto n_files = lr.pod<std::uint64_t>();
+  if (n_files > 16) throw std::runtime_error("checkpoint is corrupt");
+  for (std::uint64_t k = 0; k < n_files; ++k) {
+    const std::string name = lr.str(64);
+    length[name] = lr.pod<std::uint64_t>();
+  }
+  for (auto& [name, f] : growing) {
+    if (!length.count(name)) {
+      files.write_contacts_header();  // the one output a stage can turn on
+      continue;
+    }
+    std::ifstream in(opt.out_dir / name, std::ios::binary);
+    std::string head(length[name], '\0');
+    if (!in.read(head.data(), static_cast<std::streamsize>(head.size())))
+      throw std::runtime_error("the finished run's " + name +
                                " is shorter than its checkpoint says");
-    growing[k]->out() << head;
+    f->out() << head;
   }
   return true;
 }
@@ -419,7 +478,7 @@ void write_breaks(std::ostream& bo, const Simulation<D>& sim) {
   bo << (D == 2 ? "time,step,id_i,id_j,set,mode,ratio,fn,fs,x,y\n"
                 : "time,step,id_i,id_j,set,mode,ratio,fn,fs,x,y,z\n");
   for (const auto& e : sim.breaks()) {
-    bo << num(e.time) << ',' << e.step << ',' << sim.state().id[e.i] << ',' << sim.state().id[e.j]
+    bo << num_time(e.time, sim.scene().dt) << ',' << e.step << ',' << sim.state().id[e.i] << ',' << sim.state().id[e.j]
        << ',' << sim.scene().pore_spring_sets[e.set].name << ',' << to_string(e.mode) << ','
        << num(e.ratio) << ',' << num(e.fn) << ',' << num(e.fs);
     for (int a = 0; a < D; ++a) bo << ',' << num(e.at[a]);
@@ -432,13 +491,17 @@ void write_breaks(std::ostream& bo, const Simulation<D>& sim) {
 template <int D>
 void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions& opt,
                    const RunResult& result, const FractureMetrics<D>& metrics) {
+  // "ok" (finished), or "stopped" (stopped.json: the outputs up to the stop; --resume goes
+  // on). The workflow writes other values for runs that failed.
+  const char* status = result.stopped ? "stopped" : "ok";
   const auto& scene = sim.scene();
   const auto& crit = sim.critical_step();
   const auto counts = count_springs(sim);
   std::size_t walls = 0;
   for (auto w : sim.state().wall) walls += w;
   const auto& b = kBuildInfo;
-  js << "{\n  \"solver\": \"edem\",\n  \"version\": " << json_string(b.version)
+  js << "{\n  \"solver\": \"edem\",\n  \"status\": \"" << status
+     << "\",\n  \"version\": " << json_string(b.version)
      << ",\n  \"build\": {\"git_commit\": " << json_string(b.git_commit)
      << ", \"git_dirty\": " << (b.git_dirty ? "true" : "false")
      << ", \"compiler\": " << json_string(b.compiler)
@@ -492,7 +555,7 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
      << ",\n  \"gravity\": " << json_vector<D>(scene.gravity) << ",\n  \"dt\": " << num(scene.dt)
      << ",\n  \"critical_dt\": " << num(crit.dt)
      << ",\n  \"critical_dt_limited_by\": " << json_string(crit.limited_by)
-     << ",\n  \"t_end\": " << num(sim.time()) << ",\n  \"t_end_requested\": " << num(scene.t_end)
+     << ",\n  \"t_end\": " << num_time(sim.time(), scene.dt) << ",\n  \"t_end_requested\": " << num(scene.t_end)
      << ",\n  \"steps\": " << result.steps
      << ",\n  \"neighbor_list_builds\": " << sim.neighbors().builds() << ",\n  \"final\": {"
      << "\n    \"bodies\": " << result.bodies << ",\n    \"breaks\": " << result.breaks
@@ -548,6 +611,26 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
     log << "edem: time.end = " << scene.t_end << " s is not a whole number of steps of " << scene.dt
         << " s: the run ends at " << n_steps * scene.dt << " s (" << n_steps << " steps)\n";
   Progress progress(log, opt.terminal && !opt.quiet, n_steps, scene.dt, opt.quiet ? 1e300 : 5.0);
+  // A stop's outputs: what was recorded up to it, with the state at the stop as the last
+  // record (marked by stopped.json; the checkpoint, taken first, holds the outputs
+  // without it, so that a resumed run records as one run would).
+  auto write_stopped = [&] {
+    result.stopped = true;
+    result.steps = sim.steps();
+    result.breaks = sim.breaks().size();
+    result.wall_seconds = wall_now();
+    progress.finish(sim.steps());
+    if (sim.steps() % frame_every != 0) {
+      if (sim.steps() % series_every == 0)
+        files.record_frame(sim);
+      else
+        files.record(sim, metrics, result, true);
+    }
+    write_breaks(files.breaks.out(), sim);
+    std::ostringstream js;
+    write_summary(js, sim, opt, result, metrics);
+    files.commit_stopped(opt.out_dir, js.str());
+  };
   if (!opt.resume) files.record(sim, metrics, result, true);
   // The final checkpoint was taken before the finished run's last record; a longer run
   // records there only where its intervals fall.
@@ -559,6 +642,7 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
     // A signal is acted on between whole steps, when the state and outputs agree.
     if (const int sig = g_stop_signal) {
       checkpoint();
+      write_stopped();
       std::ostringstream msg;
       msg << (sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)")
           << " at t = " << sim.time() << " s (step " << sim.steps() << "); checkpoint in "
@@ -568,11 +652,12 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
     }
     if (sim.steps() == stop_step) {
       checkpoint();
-      result.stopped = true;
-      result.steps = sim.steps();
+      write_stopped();
       if (!opt.quiet)
         log << "edem: stopped at t = " << sim.time() << " s (step " << sim.steps()
-            << "); continue with: edem run --resume " << opt.out_dir.string() << "\n";
+            << "); the outputs so far are in " << opt.out_dir.string()
+            << " with stopped.json; continue with: edem run --resume " << opt.out_dir.string()
+            << "\n";
       return result;
     }
     // Steps up to the next moment the state is read (an output, a checkpoint, a stop) run
@@ -590,7 +675,7 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
     const bool frame = last || sim.steps() % frame_every == 0;
     // The state a later stage continues from: before the last record, which a longer run
     // would write only where its intervals fall.
-    if (last) {
+    if (last && opt.final_checkpoint) {
       result.wall_seconds = wall_now();
       write_checkpoint(opt, sim, metrics, result, files.growing, files.vtk, true);
     }
@@ -648,10 +733,56 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+// A fresh run into a directory that holds an earlier run's outputs (finished, stopped or
+// cut short): before anything is written they move into DIR/previous/ (replacing an older
+// previous/, with a warning), or with --overwrite they are removed. A run that then fails
+// leaves nothing that looks like its result, and nothing is lost without a word.
+void retire_earlier_outputs(const RunOptions& opt, std::ostream& log) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> found;
+  for (const char* name : kRunOutputs)
+    for (const std::string suffix : {"", ".partial"}) {
+      const fs::path p = opt.out_dir / (name + suffix);
+      if (fs::exists(fs::symlink_status(p))) found.push_back(p);
+    }
+  if (found.empty()) return;
+  const bool finished = fs::exists(opt.out_dir / "summary.json");
+  const char* what = finished                                       ? "a finished run"
+                     : fs::exists(opt.out_dir / "stopped.json") ? "a stopped run"
+                                                                    : "an unfinished run";
+  if (opt.overwrite) {
+    // summary.json (or stopped.json) first: a kill part-way leaves no complete-looking set.
+    std::stable_partition(found.begin(), found.end(), [](const fs::path& p) {
+      return p.filename() == "summary.json" || p.filename() == "stopped.json";
+    });
+    for (const auto& p : found) fs::remove_all(p);
+    if (!opt.quiet)
+      log << "edem: removed the outputs of " << what << " from " << opt.out_dir.string()
+          << " (--overwrite)\n";
+    return;
+  }
+  const fs::path previous = opt.out_dir / "previous", staging = opt.out_dir / "previous.partial";
+  fs::remove_all(staging);
+  fs::create_directory(staging);
+  std::stable_partition(found.begin(), found.end(), [](const fs::path& p) {
+    return p.filename() == "summary.json" || p.filename() == "stopped.json";
+  });
+  for (const auto& p : found) fs::rename(p, staging / p.filename());
+  if (fs::exists(previous)) {
+    log << "warning: " << previous.string() << " (an older run's outputs) is replaced\n";
+    fs::remove_all(previous);
+  }
+  fs::rename(staging, previous);
+  if (!opt.quiet)
+    log << "edem: the outputs of " << what << " in " << opt.out_dir.string() << " are moved to "
+        << previous.string() << " (--overwrite removes them instead)\n";
+}
+
 template <int D>
 RunResult run_to_directory(Simulation<D>& sim, const RunOptions& opt, std::ostream& log) {
   namespace fs = std::filesystem;
   const bool created = fs::create_directories(opt.out_dir);
+  if (!opt.resume) retire_earlier_outputs(opt, log);
   try {
     return run_into(sim, opt, log);
   } catch (...) {

@@ -1,7 +1,7 @@
 // Runs a simulation to its end time and writes its outputs into a directory:
 // series.csv, frames.csv, breaks.csv, metrics.csv, cdes.csv, elements.csv,
-// pore_springs.csv, scene.resolved.yaml, vtk/ (when output.vtk is on) and, last,
-// summary.json (see README, "Outputs").
+// pore_springs.csv, scene.resolved.yaml, contacts.csv (output.contacts), vtk/
+// (output.vtk) and, last, summary.json (see README, "Outputs").
 #pragma once
 
 #include <cstdint>
@@ -26,12 +26,20 @@ struct RunOptions {
   // Checkpoints into out_dir/checkpoint/ every this many simulated seconds (0: only when
   // stopped by a signal or by stop_at).
   double checkpoint_every = 0;
-  double stop_at = 0;   // > 0: checkpoint at this simulated time and stop there
+  // > 0: checkpoint at this simulated time and stop there, with the outputs so far and
+  // stopped.json in place of summary.json.
+  double stop_at = 0;
   bool resume = false;  // continue from out_dir/checkpoint/ (see read_checkpoint_run)
+  // Keep the finished run's final state in out_dir/checkpoint/, so that a later stage can
+  // continue it (--resume --set time.end=...); off: a finished run leaves no checkpoint.
+  bool final_checkpoint = false;
+  // A fresh run removes an earlier run's outputs from out_dir, instead of moving them to
+  // out_dir/previous/.
+  bool overwrite = false;
 };
 
 struct RunResult {
-  bool stopped = false;  // ended at RunOptions::stop_at with a checkpoint, no outputs
+  bool stopped = false;  // ended at stop_at or by a signal: a checkpoint, stopped.json
   std::int64_t steps = 0;
   double wall_seconds = 0;
   double max_balance_error = 0;
@@ -39,10 +47,11 @@ struct RunResult {
   std::size_t breaks = 0;
 };
 
-// Throws StabilityError (and leaves no new outputs) when the run goes unstable, and
-// Interrupted (after writing a checkpoint) when SIGINT or SIGTERM arrived. The outputs
-// appear together at the end: summary.json, renamed into place last, marks a complete
-// set; an older set is retired (its summary.json first) only once the new one is written.
+// A fresh run first moves an earlier run's outputs to out_dir/previous/ (or removes them,
+// `overwrite`). Throws StabilityError (and leaves no new outputs) when the run goes
+// unstable, and Interrupted (after writing a checkpoint and the outputs so far, with
+// stopped.json) when SIGINT or SIGTERM arrived. The outputs appear together at the end:
+// summary.json, renamed into place last, marks a finished run.
 template <int D>
 RunResult run_to_directory(Simulation<D>& sim, const RunOptions& options, std::ostream& log);
 

@@ -113,6 +113,7 @@ void VtkSeries::write_frame(const Simulation<D>& sim, const Bodies& bodies) {
   o.close();
   if (!o) throw std::runtime_error("write failed: " + (temp_ / name).string());
   frames_.emplace_back(sim.time(), name);
+  dt_ = sim.scene().dt;
   write_contacts(sim);
   if (frames_.size() == 1) write_planar_walls(sim);
 }
@@ -277,7 +278,7 @@ void VtkSeries::commit() {
       << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
     for (const auto& [t, file] : *list)
-      o << "    <DataSet timestep=\"" << num(t) << "\" part=\"0\" file=\"" << file << "\"/>\n";
+      o << "    <DataSet timestep=\"" << num_time(t, dt_) << "\" part=\"0\" file=\"" << file << "\"/>\n";
     o << "  </Collection>\n</VTKFile>\n";
     o.close();
     if (!o) throw std::runtime_error("write failed: " + (temp_ / pvd).string());

@@ -42,6 +42,7 @@ class VtkSeries {
   void write_planar_walls(const Simulation<D>& sim);
   std::vector<std::pair<double, std::string>> frames_;    // time, file name
   std::vector<std::pair<double, std::string>> contacts_;  // time, file name
+  double dt_ = 0;  // the frames' times are on the step grid (num_time)
   bool committed_ = false;
 };
 

@@ -82,6 +82,19 @@ void apply_override(YAML::Node root, const std::string& item, const std::string&
         throw ConfigError("--set " + item, {}, path,
                           "'" + p + "' is not inside a mapping" + at(cur));
       const bool created = !cur[p];
+      // An index into a list the file does not have would make a mapping, and the scene
+      // would then fail as "must be a list": say what is there instead.
+      if (created && !last && !parts[k + 1].empty() &&
+          parts[k + 1].find_first_not_of("0123456789") == std::string::npos) {
+        std::string prefix;
+        for (std::size_t j = 0; j <= k; ++j) prefix += (j ? "." : "") + parts[j];
+        std::string why = "the scene has no list '" + prefix + "' for index " + parts[k + 1] +
+                          " to reach (keys there: " + key_list(cur) + ")";
+        if (k == 0 && p == "elements" && cur["generators"])
+          why += "; its elements come from generators: set a generator's key, e.g. "
+                 "generators.0.KEY";
+        throw ConfigError("--set " + item, {}, prefix, why);
+      }
       if (last)
         cur[p] = value;
       else if (created)

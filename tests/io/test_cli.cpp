@@ -203,7 +203,7 @@ planar_walls:
   const auto off = test::run_edem("run " + scene.string() + " --out " + out.string() +
                                   " -q --set output.contacts=false");
   ASSERT_EQ(off.exit_code, 0);
-  EXPECT_EQ(slurp(out / "contacts.csv"), "time,kind,id_i,id_j,x,y,fn,ft\n");
+  EXPECT_FALSE(fs::exists(out / "contacts.csv")) << "written only when asked for";
   fs::remove_all(out);
   fs::remove(scene);
 }

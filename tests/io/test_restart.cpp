@@ -75,24 +75,40 @@ std::vector<std::string> run_args(const fs::path& out, const std::string& end, i
           "--threads", std::to_string(threads)};
 }
 
+bool starts_with(const std::string& s, const std::string& head) {
+  return s.compare(0, head.size(), head) == 0;
+}
+
 // A run to T, and a run stopped at T/2 and resumed to T: the same bytes, on 1 and 2
-// threads (a resumed run keeps its thread count).
+// threads (a resumed run keeps its thread count). The stopped run's outputs are the full
+// run's up to the stop, marked by stopped.json (no summary.json); a stop between frames
+// adds the state at the stop as a last frame, which the resumed run does not keep.
 TEST(Restart, StoppedAtHalfAndResumedGivesTheSameBytes) {
   for (int threads : {1, 2}) {
     const auto full = fresh_dir("full"), half = fresh_dir("half");
     ASSERT_EQ(wait_exit(spawn_edem(run_args(full, "1.0", threads))), 0);
-    auto stop = run_args(half, "1.0", threads);
-    stop.insert(stop.end(), {"--stop-at", "0.5"});
-    ASSERT_EQ(wait_exit(spawn_edem(stop)), 0);
-    EXPECT_FALSE(fs::exists(half / "summary.json")) << "a stopped run has no outputs";
-    EXPECT_TRUE(fs::exists(half / "checkpoint" / "state.bin"));
-    ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", half.string()})), 0);
-    expect_same_outputs(full, half);
-    for (const auto& f : fs::directory_iterator(full / "vtk"))
-      EXPECT_EQ(slurp(f.path()), slurp(half / "vtk" / f.path().filename())) << f.path();
-    // A finished run keeps only its final checkpoint (lengths, no copies of the outputs).
-    EXPECT_TRUE(fs::exists(half / "checkpoint" / "lengths.bin"));
-    EXPECT_FALSE(fs::exists(half / "checkpoint" / "frames.csv"));
+    EXPECT_FALSE(fs::exists(full / "checkpoint")) << "a finished run keeps none unless asked";
+    for (const std::string at : {"0.5", "0.55"}) {
+      auto stop = run_args(half, "1.0", threads);
+      stop.insert(stop.end(), {"--stop-at", at, "--overwrite"});
+      ASSERT_EQ(wait_exit(spawn_edem(stop)), 0);
+      EXPECT_FALSE(fs::exists(half / "summary.json")) << "a stopped run is not a finished one";
+      EXPECT_NE(slurp(half / "stopped.json").find("\"status\": \"stopped\""), std::string::npos);
+      EXPECT_NE(slurp(half / "stopped.json").find("\"t_end\": " + at + ","), std::string::npos);
+      EXPECT_TRUE(fs::exists(half / "checkpoint" / "state.bin"));
+      EXPECT_TRUE(starts_with(slurp(full / "series.csv"), slurp(half / "series.csv"))) << at;
+      const std::string frames = slurp(half / "frames.csv");
+      const std::string last = frames.substr(frames.rfind('\n', frames.size() - 2) + 1);
+      EXPECT_TRUE(starts_with(last, at + ",")) << "the state at the stop: " << last;
+      if (at == "0.5") EXPECT_TRUE(starts_with(slurp(full / "frames.csv"), frames));
+      ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", half.string()})), 0);
+      expect_same_outputs(full, half);
+      for (const auto& f : fs::directory_iterator(full / "vtk"))
+        EXPECT_EQ(slurp(f.path()), slurp(half / "vtk" / f.path().filename())) << f.path();
+      EXPECT_FALSE(fs::exists(half / "stopped.json"));
+      EXPECT_FALSE(fs::exists(half / "checkpoint")) << "no --final-checkpoint";
+      if (threads == 2) break;
+    }
     fs::remove_all(full);
     fs::remove_all(half);
   }
@@ -235,8 +251,13 @@ TEST(Restart, TwoStagesEqualOneRunAndALaterStageMayChangeParameters) {
 TEST(Restart, AFinishedRunContinuesToALaterEnd) {
   const auto one = fresh_dir("fin_one"), two = fresh_dir("fin_two");
   ASSERT_EQ(wait_exit(spawn_edem(run_args(one, "2.0", 1))), 0);
-  ASSERT_EQ(wait_exit(spawn_edem(run_args(two, "1.0", 1))), 0);
+  auto first = run_args(two, "1.0", 1);
+  first.push_back("--final-checkpoint");
+  ASSERT_EQ(wait_exit(spawn_edem(first)), 0);
   EXPECT_TRUE(fs::exists(two / "summary.json"));
+  // The final checkpoint holds the outputs' lengths, no copies of them.
+  EXPECT_TRUE(fs::exists(two / "checkpoint" / "lengths.bin"));
+  EXPECT_FALSE(fs::exists(two / "checkpoint" / "frames.csv"));
   const auto same = test::run_edem("run --resume " + two.string());
   EXPECT_EQ(same.exit_code, 2) << same.output;
   EXPECT_NE(same.output.find("already ended"), std::string::npos) << same.output;
@@ -295,8 +316,8 @@ TEST(Restart, PeriodicCheckpointsLeaveTheOutputsUnchanged) {
   fs::remove_all(ck);
 }
 
-// SIGINT and SIGTERM: exit 130 / 143 with a checkpoint and no outputs; the resumed run
-// matches an uninterrupted one byte for byte.
+// SIGINT and SIGTERM: exit 130 / 143 with a checkpoint and the outputs so far, marked by
+// stopped.json; the resumed run matches an uninterrupted one byte for byte.
 TEST(CrashSafety, SigintAndSigtermCheckpointExitNonZeroAndResumeExactly) {
   const auto full = fresh_dir("sig_full");
   ASSERT_EQ(wait_exit(spawn_edem(run_args(full, "5.0", 1))), 0);  // about 0.5 s of work
@@ -312,7 +333,11 @@ TEST(CrashSafety, SigintAndSigtermCheckpointExitNonZeroAndResumeExactly) {
     const int code = wait_exit(pid);
     EXPECT_EQ(code, 128 + sig);
     EXPECT_FALSE(fs::exists(d / "summary.json"));
-    for (const char* f : kGrowing) EXPECT_FALSE(fs::exists(d / f)) << f;
+    EXPECT_TRUE(fs::exists(d / "stopped.json"));
+    for (const char* f : kGrowing) {
+      if (std::string(f) == "breaks.csv") continue;  // not a prefix: written whole at the end
+      EXPECT_TRUE(starts_with(slurp(full / f), slurp(d / f).substr(0, 1000))) << f;
+    }
     ASSERT_TRUE(fs::exists(d / "checkpoint" / "state.bin"));
     ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", d.string()})), 0);
     expect_same_outputs(full, d);
@@ -349,10 +374,12 @@ TEST(CrashSafety, SecondSignalDuringALongSetUpStopsAtOnce) {
   fs::remove(scene);
 }
 
-// SIGKILL at any moment, into a directory holding an earlier complete run: what is left
-// is the earlier set (summary.json and all) or the new complete set; without summary.json
-// the set is marked incomplete, and every file under a final name is whole (the earlier
-// or the new version, never cut short).
+// SIGKILL at any moment, into a directory holding an earlier complete run. The run first
+// moves the earlier set into previous/ (summary.json first), so after a kill the top holds
+// the earlier set untouched (killed before the move), the new complete set, or an
+// incomplete one without summary.json (which the workflow rejects); no file under a final
+// name is cut short, and the earlier set is never lost: each of its files is whole at the
+// top, in previous/ or in previous.partial/ (a kill during the move).
 TEST(CrashSafety, SigkillLeavesTheEarlierOutputsOrAWholeNewSet) {
   const auto old_run = fresh_dir("kill_old"), new_run = fresh_dir("kill_new");
   auto old_args = run_args(old_run, "1.5", 1);
@@ -362,7 +389,7 @@ TEST(CrashSafety, SigkillLeavesTheEarlierOutputsOrAWholeNewSet) {
   ASSERT_EQ(wait_exit(spawn_edem(run_args(new_run, "1.5", 1))), 0);
   const double run_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  for (double fraction : {0.1, 0.5, 0.8, 0.9, 0.95, 1.0, 1.05}) {
+  for (double fraction : {0.02, 0.1, 0.5, 0.8, 0.9, 0.95, 1.0, 1.05}) {
     const auto d = fresh_dir("kill");
     fs::copy(old_run, d, fs::copy_options::recursive);
     auto args = run_args(d, "1.5", 1);
@@ -372,8 +399,7 @@ TEST(CrashSafety, SigkillLeavesTheEarlierOutputsOrAWholeNewSet) {
         std::chrono::microseconds(static_cast<long>(run_ms * fraction * 1e3)));
     kill(pid, SIGKILL);
     wait_exit(pid);
-    const bool complete = fs::exists(d / "summary.json");
-    if (complete) {
+    if (fs::exists(d / "summary.json")) {
       const bool is_old = summary_of(d) == summary_of(old_run);
       const auto& ref = is_old ? old_run : new_run;
       if (!is_old) EXPECT_EQ(summary_of(d), summary_of(new_run)) << fraction;
@@ -386,10 +412,52 @@ TEST(CrashSafety, SigkillLeavesTheEarlierOutputsOrAWholeNewSet) {
       EXPECT_TRUE(now == slurp(old_run / f) || now == slurp(new_run / f))
           << f << " is cut short after a kill at " << fraction;
     }
+    std::vector<std::string> names(std::begin(kGrowing), std::end(kGrowing));
+    names.push_back("summary.json");
+    for (const auto& f : names) {
+      int whole = 0;
+      for (const auto& where : {d, d / "previous", d / "previous.partial"})
+        whole += fs::exists(where / f) && slurp(where / f) == slurp(old_run / f);
+      EXPECT_EQ(whole, 1) << "the earlier " << f << " after a kill at " << fraction;
+    }
     fs::remove_all(d);
   }
   fs::remove_all(old_run);
   fs::remove_all(new_run);
+}
+
+// A fresh run into a directory that holds an earlier run moves it to previous/ and says
+// so; --overwrite removes it. A run that then fails (exit 3) leaves nothing at the top
+// that looks like a result: no summary.json, no outputs of the earlier run.
+TEST(CrashSafety, AFailedRunLeavesNoStaleResults) {
+  const auto d = fresh_dir("stale");
+  const std::string scene = std::string(EDEM_TEST_DATA) + "/two_disks.yaml";
+  ASSERT_EQ(test::run_edem("run " + scene + " --out " + d.string() + " -q").exit_code, 0);
+  const std::string earlier = slurp(d / "series.csv");
+  const auto moved = test::run_edem("run " + scene + " --out " + d.string());
+  ASSERT_EQ(moved.exit_code, 0) << moved.output;
+  EXPECT_NE(moved.output.find("moved to " + (d / "previous").string()), std::string::npos)
+      << moved.output;
+  EXPECT_EQ(slurp(d / "previous" / "series.csv"), earlier);
+  const auto failed = test::run_edem("run " + scene + " --out " + d.string() +
+                                     " --set time.dt=0.05 --set time.force_dt=true "
+                                     "--set time.end=100");
+  EXPECT_EQ(failed.exit_code, 3) << failed.output;
+  EXPECT_NE(failed.output.find("warning: " + (d / "previous").string()), std::string::npos)
+      << "an older previous/ is replaced with a word: " << failed.output;
+  for (const char* f : {"summary.json", "stopped.json", "series.csv", "frames.csv", "breaks.csv",
+                        "metrics.csv", "elements.csv", "scene.resolved.yaml"})
+    EXPECT_FALSE(fs::exists(d / f)) << f << " is left after a failed run";
+  EXPECT_TRUE(fs::exists(d / "previous" / "summary.json"));
+  const auto over =
+      test::run_edem("run " + scene + " --out " + d.string() + " -q --overwrite");
+  ASSERT_EQ(over.exit_code, 0);
+  EXPECT_TRUE(fs::exists(d / "summary.json"));
+  const auto again =
+      test::run_edem("run " + scene + " --out " + d.string() + " -q --overwrite");
+  ASSERT_EQ(again.exit_code, 0);
+  EXPECT_EQ(slurp(d / "previous" / "series.csv"), earlier) << "--overwrite moves nothing";
+  fs::remove_all(d);
 }
 
 }  // namespace

@@ -28,6 +28,17 @@ class Reader(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
+    def test_a_stopped_run_is_read_only_when_asked(self):
+        d = Path(self.tmp.name) / "stopped"
+        subprocess.run([SOLVER, "run", str(ROOT / "configs/scenes/fig10_irregular.yaml"), "--out",
+                        str(d), "--set", "time.end=2.0", "--stop-at", "0.75", "-q"], check=True)
+        with self.assertRaisesRegex(FileNotFoundError, "stopped at t = 0.75 s"):
+            edem_run.Run(d)
+        r = edem_run.Run(d, partial=True)
+        self.assertEqual(r.summary["status"], "stopped")
+        self.assertEqual(r.times()[-1], 0.75)  # the state at the stop, between frames
+        self.assertEqual(r.series["time"].iloc[-1], 0.75)
+
     def test_tables_and_summary(self):
         r = self.out
         self.assertEqual(r.summary["solver"], "edem")

@@ -18,7 +18,7 @@ rule run_animation_scene:
     wildcard_constraints:
         scene="[A-Za-z0-9_]+",
     shell:
-        "{input.solver} run {input.scene} --out {params.out} {params.sets} > {log} 2>&1"
+        "{input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
 
 
 rule animation:

@@ -190,7 +190,9 @@ def point_overrides(sweep, point):
     return f"{overrides(config['sweeps'][sweep]['scene'])} {sets}"
 
 
-RUN_FILES = ["summary.json", "series.csv", "frames.csv", "breaks.csv", "metrics.csv", "contacts.csv",
+# A run's outputs (contacts.csv too where its scene has output.contacts: fig10_irregular,
+# read by the force-chain figure).
+RUN_FILES = ["summary.json", "series.csv", "frames.csv", "breaks.csv", "metrics.csv",
              "cdes.csv", "elements.csv", "pore_springs.csv"]
 
 

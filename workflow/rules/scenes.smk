@@ -20,7 +20,7 @@ rule run_scene:
     wildcard_constraints:
         scene="[A-Za-z0-9_]+",
     shell:
-        "{input.solver} run {input.scene} --out {params.out} {params.sets} > {log} 2>&1"
+        "{input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
 
 
 # Every scene's size, cost, energy balance and fracture metrics in one table, with each
@@ -63,7 +63,7 @@ rule run_scene_replicate:
         seed="[0-9]+",
     # Stopped as unstable (exit 3): recorded as such, as a sweep point is.
     shell:
-        "rc=0; {input.solver} run {input.scene} --out {params.out} {params.sets} > {log} 2>&1 || rc=$?; "
+        "rc=0; {input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1 || rc=$?; "
         "if [ $rc -eq 3 ]; then mkdir -p {params.out} && "
         "printf '{{\"status\": \"unstable\"}}\\n' > {output}; elif [ $rc -ne 0 ]; then exit $rc; fi"
 

@@ -40,7 +40,7 @@ rule run_sweep_point:
     # A point that edem stops as unstable (exit 3) is recorded as such, with no results,
     # so that the sweep shows where the numerics give out instead of failing the study.
     shell:
-        "rc=0; {input.solver} run {input.scene} --out {params.out} {params.sets} > {log} 2>&1 || rc=$?; "
+        "rc=0; {input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1 || rc=$?; "
         "if [ $rc -eq 3 ]; then mkdir -p {params.out} && "
         "printf '{{\"status\": \"unstable\"}}\\n' > {output}; elif [ $rc -ne 0 ]; then exit $rc; fi"
 
