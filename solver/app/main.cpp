@@ -158,13 +158,12 @@ int run(const RunArgs& a, edem::ResolvedScene<D> resolved, const edem::Checkpoin
     bool new_end = false, intervals = false;
     for (const auto& o : a.overrides) {
       new_end |= o.rfind("time.end=", 0) == 0;
-      intervals |= o.rfind("output.series_interval=", 0) == 0 ||
-                   o.rfind("output.frame_interval=", 0) == 0;
+      intervals |=
+          o.rfind("output.series_interval=", 0) == 0 || o.rfind("output.frame_interval=", 0) == 0;
     }
     if (new_end && !intervals && !a.quiet)
       std::cerr << "edem: the output intervals stay the first stage's: series every "
-                << sim.scene().series_interval << " s, frames every "
-                << sim.scene().frame_interval
+                << sim.scene().series_interval << " s, frames every " << sim.scene().frame_interval
                 << " s (a staged run gives the bytes of one run when both set "
                    "output.series_interval and output.frame_interval)\n";
   } else {

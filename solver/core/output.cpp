@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -71,8 +71,8 @@ std::string num_time(double t, double dt) {
   if (exponent >= 0) return digits == "0" ? digits : digits + std::string(exponent, '0');
   const std::size_t decimals = static_cast<std::size_t>(-exponent);
   if (digits.size() <= decimals) digits.insert(0, decimals + 1 - digits.size(), '0');
-  std::string out = digits.substr(0, digits.size() - decimals) + '.' +
-                    digits.substr(digits.size() - decimals);
+  std::string out =
+      digits.substr(0, digits.size() - decimals) + '.' + digits.substr(digits.size() - decimals);
   while (out.back() == '0') out.pop_back();
   if (out.back() == '.') out.pop_back();
   return out;

@@ -72,10 +72,10 @@ template <int D>
 void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies,
                       const Laboratory<D>* laboratory) {
   const auto& e = sim.energy();
-  o << num_time(sim.time(), sim.scene().dt) << ',' << sim.steps() << ',' << num(e.kinetic_translational) << ','
-    << num(e.kinetic_rotational) << ',' << num(e.gravitational) << ',' << num(e.elastic_element)
-    << ',' << num(e.elastic_pore) << ',' << num(e.external_work) << ',' << num(e.dissipated) << ','
-    << num(sim.balance_error());
+  o << num_time(sim.time(), sim.scene().dt) << ',' << sim.steps() << ','
+    << num(e.kinetic_translational) << ',' << num(e.kinetic_rotational) << ','
+    << num(e.gravitational) << ',' << num(e.elastic_element) << ',' << num(e.elastic_pore) << ','
+    << num(e.external_work) << ',' << num(e.dissipated) << ',' << num(sim.balance_error());
   const auto c = count_springs(sim);
   for (long k : c.intact) o << ',' << k;
   for (long k : c.broken) o << ',' << k;
@@ -185,11 +185,22 @@ struct GrowingOutputs {
 
 // Every name a run writes into its directory, temporary names aside: what a fresh run
 // moves out of the way (retire_earlier_outputs).
-constexpr std::array<const char*, 16> kRunOutputs{
-    "summary.json",        "stopped.json",      "series.csv", "frames.csv",
-    "breaks.csv",          "metrics.csv",       "cdes.csv",   "elements.csv",
-    "pore_springs.csv",    "contacts.csv",      "vtk",        "scene.resolved.yaml",
-    "checkpoint",          "checkpoint.old",    "checkpoint.final", "checkpoint.partial"};
+constexpr std::array<const char*, 16> kRunOutputs{"summary.json",
+                                                  "stopped.json",
+                                                  "series.csv",
+                                                  "frames.csv",
+                                                  "breaks.csv",
+                                                  "metrics.csv",
+                                                  "cdes.csv",
+                                                  "elements.csv",
+                                                  "pore_springs.csv",
+                                                  "contacts.csv",
+                                                  "vtk",
+                                                  "scene.resolved.yaml",
+                                                  "checkpoint",
+                                                  "checkpoint.old",
+                                                  "checkpoint.final",
+                                                  "checkpoint.partial"};
 
 // Every pair force at a frame time (output.contacts): element-springs at contacts, with
 // planar walls, and intact pore-springs; one row each.
@@ -478,9 +489,9 @@ void write_breaks(std::ostream& bo, const Simulation<D>& sim) {
   bo << (D == 2 ? "time,step,id_i,id_j,set,mode,ratio,fn,fs,x,y\n"
                 : "time,step,id_i,id_j,set,mode,ratio,fn,fs,x,y,z\n");
   for (const auto& e : sim.breaks()) {
-    bo << num_time(e.time, sim.scene().dt) << ',' << e.step << ',' << sim.state().id[e.i] << ',' << sim.state().id[e.j]
-       << ',' << sim.scene().pore_spring_sets[e.set].name << ',' << to_string(e.mode) << ','
-       << num(e.ratio) << ',' << num(e.fn) << ',' << num(e.fs);
+    bo << num_time(e.time, sim.scene().dt) << ',' << e.step << ',' << sim.state().id[e.i] << ','
+       << sim.state().id[e.j] << ',' << sim.scene().pore_spring_sets[e.set].name << ','
+       << to_string(e.mode) << ',' << num(e.ratio) << ',' << num(e.fn) << ',' << num(e.fs);
     for (int a = 0; a < D; ++a) bo << ',' << num(e.at[a]);
     bo << '\n';
   }
@@ -555,8 +566,8 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
      << ",\n  \"gravity\": " << json_vector<D>(scene.gravity) << ",\n  \"dt\": " << num(scene.dt)
      << ",\n  \"critical_dt\": " << num(crit.dt)
      << ",\n  \"critical_dt_limited_by\": " << json_string(crit.limited_by)
-     << ",\n  \"t_end\": " << num_time(sim.time(), scene.dt) << ",\n  \"t_end_requested\": " << num(scene.t_end)
-     << ",\n  \"steps\": " << result.steps
+     << ",\n  \"t_end\": " << num_time(sim.time(), scene.dt)
+     << ",\n  \"t_end_requested\": " << num(scene.t_end) << ",\n  \"steps\": " << result.steps
      << ",\n  \"neighbor_list_builds\": " << sim.neighbors().builds() << ",\n  \"final\": {"
      << "\n    \"bodies\": " << result.bodies << ",\n    \"breaks\": " << result.breaks
      << ",\n    \"max_energy_error\": " << num(result.max_balance_error);
@@ -747,9 +758,9 @@ void retire_earlier_outputs(const RunOptions& opt, std::ostream& log) {
     }
   if (found.empty()) return;
   const bool finished = fs::exists(opt.out_dir / "summary.json");
-  const char* what = finished                                       ? "a finished run"
+  const char* what = finished                                   ? "a finished run"
                      : fs::exists(opt.out_dir / "stopped.json") ? "a stopped run"
-                                                                    : "an unfinished run";
+                                                                : "an unfinished run";
   if (opt.overwrite) {
     // summary.json (or stopped.json) first: a kill part-way leaves no complete-looking set.
     std::stable_partition(found.begin(), found.end(), [](const fs::path& p) {

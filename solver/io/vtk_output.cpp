@@ -278,7 +278,8 @@ void VtkSeries::commit() {
       << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
     for (const auto& [t, file] : *list)
-      o << "    <DataSet timestep=\"" << num_time(t, dt_) << "\" part=\"0\" file=\"" << file << "\"/>\n";
+      o << "    <DataSet timestep=\"" << num_time(t, dt_) << "\" part=\"0\" file=\"" << file
+        << "\"/>\n";
     o << "  </Collection>\n</VTKFile>\n";
     o.close();
     if (!o) throw std::runtime_error("write failed: " + (temp_ / pvd).string());

@@ -91,8 +91,9 @@ void apply_override(YAML::Node root, const std::string& item, const std::string&
         std::string why = "the scene has no list '" + prefix + "' for index " + parts[k + 1] +
                           " to reach (keys there: " + key_list(cur) + ")";
         if (k == 0 && p == "elements" && cur["generators"])
-          why += "; its elements come from generators: set a generator's key, e.g. "
-                 "generators.0.KEY";
+          why +=
+              "; its elements come from generators: set a generator's key, e.g. "
+              "generators.0.KEY";
         throw ConfigError("--set " + item, {}, prefix, why);
       }
       if (last)

@@ -208,6 +208,60 @@ planar_walls:
   fs::remove(scene);
 }
 
+// Times on the step grid are the exact decimal products of the step count and dt's
+// shortest form: 33,000 steps of 2.5e-5 s are 0.825, where the double step x dt prints as
+// 0.8250000000000001. Every output that carries a time agrees.
+TEST(Cli, TimesAreWrittenAsExactDecimals) {
+  const auto out = fresh_dir("times");
+  const auto r = test::run_edem("run " + kData + "/two_disks.yaml --out " + out.string() +
+                                " -q --set time.dt=2.5e-5 --set time.end=0.825 --set "
+                                "output.frame_interval=0.075 --set output.series_interval=0.0375");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_NE(33000 * 2.5e-5, 0.825) << "the case this test is about";
+  for (const char* f : {"series.csv", "frames.csv", "metrics.csv", "cdes.csv"}) {
+    std::istringstream in(slurp(out / f));
+    std::string line;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line)) {
+      const std::string t = line.substr(0, line.find(','));
+      EXPECT_LE(t.size(), 6u) << f << ": " << t;  // n x 2.5e-5 s, n <= 33,000
+    }
+  }
+  EXPECT_NE(slurp(out / "frames.csv").find("\n0.825,"), std::string::npos);
+  EXPECT_NE(slurp(out / "series.csv").find("\n0.7875,"), std::string::npos);
+  EXPECT_NE(slurp(out / "summary.json").find("\"t_end\": 0.825,"), std::string::npos);
+  fs::remove_all(out);
+}
+
+// --set with a list index into a list the scene file does not have (a scene built by
+// generators has no `elements`) says what is there, not "must be a list".
+TEST(Cli, SetIntoAListTheSceneLacksSaysWhatIsThere) {
+  const auto r = test::run_edem("check " + test::kFig10 + " --set elements.0.r=0.4");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.output,
+            "error: --set elements.0.r=0.4: key 'elements': the scene has no list 'elements' for "
+            "index 0 to reach (keys there: description, time, output, gravity, materials, "
+            "pore_spring_sets, generators, planar_walls, pore_springs); its elements come from "
+            "generators: set a generator's key, e.g. generators.0.KEY\n");
+}
+
+// A later stage keeps the first stage's output intervals, and says so.
+TEST(Cli, AResumedRunSaysWhichOutputIntervalsApply) {
+  const auto out = fresh_dir("intervals");
+  const std::string scene = kData + "/two_disks.yaml";
+  ASSERT_EQ(test::run_edem("run " + scene + " --out " + out.string() +
+                           " -q --set time.end=0.05 --stop-at 0.02")
+                .exit_code,
+            0);
+  const auto r = test::run_edem("run --resume " + out.string() + " --set time.end=0.1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("the output intervals stay the first stage's: series every 0.005 s, "
+                          "frames every 0.01 s"),
+            std::string::npos)
+      << r.output;
+  fs::remove_all(out);
+}
+
 TEST(Cli, UnstableRunExitsThreeAndLeavesNoOutputs) {
   const auto out = fresh_dir("unstable");
   const auto r = test::run_edem("run " + kData + "/two_disks.yaml --out " + out.string() +

@@ -449,12 +449,10 @@ TEST(CrashSafety, AFailedRunLeavesNoStaleResults) {
                         "metrics.csv", "elements.csv", "scene.resolved.yaml"})
     EXPECT_FALSE(fs::exists(d / f)) << f << " is left after a failed run";
   EXPECT_TRUE(fs::exists(d / "previous" / "summary.json"));
-  const auto over =
-      test::run_edem("run " + scene + " --out " + d.string() + " -q --overwrite");
+  const auto over = test::run_edem("run " + scene + " --out " + d.string() + " -q --overwrite");
   ASSERT_EQ(over.exit_code, 0);
   EXPECT_TRUE(fs::exists(d / "summary.json"));
-  const auto again =
-      test::run_edem("run " + scene + " --out " + d.string() + " -q --overwrite");
+  const auto again = test::run_edem("run " + scene + " --out " + d.string() + " -q --overwrite");
   ASSERT_EQ(again.exit_code, 0);
   EXPECT_EQ(slurp(d / "previous" / "series.csv"), earlier) << "--overwrite moves nothing";
   fs::remove_all(d);
