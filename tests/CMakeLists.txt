@@ -90,6 +90,10 @@ if(DEBIAN_PYTHON AND SNAKEMAKE)
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py SweepConfig
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(workflow.sweep_config PROPERTIES RUN_SERIAL TRUE)
+  add_test(NAME workflow.external_solver
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py ExternalSolver
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(workflow.external_solver PROPERTIES RUN_SERIAL TRUE)
   add_test(NAME workflow.cluster_profile
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py ClusterProfile
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

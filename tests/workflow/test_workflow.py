@@ -140,6 +140,63 @@ sweeps:
         self.assertEqual(folders, {"1000", "2000"})
 
 
+    def test_a_sweep_takes_any_scene_file(self):
+        mine = Path(self.tmp.name) / "my_slope.yaml"
+        shutil.copy(ROOT / "configs" / "scenes" / "fig8_model1.yaml", mine)
+        text = Path(self.sweep()).read_text().replace("scene: fig8_model1", f"scene: {mine}")
+        r = snakemake("-n", "-c2", "--configfile", self.config_file(text), "--",
+                      f"{self.results}/sweeps/my_mu.csv")
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        self.assertEqual(job_counts(r.stdout)["run_sweep_point"], 2)
+        self.assertIn(str(mine), r.stdout)
+        self.assertNotIn("configs/scenes/my_slope.yaml", r.stdout)
+        self.assertIn(f"{self.results}/sweeps/my_mu/materials.table3.mu=0.4/summary.json",
+                      r.stdout)
+
+
+# --config solver=PATH: the runs use that binary, and no rule has it as an output (a job's
+# outputs are deleted before it runs), even when the sources are newer than it.
+class ExternalSolver(unittest.TestCase):
+    def setUp(self):
+        import tempfile
+        self.tmp = tempfile.TemporaryDirectory()
+        self.solver = Path(self.tmp.name) / "bin" / "edem"
+        self.solver.parent.mkdir()
+        shutil.copy2(ROOT / "build" / "release" / "solver" / "edem", self.solver)
+        os.utime(self.solver, (1e9, 1e9))  # older than every source
+        self.results = f"results-external-{os.getpid()}"
+
+    def tearDown(self):
+        self.tmp.cleanup()
+        shutil.rmtree(ROOT / self.results, ignore_errors=True)
+
+    def test_an_outside_solver_is_never_an_output(self):
+        target = f"{self.results}/fig3_case1/summary.json"
+        config = ["--config", f"solver={self.solver}", f"results={self.results}"]
+        r = snakemake("-n", "-c1", "--forceall", *config, "--", target)
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        self.assertNotIn("build_solver", r.stdout, "the outside binary needs no build")
+        self.assertIn(str(self.solver), r.stdout)
+        # Every study tool is still built here; the outside binary is not among its outputs.
+        r = snakemake("-n", "-c1", "--forceall", *config, "--", "build/release/bench/edem_bench")
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        block = r.stdout[r.stdout.index("rule build_solver:"):]
+        block = block[: block.index("\n\n")]
+        self.assertNotIn(str(self.solver), block)
+        # A real run leaves the binary in place and runs with it.
+        before = self.solver.read_bytes()
+        r = snakemake("-c1", *config, "--", target)
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        self.assertEqual(self.solver.read_bytes(), before)
+        self.assertTrue((ROOT / target).is_file())
+
+    def test_a_missing_outside_solver_is_named(self):
+        r = snakemake("-n", "-c1", "--config", f"solver={self.tmp.name}/nothing")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn(f"config solver={self.tmp.name}/nothing: no executable there",
+                      r.stdout + r.stderr)
+
+
 class ClusterProfile(unittest.TestCase):
     def test_slurm_profile_dry_runs_with_every_run_rule_sized(self):
         r = snakemake("-n", "--forceall", "--profile", "profiles/slurm")

@@ -2,7 +2,8 @@ import glob
 
 
 # The solver and the study tools, built with CMake (Release) from the sources, in one
-# job so that two builds never share the build tree at once.
+# job so that two builds never share the build tree at once. With --config solver=PATH
+# the runs use that binary and this rule makes only the study tools.
 rule build_solver:
     input:
         "CMakeLists.txt",
@@ -16,7 +17,8 @@ rule build_solver:
         ),
         sorted(glob.glob("bench/*.cpp")),
     output:
-        SOLVER,
+        # Never a solver given from outside (--config solver=PATH; see common.smk).
+        [] if EXTERNAL_SOLVER else BUILT_SOLVER,
         ACCURACY_TOOL,
         BENCH_TOOL,
     log:

@@ -1,33 +1,69 @@
 # Names and paths shared by the rules, and the expansion of sweeps into runs.
 import itertools
+import os
 import posixpath
+import re
 from pathlib import Path
 
 import yaml
 
 RESULTS = config["results"]
 FIGURES = config["figures"]
+# The solver: the one rule build_solver makes from the sources (the default path), or a
+# binary given with --config solver=PATH, which no rule makes: Snakemake deletes a job's
+# outputs before it runs, so a binary from outside must never be one. The study tools
+# (edem_accuracy, edem_bench) are always built here.
+BUILT_SOLVER = "build/release/solver/edem"
 SOLVER = config["solver"]
-ACCURACY_TOOL = str(Path(SOLVER).parent.parent / "bench" / "edem_accuracy")
-BENCH_TOOL = str(Path(SOLVER).parent.parent / "bench" / "edem_bench")
-SCENES = config["scenes"]
+EXTERNAL_SOLVER = Path(SOLVER).resolve() != Path(BUILT_SOLVER).resolve()
+if EXTERNAL_SOLVER and not os.access(SOLVER, os.X_OK):
+    raise ValueError(f"config solver={SOLVER}: no executable there (the default, "
+                     f"{BUILT_SOLVER}, is built from the sources)")
+ACCURACY_TOOL = "build/release/bench/edem_accuracy"
+BENCH_TOOL = "build/release/bench/edem_bench"
 SWEEPS = list(config["sweeps"])
 SCRIPTS = str(Path(workflow.basedir) / "scripts")
 
 
+# A scene is named (configs/scenes/NAME.yaml) or given as a path to any scene file
+# (PATH.yaml, relative to the working directory); its results go under its file's stem,
+# which must be a plain name and name one file only.
+def scene_name(entry):
+    return Path(entry).stem if entry.endswith((".yaml", ".yml")) else entry
+
+
+SCENE_FILES = {}
+for _entry in [*config["scenes"], *(spec["scene"] for spec in config["sweeps"].values())]:
+    _name = scene_name(_entry)
+    _file = _entry if _entry != _name else f"configs/scenes/{_name}.yaml"
+    if not re.fullmatch(r"[A-Za-z0-9_]+", _name):
+        raise ValueError(f"scene {_entry}: its name '{_name}' must be letters, digits and _")
+    if SCENE_FILES.get(_name, _file) != _file:
+        raise ValueError(f"scenes {SCENE_FILES[_name]} and {_file} have one name, '{_name}': "
+                         "rename one file")
+    SCENE_FILES[_name] = _file
+SCENES = [scene_name(entry) for entry in config["scenes"]]
+
+
 def scene_file(scene):
-    return f"configs/scenes/{scene}.yaml"
+    name = scene_name(scene)
+    return SCENE_FILES.get(name, f"configs/scenes/{name}.yaml")
+
+
+def scene_overrides(scene):
+    """The config's --set values for a scene (by name; the quick variant shortens)."""
+    return config.get("scene_overrides", {}).get(scene_name(scene), [])
 
 
 def overrides(scene):
-    """--set arguments a scene takes from the config (the quick variant shortens)."""
-    return " ".join(f"--set {o}" for o in config.get("scene_overrides", {}).get(scene, []))
+    """--set arguments a scene takes from the config."""
+    return " ".join(f"--set {o}" for o in scene_overrides(scene))
 
 
 def animation_frame_interval(scene):
     """time.end (after the config's overrides) over the number of animation frames."""
     end = None
-    for o in config.get("scene_overrides", {}).get(scene, []):
+    for o in scene_overrides(scene):
         if o.startswith("time.end="):
             end = float(o.split("=", 1)[1])
     if end is None:
@@ -169,7 +205,7 @@ def sweep_checks():
         for point in sweep_points(sweep):
             items = [i for i in point.split(posixpath.sep) if not i.startswith(REPLICATE_KEY)]
             scene = config["sweeps"][sweep]["scene"]
-            sets = [*config.get("scene_overrides", {}).get(scene, []), *items]
+            sets = [*scene_overrides(scene), *items]
             key = tuple(items)
             if key not in seen:
                 seen.add(key)

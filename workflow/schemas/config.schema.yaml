@@ -12,7 +12,10 @@ properties:
     description: directory for the figures
   solver:
     type: string
-    description: path of the edem binary the build rule makes
+    description: >-
+      the edem binary the runs use: build/release/solver/edem (the default) is built from
+      the sources by rule build_solver; any other path (--config solver=PATH) is a binary
+      from outside, which no rule makes or deletes
   throughput_max_elements:
     type: integer
     minimum: 1000
@@ -102,7 +105,11 @@ properties:
     type: array
     minItems: 1
     uniqueItems: true
-    items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+    description: >-
+      the scenes run as the study's (with their ensembles and animations): a name under
+      configs/scenes/, or the path of any scene file (.yaml), whose results go under its
+      file's stem
+    items: {type: string, pattern: "^([A-Za-z0-9_]+|.+\\.ya?ml)$"}
   ensemble:
     type: object
     additionalProperties: false
@@ -131,7 +138,10 @@ properties:
         - required: [parameters]
         - required: [linked]
       properties:
-        scene: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+        scene:
+          type: string
+          pattern: "^([A-Za-z0-9_]+|.+\\.ya?ml)$"
+          description: a scene under configs/scenes/ by name, or the path of any scene file
         replicates:
           type: integer
           minimum: 1

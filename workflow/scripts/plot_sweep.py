@@ -88,6 +88,9 @@ for ax, metric in zip(axes[0], metrics):
 title = f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}"  # noqa: F821
 if replicates > 1:
     title += f", {replicates} perturbed replicates a point (band: +- 1 sd)"
+# A config that changes the scene for every point (the quick variant cuts runs short).
+if snakemake.params.scene_overrides:  # noqa: F821
+    title += "; every run with " + ", ".join(snakemake.params.scene_overrides)  # noqa: F821
 if len(unstable):
     # Linked parameters move together: the first of them names the point; a point's
     # stopped replicates are counted, not listed one by one.
