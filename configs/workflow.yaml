@@ -76,18 +76,21 @@ ensemble: {replicates: 8, amplitude: 1.0e-5}
 scene_overrides: {}
 
 sweeps:
+  # max_runout is left out of the fig10_irregular sweeps: the toe wall at x = 20 m caps it
+  # (about 15 m in every run), so its panel would be flat whatever the parameter.
   table4_beta_between:
     scene: fig10_irregular
     replicates: 8
+    x_scale: rank
     parameters:
       pore_spring_sets.between.beta: [1.001, 1.005, 1.02, 1.1]
-    metrics: [broken_between, bodies, max_runout]
+    metrics: [broken_between, bodies, max_split_cdes]
   table4_kpn_between:
     scene: fig10_irregular
     replicates: 8
     parameters:
       pore_spring_sets.between.k_pn: {range: [4.5e+4, 4.5e+6], num: 3, scale: log}
-    metrics: [broken_between, broken_inside, max_runout]
+    metrics: [broken_between, broken_inside, bodies]
   table4_cohesion_inside:
     scene: fig10_irregular
     replicates: 8
@@ -131,7 +134,7 @@ sweeps:
       pore_spring_sets.between.k_pn: [4.5e+5, 2.25e+5, 1.125e+5, 5.625e+4, 2.8125e+4, 4.5e+3, 4.5e+2]
       pore_spring_sets.between.k_ps: [2.25e+5, 1.125e+5, 5.625e+4, 2.8125e+4, 1.40625e+4, 2.25e+3, 2.25e+2]
       time.dt: [5.0e-5, 7.071068e-5, 1.0e-4, 1.414214e-4, 2.0e-4, 5.0e-4, 1.581139e-3]
-    metrics: [max_runout, broken_inside, broken_between, first_inside_break_time]
+    metrics: [broken_inside, broken_between, first_inside_break_time]
   table3_stiffness_scaling:
     scene: fig8_model1
     replicates: 8

@@ -11,8 +11,8 @@ description: >-
 #   resting element is held (ground circles of the elements' own size would make dips of
 #   exactly 30 degrees: everything at its tipping point). The medium is free on its
 #   downslope side and collapses down the slope;
-# - a planar toe wall at x = 20 m (not a wall element) stops the debris; singles are
-#   not bonded; 4 s of motion.
+# - a toe wall at x = 20 m (a planar wall segment 10 m high, not a wall element) stops
+#   the debris; singles are not bonded; 4 s of motion.
 time: {dt: 5.0e-5, end: 4.0}
 output: {series_interval: 0.01, frame_interval: 0.25, contacts: true}  # contacts: the force chains
 gravity: {magnitude: 9.81, slope_deg: 30}
@@ -29,7 +29,7 @@ generators:
                        pattern: hexagonal, cdes: 22, sizes: [3, 11], singles: 19, seed: 7,
                        material: table4, group: medium}
 planar_walls:
-  - {type: plane, point: [20, 0], normal: [-1, 0], material: table4}  # toe wall downslope
+  - {type: segment, from: [20, 0], to: [20, 10], material: table4}  # toe wall downslope, 10 m high
 pore_springs:
   - {pairs: same_cde, set: inside}
   - {pairs: different_cde, set: between}

@@ -26,7 +26,7 @@ generators:
                      fraction: 0.78, seed: 7, material: table4, group: medium,
                      regions: {voronoi: 22, seed: 7, bond_gap: 0.02}}
 planar_walls:
-  - {type: plane, point: [20, 0], normal: [-1, 0], material: table4}  # toe wall downslope
+  - {type: segment, from: [20, 0], to: [20, 10], material: table4}  # toe wall downslope, 10 m high
 pore_springs:
   - {pairs: same_cde, gap: 0.02, set: inside}
   - {pairs: different_cde, gap: 0.02, set: between}

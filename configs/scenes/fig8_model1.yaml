@@ -8,7 +8,7 @@ description: >-
 #   topple; a ground of equal circles would set every block at its tipping point, since
 #   its dips meet the slope at exactly 30 degrees);
 # - Model 2 (fig9_model2) stacks 8-element hollow squares in running bond instead;
-# - a planar toe wall 14 m downslope stops the blocks (a rounded block tumbles down a
+# - a toe wall 14 m downslope (a planar wall segment 12 m high) stops the blocks (a rounded block tumbles down a
 #   30-degree slope like a wheel once it has tipped); 4 s of motion.
 time: {dt: 1.0e-4, end: 4.0}
 output: {series_interval: 0.01, frame_interval: 0.5}
@@ -21,7 +21,7 @@ generators:
   - assembly: {pattern: stacked, origin: [0.25, 0.25], rows: 6, columns: 4,
                block: {shape: rectangle, nx: 2, ny: 2}, r: 0.25, material: table3, group: blocks}
 planar_walls:
-  - {type: plane, point: [14, 0], normal: [-1, 0], material: table3}  # toe wall downslope
+  - {type: segment, from: [14, 0], to: [14, 12], material: table3}  # toe wall downslope, 12 m high
   - {type: plane, point: [0, 0], normal: [0, 1], material: table3}
 pore_springs:
   - {pairs: same_cde, set: table3}

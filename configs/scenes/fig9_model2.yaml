@@ -15,7 +15,7 @@ generators:
   - assembly: {pattern: running_bond, origin: [0.25, 0.25], rows: 6, columns: 3,
                block: {shape: hollow_square, n: 3}, r: 0.25, material: table3, group: blocks}
 planar_walls:
-  - {type: plane, point: [14, 0], normal: [-1, 0], material: table3}  # toe wall downslope
+  - {type: segment, from: [14, 0], to: [14, 12], material: table3}  # toe wall downslope, 12 m high
   - {type: plane, point: [0, 0], normal: [0, 1], material: table3}
 pore_springs:
   - {pairs: same_cde, set: table3}

@@ -1,5 +1,6 @@
 # The paper's figures, redrawn from the runs (PNG and PDF in the figures directory).
-# Each snapshot figure: which runs, how many stages, colouring and pore-springs drawn.
+# Each snapshot figure: which runs, how many stages, colouring and pore-springs drawn;
+# zoom frames each stage on the medium, with the whole model small in an inset.
 SNAPSHOT_FIGURES = {
     "fig03_cases": dict(
         runs=["fig3_case1", "fig3_case2", "fig3_case3"],
@@ -39,18 +40,22 @@ SNAPSHOT_FIGURES = {
     "fig11_voronoi_elements": dict(
         runs=["fig10_voronoi"], labels=["elements"], stages=8, wrap=4, colour_by="cde",
         springs="none", at="start", width=16, height=3.4,
+        zoom=True,
         title="Fig. 11 (a) on the random medium: fracture process (each Voronoi CDE its colour)"),
     "fig11a_elements": dict(
         runs=["fig10_irregular"], labels=["elements"], stages=8, wrap=4, colour_by="cde",
         springs="none", at="start", width=16, height=3.4,
+        zoom=True,
         title="Fig. 11 (a): fracture process of the irregular medium: elements (each CDE its colour)"),
     "fig11b_velocity": dict(
         runs=["fig10_irregular"], labels=["velocity"], stages=8, wrap=4, colour_by="speed",
         springs="none", at="start", width=16, height=3.4,
+        zoom=True,
         title="Fig. 11 (b): distribution of velocity"),
     "fig11c_pore_springs": dict(
         runs=["fig10_irregular"], labels=["pore-springs"], stages=8, wrap=4, colour_by="body",
         springs="inside", at="start", width=16, height=3.4,
+        zoom=True,
         title="Fig. 11 (c): elements (coloured by body) and the intact pore-springs inside CDEs"),
     # 3-D (issue 13): orthographic views, spheres to scale, far to near.
     "fig03_cases_3d": dict(
@@ -108,6 +113,7 @@ rule snapshot_figure:
         height=lambda w: SNAPSHOT_FIGURES[w.figure]["height"],
         title=lambda w: SNAPSHOT_FIGURES[w.figure]["title"],
         views=lambda w: SNAPSHOT_FIGURES[w.figure].get("views", []),
+        zoom=lambda w: SNAPSHOT_FIGURES[w.figure].get("zoom", False),
     log:
         f"{RESULTS}/logs/figures/{{figure}}.log",
     wildcard_constraints:
@@ -135,6 +141,7 @@ rule force_chain_figure:
         wrap=4,
         width=16,
         height=3.6,
+        zoom=True,
         title="Fig. 11 (d): force chains of the irregular medium",
     log:
         f"{RESULTS}/logs/figures/fig11d_force_chains.log",

@@ -81,6 +81,7 @@ rule plot_sweep:
         labels=lambda w: {k: axis_label(k) for k in [*sweep_columns(w.sweep), *config["sweeps"][w.sweep]["metrics"], "wall_time_s"]},
         scene=lambda w: config["sweeps"][w.sweep]["scene"],
         scene_overrides=lambda w: scene_overrides(config["sweeps"][w.sweep]["scene"]),
+        x_scale=lambda w: config["sweeps"][w.sweep].get("x_scale"),
         replicates=lambda w: config["sweeps"][w.sweep].get("replicates", 1),
         log_x=lambda w: any(isinstance(v, dict) and v.get("scale") == "log"
                             for v in config["sweeps"][w.sweep].get("parameters", {}).values()),

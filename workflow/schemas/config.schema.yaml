@@ -157,6 +157,11 @@ properties:
         x:
           type: string
           description: the column to plot the metrics against (default the first parameter)
+        x_scale:
+          enum: [linear, log, rank]
+          description: >-
+            the x axis: linear, log, or rank (the values at even spacing, labelled by
+            value); default log for a log range or values spanning over 20x, else linear
         linked:
           type: object
           description: keys whose value lists (of one length) vary together, not as a product

@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import matplotlib
+import matplotlib.patches
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -232,6 +233,7 @@ def draw(ax, run, t, colour_by="cde", springs="none", speed_range=None, title=Tr
             if segs:
                 ax.add_collection(LineCollection(segs, **style))
     frame_panel(ax, run, state, xy, r, t if title else None)
+    ax._edem_drawn = (run, state, xy, r)  # for zoom_to_medium
     return mappable
 
 
@@ -276,6 +278,51 @@ def common_extent(axes):
     for ax in axes:
         ax.set_xlim(*x)
         ax.set_ylim(*y)
+
+
+def zoom_to_medium(panels, runs_states, pad=0.08):
+    """Frame each panel on its stage's mobile elements (the medium, wall elements aside),
+    at one scale for every panel (the largest stage's window, at the whole model's
+    aspect), and draw the whole model small in an inset with the window outlined: a
+    medium that covers a small part of a long slope can then be read. `runs_states` holds
+    (run, state, xy, r) per panel. The medium is checked by save() not to be cut off."""
+    windows = []
+    for ax, (run, state, xy, r) in zip(panels, runs_states):
+        mobile = state["wall"].to_numpy() == 0
+        m_xy, m_r = xy[mobile], r[mobile]
+        lo = (m_xy - m_r[:, None]).min(axis=0)
+        hi = (m_xy + m_r[:, None]).max(axis=0)
+        windows.append((lo, hi))
+        ax._edem_bbox = (float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1]))
+    (fx0, fx1), (fy0, fy1) = panels[0].get_xlim(), panels[0].get_ylim()
+    aspect = (fx1 - fx0) / (fy1 - fy0)
+    w = max(hi[0] - lo[0] for lo, hi in windows) * (1 + 2 * pad)
+    h = max(hi[1] - lo[1] for lo, hi in windows) * (1 + 2 * pad)
+    w, h = max(w, h * aspect), max(h, w / aspect)
+    for ax, (lo, hi), (run, state, xy, r) in zip(panels, windows, runs_states):
+        full = (ax.get_xlim(), ax.get_ylim())
+        cx, cy = (lo + hi) / 2
+        # Inside the whole model's frame where the window fits, so that no blank beyond the
+        # model is shown.
+        cx = min(max(cx, full[0][0] + w / 2), full[0][1] - w / 2) if w < full[0][1] - full[0][0] else cx
+        cy = min(max(cy, full[1][0] + h / 2), full[1][1] - h / 2) if h < full[1][1] - full[1][0] else cy
+        ax.set_xlim(cx - w / 2, cx + w / 2)
+        ax.set_ylim(cy - h / 2, cy + h / 2)
+        inset = ax.inset_axes([0.62, 0.6, 0.37, 0.39])
+        colours = np.where(state["wall"].to_numpy() == 1, "0.35", "tab:blue")
+        inset.scatter(xy[:, 0], xy[:, 1], s=0.4, c=colours, linewidths=0)
+        draw_planar_walls(inset, run, full)
+        inset.add_patch(matplotlib.patches.Rectangle((cx - w / 2, cy - h / 2), w, h, fill=False,
+                                                     edgecolor="tab:red", lw=0.8))
+        inset.set_xlim(*full[0])
+        inset.set_ylim(*full[1])
+        inset.set_aspect("equal")
+        inset.set_xticks([])
+        inset.set_yticks([])
+        inset.set_facecolor((1, 1, 1, 0.85))
+        for spine in inset.spines.values():
+            spine.set_edgecolor("0.5")
+            spine.set_linewidth(0.5)
 
 
 def save(fig, outputs):

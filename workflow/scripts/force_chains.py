@@ -25,7 +25,10 @@ fig, axes = plt.subplots(rows, p.wrap, figsize=(p.width, p.height * rows), squee
 panels = [ax for row in axes for ax in row]
 # One scale for every stage: the largest normal force of the run is the widest line.
 f_max = max(float(contacts["fn"].abs().max()), 1e-12)
-COMPRESSION, TENSION = "tab:blue", "tab:red"
+# Element-springs and pore-springs in two colour pairs (and line styles), so that a
+# contact and a bond never look alike.
+COLOURS = {"element_spring": ("tab:blue", "tab:red"), "planar_wall": ("tab:blue", "tab:red"),
+           "pore_spring": ("tab:green", "tab:purple")}
 for ax, t in zip(panels, times):
     state = run.state(t)
     xy = run.xy(state[["x", "y"]].to_numpy())
@@ -48,17 +51,20 @@ for ax, t in zip(panels, times):
             other = centre.get(b, tuple(end)) if kind != "planar_wall" else tuple(end)
             segs.append((centre[a], other))
             widths.append(0.3 + 4.0 * abs(fn) / f_max)
-            colours.append(COMPRESSION if fn >= 0 else TENSION)
+            colours.append(COLOURS[kind][0] if fn >= 0 else COLOURS[kind][1])
         ax.add_collection(LineCollection(segs, linewidths=widths, colors=colours,
                                          linestyles=style, capstyle="round"))
     edem_plot.frame_panel(ax, run, state, xy, r, t)
+    ax._edem_drawn = (run, state, xy, r)
 for ax in panels[len(times):]:
     ax.axis("off")
+if p.zoom:
+    edem_plot.zoom_to_medium(panels[: len(times)], [ax._edem_drawn for ax in panels[: len(times)]])
 panels[0].legend(handles=[
-    Line2D([], [], color=COMPRESSION, lw=3, label="compression"),
-    Line2D([], [], color=TENSION, lw=3, label="tension"),
-    Line2D([], [], color="k", lw=1.5, label="element-spring"),
-    Line2D([], [], color="k", lw=1.5, ls="--", label="pore-spring (intact)"),
-], fontsize=7, loc="upper right")
+    Line2D([], [], color="tab:blue", lw=3, label="element-spring, compression"),
+    Line2D([], [], color="tab:red", lw=3, label="element-spring, tension"),
+    Line2D([], [], color="tab:green", lw=2, ls="--", label="pore-spring, compression"),
+    Line2D([], [], color="tab:purple", lw=2, ls="--", label="pore-spring, tension"),
+], fontsize=7, loc="lower left")
 fig.suptitle(f"{p.title} (line width: normal force, widest {f_max:.3g} N)", fontsize=11)
 edem_plot.save(fig, snakemake.output)  # noqa: F821

@@ -22,6 +22,12 @@ linked = set(snakemake.params.linked)  # noqa: F821
 labels = snakemake.params.labels  # noqa: F821
 log_x = snakemake.params.log_x  # noqa: F821
 others = [p for p in params if p != x and p not in linked]
+# x_scale: rank puts the x values at even spacing, labelled by value (for values such as
+# beta = 1.001, 1.005, 1.02, 1.1 that a linear or log axis crowds together).
+x_scale = snakemake.params.x_scale  # noqa: F821
+x_values = sorted(table[x].dropna().unique()) if x_scale == "rank" else []
+if x_scale == "rank":
+    table[x] = table[x].map({v: k for k, v in enumerate(x_values)})
 unstable = table[table["status"] != "ok"] if "status" in table else table.iloc[0:0]
 table = table[table["status"] == "ok"] if "status" in table else table
 fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 3.4), squeeze=False)
@@ -68,9 +74,12 @@ for ax, metric in zip(axes[0], metrics):
                                 textcoords="offset points", xytext=(4, 4), fontsize=7)
     values = table[x]
     # A range given as scale: log is drawn so; otherwise log once it spans over 20x.
-    if values.min() > 0 and (log_x or values.max() / values.min() > 20):
+    if x_scale == "rank":
+        ax.set_xticks(range(len(x_values)), [f"{v:g}" for v in x_values])
+    elif x_scale == "log" or (x_scale is None and values.min() > 0
+                              and (log_x or values.max() / values.min() > 20)):
         ax.set_xscale("log")
-    ax.set_xlabel(labels.get(x, x))
+    ax.set_xlabel(labels.get(x, x) + (" (evenly spaced)" if x_scale == "rank" else ""))
     ax.set_ylabel(labels.get(metric, metric))
     # Every run's x in view, those without a value too.
     lo, hi = values.min(), values.max()
@@ -79,6 +88,13 @@ for ax, metric in zip(axes[0], metrics):
             ax.set_xlim(lo / 1.2, hi * 1.2)
         else:
             ax.set_xlim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
+    # A metric that every run gives alike (within 0.5 %) is said to be so on its panel:
+    # the scene may cap it (a toe wall stops the runout), whatever the parameter.
+    got = table[metric].dropna() if metric in table else pd.Series(dtype=float)
+    if len(got) > 1 and got.abs().max() > 0 and (got.max() - got.min()) <= 5e-3 * got.abs().max():
+        ax.text(0.5, 0.5, "the same in every run:\ncapped by the scene?", transform=ax.transAxes,
+                ha="center", va="center", fontsize=8, color="0.3",
+                bbox=dict(facecolor="white", edgecolor="0.6", alpha=0.9))
     counts = table[metric].dropna() if metric in table else pd.Series(dtype=float)
     if len(counts) and (counts == counts.round()).all():
         ax.yaxis.set_major_locator(MaxNLocator(integer=True))  # counts get whole ticks

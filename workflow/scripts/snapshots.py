@@ -1,6 +1,7 @@
 """Stages of one or more runs (Figs. 3, 4, 5, 7, 8, 9, 10, 11): one row of stages per
 run, or one run's stages wrapped onto rows of `wrap` panels. Every stage of a run shares
-one scale and carries its time. A 3-D run is drawn from its `views` entry (side or plan;
+one scale and carries its time; with `zoom` each stage is framed on the medium, with
+the whole model small in an inset. A 3-D run is drawn from its `views` entry (side or plan;
 the same run may appear twice, once from each)."""
 
 import math
@@ -35,6 +36,8 @@ for k, (run, label) in enumerate(zip(runs, p.labels)):
     for ax in panels[len(times):]:
         ax.axis("off")
     edem_plot.common_extent(panels[: len(times)])
+    if p.zoom:
+        edem_plot.zoom_to_medium(panels[: len(times)], [ax._edem_drawn for ax in panels[: len(times)]])
     panels[0].set_ylabel(label, fontsize=9)
     if mappable is not None:
         fig.colorbar(mappable, ax=panels, shrink=0.8, label="speed (m/s)")
