@@ -57,7 +57,8 @@ SNAPSHOT_FIGURES = {
         springs="inside", at="start", width=16, height=3.4,
         zoom=True,
         title="Fig. 11 (c): elements (coloured by body) and the intact pore-springs inside CDEs"),
-    # 3-D (issue 13): orthographic views, spheres to scale, far to near.
+    # 3-D (issue 13): orthographic views (side, plan) or a perspective view of shaded
+# spheres, spheres to scale, far to near.
     "fig03_cases_3d": dict(
         runs=["fig3_case1_3d", "fig3_case2_3d", "fig3_case3_3d"],
         labels=["case 1: 5 G, base bonded", "case 2: 10 G pulse, no gravity",
@@ -69,14 +70,13 @@ SNAPSHOT_FIGURES = {
         stages=4, wrap=4, colour_by="cde", springs="none", at="start", width=16, height=1.6,
         title="Fig. 4 in 3-D: CDEs of spheres of one and two radii (box, tetrahedron, prism, octahedron, FCC brick) dropped onto a plane"),
     "fig10_slope_3d": dict(
-        runs=["fig10_slope_3d", "fig10_slope_3d"], views=["side", "plan"],
-        labels=["side view", "plan view"], stages=4, wrap=4, colour_by="cde", springs="none",
-        at="start", width=16, height=3.4,
-        title="Figs. 10-11 in 3-D: 10,000 spheres in 1,300 irregular CDEs and 900 single elements on a 30-degree slope"),
+        runs=["fig10_slope_3d"], views=["perspective"], labels=["perspective view"], stages=4,
+        wrap=4, colour_by="cde", springs="none", at="start", width=16, height=4,
+        title="Figs. 10-11 in 3-D: 2,560 spheres in 330 irregular CDEs and 230 single elements on a 30-degree slope (Table 4's ratios)"),
     "fig11b_velocity_3d": dict(
-        runs=["fig10_slope_3d"], labels=["velocity"], stages=4, wrap=4, colour_by="speed",
-        springs="none", at="start", width=16, height=3.4,
-        title="Fig. 11 (b) in 3-D: distribution of velocity (side view)"),
+        runs=["fig10_slope_3d"], views=["perspective"], labels=["velocity"], stages=4, wrap=4,
+        colour_by="speed", springs="none", at="start", width=16, height=4,
+        title="Fig. 11 (b) in 3-D: distribution of velocity"),
 }
 
 # The paper's figures (the scenes'), then every sweep's.

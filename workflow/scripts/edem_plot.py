@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import matplotlib
+import matplotlib.colors
 import matplotlib.patches
 
 matplotlib.use("Agg")
@@ -24,7 +25,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 import edem_run  # noqa: E402
 
 
-VIEWS = {"side": (0, 2), "plan": (0, 1)}  # the model axes a 3-D view draws
+# The model axes a 3-D view draws (perspective: all three, in matplotlib's 3-D axes).
+VIEWS = {"side": (0, 2), "plan": (0, 1), "perspective": (0, 2)}
 
 
 class Run(edem_run.Run):
@@ -278,6 +280,101 @@ def common_extent(axes):
     for ax in axes:
         ax.set_xlim(*x)
         ax.set_ylim(*y)
+
+
+def perspective_points(run, state):
+    """A 3-D run's element centres turned so that gravity points down (the level model
+    under tilted gravity stands on its slope): x downslope, z up."""
+    g = np.asarray(run.summary["gravity"], dtype=float)
+    slope = math.atan2(g[0], -g[2]) if g[0] or g[2] else 0.0
+    c, s_ = math.cos(slope), math.sin(slope)
+    x, y, z = (state[k].to_numpy() for k in ("x3", "y3", "z3"))
+    return np.column_stack([x * c + z * s_, y, -x * s_ + z * c])
+
+
+def camera(limits, elev=18, azim=-70, distance=2.2):
+    """A pinhole camera looking at the middle of `limits` ((lo, hi) of x, y, z) from the
+    direction (elev, azim) in degrees, at `distance` times the frame's diagonal."""
+    lo, hi = (np.asarray(v, dtype=float) for v in limits)
+    centre = (lo + hi) / 2
+    e, a = math.radians(elev), math.radians(azim)
+    back = np.array([math.cos(e) * math.cos(a), math.cos(e) * math.sin(a), math.sin(e)])
+    eye = centre + distance * float(np.linalg.norm(hi - lo)) * back
+    forward = -back
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    return eye, forward, right, up
+
+
+def project_perspective(cam, xyz, r):
+    """Screen places, screen radii and depths of spheres seen by `cam` (a sphere of
+    radius r at depth d is a disc of radius r / d, the focal length 1)."""
+    eye, forward, right, up = cam
+    v = xyz - eye
+    depth = v @ forward
+    return np.column_stack([v @ right, v @ up]) / depth[:, None], r / depth, depth
+
+
+def draw_perspective(ax, run, t, colour_by="cde", speed_range=None, limits=None):
+    """A 3-D run at frame time t in perspective, on its slope (gravity down): each sphere a
+    disc of its own size at its depth, shaded (darker far, a highlight towards the light)
+    and drawn far to near, so that nearer spheres hide those behind them; wall elements
+    pale, those beyond `limits` ((lo, hi) of every axis: one frame for every panel) left
+    out. Returns the speed mappable (colour_by speed)."""
+    state = run.state(t)
+    xyz = perspective_points(run, state)
+    r = state["r"].to_numpy()
+    wall = state["wall"].to_numpy() == 1
+    mappable = None
+    if colour_by == "speed":
+        speed_ = speed(state)
+        lo, hi = speed_range or (0.0, max(float(speed_.max()), 1e-9))
+        base = plt.get_cmap("viridis")((speed_ - lo) / max(hi - lo, 1e-12))[:, :3]
+        mappable = plt.cm.ScalarMappable(norm=plt.Normalize(lo, hi), cmap="viridis")
+    else:
+        base = np.array([matplotlib.colors.to_rgb(c) for c in element_colours(state, colour_by)])
+    base[wall] = 0.8
+    if limits is None:
+        limits = (xyz.min(axis=0) - r.max(), xyz.max(axis=0) + r.max())
+    lo, hi = (np.asarray(v, dtype=float) for v in limits)
+    keep = ~wall | np.all((xyz >= lo - r[:, None]) & (xyz <= hi + r[:, None]), axis=1)
+    xyz, r, wall, base = xyz[keep], r[keep], wall[keep], base[keep]
+    cam = camera(limits)
+    screen, radius, depth = project_perspective(cam, xyz, r)
+    order = np.argsort(-depth, kind="stable")  # far to near
+    near = (depth.max() - depth) / max(float(np.ptp(depth)), 1e-12)
+    body = np.clip(base * (0.6 + 0.4 * near)[:, None], 0, 1)
+    light = np.clip(0.45 * body + 0.55, 0, 1)
+    # Each sphere as a disc and its highlight, interleaved in depth order.
+    offsets, sizes, faces, edges = [], [], [], []
+    for k in order:
+        offsets += [screen[k], screen[k] + radius[k] * np.array([-0.3, 0.3])]
+        sizes += [2 * radius[k], 0.8 * radius[k]]
+        faces += [body[k], light[k]]
+        edges += [body[k] * 0.55, light[k]]
+    ax.add_collection(EllipseCollection(
+        np.array(sizes), np.array(sizes), np.zeros(len(sizes)), units="xy",
+        offsets=np.array(offsets), offset_transform=ax.transData, facecolors=faces,
+        edgecolors=edges, linewidths=0.15))
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    for spine in ax.spines.values():
+        spine.set_visible(False)
+    ax.set_title(time_label(t, run.times()), fontsize=9)
+    ax._edem_screen = (screen - radius[:, None], screen + radius[:, None])
+    return mappable
+
+
+def frame_perspective(panels):
+    """One frame for every perspective panel: the union of what each drew."""
+    lo = np.min([ax._edem_screen[0].min(axis=0) for ax in panels], axis=0)
+    hi = np.max([ax._edem_screen[1].max(axis=0) for ax in panels], axis=0)
+    pad = 0.02 * float(np.max(hi - lo))
+    for ax in panels:
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(lo[1] - pad, hi[1] + pad)
 
 
 def zoom_to_medium(panels, runs_states, pad=0.08):

@@ -31,6 +31,29 @@ for k, (run, label) in enumerate(zip(runs, p.labels)):
         top = max(edem_plot.speed(run.state(t)).max() for t in times)
         speed_range = (0.0, max(float(top), 1e-9))
     mappable = None
+    if run.view == "perspective":
+        # One frame for every stage: the union of the stages' extents.
+        # One frame for every stage: where the medium goes (the union of its extents over
+        # the stages, wall elements aside), with a margin that shows the ground under it.
+        states = [run.state(t) for t in times]
+        points = [edem_plot.perspective_points(run, q)[q["wall"].to_numpy() == 0] for q in states]
+        margin = 4 * float(run.elements["r"].max())
+        limits = (np.min([q.min(axis=0) for q in points], axis=0) - margin,
+                  np.max([q.max(axis=0) for q in points], axis=0) + margin)
+        for ax, t in zip(panels, times):
+            mappable = edem_plot.draw_perspective(ax, run, t, p.colour_by, speed_range,
+                                                  limits=limits) or mappable
+        for ax in panels[len(times):]:
+            ax.axis("off")
+        edem_plot.frame_perspective(panels[: len(times)])
+        # The figure's height follows the frame's shape, so that no blank band is left
+        # between panels (the slope seen at an angle is about as tall as it is wide).
+        (x0, x1), (y0, y1) = panels[0].get_xlim(), panels[0].get_ylim()
+        fig.set_size_inches(p.width, 0.6 + len(axes) * 1.12 * (p.width / wrap) * (y1 - y0) / (x1 - x0))
+        panels[0].set_ylabel(label, fontsize=9)
+        if mappable is not None:
+            fig.colorbar(mappable, ax=panels, shrink=0.6, label="speed (m/s)")
+        continue
     for ax, t in zip(panels, times):
         mappable = edem_plot.draw(ax, run, t, p.colour_by, p.springs, speed_range) or mappable
     for ax in panels[len(times):]:
