@@ -94,6 +94,18 @@ if(DEBIAN_PYTHON AND SNAKEMAKE)
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py ExternalSolver
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(workflow.external_solver PROPERTIES RUN_SERIAL TRUE)
+  # The quick workflow through profiles/slurm into a one-node SLURM cluster started on this
+  # machine (as root, with Debian's slurm-wlm and munge; .ci/run installs them).
+  find_program(SLURMCTLD slurmctld PATHS /usr/sbin)
+  find_program(MUNGED munged PATHS /usr/sbin)
+  if(SLURMCTLD AND MUNGED)
+    add_test(NAME workflow.slurm_cluster
+             COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py SlurmCluster
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(workflow.slurm_cluster PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+  else()
+    message(STATUS "slurm-wlm or munge not found: workflow.slurm_cluster skipped")
+  endif()
   add_test(NAME workflow.cluster_profile
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py ClusterProfile
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

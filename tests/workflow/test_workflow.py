@@ -210,6 +210,62 @@ class ClusterProfile(unittest.TestCase):
             self.assertRegex(block, r"resources: .*mem_mb=\d+.*runtime=\d+", rule)
 
 
+# The quick workflow's scene and sweep tables through profiles/slurm into a one-node SLURM
+# cluster started on this machine (tests/cluster/slurm_one_node.sh: munged, slurmctld and
+# slurmd on localhost), against the same tables from `snakemake -c2`. Needs root and
+# Debian's slurm-wlm and munge (.ci/run installs them).
+class SlurmCluster(unittest.TestCase):
+    TIMING = re.compile(r"wall_time|per_second|seconds|max_rss|cpu_time|io_|mean_load|^s$|h:m:s")
+
+    @classmethod
+    def setUpClass(cls):
+        import tempfile
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.state = Path(cls.tmp.name) / "slurm"
+        started = subprocess.run([str(ROOT / "tests" / "cluster" / "slurm_one_node.sh"), "start",
+                                  str(cls.state)], capture_output=True, text=True)
+        if started.returncode != 0:
+            raise RuntimeError("the one-node cluster did not start: " + started.stderr)
+        cls.env = {**os.environ, "SLURM_CONF": started.stdout.strip()}
+        config = yaml.safe_load(QUICK.read_text())
+        cls.sweep = next(iter(config["sweeps"]))
+        cls.dirs = {how: f"results-{how}-{os.getpid()}" for how in ("slurm", "local")}
+        targets = lambda d: [f"{d}/scenes.csv", f"{d}/sweeps/{cls.sweep}.csv"]  # noqa: E731
+        cls.outcome = {}
+        for how, d in cls.dirs.items():
+            how_args = ["--profile", "profiles/slurm"] if how == "slurm" else ["-c2"]
+            # The targets first: a profile's options are appended to the command line, so
+            # after a `--` they would be read as targets.
+            cls.outcome[how] = subprocess.run(
+                ["snakemake", *targets(d), *how_args, "--configfile", str(QUICK), "--config",
+                 f"results={d}"], cwd=ROOT, capture_output=True, text=True, env=cls.env)
+
+    @classmethod
+    def tearDownClass(cls):
+        subprocess.run([str(ROOT / "tests" / "cluster" / "slurm_one_node.sh"), "stop",
+                        str(cls.state)])
+        for d in cls.dirs.values():
+            shutil.rmtree(ROOT / d, ignore_errors=True)
+        shutil.rmtree(ROOT / "results" / "logs" / "slurm", ignore_errors=True)
+        cls.tmp.cleanup()
+
+    def test_both_runs_finish(self):
+        for how, r in self.outcome.items():
+            self.assertEqual(r.returncode, 0, f"{how}: " + (r.stderr + r.stdout)[-3000:])
+
+    def test_the_jobs_ran_in_slurm(self):
+        r = self.outcome["slurm"]
+        self.assertIn("Submitted job", r.stdout + r.stderr)
+        self.assertNotIn("Submitted job", self.outcome["local"].stdout + self.outcome["local"].stderr)
+
+    def test_the_tables_are_the_same(self):
+        for name in ("scenes.csv", f"sweeps/{self.sweep}.csv"):
+            a, b = (pd.read_csv(ROOT / d / name) for d in (self.dirs["local"], self.dirs["slurm"]))
+            keep = [c for c in a.columns if not self.TIMING.search(c)]
+            self.assertEqual(list(a.columns), list(b.columns), name)
+            pd.testing.assert_frame_equal(a[keep], b[keep], check_exact=True, obj=name)
+
+
 class QuickRun(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
