@@ -52,10 +52,10 @@ if(DEBIAN_PYTHON)
   # The folders are libraries whose includes and links run one way (solver/CMakeLists.txt).
   add_test(NAME layout.layers
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layers.py)
-  # The README's table of the laws' parameters is the declarations' (edem keys).
+  # The scene reference's table of the laws' parameters is the declarations' (edem keys).
   add_test(NAME docs.key_table
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_key_table.py
-                   $<TARGET_FILE:edem> ${PROJECT_SOURCE_DIR}/README.md)
+                   $<TARGET_FILE:edem> ${PROJECT_SOURCE_DIR}/docs/scene-reference.md)
   # Nothing the AVX2 unit compiles can stand in for baseline code at link time.
   add_test(NAME simd.avx2_symbols
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_avx2_symbols.py
@@ -106,6 +106,11 @@ if(DEBIAN_PYTHON AND SNAKEMAKE)
   else()
     message(STATUS "slurm-wlm or munge not found: workflow.slurm_cluster skipped")
   endif()
+  # The tutorial's commands, as written (a sweep through Snakemake among them).
+  add_test(NAME docs.tutorial
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_tutorial.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.tutorial PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
   add_test(NAME workflow.cluster_profile
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py ClusterProfile
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -498,7 +498,7 @@ void write_breaks(std::ostream& bo, const Simulation<D>& sim) {
 }
 
 // summary.json: provenance, the scene as it ran, the counts, the stepping, the final
-// state and the fracture metrics, and the run's cost (README, "Outputs").
+// state and the fracture metrics, and the run's cost (docs/scene-reference.md, "Outputs").
 template <int D>
 void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions& opt,
                    const RunResult& result, const FractureMetrics<D>& metrics) {

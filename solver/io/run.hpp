@@ -1,7 +1,7 @@
 // Runs a simulation to its end time and writes its outputs into a directory:
 // series.csv, frames.csv, breaks.csv, metrics.csv, cdes.csv, elements.csv,
 // pore_springs.csv, scene.resolved.yaml, contacts.csv (output.contacts), vtk/
-// (output.vtk) and, last, summary.json (see README, "Outputs").
+// (output.vtk) and, last, summary.json (docs/scene-reference.md, "Outputs").
 #pragma once
 
 #include <cstdint>

@@ -1,8 +1,8 @@
 // How one coefficient of a law is declared: its key, kind, checks, unit and one-line doc,
 // once, beside the law that reads it (YADE's YADE_CLASS_BASE_DOC_ATTRS keeps a
 // parameter, its default and its doc together so). The scene reader's allowed keys, its
-// checks, the resolved writer, `edem keys` and the README's key table all come from
-// these declarations. A key absent from a file keeps the struct's default (its member
+// checks, the resolved writer, `edem keys` and the key table of docs/scene-reference.md all come
+// from these declarations. A key absent from a file keeps the struct's default (its member
 // initialiser), which is what `edem keys` prints.
 #pragma once
 

@@ -1,6 +1,6 @@
 // The laws' parameters as a scene file names them (materials.NAME.*, pore_spring_sets.NAME.*),
 // from their declarations (model/parameters.hpp): `edem keys` prints this table, and a
-// test holds the README's copy to it.
+// test holds the copy in docs/scene-reference.md to it.
 #pragma once
 
 #include <ostream>

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""The README's table of the laws' parameters is `edem keys`'s, to the byte: a law's
-declaration (model/laws/) and what the README says of it cannot drift apart.
-Usage: check_key_table.py EDEM README.md"""
+"""The scene reference's (docs/scene-reference.md) table of the laws' parameters is `edem keys`'s, to the byte: a law's
+declaration (model/laws/) and what the reference says of it cannot drift apart.
+Usage: check_key_table.py EDEM docs/scene-reference.md"""
 import subprocess
 import sys
 
@@ -13,19 +13,19 @@ def main():
     start = text.find("<!-- key-table:")
     end = text.find("<!-- end key-table -->")
     if start < 0 or end < 0:
-        print("README.md has no key-table block")
+        print(f"{readme} has no key-table block")
         return 1
     block = text[text.index("\n", start) + 1:end]
     if block != table:
-        print("README.md's key table differs from `edem keys`; paste its output between the markers")
+        print(f"{readme}'s key table differs from `edem keys`; paste its output between the markers")
         for a, b in zip(block.splitlines(), table.splitlines()):
             if a != b:
-                print("README:", a)
+                print("docs:  ", a)
                 print("edem:  ", b)
                 break
         return 1
     rows = [l for l in table.splitlines()[2:] if l.startswith("| `")]
-    print(f"{len(rows)} keys, as in the README")
+    print(f"{len(rows)} keys, as in {readme}")
     return 0 if rows else 1
 
 
