@@ -118,7 +118,14 @@ if(DEBIAN_PYTHON AND SNAKEMAKE)
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py QuickRun
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # The quick run rebuilds nothing but reads the binary: run it after the unit tests.
-  set_tests_properties(workflow.quick PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+  set_tests_properties(workflow.quick PROPERTIES RUN_SERIAL TRUE TIMEOUT 900
+                       FIXTURES_SETUP quick_study)
+  # A second quick study gives the same bytes as the first (after workflow.quick).
+  add_test(NAME workflow.same_bytes
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py SameBytes
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(workflow.same_bytes PROPERTIES RUN_SERIAL TRUE TIMEOUT 900
+                       FIXTURES_REQUIRED quick_study)
 else()
   message(WARNING "snakemake or /usr/bin/python3 not found: workflow tests skipped")
 endif()

@@ -460,5 +460,67 @@ class QuickRun(unittest.TestCase):
         self.assertIn("Nothing to be done", r.stdout + r.stderr)
 
 
+# Two studies give the same bytes: the quick study again, into another folder, against the
+# one QuickRun made (ctest runs this after it). Every run's outputs, every table and every
+# figure, apart from what follows the machine's speed: summary.json's timing block, the
+# wall-time columns, the timing tables (throughput, the peers) and their figures.
+class SameBytes(unittest.TestCase):
+    TIMING_FILES = re.compile(r"(throughput|speed_accuracy|lammps|yade|slot_cost|stiffness_scaling)")
+    TIMING_COLUMNS = re.compile(r"wall_time|wall_seconds|per_second")
+    SKIP_DIRS = {"logs", "benchmarks"}
+
+    @classmethod
+    def setUpClass(cls):
+        config = yaml.safe_load(QUICK.read_text())
+        cls.first = ROOT / config["results"]
+        cls.second = ROOT / f"{config['results']}-again-{os.getpid()}"
+        figures = Path(config["figures"])
+        shutil.rmtree(cls.second, ignore_errors=True)
+        cls.outcome = snakemake("-c2", "--configfile", str(QUICK), "--config",
+                                f"results={cls.second.name}",
+                                f"figures={cls.second.name}/{figures.relative_to(config['results'])}")
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.second, ignore_errors=True)
+
+    def files(self, root):
+        out = {}
+        for p in root.rglob("*"):
+            rel = p.relative_to(root)
+            if p.is_file() and not (set(rel.parts) & self.SKIP_DIRS) and ".snakemake" not in rel.parts:
+                out[str(rel)] = p
+        return out
+
+    def test_the_second_study_runs(self):
+        self.assertEqual(self.outcome.returncode, 0, self.outcome.stderr[-3000:])
+
+    def test_every_output_table_and_figure_is_the_same(self):
+        self.assertTrue(self.first.is_dir(), "run QuickRun first (ctest does)")
+        a, b = self.files(self.first), self.files(self.second)
+        self.assertEqual(sorted(a), sorted(b))
+        compared = 0
+        for rel, path in sorted(a.items()):
+            if self.TIMING_FILES.search(rel):
+                continue
+            other = b[rel]
+            # A run's provenance names its own folder (the scene it was rebuilt into, its
+            # resolved scene's source): the second study's, in its place.
+            same_place = lambda t: t.replace(self.second.name, self.first.name)  # noqa: E731
+            if path.name == "summary.json":
+                cut = lambda t: t.split('"timing"')[0]  # noqa: E731
+                self.assertEqual(cut(path.read_text()), cut(same_place(other.read_text())), rel)
+            elif path.suffix in (".yaml", ".yml"):
+                self.assertEqual(path.read_text(), same_place(other.read_text()), rel)
+            elif path.suffix == ".csv" and self.TIMING_COLUMNS.search(path.read_text().split("\n", 1)[0]):
+                x, y = pd.read_csv(path), pd.read_csv(other)
+                keep = [c for c in x.columns if not self.TIMING_COLUMNS.search(c)]
+                pd.testing.assert_frame_equal(x[keep], y[keep], check_exact=True, obj=rel)
+            else:
+                self.assertEqual(path.read_bytes(), other.read_bytes(), f"{rel} differs")
+            compared += 1
+        self.assertGreater(compared, 500)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
