@@ -17,13 +17,18 @@ animation: {frames: 80, fps: 10, dpi: 80}
 # Granular column collapse (issues 17, 29): unbonded polydisperse disks settled behind a
 # gate, then released from a column of aspect ratio a = H0 / L0 (the scene column_collapse
 # rebuilt for each), runout and final height against a beside the published scalings, for
-# each rolling resistance mu_r (the elastic-plastic slot; 0: the paper's law, none); three
+# each rolling resistance mu_r (the elastic-plastic slot; 0: the paper's law, none); two
 # packing seeds a ratio show the spread of a column's outcome.
+# What the figure needs, at a study's cost (issue 31): a run costs about a^1.5 (grains
+# times steps), so a = 10 alone was 45 % of the 2-D study and a = 7 26 %; a = 7 is kept as
+# the largest, with 3 and 5, for the fit above a = 3. mu_r = 0, 0.1 and 0.4 span none,
+# moderate and strong rolling resistance (0.05 and 0.2 fell between them, issue 29's
+# note). 36 runs, about 1,100 job-seconds, where 105 took 5,200.
 column_collapse:
-  aspect_ratios: [0.5, 1, 2, 3, 5, 7, 10]
-  seeds: [1, 2, 3]
+  aspect_ratios: [0.5, 1, 2, 3, 5, 7]
+  seeds: [1, 2]
   width: 0.2  # L0, m: 20 mean grain diameters
-  mu_r: [0, 0.05, 0.1, 0.2, 0.4]
+  mu_r: [0, 0.1, 0.4]
   settle: 0.3
 # The same in 3-D, in a slot four mean diameters wide between frictional side walls (the
 # quasi-2-D channel of the experiments), without and with rolling resistance.
@@ -40,7 +45,7 @@ repose:
   aspect_ratios: [1]
   seeds: [1, 2, 3]
   width: 0.2
-  mu_r: [0, 0.05, 0.1, 0.2, 0.3]
+  mu_r: [0, 0.1, 0.3]  # the ends and the middle of issue 29's five
   settle: 0.3
   symmetric: true
 
