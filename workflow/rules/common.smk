@@ -10,8 +10,8 @@ import yaml
 RESULTS = config["results"]
 FIGURES = config["figures"]
 # The solver: the one rule build_solver makes from the sources (the default path), or a
-# binary given with --config solver=PATH, which no rule makes: Snakemake deletes a job's
-# outputs before it runs, so a binary from outside must never be one. The study tools
+# binary given with --config solver=PATH, made by no rule (Snakemake deletes a job's
+# outputs before it runs, so a binary from outside must never be one). The study tools
 # (edem_accuracy, edem_bench) are always built here.
 BUILT_SOLVER = "build/release/solver/edem"
 SOLVER = config["solver"]
