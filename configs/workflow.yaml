@@ -35,7 +35,10 @@ column_collapse:
 column_collapse_3d:
   aspect_ratios: [0.5, 1, 2, 4, 6]
   width: 0.1
-  mu_r: [0, 0.1]
+  # mu_r = 0 is left out (issue 31): without rolling resistance the spheres roll on along
+  # the floor and the deposit never comes to rest (issue 29's study), and those five runs
+  # were half of the 3-D study's cost.
+  mu_r: [0.1]
   settle: 0.3
   rest: 1.0
 # The angle of repose of a 2-D heap against mu_r: a column as wide as it is high settled
@@ -75,7 +78,13 @@ scenes:
 # elements hard enough to crack Fig. 2's block before it lands (0.17 s). Each paper scene's
 # ensemble gives the spreads in results/scenes.csv (results/scene_ensembles.csv keeps every
 # run); a sweep's `replicates` make its points ensembles, plotted as mean +- sd.
-ensemble: {replicates: 8, amplitude: 1.0e-5}
+# What each scene's ensemble is worth (issue 31): eight replicates give a fracture scene's
+# spread. fig10_slope_3d's eight cost 140 job-seconds, 85 % of all the ensembles; four give
+# its spread at half that (its counts spread by a few per cent).
+ensemble:
+  replicates: 8
+  amplitude: 1.0e-5
+  scenes: {fig10_slope_3d: 4}
 
 # Extra --set overrides per scene (none for the full study).
 scene_overrides: {}

@@ -46,8 +46,10 @@ class DryRun(unittest.TestCase):
             points += n * sweep.get("replicates", 1)
         self.assertEqual(jobs["run_sweep_point"], points)
         # Each paper scene's ensemble, and the table of the sweeps' effects.
+        ensemble = config["ensemble"]
         self.assertEqual(jobs["run_scene_replicate"],
-                         len(config["scenes"]) * config["ensemble"]["replicates"])
+                         sum(ensemble.get("scenes", {}).get(scene, ensemble["replicates"])
+                             for scene in config["scenes"]))
         self.assertEqual(jobs["scene_ensembles"], 1)
         self.assertEqual(jobs["sweep_effects"], 1)
         self.assertEqual(jobs["collect_sweep"], len(config["sweeps"]))
@@ -316,13 +318,14 @@ class QuickRun(unittest.TestCase):
                 self.assertIn(f"amplitude: {self.config['ensemble']['amplitude']:g}", resolved)
         # Each scene's ensemble: one row a replicate, and its spread in scenes.csv.
         ensembles = pd.read_csv(self.results / "scene_ensembles.csv")
-        size = self.config["ensemble"]["replicates"]
-        self.assertEqual(ensembles.groupby("scene").size().to_dict(),
-                         {scene: size for scene in self.config["scenes"]})
+        ensemble = self.config["ensemble"]
+        size = {scene: ensemble.get("scenes", {}).get(scene, ensemble["replicates"])
+                for scene in self.config["scenes"]}
+        self.assertEqual(ensembles.groupby("scene").size().to_dict(), size)
         for col in ("ensemble_size", "ensemble_runs", "broken_inside_mean", "broken_inside_std",
                     "max_runout_mean", "max_runout_std", "breaks_std"):
             self.assertIn(col, scenes.columns)
-        self.assertTrue((scenes["ensemble_size"] == size).all())
+        self.assertTrue((scenes["ensemble_size"] == scenes["scene"].map(size)).all())
         # The jitter changes a chaotic run: Fig. 10's replicates are not all the same.
         fig10 = ensembles[ensembles["scene"] == "fig10_irregular"]
         self.assertGreater(fig10["max_runout"].nunique(), 1)

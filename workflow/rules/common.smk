@@ -216,7 +216,12 @@ def sweep_checks():
 def ensemble_summaries(scenes):
     """The summaries of each scene's ensemble runs (perturb.seed = 1..replicates)."""
     return [f"{RESULTS}/ensembles/{scene}/perturb.seed={k}/summary.json"
-            for scene in scenes for k in range(1, ENSEMBLE["replicates"] + 1)]
+            for scene in scenes for k in range(1, ensemble_size(scene) + 1)]
+
+
+def ensemble_size(scene):
+    """A scene's replicates: ensemble.replicates, or its own count in ensemble.scenes."""
+    return ENSEMBLE.get("scenes", {}).get(scene_name(scene), ENSEMBLE["replicates"])
 
 
 def point_overrides(sweep, point):

@@ -41,7 +41,8 @@ rule scene_table:
 
 
 # The ensemble of each paper scene: the same run with a seeded jitter of its initial
-# places (perturb.seed = 1..ensemble.replicates), for the spread of its fracture metrics.
+# places (perturb.seed = 1..N, N = ensemble.replicates or the scene's own count in
+# ensemble.scenes), for the spread of its fracture metrics.
 rule run_scene_replicate:
     input:
         solver=SOLVER,
@@ -74,8 +75,8 @@ rule scene_ensembles:
     output:
         f"{RESULTS}/scene_ensembles.csv",
     params:
-        scenes=[scene for scene in SCENES for k in range(ENSEMBLE["replicates"])],
-        seeds=[k for scene in SCENES for k in range(1, ENSEMBLE["replicates"] + 1)],
+        scenes=[scene for scene in SCENES for k in range(ensemble_size(scene))],
+        seeds=[k for scene in SCENES for k in range(1, ensemble_size(scene) + 1)],
         amplitude=replicate_amplitude(),
         scripts=SCRIPTS,
     log:

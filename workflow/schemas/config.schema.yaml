@@ -121,6 +121,10 @@ properties:
     properties:
       replicates: {type: integer, minimum: 0, default: 8}
       amplitude: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-5}
+      scenes:
+        type: object
+        description: a scene's own number of replicates, by name (what its spread is worth)
+        additionalProperties: {type: integer, minimum: 0}
     default: {replicates: 8, amplitude: 1.0e-5}
   scene_overrides:
     type: object
