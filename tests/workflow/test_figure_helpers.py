@@ -103,7 +103,8 @@ class SweepPlot(unittest.TestCase):
                 csv = Path(d) / "sweep.csv"
                 table.to_csv(csv, index=False)
                 defaults = dict(scripts=str(ROOT / "workflow/scripts"), linked=[], labels={},
-                                log_x=False, replicates=1, scene="scene")
+                                log_x=False, replicates=1, scene="scene", x_scale=None,
+                                scene_overrides=[])
                 defaults.update(params)
                 snakemake = types.SimpleNamespace(
                     input=[str(csv)], output=[], wildcards=types.SimpleNamespace(sweep="s"),

@@ -471,6 +471,7 @@ class SameBytes(unittest.TestCase):
     TIMING_FILES = re.compile(r"(throughput|speed_accuracy|lammps|yade|slot_cost|stiffness_scaling)")
     TIMING_COLUMNS = re.compile(r"wall_time|wall_seconds|per_second")
     SKIP_DIRS = {"logs", "benchmarks"}
+    SKIP_FILES = {"report.html"}  # QuickRun's report test writes it; the study does not
 
     @classmethod
     def setUpClass(cls):
@@ -491,7 +492,8 @@ class SameBytes(unittest.TestCase):
         out = {}
         for p in root.rglob("*"):
             rel = p.relative_to(root)
-            if p.is_file() and not (set(rel.parts) & self.SKIP_DIRS) and ".snakemake" not in rel.parts:
+            if (p.is_file() and not (set(rel.parts) & self.SKIP_DIRS)
+                    and ".snakemake" not in rel.parts and p.name not in self.SKIP_FILES):
                 out[str(rel)] = p
         return out
 
