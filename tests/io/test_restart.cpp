@@ -334,9 +334,21 @@ TEST(CrashSafety, SigintAndSigtermCheckpointExitNonZeroAndResumeExactly) {
     EXPECT_EQ(code, 128 + sig);
     EXPECT_FALSE(fs::exists(d / "summary.json"));
     EXPECT_TRUE(fs::exists(d / "stopped.json"));
+    // The outputs so far: the uninterrupted run's beginning, once the rows of the stop's
+    // own time are set aside (the state at the stop, recorded whether or not an interval
+    // falls there). breaks.csv is written whole at the end, not as it grows.
     for (const char* f : kGrowing) {
-      if (std::string(f) == "breaks.csv") continue;  // not a prefix: written whole at the end
-      EXPECT_TRUE(starts_with(slurp(full / f), slurp(d / f).substr(0, 1000))) << f;
+      if (std::string(f) == "breaks.csv") continue;
+      std::string text = slurp(d / f);
+      const std::string last = text.substr(text.rfind('\n', text.size() - 2) + 1);
+      const std::string stop_time = last.substr(0, last.find(',') + 1);
+      while (text.size() > 0) {
+        const std::size_t line = text.rfind('\n', text.size() - 2) + 1;
+        if (text.compare(line, stop_time.size(), stop_time) != 0) break;
+        text.erase(line);
+      }
+      EXPECT_FALSE(text.empty()) << f;
+      EXPECT_TRUE(starts_with(slurp(full / f), text)) << f;
     }
     ASSERT_TRUE(fs::exists(d / "checkpoint" / "state.bin"));
     ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", d.string()})), 0);
