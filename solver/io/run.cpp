@@ -184,7 +184,7 @@ struct GrowingOutputs {
 };
 
 // Every name a run writes into its directory, temporary names aside: what a fresh run
-// moves out of the way (retire_earlier_outputs).
+// moves out of the way (retire_earlier_outputs), the two that mark a set first.
 constexpr std::array<const char*, 16> kRunOutputs{"summary.json",
                                                   "stopped.json",
                                                   "series.csv",
@@ -378,10 +378,7 @@ struct RunFiles {
   // takes the place of any earlier one; without it the run's checkpoints are removed.
   void commit(const std::filesystem::path& out_dir) {
     namespace fs = std::filesystem;
-    fs::remove(out_dir / "summary.json");
-    fs::remove(out_dir / "stopped.json");
-    if (!contacts_csv) fs::remove(out_dir / "contacts.csv");  // an earlier stage's
-    commit_outputs();
+    commit_outputs(out_dir);
     summary.commit();
     fs::remove_all(out_dir / "checkpoint");
     fs::remove_all(out_dir / "checkpoint.old");
@@ -393,17 +390,20 @@ struct RunFiles {
   // stopped.json (written into `summary`'s place as another file) in place of
   // summary.json, which a stopped run never has. The checkpoint stays, for --resume.
   void commit_stopped(const std::filesystem::path& out_dir, const std::string& stopped_json) {
-    namespace fs = std::filesystem;
-    fs::remove(out_dir / "summary.json");
-    fs::remove(out_dir / "stopped.json");
-    commit_outputs();
+    commit_outputs(out_dir);
     AtomicFile stopped(out_dir / "stopped.json");
     stopped.out() << stopped_json;
     stopped.commit();
   }
 
  private:
-  void commit_outputs() {
+  // Every output but the marker into place, an earlier stage's marker (and its
+  // contacts.csv, if this stage has none) gone first.
+  void commit_outputs(const std::filesystem::path& out_dir) {
+    namespace fs = std::filesystem;
+    fs::remove(out_dir / "summary.json");
+    fs::remove(out_dir / "stopped.json");
+    if (!contacts_csv) fs::remove(out_dir / "contacts.csv");
     series.commit();
     frames.commit();
     breaks.commit();
@@ -761,11 +761,9 @@ void retire_earlier_outputs(const RunOptions& opt, std::ostream& log) {
   const char* what = finished                                   ? "a finished run"
                      : fs::exists(opt.out_dir / "stopped.json") ? "a stopped run"
                                                                 : "an unfinished run";
+  // summary.json and stopped.json come first (kRunOutputs' order): a kill part-way leaves
+  // no complete-looking set.
   if (opt.overwrite) {
-    // summary.json (or stopped.json) first: a kill part-way leaves no complete-looking set.
-    std::stable_partition(found.begin(), found.end(), [](const fs::path& p) {
-      return p.filename() == "summary.json" || p.filename() == "stopped.json";
-    });
     for (const auto& p : found) fs::remove_all(p);
     if (!opt.quiet)
       log << "edem: removed the outputs of " << what << " from " << opt.out_dir.string()
@@ -775,9 +773,6 @@ void retire_earlier_outputs(const RunOptions& opt, std::ostream& log) {
   const fs::path previous = opt.out_dir / "previous", staging = opt.out_dir / "previous.partial";
   fs::remove_all(staging);
   fs::create_directory(staging);
-  std::stable_partition(found.begin(), found.end(), [](const fs::path& p) {
-    return p.filename() == "summary.json" || p.filename() == "stopped.json";
-  });
   for (const auto& p : found) fs::rename(p, staging / p.filename());
   if (fs::exists(previous)) {
     log << "warning: " << previous.string() << " (an older run's outputs) is replaced\n";
