@@ -672,6 +672,14 @@ double Simulation<D>::max_speed() const {
 }
 
 template <int D>
+double Simulation<D>::moving_fraction(double speed) const {
+  if (mobile_.empty()) return 0;
+  std::size_t moving = 0;
+  for (int i : mobile_) moving += state_.v[i].squaredNorm() > speed * speed;
+  return static_cast<double>(moving) / static_cast<double>(mobile_.size());
+}
+
+template <int D>
 std::size_t Simulation<D>::memory_bytes() const {
   const auto& s = state_;
   std::size_t b = bytes_held(s.x) + bytes_held(s.v) + bytes_held(sum_) + bytes_held(s.rotation) +

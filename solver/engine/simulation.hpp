@@ -69,6 +69,8 @@ class Simulation {
   // The moving walls (moving_walls): what each is doing now.
   const Walls<D>& walls() const { return walls_; }
   double max_speed() const;
+  // The share of the mobile elements moving faster than `speed` (time.stop_at_rest).
+  double moving_fraction(double speed) const;
   // Every force between pairs now: element-springs at contacts (elements and planar walls)
   // and intact pore-springs. Reads the state only (the histories are not advanced).
   std::vector<PairForce<D>> pair_forces() const;

@@ -567,7 +567,9 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
      << ",\n  \"critical_dt\": " << num(crit.dt)
      << ",\n  \"critical_dt_limited_by\": " << json_string(crit.limited_by)
      << ",\n  \"t_end\": " << num_time(sim.time(), scene.dt)
-     << ",\n  \"t_end_requested\": " << num(scene.t_end) << ",\n  \"steps\": " << result.steps
+     << ",\n  \"t_end_requested\": " << num(scene.t_end)
+     << ",\n  \"ended_at_rest\": " << (result.at_rest ? "true" : "false")
+     << ",\n  \"steps\": " << result.steps
      << ",\n  \"neighbor_list_builds\": " << sim.neighbors().builds() << ",\n  \"final\": {"
      << "\n    \"bodies\": " << result.bodies << ",\n    \"breaks\": " << result.breaks
      << ",\n    \"max_energy_error\": " << num(result.max_balance_error);
@@ -682,7 +684,13 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
     if (stop_step > now) next = std::min(next, stop_step);
     sim.advance(next - now);
     progress.update(sim.steps());
-    const bool last = sim.steps() == n_steps;
+    // time.stop_at_rest, read at the series samples only, so that where a run ends does
+    // not depend on how it was staged or checkpointed.
+    const auto& rest = scene.stop_at_rest;
+    result.at_rest = rest.on && sim.steps() < n_steps && sim.steps() % series_every == 0 &&
+                     sim.time() >= rest.after * (1 - 1e-12) &&
+                     sim.moving_fraction(rest.speed) < rest.fraction;
+    const bool last = sim.steps() == n_steps || result.at_rest;
     const bool frame = last || sim.steps() % frame_every == 0;
     // The state a later stage continues from: before the last record, which a longer run
     // would write only where its intervals fall.
@@ -692,6 +700,7 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
     }
     if (frame || sim.steps() % series_every == 0) files.record(sim, metrics, result, frame);
     if (checkpoint_every && !last && sim.steps() % checkpoint_every == 0) checkpoint();
+    if (result.at_rest) break;
   }
   progress.finish(sim.steps());
   result.wall_seconds = wall_now();
@@ -700,6 +709,11 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
   write_breaks(files.breaks.out(), sim);
   write_summary(files.summary.out(), sim, opt, result, metrics);
   files.commit(opt.out_dir);
+  if (result.at_rest && !opt.quiet)
+    log << "edem: at rest at t = " << num_time(sim.time(), scene.dt) << " s (fewer than "
+        << scene.stop_at_rest.fraction << " of the elements faster than "
+        << scene.stop_at_rest.speed << " m/s): the run ends before time.end = " << scene.t_end
+        << " s\n";
   if (!opt.quiet)
     log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "
         << result.bodies << " bodies, " << result.breaks << " breaks, max energy error "

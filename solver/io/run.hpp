@@ -40,6 +40,7 @@ struct RunOptions {
 
 struct RunResult {
   bool stopped = false;  // ended at stop_at or by a signal: a checkpoint, stopped.json
+  bool at_rest = false;  // finished before time.end: the medium came to rest (stop_at_rest)
   std::int64_t steps = 0;
   double wall_seconds = 0;
   double max_balance_error = 0;

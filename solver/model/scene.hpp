@@ -169,6 +169,16 @@ struct Scene {
 
   double dt = 0;
   double t_end = 0;
+  // time.stop_at_rest: the run ends before time.end at the first series sample, at or
+  // after `after` seconds, where fewer than `fraction` of the mobile elements move faster
+  // than `speed` m/s: the medium has come to rest, and the steps to time.end would change
+  // nothing a deposit's metrics read. `after` keeps a medium released from rest from
+  // ending at once.
+  struct RestStop {
+    bool on = false;
+    double speed = 0, fraction = 0, after = 0;
+  };
+  RestStop stop_at_rest;
   // How dashpot forces are sampled (time.dashpots). HalfStep: at the half-step velocity,
   // and whole steps in contact (first order in dt for damped contacts). SecondOrder: at
   // a velocity predicted at the full step, v + dt/2 a_previous, with a contact's onset

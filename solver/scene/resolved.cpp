@@ -46,6 +46,12 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<D>& s) {
   time["force_dt"] = s.force_dt;
   time["dashpots"] =
       s.dashpots == Scene<D>::DashpotScheme::SecondOrder ? "second_order" : "half_step";
+  if (s.stop_at_rest.on) {
+    YAML::Node rest = time["stop_at_rest"];
+    rest["speed"] = num(s.stop_at_rest.speed);
+    rest["fraction"] = num(s.stop_at_rest.fraction);
+    rest["after"] = num(s.stop_at_rest.after);
+  }
   YAML::Node output = tree["output"];
   output["series_interval"] = num(s.series_interval);
   output["frame_interval"] = num(s.frame_interval);

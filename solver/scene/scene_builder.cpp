@@ -385,7 +385,7 @@ template <int D>
 void SceneBuilder<D>::read_numerics() {
   const YAML::Node t = root_["time"];
   if (!t) in.fail(root_, "time", "is required (time.dt and time.end)");
-  in.only_keys(t, "time", {"dt", "end", "safety", "force_dt", "dashpots"});
+  in.only_keys(t, "time", {"dt", "end", "safety", "force_dt", "dashpots", "stop_at_rest"});
   scene.dt = in.positive(t, "time", "dt");
   scene.t_end = in.positive(t, "time", "end");
   if (scene.t_end / scene.dt > 1e12) in.fail(t["end"], "time.end", "more than 1e12 steps");
@@ -407,6 +407,17 @@ void SceneBuilder<D>::read_numerics() {
       scene.dashpots = Scene<D>::DashpotScheme::SecondOrder;
     else
       in.fail(d, "time.dashpots", "must be 'half_step' or 'second_order' (got '" + scheme + "')");
+  }
+
+  if (const auto r = t["stop_at_rest"]) {
+    in.only_keys(r, "time.stop_at_rest", {"speed", "fraction", "after"});
+    auto& stop = scene.stop_at_rest;
+    stop.on = true;
+    stop.speed = in.positive(r, "time.stop_at_rest", "speed");
+    stop.fraction = in.positive(r, "time.stop_at_rest", "fraction");
+    if (stop.fraction > 1)
+      in.fail(r["fraction"], "time.stop_at_rest.fraction", "must be in (0, 1]");
+    stop.after = in.non_negative_or(r, "time.stop_at_rest", "after", 0);
   }
 
   scene.series_interval = scene.t_end / 100;

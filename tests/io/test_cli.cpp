@@ -245,6 +245,61 @@ TEST(Cli, SetIntoAListTheSceneLacksSaysWhatIsThere) {
             "generators: set a generator's key, e.g. generators.0.KEY\n");
 }
 
+// time.stop_at_rest against the exact decay of a damped free element, v = v0 exp(-c t):
+// it falls below 0.01 m/s at t* = ln(100) / 4 = 1.1513 s, so the run ends at the next
+// series sample, 1.16 s, with its last frame there. Later than `after` only; never when
+// the element keeps moving (no damping: time.end, ended_at_rest false).
+TEST(Cli, StopAtRestEndsAtTheFirstSeriesSampleWhereTheMediumIsAtRest) {
+  const auto scene = fs::temp_directory_path() / ("rest_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(scene) << R"(
+time: {dt: 1.0e-4, end: 2.0, stop_at_rest: {speed: 0.01, fraction: 0.5}}
+output: {series_interval: 0.02, frame_interval: 0.5}
+damping: {translational: 4.0}
+materials:
+  m: {rho: 1000, k_en: 1.0e6, k_es: 5.0e5, mu: 0.5}
+elements:
+  - {id: 0, x: [0, 0], r: 0.5, material: m, v: [0.6, 0.8]}
+)";
+  const auto out = fresh_dir("rest");
+  auto end_of = [&](const std::string& extra) {
+    const auto r = test::run_edem("run " + scene.string() + " --out " + out.string() +
+                                  " --overwrite " + extra);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r.output;
+  };
+  const auto log = end_of("");
+  EXPECT_NE(log.find("at rest at t = 1.16 s"), std::string::npos) << log;
+  std::string summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"t_end\": 1.16,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"ended_at_rest\": true"), std::string::npos);
+  const std::string frames = slurp(out / "frames.csv");
+  EXPECT_NE(frames.find("\n1.16,"), std::string::npos) << frames;
+  const std::string series = slurp(out / "series.csv");
+  EXPECT_NE(series.find("\n1.14,"), std::string::npos);
+  EXPECT_EQ(series.find("\n1.18,"), std::string::npos) << "nothing after the end";
+  // The resolved scene carries the key, and reruns to the same bytes.
+  const auto rerun = fresh_dir("rest_rerun");
+  ASSERT_EQ(test::run_edem("run -q " + (out / "scene.resolved.yaml").string() + " --out " +
+                           rerun.string())
+                .exit_code,
+            0);
+  EXPECT_EQ(slurp(rerun / "series.csv"), series);
+  fs::remove_all(rerun);
+  end_of("-q --set time.stop_at_rest.after=1.5");
+  EXPECT_NE(slurp(out / "summary.json").find("\"t_end\": 1.5,"), std::string::npos);
+  end_of("-q --set damping.translational=0");
+  summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"t_end\": 2,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"ended_at_rest\": false"), std::string::npos);
+  const auto bad =
+      test::run_edem("check " + scene.string() + " --set time.stop_at_rest.fraction=2");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("time.stop_at_rest.fraction"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("must be in (0, 1]"), std::string::npos) << bad.output;
+  fs::remove_all(out);
+  fs::remove(scene);
+}
+
 // A later stage keeps the first stage's output intervals, and says so.
 TEST(Cli, AResumedRunSaysWhichOutputIntervalsApply) {
   const auto out = fresh_dir("intervals");
