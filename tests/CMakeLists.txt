@@ -4,6 +4,7 @@ add_executable(edem_tests
   core/test_huge_pages.cpp
   core/test_neighbors.cpp
   model/test_contact.cpp
+  model/test_critical_step.cpp
   model/test_granular.cpp
   model/test_pore_spring.cpp
   model/test_rotational_bond.cpp

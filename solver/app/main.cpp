@@ -59,7 +59,7 @@ void warn_unbonded_cdes(const edem::Simulation<D>& sim, std::ostream& out) {
 }
 
 template <int D>
-int check(const std::string& path, const edem::Scene<D>& scene) {
+int check(const std::string& path, const edem::Scene<D>& scene, bool exact_step) {
   const edem::Simulation<D> sim(scene);
   warn_unbonded_cdes(sim, std::cerr);
   const auto& s = sim.state();
@@ -127,6 +127,19 @@ int check(const std::string& path, const edem::Scene<D>& scene) {
             << " s\n"
             << "time step: " << scene.dt << " s (" << scene.dt / crit.dt << " of critical), "
             << step_count(scene) << " steps\n";
+  if (exact_step) {
+    // The dense eigenvalues of the same linearised system the assembled bound covers.
+    constexpr std::size_t kLargestDense = 4000;  // degrees of freedom: seconds, O(n^3)
+    const std::size_t dofs = (D == 2 ? 3 : 6) * s.size();
+    if (dofs > kLargestDense) {
+      std::cout << "exact step: not computed (" << dofs << " degrees of freedom, more than "
+                << kLargestDense << " for a dense eigenvalue problem)\n";
+    } else {
+      const double exact = edem::dense_critical_dt(scene, s, sim.pore_springs());
+      std::cout << "exact step of the linearised set-up system: " << exact
+                << " s (assembled bound / exact " << crit.assembled_dt / exact << ")\n";
+    }
+  }
   return 0;
 }
 
@@ -266,6 +279,10 @@ int main(int argc, char** argv) {
       "critical time step.\nExample: edem check configs/examples/settling.yaml");
   check_cmd->add_option("scene", scene_path, "Scene YAML file")->required();
   check_cmd->add_option("--set", overrides, "Override a scene value: key.path=value (YAML)");
+  bool exact_step = false;
+  check_cmd->add_flag("--exact-step", exact_step,
+                      "Also compute the exact critical step of the linearised set-up system "
+                      "(dense eigenvalues; up to 4,000 degrees of freedom)");
 
   auto* keys_cmd = app.add_subcommand(
       "keys",
@@ -338,7 +355,7 @@ int main(int argc, char** argv) {
       // Nothing to checkpoint: a signal stops a check at once.
       std::signal(SIGINT, SIG_DFL);
       std::signal(SIGTERM, SIG_DFL);
-      return std::visit([&](const auto& r) { return check(scene_path, r.scene); },
+      return std::visit([&](const auto& r) { return check(scene_path, r.scene, exact_step); },
                         edem::resolve_any_scene(scene_path, overrides));
     }
     return run_any(ra, threads_opt->count() > 0);

@@ -132,12 +132,6 @@ CriticalStep pair_estimate(const Scene<D>& scene) {
 // Degrees of freedom per element: x, y, rotation (2-D); x, y, z and three rotations (3-D).
 template <int D>
 constexpr int kDofs = D == 2 ? 3 : 6;
-template <int D>
-const char* dof_name(int c) {
-  static constexpr const char* k2[] = {"x", "y", "rotation"};
-  static constexpr const char* k3[] = {"x", "y", "z", "rotation x", "rotation y", "rotation z"};
-  return D == 2 ? k2[c] : k3[c];
-}
 
 // Calls f(dof, g, k, c) for each rank-one spring term k g g^T (dashpot c g g^T) of the
 // linearised system at set-up, dof the global degrees of freedom g is over (3 per element
@@ -157,8 +151,9 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
   // A pair's terms: normal along n; tangential along t with the lever arms (the common
   // point's displacement t.(u_j - u_i) - li theta_i - lj theta_j in 2-D; in 3-D a turn
   // theta moves it by theta x (l n), along t by theta.(n x t) l); rotational on the two
-  // rotations (3-D: bending across the line, twisting about it). Only |g| enters the
-  // bounds below, so signs are left out.
+  // rotations (3-D: bending across the line, twisting about it). A term's overall sign
+  // does not matter (k g g^T); the signs within it do, for the block bound and the dense
+  // one.
   auto pair_terms = [&](int i, int j, const Vec<D>& nv, double li, double lj,
                         const PairStiffness& law, bool contact) {
     // The moment modes' tags: an element-spring's are rolling and twisting.
@@ -275,6 +270,114 @@ std::vector<double> mass_scale(const State<D>& s) {
   return scale;
 }
 
+// The block Gershgorin bound (Feingold & Varga 1962) of a symmetric matrix A assembled
+// from rank-one spring terms k h h^T, in blocks of one element's degrees of freedom:
+// every eigenvalue lies within sum_j ||A_ij||_2 of an eigenvalue of some diagonal block
+// A_ii, so lambda_max <= max_i (lambda_max(A_ii) + sum_(j != i) ||A_ij||_2). A rotation
+// of the scene turns each block (translations and rotations alike, 3-D) by R A R^T, which
+// leaves both terms unchanged: unlike the scalar row sums, the bound does not depend on
+// how a scene is oriented. It is exact for a chain; on the hexagonal lattice of normal
+// springs it is 9 k / m against the bulk's 6 k / m (a step 0.82 of the exact one; the
+// scalar row sums gave 9.46 k / m); bound() below tightens it with weights. A pair's
+// off-diagonal block sums its terms (normal, tangential, rotational) before its norm is
+// taken; a bonded pair's element-spring, visited later, is a second block whose norm
+// adds (still a bound, by the triangle inequality).
+template <int D>
+class BlockGershgorin {
+ public:
+  static constexpr int N = kDofs<D>;
+  using Block = Eigen::Matrix<double, N, N>;
+  explicit BlockGershgorin(std::size_t elements) : diag_(elements, Block::Zero()) {}
+
+  // A term k h h^T, h over the dofs of one element (N) or of a pair (2 N, element i's
+  // first): its diagonal blocks go straight in; a pair's off-diagonal block collects until
+  // the next pair's term comes.
+  template <std::size_t M>
+  void add(const std::array<int, M>& dof, const std::array<double, M>& h, double k) {
+    if (k == 0) return;
+    const int i = dof[0] / N;
+    Eigen::Map<const Eigen::Matrix<double, N, 1>> hi(h.data());
+    diag_[i].noalias() += k * hi * hi.transpose();
+    if constexpr (M == 2 * N) {
+      const int j = dof[N] / N;
+      Eigen::Map<const Eigen::Matrix<double, N, 1>> hj(h.data() + N);
+      diag_[j].noalias() += k * hj * hj.transpose();
+      if (i != pair_i_ || j != pair_j_) flush(), pair_i_ = i, pair_j_ = j;
+      pair_.noalias() += k * hi * hj.transpose();
+    }
+  }
+  // Each element's row of the bound, and the bound: lambda_max <= rho(N) <= max_i
+  // (N w)_i / w_i for any w > 0 (Collatz-Wielandt), N the matrix of block norms (N_ii =
+  // lambda_max(A_ii), N_ij = ||A_ij||_2; lambda_max(A) <= rho(N) since x^T A x <= y^T N
+  // y with y_i = ||x_i||). w = 1 is the block Gershgorin bound; a few power iterations
+  // w <- N w move w toward N's Perron vector and the bound down toward rho(N), which
+  // helps where elements differ (polydisperse packings, walls).
+  struct Result {
+    double lambda = 0;
+    std::size_t element = 0;  // whose row sets it
+  };
+  Result bound(int iterations) {
+    flush();
+    const std::size_t n = diag_.size();
+    std::vector<double> self(n);
+    for (std::size_t e = 0; e < n; ++e) self[e] = largest_eigenvalue(diag_[e]);
+    std::vector<double> w(n, 1.0), y(n);
+    Result best{std::numeric_limits<double>::infinity(), 0};
+    for (int it = 0; it <= iterations; ++it) {
+      for (std::size_t e = 0; e < n; ++e) y[e] = self[e] * w[e];
+      for (const auto& p : pairs_) y[p.i] += p.norm * w[p.j], y[p.j] += p.norm * w[p.i];
+      Result r;
+      double top = 0;
+      for (std::size_t e = 0; e < n; ++e) {
+        top = std::max(top, y[e]);
+        if (y[e] > 0 && y[e] > r.lambda * w[e]) r = {y[e] / w[e], e};
+      }
+      if (top == 0) return {0, 0};
+      if (r.lambda < best.lambda) best = r;
+      // The next w, kept positive (a row with no terms has y = 0: any w is fine there).
+      for (std::size_t e = 0; e < n; ++e) w[e] = std::max(y[e] / top, 1e-6);
+    }
+    // Round-off in the sums: the bound is kept a bound.
+    best.lambda *= 1 + 1e-12;
+    return best;
+  }
+
+ private:
+  static double largest_eigenvalue(const Block& a) {
+    if (a.isZero(0)) return 0;
+    if constexpr (N == 3) {
+      Eigen::SelfAdjointEigenSolver<Block> eig;
+      eig.computeDirect(a, Eigen::EigenvaluesOnly);
+      // computeDirect's closed form is accurate to a few ulps of the largest eigenvalue;
+      // the margin keeps the bound a bound.
+      return eig.eigenvalues().maxCoeff() * (1 + 1e-12);
+    } else {
+      const Eigen::SelfAdjointEigenSolver<Block> eig(a, Eigen::EigenvaluesOnly);
+      return eig.eigenvalues().maxCoeff() * (1 + 1e-12);
+    }
+  }
+  void flush() {
+    if (pair_i_ >= 0 && !pair_.isZero(0)) {
+      // ||B||_2 = sqrt(lambda_max(B^T B)).
+      pairs_.push_back(
+          {pair_i_, pair_j_, std::sqrt(largest_eigenvalue(pair_.transpose() * pair_))});
+    }
+    pair_.setZero();
+    pair_i_ = pair_j_ = -1;
+  }
+  std::vector<Block, Eigen::aligned_allocator<Block>> diag_;
+  struct PairNorm {
+    int i, j;
+    double norm;
+  };
+  std::vector<PairNorm> pairs_;
+  Block pair_ = Block::Zero();
+  int pair_i_ = -1, pair_j_ = -1;
+};
+
+// Power iterations of the bound (each a pass over the pairs).
+constexpr int kBoundIterations = 20;
+
 }  // namespace
 
 template <int D>
@@ -283,43 +386,51 @@ CriticalStep critical_time_step(const Scene<D>& scene, const State<D>& s,
   CriticalStep out = pair_estimate(scene);
   const std::size_t n = s.size();
   if (n == 0) return out;
-  // Gershgorin row sums of the mass-scaled stiffness and damping: a term k g g^T adds
-  // k |h_a| sum_b |h_b| to row a, h = M^-1/2 g (zero on wall elements, which never move).
-  std::vector<double> row_k(kDofs<D> * n, 0.0), row_c(kDofs<D> * n, 0.0);
-  // The rows' shares from the element-springs' rolling and twisting modes.
-  std::vector<double> row_rolling(kDofs<D> * n, 0.0), row_twisting(kDofs<D> * n, 0.0);
+  // The mass-scaled stiffness M^-1/2 K M^-1/2 and damping, h = M^-1/2 g (zero on wall
+  // elements, which never move), each bounded by blocks.
+  BlockGershgorin<D> stiffness(n), damping(n);
+  // Each element's shares of the scalar row sums k |h_a| sum_b |h_b| from all terms and
+  // from the element-springs' rolling and twisting modes: only to name the mode that
+  // limits.
+  constexpr int N = kDofs<D>;
+  std::vector<double> share(n, 0.0), share_rolling(n, 0.0), share_twisting(n, 0.0);
   const auto scale = mass_scale(s);
   const auto [bonds, touching] = spring_terms(
       scene, s, springs, true, [&](const auto& dof, const auto& g, double k, double c, int mode) {
-        constexpr std::size_t N = std::tuple_size_v<std::decay_t<decltype(dof)>>;
-        std::array<double, N> h{};
+        constexpr std::size_t M = std::tuple_size_v<std::decay_t<decltype(dof)>>;
+        std::array<double, M> h{};
         double sum = 0;
-        for (std::size_t a = 0; a < N; ++a) sum += h[a] = std::abs(g[a]) * scale[dof[a]];
-        for (std::size_t a = 0; a < N; ++a) {
-          row_k[dof[a]] += k * h[a] * sum;
-          row_c[dof[a]] += c * h[a] * sum;
-          if (mode == kRollingMode) row_rolling[dof[a]] += k * h[a] * sum;
-          if (mode == kTwistingMode) row_twisting[dof[a]] += k * h[a] * sum;
+        for (std::size_t a = 0; a < M; ++a) {
+          h[a] = g[a] * scale[dof[a]];
+          sum += std::abs(h[a]);
+        }
+        stiffness.add(dof, h, k);
+        damping.add(dof, h, c);
+        for (std::size_t a = 0; a < M; ++a) {
+          const double part = k * std::abs(h[a]) * sum;
+          share[dof[a] / N] += part;
+          if (mode == kRollingMode) share_rolling[dof[a] / N] += part;
+          if (mode == kTwistingMode) share_twisting[dof[a] / N] += part;
         }
       });
-  const auto top = std::max_element(row_k.begin(), row_k.end());
-  const double lambda_k = *top;
-  const double lambda_c = *std::max_element(row_c.begin(), row_c.end());
+  const auto k_bound = stiffness.bound(kBoundIterations);
+  const double lambda_k = k_bound.lambda;
+  const double lambda_c = damping.bound(kBoundIterations).lambda;
   if (lambda_k <= 0) {
     out.limited_by = "pair estimate, " + out.limited_by;
     return out;
   }
   out.assembled_dt = 2 / (std::sqrt(lambda_k + 0.25 * lambda_c * lambda_c) + 0.5 * lambda_c);
   if (out.assembled_dt < out.dt) {
-    const auto row = static_cast<std::size_t>(top - row_k.begin());
+    const auto e = k_bound.element;
     out.dt = out.assembled_dt;
-    out.limited_by = "assembled system: Gershgorin bound over " + std::to_string(bonds) +
+    out.limited_by = "assembled system: block Gershgorin bound over " + std::to_string(bonds) +
                      " pore-springs and " + std::to_string(touching) +
-                     " element-springs at set-up, largest row: element " +
-                     std::to_string(s.id[row / kDofs<D>]) + " " + dof_name<D>(row % kDofs<D>);
-    // Said when the contact law's moment modes make most of that row.
-    if (row_rolling[row] > 0.5 * row_k[row]) out.limited_by += " (element-spring rolling mode)";
-    if (row_twisting[row] > 0.5 * row_k[row]) out.limited_by += " (element-spring twisting mode)";
+                     " element-springs at set-up, largest block: element " +
+                     std::to_string(s.id[e]);
+    // Said when the contact law's moment modes make most of that element's terms.
+    if (share_rolling[e] > 0.5 * share[e]) out.limited_by += " (element-spring rolling mode)";
+    if (share_twisting[e] > 0.5 * share[e]) out.limited_by += " (element-spring twisting mode)";
   } else {
     out.limited_by = "pair estimate, " + out.limited_by;
   }

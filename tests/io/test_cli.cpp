@@ -29,11 +29,12 @@ TEST(Cli, CheckPrintsCountsAndCriticalStep) {
             std::string::npos)
       << r.output;
   // The assembled bound of the bonded pair is below the pair estimate of its tangential mode.
-  EXPECT_NE(r.output.find("critical time step: 0.0110517 s (assembled system: Gershgorin bound "
-                          "over 1 pore-springs and 1 element-springs at set-up"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("critical time step: 0.012814 s (assembled system: block Gershgorin bound "
+                    "over 1 pore-springs and 1 element-springs at set-up"),
+      std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("assembled bound 0.0110517 s, pair estimate 0.012882 s"),
+  EXPECT_NE(r.output.find("assembled bound 0.012814 s, pair estimate 0.012882 s"),
             std::string::npos)
       << r.output;
 }

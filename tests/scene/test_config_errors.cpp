@@ -182,20 +182,20 @@ TEST(ConfigErrors, RotationalPoreSpringKeys) {
 }
 
 TEST(ConfigErrors, TimeStepAboveCriticalIsRefusedUnlessForced) {
-  // Critical: the assembled (Gershgorin) bound of the bonded, touching pair, set by a
-  // rotation row: (4 + 2 sqrt 2) (k_es + k_ps) / m + 2 k_pr / I with k_pr = k_pn r^2 / 3,
-  // 2 / sqrt(31181 s^-2) = 0.011327 s (the pair's tangential mode alone, 0.01321 s, is not
-  // a bound once the rotational spring and the lattice count).
-  const auto msg = error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.0114"));
+  // Critical: the assembled (block Gershgorin) bound of the bonded, touching pair,
+  // lambda_max(A_00) + ||A_01||_2 of the mass-scaled 6 x 6 stiffness (pore-spring and
+  // element-spring together): 2 / sqrt(lambda) = 0.0131396 s, 0.5 % below the exact
+  // 0.0132111 s of the pair's dense eigenvalues (the scalar row sums gave 0.011327 s).
+  const auto msg = error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.01315"));
   EXPECT_EQ(
       msg.rfind(
-          "test.yaml:1:12: key 'time.dt': dt = 0.0114 s is above the critical time step 0.011327",
+          "test.yaml:1:12: key 'time.dt': dt = 0.01315 s is above the critical time step 0.0131396",
           0),
       0u)
       << msg;
-  EXPECT_NE(msg.find("(assembled system: Gershgorin bound"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("(assembled system: block Gershgorin bound"), std::string::npos) << msg;
   EXPECT_EQ(error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.02, force_dt: true")), "(no error)");
-  EXPECT_EQ(error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.0113")), "(no error)");
+  EXPECT_EQ(error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.0131")), "(no error)");
 }
 
 TEST(ConfigErrors, OverridesApplyAndAreChecked) {
