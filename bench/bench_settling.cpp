@@ -92,6 +92,21 @@ edem::Simulation<3> settling_cube(int n, bool bonded) {
 
 void BM_Settling3D(benchmark::State& state) { run(state, settling_cube, false); }
 void BM_Settling3DBonded(benchmark::State& state) { run(state, settling_cube, true); }
+// The 3-D lattice on 4 lanes (AVX2) and on 8 (AVX-512, where the processor has it; the
+// default there), one thread: what the wider lanes buy. The counter `lanes` says which
+// ran.
+void BM_Settling3DLanes(benchmark::State& state) {
+  auto sim = settling_cube(static_cast<int>(state.range(0)), false);
+  sim.use_lanes(static_cast<int>(state.range(1)));
+  const auto n = static_cast<double>(sim.state().size());
+  constexpr int kSteps = 200;
+  sim.advance(300);
+  for (auto _ : state) sim.advance(kSteps);
+  state.counters["elements"] = n;
+  state.counters["lanes"] = sim.lanes();
+  state.counters["element_steps_per_s"] = benchmark::Counter(
+      n * kSteps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
 
 // The cost of each contact slot (issue 29) against none: the unbonded lattices above
 // (1e4 elements, one thread) with the scene's contact_law set to each variant. 0: the
@@ -163,6 +178,11 @@ BENCHMARK(BM_Settling3D)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Settling3DBonded)
     ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Settling3DLanes)
+    ->ArgsProduct({{10000, 100000}, {4, 8}})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

@@ -60,7 +60,7 @@ if(DEBIAN_PYTHON)
   # Nothing the AVX2 unit compiles can stand in for baseline code at link time.
   add_test(NAME simd.avx2_symbols
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_avx2_symbols.py
-                   $<TARGET_OBJECTS:edem_simd_avx2>)
+                   $<TARGET_OBJECTS:edem_simd_avx2> $<TARGET_OBJECTS:edem_simd_avx512>)
   # ParaView files read back with a real XML parser (and by pvpython where installed).
   add_test(NAME vtk.read_back
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/vtk/test_vtk_readback.py

@@ -266,7 +266,8 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
         loop.count = n;
         loop.elastic = elastic, loop.dissipated = dissipated;
         loop.deep_at = deep_at, loop.deep_overlap = deep_overlap;
-        if constexpr (kLanes) simd::contacts_3d_avx2(loop);
+        if constexpr (kLanes)
+          c.lanes == 8 ? simd::contacts_3d_avx512(loop) : simd::contacts_3d_avx2(loop);
         elastic = loop.elastic, dissipated = loop.dissipated;
         deep_at = loop.deep_at, deep_overlap = loop.deep_overlap;
         continue;

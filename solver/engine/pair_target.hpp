@@ -60,6 +60,7 @@ struct PairContext {
   const Spin<D>* omega_full;
   double gap_screen, r_min;
   bool dashpots, simd, second_order;
+  int lanes;  // with simd: 4 (AVX2) or 8 (AVX-512, the 3-D contact law)
   double time;
   std::int64_t steps;
 };

@@ -47,6 +47,7 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   if (!bonds_->springs().empty())
     for (const auto& p : scene_.pore_spring_sets) dashpots_ |= p.damped();
   use_simd_kernels(true);
+  use_lanes(8);
   sum_.assign(state_.size(), ElementSum<D>::zero());
   second_order_ = scene_.dashpots == Scene<D>::DashpotScheme::SecondOrder;
   if (second_order_) v_full_ = state_.v, omega_full_ = state_.omega;
@@ -202,6 +203,7 @@ PairContext<D> Simulation<D>::context() const {
           dashpots_,
           simd_,
           second_order_,
+          lanes_,
           time_,
           steps_};
 }
@@ -425,8 +427,9 @@ EDEM_FLATTEN void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, S
   };
   std::size_t from = lo;
   if constexpr (D == 3 && !Damped && !Predict) {
-    // Four at a time (simd_kernels.hpp): the same operations and sums in the same order.
-    // A group with a turn beyond the quaternion step's series goes element by element.
+    // A group of 4 or 8 at a time (simd/kernels.hpp): the same operations and sums in the
+    // same order. A group with a turn beyond the quaternion step's series goes element by
+    // element.
     if (simd_ && all_mobile_) {
       static_assert(sizeof(Rotation<3>) == 32 && sizeof(Vec<3>) == 24);
       simd::ElementPass3 pass;
@@ -436,14 +439,16 @@ EDEM_FLATTEN void Simulation<D>::open_elements(std::size_t lo, std::size_t hi, S
       pass.g[0] = k.g.x(), pass.g[1] = k.g.y(), pass.g[2] = k.g.z();
       pass.half = k.half, pass.dt = dt;
       pass.close = Close, pass.dashpots = k.dashpots;
-      const std::size_t end = lo + (hi - lo) / 4 * 4;
+      const auto W = static_cast<std::size_t>(lanes_);
+      const std::size_t end = lo + (hi - lo) / W * W;
       while (from < end) {
         pass.closing = closing, pass.lost = lost, pass.step2 = step2, pass.disp2 = disp2;
-        from = simd::open_elements_3d_avx2(from, end, pass);
+        from = W == 8 ? simd::open_elements_3d_avx512(from, end, pass)
+                      : simd::open_elements_3d_avx2(from, end, pass);
         closing = pass.closing, lost = pass.lost, step2 = pass.step2, disp2 = pass.disp2;
         if (from == end) break;
-        for (std::size_t q = from; q < from + 4; ++q) element(static_cast<int>(q));
-        from += 4;
+        for (std::size_t q = from; q < from + W; ++q) element(static_cast<int>(q));
+        from += W;
       }
     }
   }
@@ -662,6 +667,11 @@ void Simulation<D>::use_reference_bond_law(bool on) {
 template <int D>
 void Simulation<D>::use_simd_kernels(bool on) {
   simd_ = on && simd::avx2_available();
+}
+
+template <int D>
+void Simulation<D>::use_lanes(int lanes) {
+  lanes_ = D == 3 && lanes >= 8 && simd::avx512_available() ? 8 : 4;
 }
 
 template <int D>

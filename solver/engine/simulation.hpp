@@ -50,6 +50,11 @@ class Simulation {
   // the scalar ones. Both give the same bits: the tests hold them to each other.
   void use_simd_kernels(bool on);
   bool simd_kernels() const { return simd_; }
+  // The 3-D loops' lanes with the vector loops: 8 where the processor has AVX-512 (the
+  // default there), else 4; use_lanes(4) keeps the AVX2 loops (the same bits: tests and
+  // benchmarks compare the two). 2-D loops run on 4 lanes.
+  void use_lanes(int lanes);
+  int lanes() const { return simd_ ? lanes_ : 1; }
 
   const Scene<D>& scene() const { return scene_; }
   // The critical step of the set-up system (assembled bound and pair estimate).
@@ -173,8 +178,9 @@ class Simulation {
   HugeVector<Spin<D>> dw_prev_;
   double gap_screen_ = 0;
   double skin_ = 0;
-  double max_disp2_ = 0;       // since the last neighbour-list build
-  bool opened_ = false;        // the step's first pass was made in the last step's bond loop
+  double max_disp2_ = 0;  // since the last neighbour-list build
+  bool opened_ = false;   // the step's first pass was made in the last step's bond loop
+  int lanes_ = 4;
   bool simd_ = false;          // the vector loops (simd_kernels.hpp), where the processor has them
   bool windows_stale_ = true;  // the threads' windows, after a rebuild, restore or set_threads
   bool rebuild_pending_ = false;

@@ -523,8 +523,10 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
   for (std::size_t k = 0; k < opt.overrides.size(); ++k)
     js << (k ? ", " : "") << json_string(opt.overrides[k]);
   js << "],\n  \"resolved_scene\": " << (opt.resolved_json.empty() ? "null" : opt.resolved_json)
-     << ",\n  \"threads\": " << sim.threads()
-     << ",\n  \"pair_kernels\": " << (sim.simd_kernels() ? "\"avx2\"" : "\"scalar\"")
+     << ",\n  \"threads\": " << sim.threads() << ",\n  \"pair_kernels\": "
+     << (sim.lanes() == 8     ? "\"avx512\""
+         : sim.simd_kernels() ? "\"avx2\""
+                              : "\"scalar\"")
      << ",\n  \"dimension\": " << D << ",\n  \"elements\": " << sim.state().size()
      << ",\n  \"wall_elements\": " << walls << ",\n  \"planar_walls\": "
      << scene.planar_walls.size()

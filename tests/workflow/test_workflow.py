@@ -389,6 +389,7 @@ class QuickRun(unittest.TestCase):
                     "speedup_2_threads"):
             self.assertIn(col, throughput.columns)
         self.assertTrue((throughput["element_steps_per_s"] > 0).all())
+        self.assertEqual(set(throughput["dimension"]), {"2-D", "3-D"})  # issue 32
         # The column collapse: one row a column, the runout and height normalised by L0,
         # the deposit at rest by the end, and a fit for each quantity and regime.
         collapse = pd.read_csv(studies / "column_collapse.csv")

@@ -64,7 +64,7 @@ rule throughput:
         mem_mb=4000,
         runtime=60,
     shell:
-        "{input} --benchmark_filter='^BM_Settling(Bonded)?/({params.small})/' --benchmark_out={output.small}"
+        "{input} --benchmark_filter='^BM_Settling(3D)?(Bonded)?/({params.small})/' --benchmark_out={output.small}"
         " --benchmark_out_format=json --benchmark_repetitions={params.repetitions}"
         " --benchmark_enable_random_interleaving=true > {log} 2>&1"
         " && if [ '{params.large}' = none ]; then echo '{{\"benchmarks\": []}}' > {output.large};"

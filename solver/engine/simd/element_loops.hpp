@@ -69,7 +69,7 @@ std::size_t element_loop_3d(std::size_t k, std::size_t end, ElementPass3& in) {
     typename Mv::Row4 qr[W];
     Mv::records4(q.x(), q.y(), q.z(), q.w(), qr);
     for (int m = 0; m < W; ++m) Mv::put(rot + 4 * m, qr[m]);
-    for (int m = 0; m < 3 * W; ++m) Mv::store(sum + 4 * m, L(0.0));
+    for (int m = 0; m < 12; ++m) Mv::store(sum + W * m, L(0.0));  // 12 W doubles
     for (int m = 0; m < W; ++m) {
       if constexpr (Close) closing += closed[m];
       lost += opened[m];

@@ -17,8 +17,10 @@
 
 namespace edem::simd {
 
-// Whether this build has the AVX2 kernels and this processor runs them.
+// Whether this build has the AVX2 kernels (4 lanes) and this processor runs them; and
+// the AVX-512 ones (8 lanes, the 3-D contact law and element pass).
 bool avx2_available();
+bool avx512_available();
 
 // The 2-D bond loop's inputs: the centres and rotations as arrays of doubles, the
 // springs, the sums, and per set the short kernel's coefficients and whether the set's
@@ -87,6 +89,7 @@ struct ContactLoop3 : ContactInputs<3> {
 };
 
 void contacts_3d_avx2(ContactLoop3& loop);
+void contacts_3d_avx512(ContactLoop3& loop);
 
 // The 3-D first pass over the elements (Simulation::open_elements, undamped, every element
 // mobile): the last step's closing half-kick (`close`), the half-kick, the drift and the
@@ -104,9 +107,10 @@ struct ElementPass3 {
   double closing, lost, step2, disp2;
 };
 
-// Elements [k, end) (end - k a multiple of 4), four at a time; returns where it stopped:
-// end, or the first of a group with a turn beyond the quaternion step's series, left
-// untouched for the scalar pass.
+// Elements [k, end) (end - k a multiple of the lanes, 4 or 8), a group at a time;
+// returns where it stopped: end, or the first of a group with a turn beyond the
+// quaternion step's series, left untouched for the scalar pass.
 std::size_t open_elements_3d_avx2(std::size_t k, std::size_t end, ElementPass3& pass);
+std::size_t open_elements_3d_avx512(std::size_t k, std::size_t end, ElementPass3& pass);
 
 }  // namespace edem::simd

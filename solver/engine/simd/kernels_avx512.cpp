@@ -1,0 +1,46 @@
+// The AVX-512 unit: the 3-D vector loops (the contact law over touching entries, the
+// element pass) instantiated for the lane type F8 (eight doubles: lanes_avx512.hpp),
+// behind the entry points of kernels.hpp; chosen at run time where the processor has
+// AVX-512 F and DQ. Eigen refuses AVX-512 without FMA, so this unit is not compiled with
+// -mno-fma as the AVX2 one is: -ffp-contract=off keeps the compiler from fusing a
+// product and a sum, and the lane type's operations are separate multiply and add
+// intrinsics, so each lane still rounds as the scalar code does (the tests hold the two
+// to the bit).
+#include "engine/simd/kernels.hpp"
+
+#if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(EDEM_FP_CONTRACT_OFF)
+#include "engine/simd/contact_loops.hpp"
+#include "engine/simd/element_loops.hpp"
+#include "engine/simd/lanes_avx512.hpp"
+
+namespace edem::simd {
+
+bool avx512_available() {
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+}
+
+void contacts_3d_avx512(ContactLoop3& loop) {
+  if (loop.energy)
+    loop.one_law ? contact_loop_3d<F8, true, true>(loop) : contact_loop_3d<F8, true, false>(loop);
+  else
+    loop.one_law ? contact_loop_3d<F8, false, true>(loop) : contact_loop_3d<F8, false, false>(loop);
+}
+
+std::size_t open_elements_3d_avx512(std::size_t k, std::size_t end, ElementPass3& pass) {
+  return pass.close ? element_loop_3d<F8, true>(k, end, pass)
+                    : element_loop_3d<F8, false>(k, end, pass);
+}
+
+}  // namespace edem::simd
+
+#else  // no AVX-512 here: the 4-lane and scalar loops only
+
+#include <cstdlib>
+
+namespace edem::simd {
+bool avx512_available() { return false; }
+void contacts_3d_avx512(ContactLoop3&) { std::abort(); }
+std::size_t open_elements_3d_avx512(std::size_t, std::size_t, ElementPass3&) { std::abort(); }
+}  // namespace edem::simd
+
+#endif

@@ -1,0 +1,184 @@
+// The AVX-512 lane type: eight doubles, one pair (or element) a lane, for the 3-D loops
+// (the 3-D contact law over touching entries, the 3-D element pass). The arithmetic is
+// F4's (lanes_avx2.hpp) on registers twice as wide, every operation IEEE's, so each lane
+// rounds as the scalar code does; the data movement builds on F4's: eight rows are two
+// groups of four, transposed as F4 transposes them and joined.
+//
+// Only the AVX-512 unit includes this; like the AVX2 unit, everything here has internal
+// linkage (test simd.avx2_symbols holds the unit to its entry points).
+#pragma once
+
+#include <immintrin.h>
+
+#include <cstddef>
+
+#include "core/lanes.hpp"
+#include "engine/simd/lanes_avx2.hpp"
+
+namespace edem::simd {
+namespace {
+
+struct Move8;
+
+// A lane mask: one bit a lane.
+struct M8 {
+  __mmask8 m;
+};
+struct F8 {
+  __m512d v;
+  F8() = default;
+  F8(double x) : v(_mm512_set1_pd(x)) {}  // every lane x (the laws' constants)
+  explicit F8(__m512d x) : v(x) {}
+  static constexpr int width = 8;
+  using Move = Move8;
+};
+
+[[gnu::always_inline]] inline F8 operator+(F8 a, F8 b) { return F8(_mm512_add_pd(a.v, b.v)); }
+[[gnu::always_inline]] inline F8 operator-(F8 a, F8 b) { return F8(_mm512_sub_pd(a.v, b.v)); }
+[[gnu::always_inline]] inline F8 operator*(F8 a, F8 b) { return F8(_mm512_mul_pd(a.v, b.v)); }
+[[gnu::always_inline]] inline F8 operator/(F8 a, F8 b) { return F8(_mm512_div_pd(a.v, b.v)); }
+[[gnu::always_inline]] inline F8 operator-(F8 a) {
+  return F8(_mm512_xor_pd(a.v, _mm512_set1_pd(-0.0)));
+}
+[[gnu::always_inline]] inline F8& operator+=(F8& a, F8 b) { return a = a + b; }
+// The comparisons as C++'s: false where either side is NaN, but != (true there).
+[[gnu::always_inline]] inline M8 operator>(F8 a, F8 b) {
+  return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)};
+}
+[[gnu::always_inline]] inline M8 operator>=(F8 a, F8 b) {
+  return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ)};
+}
+[[gnu::always_inline]] inline M8 operator<(F8 a, F8 b) {
+  return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)};
+}
+[[gnu::always_inline]] inline M8 operator<=(F8 a, F8 b) {
+  return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ)};
+}
+[[gnu::always_inline]] inline M8 operator==(F8 a, F8 b) {
+  return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_EQ_OQ)};
+}
+[[gnu::always_inline]] inline M8 operator!=(F8 a, F8 b) {
+  return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_NEQ_UQ)};
+}
+[[gnu::always_inline]] inline M8 operator&&(M8 a, M8 b) {
+  return {static_cast<__mmask8>(a.m & b.m)};
+}
+[[gnu::always_inline]] inline M8 operator||(M8 a, M8 b) {
+  return {static_cast<__mmask8>(a.m | b.m)};
+}
+[[gnu::always_inline]] inline M8 operator!(M8 a) { return {static_cast<__mmask8>(~a.m)}; }
+
+[[gnu::always_inline]] inline F8 sqrt(F8 a) { return F8(_mm512_sqrt_pd(a.v)); }
+[[gnu::always_inline]] inline F8 abs(F8 a) {
+  return F8(_mm512_andnot_pd(_mm512_set1_pd(-0.0), a.v));
+}
+// As F4's: max_pd and min_pd return their second operand where either is NaN or both are
+// zeros, so max_pd(b, a) is std::max(a, b) and min_pd(b, a) std::min(a, b).
+[[gnu::always_inline]] inline F8 max(F8 a, F8 b) { return F8(_mm512_max_pd(b.v, a.v)); }
+[[gnu::always_inline]] inline F8 min(F8 a, F8 b) { return F8(_mm512_min_pd(b.v, a.v)); }
+[[gnu::always_inline]] inline F8 copysign(F8 magnitude, F8 sign) {
+  const __m512d s = _mm512_set1_pd(-0.0);
+  return F8(_mm512_or_pd(_mm512_andnot_pd(s, magnitude.v), _mm512_and_pd(s, sign.v)));
+}
+[[gnu::always_inline]] inline F8 select(M8 m, F8 a, F8 b) {
+  return F8(_mm512_mask_blend_pd(m.m, b.v, a.v));
+}
+// Every lane computes what a mask guards; a select keeps the lanes it picks.
+[[gnu::always_inline]] inline bool maybe(M8) { return true; }
+[[gnu::always_inline]] inline int bits(M8 m) { return m.m; }
+[[gnu::always_inline]] inline bool any(M8 m) { return m.m != 0; }
+[[gnu::always_inline]] inline bool all(M8 m) { return m.m == 0xFF; }
+
+// Halves of eight lanes, and eight lanes from two halves.
+[[gnu::always_inline]] inline __m256d low(__m512d a) { return _mm512_castpd512_pd256(a); }
+[[gnu::always_inline]] inline __m256d high(__m512d a) { return _mm512_extractf64x4_pd(a, 1); }
+[[gnu::always_inline]] inline __m512d join(__m256d lo, __m256d hi) {
+  return _mm512_mask_broadcast_f64x4(_mm512_castpd256_pd512(lo), 0xF0, hi);
+}
+
+// What the 3-D vector loops move between memory and lanes, for F8 (as Move4 for F4).
+struct Move8 {
+  using Row2 = __m128d;
+  using Row4 = __m256d;
+  static void store(double* out, F8 a) { _mm512_storeu_pd(out, a.v); }
+  static F8 load(const double* p) { return F8(_mm512_loadu_pd(p)); }
+  static F8 gather(const double* a, const int* idx) {
+    return F8(_mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), a, 8));
+  }
+  static F8 gather_field(const double* const* p, std::size_t k) {
+    return F8(
+        _mm512_set_pd(p[7][k], p[6][k], p[5][k], p[4][k], p[3][k], p[2][k], p[1][k], p[0][k]));
+  }
+  // Element rows of an array of 3-vectors as lanes (3-D only: the 2-D loops run on F4).
+  template <int D>
+  static law::LaneVec<F8, D> rows_of(const double* a, const int* idx) {
+    static_assert(D == 3, "F8 serves the 3-D loops");
+    __m256d x[2], y[2], z[2], unused;
+    for (int h = 0; h < 2; ++h) {
+      const int* q = idx + 4 * h;
+      transpose4(row3(a + 3 * q[0]), row3(a + 3 * q[1]), row3(a + 3 * q[2]), row3(a + 3 * q[3]),
+                 x[h], y[h], z[h], unused);
+    }
+    return {F8(join(x[0], x[1])), F8(join(y[0], y[1])), F8(join(z[0], z[1]))};
+  }
+  template <int D>
+  static law::LaneVec<F8, D> row_differences(const double* a, const int* is, const int* js) {
+    static_assert(D == 3, "F8 serves the 3-D loops");
+    __m256d x[2], y[2], z[2], unused;
+    for (int h = 0; h < 2; ++h) {
+      const int* i = is + 4 * h;
+      const int* j = js + 4 * h;
+      transpose4(_mm256_sub_pd(row3(a + 3 * j[0]), row3(a + 3 * i[0])),
+                 _mm256_sub_pd(row3(a + 3 * j[1]), row3(a + 3 * i[1])),
+                 _mm256_sub_pd(row3(a + 3 * j[2]), row3(a + 3 * i[2])),
+                 _mm256_sub_pd(row3(a + 3 * j[3]), row3(a + 3 * i[3])), x[h], y[h], z[h], unused);
+    }
+    return {F8(join(x[0], x[1])), F8(join(y[0], y[1])), F8(join(z[0], z[1]))};
+  }
+  // Eight records of 4 doubles as 4 lanes (record m's double k in lane m of out[k]).
+  static void load_records4(double* const* p, F8 (&out)[4]) {
+    __m256d c[2][4];
+    for (int h = 0; h < 2; ++h)
+      transpose4(_mm256_loadu_pd(p[4 * h]), _mm256_loadu_pd(p[4 * h + 1]),
+                 _mm256_loadu_pd(p[4 * h + 2]), _mm256_loadu_pd(p[4 * h + 3]), c[h][0], c[h][1],
+                 c[h][2], c[h][3]);
+    for (int k = 0; k < 4; ++k) out[k] = F8(join(c[0][k], c[1][k]));
+  }
+  // Four lanes (a, b, c, d) as each lane's record of 4 doubles.
+  static void records4(F8 a, F8 b, F8 c, F8 d, Row4 (&rows)[8]) {
+    transpose4(low(a.v), low(b.v), low(c.v), low(d.v), rows[0], rows[1], rows[2], rows[3]);
+    transpose4(high(a.v), high(b.v), high(c.v), high(d.v), rows[4], rows[5], rows[6], rows[7]);
+  }
+  // Eight consecutive 3-vectors (24 doubles at p) as a vector of lanes, and back: two
+  // groups of four, as Move4 moves them.
+  static law::LaneVec<F8, 3> vectors3(const double* p) {
+    const auto lo = Move4::vectors3(p), hi = Move4::vectors3(p + 12);
+    return {F8(join(lo.x().v, hi.x().v)), F8(join(lo.y().v, hi.y().v)),
+            F8(join(lo.z().v, hi.z().v))};
+  }
+  static void put_vectors3(double* p, const law::LaneVec<F8, 3>& v) {
+    Move4::put_vectors3(p, {F4(low(v.x().v)), F4(low(v.y().v)), F4(low(v.z().v))});
+    Move4::put_vectors3(p + 12, {F4(high(v.x().v)), F4(high(v.y().v)), F4(high(v.z().v))});
+  }
+  // Lane m's value of a to its maximum with `into` (std::max's order, lane by lane).
+  static double max_of(F8 a, double into) {
+    alignas(64) double v[8];
+    _mm512_store_pd(v, a.v);
+    for (int m = 0; m < 8; ++m) into = v[m] > into ? v[m] : into;
+    return into;
+  }
+  static void add(double* p, Row4 r) { Move4::add(p, r); }
+  static void sub(double* p, Row4 r) { Move4::sub(p, r); }
+  static void put(double* p, Row4 r) { Move4::put(p, r); }
+};
+
+}  // namespace
+}  // namespace edem::simd
+
+namespace edem::law {
+template <>
+struct Number<simd::F8> {
+  using Mask = simd::M8;
+  static constexpr int width = 8;
+};
+}  // namespace edem::law
