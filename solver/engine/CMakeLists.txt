@@ -32,7 +32,9 @@ if(EDEM_HAS_AVX512_FLAG AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   # GCC 12's AVX-512 headers start many intrinsics from _mm512_undefined_pd(), a variable
   # initialised from itself, which -W(maybe-)uninitialized reports where they inline
   # (GCC bug 105593): silenced for this unit alone.
-  target_compile_options(edem_simd_avx512 PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(edem_simd_avx512 PRIVATE -Wno-uninitialized -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 edem_library(edem_engine simulation.cpp contacts.cpp bonds.cpp neighbor_list.cpp stability_guard.cpp walls.cpp
