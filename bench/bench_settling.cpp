@@ -21,11 +21,10 @@ edem::Simulation<2> settling_lattice(int n, bool bonded) {
       edem::parse_scene(edem::test::settling_lattice_yaml(side, bonded), "bench"));
 }
 
-// One benchmark of a lattice made by make(n, bonded), in either dimension.
-template <class Make>
-void run(benchmark::State& state, Make make, bool bonded) {
-  auto sim = make(static_cast<int>(state.range(0)), bonded);
-  sim.set_threads(static_cast<int>(state.range(1)));
+// One benchmark of a lattice, in either dimension, on `threads` threads.
+template <int D>
+void run(benchmark::State& state, edem::Simulation<D>& sim, int threads) {
+  sim.set_threads(threads);
   const auto n = static_cast<double>(sim.state().size());
   // The lattice starts touching (spacing 2r), so every contact is loaded by gravity
   // within the first steps; every size is timed in the same state, 300 steps in, over
@@ -39,12 +38,21 @@ void run(benchmark::State& state, Make make, bool bonded) {
   state.counters["pore_springs"] = static_cast<double>(sim.pore_springs().size());
   state.counters["bytes_per_element"] = static_cast<double>(sim.memory_bytes()) / n;
   state.counters["neighbor_pairs"] = static_cast<double>(sim.neighbors().pair_count());
+  state.counters["lanes"] = sim.lanes();
   state.counters["element_steps_per_s"] = benchmark::Counter(
       n * kSteps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_Settling(benchmark::State& state) { run(state, settling_lattice, false); }
-void BM_SettlingBonded(benchmark::State& state) { run(state, settling_lattice, true); }
+// A lattice made by make(n, bonded) of the benchmark's first argument, on its second
+// argument's threads.
+template <class Make>
+void run_lattice(benchmark::State& state, Make make, bool bonded) {
+  auto sim = make(static_cast<int>(state.range(0)), bonded);
+  run(state, sim, static_cast<int>(state.range(1)));
+}
+
+void BM_Settling(benchmark::State& state) { run_lattice(state, settling_lattice, false); }
+void BM_SettlingBonded(benchmark::State& state) { run_lattice(state, settling_lattice, true); }
 
 // The 3-D twin: a simple cubic lattice of touching r = 0.1 m spheres (side^3 of them)
 // settling under gravity on a floor, the same Table 3 element-springs, dt = 1e-4 s; with
@@ -90,22 +98,15 @@ edem::Simulation<3> settling_cube(int n, bool bonded) {
   return edem::Simulation<3>(cube_scene(n, bonded));
 }
 
-void BM_Settling3D(benchmark::State& state) { run(state, settling_cube, false); }
-void BM_Settling3DBonded(benchmark::State& state) { run(state, settling_cube, true); }
+void BM_Settling3D(benchmark::State& state) { run_lattice(state, settling_cube, false); }
+void BM_Settling3DBonded(benchmark::State& state) { run_lattice(state, settling_cube, true); }
 // The 3-D lattice on 4 lanes (AVX2) and on 8 (AVX-512, where the processor has it; the
 // default there), one thread: what the wider lanes buy. The counter `lanes` says which
 // ran.
 void BM_Settling3DLanes(benchmark::State& state) {
   auto sim = settling_cube(static_cast<int>(state.range(0)), false);
   sim.use_lanes(static_cast<int>(state.range(1)));
-  const auto n = static_cast<double>(sim.state().size());
-  constexpr int kSteps = 200;
-  sim.advance(300);
-  for (auto _ : state) sim.advance(kSteps);
-  state.counters["elements"] = n;
-  state.counters["lanes"] = sim.lanes();
-  state.counters["element_steps_per_s"] = benchmark::Counter(
-      n * kSteps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  run(state, sim, 1);
 }
 
 // The cost of each contact slot (issue 29) against none: the unbonded lattices above

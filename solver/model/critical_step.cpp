@@ -323,6 +323,7 @@ class BlockGershgorin {
     for (std::size_t e = 0; e < n; ++e) self[e] = largest_eigenvalue(diag_[e]);
     std::vector<double> w(n, 1.0), y(n);
     Result best{std::numeric_limits<double>::infinity(), 0};
+    int stalled = 0;
     for (int it = 0; it <= iterations; ++it) {
       for (std::size_t e = 0; e < n; ++e) y[e] = self[e] * w[e];
       for (const auto& p : pairs_) y[p.i] += p.norm * w[p.j], y[p.j] += p.norm * w[p.i];
@@ -333,7 +334,11 @@ class BlockGershgorin {
         if (y[e] > 0 && y[e] > r.lambda * w[e]) r = {y[e] / w[e], e};
       }
       if (top == 0) return {0, 0};
+      // Done when three iterations in a row no longer lower the bound (a uniform
+      // lattice's is its interior's from the start: four passes).
+      stalled = r.lambda >= best.lambda * (1 - 1e-6) ? stalled + 1 : 0;
       if (r.lambda < best.lambda) best = r;
+      if (stalled == 3) break;
       // The next w, kept positive (a row with no terms has y = 0: any w is fine there).
       for (std::size_t e = 0; e < n; ++e) w[e] = std::max(y[e] / top, 1e-6);
     }
