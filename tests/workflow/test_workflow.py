@@ -156,6 +156,22 @@ sweeps:
                       r.stdout)
 
 
+    def test_a_missing_scene_file_is_named(self):
+        text = Path(self.sweep()).read_text().replace("scene: fig8_model1",
+                                                      "scene: no/such/slope.yaml")
+        r = snakemake("-n", "-c2", "--configfile", self.config_file(text))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("scene no/such/slope.yaml: no scene file no/such/slope.yaml",
+                      r.stdout + r.stderr)
+
+    def test_an_ensemble_count_for_no_scene_is_named(self):
+        text = Path(self.sweep()).read_text() + "ensemble:\n  replicates: 2\n  amplitude: 1.0e-5\n  scenes: {fig3_cse1: 4}\n"
+        r = snakemake("-n", "-c2", "--configfile", self.config_file(text))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("ensemble.scenes.fig3_cse1: not a scene of `scenes` (there are: ",
+                      r.stdout + r.stderr)
+
+
 # --config solver=PATH: the runs use that binary, and no rule has it as an output (a job's
 # outputs are deleted before it runs), even when the sources are newer than it.
 class ExternalSolver(unittest.TestCase):

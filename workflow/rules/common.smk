@@ -41,6 +41,8 @@ for _entry in [*config["scenes"], *(spec["scene"] for spec in config["sweeps"].v
     if SCENE_FILES.get(_name, _file) != _file:
         raise ValueError(f"scenes {SCENE_FILES[_name]} and {_file} have one name, '{_name}': "
                          "rename one file")
+    if not Path(_file).is_file():
+        raise ValueError(f"scene {_entry}: no scene file {_file}")
     SCENE_FILES[_name] = _file
 SCENES = [scene_name(entry) for entry in config["scenes"]]
 
@@ -162,6 +164,10 @@ def axis_label(name):
 
 
 ENSEMBLE = config.get("ensemble", {"replicates": 8, "amplitude": 1.0e-5})
+for _scene in ENSEMBLE.get("scenes", {}):
+    if _scene not in SCENES:
+        raise ValueError(f"ensemble.scenes.{_scene}: not a scene of `scenes` "
+                         f"(there are: {', '.join(SCENES)})")
 REPLICATE_KEY = "perturb.seed"
 
 
