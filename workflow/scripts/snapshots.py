@@ -1,8 +1,9 @@
 """Stages of one or more runs (Figs. 3, 4, 5, 7, 8, 9, 10, 11): one row of stages per
 run, or one run's stages wrapped onto rows of `wrap` panels. Every stage of a run shares
 one scale and carries its time; with `zoom` each stage is framed on the medium, with
-the whole model small in an inset. A 3-D run is drawn from its `views` entry (side or plan;
-the same run may appear twice, once from each)."""
+the whole model small in an inset. A 3-D run is drawn from its `views` entry (side, plan
+or perspective: shaded spheres seen from above the slope; the same run may appear more
+than once, from each)."""
 
 import math
 import sys
@@ -32,7 +33,6 @@ for k, (run, label) in enumerate(zip(runs, p.labels)):
         speed_range = (0.0, max(float(top), 1e-9))
     mappable = None
     if run.view == "perspective":
-        # One frame for every stage: the union of the stages' extents.
         # One frame for every stage: where the medium goes (the union of its extents over
         # the stages, wall elements aside), with a margin that shows the ground under it.
         states = [run.state(t) for t in times]
