@@ -17,13 +17,12 @@
 namespace edem {
 namespace {
 
-template <int D>
 struct Bounds {
   double bound, exact;
 };
 
 template <int D>
-Bounds<D> bounds_of(const Scene<D>& scene) {
+Bounds bounds_of(const Scene<D>& scene) {
   const auto state = make_state<D>(scene);
   const auto springs = make_pore_springs(scene, state);
   const PoreSpringView<D> view(springs);

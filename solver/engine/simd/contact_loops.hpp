@@ -317,5 +317,14 @@ void contact_loop_3d(ContactLoop3& in) {
   in.deep_at = deep_at, in.deep_overlap = deep_overlap;
 }
 
+// The 3-D loop for the run's flags, on lane type L (each unit's entry point calls it).
+template <class L>
+void contacts_3d_on(ContactLoop3& loop) {
+  if (loop.energy)
+    loop.one_law ? contact_loop_3d<L, true, true>(loop) : contact_loop_3d<L, true, false>(loop);
+  else
+    loop.one_law ? contact_loop_3d<L, false, true>(loop) : contact_loop_3d<L, false, false>(loop);
+}
+
 }  // namespace
 }  // namespace edem::simd

@@ -81,5 +81,12 @@ std::size_t element_loop_3d(std::size_t k, std::size_t end, ElementPass3& in) {
   return k;
 }
 
+// The pass for the run's flags, on lane type L (each unit's entry point calls it).
+template <class L>
+std::size_t open_elements_3d_on(std::size_t k, std::size_t end, ElementPass3& pass) {
+  return pass.close ? element_loop_3d<L, true>(k, end, pass)
+                    : element_loop_3d<L, false>(k, end, pass);
+}
+
 }  // namespace
 }  // namespace edem::simd

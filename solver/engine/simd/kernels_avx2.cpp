@@ -23,16 +23,10 @@ void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop) {
                  : contact_loop_2d<F4, false, false>(lo, hi, loop);
 }
 
-void contacts_3d_avx2(ContactLoop3& loop) {
-  if (loop.energy)
-    loop.one_law ? contact_loop_3d<F4, true, true>(loop) : contact_loop_3d<F4, true, false>(loop);
-  else
-    loop.one_law ? contact_loop_3d<F4, false, true>(loop) : contact_loop_3d<F4, false, false>(loop);
-}
+void contacts_3d_avx2(ContactLoop3& loop) { contacts_3d_on<F4>(loop); }
 
 std::size_t open_elements_3d_avx2(std::size_t k, std::size_t end, ElementPass3& pass) {
-  return pass.close ? element_loop_3d<F4, true>(k, end, pass)
-                    : element_loop_3d<F4, false>(k, end, pass);
+  return open_elements_3d_on<F4>(k, end, pass);
 }
 
 void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop) {

@@ -19,16 +19,10 @@ bool avx512_available() {
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
 }
 
-void contacts_3d_avx512(ContactLoop3& loop) {
-  if (loop.energy)
-    loop.one_law ? contact_loop_3d<F8, true, true>(loop) : contact_loop_3d<F8, true, false>(loop);
-  else
-    loop.one_law ? contact_loop_3d<F8, false, true>(loop) : contact_loop_3d<F8, false, false>(loop);
-}
+void contacts_3d_avx512(ContactLoop3& loop) { contacts_3d_on<F8>(loop); }
 
 std::size_t open_elements_3d_avx512(std::size_t k, std::size_t end, ElementPass3& pass) {
-  return pass.close ? element_loop_3d<F8, true>(k, end, pass)
-                    : element_loop_3d<F8, false>(k, end, pass);
+  return open_elements_3d_on<F8>(k, end, pass);
 }
 
 }  // namespace edem::simd
