@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 
 #include "engine/simd/kernels.hpp"
@@ -54,7 +55,7 @@ std::vector<std::pair<int, int>> Bonds<D>::bonded_only(const Scene<D>& scene) co
   return out;
 }
 
-// The reference law for spring k, whose line has turned by `turn` (2-D): a damped spring,
+// The reference law for spring k (2-D: whose line has turned by `turn`): a damped spring,
 // one of a set with the bending criterion, or one near a break. Out of line, so that the
 // short kernel's loop keeps its values in registers.
 template <int D>
@@ -97,14 +98,55 @@ template <bool Energy>
         t.sum[j].dashpot_moment -= load.dashpot_moment_i;
       }
     }
+  } else {
+    (void)turn;  // between spheres the springs keep no turn
+    const auto& s = *c.state;
+    auto& p = springs_[k];
+    const int i = p.i, j = p.j;
+    const PoreSpringSet& set = c.scene->pore_spring_sets[p.set];
+    const auto l = sphere_bond_load(set, p, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
+                                    s.v[j], s.omega[i], s.omega[j]);
+    if (const auto mode = sphere_bond_break(set, p, l)) {
+      tally.dissipated +=
+          sphere_bond_released(set, p, l, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
+                               s.v[j], s.omega[i], s.omega[j], c.scene->dt);
+      p.intact = false;
+      BreakEvent e;
+      e.time = c.time, e.step = c.steps, e.spring = k;
+      e.i = i, e.j = j, e.set = p.set, e.mode = *mode;
+      e.ratio = l.d / p.d0, e.fn = l.fn, e.fs = l.fs();
+      for (int a = 0; a < 3; ++a) e.at[a] = 0.5 * (s.x[i][a] + s.x[j][a]);
+      t.breaks->push_back(e);
+      return;
+    }
+    if constexpr (Energy) tally.elastic_pore += l.elastic;
+    auto& si = t.sum[i];
+    auto& sj = t.sum[j];
+    si.force += l.force_on_i;
+    sj.force -= l.force_on_i;
+    si.moment += l.moment_i;
+    sj.moment += l.moment_j;
+    if (set.damped()) {
+      const auto [mi, mj] = sphere_bond_dashpot_moments(l);
+      si.force += l.dashpot_on_i;
+      sj.force -= l.dashpot_on_i;
+      si.moment += mi;
+      sj.moment += mj;
+      if (c.dashpots) {
+        si.dashpot_force += l.dashpot_on_i;
+        sj.dashpot_force -= l.dashpot_on_i;
+        si.dashpot_moment += mi;
+        sj.dashpot_moment += mj;
+      }
+    }
   }
 }
 
-// 2-D springs [lo, hi), with their fracture checks. The state is read through local
-// pointers and the tallies kept in a local copy (the same additions in the same order),
-// so that nothing is reloaded after each force write. Without `Energy` the stored energy
-// is left out, as in the contact loops. `OneSet`: every spring is of set 0, one the short
-// kernel takes, whose coefficients stay in registers.
+// Springs [lo, hi), with their fracture checks (2-D here; 3-D below). The state is read through
+// local pointers and the tallies kept in a local copy (the same additions in the same order), so
+// that nothing is reloaded after each force write. Without `Energy` the stored energy is left out,
+// as in the contact loops. `OneSet`: every spring is of set 0, one the short kernel takes, whose
+// coefficients stay in registers.
 //
 // Each spring's turn is found first (advance_turn, which moves its reference only when
 // the line has left the series' range). An undamped spring of a set without the bending
@@ -153,6 +195,39 @@ void Bonds<D>::short_kernel(std::size_t lo, std::size_t hi, const Target<D>& t,
       reference<Energy>(k, turn, t, tally, c);
     }
     *t.tally = tally;
+  } else {
+    // Between spheres (sphere_bond.hpp): the springs alone for an undamped spring clear
+    // of both break criteria by the margin, the reference law for every other.
+    const auto& s = *c.state;
+    const Vec<D>* x = s.x.data();
+    const Rotation<D>* q = s.rotation.data();
+    const std::uint8_t* lean = lean_sets_.data();
+    const law::BondCoef<double>* coefs = coefs_.data();
+    const law::BondCoef<double> coef0 = coefs_[0];
+    PoreSpring<D>* springs = springs_.data();
+    ElementSum<D>* sum = t.sum;
+    SpringTally tally = *t.tally;
+    for (std::size_t k = lo; k < hi; ++k) {
+      __builtin_prefetch(springs + k + 8, 0);
+      auto& p = springs[k];
+      if (!p.intact) continue;
+      const int i = p.i, j = p.j;
+      if (OneSet || lean[p.set] != 0) {
+        const law::BondCoef<double>& coef = OneSet ? coef0 : coefs[p.set];
+        const auto f = law::sphere_bond_springs<double>(
+            coef, law::sphere_bond_rest(p), Vec<D>(x[j] - x[i]), law::quat(q[i]), law::quat(q[j]));
+        if (law::sphere_bond_clear<double>(coef, p.d0, f)) {
+          if constexpr (Energy) tally.elastic_pore += f.elastic;
+          sum[i].force += f.on_i;
+          sum[j].force -= f.on_i;
+          sum[i].moment += f.moment_i;
+          sum[j].moment += f.moment_j;
+          continue;
+        }
+      }
+      reference<Energy>(k, 0.0, t, tally, c);
+    }
+    *t.tally = tally;
   }
 }
 
@@ -173,107 +248,67 @@ void Bonds<D>::scalar(std::size_t lo, std::size_t hi, const Target<D>& t, bool e
 template <int D>
 void Bonds<D>::vector(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_set,
                       const PairContext<D>& c) {
-  if constexpr (D == 2) {
-    struct Callback {
-      Bonds* bonds;
-      Target<D> target;  // with the loop's own tally
-      bool energy, one_set;
-      const PairContext<D>* context;
-    };
-    SpringTally tally = *t.tally;
-    Callback cb{this, t, energy, one_set, &c};
-    cb.target.tally = &tally;
-    simd::BondLoop loop;
-    loop.x = c.state->x.data()->data();
+  struct Callback {
+    Bonds* bonds;
+    Target<D> target;  // with the loop's own tally
+    bool energy, one_set;
+    const PairContext<D>* context;
+  };
+  SpringTally tally = *t.tally;
+  Callback cb{this, t, energy, one_set, &c};
+  cb.target.tally = &tally;
+  simd::BondLoop<D> loop;
+  loop.x = c.state->x.data()->data();
+  if constexpr (D == 2)
     loop.rotation = c.state->rotation.data();
-    loop.springs = springs_.data();
-    loop.sum = t.sum;
-    loop.coefs = coefs_.data();
-    loop.lean = lean_sets_.data();
-    loop.one_set = one_set, loop.energy = energy;
-    loop.elastic_pore = &tally.elastic_pore;
-    loop.context = &cb;
-    loop.scalar = [](void* p, std::size_t a, std::size_t b) {
-      auto& cb = *static_cast<Callback*>(p);
-      cb.bonds->scalar(a, b, cb.target, cb.energy, cb.one_set, *cb.context);
-    };
-    loop.reference = [](void* p, std::size_t k, double turn) {
-      auto& cb = *static_cast<Callback*>(p);
-      cb.energy
-          ? cb.bonds->template reference<true>(k, turn, cb.target, *cb.target.tally, *cb.context)
-          : cb.bonds->template reference<false>(k, turn, cb.target, *cb.target.tally, *cb.context);
-    };
-    simd::pore_springs_avx2(lo, hi, loop);
-    *t.tally = tally;
-  }
-}
-
-// Between spheres: the reference law (sphere_bond.hpp), a spring at a time.
-template <int D>
-void Bonds<D>::spheres(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
-                       const PairContext<D>& c) {
+  else
+    loop.rotation = c.state->rotation.data()->coeffs().data();
+  loop.springs = springs_.data();
   if constexpr (D == 3) {
-    const auto& s = *c.state;
-    SpringTally tally = *t.tally;
-    for (std::size_t k = lo; k < hi; ++k) {
-      auto& p = springs_[k];
-      if (!p.intact) continue;
-      const int i = p.i, j = p.j;
-      const PoreSpringSet& set = c.scene->pore_spring_sets[p.set];
-      const auto l = sphere_bond_load(set, p, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
-                                      s.v[j], s.omega[i], s.omega[j]);
-      if (const auto mode = sphere_bond_break(set, p, l)) {
-        tally.dissipated +=
-            sphere_bond_released(set, p, l, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
-                                 s.v[j], s.omega[i], s.omega[j], c.scene->dt);
-        p.intact = false;
-        BreakEvent e;
-        e.time = c.time, e.step = c.steps, e.spring = k;
-        e.i = i, e.j = j, e.set = p.set, e.mode = *mode;
-        e.ratio = l.d / p.d0, e.fn = l.fn, e.fs = l.fs();
-        for (int a = 0; a < 3; ++a) e.at[a] = 0.5 * (s.x[i][a] + s.x[j][a]);
-        t.breaks->push_back(e);
-        continue;
-      }
-      if (energy) tally.elastic_pore += l.elastic;
-      auto& si = t.sum[i];
-      auto& sj = t.sum[j];
-      si.force += l.force_on_i;
-      sj.force -= l.force_on_i;
-      si.moment += l.moment_i;
-      sj.moment += l.moment_j;
-      if (set.damped()) {
-        const auto [mi, mj] = sphere_bond_dashpot_moments(l);
-        si.force += l.dashpot_on_i;
-        sj.force -= l.dashpot_on_i;
-        si.moment += mi;
-        sj.moment += mj;
-        if (c.dashpots) {
-          si.dashpot_force += l.dashpot_on_i;
-          sj.dashpot_force -= l.dashpot_on_i;
-          si.dashpot_moment += mi;
-          sj.dashpot_moment += mj;
-        }
-      }
-    }
-    *t.tally = tally;
+    using P = PoreSpring<3>;
+    static_assert(offsetof(P, i) == offsetof(simd::SpringHead, i) &&
+                  offsetof(P, j) == offsetof(simd::SpringHead, j) &&
+                  offsetof(P, set) == offsetof(simd::SpringHead, set) &&
+                  offsetof(P, intact) == offsetof(simd::SpringHead, intact));
+    static_assert(offsetof(P, li0) == offsetof(P, d0) + 8 &&
+                  offsetof(P, k_pb) == offsetof(P, d0) + 16 &&
+                  offsetof(P, k_pt) == offsetof(P, d0) + 24 && sizeof(Eigen::Quaterniond) == 32);
+    loop.layout = {sizeof(P), offsetof(P, d0), offsetof(P, frame_i), offsetof(P, frame_j)};
   }
+  loop.sum = t.sum;
+  loop.coefs = coefs_.data();
+  loop.lean = lean_sets_.data();
+  loop.one_set = one_set, loop.energy = energy;
+  loop.elastic_pore = &tally.elastic_pore;
+  loop.context = &cb;
+  loop.scalar = [](void* p, std::size_t a, std::size_t b) {
+    auto& cb = *static_cast<Callback*>(p);
+    cb.bonds->scalar(a, b, cb.target, cb.energy, cb.one_set, *cb.context);
+  };
+  loop.reference = [](void* p, std::size_t k, double turn) {
+    auto& cb = *static_cast<Callback*>(p);
+    cb.energy
+        ? cb.bonds->template reference<true>(k, turn, cb.target, *cb.target.tally, *cb.context)
+        : cb.bonds->template reference<false>(k, turn, cb.target, *cb.target.tally, *cb.context);
+  };
+  if constexpr (D == 2)
+    simd::pore_springs_avx2(lo, hi, loop);
+  else
+    c.lanes == 8 ? simd::pore_springs_3d_avx512(lo, hi, loop)
+                 : simd::pore_springs_3d_avx2(lo, hi, loop);
+  *t.tally = tally;
 }
 
 template <int D>
 void Bonds<D>::forces(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
                       const PairContext<D>& c) {
-  if constexpr (D == 3) {
-    spheres(lo, hi, t, energy, c);
-  } else {
-    if (lo == hi) return;
-    // One set whose springs the short kernel takes: no per-spring set lookup.
-    const bool one = c.scene->pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
-    if (c.simd)
-      vector(lo, hi, t, energy, one, c);
-    else
-      scalar(lo, hi, t, energy, one, c);
-  }
+  if (lo == hi) return;
+  // One set whose springs the short kernel takes: no per-spring set lookup.
+  const bool one = c.scene->pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
+  if (c.simd)
+    vector(lo, hi, t, energy, one, c);
+  else
+    scalar(lo, hi, t, energy, one, c);
 }
 
 template <int D>

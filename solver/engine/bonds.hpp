@@ -1,9 +1,9 @@
 // The pore-springs of a run (paper Sec. 2, eq. 3's F_p): the springs the scene's rules
 // made, and the loops that evaluate the bond laws over them with their fracture checks
 // (model/laws/bond/: pore_spring_2d.hpp between disks, sphere_bond.hpp between spheres).
-// In 2-D an undamped spring clear of both break criteria takes the short kernel (the
-// law's springs alone, scalar or on lanes: engine/simd/bond_loops.hpp); every other one
-// the reference law, which alone decides a break.
+// An undamped spring clear of both break criteria takes the short kernel (the law's
+// springs alone, scalar or on lanes: engine/simd/bond_loops.hpp); every other one the
+// reference law, which alone decides a break.
 #pragma once
 
 #include <cstddef>
@@ -72,8 +72,6 @@ class Bonds {
               const PairContext<D>& c);
   void vector(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_set,
               const PairContext<D>& c);
-  void spheres(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
-               const PairContext<D>& c);
 
   HugeVector<PoreSpring<D>> springs_;
   bool without_contacts_ = false;

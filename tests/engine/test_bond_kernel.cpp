@@ -133,6 +133,62 @@ TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBit) {
   }
 }
 
+TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBitBetweenSpheres) {
+  // The 3-D short kernel (law::sphere_bond_springs alone, scalar or on lanes) against
+  // every spring through the reference law (sphere_bond_load): the same bits on one
+  // thread and on two. The cases: the 3-D slope (two sets, springs breaking between
+  // CDEs), the column impact's CDE, the 3-D shapes with the set damped (no spring takes
+  // the short kernel) and a bonded lattice thrown with spins (its bonds bent and twisted
+  // lane by lane).
+  auto thrown = [] {
+    auto scene = parse_scene<3>(test::settling_cube_yaml(7, 6, 5, true), "bonded3d.yaml");
+    for (std::size_t k = 0; k < scene.elements.size(); ++k) {
+      const double a = static_cast<double>(k);
+      scene.elements[k].omega =
+          Eigen::Vector3d(5 * std::sin(1.3 * a), 5 * std::cos(0.7 * a), 5 * std::sin(2.1 * a));
+    }
+    return scene;
+  };
+  struct Case {
+    std::string name;
+    Scene<3> scene;
+    int steps;
+  };
+  const std::vector<Case> cases = {
+      {"fig10_slope_3d.yaml", load_scene<3>(kScenes + "fig10_slope_3d.yaml"), 2000},
+      {"fig3_case1_3d.yaml", load_scene<3>(kScenes + "fig3_case1_3d.yaml"), 2000},
+      {"fig4_3d.yaml, damped",
+       load_scene<3>(kScenes + "fig4_3d.yaml",
+                     {"pore_spring_sets.inside.eta_pn=50", "pore_spring_sets.inside.eta_ps=20"}),
+       400},
+      {"thrown bonded lattice", thrown(), 500},
+  };
+  const char* scale_text = std::getenv("EDEM_SCENE_TEST_SCALE");
+  const double scale = scale_text ? std::clamp(std::atof(scale_text), 0.05, 1.0) : 1.0;
+  for (const auto& c : cases) {
+    for (bool lanes : {false, true})
+      for (int threads : {1, 2}) {
+        SCOPED_TRACE(c.name + (lanes ? ", lanes" : ", scalar") + ", threads " +
+                     std::to_string(threads));
+        Simulation<3> kernel(c.scene), reference(c.scene);
+        kernel.use_simd_kernels(lanes);
+        reference.use_simd_kernels(lanes);
+        reference.use_reference_bond_law(true);
+        kernel.set_threads(threads);
+        reference.set_threads(threads);
+        const int steps = std::max(50, static_cast<int>(scale * c.steps));
+        kernel.advance(steps);
+        reference.advance(steps);
+        test::expect_identical(kernel, reference);
+        if (HasFatalFailure()) return;
+        EXPECT_GT(kernel.energy().elastic_pore, 0.0);  // the bonds were loaded
+        if (threads == 1 && !lanes)
+          std::printf("[ measured ] %s: %zu of %zu springs broken after %d steps, both ways\n",
+                      c.name.c_str(), kernel.breaks().size(), kernel.pore_springs().size(), steps);
+      }
+  }
+}
+
 // `scene` run `steps` steps with the vector loops and with the scalar ones, on `threads`:
 // the same bits are expected. Returns the vector run's energies.
 template <int D>

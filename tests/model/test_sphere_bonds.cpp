@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -67,6 +68,32 @@ SphereBondLoad load_of(const PoreSpringSet& set, const PoreSpring<3>& b, const P
 
 const Pair kMade{V3(0.3, -0.2, 0.5), V3(0.3, -0.2, 0.5) + 0.185 * V3(0.48, 0.6, 0.64),
                  turn(0.7, V3(1, 2, -1)), turn(-1.9, V3(0.2, -1, 3))};
+
+TEST(SphereBond, QuaternionProductIsEigens) {
+  // The law's product on doubles (the bond loops' arithmetic) is Eigen's a b to the bit,
+  // so that the reference law kept Eigen's bits when it moved onto it; and it is a
+  // rotation's product: (a b) v = a (b v).
+  std::uint64_t state = 12345;
+  auto uniform = [&state] {  // a 64-bit LCG: the same numbers on every machine
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53 * 2 - 1;
+  };
+  int unequal = 0;
+  double worst = 0;
+  for (int k = 0; k < 10000; ++k) {
+    const Q a = Q(uniform(), uniform(), uniform(), uniform()).normalized();
+    const Q b = Q(uniform(), uniform(), uniform(), uniform()).normalized();
+    const Q eigen = a * b;
+    const auto ours = law::product(law::quat(a), law::quat(b));
+    unequal +=
+        !(ours.x == eigen.x() && ours.y == eigen.y() && ours.z == eigen.z() && ours.w == eigen.w());
+    const V3 v(uniform(), uniform(), uniform());
+    const Q q(ours.w, ours.x, ours.y, ours.z);
+    worst = std::max(worst, (q * v - a * (b * v)).norm());
+  }
+  EXPECT_EQ(unequal, 0);
+  EXPECT_LT(worst, 1e-14);
+}
 
 TEST(SphereBond, RigidMotionLoadsNothing) {
   const auto set = bond_set();

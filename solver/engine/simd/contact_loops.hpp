@@ -16,19 +16,6 @@
 namespace edem::simd {
 namespace {
 
-// Which doubles of an ElementSum<D> hold its force, dashpot force, moment and dashpot
-// moment.
-template <int D>
-struct SumLayout {
-  static constexpr std::size_t size = sizeof(ElementSum<D>) / sizeof(double);
-  static constexpr std::size_t force = offsetof(ElementSum<D>, force) / sizeof(double);
-  static constexpr std::size_t dashpot_force =
-      offsetof(ElementSum<D>, dashpot_force) / sizeof(double);
-  static constexpr std::size_t moment = offsetof(ElementSum<D>, moment) / sizeof(double);
-  static constexpr std::size_t dashpot_moment =
-      offsetof(ElementSum<D>, dashpot_moment) / sizeof(double);
-};
-
 // The contact law's coefficients a lane each: the one law's in every lane, or each
 // lane's pair's (laws[material[i] x n + material[j]]).
 template <class L, int D>

@@ -13,38 +13,70 @@
 #include "engine/element_sum.hpp"
 #include "engine/neighbor_list.hpp"
 #include "model/laws/bond/pore_spring_2d.hpp"
+#include "model/laws/bond/sphere_bond.hpp"
 #include "model/laws/contact/element_spring.hpp"
 
 namespace edem::simd {
 
 // Whether this build has the AVX2 kernels (4 lanes) and this processor runs them; and
-// the AVX-512 ones (8 lanes, the 3-D contact law and element pass).
+// the AVX-512 ones (8 lanes, the 3-D loops: contact law, bond law, element pass).
 bool avx2_available();
 bool avx512_available();
 
-// The 2-D bond loop's inputs: the centres and rotations as arrays of doubles, the
-// springs, the sums, and per set the short kernel's coefficients and whether the set's
-// springs may take it (`lean`: undamped, no bending criterion). The loop runs the
-// pore-spring's springs (pore_spring_2d.hpp) on lanes.
+// Which doubles of an ElementSum<D> hold its force, dashpot force, moment and dashpot
+// moment.
+template <int D>
+struct SumLayout {
+  static constexpr std::size_t size = sizeof(ElementSum<D>) / sizeof(double);
+  static constexpr std::size_t force = offsetof(ElementSum<D>, force) / sizeof(double);
+  static constexpr std::size_t dashpot_force =
+      offsetof(ElementSum<D>, dashpot_force) / sizeof(double);
+  static constexpr std::size_t moment = offsetof(ElementSum<D>, moment) / sizeof(double);
+  static constexpr std::size_t dashpot_moment =
+      offsetof(ElementSum<D>, dashpot_moment) / sizeof(double);
+};
+
+// The bond loops' inputs in dimension D: the centres and rotations (2-D: an angle; 3-D:
+// a unit quaternion, x, y, z, w) as arrays of doubles, the springs, the sums, and per set
+// the short kernel's coefficients and whether the set's springs may take it (`lean`:
+// undamped, no bending criterion). The loops run the pore-spring's springs on lanes
+// (pore_spring_2d.hpp, sphere_bond.hpp).
+//
+// Where a 3-D spring's fields are, as the baseline units lay PoreSpring<3> out (bonds.cpp
+// fills it with offsetof): a vector unit compiles Eigen's quaternion with a wider
+// alignment, so it must not lay the spring out itself. Its size, and the byte offsets of
+// its rest record (four doubles: d0, li0, k_pb, k_pt) and of its two frames; i, j, set
+// and intact lead it (SpringHead), before any Eigen member.
+struct SpringLayout {
+  std::size_t size, rest, frame_i, frame_j;
+};
+struct SpringHead {
+  int i, j, set;
+  bool intact;
+};
+template <int D>
 struct BondLoop {
   const double* x;
   const double* rotation;
-  PoreSpring<2>* springs;
-  ElementSum<2>* sum;
+  PoreSpring<D>* springs;
+  SpringLayout layout;  // 3-D
+  ElementSum<D>* sum;
   const law::BondCoef<double>* coefs;
   const std::uint8_t* lean;
   bool one_set;  // every spring is of set 0, a lean one
   bool energy;   // add the stored energy to *elastic_pore
   double* elastic_pore;
-  // The scalar kernel for springs [lo, hi) (a group with a broken spring or a turn step
-  // beyond the series), and the reference law for spring k whose line has turned by
-  // `turn` (not lean, or near a break). Both add to *elastic_pore themselves.
+  // The scalar kernel for springs [lo, hi) (a group with a broken spring; 2-D: or a turn
+  // step beyond the series), and the reference law for spring k (not lean, or near a
+  // break; 2-D: its line turned by `turn`). Both add to *elastic_pore themselves.
   void* context;
   void (*scalar)(void* context, std::size_t lo, std::size_t hi);
   void (*reference)(void* context, std::size_t k, double turn);
 };
 
-void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop);
+void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop<2>& loop);
+void pore_springs_3d_avx2(std::size_t lo, std::size_t hi, const BondLoop<3>& loop);
+void pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& loop);
 
 // The contact loops' inputs in dimension D (the half-step dashpot scheme): the state as
 // arrays of doubles (x, v: D an element; omega: 1 in 2-D, 3 in 3-D), the contact law's

@@ -29,13 +29,17 @@ std::size_t open_elements_3d_avx2(std::size_t k, std::size_t end, ElementPass3& 
   return open_elements_3d_on<F4>(k, end, pass);
 }
 
-void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop) {
+void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop<2>& loop) {
   if (loop.energy)
     loop.one_set ? bond_loop_2d<F4, true, true>(lo, hi, loop)
                  : bond_loop_2d<F4, true, false>(lo, hi, loop);
   else
     loop.one_set ? bond_loop_2d<F4, false, true>(lo, hi, loop)
                  : bond_loop_2d<F4, false, false>(lo, hi, loop);
+}
+
+void pore_springs_3d_avx2(std::size_t lo, std::size_t hi, const BondLoop<3>& loop) {
+  pore_springs_3d_on<F4>(lo, hi, loop);
 }
 
 }  // namespace edem::simd
@@ -46,7 +50,8 @@ void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop& loop) {
 
 namespace edem::simd {
 bool avx2_available() { return false; }
-void pore_springs_avx2(std::size_t, std::size_t, const BondLoop&) { std::abort(); }
+void pore_springs_avx2(std::size_t, std::size_t, const BondLoop<2>&) { std::abort(); }
+void pore_springs_3d_avx2(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
 void contacts_avx2(std::size_t, std::size_t, ContactLoop&) { std::abort(); }
 void contacts_3d_avx2(ContactLoop3&) { std::abort(); }
 std::size_t open_elements_3d_avx2(std::size_t, std::size_t, ElementPass3&) { std::abort(); }

@@ -1,5 +1,5 @@
 // The AVX-512 unit: the 3-D vector loops (the contact law over touching entries, the
-// element pass) instantiated for the lane type F8 (eight doubles: lanes_avx512.hpp),
+// bond law, the element pass) instantiated for the lane type F8 (eight doubles: lanes_avx512.hpp),
 // behind the entry points of kernels.hpp; chosen at run time where the processor has
 // AVX-512 F and DQ. Eigen refuses AVX-512 without FMA, so this unit is not compiled with
 // -mno-fma as the AVX2 one is: -ffp-contract=off keeps the compiler from fusing a
@@ -9,6 +9,7 @@
 #include "engine/simd/kernels.hpp"
 
 #if defined(__AVX512F__) && defined(__AVX512DQ__) && defined(EDEM_FP_CONTRACT_OFF)
+#include "engine/simd/bond_loops.hpp"
 #include "engine/simd/contact_loops.hpp"
 #include "engine/simd/element_loops.hpp"
 #include "engine/simd/lanes_avx512.hpp"
@@ -25,6 +26,10 @@ std::size_t open_elements_3d_avx512(std::size_t k, std::size_t end, ElementPass3
   return open_elements_3d_on<F8>(k, end, pass);
 }
 
+void pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& loop) {
+  pore_springs_3d_on<F8>(lo, hi, loop);
+}
+
 }  // namespace edem::simd
 
 #else  // no AVX-512 here: the 4-lane and scalar loops only
@@ -35,6 +40,7 @@ namespace edem::simd {
 bool avx512_available() { return false; }
 void contacts_3d_avx512(ContactLoop3&) { std::abort(); }
 std::size_t open_elements_3d_avx512(std::size_t, std::size_t, ElementPass3&) { std::abort(); }
+void pore_springs_3d_avx512(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
 }  // namespace edem::simd
 
 #endif

@@ -130,20 +130,20 @@ struct Move4 {
   // A record of 2 or 4 doubles of one lane (a contribution to a sum, an entry).
   using Row2 = __m128d;
   using Row4 = __m256d;
-  static void store(double* out, F4 a) { _mm256_storeu_pd(out, a.v); }
-  static F4 load(const double* p) { return F4(_mm256_loadu_pd(p)); }
+  [[gnu::always_inline]] static void store(double* out, F4 a) { _mm256_storeu_pd(out, a.v); }
+  [[gnu::always_inline]] static F4 load(const double* p) { return F4(_mm256_loadu_pd(p)); }
   // a[idx[m]] a lane; p[m][k] a lane (field k of four records).
-  static F4 gather(const double* a, const int* idx) {
+  [[gnu::always_inline]] static F4 gather(const double* a, const int* idx) {
     return F4(_mm256_set_pd(a[idx[3]], a[idx[2]], a[idx[1]], a[idx[0]]));
   }
-  static F4 gather_field(const double* const* p, std::size_t k) {
+  [[gnu::always_inline]] static F4 gather_field(const double* const* p, std::size_t k) {
     return F4(_mm256_set_pd(p[3][k], p[2][k], p[1][k], p[0][k]));
   }
   // Element rows of an array of D-vectors (D doubles an element) as a vector of lanes:
   // a[idx[m]], and b[js[m]] - b[is[m]] (the difference taken before the transpose: the
   // same bits, half the shuffles).
   template <int D>
-  static law::LaneVec<F4, D> rows_of(const double* a, const int* idx) {
+  [[gnu::always_inline]] static law::LaneVec<F4, D> rows_of(const double* a, const int* idx) {
     if constexpr (D == 2) {
       __m256d x, y;
       split_xy(_mm_loadu_pd(a + 2 * idx[0]), _mm_loadu_pd(a + 2 * idx[1]),
@@ -157,7 +157,8 @@ struct Move4 {
     }
   }
   template <int D>
-  static law::LaneVec<F4, D> row_differences(const double* a, const int* is, const int* js) {
+  [[gnu::always_inline]] static law::LaneVec<F4, D> row_differences(const double* a, const int* is,
+                                                                    const int* js) {
     if constexpr (D == 2) {
       __m256d x, y;
       split_xy(_mm_sub_pd(_mm_loadu_pd(a + 2 * js[0]), _mm_loadu_pd(a + 2 * is[0])),
@@ -175,17 +176,19 @@ struct Move4 {
     }
   }
   // Four records of 4 doubles as 4 lanes (record m's double k in lane m of out[k]).
-  static void load_records4(double* const* p, F4 (&out)[4]) {
+  [[gnu::always_inline]] static void load_records4(double* const* p, F4 (&out)[4]) {
     transpose4(_mm256_loadu_pd(p[0]), _mm256_loadu_pd(p[1]), _mm256_loadu_pd(p[2]),
                _mm256_loadu_pd(p[3]), out[0].v, out[1].v, out[2].v, out[3].v);
   }
   // Four lanes (a, b, c, d) as each lane's record of 4 doubles, and two as records of 2.
-  static void records4(F4 a, F4 b, F4 c, F4 d, Row4 (&rows)[4]) {
+  [[gnu::always_inline]] static void records4(F4 a, F4 b, F4 c, F4 d, Row4 (&rows)[4]) {
     transpose4(a.v, b.v, c.v, d.v, rows[0], rows[1], rows[2], rows[3]);
   }
-  static void records2(F4 a, F4 b, Row2 (&rows)[4]) { lane_pairs(a.v, b.v, rows); }
+  [[gnu::always_inline]] static void records2(F4 a, F4 b, Row2 (&rows)[4]) {
+    lane_pairs(a.v, b.v, rows);
+  }
   // Four consecutive 3-vectors (12 doubles at p) as a vector of lanes, and back.
-  static law::LaneVec<F4, 3> vectors3(const double* p) {
+  [[gnu::always_inline]] static law::LaneVec<F4, 3> vectors3(const double* p) {
     const __m256d a0 = _mm256_loadu_pd(p);      // x0 y0 z0 x1
     const __m256d a1 = _mm256_loadu_pd(p + 4);  // y1 z1 x2 y2
     const __m256d a2 = _mm256_loadu_pd(p + 8);  // z2 x3 y3 z3
@@ -196,7 +199,7 @@ struct Move4 {
         F4(_mm256_permute4x64_pd(_mm256_blend_pd(_mm256_blend_pd(a0, a1, 0b0010), a2, 0b1001),
                                  0xC6))};
   }
-  static void put_vectors3(double* p, const law::LaneVec<F4, 3>& v) {
+  [[gnu::always_inline]] static void put_vectors3(double* p, const law::LaneVec<F4, 3>& v) {
     const __m256d xs = _mm256_permute4x64_pd(v.x().v, 0x6C);  // x0 x3 x2 x1
     const __m256d ys = _mm256_permute_pd(v.y().v, 0b0101);    // y1 y0 y3 y2
     const __m256d zs = _mm256_permute4x64_pd(v.z().v, 0xC6);  // z2 z1 z0 z3
@@ -205,18 +208,26 @@ struct Move4 {
     _mm256_storeu_pd(p + 8, _mm256_blend_pd(_mm256_blend_pd(zs, xs, 0b0010), ys, 0b0100));
   }
   // Lane m's value of a to its maximum with `into` (std::max's order, lane by lane).
-  static double max_of(F4 a, double into) {
+  [[gnu::always_inline]] static double max_of(F4 a, double into) {
     alignas(32) double v[4];
     _mm256_store_pd(v, a.v);
     for (int m = 0; m < 4; ++m) into = v[m] > into ? v[m] : into;
     return into;
   }
   // A record added to (or taken from) the doubles at p.
-  static void add(double* p, Row4 r) { _mm256_storeu_pd(p, _mm256_add_pd(_mm256_loadu_pd(p), r)); }
-  static void sub(double* p, Row4 r) { _mm256_storeu_pd(p, _mm256_sub_pd(_mm256_loadu_pd(p), r)); }
-  static void add(double* p, Row2 r) { _mm_storeu_pd(p, _mm_add_pd(_mm_loadu_pd(p), r)); }
-  static void sub(double* p, Row2 r) { _mm_storeu_pd(p, _mm_sub_pd(_mm_loadu_pd(p), r)); }
-  static void put(double* p, Row4 r) { _mm256_storeu_pd(p, r); }
+  [[gnu::always_inline]] static void add(double* p, Row4 r) {
+    _mm256_storeu_pd(p, _mm256_add_pd(_mm256_loadu_pd(p), r));
+  }
+  [[gnu::always_inline]] static void sub(double* p, Row4 r) {
+    _mm256_storeu_pd(p, _mm256_sub_pd(_mm256_loadu_pd(p), r));
+  }
+  [[gnu::always_inline]] static void add(double* p, Row2 r) {
+    _mm_storeu_pd(p, _mm_add_pd(_mm_loadu_pd(p), r));
+  }
+  [[gnu::always_inline]] static void sub(double* p, Row2 r) {
+    _mm_storeu_pd(p, _mm_sub_pd(_mm_loadu_pd(p), r));
+  }
+  [[gnu::always_inline]] static void put(double* p, Row4 r) { _mm256_storeu_pd(p, r); }
 };
 
 }  // namespace

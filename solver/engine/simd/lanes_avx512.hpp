@@ -100,18 +100,18 @@ struct F8 {
 struct Move8 {
   using Row2 = __m128d;
   using Row4 = __m256d;
-  static void store(double* out, F8 a) { _mm512_storeu_pd(out, a.v); }
-  static F8 load(const double* p) { return F8(_mm512_loadu_pd(p)); }
-  static F8 gather(const double* a, const int* idx) {
+  [[gnu::always_inline]] static void store(double* out, F8 a) { _mm512_storeu_pd(out, a.v); }
+  [[gnu::always_inline]] static F8 load(const double* p) { return F8(_mm512_loadu_pd(p)); }
+  [[gnu::always_inline]] static F8 gather(const double* a, const int* idx) {
     return F8(_mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), a, 8));
   }
-  static F8 gather_field(const double* const* p, std::size_t k) {
+  [[gnu::always_inline]] static F8 gather_field(const double* const* p, std::size_t k) {
     return F8(
         _mm512_set_pd(p[7][k], p[6][k], p[5][k], p[4][k], p[3][k], p[2][k], p[1][k], p[0][k]));
   }
   // Element rows of an array of 3-vectors as lanes (3-D only: the 2-D loops run on F4).
   template <int D>
-  static law::LaneVec<F8, D> rows_of(const double* a, const int* idx) {
+  [[gnu::always_inline]] static law::LaneVec<F8, D> rows_of(const double* a, const int* idx) {
     static_assert(D == 3, "F8 serves the 3-D loops");
     __m256d x[2], y[2], z[2], unused;
     for (int h = 0; h < 2; ++h) {
@@ -122,7 +122,8 @@ struct Move8 {
     return {F8(join(x[0], x[1])), F8(join(y[0], y[1])), F8(join(z[0], z[1]))};
   }
   template <int D>
-  static law::LaneVec<F8, D> row_differences(const double* a, const int* is, const int* js) {
+  [[gnu::always_inline]] static law::LaneVec<F8, D> row_differences(const double* a, const int* is,
+                                                                    const int* js) {
     static_assert(D == 3, "F8 serves the 3-D loops");
     __m256d x[2], y[2], z[2], unused;
     for (int h = 0; h < 2; ++h) {
@@ -136,7 +137,7 @@ struct Move8 {
     return {F8(join(x[0], x[1])), F8(join(y[0], y[1])), F8(join(z[0], z[1]))};
   }
   // Eight records of 4 doubles as 4 lanes (record m's double k in lane m of out[k]).
-  static void load_records4(double* const* p, F8 (&out)[4]) {
+  [[gnu::always_inline]] static void load_records4(double* const* p, F8 (&out)[4]) {
     __m256d c[2][4];
     for (int h = 0; h < 2; ++h)
       transpose4(_mm256_loadu_pd(p[4 * h]), _mm256_loadu_pd(p[4 * h + 1]),
@@ -145,31 +146,31 @@ struct Move8 {
     for (int k = 0; k < 4; ++k) out[k] = F8(join(c[0][k], c[1][k]));
   }
   // Four lanes (a, b, c, d) as each lane's record of 4 doubles.
-  static void records4(F8 a, F8 b, F8 c, F8 d, Row4 (&rows)[8]) {
+  [[gnu::always_inline]] static void records4(F8 a, F8 b, F8 c, F8 d, Row4 (&rows)[8]) {
     transpose4(low(a.v), low(b.v), low(c.v), low(d.v), rows[0], rows[1], rows[2], rows[3]);
     transpose4(high(a.v), high(b.v), high(c.v), high(d.v), rows[4], rows[5], rows[6], rows[7]);
   }
   // Eight consecutive 3-vectors (24 doubles at p) as a vector of lanes, and back: two
   // groups of four, as Move4 moves them.
-  static law::LaneVec<F8, 3> vectors3(const double* p) {
+  [[gnu::always_inline]] static law::LaneVec<F8, 3> vectors3(const double* p) {
     const auto lo = Move4::vectors3(p), hi = Move4::vectors3(p + 12);
     return {F8(join(lo.x().v, hi.x().v)), F8(join(lo.y().v, hi.y().v)),
             F8(join(lo.z().v, hi.z().v))};
   }
-  static void put_vectors3(double* p, const law::LaneVec<F8, 3>& v) {
+  [[gnu::always_inline]] static void put_vectors3(double* p, const law::LaneVec<F8, 3>& v) {
     Move4::put_vectors3(p, {F4(low(v.x().v)), F4(low(v.y().v)), F4(low(v.z().v))});
     Move4::put_vectors3(p + 12, {F4(high(v.x().v)), F4(high(v.y().v)), F4(high(v.z().v))});
   }
   // Lane m's value of a to its maximum with `into` (std::max's order, lane by lane).
-  static double max_of(F8 a, double into) {
+  [[gnu::always_inline]] static double max_of(F8 a, double into) {
     alignas(64) double v[8];
     _mm512_store_pd(v, a.v);
     for (int m = 0; m < 8; ++m) into = v[m] > into ? v[m] : into;
     return into;
   }
-  static void add(double* p, Row4 r) { Move4::add(p, r); }
-  static void sub(double* p, Row4 r) { Move4::sub(p, r); }
-  static void put(double* p, Row4 r) { Move4::put(p, r); }
+  [[gnu::always_inline]] static void add(double* p, Row4 r) { Move4::add(p, r); }
+  [[gnu::always_inline]] static void sub(double* p, Row4 r) { Move4::sub(p, r); }
+  [[gnu::always_inline]] static void put(double* p, Row4 r) { Move4::put(p, r); }
 };
 
 }  // namespace

@@ -67,6 +67,25 @@ struct PoreSpring<3> {
   double lj0() const { return d0 - li0; }
 };
 
+namespace law {
+
+// The short kernel's coefficients of a set (both bond laws: pore_spring_2d.hpp,
+// sphere_bond.hpp): the normal and shear springs, and the break criteria with a margin.
+// It takes a spring only when the spring is clear of both criteria by a relative
+// kBreakScreen (d > beta (1 - m) d0, |F_s| (1 + m) > C + mu F_n send it to the reference
+// law, which alone decides a break): the scalar and the vector kernel screen alike.
+inline constexpr double kBreakScreen = 1e-12;
+template <class T>
+struct BondCoef {
+  T k_pn, k_ps;  // N/m
+  T beta;        // beta (1 - kBreakScreen)
+  T cohesion, mu;
+};
+inline BondCoef<double> bond_coef(const PoreSpringSet& p) {
+  return {p.k_pn, p.k_ps, p.beta * (1 - kBreakScreen), p.cohesion, p.mu};
+}
+}  // namespace law
+
 // For the time-step bound: a pore-spring's modes, the set's normal and shear springs and
 // dashpots, and moment springs kr (2-D: rotational; 3-D: bending) and kt (3-D: twisting),
 // each with the set's eta_pr.

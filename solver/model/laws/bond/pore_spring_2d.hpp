@@ -59,20 +59,6 @@ template <class T>
   return {s + s * s2 * (T(1.0 / 6) + s2 * (T(3.0 / 40) + s2 * T(5.0 / 112))), series};
 }
 
-// The short kernel's coefficients of a set: the springs, and the break criteria with a
-// margin. It takes a spring only when the spring is clear of both criteria by a relative
-// kBreakScreen (d > beta (1 - m) d0, |F_s| (1 + m) > C + mu F_n send it to the reference
-// law, which alone decides a break): the scalar and the vector kernel screen alike.
-inline constexpr double kBreakScreen = 1e-12;
-template <class T>
-struct BondCoef {
-  T k_pn, k_ps;  // N/m
-  T beta;        // beta (1 - kBreakScreen)
-  T cohesion, mu;
-};
-inline BondCoef<double> bond_coef(const PoreSpringSet& p) {
-  return {p.k_pn, p.k_ps, p.beta * (1 - kBreakScreen), p.cohesion, p.mu};
-}
 // A spring's rest geometry (PoreSpring<2>), in number type T.
 template <class T>
 struct BondRest {

@@ -33,11 +33,115 @@
 #include <utility>
 
 #include "core/geometry.hpp"
+#include "core/lanes.hpp"
 #include "model/laws/bond/breaks.hpp"
 #include "model/laws/bond/pore_spring.hpp"
 #include "model/scene.hpp"
 
 namespace edem {
+
+namespace law {
+
+// A quaternion in number type T (Eigen's order of coefficients: x, y, z, w).
+template <class T>
+struct Quat {
+  T x, y, z, w;
+};
+inline Quat<double> quat(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+template <class T>
+[[gnu::always_inline]] inline Quat<T> conjugate(const Quat<T>& q) {
+  return {-q.x, -q.y, -q.z, q.w};
+}
+// The product a b, in the order of Eigen's SSE2 kernel for doubles (Geometry_SIMD.h:
+// pairs (x, y) and (z, w), each a sum of two products' sums), so that the double instance
+// gives Eigen's bits (test SphereBonds.QuaternionProductIsEigens).
+template <class T>
+[[gnu::always_inline]] inline Quat<T> product(const Quat<T>& a, const Quat<T>& b) {
+  return {(a.w * b.x + a.y * b.z) - (a.z * b.y - a.x * b.w),
+          (a.w * b.y + a.y * b.w) + (a.z * b.x - a.x * b.z),
+          (a.w * b.z - a.y * b.x) + (a.z * b.w + a.x * b.y),
+          (a.w * b.w - a.y * b.y) - (a.z * b.z + a.x * b.x)};
+}
+// e1 of a frame q: the first column of a unit quaternion's rotation matrix, without the
+// two cross products of a general q v q*.
+template <class T>
+[[gnu::always_inline]] inline V<T, 3> first_axis(const Quat<T>& q) {
+  return V<T, 3>(T(1.0) - T(2.0) * (q.y * q.y + q.z * q.z), T(2.0) * (q.x * q.y + q.w * q.z),
+                 T(2.0) * (q.x * q.z - q.w * q.y));
+}
+
+// A spring's rest geometry (PoreSpring<3>), in number type T.
+template <class T>
+struct SphereBondRest {
+  T d0, li0, k_pb, k_pt;
+  Quat<T> frame_i, frame_j;
+};
+inline SphereBondRest<double> sphere_bond_rest(const PoreSpring<3>& s) {
+  return {s.d0, s.li0, s.k_pb, s.k_pt, quat(s.frame_i), quat(s.frame_j)};
+}
+
+// The springs of a bond between spheres at offset dx = x_j - x_i, the elements turned
+// to q_i and q_j (the header's comment has the law): the line, the deformation, the shear
+// spring's force across the line, what the springs put on the pair (force on i, moments
+// on i and j), the stored energy, F_n (compression positive) and |F_s|^2 of the springs.
+// The short kernel (the scalar and the vector bond loops) runs it for undamped springs
+// clear of both break criteria, the reference law (sphere_bond_load) for every spring.
+template <class T>
+struct SphereBondSprings {
+  V<T, 3> n;
+  T d, stretch;
+  V<T, 3> u, shear;  // shear displacement (m), and the shear spring's force across n
+  V<T, 3> on_i, moment_i, moment_j;
+  T elastic, fn, fs2;
+};
+template <class T>
+[[gnu::always_inline]] inline SphereBondSprings<T> sphere_bond_springs(const BondCoef<T>& c,
+                                                                       const SphereBondRest<T>& s,
+                                                                       const V<T, 3>& dx,
+                                                                       const Quat<T>& qi,
+                                                                       const Quat<T>& qj) {
+  using V3 = V<T, 3>;
+  SphereBondSprings<T> f;
+  f.d = sqrt(dot(dx, dx));
+  const T inv_d = T(1.0) / f.d;  // one division for n and the shear's d0 / d
+  f.n = dx * inv_d;
+  f.stretch = f.d - s.d0;
+  // The two copies of the bond's frame, and the rotation r = (w, v) from i's to j's.
+  const Quat<T> fi = product(qi, s.frame_i), fj = product(qj, s.frame_j);
+  const Quat<T> r = product(fj, conjugate(fi));
+  const V3 e1i = first_axis(fi), e1j = first_axis(fj);
+  const V3 v(r.x, r.y, r.z);
+  const T lj0 = s.d0 - s.li0;
+  f.u = s.d0 * f.n - s.li0 * e1i - lj0 * e1j;
+  const V3 ut = f.u - dot(f.u, f.n) * f.n;
+  f.shear = (c.k_ps * s.d0 * inv_d) * ut;
+  f.on_i = c.k_pn * f.stretch * f.n + f.shear;
+  // For a relative rotation by a about the unit axis u, the frames' axes a_k, b_k = R a_k
+  // give sum_k a_k x b_k = 2 sin(a) u = 4 w v, so the twisting moment's
+  // e2^i x e2^j + e3^i x e3^j is 4 w v - e1^i x e1^j; and the twisting measure
+  // 2 (1 - cos a) c^2 is 4 (v . e1)^2.
+  const V3 bend = cross(e1i, e1j);
+  const V3 rotational = (s.k_pb - s.k_pt) * bend + T(2.0) * s.k_pt * r.w * v;
+  f.moment_i = c.k_ps * s.li0 * cross(e1i, f.u) + rotational;
+  f.moment_j = c.k_ps * lj0 * cross(e1j, f.u) - rotational;
+  const T twist = dot(v, e1i);
+  f.elastic = T(0.5) * c.k_pn * f.stretch * f.stretch + T(0.5) * c.k_ps * squared_norm(f.u) +
+              T(0.5) * s.k_pb * squared_norm(V3(e1j - e1i)) + T(2.0) * s.k_pt * twist * twist;
+  f.fn = -c.k_pn * f.stretch;
+  f.fs2 = squared_norm(f.shear);
+  return f;
+}
+// Whether the short kernel may take it: within beta and inside the Coulomb line (on the
+// springs' own forces, as an undamped bond has no other) by the margin; false for NaNs.
+template <class T>
+[[gnu::always_inline]] inline Mask<T> sphere_bond_clear(const BondCoef<T>& c, const T& d0,
+                                                        const SphereBondSprings<T>& f) {
+  constexpr double m2 = (1 + kBreakScreen) * (1 + kBreakScreen);
+  const T line = c.cohesion + c.mu * f.fn;
+  return f.d <= c.beta * d0 && line > T(0.0) && f.fs2 * T(m2) < line * line;
+}
+
+}  // namespace law
 
 struct SphereBondLoad {
   Eigen::Vector3d n;  // line of centres, i to j
@@ -52,6 +156,7 @@ struct SphereBondLoad {
   double elastic = 0;  // stored energy, J
 };
 
+// The reference law: the springs (law::sphere_bond_springs on doubles) and the dashpots.
 [[gnu::always_inline]] inline SphereBondLoad sphere_bond_load(
     const PoreSpringSet& p, const PoreSpring<3>& s, const Eigen::Vector3d& xi,
     const Eigen::Vector3d& xj, const Eigen::Quaterniond& qi, const Eigen::Quaterniond& qj,
@@ -59,45 +164,19 @@ struct SphereBondLoad {
     const Eigen::Vector3d& wj) {
   using V3 = Eigen::Vector3d;
   SphereBondLoad l;
-  const V3 dx = xj - xi;
-  l.d = dx.norm();
-  const double inv_d = 1 / l.d;  // one division for n and the shear's d0 / d
-  l.n = dx * inv_d;
-  l.stretch = l.d - s.d0;
-  // The two copies of the bond's frame, and the rotation r = (w, v) from i's to j's.
-  const Eigen::Quaterniond fi = qi * s.frame_i, fj = qj * s.frame_j;
-  const Eigen::Quaterniond r = fj * fi.conjugate();
-  // e1 of each copy: the first column of its rotation matrix (a unit quaternion's),
-  // without the two cross products of a general q v q*.
-  auto first_axis = [](const Eigen::Quaterniond& q) {
-    const double x = q.x(), y = q.y(), z = q.z(), w = q.w();
-    return V3(1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y));
-  };
-  const V3 e1i = first_axis(fi), e1j = first_axis(fj);
-  const V3 v = r.vec();
-  const double li0 = s.li0, lj0 = s.lj0();
-  l.u = s.d0 * l.n - li0 * e1i - lj0 * e1j;
-  const V3 ut = l.u - l.u.dot(l.n) * l.n;
-  const V3 shear = (p.k_ps * s.d0 * inv_d) * ut;
-  l.force_on_i = p.k_pn * l.stretch * l.n + shear;
-  // For a relative rotation by a about the unit axis u, the frames' axes a_k, b_k = R a_k
-  // give sum_k a_k x b_k = 2 sin(a) u = 4 w v, so the twisting moment's
-  // e2^i x e2^j + e3^i x e3^j is 4 w v - e1^i x e1^j; and the twisting measure
-  // 2 (1 - cos a) c^2 is 4 (v . e1)^2.
-  const V3 bend = e1i.cross(e1j);
-  const V3 rotational = (s.k_pb - s.k_pt) * bend + 2 * s.k_pt * r.w() * v;
-  l.moment_i = p.k_ps * li0 * e1i.cross(l.u) + rotational;
-  l.moment_j = p.k_ps * lj0 * e1j.cross(l.u) - rotational;
-  const double twist = v.dot(e1i);
-  l.elastic = 0.5 * p.k_pn * l.stretch * l.stretch + 0.5 * p.k_ps * l.u.squaredNorm() +
-              0.5 * s.k_pb * (e1j - e1i).squaredNorm() + 2 * s.k_pt * twist * twist;
-  l.fn = -p.k_pn * l.stretch;
+  const auto f = law::sphere_bond_springs<double>(law::bond_coef(p), law::sphere_bond_rest(s),
+                                                  xj - xi, law::quat(qi), law::quat(qj));
+  l.n = f.n, l.d = f.d, l.stretch = f.stretch, l.u = f.u;
+  l.force_on_i = f.on_i, l.moment_i = f.moment_i, l.moment_j = f.moment_j;
+  l.elastic = f.elastic;
+  l.fn = f.fn;
   if (!p.damped()) {
     l.dashpot_on_i = l.dashpot_moment_i = l.dashpot_lever_i = l.dashpot_lever_j = V3::Zero();
-    l.fs2 = shear.squaredNorm();
+    l.fs2 = f.fs2;
     return l;
   }
   // Dashpots at the common point c, li0 d / d0 from i along n (lj0 d / d0 from j).
+  const double li0 = s.li0, lj0 = s.lj0();
   l.dashpot_lever_i = li0 * (l.d / s.d0) * l.n;
   l.dashpot_lever_j = -lj0 * (l.d / s.d0) * l.n;
   const V3 vrel = (vj + wj.cross(l.dashpot_lever_j)) - (vi + wi.cross(l.dashpot_lever_i));
@@ -106,7 +185,7 @@ struct SphereBondLoad {
   l.dashpot_on_i = p.eta_pn * vn * l.n + p.eta_ps * vt;
   l.dashpot_moment_i = p.eta_pr * (wj - wi);
   l.fn -= p.eta_pn * vn;
-  l.fs2 = (shear + p.eta_ps * vt).squaredNorm();
+  l.fs2 = (f.shear + p.eta_ps * vt).squaredNorm();
   return l;
 }
 
