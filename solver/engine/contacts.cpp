@@ -239,15 +239,35 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     double deep_overlap = 0;
     // Entry indices fit 32 bits: 2^32 entries would be 128 GiB of list.
     constexpr std::size_t kBlock = 256;
-    std::uint32_t touching[kBlock];
+    std::uint32_t touching[kBlock], held[kBlock];
     simd::ContactLoop3 loop{};
+    simd::Screen3 screen{};
     if (lanes) {
       contact_inputs(loop, out, Energy, OneLaw, c);
       loop.touching = touching;
       loop.none = hi;
+      if constexpr (kLanes) {
+        screen.x = s.x.data()->data(), screen.radius = radius, screen.entries = entries;
+        screen.to = hi, screen.touching = touching, screen.held = held, screen.capacity = kBlock;
+      }
     }
+    const auto release = [&](auto& e) {
+      // Contact lost: the springs' stored energy is released.
+      const Coef& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
+      released += M::released(law, e.history);
+      e.history = History::zero();
+    };
     for (std::size_t k = lo; k < hi;) {
       std::size_t n = 0;
+      if (lanes) {
+        // The screen on lanes as far as it goes, then the one below to the block's end;
+        // the springs of the entries it found apart are released in entry order first.
+        screen.from = k, screen.count = 0, screen.held_count = 0;
+        if constexpr (kLanes)
+          c.lanes == 8 ? simd::screen_3d_avx512(screen) : simd::screen_3d_avx2(screen);
+        for (std::size_t q = 0; q < screen.held_count; ++q) release(entries[held[q]]);
+        k = screen.from, n = screen.count;
+      }
       for (; k < hi && n < kBlock; ++k) {
         auto& e = entries[k];
         const double reach = radius[e.i] + radius[e.j];
@@ -255,12 +275,7 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
         const bool apart = (x[e.j] - x[e.i]).squaredNorm() >= reach * reach;
         touching[n] = static_cast<std::uint32_t>(k);
         n += apart ? 0 : 1;
-        if (apart && M::holds(e.history)) {
-          // Contact lost: the springs' stored energy is released.
-          const Coef& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
-          released += M::released(law, e.history);
-          e.history = History::zero();
-        }
+        if (apart && M::holds(e.history)) release(e);
       }
       if (lanes) {
         loop.count = n;

@@ -304,6 +304,43 @@ void contact_loop_3d(ContactLoop3& in) {
   in.deep_at = deep_at, in.deep_overlap = deep_overlap;
 }
 
+// The 3-D screen on lanes (Screen3): the scalar screen's test, d^2 >= reach^2 for apart,
+// and the law's own `holds` on the histories of the entries apart.
+template <class L>
+void screen_3d_on(Screen3& in) {
+  using Entry = typename NeighborList<3>::Entry;
+  using Mv = typename L::Move;
+  constexpr int W = L::width;
+  static_assert(sizeof(Entry) == 4 * sizeof(double), "an entry is one record of 4 doubles");
+  const double *x = in.x, *radius = in.radius;
+  std::size_t k = in.from, n = in.count, held = in.held_count;
+  for (; k + W <= in.to && n + W <= in.capacity && held + W <= in.capacity; k += W) {
+    const Entry* e = in.entries + k;
+    int is[W], js[W];
+    double* ent[W];
+    for (int m = 0; m < W; ++m) {
+      is[m] = e[m].i, js[m] = e[m].j;
+      ent[m] = const_cast<double*>(reinterpret_cast<const double*>(e + m));  // read only
+    }
+    const L reach = Mv::gather(radius, is) + Mv::gather(radius, js);
+    const law::LaneVec<L, 3> dx = Mv::template row_differences<3>(x, is, js);
+    const auto apart = law::dot(dx, dx) >= reach * reach;
+    L rows[4];
+    Mv::load_records4(ent, rows);
+    ElementSpring::History<L, 3> history;
+    history.tangential.ft = {rows[1], rows[2], rows[3]};
+    const int a = bits(apart), h = bits(apart && ElementSpring::holds(history));
+    for (int m = 0; m < W; ++m) {
+      const auto entry = static_cast<std::uint32_t>(k + m);
+      in.touching[n] = entry;
+      n += (a >> m & 1) ^ 1;
+      in.held[held] = entry;
+      held += h >> m & 1;
+    }
+  }
+  in.from = k, in.count = n, in.held_count = held;
+}
+
 // The 3-D loop for the run's flags, on lane type L (each unit's entry point calls it).
 template <class L>
 void contacts_3d_on(ContactLoop3& loop) {

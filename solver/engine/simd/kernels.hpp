@@ -120,6 +120,24 @@ struct ContactLoop3 : ContactInputs<3> {
   double deep_overlap;
 };
 
+// The 3-D screen (Simulation::contacts_3d's first pass over a block of entries): from
+// entry `from` on, a group of lanes at a time, it lists the entries in contact (d^2 <
+// reach^2, or a NaN distance) in `touching`, and those apart whose springs hold (the
+// law's `holds`) in `held`, both in entry order, for the caller to release. It stops
+// before `to`, or before a group could overfill either list (`capacity` each), and
+// leaves `from` where it stopped: the rest is the scalar screen's.
+struct Screen3 {
+  const double *x, *radius;
+  const typename NeighborList<3>::Entry* entries;
+  std::size_t from, to;
+  std::uint32_t *touching, *held;
+  std::size_t capacity;
+  std::size_t count, held_count;  // in and out: the lists' lengths
+};
+
+void screen_3d_avx2(Screen3& screen);
+void screen_3d_avx512(Screen3& screen);
+
 void contacts_3d_avx2(ContactLoop3& loop);
 void contacts_3d_avx512(ContactLoop3& loop);
 

@@ -25,6 +25,8 @@ void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop) {
 
 void contacts_3d_avx2(ContactLoop3& loop) { contacts_3d_on<F4>(loop); }
 
+void screen_3d_avx2(Screen3& screen) { screen_3d_on<F4>(screen); }
+
 std::size_t open_elements_3d_avx2(std::size_t k, std::size_t end, ElementPass3& pass) {
   return open_elements_3d_on<F4>(k, end, pass);
 }
@@ -54,6 +56,7 @@ void pore_springs_avx2(std::size_t, std::size_t, const BondLoop<2>&) { std::abor
 void pore_springs_3d_avx2(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
 void contacts_avx2(std::size_t, std::size_t, ContactLoop&) { std::abort(); }
 void contacts_3d_avx2(ContactLoop3&) { std::abort(); }
+void screen_3d_avx2(Screen3&) { std::abort(); }
 std::size_t open_elements_3d_avx2(std::size_t, std::size_t, ElementPass3&) { std::abort(); }
 }  // namespace edem::simd
 

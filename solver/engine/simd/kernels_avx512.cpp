@@ -22,6 +22,8 @@ bool avx512_available() {
 
 void contacts_3d_avx512(ContactLoop3& loop) { contacts_3d_on<F8>(loop); }
 
+void screen_3d_avx512(Screen3& screen) { screen_3d_on<F8>(screen); }
+
 std::size_t open_elements_3d_avx512(std::size_t k, std::size_t end, ElementPass3& pass) {
   return open_elements_3d_on<F8>(k, end, pass);
 }
@@ -39,6 +41,7 @@ void pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& l
 namespace edem::simd {
 bool avx512_available() { return false; }
 void contacts_3d_avx512(ContactLoop3&) { std::abort(); }
+void screen_3d_avx512(Screen3&) { std::abort(); }
 std::size_t open_elements_3d_avx512(std::size_t, std::size_t, ElementPass3&) { std::abort(); }
 void pore_springs_3d_avx512(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
 }  // namespace edem::simd
