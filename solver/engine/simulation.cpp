@@ -639,6 +639,7 @@ void Simulation<D>::stop_deep_overlap(int i, int j, double overlap) const {
 template <int D>
 std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
   std::vector<PairForce<D>> out;
+  out.reserve(neighbors().pair_count() + bonds_->springs().size());  // walls beyond
   contacts_->pair_forces(context(), out);
   bonds_->pair_forces(context(), out);
   return out;

@@ -17,5 +17,6 @@ add_custom_target(edem_build_info
   VERBATIM)
 edem_library(edem_io ${build_info_cpp} progress.cpp vtk_output.cpp run.cpp)
 add_dependencies(edem_io edem_build_info)
-target_link_libraries(edem_io PUBLIC edem_analysis)
+find_package(ZLIB REQUIRED)
+target_link_libraries(edem_io PUBLIC edem_analysis PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
 target_compile_options(edem_io PRIVATE -fno-math-errno)

@@ -1,9 +1,19 @@
 #include "io/vtk_output.hpp"
 
+#include <zlib.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <memory>
+#include <span>
 #include <stdexcept>
 #include <system_error>
+#include <type_traits>
+#include <vector>
 
 #include "core/output.hpp"
 
@@ -13,23 +23,136 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One <DataArray> in ASCII: `write(o, k)` prints item k (its components space-separated).
-template <class F>
-void data_array(std::ostream& o, const char* type, const char* name, int components, std::size_t n,
-                F write) {
-  o << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\"";
-  if (components > 1) o << " NumberOfComponents=\"" << components << "\"";
-  o << " format=\"ascii\">\n         ";
-  for (std::size_t k = 0; k < n; ++k) {
-    o << ' ';
-    write(o, k);
+// A PolyData file being written. Its arrays go in VTK's binary form by default: each
+// array's bytes appended after the XML (raw, little-endian), compressed in blocks by zlib
+// (VTK's vtkZLibDataCompressor: per array a header of UInt64s, the number of blocks, the
+// block size, the size of a last partial block or 0, each block's compressed size, then
+// the blocks). ASCII (output.vtk_format: ascii) writes every value in the XML, with the
+// shortest decimal that reads back to the same double, as the CSVs do.
+class VtpFile {
+ public:
+  VtpFile(const fs::path& path, bool binary, int threads)
+      : path_(path), binary_(binary), threads_(threads), o_(path, std::ios::binary) {
+    if (!o_) throw std::runtime_error("cannot write " + path.string());
+    o_ << "<?xml version=\"1.0\"?>\n"
+       << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\""
+       << (binary ? " header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\"" : "") << ">\n";
   }
-  o << "\n        </DataArray>\n";
+  std::ostream& xml() { return o_; }
+
+  // One <DataArray> of n items of `components` values of type T: fill(k, out) writes item
+  // k's components to out[0 .. components).
+  template <class T, class F>
+  void array(const char* name, int components, std::size_t n, F&& fill) {
+    o_ << "        <DataArray type=\"" << type_name<T>() << "\" Name=\"" << name << "\"";
+    if (components > 1) o_ << " NumberOfComponents=\"" << components << "\"";
+    // The values in a buffer kept from array to array and file to file (a frame at 1e6
+    // elements has arrays of 50 MB: allocated afresh, each would cost its page faults).
+    static thread_local std::vector<unsigned char> buffer;
+    const std::size_t count = n * static_cast<std::size_t>(components);
+    if (buffer.size() < count * sizeof(T)) buffer.resize(count * sizeof(T));
+    T* values = reinterpret_cast<T*>(buffer.data());
+    for (std::size_t k = 0; k < n; ++k) fill(k, values + k * components);
+    if (binary_) {
+      o_ << " format=\"appended\" offset=\"" << appended_ << "\"/>\n";
+      append(values, count * sizeof(T));
+      return;
+    }
+    o_ << " format=\"ascii\">\n         ";
+    for (const T& v : std::span<const T>(values, count)) {
+      o_ << ' ';
+      if constexpr (std::is_floating_point_v<T>)
+        o_ << num(v);
+      else
+        o_ << +v;  // a UInt8 as its number
+    }
+    o_ << "\n        </DataArray>\n";
+  }
+
+  // The appended data, if any, and the end of the file.
+  void finish() {
+    if (binary_) {
+      o_ << "  <AppendedData encoding=\"raw\">\n   _";
+      for (const auto& chunk : chunks_)
+        o_.write(reinterpret_cast<const char*>(chunk.bytes.get()),
+                 static_cast<std::streamsize>(chunk.size));
+      o_ << "\n  </AppendedData>\n";
+    }
+    o_ << "</VTKFile>\n";
+    o_.close();
+    if (!o_) throw std::runtime_error("write failed: " + path_.string());
+  }
+
+ private:
+  template <class T>
+  static const char* type_name() {
+    if constexpr (std::is_same_v<T, double>) return "Float64";
+    if constexpr (std::is_same_v<T, std::int32_t>) return "Int32";
+    if constexpr (std::is_same_v<T, std::int64_t>) return "Int64";
+    if constexpr (std::is_same_v<T, std::uint8_t>) return "UInt8";
+  }
+  // Blocks of 1 MiB at zlib's fastest level: at 1e6 elements a frame is about 150 MB of
+  // arrays, and level 1 compresses them at about the speed they are formatted, with most
+  // of what the higher levels gain (the element ids, connectivity and flags compress
+  // well; the doubles' low bits do not at any level).
+  static constexpr std::size_t kBlock = std::size_t{1} << 20;
+  static constexpr int kLevel = 1;
+  void append(const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    const std::size_t blocks = (bytes + kBlock - 1) / kBlock;
+    std::vector<std::uint64_t> header{blocks, kBlock, bytes % kBlock};
+    // The blocks on the run's threads, each compressed alone: the same bytes on any number.
+    // Their buffers are not zeroed first (a frame's are hundreds of MB).
+    std::vector<Chunk> out(blocks);
+    int failed = 0;
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(| : failed)
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const std::size_t size = std::min(kBlock, bytes - b * kBlock);
+      uLongf length = compressBound(static_cast<uLong>(size));
+      out[b].bytes.reset(new unsigned char[length]);
+      failed |= compress2(out[b].bytes.get(), &length, p + b * kBlock, static_cast<uLong>(size),
+                          kLevel) != Z_OK;
+      out[b].size = length;
+    }
+    if (failed) throw std::runtime_error("zlib failed on " + path_.string());
+    for (const auto& block : out) header.push_back(block.size);
+    static_assert(std::endian::native == std::endian::little, "the files say LittleEndian");
+    Chunk head{std::make_unique<unsigned char[]>(header.size() * sizeof(std::uint64_t)),
+               header.size() * sizeof(std::uint64_t)};
+    std::memcpy(head.bytes.get(), header.data(), head.size);
+    appended_ += head.size;
+    chunks_.push_back(std::move(head));
+    for (auto& block : out) {
+      appended_ += block.size;
+      chunks_.push_back(std::move(block));
+    }
+  }
+
+  fs::path path_;
+  bool binary_;
+  int threads_;
+  std::ofstream o_;
+  struct Chunk {
+    std::unique_ptr<unsigned char[]> bytes;
+    std::size_t size = 0;
+  };
+  std::vector<Chunk> chunks_;  // the appended section, in order
+  std::size_t appended_ = 0;   // its bytes so far
+};
+
+// A point of the model as VTK's 3 coordinates (z = 0 in 2-D).
+template <int D>
+void xyz(double* out, const Vec<D>& v) {
+  out[0] = v.x(), out[1] = v.y();
+  if constexpr (D == 3)
+    out[2] = v.z();
+  else
+    out[2] = 0;
 }
 
 }  // namespace
 
-VtkSeries::VtkSeries(fs::path dir) : final_(std::move(dir)) {
+VtkSeries::VtkSeries(fs::path dir, bool binary) : final_(std::move(dir)), binary_(binary) {
   temp_ = final_;
   temp_ += ".partial";
   fs::remove_all(temp_);
@@ -42,76 +165,57 @@ VtkSeries::~VtkSeries() {
   fs::remove_all(temp_, ec);
 }
 
-namespace {
-// A point of the model as VTK's 3 coordinates (z = 0 in 2-D).
-template <int D>
-void xyz(std::ostream& o, const Vec<D>& v) {
-  if constexpr (D == 2)
-    o << num(v.x()) << ' ' << num(v.y()) << " 0";
-  else
-    o << num(v.x()) << ' ' << num(v.y()) << ' ' << num(v.z());
-}
-}  // namespace
-
 template <int D>
 void VtkSeries::write_frame(const Simulation<D>& sim, const Bodies& bodies) {
   const auto& s = sim.state();
   const auto& springs = sim.pore_springs();
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06zu.vtp", frames_.size());
-  std::ofstream o(temp_ / name, std::ios::binary);
-  if (!o) throw std::runtime_error("cannot write " + (temp_ / name).string());
-
   // Forces of each pore-spring now (the bond law's, bonds.hpp); zero for a broken one.
   const auto loads = sim.pore_spring_forces();
-  std::vector<double> fn(springs.size()), fs_(springs.size()), mr(springs.size());
-  for (std::size_t k = 0; k < springs.size(); ++k)
-    fn[k] = loads[k].fn, fs_[k] = loads[k].fs, mr[k] = loads[k].moment;
 
   const std::size_t n = s.size(), m = springs.size();
-  o << "<?xml version=\"1.0\"?>\n"
-    << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-    << "  <PolyData>\n"
-    << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << m
-    << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-    << "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
-  data_array(o, "Float64", "radius", 1, n, [&](auto& out, auto i) { out << num(s.radius[i]); });
-  data_array(o, "Float64", "velocity", 3, n, [&](auto& out, auto i) { xyz<D>(out, s.v[i]); });
+  VtpFile f(temp_ / name, binary_, sim.threads());
+  f.xml() << "  <PolyData>\n"
+          << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << m
+          << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+          << "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
+  using I32 = std::int32_t;
+  using I64 = std::int64_t;
+  using U8 = std::uint8_t;
+  f.array<double>("radius", 1, n, [&](auto i, double* o) { o[0] = s.radius[i]; });
+  f.array<double>("velocity", 3, n, [&](auto i, double* o) { xyz<D>(o, s.v[i]); });
   if constexpr (D == 2) {
     // In 2-D the spin is about z: written as a 3-vector, as in 3-D.
-    data_array(o, "Float64", "angular_velocity", 3, n,
-               [&](auto& out, auto i) { out << "0 0 " << num(s.omega[i]); });
-    data_array(o, "Float64", "rotation", 1, n,
-               [&](auto& out, auto i) { out << num(s.rotation[i]); });
+    f.array<double>("angular_velocity", 3, n,
+                    [&](auto i, double* o) { o[0] = o[1] = 0, o[2] = s.omega[i]; });
+    f.array<double>("rotation", 1, n, [&](auto i, double* o) { o[0] = s.rotation[i]; });
   } else {
-    data_array(o, "Float64", "angular_velocity", 3, n,
-               [&](auto& out, auto i) { xyz<3>(out, s.omega[i]); });
-    data_array(o, "Float64", "rotation", 4, n, [&](auto& out, auto i) {
+    f.array<double>("angular_velocity", 3, n, [&](auto i, double* o) { xyz<3>(o, s.omega[i]); });
+    f.array<double>("rotation", 4, n, [&](auto i, double* o) {
       const auto& q = s.rotation[i];
-      out << num(q.w()) << ' ' << num(q.x()) << ' ' << num(q.y()) << ' ' << num(q.z());
+      o[0] = q.w(), o[1] = q.x(), o[2] = q.y(), o[3] = q.z();
     });
   }
-  data_array(o, "Int32", "body", 1, n, [&](auto& out, auto i) { out << bodies.body_of[i]; });
-  data_array(o, "Int32", "material", 1, n, [&](auto& out, auto i) { out << s.material[i]; });
-  data_array(o, "Int32", "cde", 1, n, [&](auto& out, auto i) { out << s.cde[i]; });
-  data_array(o, "UInt8", "wall", 1, n, [&](auto& out, auto i) { out << int(s.wall[i]); });
-  data_array(o, "Int64", "id", 1, n, [&](auto& out, auto i) { out << s.id[i]; });
-  o << "      </PointData>\n      <CellData Scalars=\"normal_force\">\n";
-  data_array(o, "Int32", "set", 1, m, [&](auto& out, auto k) { out << springs[k].set; });
-  data_array(o, "Float64", "normal_force", 1, m, [&](auto& out, auto k) { out << num(fn[k]); });
-  data_array(o, "Float64", "tangential_force", 1, m,
-             [&](auto& out, auto k) { out << num(fs_[k]); });
-  data_array(o, "Float64", "moment", 1, m, [&](auto& out, auto k) { out << num(mr[k]); });
-  data_array(o, "UInt8", "intact", 1, m, [&](auto& out, auto k) { out << int(springs[k].intact); });
-  o << "      </CellData>\n      <Points>\n";
-  data_array(o, "Float64", "position", 3, n, [&](auto& out, auto i) { xyz<D>(out, s.x[i]); });
-  o << "      </Points>\n      <Lines>\n";
-  data_array(o, "Int64", "connectivity", 1, m,
-             [&](auto& out, auto k) { out << springs[k].i << ' ' << springs[k].j; });
-  data_array(o, "Int64", "offsets", 1, m, [&](auto& out, auto k) { out << 2 * (k + 1); });
-  o << "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  o.close();
-  if (!o) throw std::runtime_error("write failed: " + (temp_ / name).string());
+  f.array<I32>("body", 1, n, [&](auto i, I32* o) { o[0] = bodies.body_of[i]; });
+  f.array<I32>("material", 1, n, [&](auto i, I32* o) { o[0] = s.material[i]; });
+  f.array<I32>("cde", 1, n, [&](auto i, I32* o) { o[0] = s.cde[i]; });
+  f.array<U8>("wall", 1, n, [&](auto i, U8* o) { o[0] = s.wall[i] ? 1 : 0; });
+  f.array<I64>("id", 1, n, [&](auto i, I64* o) { o[0] = s.id[i]; });
+  f.xml() << "      </PointData>\n      <CellData Scalars=\"normal_force\">\n";
+  f.array<I32>("set", 1, m, [&](auto k, I32* o) { o[0] = springs[k].set; });
+  f.array<double>("normal_force", 1, m, [&](auto k, double* o) { o[0] = loads[k].fn; });
+  f.array<double>("tangential_force", 1, m, [&](auto k, double* o) { o[0] = loads[k].fs; });
+  f.array<double>("moment", 1, m, [&](auto k, double* o) { o[0] = loads[k].moment; });
+  f.array<U8>("intact", 1, m, [&](auto k, U8* o) { o[0] = springs[k].intact ? 1 : 0; });
+  f.xml() << "      </CellData>\n      <Points>\n";
+  f.array<double>("position", 3, n, [&](auto i, double* o) { xyz<D>(o, s.x[i]); });
+  f.xml() << "      </Points>\n      <Lines>\n";
+  f.array<I64>("connectivity", 1, 2 * m,
+               [&](auto q, I64* o) { o[0] = q % 2 ? springs[q / 2].j : springs[q / 2].i; });
+  f.array<I64>("offsets", 1, m, [&](auto k, I64* o) { o[0] = static_cast<I64>(2 * (k + 1)); });
+  f.xml() << "      </Lines>\n    </Piece>\n  </PolyData>\n";
+  f.finish();
   frames_.emplace_back(sim.time(), name);
   dt_ = sim.scene().dt;
   write_contacts(sim);
@@ -128,35 +232,33 @@ struct Segments {
 };
 
 template <int D>
-void write_segments(const fs::path& path, const Segments<D>& s) {
-  std::ofstream o(path, std::ios::binary);
-  if (!o) throw std::runtime_error("cannot write " + path.string());
+void write_segments(const fs::path& path, const Segments<D>& s, bool binary, int threads) {
   const std::size_t m = s.a.size();
-  o << "<?xml version=\"1.0\"?>\n"
-    << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-    << "  <PolyData>\n"
-    << "    <Piece NumberOfPoints=\"" << 2 * m << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << m
-    << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-    << "      <CellData>\n";
+  VtpFile f(path, binary, threads);
+  f.xml() << "  <PolyData>\n"
+          << "    <Piece NumberOfPoints=\"" << 2 * m << "\" NumberOfVerts=\"0\" NumberOfLines=\""
+          << m << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+          << "      <CellData>\n";
   // Pairs, not structured bindings: a lambda may not capture those before clang 16.
   for (const auto& column : s.ints) {
     const auto& values = column.second;
-    data_array(o, "Int32", column.first, 1, m, [&](auto& out, auto k) { out << values[k]; });
+    f.array<std::int32_t>(column.first, 1, m, [&](auto k, std::int32_t* o) { o[0] = values[k]; });
   }
   for (const auto& column : s.reals) {
     const auto& values = column.second;
-    data_array(o, "Float64", column.first, 1, m, [&](auto& out, auto k) { out << num(values[k]); });
+    f.array<double>(column.first, 1, m, [&](auto k, double* o) { o[0] = values[k]; });
   }
-  o << "      </CellData>\n      <Points>\n";
-  data_array(o, "Float64", "position", 3, 2 * m,
-             [&](auto& out, auto q) { xyz<D>(out, q % 2 ? s.b[q / 2] : s.a[q / 2]); });
-  o << "      </Points>\n      <Lines>\n";
-  data_array(o, "Int64", "connectivity", 1, m,
-             [&](auto& out, auto k) { out << 2 * k << ' ' << 2 * k + 1; });
-  data_array(o, "Int64", "offsets", 1, m, [&](auto& out, auto k) { out << 2 * (k + 1); });
-  o << "      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  o.close();
-  if (!o) throw std::runtime_error("write failed: " + path.string());
+  f.xml() << "      </CellData>\n      <Points>\n";
+  f.array<double>("position", 3, 2 * m,
+                  [&](auto q, double* o) { xyz<D>(o, q % 2 ? s.b[q / 2] : s.a[q / 2]); });
+  f.xml() << "      </Points>\n      <Lines>\n";
+  f.array<std::int64_t>("connectivity", 1, 2 * m,
+                        [&](auto q, std::int64_t* o) { o[0] = static_cast<std::int64_t>(q); });
+  f.array<std::int64_t>("offsets", 1, m, [&](auto k, std::int64_t* o) {
+    o[0] = static_cast<std::int64_t>(2 * (k + 1));
+  });
+  f.xml() << "      </Lines>\n    </Piece>\n  </PolyData>\n";
+  f.finish();
 }
 }  // namespace
 
@@ -169,7 +271,11 @@ void VtkSeries::write_contacts(const Simulation<D>& sim) {
   Segments<D> seg;
   std::vector<int> kind, id_i, id_j;
   std::vector<double> fn, ft;
-  for (const auto& f : sim.pair_forces()) {
+  const auto forces = sim.pair_forces();
+  for (auto* v : {&seg.a, &seg.b}) v->reserve(forces.size());
+  for (auto* v : {&kind, &id_i, &id_j}) v->reserve(forces.size());
+  for (auto* v : {&fn, &ft}) v->reserve(forces.size());
+  for (const auto& f : forces) {
     const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
     seg.a.push_back(s.x[f.i]);
     seg.b.push_back(wall ? f.point : s.x[f.j]);
@@ -183,7 +289,7 @@ void VtkSeries::write_contacts(const Simulation<D>& sim) {
   seg.reals = {{"normal_force", fn}, {"tangential_force", ft}};
   char name[32];
   std::snprintf(name, sizeof name, "contacts_%06zu.vtp", frames_.size() - 1);
-  write_segments(temp_ / name, seg);
+  write_segments(temp_ / name, seg, binary_, sim.threads());
   contacts_.emplace_back(sim.time(), name);
 }
 
@@ -234,8 +340,20 @@ void VtkSeries::write_planar_walls(const Simulation<D>& sim) {
     }
   }
   seg.ints = {{"wall", index}, {"material", material}};
-  write_segments(temp_ / "planar_walls.vtp", seg);
+  write_segments(temp_ / "planar_walls.vtp", seg, binary_, 1);
 }
+
+namespace {
+// A frame file into a checkpoint or back: a second name for the same file where the file
+// system allows it (a frame is never rewritten once written, so the two stay the same
+// bytes), a copy where not. A checkpoint so holds no copy of the ParaView output.
+void share(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::remove(to, ec);
+  fs::create_hard_link(from, to, ec);
+  if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+}  // namespace
 
 void VtkSeries::save(CheckpointWriter& out, const fs::path& dir) const {
   fs::create_directories(dir);
@@ -244,12 +362,11 @@ void VtkSeries::save(CheckpointWriter& out, const fs::path& dir) const {
     out.pod(frames_[k].first);
     for (const auto& file : {frames_[k].second, contacts_[k].second}) {
       out.str(file);
-      fs::copy_file(temp_ / file, dir / file, fs::copy_options::overwrite_existing);
+      share(temp_ / file, dir / file);
     }
   }
   if (fs::exists(temp_ / "planar_walls.vtp"))
-    fs::copy_file(temp_ / "planar_walls.vtp", dir / "planar_walls.vtp",
-                  fs::copy_options::overwrite_existing);
+    share(temp_ / "planar_walls.vtp", dir / "planar_walls.vtp");
 }
 
 void VtkSeries::restore(CheckpointReader& in, const fs::path& dir) {
@@ -261,13 +378,12 @@ void VtkSeries::restore(CheckpointReader& in, const fs::path& dir) {
     for (auto* list : {&frames_, &contacts_}) {
       const std::string file = in.str(64);
       if (file.find('/') != std::string::npos) throw std::runtime_error("checkpoint is corrupt");
-      fs::copy_file(dir / file, temp_ / file, fs::copy_options::overwrite_existing);
+      share(dir / file, temp_ / file);
       list->emplace_back(t, file);
     }
   }
   if (fs::exists(dir / "planar_walls.vtp"))
-    fs::copy_file(dir / "planar_walls.vtp", temp_ / "planar_walls.vtp",
-                  fs::copy_options::overwrite_existing);
+    share(dir / "planar_walls.vtp", temp_ / "planar_walls.vtp");
 }
 
 void VtkSeries::commit() {

@@ -17,7 +17,8 @@ namespace edem {
 
 class VtkSeries {
  public:
-  explicit VtkSeries(std::filesystem::path dir);
+  // binary: the arrays appended, zlib-compressed (VTK's binary XML); else ASCII.
+  VtkSeries(std::filesystem::path dir, bool binary);
   VtkSeries(const VtkSeries&) = delete;
   VtkSeries& operator=(const VtkSeries&) = delete;
   ~VtkSeries();
@@ -30,7 +31,8 @@ class VtkSeries {
   template <int D>
   void write_frame(const Simulation<D>& sim, const Bodies& bodies);
   void commit();
-  // Checkpoints: the frames written so far are copied into / back from `dir`.
+  // Checkpoints: the frames written so far into / back from `dir`, as second names
+  // for the same files (hard links; copies where the file system has none).
   void save(CheckpointWriter& out, const std::filesystem::path& dir) const;
   void restore(CheckpointReader& in, const std::filesystem::path& dir);
 
@@ -42,6 +44,7 @@ class VtkSeries {
   void write_planar_walls(const Simulation<D>& sim);
   std::vector<std::pair<double, std::string>> frames_;    // time, file name
   std::vector<std::pair<double, std::string>> contacts_;  // time, file name
+  bool binary_;
   double dt_ = 0;  // the frames' times are on the step grid (num_time)
   bool committed_ = false;
 };

@@ -190,6 +190,7 @@ struct Scene {
   double series_interval = 0;
   double frame_interval = 0;
   bool vtk = false;       // also write ParaView files (vtk/*.vtp, vtk/frames.pvd) at frame times
+  bool vtk_binary = true;  // output.vtk_format: binary (appended, zlib) or ascii
   bool contacts = false;  // every pair force at frame times into contacts.csv (large)
   double skin = 0;        // neighbour-list skin, m (0: automatic_skin)
   double overlap_tolerance = 0.01;  // initial overlap allowed, fraction of the smaller radius

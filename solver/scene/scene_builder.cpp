@@ -423,8 +423,15 @@ void SceneBuilder<D>::read_numerics() {
   scene.series_interval = scene.t_end / 100;
   scene.frame_interval = scene.t_end / 10;
   if (const auto o = root_["output"]) {
-    in.only_keys(o, "output", {"series_interval", "frame_interval", "vtk", "contacts"});
+    in.only_keys(o, "output",
+                 {"series_interval", "frame_interval", "vtk", "vtk_format", "contacts"});
     scene.vtk = in.boolean(o, "output", "vtk", false);
+    if (const auto f = o["vtk_format"]) {
+      const std::string format = in.text(f, "output.vtk_format");
+      if (format != "binary" && format != "ascii")
+        in.fail(f, "output.vtk_format", "is '" + format + "'; expected binary or ascii");
+      scene.vtk_binary = format == "binary";
+    }
     scene.contacts = in.boolean(o, "output", "contacts", false);
     if (o["series_interval"]) scene.series_interval = in.positive(o, "output", "series_interval");
     if (o["frame_interval"]) scene.frame_interval = in.positive(o, "output", "frame_interval");

@@ -258,6 +258,13 @@ TEST(Restart, AFinishedRunContinuesToALaterEnd) {
   // The final checkpoint holds the outputs' lengths, no copies of them.
   EXPECT_TRUE(fs::exists(two / "checkpoint" / "lengths.bin"));
   EXPECT_FALSE(fs::exists(two / "checkpoint" / "frames.csv"));
+  // ... and of the ParaView frames only second names for the same files (no bytes).
+  std::size_t shared = 0;
+  for (const auto& f : fs::directory_iterator(two / "checkpoint" / "vtk")) {
+    EXPECT_TRUE(fs::equivalent(f.path(), two / "vtk" / f.path().filename())) << f.path();
+    ++shared;
+  }
+  EXPECT_GT(shared, 4u);
   const auto same = test::run_edem("run --resume " + two.string());
   EXPECT_EQ(same.exit_code, 2) << same.output;
   EXPECT_NE(same.output.find("already ended"), std::string::npos) << same.output;

@@ -98,6 +98,13 @@ TEST(ConfigErrors, UnknownKeyNamesLineColumnAndKey) {
             "moving_walls, measure)");
 }
 
+TEST(ConfigErrors, AnOutputFormatNotKnownIsNamed) {
+  EXPECT_EQ(error_of(std::string(kGood) + "output: {vtk: true, vtk_format: xml}\n"),
+            "test.yaml:11:33: key 'output.vtk_format': is 'xml'; expected binary or ascii");
+  EXPECT_EQ(error_of(std::string(kGood) + "output: {vtk: true, vtk_format: ascii}\n"),
+            "(no error)");
+}
+
 TEST(ConfigErrors, AKeyOfTheOtherDimensionSaysSo) {
   // k_pb (the 3-D bond's bending stiffness) in a 2-D scene; k_pr (2-D) in a 3-D one.
   EXPECT_EQ(error_of(replaced(kGood, "cohesion: 7.0e6}", "cohesion: 7.0e6, k_pb: 1}")),

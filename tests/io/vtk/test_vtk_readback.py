@@ -1,6 +1,9 @@
 """ParaView output read back (ctest, Debian's /usr/bin/python3): run a scene with
-output.vtk on, parse every .vtp and the .pvd with a real XML parser, and check counts,
-types and values against the run's CSV outputs. With ParaView (`pvpython`, or Debian's
+output.vtk on, parse every .vtp and the .pvd with a real XML parser (the binary files'
+appended, zlib-compressed arrays decoded here by VTK's layout), and check counts, types
+and values against the run's CSV outputs; the same run with output.vtk_format: ascii gives
+the same values. With VTK's Python module (Debian python3-vtk9) every file is also read by
+VTK's own XML reader and compared. With ParaView (`pvpython`, or Debian's
 `pvbatch3.x` from packages paraview and python3-paraview, under xvfb-run without a
 display) the files are also loaded by ParaView's own reader and tools/paraview/open_run.py
 is run; otherwise those tests are skipped. Usage: test_vtk_readback.py EDEM_BINARY [unittest args]"""
@@ -65,26 +68,81 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
-def arrays(parent):
+DTYPES = {"Float64": "<f8", "Int32": "<i4", "Int64": "<i8", "UInt8": "u1"}
+
+
+def parse(path):
+    """A .vtp file as (its XML root, the appended bytes after the underscore or None). The
+    appended section is raw binary, which no XML parser takes: the XML before it is parsed
+    with the closing tag added."""
+    data = Path(path).read_bytes()
+    at = data.find(b"<AppendedData")
+    if at < 0:
+        return ET.fromstring(data), None
+    start = data.index(b"_", at) + 1
+    end = data.rindex(b"</AppendedData>")
+    return ET.fromstring(data[:at] + b"</VTKFile>"), data[start:end].rstrip(b"\n ")
+
+
+def decode(blob, offset, dtype):
+    """One appended array (vtkZLibDataCompressor, UInt64 header): the number of blocks, the
+    block size, the last partial block's size (0 if none), each block's compressed size,
+    then the blocks."""
+    import struct
+    import zlib
+    blocks, size, last = struct.unpack_from("<3Q", blob, offset)
+    sizes = struct.unpack_from(f"<{blocks}Q", blob, offset + 24)
+    at = offset + 24 + 8 * blocks
+    raw = b""
+    for k, c in enumerate(sizes):
+        chunk = zlib.decompress(blob[at:at + c])
+        expect = last if (k == blocks - 1 and last) else size
+        assert len(chunk) == expect, (len(chunk), expect)
+        raw += chunk
+        at += c
+    import numpy as np
+    return np.frombuffer(raw, dtype=DTYPES[dtype]).tolist()
+
+
+def arrays(parent, blob=None):
     out = {}
     for a in parent.findall("DataArray"):
         kind = float if a.get("type").startswith("Float") else int
-        out[a.get("Name")] = (a.get("type"), int(a.get("NumberOfComponents", "1")),
-                              [kind(v) for v in (a.text or "").split()])
+        if a.get("format") == "appended":
+            values = [kind(v) for v in decode(blob, int(a.get("offset")), a.get("type"))]
+        else:
+            values = [kind(v) for v in (a.text or "").split()]
+        out[a.get("Name")] = (a.get("type"), int(a.get("NumberOfComponents", "1")), values)
     return out
+
+
+def read_piece(path):
+    """A .vtp's Piece and its arrays by section (PointData, CellData, Points, Lines)."""
+    root, blob = parse(path)
+    piece = root.find("PolyData/Piece")
+    return piece, {sec: arrays(piece.find(sec), blob) for sec in
+                   ("PointData", "CellData", "Points", "Lines") if piece.find(sec) is not None}
+
+
+try:
+    import vtk as VTK
+    from vtk.util.numpy_support import vtk_to_numpy
+except ImportError:
+    VTK = None
 
 
 class VtkReadBack(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = Path(tempfile.mkdtemp(prefix="edem_vtk_"))
-        cls.out = cls.tmp / "run"
-        r = subprocess.run([EDEM, "run", str(SCENE), "--out", str(cls.out), "--quiet",
-                            "--set", "output.vtk=true", "--set", "output.contacts=true",
-                            "--set", "time.end=1.0",
-                            "--set", "output.frame_interval=0.25"],
-                           capture_output=True, text=True)
-        assert r.returncode == 0, r.stderr
+        cls.out, cls.ascii = cls.tmp / "run", cls.tmp / "ascii"
+        for out, extra in ((cls.out, []), (cls.ascii, ["--set", "output.vtk_format=ascii"])):
+            r = subprocess.run([EDEM, "run", str(SCENE), "--out", str(out), "--quiet",
+                                "--set", "output.vtk=true", "--set", "output.contacts=true",
+                                "--set", "time.end=1.0",
+                                "--set", "output.frame_interval=0.25", *extra],
+                               capture_output=True, text=True)
+            assert r.returncode == 0, r.stderr
 
     @classmethod
     def tearDownClass(cls):
@@ -110,19 +168,18 @@ class VtkReadBack(unittest.TestCase):
         sets = ET.parse(self.out / "vtk/frames.pvd").getroot().find("Collection")
         for d in sets.findall("DataSet"):
             t = float(d.get("timestep"))
-            piece = ET.parse(self.out / "vtk" / d.get("file")).getroot().find("PolyData/Piece")
+            piece, sec = read_piece(self.out / "vtk" / d.get("file"))
             n, m = int(piece.get("NumberOfPoints")), int(piece.get("NumberOfLines"))
             self.assertEqual(n, len(elements))
             self.assertEqual(m, len(springs))
-            point = arrays(piece.find("PointData"))
-            cell = arrays(piece.find("CellData"))
+            point, cell = sec["PointData"], sec["CellData"]
             for name, (typ, comps) in TYPES.items():
                 self.assertEqual(point[name][:2], (typ, comps), name)
                 self.assertEqual(len(point[name][2]), n * comps, name)
             for name, (typ, comps) in CELL_TYPES.items():
                 self.assertEqual(cell[name][:2], (typ, comps), name)
                 self.assertEqual(len(cell[name][2]), m * comps, name)
-            xyz = arrays(piece.find("Points"))["position"][2]
+            xyz = sec["Points"]["position"][2]
             now = [r for r in frames if float(r["time"]) == t]
             self.assertEqual(len(now), n)
             for i, r in enumerate(now):
@@ -136,8 +193,8 @@ class VtkReadBack(unittest.TestCase):
                 self.assertEqual(point["radius"][2][i], float(elements[i]["r"]))
                 self.assertEqual(point["wall"][2][i], int(elements[i]["wall"]))
             # Lines join the right elements; broken = the springs in breaks.csv so far.
-            conn = arrays(piece.find("Lines"))["connectivity"][2]
-            offsets = arrays(piece.find("Lines"))["offsets"][2]
+            conn = sec["Lines"]["connectivity"][2]
+            offsets = sec["Lines"]["offsets"][2]
             self.assertEqual(offsets, [2 * (k + 1) for k in range(m)])
             ids = point["id"][2]
             broken_pairs = {(b["id_i"], b["id_j"]) for b in breaks if float(b["time"]) <= t}
@@ -159,18 +216,61 @@ class VtkReadBack(unittest.TestCase):
                          [d.get("timestep") for d in frames.findall("DataSet")])
         for d in sets.findall("DataSet"):
             t = float(d.get("timestep"))
-            piece = ET.parse(self.out / "vtk" / d.get("file")).getroot().find("PolyData/Piece")
+            piece, sec = read_piece(self.out / "vtk" / d.get("file"))
             now = [r for r in table if float(r["time"]) == t]
             self.assertEqual(int(piece.get("NumberOfLines")), len(now))
-            cell = arrays(piece.find("CellData"))
+            cell = sec["CellData"]
             kinds = {"element_spring": 0, "planar_wall": 1, "pore_spring": 2}
             self.assertEqual(cell["kind"][2], [kinds[r["kind"]] for r in now])
             self.assertEqual(cell["normal_force"][2], [float(r["fn"]) for r in now])
         # The planar walls once, one line each.
-        walls = ET.parse(self.out / "vtk/planar_walls.vtp").getroot().find("PolyData/Piece")
+        walls, _ = read_piece(self.out / "vtk/planar_walls.vtp")
         import json
         summary = json.loads((self.out / "summary.json").read_text())
         self.assertEqual(int(walls.get("NumberOfLines")), summary["planar_walls"])
+
+    def test_binary_files_hold_the_ascii_files_values_in_less_space(self):
+        # Every file of the default (binary, zlib) run against the same run in ASCII: the
+        # same arrays, value for value (ASCII writes each double's shortest exact form).
+        files = sorted(p.name for p in (self.out / "vtk").glob("*.vtp"))
+        self.assertEqual(files, sorted(p.name for p in (self.ascii / "vtk").glob("*.vtp")))
+        self.assertGreater(len(files), 10)
+        for name in files:
+            root, blob = parse(self.out / "vtk" / name)
+            self.assertEqual(root.get("compressor"), "vtkZLibDataCompressor")
+            self.assertEqual(root.get("header_type"), "UInt64")
+            self.assertIsNotNone(blob)
+            a, b = read_piece(self.out / "vtk" / name), read_piece(self.ascii / "vtk" / name)
+            self.assertEqual(a[0].attrib, b[0].attrib, name)
+            self.assertEqual(a[1], b[1], name)
+        size = lambda d: sum(p.stat().st_size for p in (d / "vtk").glob("*.vtp"))
+        self.assertLess(size(self.out), 0.6 * size(self.ascii))
+        self.assertEqual((self.out / "vtk/frames.pvd").read_bytes(),
+                         (self.ascii / "vtk/frames.pvd").read_bytes())
+
+    @unittest.skipUnless(VTK, "VTK's Python module (Debian package python3-vtk9) absent")
+    def test_vtks_own_reader_reads_every_file_as_we_decode_it(self):
+        for path in sorted((self.out / "vtk").glob("*.vtp")):
+            reader = VTK.vtkXMLPolyDataReader()
+            reader.SetFileName(str(path))
+            reader.Update()
+            self.assertEqual(reader.GetErrorCode(), 0, path.name)
+            data = reader.GetOutput()
+            piece, sec = read_piece(path)
+            self.assertEqual(data.GetNumberOfPoints(), int(piece.get("NumberOfPoints")), path.name)
+            self.assertEqual(data.GetNumberOfLines(), int(piece.get("NumberOfLines")), path.name)
+            for name, (typ, comps, values) in {**sec.get("PointData", {}),
+                                               **sec.get("CellData", {})}.items():
+                array = data.GetPointData().GetArray(name) or data.GetCellData().GetArray(name)
+                self.assertIsNotNone(array, (path.name, name))
+                self.assertEqual(array.GetNumberOfComponents(), comps, (path.name, name))
+                self.assertEqual(vtk_to_numpy(array).ravel().tolist(), values, (path.name, name))
+            if data.GetNumberOfPoints():
+                self.assertEqual(vtk_to_numpy(data.GetPoints().GetData()).ravel().tolist(),
+                                 sec["Points"]["position"][2], path.name)
+            if data.GetNumberOfLines():
+                self.assertEqual(vtk_to_numpy(data.GetLines().GetConnectivityArray()).tolist(),
+                                 sec["Lines"]["connectivity"][2], path.name)
 
     @unittest.skipUnless(PARAVIEW, "ParaView (Debian packages paraview, python3-paraview) absent")
     def test_open_run_script_writes_a_state_and_a_picture(self):
