@@ -14,6 +14,13 @@ struct SourceMark {
   int column = 0;
 };
 
+// Where a value came from: the scene file and the value's place in it, or the --set
+// argument that gave it (mark unknown).
+struct ValueOrigin {
+  std::string file;
+  SourceMark mark;
+};
+
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitUnstable = 3;
 

@@ -76,6 +76,16 @@ Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   // kinetic energy of every element moving one mean radius per critical time step.
   critical_ = critical_time_step(scene_, state_, bonds_->springs());
   const auto& crit = critical_;
+  // A scene from a file: its dt above the critical step (x safety) is bad input, refused
+  // here where the step is known, once (issue 33: it was computed twice at set-up).
+  if (scene_.dt_origin && !scene_.force_dt && std::isfinite(crit.dt) &&
+      scene_.dt > scene_.dt_safety * crit.dt) {
+    std::ostringstream msg;
+    msg << "dt = " << scene_.dt << " s is above the critical time step " << crit.dt
+        << " s x safety " << scene_.dt_safety << " (" << crit.limited_by << ", lightest element "
+        << crit.lightest_mass << " kg); lower it or set time.force_dt: true";
+    throw ConfigError(scene_.dt_origin->file, scene_.dt_origin->mark, "time.dt", msg.str());
+  }
   double mass = 0, r_sum = 0, energy_scale = 0;
   for (int i : mobile_) mass += state_.mass[i], r_sum += state_.radius[i];
   if (!mobile_.empty() && std::isfinite(crit.dt)) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -187,12 +188,15 @@ struct Scene {
   DashpotScheme dashpots = DashpotScheme::HalfStep;
   double dt_safety = 1.0;  // refuse dt > dt_safety * critical dt ...
   bool force_dt = false;   // ... unless the scene forces it
+  // Where time.dt was given, for that refusal: set by the scene reader, whose scenes the
+  // simulation checks when it has their critical step (a scene built in code is not).
+  std::optional<ValueOrigin> dt_origin;
   double series_interval = 0;
   double frame_interval = 0;
-  bool vtk = false;       // also write ParaView files (vtk/*.vtp, vtk/frames.pvd) at frame times
+  bool vtk = false;        // also write ParaView files (vtk/*.vtp, vtk/frames.pvd) at frame times
   bool vtk_binary = true;  // output.vtk_format: binary (appended, zlib) or ascii
-  bool contacts = false;  // every pair force at frame times into contacts.csv (large)
-  double skin = 0;        // neighbour-list skin, m (0: automatic_skin)
+  bool contacts = false;   // every pair force at frame times into contacts.csv (large)
+  double skin = 0;         // neighbour-list skin, m (0: automatic_skin)
   double overlap_tolerance = 0.01;  // initial overlap allowed, fraction of the smaller radius
   double energy_growth = 0.5;       // stop when created energy exceeds this fraction of the budget
   double max_overlap = 0.5;         // stop when two elements overlap by more than this x smaller r

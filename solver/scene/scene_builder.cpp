@@ -48,7 +48,6 @@ Scene<D> SceneBuilder<D>::build() {
   read_perturbation();
   read_numerics();
   check_overlaps();
-  check_time_step();
   return std::move(scene);
 }
 
@@ -387,6 +386,7 @@ void SceneBuilder<D>::read_numerics() {
   if (!t) in.fail(root_, "time", "is required (time.dt and time.end)");
   in.only_keys(t, "time", {"dt", "end", "safety", "force_dt", "dashpots", "stop_at_rest"});
   scene.dt = in.positive(t, "time", "dt");
+  scene.dt_origin = in.origin(t["dt"]);
   scene.t_end = in.positive(t, "time", "end");
   if (scene.t_end / scene.dt > 1e12) in.fail(t["end"], "time.end", "more than 1e12 steps");
   if (scene.dt > scene.t_end) {
@@ -497,19 +497,6 @@ void SceneBuilder<D>::check_overlaps() {
         in.fail(wall.mark, "planar_walls[" + std::to_string(w) + "]", msg.str());
       }
     }
-  }
-}
-
-template <int D>
-void SceneBuilder<D>::check_time_step() {
-  const auto crit = critical_time_step(scene);
-  if (scene.force_dt || !std::isfinite(crit.dt)) return;
-  if (scene.dt > scene.dt_safety * crit.dt) {
-    std::ostringstream msg;
-    msg << "dt = " << scene.dt << " s is above the critical time step " << crit.dt << " s x safety "
-        << scene.dt_safety << " (" << crit.limited_by << ", lightest element " << crit.lightest_mass
-        << " kg); lower it or set time.force_dt: true";
-    in.fail(root_["time"]["dt"], "time.dt", msg.str());
   }
 }
 

@@ -300,7 +300,6 @@ class SceneBuilder {
   void read_perturbation();
   void read_numerics();
   void check_overlaps();
-  void check_time_step();
   void read_generators();
 
   YAML::Node root_;

@@ -36,11 +36,16 @@ class Reader {
       : file_(std::move(file)), origins_(std::move(origins)) {}
   const std::string& file() const { return file_; }
 
+  // Where node n came from: its --set argument, or the file and its line and column.
+  ValueOrigin origin(const YAML::Node& n) const {
+    for (const auto& o : origins_)
+      if (o.node.is(n)) return {"--set " + o.argument, {}};
+    return {file_, mark_of(n)};
+  }
   [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
                          const std::string& msg) const {
-    for (const auto& o : origins_)
-      if (o.node.is(n)) throw ConfigError("--set " + o.argument, {}, key, msg);
-    throw ConfigError(file_, mark_of(n), key, msg);
+    const auto at = origin(n);
+    throw ConfigError(at.file, at.mark, key, msg);
   }
   [[noreturn]] void fail(SourceMark m, const std::string& key, const std::string& msg) const {
     throw ConfigError(file_, m, key, msg);

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/errors.hpp"
+#include "engine/simulation.hpp"
 #include "support.hpp"
 
 namespace edem {
@@ -188,12 +189,23 @@ TEST(ConfigErrors, RotationalPoreSpringKeys) {
                    scene.pore_spring_sets[0].k_pn * 0.16 / 3);
 }
 
+// The message of the ConfigError that setting up a run of `yaml` raises (the time step is
+// checked where its critical step is computed, once: Simulation).
+std::string set_up_error_of(const std::string& yaml) {
+  try {
+    Simulation<2> sim(test::scene_from(yaml));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 TEST(ConfigErrors, TimeStepAboveCriticalIsRefusedUnlessForced) {
   // Critical: the assembled (block Gershgorin) bound of the bonded, touching pair,
   // lambda_max(A_00) + ||A_01||_2 of the mass-scaled 6 x 6 stiffness (pore-spring and
   // element-spring together): 2 / sqrt(lambda) = 0.0131396 s, 0.5 % below the exact
   // 0.0132111 s of the pair's dense eigenvalues (the scalar row sums gave 0.011327 s).
-  const auto msg = error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.01315"));
+  const auto msg = set_up_error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.01315"));
   EXPECT_EQ(
       msg.rfind(
           "test.yaml:1:12: key 'time.dt': dt = 0.01315 s is above the critical time step 0.0131396",
@@ -201,8 +213,17 @@ TEST(ConfigErrors, TimeStepAboveCriticalIsRefusedUnlessForced) {
       0u)
       << msg;
   EXPECT_NE(msg.find("(assembled system: block Gershgorin bound"), std::string::npos) << msg;
-  EXPECT_EQ(error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.02, force_dt: true")), "(no error)");
-  EXPECT_EQ(error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.0131")), "(no error)");
+  EXPECT_EQ(set_up_error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.02, force_dt: true")),
+            "(no error)");
+  EXPECT_EQ(set_up_error_of(replaced(kGood, "dt: 1.0e-4", "dt: 0.0131")), "(no error)");
+  // Given by --set, the refusal names the argument.
+  try {
+    Simulation<2> sim(test::scene_from(kGood, {"time.dt=0.02"}));
+    ADD_FAILURE() << "dt = 0.02 s ran";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--set time.dt=0.02: key 'time.dt': dt = 0.02 s", 0), 0u)
+        << e.what();
+  }
 }
 
 TEST(ConfigErrors, OverridesApplyAndAreChecked) {
