@@ -11,7 +11,9 @@
     run.breaks.groupby(["set", "mode"]).size()    # breaks by set and mode
 
 Tables (each read when first used): series, frames, breaks, metrics, cdes, elements,
-bonds (pore_springs.csv), contacts (contacts.csv, with output.contacts). It needs pandas:
+bonds (pore_springs.csv), contacts (contacts.csv, with output.contacts). A run with
+output.tables: hdf5 has its frames and contacts in frames.h5 instead, read here into the
+same columns (with h5py: Debian python3-h5py); state(t) then reads that frame alone. It needs pandas:
 run it with Debian's Python (/usr/bin/python3, with python3-pandas), not another python3
 on PATH. A directory without summary.json is an incomplete run (edem writes summary.json
 last) and is refused; a run stopped by --stop-at or a signal (stopped.json) is read with
@@ -59,6 +61,9 @@ class Run:
             raise ValueError(f"{self.directory}: the run was {self.summary['status']} (no results)")
 
     def _table(self, name):
+        h5 = self.directory / "frames.h5"
+        if name in ("frames", "contacts") and h5.is_file():
+            return read_h5_table(h5, name)
         return pd.read_csv(self.directory / TABLES[name])
 
     series = cached_property(lambda self: self._table("series"))
@@ -77,13 +82,25 @@ class Run:
 
     def times(self):
         """The frame times, sorted."""
+        h5 = self.directory / "frames.h5"
+        if "frames" not in self.__dict__ and h5.is_file():
+            return np.sort(read_h5_table(h5, "frame_index")["time"].to_numpy())
         return np.sort(self.frames["time"].unique())
 
     def state(self, t):
         """The frame nearest time t, one row per element, with its static columns."""
         times = self.times()
         nearest = times[np.argmin(np.abs(times - t))]
-        f = self.frames[self.frames["time"] == nearest]
+        h5 = self.directory / "frames.h5"
+        if "frames" not in self.__dict__ and h5.is_file():
+            # The frame's rows alone, by the index: a 1e6-element frame in well under 1 s.
+            index = read_h5_table(h5, "frame_index")
+            k = int(np.flatnonzero(index["time"].to_numpy() == nearest)[0])
+            n = len(self.elements)
+            first = int(index["frames_row"].iloc[k])
+            f = read_h5_table(h5, "frames", slice(first, first + n))
+        else:
+            f = self.frames[self.frames["time"] == nearest]
         return f.merge(self.elements, on="id", how="left")
 
     def intact_bonds(self, t):
@@ -92,3 +109,24 @@ class Run:
         gone = set(zip(broken["id_i"], broken["id_j"]))
         keep = [(a, b) not in gone for a, b in zip(self.bonds["id_i"], self.bonds["id_j"])]
         return self.bonds[keep]
+
+
+def _text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def read_h5_table(path, table, rows=slice(None)):
+    """One table of an edem frames.h5 (frames, contacts, frame_index) as a DataFrame with
+    the CSV's columns in their order: each column a dataset, their order the group's
+    attribute `columns`; a column with `labels` (contacts' kind) as those strings."""
+    import h5py
+    with h5py.File(path, "r") as f:
+        group = f[table]
+        data = {}
+        for name in _text(group.attrs["columns"]).split(","):
+            values = group[name][rows]
+            if "labels" in group[name].attrs:
+                labels = np.array(_text(group[name].attrs["labels"]).split(","), dtype=object)
+                values = labels[values]
+            data[name] = values
+    return pd.DataFrame(data)

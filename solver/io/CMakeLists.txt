@@ -15,8 +15,11 @@ add_custom_target(edem_build_info
   BYPRODUCTS ${build_info_cpp}
   COMMENT "Recording the git commit and compiler flags"
   VERBATIM)
-edem_library(edem_io ${build_info_cpp} progress.cpp vtk_output.cpp run.cpp)
+edem_library(edem_io ${build_info_cpp} progress.cpp vtk_output.cpp hdf5_tables.cpp run.cpp)
 add_dependencies(edem_io edem_build_info)
 find_package(ZLIB REQUIRED)
-target_link_libraries(edem_io PUBLIC edem_analysis PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)
+# FindHDF5 probes with the C compiler (g++ brings gcc).
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C)
+target_link_libraries(edem_io PUBLIC edem_analysis PRIVATE ZLIB::ZLIB HDF5::HDF5 OpenMP::OpenMP_CXX)
 target_compile_options(edem_io PRIVATE -fno-math-errno)

@@ -20,6 +20,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "io/build_info.hpp"
+#include "io/hdf5_tables.hpp"
 #include "io/progress.hpp"
 #include "io/vtk_output.hpp"
 
@@ -175,32 +176,25 @@ extern "C" void on_stop_signal(int sig) {
   g_stop_signal = sig;
 }
 
-constexpr char kCheckpointTag[] = "edem-checkpoint-1";
+constexpr char kCheckpointTag[] = "edem-checkpoint-2";  // 2: the time in the steps
 
 // The outputs that grow during a run (contacts.csv only with output.contacts), by name:
 // what a checkpoint keeps of them.
 struct GrowingOutputs {
   std::vector<std::pair<std::string, AtomicFile*>> files;
+  Hdf5Tables* tables = nullptr;  // output.tables: hdf5 (frames.h5, its tables' lengths)
 };
+// A table of frames.h5 in a checkpoint's lengths, beside the files.
+constexpr const char* kTablesPrefix = "frames.h5/";
 
 // Every name a run writes into its directory, temporary names aside: what a fresh run
 // moves out of the way (retire_earlier_outputs), the two that mark a set first.
-constexpr std::array<const char*, 16> kRunOutputs{"summary.json",
-                                                  "stopped.json",
-                                                  "series.csv",
-                                                  "frames.csv",
-                                                  "breaks.csv",
-                                                  "metrics.csv",
-                                                  "cdes.csv",
-                                                  "elements.csv",
-                                                  "pore_springs.csv",
-                                                  "contacts.csv",
-                                                  "vtk",
-                                                  "scene.resolved.yaml",
-                                                  "checkpoint",
-                                                  "checkpoint.old",
-                                                  "checkpoint.final",
-                                                  "checkpoint.partial"};
+constexpr std::array<const char*, 17> kRunOutputs{
+    "summary.json",        "stopped.json", "series.csv",     "frames.csv",
+    "breaks.csv",          "metrics.csv",  "cdes.csv",       "elements.csv",
+    "pore_springs.csv",    "contacts.csv", "frames.h5",      "vtk",
+    "scene.resolved.yaml", "checkpoint",   "checkpoint.old", "checkpoint.final",
+    "checkpoint.partial"};
 
 // Every pair force at a frame time (output.contacts): element-springs at contacts, with
 // planar walls, and intact pore-springs; one row each.
@@ -218,6 +212,95 @@ void write_contacts(std::ostream& o, const Simulation<D>& sim) {
     for (int k = 0; k < D; ++k) o << ',' << num(f.point[k]);
     o << ',' << num(f.fn) << ',' << num(f.ft) << '\n';
   }
+}
+
+// frames.csv's and contacts.csv's columns as HDF5 tables (output.tables: hdf5), and an
+// index of the frames: each frame's time and first rows.
+template <int D>
+std::vector<Hdf5Tables::Column> frame_columns() {
+  using T = Hdf5Tables::Column::Type;
+  std::vector<Hdf5Tables::Column> out;
+  std::string header = frame_header<D>();
+  header.pop_back();  // the newline
+  for (std::size_t at = 0; at <= header.size();) {
+    const auto end = std::min(header.find(',', at), header.size());
+    const std::string name = header.substr(at, end - at);
+    out.push_back({name, name == "id" || name == "body" ? T::Integer : T::Real, {}});
+    at = end + 1;
+  }
+  return out;
+}
+inline const std::vector<std::string> kContactKinds{"element_spring", "planar_wall", "pore_spring"};
+template <int D>
+std::vector<Hdf5Tables::Column> contact_columns() {
+  using T = Hdf5Tables::Column::Type;
+  std::vector<Hdf5Tables::Column> out{{"time", T::Real, {}},    {"kind", T::Label, kContactKinds},
+                                      {"id_i", T::Integer, {}}, {"id_j", T::Integer, {}},
+                                      {"x", T::Real, {}},       {"y", T::Real, {}}};
+  if (D == 3) out.push_back({"z", T::Real, {}});
+  out.push_back({"fn", T::Real, {}});
+  out.push_back({"ft", T::Real, {}});
+  return out;
+}
+const std::vector<Hdf5Tables::Column> kFrameIndex{
+    {"time", Hdf5Tables::Column::Type::Real, {}},
+    {"frames_row", Hdf5Tables::Column::Type::Integer, {}},
+    {"contacts_row", Hdf5Tables::Column::Type::Integer, {}}};
+
+// One frame's rows (and contacts', with output.contacts) into the tables. The time is the
+// CSV's (num_time) as read back, so both forms give a reader the same numbers.
+template <int D>
+void append_frame(Hdf5Tables& h, const Simulation<D>& sim, const Bodies& bodies, bool contacts) {
+  const auto& s = sim.state();
+  const std::size_t n = s.size();
+  const double t = std::stod(num_time(sim.time(), sim.scene().dt));
+  const std::int64_t first = static_cast<std::int64_t>(h.rows("frames"));
+  const std::int64_t first_contact = contacts ? static_cast<std::int64_t>(h.rows("contacts")) : -1;
+  std::vector<double> time(n, t);
+  std::vector<std::int64_t> id(n), body(n);
+  constexpr int kReals = D == 2 ? 6 : 13;  // the columns between id and body
+  std::vector<std::vector<double>> real(kReals, std::vector<double>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    id[i] = s.id[i], body[i] = bodies.body_of[i];
+    int c = 0;
+    for (int k = 0; k < D; ++k) real[c++][i] = s.x[i][k];
+    if constexpr (D == 2) {
+      real[c++][i] = s.rotation[i];
+    } else {
+      const auto& q = s.rotation[i];
+      real[c++][i] = q.w(), real[c++][i] = q.x(), real[c++][i] = q.y(), real[c++][i] = q.z();
+    }
+    for (int k = 0; k < D; ++k) real[c++][i] = s.v[i][k];
+    if constexpr (D == 2)
+      real[c++][i] = s.omega[i];
+    else
+      for (int k = 0; k < 3; ++k) real[c++][i] = s.omega[i][k];
+  }
+  std::vector<const void*> columns{time.data(), id.data()};
+  for (const auto& r : real) columns.push_back(r.data());
+  columns.push_back(body.data());
+  h.append("frames", n, columns);
+  if (contacts) {
+    const auto forces = sim.pair_forces();
+    const std::size_t m = forces.size();
+    std::vector<double> ct(m, t), fn(m), ft(m);
+    std::vector<std::vector<double>> at(D, std::vector<double>(m));
+    std::vector<std::int64_t> kind(m), id_i(m), id_j(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      const auto& f = forces[k];
+      const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
+      kind[k] = wall ? 1 : f.kind == PairForce<D>::Kind::PoreSpring ? 2 : 0;
+      id_i[k] = s.id[f.i], id_j[k] = wall ? -1 - f.j : s.id[f.j];
+      for (int a = 0; a < D; ++a) at[a][k] = f.point[a];
+      fn[k] = f.fn, ft[k] = f.ft;
+    }
+    std::vector<const void*> cc{ct.data(), kind.data(), id_i.data(), id_j.data()};
+    for (const auto& a : at) cc.push_back(a.data());
+    cc.push_back(fn.data());
+    cc.push_back(ft.data());
+    h.append("contacts", m, cc);
+  }
+  h.append("frame_index", 1, {&t, &first, &first_contact});
 }
 
 // DIR/checkpoint/ is replaced as a whole: written as checkpoint.partial/, then the old
@@ -261,6 +344,7 @@ void write_checkpoint(const RunOptions& opt, const Simulation<D>& sim,
     w.pod(result.max_balance_error);
     w.pod(result.bodies);
     w.pod(result.wall_seconds);
+    w.pod(result.step_seconds);
     w.pod(static_cast<std::uint8_t>(vtk.has_value()));
     if (vtk) vtk->save(w, temp / "vtk");
     state.close();
@@ -269,16 +353,23 @@ void write_checkpoint(const RunOptions& opt, const Simulation<D>& sim,
   if (final_stage) {
     std::ofstream lengths(temp / "lengths.bin", std::ios::binary);
     CheckpointWriter w(lengths);
-    w.pod(static_cast<std::uint64_t>(outputs.files.size()));
+    const auto tables =
+        outputs.tables ? outputs.tables->lengths() : std::map<std::string, std::uint64_t>{};
+    w.pod(static_cast<std::uint64_t>(outputs.files.size() + tables.size()));
     for (auto& [name, f] : outputs.files) {
       w.str(name);
       w.pod(static_cast<std::uint64_t>(fs::file_size(f->flushed())));
+    }
+    for (const auto& [name, rows] : tables) {
+      w.str(kTablesPrefix + name);
+      w.pod(rows);
     }
     lengths.close();
     if (!lengths) throw std::runtime_error("cannot write " + (temp / "lengths.bin").string());
     return;
   }
   for (auto& [name, f] : outputs.files) fs::copy_file(f->flushed(), temp / name);
+  if (outputs.tables) fs::copy_file(outputs.tables->flushed(), temp / "frames.h5");
   fs::remove_all(old);
   if (fs::exists(final_dir)) fs::rename(final_dir, old);
   fs::rename(temp, final_dir);
@@ -309,6 +400,7 @@ struct RunFiles {
   std::optional<AtomicFile> contacts_csv;  // output.contacts
   std::optional<AtomicFile> resolved;
   std::optional<VtkSeries> vtk;
+  std::optional<Hdf5Tables> tables;         // output.tables: hdf5, in place of frames.csv
   std::optional<Laboratory<D>> laboratory;  // the scene's `measure`
   GrowingOutputs growing;
 
@@ -321,13 +413,22 @@ struct RunFiles {
         cdes_csv(opt.out_dir / "cdes.csv"),
         elements_csv(opt.out_dir / "elements.csv"),
         springs_csv(opt.out_dir / "pore_springs.csv") {
-    growing.files = {{"series.csv", &series},
-                     {"frames.csv", &frames},
-                     {"metrics.csv", &metrics_csv},
-                     {"cdes.csv", &cdes_csv}};
-    if (sim.scene().contacts) {
-      contacts_csv.emplace(opt.out_dir / "contacts.csv");
-      growing.files.emplace_back("contacts.csv", &*contacts_csv);
+    growing.files = {
+        {"series.csv", &series}, {"metrics.csv", &metrics_csv}, {"cdes.csv", &cdes_csv}};
+    if (sim.scene().tables_hdf5) {
+      // frames.h5 in place of frames.csv and contacts.csv (its frames.csv.partial stays
+      // empty and is removed).
+      tables.emplace(opt.out_dir / "frames.h5");
+      tables->define("frames", frame_columns<D>());
+      if (sim.scene().contacts) tables->define("contacts", contact_columns<D>());
+      tables->define("frame_index", kFrameIndex);
+      growing.tables = &*tables;
+    } else {
+      growing.files.emplace_back("frames.csv", &frames);
+      if (sim.scene().contacts) {
+        contacts_csv.emplace(opt.out_dir / "contacts.csv");
+        growing.files.emplace_back("contacts.csv", &*contacts_csv);
+      }
     }
     if (!opt.resolved_yaml.empty()) {
       resolved.emplace(opt.out_dir / "scene.resolved.yaml");
@@ -342,7 +443,7 @@ struct RunFiles {
   void write_headers(const Scene<D>& scene) {
     write_series_header(series.out(), scene);
     FractureMetrics<D>::write_header(metrics_csv.out(), cdes_csv.out());
-    frames.out() << frame_header<D>();
+    if (!tables) frames.out() << frame_header<D>();
     if (contacts_csv) write_contacts_header();
   }
   // id_j of a planar wall is -1 - its index in planar_walls.
@@ -357,18 +458,25 @@ struct RunFiles {
               bool frame) {
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
     write_series_row(series.out(), sim, b, laboratory ? &*laboratory : nullptr);
-    if (frame) write_frame(frames.out(), sim, b);
-    if (frame && contacts_csv) write_contacts(contacts_csv->out(), sim);
+    if (frame) write_frame_rows(sim, b);
     if (frame && vtk) vtk->write_frame(sim, b);
     metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
     result.bodies = b.count;
   }
+  // A frame's rows: frames.csv and contacts.csv (output.contacts), or frames.h5's tables.
+  void write_frame_rows(const Simulation<D>& sim, const Bodies& b) {
+    if (tables) {
+      append_frame(*tables, sim, b, sim.scene().contacts);
+      return;
+    }
+    write_frame(frames.out(), sim, b);
+    if (contacts_csv) write_contacts(contacts_csv->out(), sim);
+  }
   // A frame alone, where the series has its row already (a stop between frames).
   void record_frame(const Simulation<D>& sim) {
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
-    write_frame(frames.out(), sim, b);
-    if (contacts_csv) write_contacts(contacts_csv->out(), sim);
+    write_frame_rows(sim, b);
     if (vtk) vtk->write_frame(sim, b);
   }
 
@@ -405,7 +513,13 @@ struct RunFiles {
     fs::remove(out_dir / "stopped.json");
     if (!contacts_csv) fs::remove(out_dir / "contacts.csv");
     series.commit();
-    frames.commit();
+    if (tables) {
+      tables->commit();
+      fs::remove(out_dir / "frames.csv");
+    } else {
+      frames.commit();
+      fs::remove(out_dir / "frames.h5");
+    }
     breaks.commit();
     metrics_csv.commit();
     elements_csv.commit();
@@ -431,6 +545,7 @@ bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, 
   r.pod(result.max_balance_error);
   r.pod(result.bodies);
   r.pod(result.wall_seconds);
+  r.pod(result.step_seconds);
   if (r.pod<std::uint8_t>() != (files.vtk ? 1 : 0))
     throw std::runtime_error("checkpoint does not match the scene (output.vtk)");
   if (files.vtk) files.vtk->restore(r, dir / "vtk");
@@ -442,7 +557,17 @@ bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, 
   }
   // An output a later stage turns on (output.contacts) starts at its header.
   auto& growing = files.growing.files;
+  // The frames' form stays as the run began (frames.csv or frames.h5).
+  const bool had_tables = std::filesystem::exists(dir / "lengths.bin")
+                              ? !std::filesystem::exists(opt.out_dir / "frames.csv")
+                              : std::filesystem::exists(dir / "frames.h5");
+  if (had_tables != files.tables.has_value())
+    throw ConfigError(opt.out_dir.string(), {}, "output.tables",
+                      std::string("the checkpoint's frames are in ") +
+                          (had_tables ? "frames.h5" : "frames.csv") +
+                          "; a later stage keeps output.tables as the run began");
   if (!std::filesystem::exists(dir / "lengths.bin")) {
+    if (files.tables) files.tables->restore(dir / "frames.h5");
     for (auto& [name, f] : growing) {
       if (name == "contacts.csv" && !std::filesystem::exists(dir / name))
         files.write_contacts_header();
@@ -467,6 +592,13 @@ bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, 
   for (std::uint64_t k = 0; k < n_files; ++k) {
     const std::string name = lr.str(64);
     length[name] = lr.pod<std::uint64_t>();
+  }
+  if (files.tables) {
+    std::map<std::string, std::uint64_t> rows;
+    for (const auto& [name, n] : length)
+      if (name.rfind(kTablesPrefix, 0) == 0)
+        rows[name.substr(std::string(kTablesPrefix).size())] = n;
+    files.tables->restore(opt.out_dir / "frames.h5", rows);
   }
   for (auto& [name, f] : growing) {
     if (!length.count(name)) {
@@ -583,7 +715,10 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
   metrics.write_json(js, sim);
   js << ",\n  \"timing\": {\n    \"wall_time_s\": " << num(result.wall_seconds)
      << ",\n    \"element_steps_per_second\": "
-     << num(result.wall_seconds > 0 ? element_steps / result.wall_seconds : 0.0) << "\n  }\n}\n";
+     << num(result.wall_seconds > 0 ? element_steps / result.wall_seconds : 0.0)
+     << ",\n    \"step_time_s\": " << num(result.step_seconds)
+     << ",\n    \"output_time_s\": " << num(result.wall_seconds - result.step_seconds)
+     << "\n  }\n}\n";
 }
 
 // The run loop: from the start (or a checkpoint) to time.end, recording at the output
@@ -684,7 +819,10 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
                                   next_multiple(scene.check_every)});
     if (checkpoint_every) next = std::min(next, next_multiple(checkpoint_every));
     if (stop_step > now) next = std::min(next, stop_step);
+    const auto stepping = std::chrono::steady_clock::now();
     sim.advance(next - now);
+    result.step_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - stepping).count();
     progress.update(sim.steps());
     // time.stop_at_rest, read at the series samples only, so that where a run ends does
     // not depend on how it was staged or checkpointed.

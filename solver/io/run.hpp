@@ -43,6 +43,7 @@ struct RunResult {
   bool at_rest = false;  // finished before time.end: the medium came to rest (stop_at_rest)
   std::int64_t steps = 0;
   double wall_seconds = 0;
+  double step_seconds = 0;  // of them, in the steps (the rest: outputs and checkpoints)
   double max_balance_error = 0;
   int bodies = 0;
   std::size_t breaks = 0;

@@ -193,10 +193,11 @@ struct Scene {
   std::optional<ValueOrigin> dt_origin;
   double series_interval = 0;
   double frame_interval = 0;
-  bool vtk = false;        // also write ParaView files (vtk/*.vtp, vtk/frames.pvd) at frame times
-  bool vtk_binary = true;  // output.vtk_format: binary (appended, zlib) or ascii
-  bool contacts = false;   // every pair force at frame times into contacts.csv (large)
-  double skin = 0;         // neighbour-list skin, m (0: automatic_skin)
+  bool vtk = false;          // also write ParaView files (vtk/*.vtp, vtk/frames.pvd) at frame times
+  bool vtk_binary = true;    // output.vtk_format: binary (appended, zlib) or ascii
+  bool tables_hdf5 = false;  // output.tables: frames (and contacts) in frames.h5, not CSV
+  bool contacts = false;     // every pair force at frame times into contacts.csv (large)
+  double skin = 0;           // neighbour-list skin, m (0: automatic_skin)
   double overlap_tolerance = 0.01;  // initial overlap allowed, fraction of the smaller radius
   double energy_growth = 0.5;       // stop when created energy exceeds this fraction of the budget
   double max_overlap = 0.5;         // stop when two elements overlap by more than this x smaller r

@@ -424,13 +424,19 @@ void SceneBuilder<D>::read_numerics() {
   scene.frame_interval = scene.t_end / 10;
   if (const auto o = root_["output"]) {
     in.only_keys(o, "output",
-                 {"series_interval", "frame_interval", "vtk", "vtk_format", "contacts"});
+                 {"series_interval", "frame_interval", "vtk", "vtk_format", "tables", "contacts"});
     scene.vtk = in.boolean(o, "output", "vtk", false);
     if (const auto f = o["vtk_format"]) {
       const std::string format = in.text(f, "output.vtk_format");
       if (format != "binary" && format != "ascii")
         in.fail(f, "output.vtk_format", "is '" + format + "'; expected binary or ascii");
       scene.vtk_binary = format == "binary";
+    }
+    if (const auto f = o["tables"]) {
+      const std::string format = in.text(f, "output.tables");
+      if (format != "csv" && format != "hdf5")
+        in.fail(f, "output.tables", "is '" + format + "'; expected csv or hdf5");
+      scene.tables_hdf5 = format == "hdf5";
     }
     scene.contacts = in.boolean(o, "output", "contacts", false);
     if (o["series_interval"]) scene.series_interval = in.positive(o, "output", "series_interval");

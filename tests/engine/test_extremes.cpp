@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "core/errors.hpp"
@@ -41,14 +42,17 @@ Outcome run_at(double fraction, bool force, int steps, double* error = nullptr) 
   const double crit = critical_time_step(test::scene_from(kLattice)).dt;
   char dt[64];
   std::snprintf(dt, sizeof dt, "time.dt=%.17g", fraction * crit);
-  Scene<2> scene;
+  Scene<2> scene =
+      test::scene_from(kLattice, {dt, force ? "time.force_dt=true" : "time.force_dt=false"});
+  kick(scene);
+  // The set-up refuses a scene's dt above the critical step (where it computes it).
+  std::optional<Simulation<2>> run;
   try {
-    scene = test::scene_from(kLattice, {dt, force ? "time.force_dt=true" : "time.force_dt=false"});
+    run.emplace(scene);
   } catch (const ConfigError&) {
     return Outcome::Refused;
   }
-  kick(scene);
-  Simulation<2> sim(scene);
+  auto& sim = *run;
   double worst = 0;
   try {
     while (sim.steps() < steps) {

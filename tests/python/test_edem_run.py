@@ -11,6 +11,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "python"))
 import edem_run  # noqa: E402
+import pandas as pd  # noqa: E402
 
 SOLVER = sys.argv.pop(1) if len(sys.argv) > 1 else str(ROOT / "build/release/solver/edem")
 
@@ -69,6 +70,76 @@ class Reader(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             with self.assertRaises(FileNotFoundError):
                 edem_run.Run(d)
+
+
+
+class Hdf5Tables(unittest.TestCase):
+    """output.tables: hdf5 against the CSVs of the same run: the same columns and values
+    (the CSVs read back exactly, with pandas' round-trip parser), a stopped and resumed
+    run and a finished run continued give one run's tables, and two runs the same bytes."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.root = Path(cls.tmp.name)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def run_scene(self, name, *args):
+        out = self.root / name
+        subprocess.run([SOLVER, "run", str(ROOT / "configs/scenes/fig10_irregular.yaml"), "--out",
+                        str(out), "--set", "output.contacts=true", "--set",
+                        "output.frame_interval=0.25", "-q", *args], check=True)
+        return out
+
+    def tables(self, out):
+        h5 = out / "frames.h5"
+        return {t: edem_run.read_h5_table(h5, t) for t in ("frames", "contacts", "frame_index")}
+
+    def test_the_tables_hold_the_csvs_columns_and_values(self):
+        csv = self.run_scene("csv", "--set", "time.end=1.0")
+        h5 = self.run_scene("h5", "--set", "time.end=1.0", "--set", "output.tables=hdf5")
+        self.assertFalse((h5 / "frames.csv").exists())
+        self.assertFalse((h5 / "contacts.csv").exists())
+        a, b = edem_run.Run(csv), edem_run.Run(h5)
+        for name in ("frames", "contacts"):
+            exact = pd.read_csv(csv / f"{name}.csv", float_precision="round_trip")
+            got = getattr(b, name)
+            self.assertEqual(list(got.columns), list(exact.columns), name)
+            self.assertTrue(got.equals(exact), name)  # values and dtypes
+            self.assertGreater(len(got), 100, name)
+        self.assertEqual(list(a.times()), list(b.times()))
+        last = b.times()[-1]
+        sa, sb = a.state(last), edem_run.Run(h5).state(last)  # the indexed read
+        self.assertEqual(len(sa), len(sb))
+        self.assertTrue(sb[["id", "body", "r"]].equals(sa[["id", "body", "r"]]))
+        self.assertTrue(((sb["x"] - sa["x"]).abs() <= 1e-15 * (1 + sa["x"].abs())).all())
+        again = self.run_scene("h5_again", "--set", "time.end=1.0", "--set", "output.tables=hdf5")
+        self.assertEqual((h5 / "frames.h5").read_bytes(), (again / "frames.h5").read_bytes())
+
+    def test_stopped_resumed_and_continued_runs_give_one_runs_tables(self):
+        full = self.run_scene("full", "--set", "time.end=1.5", "--set", "output.tables=hdf5")
+        part = self.run_scene("part", "--set", "time.end=1.5", "--set", "output.tables=hdf5",
+                              "--stop-at", "0.5")
+        subprocess.run([SOLVER, "run", "--resume", str(part), "-q"], check=True)
+        staged = self.run_scene("staged", "--set", "time.end=0.75", "--set", "output.tables=hdf5",
+                                "--final-checkpoint")
+        subprocess.run([SOLVER, "run", "--resume", str(staged), "--set", "time.end=1.5", "-q"],
+                       check=True)
+        want = self.tables(full)
+        for out in (part, staged):
+            got = self.tables(out)
+            for t in want:
+                self.assertTrue(got[t].equals(want[t]), (out.name, t))
+        # A later stage may not switch the frames' form.
+        kept = self.run_scene("kept", "--set", "time.end=0.25", "--set", "output.tables=hdf5",
+                              "--final-checkpoint")
+        r = subprocess.run([SOLVER, "run", "--resume", str(kept), "--set", "time.end=0.5",
+                            "--set", "output.tables=csv", "-q"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("output.tables", r.stderr)
 
 
 if __name__ == "__main__":
