@@ -6,6 +6,12 @@ solver: build/release/solver/edem
 # The throughput benchmark runs lattices of 1e3, 1e4, ... elements up to this.
 throughput_max_elements: 10000
 throughput_repetitions: 1
+# The whole-run timing, small: 200 steps, a frame every 100.
+run_throughput:
+  sizes_2d: [1000, 10000]
+  sizes_3d: [1000, 10000]
+  steps: 200
+  frame_every: 100
 # One round of each peer comparison (LAMMPS, YADE): the rules run, the ratios are rough.
 peer_rounds: 1
 

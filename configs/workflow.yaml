@@ -10,6 +10,13 @@ solver: build/release/solver/edem
 throughput_max_elements: 1000000
 # Each throughput benchmark runs this many times, interleaved; the median is plotted.
 throughput_repetitions: 3
+# Whole runs with their outputs (frames in HDF5, ParaView on) against their steps alone:
+# lattices of these sizes, 1,000 steps with a frame every 1,000 (issue 33's goal).
+run_throughput:
+  sizes_2d: [10000, 100000, 1000000]
+  sizes_3d: [10000, 100000, 1000000]
+  steps: 1000
+  frame_every: 1000
 
 # Each paper scene's fracture process as a GIF (workflow/rules/animations.smk).
 animation: {frames: 80, fps: 10, dpi: 80}

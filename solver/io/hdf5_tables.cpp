@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <system_error>
 #include <type_traits>
@@ -13,7 +14,6 @@ namespace fs = std::filesystem;
 namespace {
 
 static_assert(std::is_same_v<hid_t, std::int64_t>, "HDF5 1.10 or later");
-constexpr hsize_t kChunk = 65536;
 
 // HDF5 calls return a negative value on failure: one error naming the file, and HDF5's
 // own error stack kept off the terminal (H5Eset_auto in the constructor).
@@ -76,9 +76,11 @@ void Hdf5Tables::close() {
   file_ = -1;
 }
 
-void Hdf5Tables::define(const std::string& table, std::vector<Column> columns) {
+void Hdf5Tables::define(const std::string& table, std::vector<Column> columns,
+                        std::size_t rows_per_append) {
   Table& t = tables_[table];
   t.columns = std::move(columns);
+  t.rows_per_append = rows_per_append;
   if (H5Lexists(file_, table.c_str(), H5P_DEFAULT) > 0) {
     open_table(table, t);
     return;
@@ -95,7 +97,8 @@ void Hdf5Tables::define(const std::string& table, std::vector<Column> columns) {
   const hsize_t zero = 0, unlimited = H5S_UNLIMITED;
   const hid_t space = H5Screate_simple(1, &zero, &unlimited);
   const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  H5Pset_chunk(dcpl, 1, &kChunk);
+  const hsize_t chunk = std::clamp<std::size_t>(rows_per_append, 64, 65536);
+  H5Pset_chunk(dcpl, 1, &chunk);
   H5Pset_shuffle(dcpl);
   H5Pset_deflate(dcpl, 1);
   H5Pset_obj_track_times(dcpl, false);
@@ -172,7 +175,7 @@ void Hdf5Tables::restore(const fs::path& from,
   // turned on by a later stage).
   auto defined = std::move(tables_);
   tables_.clear();
-  for (auto& [name, t] : defined) define(name, std::move(t.columns));
+  for (auto& [name, t] : defined) define(name, std::move(t.columns), t.rows_per_append);
   for (const auto& [name, n] : lengths) {
     const auto it = tables_.find(name);
     if (it == tables_.end()) continue;

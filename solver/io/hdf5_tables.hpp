@@ -1,7 +1,7 @@
 // Tables of named columns in one HDF5 file, for the frames and contacts of large runs
 // (output.tables: hdf5): the CSVs' columns, doubles in full precision. Each table is a
-// group holding one extendable 1-D dataset per column (chunks of 65,536 rows, byte
-// shuffle and deflate level 1) and its column order as the attribute `columns`; a column
+// group holding one extendable 1-D dataset per column (chunked, byte shuffle and deflate
+// level 1) and its column order as the attribute `columns`; a column
 // of labels (contacts' kind) is stored as small integer codes with the labels, comma
 // separated, in its attribute `labels`. No object records a time, so a run's file is the
 // same bytes every time.
@@ -34,8 +34,11 @@ class Hdf5Tables {
   Hdf5Tables& operator=(const Hdf5Tables&) = delete;
   ~Hdf5Tables();
 
-  // A table and its columns, created empty if the file has no such table.
-  void define(const std::string& table, std::vector<Column> columns);
+  // A table and its columns, created empty if the file has no such table, in chunks of
+  // about `rows_per_append` rows (from 64 to 65,536): a frame's rows fill whole chunks, and
+  // an append does not recompress a mostly empty one.
+  void define(const std::string& table, std::vector<Column> columns,
+              std::size_t rows_per_append = 65536);
   // n rows: for column c, values[c] points at n doubles (Real) or n int64s (Integer,
   // Label).
   void append(const std::string& table, std::size_t n, const std::vector<const void*>& values);
@@ -56,6 +59,7 @@ class Hdf5Tables {
     std::vector<std::int64_t> datasets;  // hid_t, one per column
     std::int64_t group = -1;
     std::uint64_t rows = 0;
+    std::size_t rows_per_append = 65536;
   };
   void open(bool create);
   void close();

@@ -419,9 +419,10 @@ struct RunFiles {
       // frames.h5 in place of frames.csv and contacts.csv (its frames.csv.partial stays
       // empty and is removed).
       tables.emplace(opt.out_dir / "frames.h5");
-      tables->define("frames", frame_columns<D>());
-      if (sim.scene().contacts) tables->define("contacts", contact_columns<D>());
-      tables->define("frame_index", kFrameIndex);
+      const std::size_t n = sim.state().size();
+      tables->define("frames", frame_columns<D>(), n);
+      if (sim.scene().contacts) tables->define("contacts", contact_columns<D>(), 3 * n);
+      tables->define("frame_index", kFrameIndex, 64);
       growing.tables = &*tables;
     } else {
       growing.files.emplace_back("frames.csv", &frames);

@@ -303,7 +303,8 @@ class QuickRun(unittest.TestCase):
                  "fig10_voronoi", "fig11_voronoi_elements",
                  "fig03_cases_3d", "fig04_3d", "fig10_slope_3d", "fig11b_velocity_3d"]
         names += [f"sweep_{s}" for s in self.config["sweeps"]]
-        names += ["speed_accuracy", "throughput", "column_collapse", "column_collapse_3d",
+        names += ["speed_accuracy", "throughput", "run_throughput", "column_collapse",
+                  "column_collapse_3d",
                   "angle_of_repose", "lab_stress_strain", "lab_failure", "lab_calibration"]
         for name in names:
             for ext in ("png", "pdf"):
@@ -406,6 +407,16 @@ class QuickRun(unittest.TestCase):
             self.assertIn(col, throughput.columns)
         self.assertTrue((throughput["element_steps_per_s"] > 0).all())
         self.assertEqual(set(throughput["dimension"]), {"2-D", "3-D"})  # issue 32
+        # Whole runs against their steps (issue 33): every size in both dimensions, the
+        # run loop no faster than its steps, and its outputs on disk.
+        whole = pd.read_csv(studies / "run_throughput.csv")
+        spec = self.config["run_throughput"]
+        self.assertEqual(sorted(whole[whole["dimension"] == "2-D"]["elements"]),
+                         sorted(round(n ** 0.5) ** 2 for n in spec["sizes_2d"]))
+        self.assertEqual(len(whole[whole["dimension"] == "3-D"]), len(spec["sizes_3d"]))
+        self.assertTrue((whole["whole_over_steps"] >= 1).all())
+        self.assertTrue((whole["frames_h5_bytes_per_element_frame"] > 0).all())
+        self.assertTrue((whole["vtk_bytes_per_element_frame"] > 0).all())
         # The column collapse: one row a column, the runout and height normalised by L0,
         # the deposit at rest by the end, and a fit for each quantity and regime.
         collapse = pd.read_csv(studies / "column_collapse.csv")
@@ -465,13 +476,13 @@ class QuickRun(unittest.TestCase):
                      "fig11d_force_chains.png"]:
             self.assertIn(name, html)
         # One caption per figure: 18 paper figures (the force chains, the random medium's
-        # two and the four 3-D ones too), the sweeps, 5 studies (speed and accuracy,
-        # throughput, the column collapse in 2-D and 3-D, the angle of repose), the 3
+        # two and the four 3-D ones too), the sweeps, 6 studies (speed and accuracy,
+        # throughput, whole runs, the column collapse in 2-D and 3-D, the angle of repose), the 3
         # laboratory figures (stress-strain, failure, calibration), the animations.
         for name in ["lab_stress_strain.png", "lab_failure.png", "lab_calibration.png"]:
             self.assertIn(name, html)
         self.assertEqual(html.count('"caption": "<p>'),
-                         18 + len(self.config["sweeps"]) + 5 + 3 + len(self.config["scenes"]))
+                         18 + len(self.config["sweeps"]) + 6 + 3 + len(self.config["scenes"]))
         self.assertIn("workflow-quick.yaml", html)
 
     def test_second_run_does_nothing(self):

@@ -94,6 +94,53 @@ rule throughput_figure:
         "../scripts/throughput_figure.py"
 
 
+# Whole runs with their outputs (issue 33): settling lattices of each size, 2-D and 3-D,
+# with frames and contacts in HDF5 and the ParaView files on, against the same runs'
+# steps alone (summary.json's timing), and their set-up per element. Holds both cores, as
+# the other timing rules do.
+RUN_THROUGHPUT = config.get("run_throughput", {})
+
+
+rule run_throughput:
+    input:
+        solver=SOLVER,
+    output:
+        f"{RESULTS}/studies/run_throughput.csv",
+    params:
+        sizes_2d=RUN_THROUGHPUT.get("sizes_2d", [1000, 10000]),
+        sizes_3d=RUN_THROUGHPUT.get("sizes_3d", [1000, 10000]),
+        steps=RUN_THROUGHPUT.get("steps", 200),
+        frame_every=RUN_THROUGHPUT.get("frame_every", 100),
+    log:
+        f"{RESULTS}/logs/run_throughput.log",
+    threads: 2
+    resources:
+        mem_mb=6000,
+        runtime=30,
+    script:
+        "../scripts/run_throughput.py"
+
+
+rule run_throughput_figure:
+    input:
+        f"{RESULTS}/studies/run_throughput.csv",
+    output:
+        figures=[
+            report(
+                f"{FIGURES}/run_throughput.png",
+                caption="../report/run_throughput_figure.rst",
+                category="Speed and accuracy",
+            ),
+            f"{FIGURES}/run_throughput.pdf",
+        ],
+    params:
+        scripts=SCRIPTS,
+    log:
+        f"{RESULTS}/logs/run_throughput_figure.log",
+    script:
+        "../scripts/run_throughput_figure.py"
+
+
 # Optional: edem beside LAMMPS on the identical lattice (skipped where lmp is absent).
 rule lammps_compare:
     input:

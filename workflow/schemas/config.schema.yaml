@@ -88,6 +88,15 @@ properties:
     minimum: 1
     default: 3
     description: runs of each throughput benchmark, interleaved at random; their median is plotted
+  run_throughput:
+    type: object
+    additionalProperties: false
+    properties:
+      sizes_2d: {type: array, items: {type: integer, minimum: 4}}
+      sizes_3d: {type: array, items: {type: integer, minimum: 8}}
+      steps: {type: integer, minimum: 1}
+      frame_every: {type: integer, minimum: 1}
+    description: the whole-run timing (rule run_throughput), lattice sizes in 2-D and 3-D, steps and the steps between frames
   peer_rounds:
     type: integer
     minimum: 1

@@ -223,6 +223,19 @@ class VtkReadBack(unittest.TestCase):
             kinds = {"element_spring": 0, "planar_wall": 1, "pore_spring": 2}
             self.assertEqual(cell["kind"][2], [kinds[r["kind"]] for r in now])
             self.assertEqual(cell["normal_force"][2], [float(r["fn"]) for r in now])
+            # Each line from element i's centre to element j's, or to the contact point
+            # on a planar wall (the points: the elements' centres, then the wall points).
+            xyz, ends = sec["Points"]["position"][2], sec["Lines"]["connectivity"][2]
+            at = {int(r["id"]): (float(r["x"]), float(r["y"]))
+                  for r in rows(self.out / "frames.csv") if float(r["time"]) == t}
+            point = lambda q: (xyz[3 * q], xyz[3 * q + 1])
+            self.assertEqual(int(piece.get("NumberOfPoints")),
+                             len(at) + sum(r["kind"] == "planar_wall" for r in now))
+            for k, r in enumerate(now):
+                self.assertEqual(point(ends[2 * k]), at[int(r["id_i"])], (t, k))
+                far = ((float(r["x"]), float(r["y"])) if r["kind"] == "planar_wall"
+                       else at[int(r["id_j"])])
+                self.assertEqual(point(ends[2 * k + 1]), far, (t, k))
         # The planar walls once, one line each.
         walls, _ = read_piece(self.out / "vtk/planar_walls.vtp")
         import json
