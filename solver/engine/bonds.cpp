@@ -142,7 +142,7 @@ template <bool Energy>
   }
 }
 
-// Springs [lo, hi), with their fracture checks (2-D here; 3-D below). The state is read through
+// Springs [lo, hi), with their fracture checks. The state is read through
 // local pointers and the tallies kept in a local copy (the same additions in the same order), so
 // that nothing is reloaded after each force write. Without `Energy` the stored energy is left out,
 // as in the contact loops. `OneSet`: every spring is of set 0, one the short kernel takes, whose
@@ -158,77 +158,59 @@ template <int D>
 template <bool Energy, bool OneSet>
 void Bonds<D>::short_kernel(std::size_t lo, std::size_t hi, const Target<D>& t,
                             const PairContext<D>& c) {
-  if constexpr (D == 2) {
-    const auto& s = *c.state;
-    const Vec<D>* x = s.x.data();
-    const Rotation<D>* rotation = s.rotation.data();
-    const std::uint8_t* lean = lean_sets_.data();
-    const law::BondCoef<double>* coefs = coefs_.data();
-    const law::BondCoef<double> coef0 = coefs_[0];
-    PoreSpring<D>* springs = springs_.data();
-    ElementSum<D>* sum = t.sum;
-    SpringTally tally = *t.tally;
-    for (std::size_t k = lo; k < hi; ++k) {
-      // The springs are read in order: ask for them well ahead (the hardware
-      // prefetcher alone leaves the loop waiting on them from 1e5 elements).
-      __builtin_prefetch(springs + k + 16, 0);
-      auto& p = springs[k];
-      if (!p.intact) continue;
-      const int i = p.i, j = p.j;
-      const Vec<D> dx = x[j] - x[i];
-      const auto line = law::line_of<double, D>(dx, dx.squaredNorm());
-      const double turn = advance_turn(p, line.n);
-      if (OneSet || lean[p.set] != 0) {
-        const law::BondCoef<double>& coef = OneSet ? coef0 : coefs[p.set];
+  const auto& s = *c.state;
+  const Vec<D>* x = s.x.data();
+  const Rotation<D>* rotation = s.rotation.data();
+  const std::uint8_t* lean = lean_sets_.data();
+  const law::BondCoef<double>* coefs = coefs_.data();
+  const law::BondCoef<double> coef0 = coefs_[0];
+  PoreSpring<D>* springs = springs_.data();
+  ElementSum<D>* sum = t.sum;
+  SpringTally tally = *t.tally;
+  // The springs are read in order: ask for them well ahead (the hardware prefetcher alone
+  // leaves the loop waiting on them from 1e5 elements), about 1.3 kB.
+  constexpr std::size_t ahead = D == 2 ? 16 : 8;
+  for (std::size_t k = lo; k < hi; ++k) {
+    __builtin_prefetch(springs + k + ahead, 0);
+    auto& p = springs[k];
+    if (!p.intact) continue;
+    const int i = p.i, j = p.j;
+    const Vec<D> dx = x[j] - x[i];
+    double turn = 0;  // 2-D: the line's turn, its reference moved on first
+    [[maybe_unused]] law::Line<double, D> line;
+    if constexpr (D == 2) {
+      line = law::line_of<double, D>(dx, dx.squaredNorm());
+      turn = advance_turn(p, line.n);
+    }
+    if (OneSet || lean[p.set] != 0) {
+      const law::BondCoef<double>& coef = OneSet ? coef0 : coefs[p.set];
+      const auto add = [&](const auto& f) {
+        if constexpr (Energy) tally.elastic_pore += f.elastic;
+        sum[i].force += f.on_i;
+        sum[j].force -= f.on_i;
+        sum[i].moment += f.moment_i;
+        sum[j].moment += f.moment_j;
+      };
+      if constexpr (D == 2) {
         const law::BondRest<double> rest = law::bond_rest(p);
         const auto f =
             law::bond_springs<double>(coef, rest, line.d, line.n, turn, rotation[i], rotation[j]);
         if (law::clear_of_breaks<double>(coef, rest, f, line.d)) {
-          if constexpr (Energy) tally.elastic_pore += f.elastic;
-          sum[i].force += f.on_i;
-          sum[j].force -= f.on_i;
-          sum[i].moment += f.moment_i;
-          sum[j].moment += f.moment_j;
+          add(f);
           continue;
         }
-      }
-      reference<Energy>(k, turn, t, tally, c);
-    }
-    *t.tally = tally;
-  } else {
-    // Between spheres (sphere_bond.hpp): the springs alone for an undamped spring clear
-    // of both break criteria by the margin, the reference law for every other.
-    const auto& s = *c.state;
-    const Vec<D>* x = s.x.data();
-    const Rotation<D>* q = s.rotation.data();
-    const std::uint8_t* lean = lean_sets_.data();
-    const law::BondCoef<double>* coefs = coefs_.data();
-    const law::BondCoef<double> coef0 = coefs_[0];
-    PoreSpring<D>* springs = springs_.data();
-    ElementSum<D>* sum = t.sum;
-    SpringTally tally = *t.tally;
-    for (std::size_t k = lo; k < hi; ++k) {
-      __builtin_prefetch(springs + k + 8, 0);
-      auto& p = springs[k];
-      if (!p.intact) continue;
-      const int i = p.i, j = p.j;
-      if (OneSet || lean[p.set] != 0) {
-        const law::BondCoef<double>& coef = OneSet ? coef0 : coefs[p.set];
+      } else {
         const auto f = law::sphere_bond_springs<double>(
-            coef, law::sphere_bond_rest(p), Vec<D>(x[j] - x[i]), law::quat(q[i]), law::quat(q[j]));
+            coef, law::sphere_bond_rest(p), dx, law::quat(rotation[i]), law::quat(rotation[j]));
         if (law::sphere_bond_clear<double>(coef, p.d0, f)) {
-          if constexpr (Energy) tally.elastic_pore += f.elastic;
-          sum[i].force += f.on_i;
-          sum[j].force -= f.on_i;
-          sum[i].moment += f.moment_i;
-          sum[j].moment += f.moment_j;
+          add(f);
           continue;
         }
       }
-      reference<Energy>(k, 0.0, t, tally, c);
     }
-    *t.tally = tally;
+    reference<Energy>(k, turn, t, tally, c);
   }
+  *t.tally = tally;
 }
 
 // The scalar bond loop's instances.
