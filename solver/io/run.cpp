@@ -8,8 +8,10 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -20,6 +22,7 @@
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "io/build_info.hpp"
+#include "io/frame_snapshot.hpp"
 #include "io/hdf5_tables.hpp"
 #include "io/progress.hpp"
 #include "io/vtk_output.hpp"
@@ -117,9 +120,9 @@ const char* frame_header() {
 }
 
 template <int D>
-void write_frame(std::ostream& o, const Simulation<D>& sim, const Bodies& bodies) {
-  const auto& s = sim.state();
-  const std::string t = num_time(sim.time(), sim.scene().dt);
+void write_frame(std::ostream& o, const FrameSnapshot<D>& s) {
+  const auto& bodies = s;  // body_of
+  const std::string t = num_time(s.time, s.dt);
   for (std::size_t i = 0; i < s.size(); ++i) {
     if constexpr (D == 2) {
       o << t << ',' << s.id[i] << ',' << num(s.x[i].x()) << ',' << num(s.x[i].y()) << ','
@@ -199,10 +202,9 @@ constexpr std::array<const char*, 17> kRunOutputs{
 // Every pair force at a frame time (output.contacts): element-springs at contacts, with
 // planar walls, and intact pore-springs; one row each.
 template <int D>
-void write_contacts(std::ostream& o, const Simulation<D>& sim) {
-  const auto& s = sim.state();
-  const std::string t = num_time(sim.time(), sim.scene().dt);
-  for (const auto& f : sim.pair_forces()) {
+void write_contacts(std::ostream& o, const FrameSnapshot<D>& s) {
+  const std::string t = num_time(s.time, s.dt);
+  for (const auto& f : s.forces) {
     const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
     o << t << ','
       << (wall                                       ? "planar_wall"
@@ -250,10 +252,10 @@ const std::vector<Hdf5Tables::Column> kFrameIndex{
 // One frame's rows (and contacts', with output.contacts) into the tables. The time is the
 // CSV's (num_time) as read back, so both forms give a reader the same numbers.
 template <int D>
-void append_frame(Hdf5Tables& h, const Simulation<D>& sim, const Bodies& bodies, bool contacts) {
-  const auto& s = sim.state();
+void append_frame(Hdf5Tables& h, const FrameSnapshot<D>& s, bool contacts) {
+  const auto& bodies = s;  // body_of
   const std::size_t n = s.size();
-  const double t = std::stod(num_time(sim.time(), sim.scene().dt));
+  const double t = std::stod(num_time(s.time, s.dt));
   const std::int64_t first = static_cast<std::int64_t>(h.rows("frames"));
   const std::int64_t first_contact = contacts ? static_cast<std::int64_t>(h.rows("contacts")) : -1;
   std::vector<double> time(n, t);
@@ -281,7 +283,7 @@ void append_frame(Hdf5Tables& h, const Simulation<D>& sim, const Bodies& bodies,
   columns.push_back(body.data());
   h.append("frames", n, columns);
   if (contacts) {
-    const auto forces = sim.pair_forces();
+    const auto& forces = s.forces;
     const std::size_t m = forces.size();
     std::vector<double> ct(m, t), fn(m), ft(m);
     std::vector<std::vector<double>> at(D, std::vector<double>(m));
@@ -403,6 +405,8 @@ struct RunFiles {
   std::optional<Hdf5Tables> tables;         // output.tables: hdf5, in place of frames.csv
   std::optional<Laboratory<D>> laboratory;  // the scene's `measure`
   GrowingOutputs growing;
+  // Last, so that it is destroyed first: a frame in writing ends before its files go.
+  FrameWriter writer;
 
   RunFiles(const Simulation<D>& sim, const RunOptions& opt)
       : series(opt.out_dir / "series.csv"),
@@ -459,26 +463,46 @@ struct RunFiles {
               bool frame) {
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
     write_series_row(series.out(), sim, b, laboratory ? &*laboratory : nullptr);
-    if (frame) write_frame_rows(sim, b);
-    if (frame && vtk) vtk->write_frame(sim, b);
+    if (frame) write_frame_files(sim, b);
     metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
     result.bodies = b.count;
   }
-  // A frame's rows: frames.csv and contacts.csv (output.contacts), or frames.h5's tables.
-  void write_frame_rows(const Simulation<D>& sim, const Bodies& b) {
-    if (tables) {
-      append_frame(*tables, sim, b, sim.scene().contacts);
-      return;
-    }
-    write_frame(frames.out(), sim, b);
-    if (contacts_csv) write_contacts(contacts_csv->out(), sim);
+  // A frame's files: its rows (frames.csv and contacts.csv with output.contacts, or
+  // frames.h5's tables) and its ParaView files, from a copy of the frame. A large frame
+  // (50,000 elements and more; the environment's EDEM_FRAME_THREAD_FROM may say another
+  // count) is written on the writer's thread while the run steps on: the same bytes.
+  static std::size_t frame_thread_from() {
+    static const std::size_t from = [] {
+      const char* e = std::getenv("EDEM_FRAME_THREAD_FROM");
+      return e ? static_cast<std::size_t>(std::strtoull(e, nullptr, 10)) : std::size_t{50000};
+    }();
+    return from;
   }
+  void write_frame_files(const Simulation<D>& sim, const Bodies& b) {
+    const bool contacts = sim.scene().contacts;
+    auto frame = std::make_shared<const FrameSnapshot<D>>(
+        snapshot(sim, b, vtk.has_value(), vtk.has_value() || contacts));
+    auto job = [this, frame, contacts] {
+      if (tables) {
+        append_frame(*tables, *frame, contacts);
+      } else {
+        write_frame(frames.out(), *frame);
+        if (contacts_csv) write_contacts(contacts_csv->out(), *frame);
+      }
+      if (vtk) vtk->write_frame(*frame);
+    };
+    if (frame->size() >= frame_thread_from())
+      writer.submit(job);
+    else
+      job();
+  }
+  // Every frame written (before a checkpoint reads the files, and the commit).
+  void wait_for_frames() { writer.wait(); }
   // A frame alone, where the series has its row already (a stop between frames).
   void record_frame(const Simulation<D>& sim) {
     const Bodies b = find_bodies(sim.state(), sim.pore_springs());
-    write_frame_rows(sim, b);
-    if (vtk) vtk->write_frame(sim, b);
+    write_frame_files(sim, b);
   }
 
   // Every file into place, summary.json last: its presence marks a complete run. An
@@ -487,6 +511,7 @@ struct RunFiles {
   // takes the place of any earlier one; without it the run's checkpoints are removed.
   void commit(const std::filesystem::path& out_dir) {
     namespace fs = std::filesystem;
+    wait_for_frames();
     commit_outputs(out_dir);
     summary.commit();
     fs::remove_all(out_dir / "checkpoint");
@@ -499,6 +524,7 @@ struct RunFiles {
   // stopped.json (written into `summary`'s place as another file) in place of
   // summary.json, which a stopped run never has. The checkpoint stays, for --resume.
   void commit_stopped(const std::filesystem::path& out_dir, const std::string& stopped_json) {
+    wait_for_frames();
     commit_outputs(out_dir);
     AtomicFile stopped(out_dir / "stopped.json");
     stopped.out() << stopped_json;
@@ -755,6 +781,7 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   auto checkpoint = [&] {
+    files.wait_for_frames();
     result.wall_seconds = wall_now();
     write_checkpoint(opt, sim, metrics, result, files.growing, files.vtk);
   };
@@ -836,6 +863,7 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
     // The state a later stage continues from: before the last record, which a longer run
     // would write only where its intervals fall.
     if (last && opt.final_checkpoint) {
+      files.wait_for_frames();
       result.wall_seconds = wall_now();
       write_checkpoint(opt, sim, metrics, result, files.growing, files.vtk, true);
     }
@@ -844,6 +872,7 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
     if (result.at_rest) break;
   }
   progress.finish(sim.steps());
+  files.wait_for_frames();  // the last frame's writing is the run's time too
   result.wall_seconds = wall_now();
   result.steps = sim.steps();
   result.breaks = sim.breaks().size();

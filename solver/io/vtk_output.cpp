@@ -166,16 +166,16 @@ VtkSeries::~VtkSeries() {
 }
 
 template <int D>
-void VtkSeries::write_frame(const Simulation<D>& sim, const Bodies& bodies) {
-  const auto& s = sim.state();
-  const auto& springs = sim.pore_springs();
+void VtkSeries::write_frame(const FrameSnapshot<D>& frame) {
+  const auto& s = frame;
+  const auto& springs = frame.springs;
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06zu.vtp", frames_.size());
-  // Forces of each pore-spring now (the bond law's, bonds.hpp); zero for a broken one.
-  const auto loads = sim.pore_spring_forces();
-
+  // Forces of each pore-spring (the bond law's, bonds.hpp); zero for a broken one.
+  const auto& loads = frame.loads;
+  const auto& bodies = frame;  // body_of
   const std::size_t n = s.size(), m = springs.size();
-  VtpFile f(temp_ / name, binary_, sim.threads());
+  VtpFile f(temp_ / name, binary_, frame.threads);
   f.xml() << "  <PolyData>\n"
           << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"0\" NumberOfLines=\"" << m
           << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
@@ -216,10 +216,10 @@ void VtkSeries::write_frame(const Simulation<D>& sim, const Bodies& bodies) {
   f.array<I64>("offsets", 1, m, [&](auto k, I64* o) { o[0] = static_cast<I64>(2 * (k + 1)); });
   f.xml() << "      </Lines>\n    </Piece>\n  </PolyData>\n";
   f.finish();
-  frames_.emplace_back(sim.time(), name);
-  dt_ = sim.scene().dt;
-  write_contacts(sim);
-  if (frames_.size() == 1) write_planar_walls(sim);
+  frames_.emplace_back(frame.time, name);
+  dt_ = frame.dt;
+  write_contacts(frame);
+  if (frames_.size() == 1) write_planar_walls(frame);
 }
 
 namespace {
@@ -277,12 +277,12 @@ void write_segments(const fs::path& path, const Segments<D>& s, bool binary, int
 // per planar-wall contact: each centre once, not once per line (a contact file at 1e6
 // elements is half the size and takes half the time).
 template <int D>
-void VtkSeries::write_contacts(const Simulation<D>& sim) {
-  const auto& s = sim.state();
+void VtkSeries::write_contacts(const FrameSnapshot<D>& frame) {
+  const auto& s = frame;
   Segments<D> seg;
   std::vector<int> kind, id_i, id_j;
   std::vector<double> fn, ft;
-  const auto forces = sim.pair_forces();
+  const auto& forces = frame.forces;
   seg.points.assign(s.x.begin(), s.x.end());
   seg.ends.reserve(2 * forces.size());
   for (auto* v : {&kind, &id_i, &id_j}) v->reserve(forces.size());
@@ -306,22 +306,22 @@ void VtkSeries::write_contacts(const Simulation<D>& sim) {
   seg.reals = {{"normal_force", fn}, {"tangential_force", ft}};
   char name[32];
   std::snprintf(name, sizeof name, "contacts_%06zu.vtp", frames_.size() - 1);
-  write_segments(temp_ / name, seg, binary_, sim.threads());
-  contacts_.emplace_back(sim.time(), name);
+  write_segments(temp_ / name, seg, binary_, frame.threads);
+  contacts_.emplace_back(frame.time, name);
 }
 
 // The planar walls once, as line segments: a segment as itself, a plane as a line through
 // its point along it, twice as long as the model is wide; in 3-D a plane, rectangle or
 // triangle as its outline (a plane's a square about the model's centre).
 template <int D>
-void VtkSeries::write_planar_walls(const Simulation<D>& sim) {
-  const auto& s = sim.state();
+void VtkSeries::write_planar_walls(const FrameSnapshot<D>& frame) {
+  const auto& s = frame;
   Vec<D> lo = s.x[0], hi = s.x[0];
   for (const auto& x : s.x) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
   const double reach = 2 * (hi - lo).norm() + 1;
   Segments<D> seg;
   std::vector<int> index, material;
-  const auto& walls = sim.scene().planar_walls;
+  const auto& walls = frame.scene->planar_walls;
   using Kind = typename PlanarWall<D>::Kind;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const auto& wall = walls[w];
@@ -421,7 +421,7 @@ void VtkSeries::commit() {
   committed_ = true;
 }
 
-template void VtkSeries::write_frame<2>(const Simulation<2>&, const Bodies&);
-template void VtkSeries::write_frame<3>(const Simulation<3>&, const Bodies&);
+template void VtkSeries::write_frame<2>(const FrameSnapshot<2>&);
+template void VtkSeries::write_frame<3>(const FrameSnapshot<3>&);
 
 }  // namespace edem

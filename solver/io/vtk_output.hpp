@@ -10,8 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/bodies.hpp"
-#include "engine/simulation.hpp"
+#include "io/frame_snapshot.hpp"
 
 namespace edem {
 
@@ -29,7 +28,7 @@ class VtkSeries {
   // normal_force (compression positive), tangential_force, moment (2-D: about z; 3-D: its
   // magnitude on i), intact.
   template <int D>
-  void write_frame(const Simulation<D>& sim, const Bodies& bodies);
+  void write_frame(const FrameSnapshot<D>& frame);  // with its loads and forces
   void commit();
   // Checkpoints: the frames written so far into / back from `dir`, as second names
   // for the same files (hard links; copies where the file system has none).
@@ -39,9 +38,9 @@ class VtkSeries {
  private:
   std::filesystem::path final_, temp_;
   template <int D>
-  void write_contacts(const Simulation<D>& sim);
+  void write_contacts(const FrameSnapshot<D>& frame);
   template <int D>
-  void write_planar_walls(const Simulation<D>& sim);
+  void write_planar_walls(const FrameSnapshot<D>& frame);
   std::vector<std::pair<double, std::string>> frames_;    // time, file name
   std::vector<std::pair<double, std::string>> contacts_;  // time, file name
   bool binary_;

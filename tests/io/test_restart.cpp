@@ -114,6 +114,42 @@ TEST(Restart, StoppedAtHalfAndResumedGivesTheSameBytes) {
   }
 }
 
+// Frames written on their own thread while the run steps on (as from 50,000 elements;
+// here every frame, EDEM_FRAME_THREAD_FROM=1): the same bytes as written in the run's
+// thread, for a run and for a run stopped and resumed, with the tables in CSV and in HDF5.
+TEST(Restart, FramesWrittenOnTheirOwnThreadGiveTheSameBytes) {
+  for (const std::string tables : {"csv", "hdf5"}) {
+    SCOPED_TRACE(tables);
+    const auto one = fresh_dir("thr_one"), two = fresh_dir("thr_two"), half = fresh_dir("thr_half");
+    auto args = [&](const fs::path& out) {
+      auto a = run_args(out, "1.0", 1);
+      a.insert(a.end(), {"--set", "output.tables=" + tables});
+      return a;
+    };
+    ASSERT_EQ(wait_exit(spawn_edem(args(one))), 0);
+    setenv("EDEM_FRAME_THREAD_FROM", "1", 1);
+    ASSERT_EQ(wait_exit(spawn_edem(args(two))), 0);
+    auto stop = args(half);
+    stop.insert(stop.end(), {"--stop-at", "0.55"});
+    ASSERT_EQ(wait_exit(spawn_edem(stop)), 0);
+    ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", half.string()})), 0);
+    unsetenv("EDEM_FRAME_THREAD_FROM");
+    std::size_t compared = 0;
+    for (const auto& d : {two, half}) {
+      for (const auto& f : fs::recursive_directory_iterator(one)) {
+        if (!f.is_regular_file() || f.path().filename() == "summary.json") continue;
+        const auto other = d / fs::relative(f.path(), one);
+        if (tables == "hdf5" && d == half && f.path().filename() == "frames.h5")
+          continue;  // a resumed HDF5 file: its values (tests/python), not its bytes
+        EXPECT_EQ(slurp(f.path()), slurp(other)) << other;
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 20u);
+    for (const auto& d : {one, two, half}) fs::remove_all(d);
+  }
+}
+
 // The second-order dashpot scheme carries the last step's increments: a resumed run
 // gives the same bytes with it too.
 TEST(Restart, SecondOrderSchemeResumesToTheSameBytes) {
