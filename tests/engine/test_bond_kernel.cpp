@@ -133,6 +133,21 @@ TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBit) {
   }
 }
 
+// A 3-D case of the bit-for-bit tests, and spins that differ element by element (so lane
+// by lane), of `w` rad/s in each component at most.
+struct Case3 {
+  std::string name;
+  Scene<3> scene;
+  int steps;
+};
+void spin(Scene<3>& scene, double w) {
+  for (std::size_t k = 0; k < scene.elements.size(); ++k) {
+    const double a = static_cast<double>(k);
+    scene.elements[k].omega =
+        Eigen::Vector3d(w * std::sin(1.3 * a), w * std::cos(0.7 * a), w * std::sin(2.1 * a));
+  }
+}
+
 TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBitBetweenSpheres) {
   // The 3-D short kernel (law::sphere_bond_springs alone, scalar or on lanes) against
   // every spring through the reference law (sphere_bond_load): the same bits on one
@@ -142,19 +157,10 @@ TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBitBetweenSpheres) {
   // lane by lane).
   auto thrown = [] {
     auto scene = parse_scene<3>(test::settling_cube_yaml(7, 6, 5, true), "bonded3d.yaml");
-    for (std::size_t k = 0; k < scene.elements.size(); ++k) {
-      const double a = static_cast<double>(k);
-      scene.elements[k].omega =
-          Eigen::Vector3d(5 * std::sin(1.3 * a), 5 * std::cos(0.7 * a), 5 * std::sin(2.1 * a));
-    }
+    spin(scene, 5);
     return scene;
   };
-  struct Case {
-    std::string name;
-    Scene<3> scene;
-    int steps;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<Case3> cases = {
       {"fig10_slope_3d.yaml", load_scene<3>(kScenes + "fig10_slope_3d.yaml"), 2000},
       {"fig3_case1_3d.yaml", load_scene<3>(kScenes + "fig3_case1_3d.yaml"), 2000},
       {"fig4_3d.yaml, damped",
@@ -261,22 +267,16 @@ TEST(Kernels3D, VectorLoopsGiveTheScalarLoopsStateToTheBit) {
     GTEST_SKIP() << "this processor (or build) has no AVX2 kernels";
   auto thrown = [](const std::vector<std::string>& set) {
     auto scene = parse_scene<3>(test::settling_cube_yaml(9, 9, 8, false), "lattice3d.yaml", set);
+    spin(scene, 30);
     for (std::size_t k = 0; k < scene.elements.size(); ++k) {
       const double a = static_cast<double>(k);
-      scene.elements[k].omega =
-          Eigen::Vector3d(30 * std::sin(1.3 * a), 30 * std::cos(0.7 * a), 30 * std::sin(2.1 * a));
       scene.elements[k].v = Eigen::Vector3d(0.5 * std::sin(0.3 * a), 0.0, -1.0);
       // Some turn by more than 1/64 rad a step, beyond the quaternion step's series.
       if (k % 37 == 5) scene.elements[k].omega = Eigen::Vector3d(400, -50, 20);
     }
     return scene;
   };
-  struct Case {
-    std::string name;
-    Scene<3> scene;
-    int steps;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<Case3> cases = {
       {"thrown lattice", thrown({}), 300},
       {"thrown lattice, damped", thrown({"damping.translational=2.0", "damping.rotational=1.0"}),
        200},
