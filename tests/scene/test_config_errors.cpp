@@ -104,6 +104,9 @@ TEST(ConfigErrors, AnOutputFormatNotKnownIsNamed) {
             "test.yaml:11:33: key 'output.vtk_format': is 'xml'; expected binary or ascii");
   EXPECT_EQ(error_of(std::string(kGood) + "output: {vtk: true, vtk_format: ascii}\n"),
             "(no error)");
+  EXPECT_EQ(error_of(std::string(kGood) + "output: {tables: parquet}\n"),
+            "test.yaml:11:18: key 'output.tables': is 'parquet'; expected csv or hdf5");
+  EXPECT_EQ(error_of(std::string(kGood) + "output: {tables: hdf5}\n"), "(no error)");
 }
 
 TEST(ConfigErrors, AKeyOfTheOtherDimensionSaysSo) {
