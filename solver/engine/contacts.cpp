@@ -261,11 +261,13 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
       std::size_t n = 0;
       if (lanes) {
         // The screen on lanes as far as it goes, then the one below to the block's end;
-        // the springs of the entries it found apart are released in entry order first.
+        // the springs of the entries it found apart that hold are released in entry
+        // order first.
         screen.from = k, screen.count = 0, screen.held_count = 0;
         if constexpr (kLanes)
           c.lanes == 8 ? simd::screen_3d_avx512(screen) : simd::screen_3d_avx2(screen);
-        for (std::size_t q = 0; q < screen.held_count; ++q) release(entries[held[q]]);
+        for (std::size_t q = 0; q < screen.held_count; ++q)
+          if (auto& e = entries[held[q]]; M::holds(e.history)) release(e);
         k = screen.from, n = screen.count;
       }
       for (; k < hi && n < kBlock; ++k) {

@@ -304,39 +304,30 @@ void contact_loop_3d(ContactLoop3& in) {
   in.deep_at = deep_at, in.deep_overlap = deep_overlap;
 }
 
-// The 3-D screen on lanes (Screen3): the scalar screen's test, d^2 >= reach^2 for apart,
-// and the law's own `holds` on the histories of the entries apart.
+// The 3-D screen on lanes (Screen3): the scalar screen's test, d^2 >= reach^2 for apart.
+// Of the entries apart, those whose history is not all zero bits are listed for the
+// caller, who releases the ones whose springs hold (the law's `holds`: |ft|^2 != 0, so
+// every such spring is listed). In a packing most entries apart have no history, and
+// this test reads the entries' own cache lines without moving them into lanes.
 template <class L>
 void screen_3d_on(Screen3& in) {
   using Entry = typename NeighborList<3>::Entry;
   using Mv = typename L::Move;
   constexpr int W = L::width;
-  static_assert(sizeof(Entry) == 4 * sizeof(double), "an entry is one record of 4 doubles");
+  static_assert(sizeof(Entry) == 4 * sizeof(double) && offsetof(Entry, history) == 8,
+                "an entry is one record of 4 doubles: i and j, then the history");
   const double *x = in.x, *radius = in.radius;
   std::size_t k = in.from, n = in.count, held = in.held_count;
   for (; k + W <= in.to && n + W <= in.capacity && held + W <= in.capacity; k += W) {
     const Entry* e = in.entries + k;
     int is[W], js[W];
-    double* ent[W];
-    for (int m = 0; m < W; ++m) {
-      is[m] = e[m].i, js[m] = e[m].j;
-      ent[m] = const_cast<double*>(reinterpret_cast<const double*>(e + m));  // read only
-    }
+    for (int m = 0; m < W; ++m) is[m] = e[m].i, js[m] = e[m].j;
     const L reach = Mv::gather(radius, is) + Mv::gather(radius, js);
     const law::LaneVec<L, 3> dx = Mv::template row_differences<3>(x, is, js);
-    const auto apart = law::dot(dx, dx) >= reach * reach;
-    L rows[4];
-    Mv::load_records4(ent, rows);
-    ElementSpring::History<L, 3> history;
-    history.tangential.ft = {rows[1], rows[2], rows[3]};
-    const int a = bits(apart), h = bits(apart && ElementSpring::holds(history));
-    for (int m = 0; m < W; ++m) {
-      const auto entry = static_cast<std::uint32_t>(k + m);
-      in.touching[n] = entry;
-      n += (a >> m & 1) ^ 1;
-      in.held[held] = entry;
-      held += h >> m & 1;
-    }
+    const int apart = bits(law::dot(dx, dx) >= reach * reach);
+    const int with_history = Mv::nonzero_tails(reinterpret_cast<const double*>(e));
+    n = Mv::append_lanes(in.touching, n, ~apart & ((1 << W) - 1), k);
+    held = Mv::append_lanes(in.held, held, apart & with_history, k);
   }
   in.from = k, in.count = n, in.held_count = held;
 }

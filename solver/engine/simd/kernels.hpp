@@ -122,8 +122,9 @@ struct ContactLoop3 : ContactInputs<3> {
 
 // The 3-D screen (Simulation::contacts_3d's first pass over a block of entries): from
 // entry `from` on, a group of lanes at a time, it lists the entries in contact (d^2 <
-// reach^2, or a NaN distance) in `touching`, and those apart whose springs hold (the
-// law's `holds`) in `held`, both in entry order, for the caller to release. It stops
+// reach^2, or a NaN distance) in `touching`, and those apart whose history is not all
+// zero bits in `held` (among them every spring the law's `holds`), both in entry order,
+// for the caller to release those that hold. It stops
 // before `to`, or before a group could overfill either list (`capacity` each), and
 // leaves `from` where it stopped: the rest is the scalar screen's.
 struct Screen3 {

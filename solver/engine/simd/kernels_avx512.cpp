@@ -1,7 +1,7 @@
 // The AVX-512 unit: the 3-D vector loops (the contact law over touching entries, the
 // bond law, the element pass) instantiated for the lane type F8 (eight doubles: lanes_avx512.hpp),
 // behind the entry points of kernels.hpp; chosen at run time where the processor has
-// AVX-512 F and DQ. Eigen refuses AVX-512 without FMA, so this unit is not compiled with
+// AVX-512 F, DQ and VL. Eigen refuses AVX-512 without FMA, so this unit is not compiled with
 // -mno-fma as the AVX2 one is: -ffp-contract=off keeps the compiler from fusing a
 // product and a sum, and the lane type's operations are separate multiply and add
 // intrinsics, so each lane still rounds as the scalar code does (the tests hold the two
@@ -17,7 +17,8 @@
 namespace edem::simd {
 
 bool avx512_available() {
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+         __builtin_cpu_supports("avx512vl");
 }
 
 void contacts_3d_avx512(ContactLoop3& loop) { contacts_3d_on<F8>(loop); }

@@ -12,6 +12,7 @@
 #include <immintrin.h>
 
 #include <cstddef>
+#include <cstdint>
 
 #include "core/lanes.hpp"
 
@@ -228,6 +229,27 @@ struct Move4 {
     _mm_storeu_pd(p, _mm_sub_pd(_mm_loadu_pd(p), r));
   }
   [[gnu::always_inline]] static void put(double* p, Row4 r) { _mm256_storeu_pd(p, r); }
+  // Of four consecutive records of 4 doubles at p: bit m set where record m's doubles 1
+  // to 3 are not all zero bits.
+  [[gnu::always_inline]] static int nonzero_tails(const double* p) {
+    const __m256i tail = _mm256_setr_epi64x(0, -1, -1, -1);
+    int out = 0;
+    for (int m = 0; m < 4; ++m) {
+      const __m256i r = _mm256_castpd_si256(_mm256_loadu_pd(p + 4 * m));
+      out |= (_mm256_testz_si256(r, tail) == 0) << m;
+    }
+    return out;
+  }
+  // first + m for each lane m whose bit is set, in lane order, appended to out at n;
+  // returns the new length. Writes up to four slots from out + n (the caller leaves room).
+  [[gnu::always_inline]] static std::size_t append_lanes(std::uint32_t* out, std::size_t n,
+                                                         int lanes, std::size_t first) {
+    for (int m = 0; m < 4; ++m) {
+      out[n] = static_cast<std::uint32_t>(first + m);
+      n += lanes >> m & 1;
+    }
+    return n;
+  }
 };
 
 }  // namespace

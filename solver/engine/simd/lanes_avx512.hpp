@@ -11,6 +11,7 @@
 #include <immintrin.h>
 
 #include <cstddef>
+#include <cstdint>
 
 #include "core/lanes.hpp"
 #include "engine/simd/lanes_avx2.hpp"
@@ -171,6 +172,30 @@ struct Move8 {
   [[gnu::always_inline]] static void add(double* p, Row4 r) { Move4::add(p, r); }
   [[gnu::always_inline]] static void sub(double* p, Row4 r) { Move4::sub(p, r); }
   [[gnu::always_inline]] static void put(double* p, Row4 r) { Move4::put(p, r); }
+  // Of eight consecutive records of 4 doubles at p: bit m set where record m's doubles 1
+  // to 3 are not all zero bits (two records a register, the first double of each masked
+  // out).
+  [[gnu::always_inline]] static int nonzero_tails(const double* p) {
+    int out = 0;
+    for (int h = 0; h < 4; ++h) {
+      const __m512i r = _mm512_castpd_si512(_mm512_loadu_pd(p + 8 * h));
+      const unsigned m = _mm512_mask_test_epi64_mask(0xEE, r, r);
+      out |= ((m & 0x0F) != 0) << (2 * h) | ((m & 0xF0) != 0) << (2 * h + 1);
+    }
+    return out;
+  }
+  // first + m for each lane m whose bit is set, in lane order, appended to out at n;
+  // returns the new length. Writes all eight slots from out + n (the caller leaves room):
+  // a compress in a register and one store (on AMD's Zen 4 a compress straight to memory
+  // is microcoded and slow).
+  [[gnu::always_inline]] static std::size_t append_lanes(std::uint32_t* out, std::size_t n,
+                                                         int lanes, std::size_t first) {
+    const __m256i m = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(first)),
+                                       _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + n),
+                        _mm256_maskz_compress_epi32(static_cast<__mmask8>(lanes), m));
+    return n + static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(lanes)));
+  }
 };
 
 }  // namespace
