@@ -94,7 +94,23 @@ struct F8 {
 [[gnu::always_inline]] inline __m256d low(__m512d a) { return _mm512_castpd512_pd256(a); }
 [[gnu::always_inline]] inline __m256d high(__m512d a) { return _mm512_extractf64x4_pd(a, 1); }
 [[gnu::always_inline]] inline __m512d join(__m256d lo, __m256d hi) {
-  return _mm512_mask_broadcast_f64x4(_mm512_castpd256_pd512(lo), 0xF0, hi);
+  return _mm512_insertf64x4(_mm512_castpd256_pd512(lo), hi, 1);
+}
+
+// Eight records of four doubles and four lanes of eight, either way: in[m] holds records m
+// and m + 4 (one a half), out[k] field k of the eight records in record order; the same
+// network maps fields back to record pairs. Two unpacks and two two-source permutes a
+// pair of outputs, on the full width (two 4 x 4 transposes and their joins took twice
+// the shuffles).
+[[gnu::always_inline]] inline void transpose8x4(const __m512d (&in)[4], __m512d (&out)[4]) {
+  const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
+  const __m512i odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  const __m512d t0 = _mm512_unpacklo_pd(in[0], in[1]), t1 = _mm512_unpackhi_pd(in[0], in[1]);
+  const __m512d t2 = _mm512_unpacklo_pd(in[2], in[3]), t3 = _mm512_unpackhi_pd(in[2], in[3]);
+  out[0] = _mm512_permutex2var_pd(t0, even, t2);
+  out[1] = _mm512_permutex2var_pd(t1, even, t3);
+  out[2] = _mm512_permutex2var_pd(t0, odd, t2);
+  out[3] = _mm512_permutex2var_pd(t1, odd, t3);
 }
 
 // What the 3-D vector loops move between memory and lanes, for F8 (as Move4 for F4).
@@ -110,46 +126,41 @@ struct Move8 {
     return F8(
         _mm512_set_pd(p[7][k], p[6][k], p[5][k], p[4][k], p[3][k], p[2][k], p[1][k], p[0][k]));
   }
-  // Element rows of an array of 3-vectors as lanes (3-D only: the 2-D loops run on F4).
+  // Element rows of an array of 3-vectors as lanes (3-D only: the 2-D loops run on F4),
+  // and the rows' differences b[js[m]] - b[is[m]] (taken before the transpose: the same
+  // bits).
   template <int D>
   [[gnu::always_inline]] static law::LaneVec<F8, D> rows_of(const double* a, const int* idx) {
     static_assert(D == 3, "F8 serves the 3-D loops");
-    __m256d x[2], y[2], z[2], unused;
-    for (int h = 0; h < 2; ++h) {
-      const int* q = idx + 4 * h;
-      transpose4(row3(a + 3 * q[0]), row3(a + 3 * q[1]), row3(a + 3 * q[2]), row3(a + 3 * q[3]),
-                 x[h], y[h], z[h], unused);
-    }
-    return {F8(join(x[0], x[1])), F8(join(y[0], y[1])), F8(join(z[0], z[1]))};
+    __m512d z[4], c[4];
+    for (int m = 0; m < 4; ++m) z[m] = join(row3(a + 3 * idx[m]), row3(a + 3 * idx[m + 4]));
+    transpose8x4(z, c);
+    return {F8(c[0]), F8(c[1]), F8(c[2])};
   }
   template <int D>
   [[gnu::always_inline]] static law::LaneVec<F8, D> row_differences(const double* a, const int* is,
                                                                     const int* js) {
     static_assert(D == 3, "F8 serves the 3-D loops");
-    __m256d x[2], y[2], z[2], unused;
-    for (int h = 0; h < 2; ++h) {
-      const int* i = is + 4 * h;
-      const int* j = js + 4 * h;
-      transpose4(_mm256_sub_pd(row3(a + 3 * j[0]), row3(a + 3 * i[0])),
-                 _mm256_sub_pd(row3(a + 3 * j[1]), row3(a + 3 * i[1])),
-                 _mm256_sub_pd(row3(a + 3 * j[2]), row3(a + 3 * i[2])),
-                 _mm256_sub_pd(row3(a + 3 * j[3]), row3(a + 3 * i[3])), x[h], y[h], z[h], unused);
-    }
-    return {F8(join(x[0], x[1])), F8(join(y[0], y[1])), F8(join(z[0], z[1]))};
+    __m512d z[4], c[4];
+    for (int m = 0; m < 4; ++m)
+      z[m] = join(_mm256_sub_pd(row3(a + 3 * js[m]), row3(a + 3 * is[m])),
+                  _mm256_sub_pd(row3(a + 3 * js[m + 4]), row3(a + 3 * is[m + 4])));
+    transpose8x4(z, c);
+    return {F8(c[0]), F8(c[1]), F8(c[2])};
   }
   // Eight records of 4 doubles as 4 lanes (record m's double k in lane m of out[k]).
   [[gnu::always_inline]] static void load_records4(double* const* p, F8 (&out)[4]) {
-    __m256d c[2][4];
-    for (int h = 0; h < 2; ++h)
-      transpose4(_mm256_loadu_pd(p[4 * h]), _mm256_loadu_pd(p[4 * h + 1]),
-                 _mm256_loadu_pd(p[4 * h + 2]), _mm256_loadu_pd(p[4 * h + 3]), c[h][0], c[h][1],
-                 c[h][2], c[h][3]);
-    for (int k = 0; k < 4; ++k) out[k] = F8(join(c[0][k], c[1][k]));
+    __m512d z[4], c[4];
+    for (int m = 0; m < 4; ++m) z[m] = join(_mm256_loadu_pd(p[m]), _mm256_loadu_pd(p[m + 4]));
+    transpose8x4(z, c);
+    for (int k = 0; k < 4; ++k) out[k] = F8(c[k]);
   }
   // Four lanes (a, b, c, d) as each lane's record of 4 doubles.
   [[gnu::always_inline]] static void records4(F8 a, F8 b, F8 c, F8 d, Row4 (&rows)[8]) {
-    transpose4(low(a.v), low(b.v), low(c.v), low(d.v), rows[0], rows[1], rows[2], rows[3]);
-    transpose4(high(a.v), high(b.v), high(c.v), high(d.v), rows[4], rows[5], rows[6], rows[7]);
+    const __m512d in[4] = {a.v, b.v, c.v, d.v};
+    __m512d z[4];
+    transpose8x4(in, z);
+    for (int m = 0; m < 4; ++m) rows[m] = low(z[m]), rows[m + 4] = high(z[m]);
   }
   // Eight consecutive 3-vectors (24 doubles at p) as a vector of lanes, and back: two
   // groups of four, as Move4 moves them.
