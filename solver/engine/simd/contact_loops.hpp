@@ -187,11 +187,11 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
 // The 3-D contact law over the touching entries of one block (ContactLoop3), L::width a
 // group, the last group's spare lanes a copy of its last entry (computed, not stored).
 // One group's law runs without a branch into a Group; then its sums and histories are
-// added lane by lane. Two groups are computed before either is scattered. Their chains
-// of square roots and divisions are not what bounds the loop: one, two or three groups
-// interleaved operation by operation ran at the same speed (2026-12-17); its
-// instructions do (gathers, transposes and the scatter, which with the rows it builds
-// is nearly half its time).
+// added lane by lane. One group at a time: two computed before either was scattered
+// spilled registers, and ran 8-10 % slower on 8 lanes and 3 % on 4 (BM_Settling3D,
+// BM_Settling3DLanes, 2026-12-24; it had been the same speed on 4 lanes before the
+// loads and scatter were trimmed). Its instructions bound it, not its chains of square
+// roots and divisions: gathers, transposes and the scatter with the rows it builds.
 template <class L, bool Energy, bool OneLaw>
 void contact_loop_3d(ContactLoop3& in) {
   using Entry = typename NeighborList<3>::Entry;
@@ -288,15 +288,8 @@ void contact_loop_3d(ContactLoop3& in) {
       Mv::add(sj + 8, r.cj[m]);
     }
   };
-  Group a, b;
-  std::size_t first = 0;
-  for (; first + 2 * W <= n; first += 2 * W) {
-    compute(first, a);
-    compute(first + W, b);
-    scatter(a);
-    scatter(b);
-  }
-  for (; first < n; first += W) {
+  Group a;
+  for (std::size_t first = 0; first < n; first += W) {
     compute(first, a);
     scatter(a);
   }
