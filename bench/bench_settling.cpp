@@ -4,8 +4,10 @@
 // to 1e6, on 1 and 2 threads. Run: build/release/bench/edem_bench
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <utility>
 
@@ -109,6 +111,20 @@ void BM_Settling3DLanes(benchmark::State& state) {
   run(state, sim, 1);
 }
 
+// The 3-D lattice listed in a shuffled order (a fixed seed), one thread, as the scene gives
+// it (second argument 0) and renumbered in cell order at set-up (1, as every scene from
+// Scene::renumber_from elements on): what the renumbering buys a scene listed out of
+// order (a random packing's places, a user's list).
+void BM_Settling3DShuffled(benchmark::State& state) {
+  auto scene = cube_scene(static_cast<int>(state.range(0)), false);
+  std::mt19937 g(11);
+  std::shuffle(scene.elements.begin(), scene.elements.end(), g);
+  scene.renumber_from = state.range(1) ? 1 : scene.elements.size() + 1;
+  edem::Simulation<3> sim(std::move(scene));
+  state.counters["renumbered"] = sim.input_order().empty() ? 0 : 1;
+  run(state, sim, 1);
+}
+
 // The cost of each contact slot (issue 29) against none: the unbonded lattices above
 // (1e4 elements, one thread) with the scene's contact_law set to each variant. 0: the
 // paper's law on the vector loops (every scene's default); 1: the same on the scalar
@@ -179,6 +195,11 @@ BENCHMARK(BM_Settling3D)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Settling3DBonded)
     ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Settling3DShuffled)
+    ->ArgsProduct({{10000, 100000}, {0, 1}})
     ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

@@ -22,6 +22,7 @@ add_executable(edem_tests
   engine/test_guards.cpp
   engine/test_laboratory.cpp
   engine/test_loads.cpp
+  engine/test_renumber.cpp
   engine/test_rigid_body.cpp
   engine/test_schemes.cpp
   engine/test_spheres.cpp

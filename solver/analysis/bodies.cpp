@@ -5,7 +5,7 @@
 namespace edem {
 
 template <int D>
-Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs) {
+Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs, const std::vector<int>& order) {
   const int n = static_cast<int>(s.size());
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -21,7 +21,8 @@ Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs) {
   Bodies out;
   out.body_of.assign(n, -1);
   std::vector<int> label(n, -1);
-  for (int i = 0; i < n; ++i) {
+  for (int k = 0; k < n; ++k) {
+    const int i = order.empty() ? k : order[k];
     if (s.wall[i]) continue;
     const int r = root(i);
     if (label[r] < 0) label[r] = out.count++;
@@ -30,7 +31,7 @@ Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs) {
   return out;
 }
 
-template Bodies find_bodies<2>(const State<2>&, PoreSpringView<2>);
-template Bodies find_bodies<3>(const State<3>&, PoreSpringView<3>);
+template Bodies find_bodies<2>(const State<2>&, PoreSpringView<2>, const std::vector<int>&);
+template Bodies find_bodies<3>(const State<3>&, PoreSpringView<3>, const std::vector<int>&);
 
 }  // namespace edem

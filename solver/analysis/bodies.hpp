@@ -14,7 +14,11 @@ struct Bodies {
   int count = 0;
 };
 
+// `order`: the elements' indices in the order the bodies are numbered by (a renumbered
+// run's Simulation::input_order, so that a body has the number it would have had);
+// empty, the state's order.
 template <int D>
-Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs);
+Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs,
+                   const std::vector<int>& order = {});
 
 }  // namespace edem

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -18,8 +19,34 @@
 
 namespace edem {
 
+namespace {
+// Scene::renumber_from, or the environment's EDEM_RENUMBER_FROM where set.
+std::size_t renumber_from(std::size_t scene) {
+  const char* e = std::getenv("EDEM_RENUMBER_FROM");
+  return e && *e ? static_cast<std::size_t>(std::strtoull(e, nullptr, 10)) : scene;
+}
+}  // namespace
+
 template <int D>
 Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
+  // Renumbering at set-up, before anything indexes the elements: everything below is
+  // built from the scene in cell order (the perturbations follow the elements' ids).
+  auto& elements = scene_.elements;
+  if (!elements.empty() && elements.size() >= renumber_from(scene_.renumber_from)) {
+    const std::vector<int> order = cell_order<D>(elements);
+    bool moved = false;
+    for (std::size_t k = 0; k < order.size(); ++k) moved |= order[k] != static_cast<int>(k);
+    if (moved) {
+      std::vector<ElementSpec<D>> sorted;
+      sorted.reserve(elements.size());
+      input_order_.resize(elements.size());
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        sorted.push_back(std::move(elements[order[k]]));
+        input_order_[order[k]] = static_cast<int>(k);
+      }
+      elements = std::move(sorted);
+    }
+  }
   state_ = make_state<D>(scene_);
   contacts_.emplace(scene_, state_.size());
   for (const auto& load : scene_.loads) {
@@ -716,6 +743,7 @@ std::size_t Simulation<D>::memory_bytes() const {
 template <int D>
 void Simulation<D>::save(CheckpointWriter& out) const {
   const auto& s = state_;
+  out.vec(input_order_);
   out.vec(s.x);
   out.vec(s.v);
   out.vec(s.rotation);
@@ -744,6 +772,12 @@ void Simulation<D>::restore(CheckpointReader& in) {
     in.vec(v, size);
     if (v.size() != size) throw std::runtime_error("checkpoint does not match the scene");
   };
+  std::vector<int> order;
+  in.vec(order, n);
+  if (order != input_order_)
+    throw std::runtime_error(
+        "checkpoint's elements are in another order than this set-up's (renumbered from "
+        "another element count: EDEM_RENUMBER_FROM?)");
   exact(s.x, n);
   exact(s.v, n);
   exact(s.rotation, n);

@@ -56,7 +56,12 @@ class Simulation {
   void use_lanes(int lanes);
   int lanes() const { return simd_ ? lanes_ : 1; }
 
+  // The scene as set up: from Scene::renumber_from elements on, its elements in cell
+  // order (cell_order, setup.hpp); state(), the pore-springs and the pair lists index
+  // that order. input_order() gives, for each element of the scene as given, its index
+  // here (empty: the scene's own order), so that outputs list elements as given.
   const Scene<D>& scene() const { return scene_; }
+  const std::vector<int>& input_order() const { return input_order_; }
   // The critical step of the set-up system (assembled bound and pair estimate).
   const CriticalStep& critical_step() const { return critical_; }
   const State<D>& state() const { return state_; }
@@ -149,6 +154,7 @@ class Simulation {
   [[noreturn]] void stop_deep_overlap(int i, int j, double overlap) const;
 
   Scene<D> scene_;
+  std::vector<int> input_order_;
   State<D> state_;
   CriticalStep critical_;
   int threads_ = 1;

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "analysis/bodies.hpp"
@@ -34,24 +36,45 @@ struct FrameSnapshot {
   std::size_t size() const { return x.size(); }
 };
 
-// The frame now; the spring loads and the pair forces only where a writer reads them.
+// The frame now; the spring loads and the pair forces only where a writer reads them. A
+// renumbered run's elements (Simulation::input_order) are copied in the scene's order,
+// and the springs' and pair forces' element indices follow them, so that the writers
+// list elements as the scene gave them.
 template <int D>
 FrameSnapshot<D> snapshot(const Simulation<D>& sim, const Bodies& bodies, bool loads, bool forces) {
   const auto& s = sim.state();
+  const auto& order = sim.input_order();
+  auto copy = [&order](auto& to, const auto& from) {
+    if (order.empty()) {
+      to.assign(from.begin(), from.end());
+      return;
+    }
+    to.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) to[k] = from[order[k]];
+  };
   FrameSnapshot<D> f;
-  f.x.assign(s.x.begin(), s.x.end());
-  f.v.assign(s.v.begin(), s.v.end());
-  f.omega.assign(s.omega.begin(), s.omega.end());
-  f.rotation.assign(s.rotation.begin(), s.rotation.end());
-  f.radius.assign(s.radius.begin(), s.radius.end());
-  f.material.assign(s.material.begin(), s.material.end());
-  f.cde.assign(s.cde.begin(), s.cde.end());
-  f.wall.assign(s.wall.begin(), s.wall.end());
-  f.id.assign(s.id.begin(), s.id.end());
-  f.body_of = bodies.body_of;
+  copy(f.x, s.x);
+  copy(f.v, s.v);
+  copy(f.omega, s.omega);
+  copy(f.rotation, s.rotation);
+  copy(f.radius, s.radius);
+  copy(f.material, s.material);
+  copy(f.cde, s.cde);
+  copy(f.wall, s.wall);
+  copy(f.id, s.id);
+  copy(f.body_of, bodies.body_of);
   f.springs.assign(sim.pore_springs().begin(), sim.pore_springs().end());
   if (loads) f.loads = sim.pore_spring_forces();
   if (forces) f.forces = sim.pair_forces();
+  if (!order.empty()) {
+    std::vector<int> place(order.size());  // an element's place in the scene's order
+    for (std::size_t k = 0; k < order.size(); ++k) place[order[k]] = static_cast<int>(k);
+    for (auto& p : f.springs) p.i = place[p.i], p.j = place[p.j];
+    for (auto& p : f.forces) {
+      p.i = place[p.i];
+      if (p.kind != PairForce<D>::Kind::PlanarWall) p.j = place[p.j];
+    }
+  }
   f.time = sim.time(), f.dt = sim.scene().dt;
   f.threads = sim.threads();
   f.scene = &sim.scene();

@@ -155,11 +155,14 @@ void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<D>
   const auto& s = sim.state();
   const auto& scene = sim.scene();
   el << "id,r,mass,material,group,cde,wall\n";
-  for (std::size_t i = 0; i < s.size(); ++i)
+  const auto& order = sim.input_order();  // the elements as the scene gave them
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const std::size_t i = order.empty() ? k : static_cast<std::size_t>(order[k]);
     el << s.id[i] << ',' << num(s.radius[i]) << ',' << num(s.mass[i]) << ','
        << scene.materials[s.material[i]].name << ','
        << (s.group[i] >= 0 ? scene.groups[s.group[i]] : std::string()) << ',' << s.cde[i] << ','
        << int(s.wall[i]) << '\n';
+  }
   ps << "spring,id_i,id_j,set,inside_cde,d0\n";
   const auto& springs = sim.pore_springs();
   for (std::size_t k = 0; k < springs.size(); ++k) {
@@ -179,7 +182,8 @@ extern "C" void on_stop_signal(int sig) {
   g_stop_signal = sig;
 }
 
-constexpr char kCheckpointTag[] = "edem-checkpoint-2";  // 2: the time in the steps
+// 2: the time in the steps; 3: the set-up's element order (renumbering).
+constexpr char kCheckpointTag[] = "edem-checkpoint-3";
 
 // The outputs that grow during a run (contacts.csv only with output.contacts), by name:
 // what a checkpoint keeps of them.
@@ -461,7 +465,7 @@ struct RunFiles {
   // frames, the contacts (output.contacts), the ParaView files and the CDEs.
   void record(const Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result,
               bool frame) {
-    const Bodies b = find_bodies(sim.state(), sim.pore_springs());
+    const Bodies b = find_bodies(sim.state(), sim.pore_springs(), sim.input_order());
     write_series_row(series.out(), sim, b, laboratory ? &*laboratory : nullptr);
     if (frame) write_frame_files(sim, b);
     metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
@@ -501,7 +505,7 @@ struct RunFiles {
   void wait_for_frames() { writer.wait(); }
   // A frame alone, where the series has its row already (a stop between frames).
   void record_frame(const Simulation<D>& sim) {
-    const Bodies b = find_bodies(sim.state(), sim.pore_springs());
+    const Bodies b = find_bodies(sim.state(), sim.pore_springs(), sim.input_order());
     write_frame_files(sim, b);
   }
 
@@ -687,6 +691,7 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
          : sim.simd_kernels() ? "\"avx2\""
                               : "\"scalar\"")
      << ",\n  \"dimension\": " << D << ",\n  \"elements\": " << sim.state().size()
+     << ",\n  \"renumbered\": " << (sim.input_order().empty() ? "false" : "true")
      << ",\n  \"wall_elements\": " << walls << ",\n  \"planar_walls\": "
      << scene.planar_walls.size()
      // Where the planar walls are at the end (a moving wall's last place).

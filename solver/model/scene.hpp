@@ -198,6 +198,9 @@ struct Scene {
   bool tables_hdf5 = false;  // output.tables: frames (and contacts) in frames.h5, not CSV
   bool contacts = false;     // every pair force at frame times into contacts.csv (large)
   double skin = 0;           // neighbour-list skin, m (0: automatic_skin)
+  // From this many elements on, the run renumbers them in cell order at set-up
+  // (Simulation, cell_order); the environment's EDEM_RENUMBER_FROM may say another count.
+  std::size_t renumber_from = 50000;
   double overlap_tolerance = 0.01;  // initial overlap allowed, fraction of the smaller radius
   double energy_growth = 0.5;       // stop when created energy exceeds this fraction of the budget
   double max_overlap = 0.5;         // stop when two elements overlap by more than this x smaller r

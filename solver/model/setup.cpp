@@ -1,6 +1,9 @@
 #include "model/setup.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <tuple>
 #include <unordered_map>
 
@@ -142,6 +145,44 @@ std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<
   return springs;
 }
 
+template <int D>
+std::vector<int> cell_order(const std::vector<ElementSpec<D>>& elements) {
+  const std::size_t n = elements.size();
+  std::vector<int> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<int>(k);
+  if (n == 0) return order;
+  Vec<D> lo = elements[0].x, hi = lo;
+  double r_sum = 0;
+  for (const auto& e : elements) lo = lo.cwiseMin(e.x), hi = hi.cwiseMax(e.x), r_sum += e.r;
+  const double cell = 2 * r_sum / static_cast<double>(n);
+  if (!(cell > 0) || !std::isfinite(cell)) return order;
+  // Cells per axis, capped so that a cell's index fits 64 bits (a scene that wide gets
+  // wider cells: the order is still spatial). Cells are centred on the box's lower
+  // corner's multiples of their width: a lattice of that spacing (its places on the
+  // cells' boundaries otherwise) puts each element in the middle of a cell.
+  std::array<double, D> width{};
+  std::array<std::uint64_t, D> count{};
+  const double cap = std::floor(std::pow(2.0, 62.0 / D));
+  for (int a = 0; a < D; ++a) {
+    width[a] = std::max(cell, (hi[a] - lo[a]) / cap);
+    count[a] = static_cast<std::uint64_t>((hi[a] - lo[a]) / width[a] + 0.5) + 1;
+  }
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint64_t c = 0;
+    for (int a = D - 1; a >= 0; --a) {
+      const auto in = std::min<std::uint64_t>(
+          static_cast<std::uint64_t>((elements[k].x[a] - lo[a]) / width[a] + 0.5), count[a] - 1);
+      c = c * count[a] + in;
+    }
+    key[k] = c;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+  return order;
+}
+
+template std::vector<int> cell_order<2>(const std::vector<ElementSpec<2>>&);
+template std::vector<int> cell_order<3>(const std::vector<ElementSpec<3>>&);
 template State<2> make_state<2>(const Scene<2>&);
 template State<3> make_state<3>(const Scene<3>&);
 template std::vector<PoreSpring<2>> make_pore_springs<2>(const Scene<2>&, const State<2>&);

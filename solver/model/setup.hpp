@@ -20,4 +20,14 @@ State<D> make_state(const Scene<D>& scene);
 template <int D>
 std::vector<PoreSpring<D>> make_pore_springs(const Scene<D>& scene, const State<D>& state);
 
+// The elements in cell order, for the renumbering at set-up (Simulation): cells a mean
+// diameter wide over the elements' bounding box, taken x fastest, then y (then z), and
+// within a cell in the scene's order; what LAMMPS's atom sort does with its bins. The
+// pair loops then read their elements' rows from a few nearby stretches of memory
+// whatever order the scene lists them in (measured: a shuffled 3-D lattice of 1e5 spheres
+// steps at the ordered lattice's rate in this order, and 25 % slower, 45 % bonded,
+// without). Returns, for each place of the new order, the element's index in `elements`.
+template <int D>
+std::vector<int> cell_order(const std::vector<ElementSpec<D>>& elements);
+
 }  // namespace edem

@@ -150,6 +150,56 @@ TEST(Restart, FramesWrittenOnTheirOwnThreadGiveTheSameBytes) {
   }
 }
 
+// Renumbering (as from 50,000 elements; here every scene, EDEM_RENUMBER_FROM=1). The
+// irregular fig. 10 scene lists its elements out of cell order (the packing's places at
+// random), so the run renumbers them; its outputs still list them as the scene gives
+// them: the element table is the same bytes as an unrenumbered run's, and every frame row
+// holds the same time, id and body, its numbers equal to the round-off of sums taken in
+// another order. A renumbered run stopped and resumed gives its own bytes; a set-up that
+// would order the elements otherwise refuses its checkpoint and leaves it as it was.
+TEST(Restart, RenumberedRunsListTheElementsAsTheSceneGivesThem) {
+  const auto plain = fresh_dir("rn_plain"), one = fresh_dir("rn_one"), half = fresh_dir("rn_half");
+  ASSERT_EQ(wait_exit(spawn_edem(run_args(plain, "0.3", 1))), 0);
+  setenv("EDEM_RENUMBER_FROM", "1", 1);
+  ASSERT_EQ(wait_exit(spawn_edem(run_args(one, "0.3", 1))), 0);
+  auto stop = run_args(half, "0.3", 1);
+  stop.insert(stop.end(), {"--stop-at", "0.15"});
+  ASSERT_EQ(wait_exit(spawn_edem(stop)), 0);
+  unsetenv("EDEM_RENUMBER_FROM");
+  EXPECT_NE(wait_exit(spawn_edem({"run", "--resume", half.string()})), 0);
+  EXPECT_TRUE(fs::exists(half / "stopped.json"));
+  setenv("EDEM_RENUMBER_FROM", "1", 1);
+  ASSERT_EQ(wait_exit(spawn_edem({"run", "--resume", half.string()})), 0);
+  unsetenv("EDEM_RENUMBER_FROM");
+  expect_same_outputs(one, half);
+  EXPECT_NE(slurp(one / "summary.json").find("\"renumbered\": true"), std::string::npos);
+  EXPECT_NE(slurp(plain / "summary.json").find("\"renumbered\": false"), std::string::npos);
+  EXPECT_EQ(slurp(plain / "elements.csv"), slurp(one / "elements.csv"));
+  // frames.csv: time,id,x,y,rotation,vx,vy,omega,body.
+  std::istringstream a(slurp(plain / "frames.csv")), b(slurp(one / "frames.csv"));
+  std::string ra, rb;
+  std::size_t rows = 0;
+  double worst = 0;
+  while (std::getline(a, ra)) {
+    ASSERT_TRUE(std::getline(b, rb)) << "fewer rows";
+    std::vector<std::string> fa, fb;
+    std::istringstream sa(ra), sb(rb);
+    for (std::string f; std::getline(sa, f, ',');) fa.push_back(f);
+    for (std::string f; std::getline(sb, f, ',');) fb.push_back(f);
+    ASSERT_EQ(fa.size(), 9u);
+    ASSERT_EQ(fb.size(), 9u);
+    EXPECT_EQ(fa[0], fb[0]);
+    EXPECT_EQ(fa[1], fb[1]);
+    EXPECT_EQ(fa[8], fb[8]);
+    if (rows++ == 0) continue;  // the header
+    for (int k : {2, 3}) worst = std::max(worst, std::abs(std::stod(fa[k]) - std::stod(fb[k])));
+  }
+  EXPECT_FALSE(std::getline(b, rb)) << "more rows";
+  EXPECT_GT(rows, 100u);
+  EXPECT_LT(worst, 1e-6);  // metres, in a scene a few metres across
+  for (const auto& d : {plain, one, half}) fs::remove_all(d);
+}
+
 // The second-order dashpot scheme carries the last step's increments: a resumed run
 // gives the same bytes with it too.
 TEST(Restart, SecondOrderSchemeResumesToTheSameBytes) {
