@@ -735,7 +735,7 @@ std::size_t Simulation<D>::memory_bytes() const {
                   bytes_held(s.inv_mass) + bytes_held(s.inv_inertia) + bytes_held(s.material) +
                   bytes_held(s.group) + bytes_held(s.cde) + bytes_held(s.wall) + bytes_held(s.id);
   b += contacts_->memory_bytes() + bonds_->memory_bytes();
-  b += bytes_held(breaks_) + bytes_held(mobile_);
+  b += bytes_held(breaks_) + bytes_held(mobile_) + bytes_held(input_order_);
   for (const auto& m : load_members_) b += bytes_held(m);
   return b;
 }
