@@ -151,6 +151,8 @@ std::vector<int> cell_order(const std::vector<ElementSpec<D>>& elements) {
   std::vector<int> order(n);
   for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<int>(k);
   if (n == 0) return order;
+  for (const auto& e : elements)
+    if (!e.x.allFinite()) return order;  // no cell for it (a scene file cannot give one)
   Vec<D> lo = elements[0].x, hi = lo;
   double r_sum = 0;
   for (const auto& e : elements) lo = lo.cwiseMin(e.x), hi = hi.cwiseMax(e.x), r_sum += e.r;
