@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/state.hpp"
+#include "engine/simulation.hpp"
 #include "model/laws/bond/pore_spring.hpp"
 
 namespace edem {
@@ -20,5 +21,12 @@ struct Bodies {
 template <int D>
 Bodies find_bodies(const State<D>& s, PoreSpringView<D> springs,
                    const std::vector<int>& order = {});
+
+// A run's bodies now, numbered in the scene's order of its elements: a renumbered run's
+// (Simulation::input_order) as the run's without renumbering would number them.
+template <int D>
+Bodies find_bodies(const Simulation<D>& sim) {
+  return find_bodies<D>(sim.state(), sim.pore_springs(), sim.input_order());
+}
 
 }  // namespace edem

@@ -86,7 +86,7 @@ int check(const std::string& path, const edem::Scene<D>& scene, bool exact_step)
     else
       ++singles;
   }
-  const auto bodies = edem::find_bodies(s, sim.pore_springs(), sim.input_order());
+  const auto bodies = edem::find_bodies(sim);
   constexpr std::size_t kLargest = 400;  // a dense eigenvalue problem per CDE
   std::vector<int> cde_of(s.size(), -1);
   for (std::size_t i = 0; i < s.size(); ++i)

@@ -465,7 +465,7 @@ struct RunFiles {
   // frames, the contacts (output.contacts), the ParaView files and the CDEs.
   void record(const Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result,
               bool frame) {
-    const Bodies b = find_bodies(sim.state(), sim.pore_springs(), sim.input_order());
+    const Bodies b = find_bodies(sim);
     write_series_row(series.out(), sim, b, laboratory ? &*laboratory : nullptr);
     if (frame) write_frame_files(sim, b);
     metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
@@ -505,7 +505,7 @@ struct RunFiles {
   void wait_for_frames() { writer.wait(); }
   // A frame alone, where the series has its row already (a stop between frames).
   void record_frame(const Simulation<D>& sim) {
-    const Bodies b = find_bodies(sim.state(), sim.pore_springs(), sim.input_order());
+    const Bodies b = find_bodies(sim);
     write_frame_files(sim, b);
   }
 
