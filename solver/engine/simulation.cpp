@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <sstream>
 #include <type_traits>
 #include <utility>
 
+#include "core/environment.hpp"
 #include "core/errors.hpp"
 #include "engine/element_step.hpp"
 #include "engine/simd/kernels.hpp"
@@ -19,20 +19,13 @@
 
 namespace edem {
 
-namespace {
-// Scene::renumber_from, or the environment's EDEM_RENUMBER_FROM where set.
-std::size_t renumber_from(std::size_t scene) {
-  const char* e = std::getenv("EDEM_RENUMBER_FROM");
-  return e && *e ? static_cast<std::size_t>(std::strtoull(e, nullptr, 10)) : scene;
-}
-}  // namespace
-
 template <int D>
 Simulation<D>::Simulation(Scene<D> scene) : scene_(std::move(scene)) {
   // Renumbering at set-up, before anything indexes the elements: everything below is
   // built from the scene in cell order (the perturbations follow the elements' ids).
   auto& elements = scene_.elements;
-  if (!elements.empty() && elements.size() >= renumber_from(scene_.renumber_from)) {
+  if (!elements.empty() &&
+      elements.size() >= environment_count("EDEM_RENUMBER_FROM", scene_.renumber_from)) {
     const std::vector<int> order = cell_order<D>(elements);
     bool moved = false;
     for (std::size_t k = 0; k < order.size(); ++k) moved |= order[k] != static_cast<int>(k);

@@ -19,6 +19,7 @@
 #include "analysis/bodies.hpp"
 #include "analysis/laboratory.hpp"
 #include "analysis/metrics.hpp"
+#include "core/environment.hpp"
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "io/build_info.hpp"
@@ -402,6 +403,8 @@ void append_file(std::ostream& out, const std::filesystem::path& p) {
 // Every output file of a run, under its temporary name until commit().
 template <int D>
 struct RunFiles {
+  // Read before any file is made: a bad EDEM_FRAME_THREAD_FROM is bad input (exit 2).
+  const std::size_t frame_thread_from = environment_count("EDEM_FRAME_THREAD_FROM", 50000);
   AtomicFile series, frames, breaks, summary, metrics_csv, cdes_csv, elements_csv, springs_csv;
   std::optional<AtomicFile> contacts_csv;  // output.contacts
   std::optional<AtomicFile> resolved;
@@ -476,13 +479,6 @@ struct RunFiles {
   // frames.h5's tables) and its ParaView files, from a copy of the frame. A large frame
   // (50,000 elements and more; the environment's EDEM_FRAME_THREAD_FROM may say another
   // count) is written on the writer's thread while the run steps on: the same bytes.
-  static std::size_t frame_thread_from() {
-    static const std::size_t from = [] {
-      const char* e = std::getenv("EDEM_FRAME_THREAD_FROM");
-      return e ? static_cast<std::size_t>(std::strtoull(e, nullptr, 10)) : std::size_t{50000};
-    }();
-    return from;
-  }
   void write_frame_files(const Simulation<D>& sim, const Bodies& b) {
     const bool contacts = sim.scene().contacts;
     auto frame = std::make_shared<const FrameSnapshot<D>>(
@@ -496,7 +492,7 @@ struct RunFiles {
       }
       if (vtk) vtk->write_frame(*frame);
     };
-    if (frame->size() >= frame_thread_from())
+    if (frame->size() >= frame_thread_from)
       writer.submit(job);
     else
       job();

@@ -53,6 +53,32 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
             2);
 }
 
+// The thresholds the environment may move are whole numbers: anything else is bad input
+// naming the variable (not read as 0, which would renumber every scene or write every
+// frame on a thread), before any output is made.
+TEST(Cli, BadEnvironmentCountsExitTwoNamingTheVariable) {
+  for (const char* name : {"EDEM_RENUMBER_FROM", "EDEM_FRAME_THREAD_FROM"})
+    for (const char* value : {"abc", "-1", "12x"}) {
+      SCOPED_TRACE(std::string(name) + "=" + value);
+      const auto out = fresh_dir("badenv");
+      setenv(name, value, 1);
+      const auto r = test::run_edem("run " + kData + "/two_disks.yaml --out " + out.string());
+      unsetenv(name);
+      EXPECT_EQ(r.exit_code, 2);
+      // The last line (a run logs its critical step first).
+      const std::string error = "error: environment: key '" + std::string(name) +
+                                "': must be a whole number of elements (got '" + value + "')\n";
+      ASSERT_GE(r.output.size(), error.size());
+      EXPECT_EQ(r.output.substr(r.output.size() - error.size()), error) << r.output;
+      EXPECT_FALSE(fs::exists(out / "summary.json"));
+      EXPECT_FALSE(fs::exists(out / "series.csv"));
+      fs::remove_all(out);
+    }
+  setenv("EDEM_RENUMBER_FROM", "", 1);  // empty: as unset
+  EXPECT_EQ(test::run_edem("check " + kData + "/two_disks.yaml").exit_code, 0);
+  unsetenv("EDEM_RENUMBER_FROM");
+}
+
 TEST(Cli, BadCommandLineExitsTwoAndHelpExitsZero) {
   EXPECT_EQ(test::run_edem("run " + kData + "/two_disks.yaml --out /tmp/x --threads 0").exit_code,
             2);
