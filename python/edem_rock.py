@@ -25,9 +25,10 @@ thickness. Definitions, each stated because the field has several:
   with bonds breaking (split_peak), `reached_peak` False where it never fell so;
 - the residual, the mean deviator over the last fifth of the run's strain, if past the peak.
 The Brazilian test: sigma_t = 2 F / (pi D t) at the largest load before the disk splits
-(split_peak: the load falls by a fifth with bonds breaking), and whether the split
-started near the centre (the first tenth of the breaks within D / 4 of it) and ran along
-the loaded diameter (half the breaks within D / 6 of it). A disk that did not split gives a lower bound, flagged `split: False`.
+(split_peak: the load falls by a tenth with bonds breaking, BRAZILIAN_DROP), and whether
+the split started near the centre (the first tenth of the breaks within D / 4 of it) and
+ran along the loaded diameter (half the breaks within D / 6 of it). A disk that did not
+split gives a lower bound, flagged `split: False`.
 Direct tension: sigma_dt = F / (W t) at the first failure, F the smaller of the grips'
 pulls, and whether most breaks lie within a tenth of the length of a grip (`at_grip`).
 """
@@ -37,6 +38,15 @@ import math
 import numpy as np
 
 from edem_lab import MODES, _specimen, curve
+
+
+# The Brazilian disk's split: a fall of a tenth, not a fifth. A disk splits along its loaded
+# diameter in one burst (about 150 of its 1,300 cement bonds in one series interval, every
+# granite disk of the study), and then its two halves, pressed between the flat platens,
+# may carry the load on: one such disk lost a tenth of its load at the split, then took
+# 2.6 times the split's load before it fell by a fifth (seen on seed 9; at a fifth its
+# sigma_t read 20.6 MPa against the other disks' 7.4-9.2).
+BRAZILIAN_DROP = 0.1
 
 
 def split_peak(force, cracks, drop=0.2, min_breaks=3):
@@ -74,6 +84,8 @@ def rock_properties(run, crack_fraction=0.02):
            "porosity": float(run.series["porosity"].iloc[0]),
            "coordination": float(run.series["coordination"].iloc[0]),
            "elements": int(run.series["region_elements"].iloc[0]),
+           # The grains: the specimen's CDEs (its Voronoi cells that hold an element).
+           "grains": int(run.elements.loc[run.elements["wall"] == 0, "cde"].nunique()),
            "bonds": int(sum(run.series[k].iloc[0] for k in run.series if k.startswith("intact_"))),
            # The cement's springs, its strength classes (cement/0, ...) included.
            "cement_bonds": int(sum(run.series[k].iloc[0] for k in run.series
@@ -100,7 +112,7 @@ def rock_properties(run, crack_fraction=0.02):
     c = curve(run)
     if "strain_diametral" in run.series:
         k, split = split_peak(c["force"].to_numpy(), c["cracks"].to_numpy(),
-                              min_breaks=min_breaks)
+                              drop=BRAZILIAN_DROP, min_breaks=min_breaks)
         out["tensile_strength"] = 2 * float(c["force"].iloc[k]) / (math.pi * height * 1.0)
         out["split"] = bool(split)
         b = run.breaks

@@ -28,6 +28,9 @@ confinements: [0.05, 0.1, 0.25, 0.5]
 # loading rate, the UCS at half the platen's speed.
 sizes: {small: configs/rock/small/ucs.yaml, large: configs/rock/large/ucs.yaml}
 rates: [0.5]
+# And the resolution study: the UCS and Brazilian tests with half and twice the grains
+# (the Voronoi cells) of the scenes, about 6 and 1.5 elements a grain against 3.
+grains: [0.5, 2.0]
 # The micro-parameters (python/edem_rock.py PARAMETERS), as the calibration left them:
 # `snakemake -c2 -- results/calibration/lac_du_bonnet/report.csv` searches them (from
 # `search.start`) and writes results/calibration/lac_du_bonnet/calibrated.yaml; its
@@ -46,8 +49,10 @@ search:
   # recovery test it met the tolerances in 12 evaluations, where optuna's TPE (seeded) had
   # not in 60 (docs/studies.md).
   method: nelder-mead
-  simplex: 0.25
-  start: {stiffness: 6.0e+10, tension_strain: 1.8e-4, cohesion: 1.2e+5}
+  simplex: 0.1
+  # The second search's start: the first's result (on seed 7 alone, from stiffness 6e10,
+  # tension_strain 1.8e-4, cohesion 1.2e5 in 47 evaluations) at the reference stiffness.
+  start: {stiffness: 6.0e+10, tension_strain: 1.369e-4, cohesion: 5.879e+4}
   # nu is held (shear_ratio 0.8, as first tried by hand) and reported, not matched: at half
   # the peak the lateral strain is mostly the cracks' opening, and a first search that
   # matched it saw nu from 0.1 to 2.1 between neighbouring candidates (docs/studies.md).
@@ -55,5 +60,8 @@ search:
     tension_strain: {range: [5.0e-5, 2.0e-3], log: true}
     cohesion: {range: [1.0e+4, 1.0e+6], log: true}
   match: [E, ucs, tensile_strength]
-  seeds: [7]
-  max_evaluations: 60
+  # The mean over three specimens: one specimen's strength is a sample of a spread of
+  # 10-13 %, and a search on seed 7 alone met its own specimen within 2 % but missed the
+  # mean of five by 10-18 %.
+  seeds: [7, 8, 9]
+  max_evaluations: 30

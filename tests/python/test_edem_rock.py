@@ -77,6 +77,7 @@ class FakeTest:
         self.summary = {"timing": {"wall_time_s": 2.0}}
         self.resolved_scene = {"materials": {"m": {"rho": 2630}}, "dimension": 2}
         self.breaks = pd.DataFrame({"time": [], "x": [], "y": []})
+        self.elements = pd.DataFrame({"id": [0, 1, 2], "cde": [0, 1, 2], "wall": [0, 0, 1]})
 
     def times(self):
         return np.array([0.0])
@@ -109,10 +110,11 @@ class Properties(unittest.TestCase):
         self.assertEqual(p["locked_in_stress"], 1e6)
         self.assertEqual(p["bonds"], 200)
         self.assertEqual(p["cement_bonds"], 140)
+        self.assertEqual(p["grains"], 2)  # the wall's element is no grain
         self.assertAlmostEqual(p["residual"], float(np.mean(run.q[run.series["strain_axial"] >= 0.0048])))
 
 
-class Brazilian(unittest.TestCase):
+class SplitPeak(unittest.TestCase):
     def test_a_fall_without_breaks_is_not_the_split(self):
         # A seating spike at sample 3 (no break), then the real peak at sample 9, where
         # the load falls by half as 40 bonds break.
@@ -121,6 +123,43 @@ class Brazilian(unittest.TestCase):
         self.assertEqual(edem_rock.split_peak(force, cracks, min_breaks=3), (9, True))
         # The same loads with no breaks at all never split: the largest load, a bound.
         self.assertEqual(edem_rock.split_peak(force, 0 * cracks, min_breaks=3), (9, False))
+
+
+class FakeBrazilian(FakeTest):
+    """A Brazilian disk of D = 30 mm, made up: the load rises to 370 kN, falls by 13 %
+    as 146 bonds break along the loaded diameter at its centre (the split), then the two
+    halves carry it on to 970 kN, where it falls by half (seed 9 of the granite's study)."""
+
+    def __init__(self):
+        super().__init__()
+        up = np.linspace(0, 370e3, 8)
+        force = np.concatenate([up, [320e3], np.linspace(380e3, 970e3, 12), [600e3, 500e3]])
+        cracks = np.concatenate([[0] * 7, [10, 156], [171] * 12, [588, 657]])
+        self.series = pd.DataFrame({
+            "time": np.arange(len(force)) * 1e-5, "strain_diametral": np.arange(len(force)) * 1e-4,
+            "top_force": force, "bottom_force": force, "top_stress": force / 0.03,
+            "stress_xx": 0.0, "stress_yy": 0.0, "fit_strain_xx": 0.0, "porosity": 0.18,
+            "coordination": 4.1,
+            "region_elements": 100, "intact_inside": 1000, "intact_cement": 1300,
+            **{f"cracks_{m}": (cracks if m == "tension" else 0 * cracks)
+               for m in edem_lab.MODES}})
+        # The breaks: a line along the loaded diameter x = 15 mm, from the centre out.
+        y = 0.015 + 0.014 * np.sin(np.linspace(0, 20, 200)) * np.linspace(0, 1, 200)
+        self.breaks = pd.DataFrame({"time": np.arange(200) * 1e-6, "x": 0.015 + 0 * y, "y": y})
+
+    def state(self, t):
+        return pd.DataFrame({"id": [0, 1], "x": [0.0005, 0.0295], "y": [0.0005, 0.0295],
+                             "r": [0.0005, 0.0005], "wall": [0, 0]})
+
+
+class Brazilian(unittest.TestCase):
+    def test_the_split_is_the_first_fall_though_the_halves_carry_on(self):
+        p = edem_rock.rock_properties(FakeBrazilian())
+        # sigma_t = 2 F / (pi D t) at 370 kN, D = 30 mm, t = 1 m: 7.85 MPa (at a fall of a
+        # fifth it would read the halves' 970 kN, 20.6 MPa).
+        self.assertAlmostEqual(p["tensile_strength"], 2 * 370e3 / (math.pi * 0.03), delta=1.0)
+        self.assertTrue(p["split"])
+        self.assertTrue(p["split_at_centre"])
 
 
 class Similarity(unittest.TestCase):

@@ -370,6 +370,11 @@ def rock_material(name):
     for t in m.get("tests", []):
         if t not in ROCK_TESTS:
             raise ValueError(f"{path}: tests: unknown test '{t}' (one of {', '.join(ROCK_TESTS)})")
+    grains = m.get("grains", [])
+    if not isinstance(grains, list) or not all(isinstance(g, (int, float)) and g > 0
+                                               for g in grains):
+        raise ValueError(f"{path}: grains: a list of positive multiples of the scenes' "
+                         "grain counts")
     for move in m.get("search", {}).get("moves", {}):
         if move not in m["parameters"]:
             raise ValueError(f"{path}: search.moves.{move}: not among its parameters")
@@ -399,6 +404,12 @@ def rock_runs(material):
                 runs.append(("ucs", f"size={size}__seed={seed}"))
             for rate in m.get("rates", []):
                 runs.append(("ucs", f"rate={format_value(rate)}__seed={seed}"))
+        # The resolution study: the UCS and Brazilian tests with the grains (the Voronoi
+        # cells) a multiple of the scene's, so with fewer or more elements per grain.
+        if ROCK.get("studies", False):
+            for g in m.get("grains", []):
+                runs += [(t, f"grains={format_value(g)}__seed={seed}") for t in
+                         ("ucs", "brazilian") if t in tests]
     return runs
 
 
@@ -420,6 +431,10 @@ def rock_overrides(material, test, variant):
                            speed=float(parts.get("rate", 1.0)))
     seed = parts["seed"]
     sets += rock_seed_overrides(seed)
+    if "grains" in parts:
+        cells = scene["generators"][0]["random_packing"]["regions"]["voronoi"]
+        sets.append("generators.0.random_packing.regions.voronoi="
+                    f"{round(float(parts['grains']) * cells)}")
     if "s3" in parts:
         stress = float(parts["s3"]) * float(m["target"]["ucs"]["value"])
         sets += [f"moving_walls.{k}.servo.stress={stress:.6g}" for k in (2, 3)]

@@ -41,15 +41,23 @@ for test, variant, path in sm.params.runs:
     parts = dict(x.split("=", 1) for x in variant.split("__"))
     p.update(test=test, variant=variant, seed=int(parts["seed"]),
              s3_ratio=float(parts.get("s3", 0.0)), size=parts.get("size", "standard"),
-             rate=float(parts.get("rate", 1.0)), width=_width(run))
+             rate=float(parts.get("rate", 1.0)), grains_factor=float(parts.get("grains", 1.0)),
+             width=_width(run))
     rows.append(p)
 table = pd.DataFrame(rows)
 table.to_csv(sm.output.runs, index=False)
 
-# The study's own runs; the size effect and the loading rate apart.
-studied = table["variant"].str.contains("size=|rate=", regex=True)
-extra = table[studied]
-table = table[~studied]
+# The study's own runs; the size effect, the loading rate and the resolution apart.
+STUDIES = ("size=", "rate=", "grains=")
+
+
+def studied(variant):
+    return any(s in variant for s in STUDIES)
+
+
+in_a_study = table["variant"].map(studied)
+extra = table[in_a_study]
+table = table[~in_a_study]
 ucs = table[table["test"] == "ucs"]
 braz = table[table["test"] == "brazilian"]
 tension = table[table["test"] == "tension"]
@@ -141,6 +149,24 @@ for rate, part in extra[extra["rate"] != 1.0].groupby("rate"):
     out.append({"property": f"ucs_rate_{rate:g}", "achieved": mean, "sd": sd, "n": len(part),
                 "target": base, "error": (mean - base) / base,
                 "within": abs(mean - base) <= base_sd if base_sd == base_sd else False})
+# The resolution: E, UCS and sigma_t with the grains a multiple of the scenes' (fewer or
+# more elements per grain), against the study's own, each as the change of its mean and
+# the study's spread (converged: the change within one sd).
+if (extra["grains_factor"] != 1.0).any():
+    own = table[table["test"].isin(["ucs", "brazilian"])].assign(grains_factor=1.0)
+    res = pd.concat([own, extra[extra["grains_factor"] != 1.0]])
+    res = res[(res["test"] == "ucs") | res["split"].fillna(False).astype(bool)]
+    for g, part in res.groupby("grains_factor"):
+        pu, pb = part[part["test"] == "ucs"], part[part["test"] == "brazilian"]
+        per_grain = float((pu["elements"] / pu["grains"]).mean())
+        for key, values, base in (("E", pu["E"], achieved["E"]), ("ucs", pu["peak"], achieved["ucs"]),
+                                  ("tensile_strength", pb["tensile_strength"],
+                                   achieved["tensile_strength"])):
+            mean, sd, n = stats(values)
+            out.append({"property": f"resolution_{g:g}_{key}", "achieved": mean, "sd": sd, "n": n,
+                        "target": base[0], "error": (mean - base[0]) / base[0],
+                        "within": abs(mean - base[0]) <= base[1] if base[1] == base[1] else False,
+                        "elements_per_grain": per_grain})
 pd.DataFrame(out).to_csv(sm.output.table, index=False)
 
 # The figure.
@@ -149,7 +175,7 @@ fig, ax = plt.subplots(2, 3, figsize=(13.5, 9.4), constrained_layout=True)
 colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 levels = sorted(compression["s3_ratio"].unique())
 for (test, variant), run in runs.items():
-    if test in ("brazilian", "tension") or "size=" in variant or "rate=" in variant:
+    if test in ("brazilian", "tension") or studied(variant):
         continue
     c = curve(run)
     p = table[(table["test"] == test) & (table["variant"] == variant)].iloc[0]
@@ -217,7 +243,7 @@ a.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1)
 # The Brazilian loads; a disk that did not split is open (a lower bound).
 a = ax[1, 2]
 for (test, variant), run in runs.items():
-    if test != "brazilian":
+    if test != "brazilian" or studied(variant):
         continue
     c = curve(run)
     p = table[(table["test"] == test) & (table["variant"] == variant)].iloc[0]
