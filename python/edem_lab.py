@@ -33,6 +33,10 @@ def curve(run):
     """One row per series sample: axial strain and stress, lateral stress (the mean of the
     servo walls'), deviator q, lateral and volumetric strain, cracks by mode and in all."""
     s = run.series
+    if not any(k in s for k in ("strain_axial", "strain_diametral")):
+        raise ValueError(f"{run.directory}: not a laboratory test (its series has no "
+                         "strain_axial or strain_diametral: give the scene `measure.strains` "
+                         "with an `axial` or `diametral` pair of moving walls)")
     out = pd.DataFrame({"time": s["time"]})
     lateral = _lateral_walls(s)
     brazilian = "strain_diametral" in s
@@ -110,11 +114,20 @@ def _specimen(run):
     return 2 * float(specimen["r"].mean()), rho, height, width
 
 
+def nu_above_bound(nu, run):
+    """Whether an apparent Poisson ratio lies above the elastic bound of an isotropic
+    solid (2-D plane stress: 1; 3-D: 0.5): such a ratio is the cracks' opening (or the
+    specimen's bulging), not elasticity, and is flagged, not read as nu."""
+    bound = 0.5 if "stress_zz" in run.series else 1.0
+    return bool(nu == nu and nu > bound)
+
+
 def properties(run, elastic=(0.1, 0.5), residual=0.2):
     """The macroscopic properties of a laboratory run, as a dict:
     - E: the slope of the deviator against axial strain, fitted from `elastic[0]` to
       `elastic[1]` of the peak (before it); nu: minus the slope of lateral against axial
       strain over the same range (2-D: plane stress, per metre of thickness);
+      `nu_above_bound` where it exceeds the elastic bound (nu_above_bound);
     - peak: the peak deviator (the UCS at sigma_3 = 0), and its axial strain; Brazilian:
       the tensile strength 2 F / (pi D t) at the largest load before the disk splits
       (the load falls by a fifth), and whether it split within the run;
@@ -151,6 +164,7 @@ def properties(run, elastic=(0.1, 0.5), residual=0.2):
         out["nu"] = float(-np.polyfit(band["axial_strain"], band["lateral_strain"], 1)[0])
     else:
         out["E"] = out["nu"] = math.nan
+    out["nu_above_bound"] = nu_above_bound(out["nu"], run)
     strain = c["axial_strain"]
     tail = c[strain >= strain.iloc[-1] - residual * (strain.iloc[-1] - strain.iloc[0])]
     out["residual"] = float(tail["deviator"].mean()) if k < tail.index[0] and not brazilian else math.nan

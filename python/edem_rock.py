@@ -37,7 +37,7 @@ import math
 
 import numpy as np
 
-from edem_lab import MODES, _specimen, curve
+from edem_lab import MODES, _specimen, curve, nu_above_bound
 
 
 # The Brazilian disk's split: a fall of a tenth, not a fifth. A disk splits along its loaded
@@ -149,6 +149,7 @@ def rock_properties(run, crack_fraction=0.02):
         out["nu"] = float(-np.polyfit(ea[pre][band], el[pre][band], 1)[0])
     else:
         out["E"] = out["nu"] = math.nan
+    out["nu_above_bound"] = nu_above_bound(out["nu"], run)
     kv = int(np.argmax(ev[pre]))
     out["sigma_cd"] = float(q[kv])
     cracks = c["cracks"].to_numpy()

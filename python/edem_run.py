@@ -87,10 +87,29 @@ class Run:
             return np.sort(read_h5_table(h5, "frame_index")["time"].to_numpy())
         return np.sort(self.frames["time"].unique())
 
-    def state(self, t):
-        """The frame nearest time t, one row per element, with its static columns."""
+    def frame_time(self, t):
+        """The frame time that t names: a frame's time within a millionth of the frames'
+        smallest spacing (a time read back from a table), else a ValueError that names the
+        nearest frames. A run has a frame at its times() only: asking for another time
+        used to return the nearest frame without a word (state(0.05) gave the frame at
+        0.06)."""
         times = self.times()
-        nearest = times[np.argmin(np.abs(times - t))]
+        if len(times) == 0:
+            raise ValueError(f"{self.directory}: the run wrote no frames")
+        gaps = np.diff(times)
+        tol = 1e-6 * (float(gaps[gaps > 0].min()) if (gaps > 0).any() else max(abs(times[0]), 1.0))
+        k = int(np.argmin(np.abs(times - t)))
+        if abs(times[k] - t) > tol:
+            near = ", ".join(f"{x:.6g}" for x in times[max(0, k - 1): k + 2])
+            raise ValueError(f"{self.directory}: no frame at t = {t:g} s (the nearest: {near}; "
+                             f"the frames run from {times[0]:g} to {times[-1]:g} s, "
+                             f"{len(times)} of them: run.times())")
+        return times[k]
+
+    def state(self, t):
+        """The frame at time t (a frame's time, frame_time), one row per element, with its
+        static columns."""
+        nearest = self.frame_time(t)
         h5 = self.directory / "frames.h5"
         if "frames" not in self.__dict__ and h5.is_file():
             # The frame's rows alone, by the index: a 1e6-element frame in well under 1 s.

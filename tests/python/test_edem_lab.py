@@ -72,6 +72,25 @@ class Properties(unittest.TestCase):
         self.assertAlmostEqual(p["inertial_number"] / (1e-3 * 0.5 * math.sqrt(2500 / 1.1e5)), 1,
                                places=6)
 
+    def test_nu_above_the_elastic_bound_is_flagged(self):
+        self.assertFalse(edem_lab.properties(FakeRun())["nu_above_bound"])
+        run = FakeRun()
+        run.series["strain_lateral"] *= 1.5 / 0.3  # nu = 1.5: above 2-D's bound of 1
+        p = edem_lab.properties(run)
+        self.assertAlmostEqual(p["nu"], 1.5, places=9)
+        self.assertTrue(p["nu_above_bound"])
+        run = FakeRun()  # 3-D (a stress_zz column): the bound is 0.5
+        run.series["strain_lateral"] *= 0.6 / 0.3
+        run.series["stress_zz"] = 0.0
+        self.assertTrue(edem_lab.properties(run)["nu_above_bound"])
+
+    def test_a_run_that_is_no_lab_test_is_refused_by_name(self):
+        run = FakeRun()
+        run.directory = Path("results/fig10_irregular")
+        run.series = run.series.drop(columns=["strain_axial"])
+        with self.assertRaisesRegex(ValueError, "fig10_irregular: not a laboratory test"):
+            edem_lab.properties(run)
+
     def test_failure_plane_from_breaks_on_a_line(self):
         rng = np.random.default_rng(1)
         s = rng.uniform(-5, 5, 200)

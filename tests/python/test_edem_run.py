@@ -53,6 +53,19 @@ class Reader(unittest.TestCase):
             self.assertGreater(len(getattr(r, name)), 0, name)
         self.assertEqual(r.resolved_scene["time"]["end"], 2.0)
 
+    def test_state_refuses_a_time_that_is_no_frames(self):
+        r = self.out
+        times = r.times()
+        self.assertGreater(len(times), 2)
+        mid = 0.5 * (times[0] + times[1])
+        for t in (mid, times[-1] + 1e9, times[0] - 5):
+            with self.assertRaisesRegex(ValueError, "no frame at t = "):
+                r.state(t)
+        # A frame's time read back from a table, off in its last digits, is that frame.
+        t = times[1] * (1 + 1e-12)
+        self.assertEqual(r.frame_time(t), times[1])
+        self.assertEqual(len(r.state(t)), r.summary["elements"])
+
     def test_state_and_intact_bonds_agree_with_the_summary(self):
         r = self.out
         end = r.times()[-1]
