@@ -274,3 +274,62 @@ def micro_overrides(params, scene=None, end_factor=1.0, speed=1.0):
                 out.append(f"moving_walls.{n}.servo.max_speed="
                            f"{float(w['servo']['max_speed']) / tau:.10g}")
     return out
+
+
+def _scale_lengths(node, s):
+    """A scene value's lengths times s: a number, or nested lists of numbers."""
+    if isinstance(node, list):
+        return [_scale_lengths(v, s) for v in node]
+    return float(node) * s
+
+
+def _yaml_list(v):
+    if isinstance(v, list):
+        return "[" + ",".join(_yaml_list(x) for x in v) + "]"
+    return f"{v:.10g}"
+
+
+def scaled_overrides(params, scene, lab_scene, scale=1.0):
+    """The --set overrides of a calibrated medium built at another size: `scene` (parsed
+    YAML; configs/rock/slope.yaml, say) made of `lab_scene`'s medium (its first generator's
+    random_packing) at the ratio of their largest radii, with its every length times
+    `scale`. In 2-D that keeps the laboratory's E, UCS and sigma_t exactly: a spring's
+    stiffness per metre of thickness gives the same modulus at any size, a bond's tensile
+    strength k (beta - 1) d0 over its d0 the same stress, and the cohesion (a force) is
+    scaled with the length. Gravity is what the size changes: a scene under gravity at
+    `scale` times its size moves in sqrt(scale) times its time, so its end and output
+    intervals follow that. Its step and its damping rates follow the medium's elastic
+    time, the masses' (times scale) and the stiffness's (sqrt(K_REF / k)): the damping
+    stays the same fraction of critical on the block's first mode, so that gravity loads
+    every size as quasi-statically."""
+    params = {key: float(v) for key, v in params.items()}
+    own = float(scene["generators"][0]["random_packing"]["radii"]["range"][1])
+    lab = float(lab_scene["generators"][0]["random_packing"]["radii"]["range"][1])
+    length = scale * own / lab
+    out = micro_overrides({k: v for k, v in params.items() if k != "cohesion"})
+    if "cohesion" in params:
+        out.append(f"pore_spring_sets.cement.cohesion={params['cohesion'] * length:.10g}")
+    tau = math.sqrt(K_REF / params.get("stiffness", K_REF))
+    g = math.sqrt(scale)  # gravity's time scale
+    t, o = scene["time"], scene.get("output", {})
+    out += [f"time.dt={float(t['dt']) * tau * scale:.10g}", f"time.end={float(t['end']) * g:.10g}"]
+    out += [f"output.{key}={float(o[key]) * g:.10g}" for key in ("series_interval",
+                                                                 "frame_interval") if key in o]
+    out += [f"damping.{key}={float(rate) / (tau * scale):.10g}" for key, rate in
+            scene.get("damping", {}).items()]
+    if scale != 1.0:
+        rp = scene["generators"][0]["random_packing"]
+        out += [f"generators.0.random_packing.box={_yaml_list(_scale_lengths(rp['box'], scale))}",
+                "generators.0.random_packing.radii.range="
+                f"{_yaml_list(_scale_lengths(rp['radii']['range'], scale))}"]
+        if "bond_gap" in rp.get("regions", {}):
+            out.append("generators.0.random_packing.regions.bond_gap="
+                       f"{float(rp['regions']['bond_gap']) * scale:.10g}")
+        for n, ps in enumerate(scene.get("pore_springs", [])):
+            if "gap" in ps:
+                out.append(f"pore_springs.{n}.gap={float(ps['gap']) * scale:.10g}")
+        for n, w in enumerate(scene.get("planar_walls", [])):
+            for key in ("point", "from", "to"):
+                if key in w:
+                    out.append(f"planar_walls.{n}.{key}={_yaml_list(_scale_lengths(w[key], scale))}")
+    return out

@@ -18,6 +18,9 @@ tests: [ucs, brazilian]
 # A soft rock fails at about UCS / E = 1.3 % of strain, four times the granite's: its tests
 # run four times as far (the platens at the same speed in scaled time).
 end_factor: 4
+# The showcase (rule rock_showcase): Fig. 10's slope of this rock (configs/rock/slope.yaml)
+# at Fig. 10's size, a 5 x 5.6 m block, and 10, 30 and 100 times it.
+showcase: {scene: configs/rock/slope.yaml, scales: [1, 10, 30, 100], seed: 7}
 # The micro-parameters as the calibration left them (from `search.start`; 2026-12-24: 18
 # evaluations; docs/tables/calibration_weak_sandstone_*.csv).
 parameters:

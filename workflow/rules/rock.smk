@@ -122,3 +122,96 @@ rule calibrate:
 rule rock_study:
     input:
         expand(f"{RESULTS}/studies/rock_{{material}}_target.csv", material=ROCK["materials"]),
+
+
+# A calibrated rock's showcase (issue 43): Fig. 10's slope of the material at the sizes of
+# its file's `showcase` (`scene`, `scales`, `seed`; python/edem_rock.py scaled_overrides),
+# and the figure of their last frames (rule rock_showcase).
+from edem_rock import scaled_overrides  # noqa: E402
+
+
+def rock_showcase(material):
+    """A material's `showcase` (None without one), checked."""
+    show = rock_material(material).get("showcase")
+    if show is None:
+        return None
+    path = f"configs/rock/{material}.yaml"
+    if not isinstance(show, dict) or "scene" not in show or not show.get("scales"):
+        raise ValueError(f"{path}: showcase: needs `scene` (a scene file) and `scales` "
+                         "(a list of sizes, multiples of the scene's)")
+    if not Path(show["scene"]).is_file():
+        raise ValueError(f"{path}: showcase.scene: no scene file {show['scene']}")
+    return show
+
+
+def rock_showcase_overrides(material, scale):
+    m, show = rock_material(material), rock_showcase(material)
+    with open(show["scene"]) as f:
+        scene = yaml.safe_load(f)
+    with open(show.get("lab_scene", "configs/rock/ucs.yaml")) as f:
+        lab = yaml.safe_load(f)
+    sets = scaled_overrides(m["parameters"], scene, lab, float(scale))
+    sets += rock_seed_overrides(show.get("seed", 7))
+    return " ".join(f"--set {s}" for s in sets)
+
+
+rule rock_showcase_run:
+    input:
+        solver=SOLVER,
+        scene=lambda w: rock_showcase(w.material)["scene"],
+        material="configs/rock/{material}.yaml",
+    output:
+        summary=f"{RESULTS}/rock/{{material}}/showcase/scale={{scale}}/summary.json",
+    params:
+        out=lambda w: f"{RESULTS}/rock/{w.material}/showcase/scale={w.scale}",
+        sets=lambda w: rock_showcase_overrides(w.material, w.scale),
+    log:
+        f"{RESULTS}/logs/rock/{{material}}/showcase/scale={{scale}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/rock/{{material}}/showcase/scale={{scale}}.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    wildcard_constraints:
+        material="[a-z0-9_]+",
+        scale="[0-9.]+",
+    shell:
+        "{input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
+
+
+def rock_showcase_scales(material):
+    return [format_value(s) for s in rock_showcase(material)["scales"]]
+
+
+rule rock_showcase:
+    input:
+        runs=lambda w: [f"{RESULTS}/rock/{w.material}/showcase/scale={s}/summary.json"
+                        for s in rock_showcase_scales(w.material)],
+        table=f"{RESULTS}/studies/rock_{{material}}_target.csv",
+    output:
+        report(
+            f"{FIGURES}/rock_showcase_{{material}}.png",
+            caption="../report/rock_showcase.rst",
+            category="Laboratory",
+        ),
+        f"{FIGURES}/rock_showcase_{{material}}.pdf",
+    params:
+        runs=lambda w: [f"{RESULTS}/rock/{w.material}/showcase/scale={s}"
+                        for s in rock_showcase_scales(w.material)],
+        scales=lambda w: [float(s) for s in rock_showcase(w.material)["scales"]],
+        name=lambda w: rock_material(w.material)["name"],
+        width=lambda w: float(rock_showcase(w.material).get("width", 5.0)),
+        height=lambda w: float(rock_showcase(w.material).get("height", 5.6)),
+        scripts=SCRIPTS,
+    log:
+        f"{RESULTS}/logs/rock_showcase_{{material}}.log",
+    wildcard_constraints:
+        material="[a-z0-9_]+",
+    script:
+        "../scripts/rock_showcase.py"
+
+
+# The showcases of the study's materials that have one.
+ROCK_SHOWCASES = expand(f"{FIGURES}/rock_showcase_{{material}}.png",
+                        material=[m for m in ROCK["materials"] if rock_showcase(m)])

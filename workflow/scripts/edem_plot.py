@@ -52,7 +52,7 @@ class Run(edem_run.Run):
         self.turn = np.array([[c, s], [-s, c]])
 
     def state(self, t):
-        """The frame nearest t; in 3-D with x and y the view's drawing coordinates (the
+        """The frame at t (a frame's time); in 3-D with x and y the view's drawing coordinates (the
         model's in x3, y3, z3), sorted far to near."""
         state = super().state(t)
         if self.dimension == 2:
