@@ -289,16 +289,18 @@ def _yaml_list(v):
     return f"{v:.10g}"
 
 
-def scaled_overrides(params, scene, lab_scene, scale=1.0):
+def scaled_overrides(params, scene, lab_scene, scale=1.0, gravity=True):
     """The --set overrides of a calibrated medium built at another size: `scene` (parsed
     YAML; configs/rock/slope.yaml, say) made of `lab_scene`'s medium (its first generator's
     random_packing) at the ratio of their largest radii, with its every length times
     `scale`. In 2-D that keeps the laboratory's E, UCS and sigma_t exactly: a spring's
     stiffness per metre of thickness gives the same modulus at any size, a bond's tensile
     strength k (beta - 1) d0 over its d0 the same stress, and the cohesion (a force) is
-    scaled with the length. Gravity is what the size changes: a scene under gravity at
-    `scale` times its size moves in sqrt(scale) times its time, so its end and output
-    intervals follow that. Its step and its damping rates follow the medium's elastic
+    scaled with the length (tested: `SizeSimilarity` in tests/python/test_edem_rock.py).
+    Gravity is what the size changes: a scene under gravity at `scale` times its size
+    moves in sqrt(scale) times its time, so its end and output intervals follow that
+    (`gravity` False: in scale times it, a loading's own similarity, its walls' speeds
+    kept, so every strain comes at the same step). Its step and damping follow the elastic
     time, the masses' (times scale) and the stiffness's (sqrt(K_REF / k)): the damping
     stays the same fraction of critical on the block's first mode, so that gravity loads
     every size as quasi-statically."""
@@ -310,7 +312,7 @@ def scaled_overrides(params, scene, lab_scene, scale=1.0):
     if "cohesion" in params:
         out.append(f"pore_spring_sets.cement.cohesion={params['cohesion'] * length:.10g}")
     tau = math.sqrt(K_REF / params.get("stiffness", K_REF))
-    g = math.sqrt(scale)  # gravity's time scale
+    g = math.sqrt(scale) if gravity else scale  # the scene's time scale
     t, o = scene["time"], scene.get("output", {})
     out += [f"time.dt={float(t['dt']) * tau * scale:.10g}", f"time.end={float(t['end']) * g:.10g}"]
     out += [f"output.{key}={float(o[key]) * g:.10g}" for key in ("series_interval",
@@ -332,4 +334,10 @@ def scaled_overrides(params, scene, lab_scene, scale=1.0):
             for key in ("point", "from", "to"):
                 if key in w:
                     out.append(f"planar_walls.{n}.{key}={_yaml_list(_scale_lengths(w[key], scale))}")
+        for n, w in enumerate(scene.get("moving_walls", [])):
+            if "area" in w:  # 2-D: a length
+                out.append(f"moving_walls.{n}.area={float(w['area']) * scale:.10g}")
+        box = scene.get("measure", {}).get("region", {}).get("box")
+        if box is not None:
+            out.append(f"measure.region.box={_yaml_list(_scale_lengths(box, scale))}")
     return out

@@ -195,5 +195,41 @@ class Similarity(unittest.TestCase):
         self.assertGreater(np.abs(sa).max(), 1e6)  # the specimen was loaded
 
 
+class SizeSimilarity(unittest.TestCase):
+    """scaled_overrides' claim: in 2-D the laboratory's medium built at ten times its grain
+    size (every length times 10, the cohesion too; the step and times tenfold, the platen
+    at its speed) has the same E and strength: the same stress at the same strain, step
+    by step. Checked on the small UCS specimen up to its first cracks."""
+
+    def run_at(self, scale, folder):
+        scene_file = ROOT / "configs/rock/small/ucs.yaml"
+        scene = yaml.safe_load(scene_file.read_text())
+        params = {"stiffness": 6e10, "shear_ratio": 0.8, "tension_strain": 3e-4,
+                  "cohesion": 1e5, "friction": 1.0}
+        sets = edem_rock.scaled_overrides(params, scene, scene, scale, gravity=False)
+        sets.append(f"time.end={0.0008 * scale:.10g}")
+        args = [a for s in sets for a in ("--set", s)]
+        subprocess.run([SOLVER, "run", str(scene_file), "--out", folder, "--overwrite", *args],
+                       check=True, capture_output=True)
+        return edem_run.Run(folder).series
+
+    def test_ten_times_the_grain_is_the_same_stress_at_the_same_strain(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            a = self.run_at(1.0, f"{tmp}/a")
+            b = self.run_at(10.0, f"{tmp}/b")
+        self.assertEqual(len(a), len(b))
+        intact = (a["cracks_tension"] + a["cracks_shear"] == 0).to_numpy()
+        self.assertGreater(intact.sum(), 10)
+        ea, eb = a["strain_axial"].to_numpy()[intact], b["strain_axial"].to_numpy()[intact]
+        np.testing.assert_allclose(eb, ea, rtol=1e-9, atol=1e-15)
+        sa, sb = a["top_stress"].to_numpy()[intact], b["top_stress"].to_numpy()[intact]
+        np.testing.assert_allclose(sb, sa, rtol=1e-6, atol=1e-6 * np.abs(sa).max())
+        self.assertGreater(np.abs(sa).max(), 1e6)  # the specimen was loaded
+        # And it cracks at the same strain: the first break in the same series row.
+        cracks = [(s["cracks_tension"] + s["cracks_shear"]).to_numpy() for s in (a, b)]
+        self.assertGreater(cracks[0][-1], 0)  # it cracked within the run
+        self.assertEqual(int(np.argmax(cracks[0] > 0)), int(np.argmax(cracks[1] > 0)))
+
+
 if __name__ == "__main__":
     unittest.main()
