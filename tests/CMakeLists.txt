@@ -70,6 +70,9 @@ if(DEBIAN_PYTHON)
   add_test(NAME workflow.figure_helpers
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_figure_helpers.py
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # tools/rule_times.py: its help, and which log it reads.
+  add_test(NAME tools.rule_times
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_rule_times.py)
   # The Python run reader (python/edem_run.py) against a real run.
   add_test(NAME python.run_reader
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_edem_run.py

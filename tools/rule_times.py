@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
 """Where a Snakemake run's time goes, per rule: job-seconds (the sum of its jobs' wall
-times), jobs, and the longest job, from Snakemake's own log (.snakemake/log/*.log, the
-newest by default), sorted by job-seconds, with the run's wall time.
+times), jobs, and the longest job, from Snakemake's own log (.snakemake/log/*.log), sorted
+by job-seconds, with the run's wall time. Without LOG, the newest log of a run that
+finished a job (a dry run, --lint or a run with nothing to do writes a log too); the
+first line names the log read.
     tools/rule_times.py [LOG]"""
 
+import argparse
 import re
 import sys
 from collections import defaultdict
@@ -33,14 +36,27 @@ def parse(lines):
     return done, (last - first).total_seconds() if first else 0.0
 
 
+def newest_with_jobs(folder=Path(".snakemake/log")):
+    """The newest Snakemake log in `folder` that finished a job, or None."""
+    for log in sorted(folder.glob("*.snakemake.log"), reverse=True):
+        if re.search(r"^Finished job \d+\.$", log.read_text(errors="replace"), re.M):
+            return log
+    return None
+
+
 def main():
-    if len(sys.argv) > 1:
-        log = Path(sys.argv[1])
-    else:
-        logs = sorted(Path(".snakemake/log").glob("*.snakemake.log"))
-        if not logs:
-            sys.exit("no .snakemake/log/*.snakemake.log here: give a log")
-        log = logs[-1]
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("log", nargs="?", type=Path,
+                    help="a .snakemake/log/*.snakemake.log (default: the newest that ran jobs)")
+    args = ap.parse_args()
+    log = args.log
+    if log is None:
+        log = newest_with_jobs()
+        if log is None:
+            sys.exit("rule_times: no Snakemake log here ran a job (.snakemake/log/): give LOG")
+    elif not log.is_file():
+        sys.exit(f"rule_times: no such log {log}")
     done, wall = parse(log.read_text().splitlines())
     total = sum(sum(v) for v in done.values())
     print(f"{log}: {wall / 60:.1f} min wall, {total / 60:.1f} job-min")
