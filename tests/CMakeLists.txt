@@ -99,6 +99,9 @@ if(DEBIAN_PYTHON AND SNAKEMAKE)
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py SweepConfig
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(workflow.sweep_config PROPERTIES RUN_SERIAL TRUE)
+  add_test(NAME workflow.relocatable
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py Relocatable
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME workflow.external_solver
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py ExternalSolver
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -216,6 +216,41 @@ class ExternalSolver(unittest.TestCase):
                       r.stdout + r.stderr)
 
 
+class Relocatable(unittest.TestCase):
+    """A finished study moved elsewhere (cp -a) is still finished: no rule holds an
+    absolute path (the scripts folder in every script rule's params made a copy of a
+    finished checkout schedule 369 jobs, "Params have changed")."""
+
+    def test_a_moved_copy_has_nothing_to_do(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b = Path(tmp) / "a", Path(tmp) / "b"
+            files = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True,
+                                   check=True).stdout.decode().split("\0")
+            for f in filter(None, files):
+                if (ROOT / f).is_file():
+                    (a / f).parent.mkdir(parents=True, exist_ok=True)
+                    shutil.copy2(ROOT / f, a / f)
+            (a / "bin").mkdir()
+            shutil.copy2(ROOT / "build" / "release" / "solver" / "edem", a / "bin" / "edem")
+            os.utime(a / "bin" / "edem", (1e9, 1e9))  # older than every source
+            # A scene run, its script-rule figure and the scene table: run rules and
+            # script rules with their params.
+            targets = ["paper-figures/fig02_continuous_to_discrete.png"]
+            config = ["--config", "solver=bin/edem"]
+
+            def sm(where, *args):
+                return subprocess.run(["snakemake", "-c2", *config, *args, "--", *targets],
+                                      cwd=where, capture_output=True, text=True)
+            r = sm(a)
+            self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+            subprocess.run(["cp", "-a", str(a), str(b)], check=True)
+            r = sm(b, "-n")
+            self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+            self.assertIn("Nothing to be done", r.stdout + r.stderr,
+                          (r.stdout + r.stderr)[-3000:])
+
+
 class ClusterProfile(unittest.TestCase):
     def test_slurm_profile_dry_runs_with_every_run_rule_sized(self):
         r = snakemake("-n", "--forceall", "--profile", "profiles/slurm")

@@ -23,7 +23,9 @@ if EXTERNAL_SOLVER and not os.access(SOLVER, os.X_OK):
 ACCURACY_TOOL = "build/release/bench/edem_accuracy"
 BENCH_TOOL = "build/release/bench/edem_bench"
 SWEEPS = list(config["sweeps"])
-SCRIPTS = str(Path(workflow.basedir) / "scripts")
+# Relative to the working directory, as every other path a rule holds: an absolute one
+# in a rule's params made a moved copy of a finished study rerun every figure.
+SCRIPTS = os.path.relpath(Path(workflow.basedir) / "scripts")
 
 
 # A scene is named (configs/scenes/NAME.yaml) or given as a path to any scene file
