@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -43,6 +44,43 @@ std::optional<SourceMark> invalid_utf8(const std::string& s) {
   return std::nullopt;
 }
 
+// A key given twice in one mapping, or a YAML merge key: either makes the file mean two
+// things. yaml-cpp keeps both entries of a duplicate (a lookup finds the first, a YAML
+// reader of the resolved scene the last: a run used damping 2 and its record said 5), and
+// reads a merge key `<<` as a plain key (it does not merge). Walked with a stack, each
+// node with its key path.
+void refuse_ambiguous_keys(const YAML::Node& root, const std::string& name) {
+  std::vector<std::pair<YAML::Node, std::string>> todo{{root, ""}};
+  while (!todo.empty()) {
+    const auto [n, path] = todo.back();
+    todo.pop_back();
+    if (n.IsSequence()) {
+      for (std::size_t i = 0; i < n.size(); ++i)
+        todo.emplace_back(n[i], path + "[" + std::to_string(i) + "]");
+    } else if (n.IsMap()) {
+      std::vector<std::pair<std::string, SourceMark>> seen;
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar()) continue;  // a key that is no string is refused by name later
+        const std::string k = kv.first.Scalar(), key = Reader::join(path, k);
+        if (k == "<<" && kv.first.Tag() != "!")
+          throw ConfigError(name, mark_of(kv.first), key,
+                            "YAML merge keys ('<<: *anchor') are not supported: write the keys "
+                            "out (an anchor and its alias alone, '*anchor', are)");
+        const auto first =
+            std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == k; });
+        if (first != seen.end())
+          throw ConfigError(name, mark_of(kv.first), key,
+                            "given twice in one mapping (first at line " +
+                                std::to_string(first->second.line) +
+                                "): give it once (a reader would take one and the record "
+                                "could say the other)");
+        seen.emplace_back(k, mark_of(kv.first));
+        todo.emplace_back(kv.second, key);
+      }
+    }
+  }
+}
+
 // The scene tree with the overrides applied, and where each overridden node came from.
 struct SceneTree {
   YAML::Node root;
@@ -57,7 +95,13 @@ SceneTree load_tree(const std::string& yaml_text, const std::string& name,
     if (invalid_utf8(o)) throw ConfigError(name, {}, "--set", "the override is not valid UTF-8");
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
+    // Every document, so that a second one is refused rather than ignored.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(yaml_text);
+    if (docs.size() > 1)
+      throw ConfigError(name, mark_of(docs[1]), "",
+                        "a second YAML document (after '---'): a scene file holds one, and "
+                        "the rest would be ignored");
+    if (!docs.empty()) root = docs.front();
   } catch (const YAML::ParserException& e) {
     // YAML indents with spaces only: a tab in a line's indentation at or before the error
     // is the likely cause, and is named where it is.
@@ -74,6 +118,7 @@ SceneTree load_tree(const std::string& yaml_text, const std::string& name,
     throw ConfigError(name, {e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(name, mark_of(root), "", "a scene must be a YAML mapping");
+  refuse_ambiguous_keys(root, name);
   std::vector<OverrideOrigin> origins;
   for (const auto& o : overrides) apply_override(root, o, name, origins);
   // Escapes ("\xA0") can put bytes into a string that are not UTF-8 text; such a scene

@@ -70,9 +70,34 @@ class Reader {
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail(kv.first, join(key, k), "unknown key (expected one of: " + list + ")");
+        const std::string near = nearest(k, allowed);
+        fail(kv.first, join(key, k),
+             "unknown key" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                 " (expected one of: " + list + ")");
       }
     }
+  }
+  // The allowed key a misspelling most likely meant: the nearest by edit distance
+  // (Levenshtein: insertions, deletions, substitutions; a swap of neighbours counts one),
+  // if within a third of its length (at least 1); none otherwise.
+  static std::string nearest(const std::string& k, const std::vector<const char*>& allowed) {
+    std::string best;
+    std::size_t best_d = std::max<std::size_t>(1, k.size() / 3) + 1;
+    for (const char* a : allowed) {
+      const std::string s = a;
+      std::vector<std::vector<std::size_t>> d(k.size() + 1, std::vector<std::size_t>(s.size() + 1));
+      for (std::size_t i = 0; i <= k.size(); ++i) d[i][0] = i;
+      for (std::size_t j = 0; j <= s.size(); ++j) d[0][j] = j;
+      for (std::size_t i = 1; i <= k.size(); ++i)
+        for (std::size_t j = 1; j <= s.size(); ++j) {
+          d[i][j] = std::min(
+              {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (k[i - 1] == s[j - 1] ? 0 : 1)});
+          if (i > 1 && j > 1 && k[i - 1] == s[j - 2] && k[i - 2] == s[j - 1])
+            d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+      if (d[k.size()][s.size()] < best_d) best_d = d[k.size()][s.size()], best = s;
+    }
+    return best;
   }
   static std::string join(const std::string& a, const std::string& b) {
     return a.empty() ? b : a + "." + b;

@@ -41,6 +41,44 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 
 TEST(ConfigErrors, GoodSceneLoads) { EXPECT_EQ(error_of(kGood), "(no error)"); }
 
+// A file that could mean two things is refused: a key given twice (yaml-cpp kept both, the
+// run used the first and its record said the last), a merge key (read as a plain key), a
+// second document (ignored).
+TEST(ConfigErrors, AFileThatCouldMeanTwoThingsIsRefused) {
+  EXPECT_EQ(error_of(std::string(kGood) + "time: {dt: 1.0e-4, end: 0.2}\n"),
+            "test.yaml:11:1: key 'time': given twice in one mapping (first at line 1): give it "
+            "once (a reader would take one and the record could say the other)");
+  EXPECT_EQ(error_of(replaced(kGood, "{rho: 100,", "{rho: 100, rho: 200,")),
+            "test.yaml:3:17: key 'materials.m.rho': given twice in one mapping (first at line "
+            "3): give it once (a reader would take one and the record could say the other)");
+  EXPECT_EQ(error_of(replaced(kGood, "  m: {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}",
+                              "  m: &m {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}\n"
+                              "  n: {<<: *m, rho: 200}")),
+            "test.yaml:4:7: key 'materials.n.<<': YAML merge keys ('<<: *anchor') are not "
+            "supported: write the keys out (an anchor and its alias alone, '*anchor', are)");
+  // An alias alone is fine: the same material under two names.
+  EXPECT_EQ(error_of(replaced(kGood, "  m: {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}",
+                              "  m: &m {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}\n  n: *m")),
+            "(no error)");
+  EXPECT_EQ(error_of(std::string(kGood) + "---\ntime: {dt: 1.0e-4, end: 0.2}\n"),
+            "test.yaml:12:1: a second YAML document (after '---'): a scene file holds one, and "
+            "the rest would be ignored");
+}
+
+// A misspelt key names the key it most likely meant; one far from every key does not.
+TEST(ConfigErrors, AMisspeltKeySaysWhatItMeant) {
+  const std::string near = error_of(replaced(kGood, "{rho: 100,", "{rhoo: 100,"));
+  EXPECT_NE(near.find("test.yaml:3:7: key 'materials.m.rhoo': unknown key; did you mean 'rho'? "
+                      "(expected one of: "),
+            std::string::npos)
+      << near;
+  const std::string swapped = error_of(replaced(kGood, "pore_springs:\n", "pore_sprigns:\n"));
+  EXPECT_NE(swapped.find("did you mean 'pore_springs'?"), std::string::npos) << swapped;
+  const std::string far = error_of(replaced(kGood, "{rho: 100,", "{zzzzzz: 100,"));
+  EXPECT_NE(far.find("unknown key (expected one of: "), std::string::npos) << far;
+  EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+}
+
 // The laboratory's sections (moving_walls, measure): kGood between two planes.
 const std::string kLab = std::string(kGood) + R"(planar_walls:
   - {type: plane, point: [0, -0.5], normal: [0, 1], material: m}
@@ -90,10 +128,11 @@ TEST(ConfigErrors, LaboratoryInputIsRefusedWithItsKey) {
 
 TEST(ConfigErrors, UnknownKeyNamesLineColumnAndKey) {
   EXPECT_EQ(error_of(replaced(kGood, "k_es: 1.5e5,", "k_ess: 1.5e5,")),
-            "test.yaml:3:30: key 'materials.m.k_ess': unknown key (expected one of: rho, "
-            "k_en, k_es, eta_en, eta_es, mu)");
+            "test.yaml:3:30: key 'materials.m.k_ess': unknown key; did you mean 'k_es'? "
+            "(expected one of: rho, k_en, k_es, eta_en, eta_es, mu)");
   EXPECT_EQ(error_of(std::string(kGood) + "gravty: {magnitude: 9.81}\n"),
-            "test.yaml:11:1: key 'gravty': unknown key (expected one of: description, dimension, "
+            "test.yaml:11:1: key 'gravty': unknown key; did you mean 'gravity'? (expected one "
+            "of: description, dimension, "
             "time, output, gravity, damping, contact_law, materials, pore_spring_sets, elements, "
             "generators, planar_walls, pore_springs, loads, neighbor, stability, perturb, "
             "moving_walls, measure)");
