@@ -930,17 +930,33 @@ void install_stop_handlers() {
 }
 
 // A fresh run into a directory that holds an earlier run's outputs (finished, stopped or
-// cut short): before anything is written they move into DIR/previous/ (replacing an older
-// previous/, with a warning), or with --overwrite they are removed. A run that then fails
-// leaves nothing that looks like its result, and nothing is lost without a word.
+// cut short): before anything is written they move into DIR/previous/, an older previous/
+// into DIR/previous.old/, which goes only when this run succeeds (retire_older_outputs): so
+// a run that fails (exit 3, say) loses no result, and leaves nothing at the top that looks
+// like its own. With --overwrite the earlier outputs are removed instead, previous/ and
+// previous.old/ with them (the folder is the caller's: the workflow's).
 void retire_earlier_outputs(const RunOptions& opt, std::ostream& log) {
   namespace fs = std::filesystem;
+  const fs::path previous = opt.out_dir / "previous", older = opt.out_dir / "previous.old",
+                 staging = opt.out_dir / "previous.partial";
   std::vector<fs::path> found;
   for (const char* name : kRunOutputs)
     for (const std::string suffix : {"", ".partial"}) {
       const fs::path p = opt.out_dir / (name + suffix);
       if (fs::exists(fs::symlink_status(p))) found.push_back(p);
     }
+  if (opt.overwrite) {
+    std::vector<std::string> kept;
+    for (const auto& p : {previous, older})
+      if (fs::exists(fs::symlink_status(p))) fs::remove_all(p), kept.push_back(p.filename());
+    for (const auto& p : found) fs::remove_all(p);
+    if (!opt.quiet && (!found.empty() || !kept.empty())) {
+      log << "edem: removed the outputs of an earlier run from " << opt.out_dir.string();
+      for (const auto& k : kept) log << (k == kept.front() ? " and its " : " and ") << k << "/";
+      log << " (--overwrite)\n";
+    }
+    return;
+  }
   if (found.empty()) return;
   const bool finished = fs::exists(opt.out_dir / "summary.json");
   const char* what = finished                                   ? "a finished run"
@@ -948,25 +964,36 @@ void retire_earlier_outputs(const RunOptions& opt, std::ostream& log) {
                                                                 : "an unfinished run";
   // summary.json and stopped.json come first (kRunOutputs' order): a kill part-way leaves
   // no complete-looking set.
-  if (opt.overwrite) {
-    for (const auto& p : found) fs::remove_all(p);
-    if (!opt.quiet)
-      log << "edem: removed the outputs of " << what << " from " << opt.out_dir.string()
-          << " (--overwrite)\n";
-    return;
-  }
-  const fs::path previous = opt.out_dir / "previous", staging = opt.out_dir / "previous.partial";
   fs::remove_all(staging);
   fs::create_directory(staging);
   for (const auto& p : found) fs::rename(p, staging / p.filename());
   if (fs::exists(previous)) {
-    log << "warning: " << previous.string() << " (an older run's outputs) is replaced\n";
-    fs::remove_all(previous);
+    if (fs::exists(older)) {
+      // Two earlier sets are kept at most: the oldest goes, with a word.
+      log << "warning: " << older.string() << " (the oldest kept outputs) is replaced\n";
+      fs::remove_all(older);
+    }
+    fs::rename(previous, older);
   }
   fs::rename(staging, previous);
   if (!opt.quiet)
     log << "edem: the outputs of " << what << " in " << opt.out_dir.string() << " are moved to "
-        << previous.string() << " (--overwrite removes them instead)\n";
+        << previous.string()
+        << (fs::exists(older) ? " (the run before it in previous.old/, until this one succeeds)"
+                              : "")
+        << " (--overwrite removes them instead)\n";
+}
+
+// A run that succeeded: the set before the earlier one (previous.old/) goes.
+void retire_older_outputs(const RunOptions& opt, std::ostream& log) {
+  namespace fs = std::filesystem;
+  const fs::path older = opt.out_dir / "previous.old";
+  std::error_code ec;
+  if (!fs::exists(older, ec)) return;
+  fs::remove_all(older, ec);
+  if (!opt.quiet)
+    log << "edem: removed " << older.string()
+        << " (the run before the earlier one): this run finished\n";
 }
 
 template <int D>
@@ -975,7 +1002,9 @@ RunResult run_to_directory(Simulation<D>& sim, const RunOptions& opt, std::ostre
   const bool created = fs::create_directories(opt.out_dir);
   if (!opt.resume) retire_earlier_outputs(opt, log);
   try {
-    return run_into(sim, opt, log);
+    RunResult result = run_into(sim, opt, log);
+    if (!opt.resume) retire_older_outputs(opt, log);
+    return result;
   } catch (...) {
     // The partial files are gone with their AtomicFiles; a directory this run made goes too.
     std::error_code ec;

@@ -532,34 +532,44 @@ TEST(CrashSafety, SigkillLeavesTheEarlierOutputsOrAWholeNewSet) {
 }
 
 // A fresh run into a directory that holds an earlier run moves it to previous/ and says
-// so; --overwrite removes it. A run that then fails (exit 3) leaves nothing at the top
-// that looks like a result: no summary.json, no outputs of the earlier run.
-TEST(CrashSafety, AFailedRunLeavesNoStaleResults) {
+// so, an older previous/ to previous.old/, which goes only when the new run succeeds: a
+// run that fails (exit 3) leaves nothing at the top that looks like a result and loses no
+// earlier one. --overwrite removes the earlier outputs and previous/ with them.
+TEST(CrashSafety, AFailedRunLeavesNoStaleResultsAndLosesNone) {
   const auto d = fresh_dir("stale");
   const std::string scene = std::string(EDEM_TEST_DATA) + "/two_disks.yaml";
-  ASSERT_EQ(test::run_edem("run " + scene + " --out " + d.string() + " -q").exit_code, 0);
-  const std::string earlier = slurp(d / "series.csv");
-  const auto moved = test::run_edem("run " + scene + " --out " + d.string());
+  const std::string run = "run " + scene + " --out " + d.string();
+  ASSERT_EQ(test::run_edem(run + " -q").exit_code, 0);
+  const std::string first = slurp(d / "series.csv");
+  const auto moved = test::run_edem(run + " --set time.end=0.04");
   ASSERT_EQ(moved.exit_code, 0) << moved.output;
   EXPECT_NE(moved.output.find("moved to " + (d / "previous").string()), std::string::npos)
       << moved.output;
-  EXPECT_EQ(slurp(d / "previous" / "series.csv"), earlier);
-  const auto failed = test::run_edem("run " + scene + " --out " + d.string() +
-                                     " --set time.dt=0.05 --set time.force_dt=true "
-                                     "--set time.end=100");
+  EXPECT_EQ(slurp(d / "previous" / "series.csv"), first);
+  const std::string second = slurp(d / "series.csv");
+  ASSERT_NE(second, first);
+  const auto failed =
+      test::run_edem(run + " --set time.dt=0.05 --set time.force_dt=true --set time.end=100");
   EXPECT_EQ(failed.exit_code, 3) << failed.output;
-  EXPECT_NE(failed.output.find("warning: " + (d / "previous").string()), std::string::npos)
-      << "an older previous/ is replaced with a word: " << failed.output;
   for (const char* f : {"summary.json", "stopped.json", "series.csv", "frames.csv", "breaks.csv",
                         "metrics.csv", "elements.csv", "scene.resolved.yaml"})
     EXPECT_FALSE(fs::exists(d / f)) << f << " is left after a failed run";
-  EXPECT_TRUE(fs::exists(d / "previous" / "summary.json"));
-  const auto over = test::run_edem("run " + scene + " --out " + d.string() + " -q --overwrite");
-  ASSERT_EQ(over.exit_code, 0);
+  // Both earlier results are kept: the failed run lost neither.
+  EXPECT_EQ(slurp(d / "previous" / "series.csv"), second);
+  EXPECT_EQ(slurp(d / "previous.old" / "series.csv"), first);
+  // A run that succeeds (nothing at the top to move) retires the oldest set.
+  const auto ok = test::run_edem(run);
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_FALSE(fs::exists(d / "previous.old"));
+  EXPECT_NE(ok.output.find("removed " + (d / "previous.old").string()), std::string::npos)
+      << ok.output;
+  EXPECT_EQ(slurp(d / "previous" / "series.csv"), second);
+  // --overwrite: the earlier outputs and previous/ are removed, nothing is moved.
+  const auto over = test::run_edem(run + " --overwrite");
+  ASSERT_EQ(over.exit_code, 0) << over.output;
   EXPECT_TRUE(fs::exists(d / "summary.json"));
-  const auto again = test::run_edem("run " + scene + " --out " + d.string() + " -q --overwrite");
-  ASSERT_EQ(again.exit_code, 0);
-  EXPECT_EQ(slurp(d / "previous" / "series.csv"), earlier) << "--overwrite moves nothing";
+  EXPECT_FALSE(fs::exists(d / "previous")) << "--overwrite leaves no old previous/";
+  EXPECT_NE(over.output.find("and its previous/ (--overwrite)"), std::string::npos) << over.output;
   fs::remove_all(d);
 }
 
