@@ -5,13 +5,17 @@
 // Exit codes: 0 done, 1 other failure (I/O), 2 bad input, 3 unstable run,
 // 128 + signal when SIGINT or SIGTERM stopped it (a checkpoint was written).
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
+#include <thread>
 #include <variant>
 
 #include "analysis/bodies.hpp"
@@ -175,7 +179,16 @@ int run(const RunArgs& a, edem::ResolvedScene<D> resolved, const edem::Checkpoin
       intervals |=
           o.rfind("output.series_interval=", 0) == 0 || o.rfind("output.frame_interval=", 0) == 0;
     }
-    if (new_end && !intervals && !a.quiet)
+    // Only where the first stage took the defaults (its end / 100 and / 10): a scene that
+    // set both intervals keeps them whatever the end, and needs no word.
+    const YAML::Node first = YAML::Load(c->options.resolved_yaml);
+    const double end0 = first["time"]["end"].as<double>();
+    const auto is_default = [&](double interval, double parts) {
+      return std::abs(interval - end0 / parts) <= 1e-12 * end0;
+    };
+    const bool defaults =
+        is_default(sim.scene().series_interval, 100) || is_default(sim.scene().frame_interval, 10);
+    if (new_end && !intervals && defaults && !a.quiet)
       std::cerr << "edem: the output intervals stay the first stage's: series every "
                 << sim.scene().series_interval << " s, frames every " << sim.scene().frame_interval
                 << " s (a staged run gives the bytes of one run when both set "
@@ -206,10 +219,60 @@ int run(const RunArgs& a, edem::ResolvedScene<D> resolved, const edem::Checkpoin
 
 // The scene file, or on --resume the checkpoint, is read and parsed once; its dimension
 // picks the solver.
+// --out: a folder (made if missing) under a folder this process may write in, checked
+// before the set-up (a file named there failed only after 16 s of packing, exit 1).
+void check_out_dir(const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p(out);
+  if (fs::exists(p, ec) && !fs::is_directory(p, ec))
+    throw edem::ConfigError(out, {}, "--out",
+                            "is a file, not a folder (give a folder for the run's outputs)");
+  fs::path at = p;  // the nearest part of the path that exists
+  while (!at.empty() && !fs::exists(at, ec)) at = at.parent_path();
+  if (at.empty()) at = ".";
+  if (!fs::is_directory(at, ec))
+    throw edem::ConfigError(out, {}, "--out",
+                            at.string() + " is a file: the folder cannot be made under it");
+  if (::access(at.c_str(), W_OK | X_OK) != 0)
+    throw edem::ConfigError(out, {}, "--out", "cannot write in " + at.string());
+}
+
+// More threads than cores: the threads take turns at every step's barriers (64 threads
+// on 2 cores ran 80 times slower), said once; the count is kept, as outputs depend on it.
+void warn_threads_over_cores(int threads) {
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (cores == 0 || threads <= static_cast<int>(cores)) return;
+  std::cerr << "warning: " << threads << " threads on " << cores
+            << (cores == 1 ? " core" : " cores")
+            << ": they take turns at every step, and the run is slower than on " << cores
+            << " (outputs depend on the thread count, not on the cores)\n";
+}
+
 int run_any(const RunArgs& a, bool threads_given) {
-  if (a.resume.empty())
+  if (!a.out.empty()) check_out_dir(a.out);
+  if (a.resume.empty()) {
+    warn_threads_over_cores(a.threads);
     return std::visit([&](auto&& r) { return run(a, std::move(r), nullptr); },
                       edem::resolve_any_scene(a.scene, a.overrides));
+  }
+  // A folder that is not there, or a run's checkpoint/ named instead of the run's folder.
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path dir(a.resume);
+    if (!fs::is_directory(dir, ec))
+      throw edem::ConfigError(a.resume, {}, "--resume",
+                              fs::exists(dir, ec) ? "is a file, not a run's folder"
+                                                  : "no such folder (give the --out folder of "
+                                                    "the run to continue)");
+    const auto name = fs::path(a.resume).lexically_normal().filename().string();
+    const fs::path run_dir = fs::path(a.resume).lexically_normal().parent_path();
+    if ((name == "checkpoint" || name == "checkpoint.old") && fs::exists(dir / "run.bin", ec))
+      throw edem::ConfigError(a.resume, {}, "--resume",
+                              "is a checkpoint, not a run's folder: give the run's folder, " +
+                                  (run_dir.empty() ? std::string(".") : run_dir.string()));
+  }
   edem::CheckpointedRun c;
   try {
     c = edem::read_checkpoint_run(a.resume);
@@ -217,6 +280,7 @@ int run_any(const RunArgs& a, bool threads_given) {
     // No checkpoint, another build's, or a damaged one: bad input, like a bad scene.
     throw edem::ConfigError(a.resume, {}, "--resume", e.what());
   }
+  warn_threads_over_cores(c.threads);
   if (threads_given && a.threads != c.threads)
     throw edem::ConfigError(a.resume, {}, "--threads",
                             "the run was started on " + std::to_string(c.threads) +
@@ -236,6 +300,18 @@ int run_any(const RunArgs& a, bool threads_given) {
     if (key == "time.dt")
       throw edem::ConfigError("--set " + o, {}, key,
                               "cannot change on --resume: the step is the checkpoint's");
+    // An end before the checkpoint's time, refused before the set-up (a slope's packing
+    // may take many seconds).
+    if (key == "time.end") {
+      double end = 0;
+      const YAML::Node v = YAML::Load(o.substr(o.find('=') + 1));
+      if (v.IsScalar() && YAML::convert<double>::decode(v, end) && end < c.time) {
+        std::ostringstream msg;
+        msg << "time.end = " << end << " s is before the checkpoint's time " << c.time
+            << " s: a later stage must end later";
+        throw edem::ConfigError("--set " + o, {}, key, msg.str());
+      }
+    }
   }
   return std::visit(
       [&](auto&& r) { return run(a, std::move(r), &c); },

@@ -340,6 +340,8 @@ void write_checkpoint(const RunOptions& opt, const Simulation<D>& sim,
     w.str(opt.resolved_json);
     w.pod(opt.checkpoint_every);
     w.pod(sim.threads());
+    // The checkpoint's time, so that a resume can refuse an earlier end before its set-up.
+    w.pod(sim.time());
     meta.close();
     if (!meta) throw std::runtime_error("cannot write " + (temp / "run.bin").string());
   }
@@ -917,6 +919,7 @@ CheckpointedRun read_checkpoint_run(const std::filesystem::path& out_dir) {
   c.options.resolved_json = r.str();
   r.pod(c.options.checkpoint_every);
   r.pod(c.threads);
+  r.pod(c.time);
   c.options.resume = true;
   return c;
 }

@@ -63,6 +63,7 @@ RunResult run_to_directory(Simulation<D>& sim, const RunOptions& options, std::o
 struct CheckpointedRun {
   RunOptions options;
   int threads = 1;
+  double time = 0;  // the simulated time the checkpoint holds, s
 };
 CheckpointedRun read_checkpoint_run(const std::filesystem::path& out_dir);
 

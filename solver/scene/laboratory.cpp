@@ -100,6 +100,12 @@ void SceneBuilder<D>::read_moving_walls() {
       if (!s["stress"])
         in.fail(s, sk + ".stress", "is required (the target stress, Pa, compression positive)");
       w.stress = in.number(s["stress"], sk + ".stress");
+      // A planar wall only pushes (a contact): it cannot hold a tension, and its servo
+      // would chase the target away from the sample without a word.
+      if (w.stress < 0 && w.planar_wall >= 0)
+        in.fail(s["stress"], sk + ".stress",
+                "is a tension (< 0), which a planar wall cannot hold: it only pushes; pull "
+                "through a group of wall elements bonded to the sample (pore_springs)");
       if (s["gain"] && s["gain_factor"])
         in.fail(s, sk, "give either 'gain' (m/(s Pa)) or 'gain_factor', not both");
       if (s["gain"]) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "support.hpp"
 
@@ -163,6 +164,60 @@ generators:
   const auto bonded = test::run_edem("check " + scene.string());
   EXPECT_EQ(bonded.output.find("warning"), std::string::npos) << bonded.output;
   std::filesystem::remove_all(dir);
+}
+
+// What a user met (issue 44): each refused before the set-up with exit 2 and one line, or
+// said once. --out naming a file or a path under one; --resume on a missing folder or on
+// the run's checkpoint/ itself; a stage that would end before its checkpoint; more
+// threads than cores (a warning, the run goes on).
+TEST(Cli, OutputFoldersResumeAndThreadsAreCheckedFirst) {
+  const auto dir = fresh_dir("early");
+  fs::create_directories(dir);
+  const auto file = dir / "a_file";
+  std::ofstream(file) << "x\n";
+  const std::string scene = kData + "/two_disks.yaml";
+  auto r = test::run_edem("run " + scene + " --out " + file.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(file.string() + ": key '--out': is a file, not a folder"),
+            std::string::npos)
+      << r.output;
+  r = test::run_edem("run " + scene + " --out " + (file / "sub").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(file.string() + " is a file: the folder cannot be made under it"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("critical time step"), std::string::npos) << "refused before set-up";
+  r = test::run_edem("run --resume " + (dir / "nothing").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("key '--resume': no such folder"), std::string::npos) << r.output;
+  const auto out = dir / "run";
+  ASSERT_EQ(test::run_edem("run " + scene + " --out " + out.string() + " -q --final-checkpoint")
+                .exit_code,
+            0);
+  r = test::run_edem("run --resume " + (out / "checkpoint").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(
+      r.output.find("is a checkpoint, not a run's folder: give the run's folder, " + out.string()),
+      std::string::npos)
+      << r.output;
+  r = test::run_edem("run --resume " + out.string() + " --set time.end=0.01");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--set time.end=0.01: key 'time.end': time.end = 0.01 s is before the "
+                          "checkpoint's time 0.05 s"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("critical time step"), std::string::npos) << "refused before set-up";
+  // The scene sets both intervals: a later end needs no notice about them.
+  r = test::run_edem("run --resume " + out.string() + " --set time.end=0.06");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("output intervals"), std::string::npos) << r.output;
+  const int over = static_cast<int>(std::thread::hardware_concurrency()) + 1;
+  r = test::run_edem("run " + scene + " --out " + (dir / "threads").string() + " --threads " +
+                     std::to_string(over));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: " + std::to_string(over) + " threads on "), std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
 }
 
 // One thread is "1 thread".
@@ -327,21 +382,28 @@ elements:
   fs::remove(scene);
 }
 
-// A later stage keeps the first stage's output intervals, and says so.
+// A later stage keeps the first stage's output intervals, and says so where the first
+// stage took the defaults (end / 100 and / 10; a scene that sets both gets no notice:
+// Cli.OutputFoldersResumeAndThreadsAreCheckedFirst).
 TEST(Cli, AResumedRunSaysWhichOutputIntervalsApply) {
   const auto out = fresh_dir("intervals");
-  const std::string scene = kData + "/two_disks.yaml";
+  const auto scene = out.string() + ".yaml";
+  std::string text = slurp(kData + "/two_disks.yaml");
+  const std::string line = "output: {series_interval: 0.005, frame_interval: 0.01}\n";
+  ASSERT_NE(text.find(line), std::string::npos);
+  std::ofstream(scene) << text.replace(text.find(line), line.size(), "");
   ASSERT_EQ(test::run_edem("run " + scene + " --out " + out.string() +
                            " -q --set time.end=0.05 --stop-at 0.02")
                 .exit_code,
             0);
   const auto r = test::run_edem("run --resume " + out.string() + " --set time.end=0.1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("the output intervals stay the first stage's: series every 0.005 s, "
-                          "frames every 0.01 s"),
+  EXPECT_NE(r.output.find("the output intervals stay the first stage's: series every 0.0005 s, "
+                          "frames every 0.005 s"),
             std::string::npos)
       << r.output;
   fs::remove_all(out);
+  fs::remove(scene);
 }
 
 TEST(Cli, UnstableRunExitsThreeAndLeavesNoOutputs) {

@@ -94,6 +94,10 @@ TEST(ConfigErrors, LaboratoryInputIsRefusedWithItsKey) {
       error_of(replaced(kLab, "servo: {stress: 1.0e3, max_speed: 0.1}", "servo: {max_speed: 0.1}")),
       "test.yaml:16:40: key 'moving_walls[1].servo.stress': is required (the target "
       "stress, Pa, compression positive)");
+  EXPECT_EQ(error_of(replaced(kLab, "stress: 1.0e3,", "stress: -1.0e5,")),
+            "test.yaml:16:49: key 'moving_walls[1].servo.stress': is a tension (< 0), which a "
+            "planar wall cannot hold: it only pushes; pull through a group of wall elements "
+            "bonded to the sample (pore_springs)");
   EXPECT_EQ(error_of(replaced(kLab, "max_speed: 0.1}", "max_speed: 0.1, gain_factor: 1.5}")),
             "test.yaml:16:85: key 'moving_walls[1].servo.gain_factor': must be in (0, 1]: above "
             "1 the servo overshoots its target every step, above 2 it diverges");
