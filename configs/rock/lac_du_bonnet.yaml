@@ -34,13 +34,13 @@ grains: [0.5, 2.0]
 # The micro-parameters (python/edem_rock.py PARAMETERS), as the calibration left them:
 # `snakemake -c2 -- results/calibration/lac_du_bonnet/report.csv` searches them (from
 # `search.start`) and writes results/calibration/lac_du_bonnet/calibrated.yaml; its
-# `parameters` are these (2026-12-24: 47 evaluations, 18 min; the history and report in
-# docs/tables/calibration_lac_du_bonnet_*.csv).
+# `parameters` are these (2026-12-24, the second search, on the mean of seeds 7-9: 31
+# evaluations, 31 min; the history and report in docs/tables/calibration_lac_du_bonnet_*.csv).
 parameters:
-  stiffness: 9.86e+10
+  stiffness: 9.212e+10
   shear_ratio: 0.8
-  tension_strain: 1.369e-4
-  cohesion: 9.661e+4
+  tension_strain: 1.572e-4
+  cohesion: 1.013e+5
   friction: 1.0
 # The search: which parameters move and in what range (log-scaled where `log`), the rest
 # held at `parameters`; the properties it matches (`target`, within its tolerances).

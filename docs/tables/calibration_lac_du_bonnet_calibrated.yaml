@@ -49,15 +49,24 @@ confinements:
 - 0.1
 - 0.25
 - 0.5
+sizes:
+  small: configs/rock/small/ucs.yaml
+  large: configs/rock/large/ucs.yaml
+rates:
+- 0.5
 parameters:
-  stiffness: 98600000000.0
+  stiffness: 92120000000.0
   shear_ratio: 0.8
-  tension_strain: 0.0001369
-  cohesion: 96610.0
+  tension_strain: 0.0001572
+  cohesion: 101300.0
   friction: 1.0
 search:
   method: nelder-mead
-  simplex: 0.25
+  simplex: 0.1
+  start:
+    stiffness: 60000000000.0
+    tension_strain: 0.0001369
+    cohesion: 58790.0
   moves:
     tension_strain:
       range:
@@ -75,12 +84,14 @@ search:
   - tensile_strength
   seeds:
   - 7
-  max_evaluations: 60
+  - 8
+  - 9
+  max_evaluations: 30
 calibrated:
-  evaluations: 47
+  evaluations: 31
   method: nelder-mead
   achieved:
-    E: 69000000000.0
-    nu: 0.6559
-    ucs: 202800000.0
-    tensile_strength: 9116000.0
+    E: 63470000000.0
+    nu: 0.7198
+    ucs: 194600000.0
+    tensile_strength: 8988000.0
