@@ -549,8 +549,9 @@ void Simulation<D>::step_once(bool whole, bool check) {
   if (step2 > 0.25 * r_min_ * r_min_) {
     std::ostringstream msg;
     msg << "unstable: an element moved " << std::sqrt(step2) << " m in one step at t = " << time_
-        << " s (step " << steps_ << "), more than half the smallest radius " << r_min_
-        << " m: contacts could be missed; reduce time.dt";
+        << " s (step " << steps_ << "), more than " << 0.5 * r_min_
+        << " m, half the smallest radius (" << r_min_
+        << " m): contacts could be missed; reduce time.dt";
     throw StabilityError(msg.str());
   }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "core/errors.hpp"
@@ -283,6 +284,13 @@ elements:
   } catch (const StabilityError& e) {
     EXPECT_NE(std::string(e.what()).find("contacts could be missed"), std::string::npos)
         << e.what();
+    // It names the half it compares with, and the radius that is half of (the smallest
+    // radius of this scene).
+    double r = 1e300;
+    for (const auto& el : tunnel.elements) r = std::min(r, el.r);
+    std::ostringstream half;
+    half << "more than " << 0.5 * r << " m, half the smallest radius (" << r << " m)";
+    EXPECT_NE(std::string(e.what()).find(half.str()), std::string::npos) << e.what();
   }
 }
 
