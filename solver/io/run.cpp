@@ -448,7 +448,8 @@ struct RunFiles {
       resolved.emplace(opt.out_dir / "scene.resolved.yaml");
       resolved->out() << opt.resolved_yaml;
     }
-    if (sim.scene().vtk) vtk.emplace(opt.out_dir / "vtk", sim.scene().vtk_binary);
+    if (sim.scene().vtk)
+      vtk.emplace(opt.out_dir / "vtk", sim.scene().vtk_binary, sim.scene().vtk_contacts);
     if (sim.scene().measure.on) laboratory.emplace(sim);
     write_static_tables(elements_csv.out(), springs_csv.out(), sim);
   }

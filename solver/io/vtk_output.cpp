@@ -152,7 +152,8 @@ void xyz(double* out, const Vec<D>& v) {
 
 }  // namespace
 
-VtkSeries::VtkSeries(fs::path dir, bool binary) : final_(std::move(dir)), binary_(binary) {
+VtkSeries::VtkSeries(fs::path dir, bool binary, bool contacts)
+    : final_(std::move(dir)), binary_(binary), contacts_on_(contacts) {
   temp_ = final_;
   temp_ += ".partial";
   fs::remove_all(temp_);
@@ -218,7 +219,7 @@ void VtkSeries::write_frame(const FrameSnapshot<D>& frame) {
   f.finish();
   frames_.emplace_back(frame.time, name);
   dt_ = frame.dt;
-  write_contacts(frame);
+  if (contacts_on_) write_contacts(frame);
   if (frames_.size() == 1) write_planar_walls(frame);
 }
 
@@ -374,12 +375,15 @@ void share(const fs::path& from, const fs::path& to) {
 void VtkSeries::save(CheckpointWriter& out, const fs::path& dir) const {
   fs::create_directories(dir);
   out.pod(static_cast<std::uint64_t>(frames_.size()));
+  // Each frame's file and its contacts' file at that time ("" where a stage wrote none).
+  std::size_t c = 0;
   for (std::size_t k = 0; k < frames_.size(); ++k) {
     out.pod(frames_[k].first);
-    for (const auto& file : {frames_[k].second, contacts_[k].second}) {
-      out.str(file);
-      share(temp_ / file, dir / file);
-    }
+    out.str(frames_[k].second);
+    share(temp_ / frames_[k].second, dir / frames_[k].second);
+    const bool has = c < contacts_.size() && contacts_[c].first == frames_[k].first;
+    out.str(has ? contacts_[c].second : std::string());
+    if (has) share(temp_ / contacts_[c].second, dir / contacts_[c].second), ++c;
   }
   if (fs::exists(temp_ / "planar_walls.vtp"))
     share(temp_ / "planar_walls.vtp", dir / "planar_walls.vtp");
@@ -394,6 +398,8 @@ void VtkSeries::restore(CheckpointReader& in, const fs::path& dir) {
     for (auto* list : {&frames_, &contacts_}) {
       const std::string file = in.str(64);
       if (file.find('/') != std::string::npos) throw std::runtime_error("checkpoint is corrupt");
+      if (file.empty() && list == &contacts_) continue;  // a stage that wrote no contacts
+      if (file.empty()) throw std::runtime_error("checkpoint is corrupt");
       share(dir / file, temp_ / file);
       list->emplace_back(t, file);
     }
@@ -405,6 +411,7 @@ void VtkSeries::restore(CheckpointReader& in, const fs::path& dir) {
 void VtkSeries::commit() {
   for (const auto& [list, pvd] :
        {std::pair{&frames_, "frames.pvd"}, {&contacts_, "contacts.pvd"}}) {
+    if (list == &contacts_ && contacts_.empty() && !contacts_on_) continue;
     std::ofstream o(temp_ / pvd, std::ios::binary);
     o << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"

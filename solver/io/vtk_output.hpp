@@ -17,7 +17,8 @@ namespace edem {
 class VtkSeries {
  public:
   // binary: the arrays appended, zlib-compressed (VTK's binary XML); else ASCII.
-  VtkSeries(std::filesystem::path dir, bool binary);
+  // contacts: also every frame's pair forces as lines (contacts_*.vtp, contacts.pvd).
+  VtkSeries(std::filesystem::path dir, bool binary, bool contacts = true);
   VtkSeries(const VtkSeries&) = delete;
   VtkSeries& operator=(const VtkSeries&) = delete;
   ~VtkSeries();
@@ -44,6 +45,7 @@ class VtkSeries {
   std::vector<std::pair<double, std::string>> frames_;    // time, file name
   std::vector<std::pair<double, std::string>> contacts_;  // time, file name
   bool binary_;
+  bool contacts_on_;
   double dt_ = 0;  // the frames' times are on the step grid (num_time)
   bool committed_ = false;
 };

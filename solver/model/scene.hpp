@@ -216,6 +216,7 @@ struct Scene {
   double frame_interval = 0;
   bool vtk = false;          // also write ParaView files (vtk/*.vtp, vtk/frames.pvd) at frame times
   bool vtk_binary = true;    // output.vtk_format: binary (appended, zlib) or ascii
+  bool vtk_contacts = true;  // output.vtk_contacts: also contacts_*.vtp (the pair forces)
   bool tables_hdf5 = false;  // output.tables: frames (and contacts) in frames.h5, not CSV
   bool contacts = false;     // every pair force at frame times into contacts.csv (large)
   double skin = 0;           // neighbour-list skin, m (0: automatic_skin)

@@ -57,6 +57,7 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<D>& s) {
   output["frame_interval"] = num(s.frame_interval);
   output["vtk"] = s.vtk;
   output["vtk_format"] = s.vtk_binary ? "binary" : "ascii";
+  output["vtk_contacts"] = s.vtk_contacts;
   output["tables"] = s.tables_hdf5 ? "hdf5" : "csv";
   output["contacts"] = s.contacts;
   // The contact law when it is not the paper's (whose scenes resolve as they always have).

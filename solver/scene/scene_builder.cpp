@@ -471,8 +471,10 @@ void SceneBuilder<D>::read_numerics() {
   scene.frame_interval = scene.t_end / 10;
   if (const auto o = root_["output"]) {
     in.only_keys(o, "output",
-                 {"series_interval", "frame_interval", "vtk", "vtk_format", "tables", "contacts"});
+                 {"series_interval", "frame_interval", "vtk", "vtk_format", "vtk_contacts",
+                  "tables", "contacts"});
     scene.vtk = in.boolean(o, "output", "vtk", false);
+    scene.vtk_contacts = in.boolean(o, "output", "vtk_contacts", true);
     if (const auto f = o["vtk_format"]) {
       const std::string format = in.text(f, "output.vtk_format");
       if (format != "binary" && format != "ascii")

@@ -242,6 +242,21 @@ class VtkReadBack(unittest.TestCase):
         summary = json.loads((self.out / "summary.json").read_text())
         self.assertEqual(int(walls.get("NumberOfLines")), summary["planar_walls"])
 
+    def test_contacts_can_be_left_out(self):
+        # output.vtk_contacts: false writes the frames and the planar walls, no contacts.
+        out = self.tmp / "no_contacts"
+        r = subprocess.run([EDEM, "run", str(SCENE), "--out", str(out), "--quiet",
+                            "--set", "output.vtk=true", "--set", "output.vtk_contacts=false",
+                            "--set", "time.end=1.0", "--set", "output.frame_interval=0.25"],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        files = sorted(p.name for p in (out / "vtk").iterdir())
+        self.assertFalse([f for f in files if f.startswith("contacts")], files)
+        self.assertIn("frames.pvd", files)
+        self.assertEqual(sorted(f for f in files if f.startswith("frame_")),
+                         sorted(f for f in (p.name for p in (self.out / "vtk").iterdir())
+                                if f.startswith("frame_")))
+
     def test_binary_files_hold_the_ascii_files_values_in_less_space(self):
         # Every file of the default (binary, zlib) run against the same run in ASCII: the
         # same arrays, value for value (ASCII writes each double's shortest exact form).
