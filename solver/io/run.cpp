@@ -175,10 +175,22 @@ void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<D>
 
 volatile std::sig_atomic_t g_stop_signal = 0;
 
-// The first SIGINT or SIGTERM is acted on between steps (a checkpoint, then exit). A
-// second one before that (a set-up that takes long, or a stuck one) stops at once: no
-// output has its final name yet, and what was half-written stays under a temporary name.
+// Set until the run's outputs are first touched (run_to_directory): the set-up, whose
+// packing may take many seconds and has nothing to keep.
+volatile std::sig_atomic_t g_in_setup = 1;
+
+// During the set-up a SIGINT or SIGTERM stops at once: nothing is written yet, and a
+// checkpoint at t = 0 (after a 16 s packing, seen) would keep nothing worth keeping. Once
+// the run has begun the first one is acted on between steps (a checkpoint, then exit); a
+// second one before that (a stuck step) stops at once: no output has its final name yet,
+// and what was half-written stays under a temporary name.
 extern "C" void on_stop_signal(int sig) {
+  if (g_in_setup) {
+    static const char msg[] = "edem: interrupted during the set-up: nothing written\n";
+    const auto ignored = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+    (void)ignored;
+    _exit(128 + sig);
+  }
   if (g_stop_signal != 0) _exit(128 + sig);
   g_stop_signal = sig;
 }
@@ -1003,6 +1015,7 @@ void retire_older_outputs(const RunOptions& opt, std::ostream& log) {
 template <int D>
 RunResult run_to_directory(Simulation<D>& sim, const RunOptions& opt, std::ostream& log) {
   namespace fs = std::filesystem;
+  g_in_setup = 0;  // from here a signal is acted on between steps (a checkpoint, then exit)
   const bool created = fs::create_directories(opt.out_dir);
   if (!opt.resume) retire_earlier_outputs(opt, log);
   try {
