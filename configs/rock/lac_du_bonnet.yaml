@@ -36,11 +36,13 @@ grains: [0.5, 2.0]
 # `search.start`) and writes results/calibration/lac_du_bonnet/calibrated.yaml; its
 # `parameters` are these (2026-12-24, the second search, on the mean of seeds 7-9: 31
 # evaluations, 31 min; the history and report in docs/tables/calibration_lac_du_bonnet_*.csv).
+# Exactly as the search checked them: a specimen's strength is chaotic in them (rounded to
+# four digits, the mean UCS of seeds 7-9 moved from 195 to 174 MPa).
 parameters:
-  stiffness: 9.212e+10
+  stiffness: 92115507049.68987
   shear_ratio: 0.8
-  tension_strain: 1.572e-4
-  cohesion: 1.013e+5
+  tension_strain: 0.00015721019189382708
+  cohesion: 101270.96697725235
   friction: 1.0
 # The search: which parameters move and in what range (log-scaled where `log`), the rest
 # held at `parameters`; the properties it matches (`target`, within its tolerances).

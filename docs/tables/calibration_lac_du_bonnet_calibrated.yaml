@@ -55,10 +55,10 @@ sizes:
 rates:
 - 0.5
 parameters:
-  stiffness: 92120000000.0
+  stiffness: 92115507049.68987
   shear_ratio: 0.8
-  tension_strain: 0.0001572
-  cohesion: 101300.0
+  tension_strain: 0.00015721019189382708
+  cohesion: 101270.96697725235
   friction: 1.0
 search:
   method: nelder-mead

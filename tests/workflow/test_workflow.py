@@ -197,7 +197,7 @@ class ExternalSolver(unittest.TestCase):
         self.assertNotIn("build_solver", r.stdout, "the outside binary needs no build")
         self.assertIn(str(self.solver), r.stdout)
         # Every study tool is still built here; the outside binary is not among its outputs.
-        r = snakemake("-n", "-c1", "--forceall", *config, "--", "build/release/bench/edem_bench")
+        r = snakemake("-n", "-c1", "--forceall", *config, "--", "build/release/edem.built")
         self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
         block = r.stdout[r.stdout.index("rule build_solver:"):]
         block = block[: block.index("\n\n")]
@@ -208,6 +208,42 @@ class ExternalSolver(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
         self.assertEqual(self.solver.read_bytes(), before)
         self.assertTrue((ROOT / target).is_file())
+
+    def test_the_build_declares_no_binary(self):
+        # Snakemake deletes a job's outputs before it runs it: with build/ linked to
+        # another checkout's build, a build rule whose outputs were the binaries deleted
+        # that checkout's edem, edem_accuracy and edem_bench, then failed in cmake. Its
+        # output is a stamp; every run and study rule takes the stamp and runs the binary.
+        r = snakemake("-n", "-c1", "--forceall")
+        self.assertEqual(r.returncode, 0, r.stderr + r.stdout)
+        block = r.stdout[r.stdout.index("rule build_solver:"):]
+        block = block[: block.index("\n\n")]
+        output = re.search(r"^\s+output: (.*)$", block, re.M)[1]
+        self.assertEqual(output, "build/release/edem.built")
+        for binary in ("solver/edem", "bench/edem_accuracy", "bench/edem_bench"):
+            self.assertNotIn(binary, output)
+        # And a real build leaves the binaries in place: the stamp is the built solver's
+        # --version (edem.built removed first, so that the rule runs).
+        edem = ROOT / "build" / "release" / "solver" / "edem"
+        before = edem.stat().st_ino
+        # Where the build is not up to date the link makes a new file anyway: then only
+        # that it is there is checked.
+        plan = subprocess.run(["ninja", "-C", str(ROOT / "build" / "release"), "-n", "edem",
+                               "edem_accuracy", "edem_bench"], capture_output=True, text=True)
+        up_to_date = "no work to do" in plan.stdout
+        stamp = ROOT / "build" / "release" / "edem.built"
+        kept = stamp.read_bytes() if stamp.exists() else None
+        try:
+            stamp.unlink(missing_ok=True)
+            r = snakemake("-c1", "--", "build/release/edem.built")
+            self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+            self.assertTrue(edem.exists())
+            if up_to_date:
+                self.assertEqual(edem.stat().st_ino, before, "the binary was deleted and remade")
+            self.assertTrue(stamp.read_text().startswith("edem "))
+        finally:
+            if kept is not None and not stamp.exists():
+                stamp.write_bytes(kept)
 
     def test_a_missing_outside_solver_is_named(self):
         r = snakemake("-n", "-c1", "--config", f"solver={self.tmp.name}/nothing")

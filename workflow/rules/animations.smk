@@ -3,7 +3,7 @@
 # `animation.frames` evenly spaced frames, so the figures' runs keep their own frames.
 rule run_animation_scene:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         scene=lambda w: scene_file(w.scene),
     output:
         [f"{RESULTS}/animations/{{scene}}/{name}" for name in RUN_FILES],
@@ -18,7 +18,7 @@ rule run_animation_scene:
     wildcard_constraints:
         scene="[A-Za-z0-9_]+",
     shell:
-        "{input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
+        "{SOLVER} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
 
 
 rule animation:

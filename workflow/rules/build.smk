@@ -2,8 +2,12 @@ import glob
 
 
 # The solver and the study tools, built with CMake (Release) from the sources, in one
-# job so that two builds never share the build tree at once. With --config solver=PATH
-# the runs use that binary and this rule makes only the study tools.
+# job so that two builds never share the build tree at once. Its output is a stamp (the
+# built solver's --version line), never a binary: Snakemake deletes a job's outputs before
+# it runs it, and with build/ linked to another checkout's build that deleted the other
+# checkout's binaries before cmake failed. The runs take the stamp as their input and run
+# the binary by its path. With --config solver=PATH the runs use that binary (their input)
+# and this rule still builds the study tools.
 rule build_solver:
     input:
         "CMakeLists.txt",
@@ -17,10 +21,7 @@ rule build_solver:
         ),
         sorted(glob.glob("bench/*.cpp")),
     output:
-        # Never a solver given from outside (--config solver=PATH; see common.smk).
-        [] if EXTERNAL_SOLVER else BUILT_SOLVER,
-        ACCURACY_TOOL,
-        BENCH_TOOL,
+        BUILD_STAMP,
     log:
         f"{RESULTS}/logs/build_solver.log",
     threads: 2
@@ -30,3 +31,4 @@ rule build_solver:
     shell:
         "(cmake --preset release && cmake --build --preset release --target edem edem_accuracy edem_bench"
         " -j {threads}) > {log} 2>&1"
+        " && {BUILT_SOLVER} --version > {output}.partial && mv {output}.partial {output}"

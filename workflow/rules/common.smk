@@ -22,6 +22,11 @@ if EXTERNAL_SOLVER and not os.access(SOLVER, os.X_OK):
                      f"{BUILT_SOLVER}, is built from the sources)")
 ACCURACY_TOOL = "build/release/bench/edem_accuracy"
 BENCH_TOOL = "build/release/bench/edem_bench"
+# What rule build_solver makes: a stamp, not the binaries (see build.smk). A run's input is
+# the stamp (or the binary from outside), its command the binary's path.
+BUILD_STAMP = "build/release/edem.built"
+SOLVER_INPUT = SOLVER if EXTERNAL_SOLVER else BUILD_STAMP
+TOOLS_BUILT = BUILD_STAMP
 SWEEPS = list(config["sweeps"])
 # Relative to the working directory, as every other path a rule holds: an absolute one
 # in a rule's params made a moved copy of a finished study rerun every figure.

@@ -6,7 +6,7 @@
 
 rule lab_run:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         scene=lambda w: scene_file(w.test),
     output:
         summary=f"{RESULTS}/laboratory/{{test}}/{{variant}}/summary.json",
@@ -25,7 +25,7 @@ rule lab_run:
         test="lab_[a-z0-9_]+",
         variant="[A-Za-z0-9_=.+-]+",
     shell:
-        "{input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
+        "{SOLVER} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
 
 
 # Every laboratory run's properties, one row each (the variant's parameters as columns).

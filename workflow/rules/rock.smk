@@ -6,7 +6,7 @@
 
 rule rock_run:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         scene=lambda w: rock_scene(w.material, w.test, w.variant),
         material="configs/rock/{material}.yaml",
     output:
@@ -27,7 +27,7 @@ rule rock_run:
         test="|".join(ROCK_TESTS),
         variant="[A-Za-z0-9_=.+-]+",
     shell:
-        "{input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
+        "{SOLVER} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
 
 
 # Every run's properties, the target against the achieved (mean, sd, CV over the seeds),
@@ -66,7 +66,7 @@ rule rock_collect:
 # report.csv} and paper-figures/calibration_NAME.png.
 rule calibration_run:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         scene=lambda w: rock_scene(w.material, w.test),
         parameters=f"{RESULTS}/calibration/{{material}}/runs/{{cand}}/parameters.yaml",
     output:
@@ -86,12 +86,12 @@ rule calibration_run:
         test="ucs|brazilian",
         seed="[0-9]+",
     shell:
-        "{input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
+        "{SOLVER} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
 
 
 rule calibrate:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         material="configs/rock/{material}.yaml",
         code=["python/edem_calibrate.py", "python/edem_rock.py"],
     output:
@@ -157,7 +157,7 @@ def rock_showcase_overrides(material, scale):
 
 rule rock_showcase_run:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         scene=lambda w: rock_showcase(w.material)["scene"],
         material="configs/rock/{material}.yaml",
     output:
@@ -177,7 +177,7 @@ rule rock_showcase_run:
         material="[a-z0-9_]+",
         scale="[0-9.]+",
     shell:
-        "{input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
+        "{SOLVER} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
 
 
 def rock_showcase_scales(material):

@@ -1,7 +1,7 @@
 # One paper scene, run with edem into results/<scene>/; time and memory recorded.
 rule run_scene:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         scene=lambda w: scene_file(w.scene),
     output:
         [f"{RESULTS}/{{scene}}/{name}" for name in RUN_FILES],
@@ -20,7 +20,7 @@ rule run_scene:
     wildcard_constraints:
         scene="[A-Za-z0-9_]+",
     shell:
-        "{input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
+        "{SOLVER} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1"
 
 
 # Every scene's size, cost, energy balance and fracture metrics in one table, with each
@@ -45,7 +45,7 @@ rule scene_table:
 # ensemble.scenes), for the spread of its fracture metrics.
 rule run_scene_replicate:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         scene=lambda w: scene_file(w.scene),
     output:
         f"{RESULTS}/ensembles/{{scene}}/perturb.seed={{seed}}/summary.json",
@@ -64,7 +64,7 @@ rule run_scene_replicate:
         seed="[0-9]+",
     # Stopped as unstable (exit 3): recorded as such, as a sweep point is.
     shell:
-        "rc=0; {input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1 || rc=$?; "
+        "rc=0; {SOLVER} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1 || rc=$?; "
         "if [ $rc -eq 3 ]; then mkdir -p {params.out} && "
         "printf '{{\"status\": \"unstable\"}}\\n' > {output}; elif [ $rc -ne 0 ]; then exit $rc; fi"
 

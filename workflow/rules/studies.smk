@@ -2,7 +2,7 @@
 # 1/100 of the critical step to the critical step; error against dt and wall time.
 rule accuracy_study:
     input:
-        tool=ACCURACY_TOOL,
+        tool=TOOLS_BUILT,
         scene=scene_file("fig3_case2"),
     output:
         f"{RESULTS}/studies/accuracy.csv",
@@ -13,7 +13,7 @@ rule accuracy_study:
         mem_mb=1000,
         runtime=30,
     shell:
-        "{input.tool} {output} configs/scenes > {log} 2>&1"
+        "{ACCURACY_TOOL} {output} configs/scenes > {log} 2>&1"
 
 
 rule accuracy_figure:
@@ -49,7 +49,7 @@ THROUGHPUT_SIZES = [10**k for k in range(3, 8) if 10**k <= config.get("throughpu
 
 rule throughput:
     input:
-        BENCH_TOOL,
+        TOOLS_BUILT,
     output:
         small=f"{RESULTS}/studies/throughput.json",
         large=f"{RESULTS}/studies/throughput_large.json",
@@ -64,11 +64,11 @@ rule throughput:
         mem_mb=4000,
         runtime=60,
     shell:
-        "{input} --benchmark_filter='^BM_Settling(3D)?(Bonded)?/({params.small})/' --benchmark_out={output.small}"
+        "{BENCH_TOOL} --benchmark_filter='^BM_Settling(3D)?(Bonded)?/({params.small})/' --benchmark_out={output.small}"
         " --benchmark_out_format=json --benchmark_repetitions={params.repetitions}"
         " --benchmark_enable_random_interleaving=true > {log} 2>&1"
         " && if [ '{params.large}' = none ]; then echo '{{\"benchmarks\": []}}' > {output.large};"
-        " else {input} --benchmark_filter='^BM_Settling(Bonded)?/({params.large})/' --benchmark_out={output.large}"
+        " else {BENCH_TOOL} --benchmark_filter='^BM_Settling(Bonded)?/({params.large})/' --benchmark_out={output.large}"
         " --benchmark_out_format=json >> {log} 2>&1; fi"
 
 
@@ -103,7 +103,7 @@ RUN_THROUGHPUT = config.get("run_throughput", {})
 
 rule run_throughput:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
     output:
         f"{RESULTS}/studies/run_throughput.csv",
     params:
@@ -144,11 +144,12 @@ rule run_throughput_figure:
 # Optional: edem beside LAMMPS on the identical lattice (skipped where lmp is absent).
 rule lammps_compare:
     input:
-        bench=BENCH_TOOL,
+        bench=TOOLS_BUILT,
         deck="configs/lammps/settling.in",
     output:
         f"{RESULTS}/studies/lammps.csv",
     params:
+        bench_tool=BENCH_TOOL,
         sizes=[n for n in (10000, 100000) if n <= config.get("throughput_max_elements", 10**6)] or [1000],
         rounds=config.get("peer_rounds", 7),
         benchmark="BM_Settling",
@@ -167,11 +168,12 @@ rule lammps_compare:
 # twin (skipped where lmp is absent).
 use rule lammps_compare as lammps_compare_3d with:
     input:
-        bench=BENCH_TOOL,
+        bench=TOOLS_BUILT,
         deck="configs/lammps/settling3d.in",
     output:
         f"{RESULTS}/studies/lammps_3d.csv",
     params:
+        bench_tool=BENCH_TOOL,
         sizes=[n for n in (10000, 100000) if n <= config.get("throughput_max_elements", 10**6)] or [1000],
         rounds=config.get("peer_rounds", 5),
         benchmark="BM_Settling3D",
@@ -183,11 +185,12 @@ use rule lammps_compare as lammps_compare_3d with:
 # YADE beside edem on the same bonded lattice, one thread each (skipped without yade).
 rule yade_compare:
     input:
-        bench=BENCH_TOOL,
+        bench=TOOLS_BUILT,
         script="configs/yade/bonded_lattice.py",
     output:
         f"{RESULTS}/studies/yade.csv",
     params:
+        bench_tool=BENCH_TOOL,
         sizes=[10000] if config.get("throughput_max_elements", 10**6) >= 10000 else [1000],
         rounds=config.get("peer_rounds", 5),
         benchmark="BM_SettlingBonded",
@@ -205,11 +208,12 @@ rule yade_compare:
 # The same in 3-D: a bonded simple cubic lattice of spheres (BM_Settling3DBonded).
 use rule yade_compare as yade_compare_3d with:
     input:
-        bench=BENCH_TOOL,
+        bench=TOOLS_BUILT,
         script="configs/yade/bonded_lattice.py",
     output:
         f"{RESULTS}/studies/yade_3d.csv",
     params:
+        bench_tool=BENCH_TOOL,
         sizes=[10000] if config.get("throughput_max_elements", 10**6) >= 10000 else [1000],
         rounds=config.get("peer_rounds", 3),
         benchmark="BM_Settling3DBonded",
@@ -226,7 +230,7 @@ use rule yade_compare as yade_compare_3d with:
 # whose heap's slopes give the angle of repose against mu_r).
 rule column_collapse_run:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         scene=lambda w: scene_file(config[w.study].get("scene", w.study)),
     output:
         summary=f"{RESULTS}/{{study}}/mu_r={{mu_r}}/a={{a}}_seed={{seed}}/summary.json",

@@ -4,7 +4,7 @@
 # the study at once, one line a point, rather than after the other runs.
 rule check_sweeps:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         scenes=sorted({scene_file(spec["scene"]) for spec in config["sweeps"].values()}),
     output:
         f"{RESULTS}/sweeps/checked.txt",
@@ -18,7 +18,7 @@ rule check_sweeps:
 
 rule run_sweep_point:
     input:
-        solver=SOLVER,
+        solver=SOLVER_INPUT,
         checked=f"{RESULTS}/sweeps/checked.txt",
         scene=lambda w: scene_file(config["sweeps"][w.sweep]["scene"]),
     output:
@@ -40,7 +40,7 @@ rule run_sweep_point:
     # A point that edem stops as unstable (exit 3) is recorded as such, with no results,
     # so that the sweep shows where the numerics give out instead of failing the study.
     shell:
-        "rc=0; {input.solver} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1 || rc=$?; "
+        "rc=0; {SOLVER} run {input.scene} --out {params.out} --overwrite {params.sets} > {log} 2>&1 || rc=$?; "
         "if [ $rc -eq 3 ]; then mkdir -p {params.out} && "
         "printf '{{\"status\": \"unstable\"}}\\n' > {output}; elif [ $rc -ne 0 ]; then exit $rc; fi"
 

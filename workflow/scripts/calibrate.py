@@ -105,7 +105,9 @@ report.to_csv(sm.output.report, index=False)
 
 out = dict(material)
 out.pop("known", None)
-out["parameters"] = {k: float(f"{v:.4g}") for k, v in final.items()}
+# The parameters exactly as checked: a specimen's strength is chaotic in them (rounded to
+# four digits, the granite's three-specimen mean UCS moved from 195 to 174 MPa).
+out["parameters"] = {k: float(v) for k, v in final.items()}
 out["calibrated"] = {"evaluations": len(search.history), "method": search.search.get("method",
                                                                                       "nelder-mead"),
                      "achieved": {k: float(f"{checked[k]:.4g}") for k in

@@ -8,7 +8,7 @@ import sys
 problems = []
 checked = []
 for sweep, scene, sets in snakemake.params.points:  # noqa: F821
-    r = subprocess.run([snakemake.input.solver, "check", scene, *sets],  # noqa: F821
+    r = subprocess.run([snakemake.config["solver"], "check", scene, *sets],  # noqa: F821
                        capture_output=True, text=True)
     if r.returncode != 0:
         lines = [line for line in r.stderr.splitlines() if line.startswith("error:")]

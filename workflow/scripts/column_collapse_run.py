@@ -73,7 +73,7 @@ log = open(snakemake.log[0], "w")  # noqa: F821
 
 def run(path, directory):
     log.flush()
-    subprocess.run([snakemake.input.solver, "run", str(path), "--out", str(directory), "--overwrite"],  # noqa: F821
+    subprocess.run([snakemake.config["solver"], "run", str(path), "--out", str(directory), "--overwrite"],  # noqa: F821
                    stdout=log, stderr=subprocess.STDOUT, check=True)
 
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pandas as pd
 
-solver = str(Path(snakemake.input.solver).resolve())  # noqa: F821
+solver = str(Path(snakemake.config["solver"]).resolve())  # noqa: F821
 p = snakemake.params  # noqa: F821
 log = open(snakemake.log[0], "w")  # noqa: F821
 dt = 1.0e-4

@@ -17,7 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 script = Path(snakemake.input.script).resolve()  # noqa: F821
-bench = Path(snakemake.input.bench).resolve()  # noqa: F821
+bench = Path(snakemake.params.bench_tool).resolve()  # noqa: F821
 yade = shutil.which("yade")
 rows = []
 log = open(snakemake.log[0], "w")  # noqa: F821
