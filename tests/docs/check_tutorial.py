@@ -15,8 +15,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 MADE = ["results/tutorial_wall", "results/sweeps/mortar_cohesion",
-        "results/sweeps/mortar_cohesion.csv", "paper-figures/sweep_mortar_cohesion.png",
-        "paper-figures/sweep_mortar_cohesion.pdf"]
+        "results/sweeps/mortar_cohesion.csv", "results/sweeps/sweep_mortar_cohesion.png",
+        "results/sweeps/sweep_mortar_cohesion.pdf"]
 
 
 def blocks(text):
@@ -52,8 +52,12 @@ def main():
                     print(f"the tutorial's command failed ({r.returncode}):\n{body}\n"
                           f"{(r.stdout + r.stderr)[-2000:]}")
                     return 1
+            # A user's sweep figure is not among the paper's.
+            if (ROOT / "paper-figures/sweep_mortar_cohesion.png").exists():
+                print("the tutorial's sweep figure landed in paper-figures/")
+                return 1
             for path in ("results/sweeps/mortar_cohesion.csv",
-                         "paper-figures/sweep_mortar_cohesion.png",
+                         "results/sweeps/sweep_mortar_cohesion.png",
                          "results/tutorial_wall/stages.png"):
                 if not (ROOT / path).is_file():
                     print(f"the tutorial's commands did not make {path}")

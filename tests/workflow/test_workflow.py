@@ -157,6 +157,35 @@ sweeps:
                       r.stdout)
 
 
+    def test_a_users_sweep_has_its_own_home_and_no_stale_points(self):
+        sweeps = ROOT / self.results / "sweeps"
+        figure = f"{self.results}/sweeps/sweep_my_mu.png"
+        r = snakemake("-c2", "--configfile", self.sweep(), "--",
+                      f"{self.results}/sweeps/my_mu.csv", figure)
+        self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+        self.assertTrue((ROOT / figure).is_file())
+        self.assertFalse((ROOT / "paper-figures" / "sweep_my_mu.png").exists())
+        # Asked among the paper's figures: an error naming its home.
+        r = snakemake("-n", "-c2", "--configfile", self.sweep(), "--",
+                      "paper-figures/sweep_my_mu.png")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn(f"its figure is {figure}", r.stdout + r.stderr)
+        point = sweeps / "my_mu" / "materials.table3.mu=0.4"
+        self.assertTrue((point / "summary.json").is_file())
+        # The same sweep with replicates and one value fewer: the unreplicated run of 0.4
+        # and the dropped 0.8 go, the replicates stay.
+        text = Path(self.sweep(values="[0.4]")).read_text().replace(
+            "    scene: fig8_model1\n", "    scene: fig8_model1\n    replicates: 2\n")
+        r = snakemake("-c2", "--configfile", self.config_file(text), "--",
+                      f"{self.results}/sweeps/my_mu.csv")
+        self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+        self.assertFalse((point / "summary.json").exists(), "the unreplicated run stayed")
+        self.assertFalse((point / "series.csv").exists())
+        for k in (1, 2):
+            self.assertTrue((point / f"perturb.seed={k}" / "summary.json").is_file())
+        self.assertFalse((sweeps / "my_mu" / "materials.table3.mu=0.8").exists())
+        self.assertEqual(len(pd.read_csv(sweeps / "my_mu.csv")), 2)
+
     def test_a_missing_scene_file_is_named(self):
         text = Path(self.sweep()).read_text().replace("scene: fig8_model1",
                                                       "scene: no/such/slope.yaml")

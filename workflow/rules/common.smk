@@ -28,6 +28,23 @@ BUILD_STAMP = "build/release/edem.built"
 SOLVER_INPUT = SOLVER if EXTERNAL_SOLVER else BUILD_STAMP
 TOOLS_BUILT = BUILD_STAMP
 SWEEPS = list(config["sweeps"])
+
+
+def sweep_figure(sweep, ext="png"):
+    """A sweep's figure: the study's among the paper's figures, a user's (USER_SWEEPS, the
+    Snakefile) beside its table in results/sweeps/."""
+    folder = f"{RESULTS}/sweeps" if sweep in USER_SWEEPS else FIGURES
+    return f"{folder}/sweep_{sweep}.{ext}"
+
+
+def check_sweep_home(sweep, folder):
+    """A sweep's figure asked for in the other home is an error that names the right one."""
+    right = sweep_figure(sweep).rsplit("/", 1)[0]
+    if folder != right:
+        raise ValueError(f"sweep '{sweep}': its figure is {sweep_figure(sweep)} "
+                         f"({'a user sweep' if sweep in USER_SWEEPS else 'the study'}'s home), "
+                         f"not {folder}/")
+    return folder
 # Relative to the working directory, as every other path a rule holds: an absolute one
 # in a rule's params made a moved copy of a finished study rerun every figure.
 SCRIPTS = os.path.relpath(Path(workflow.basedir) / "scripts")

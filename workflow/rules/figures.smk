@@ -86,7 +86,7 @@ PAPER_FIGURE_FILES = [
     for ext in ("png", "pdf")
 ]
 FIGURE_FILES = PAPER_FIGURE_FILES + [
-    f"{FIGURES}/sweep_{s}.{ext}" for s in SWEEPS for ext in ("png", "pdf")
+    sweep_figure(s, ext) for s in SWEEPS for ext in ("png", "pdf")
 ]
 
 

@@ -62,17 +62,20 @@ rule collect_sweep:
         "../scripts/collect_sweep.py"
 
 
+# A sweep's figure: the study's in paper-figures/, a user's beside its table in
+# results/sweeps/ (sweep_figure in common.smk).
 rule plot_sweep:
     input:
         f"{RESULTS}/sweeps/{{sweep}}.csv",
     output:
         report(
-            f"{FIGURES}/sweep_{{sweep}}.png",
+            "{folder}/sweep_{sweep}.png",
             caption="../report/plot_sweep.rst",
             category="Parameter sweeps",
         ),
-        f"{FIGURES}/sweep_{{sweep}}.pdf",
+        "{folder}/sweep_{sweep}.pdf",
     params:
+        home=lambda w: check_sweep_home(w.sweep, w.folder),
         scripts=SCRIPTS,
         parameters=lambda w: sweep_columns(w.sweep),
         x=lambda w: config["sweeps"][w.sweep].get("x", sweep_columns(w.sweep)[0]),
@@ -86,9 +89,10 @@ rule plot_sweep:
         log_x=lambda w: any(isinstance(v, dict) and v.get("scale") == "log"
                             for v in config["sweeps"][w.sweep].get("parameters", {}).values()),
     log:
-        f"{RESULTS}/logs/plot_sweep/{{sweep}}.log",
+        f"{RESULTS}/logs/plot_sweep/{{folder}}/{{sweep}}.log",
     wildcard_constraints:
         sweep="[A-Za-z0-9_]+",
+        folder="|".join(re.escape(f) for f in (FIGURES, f"{RESULTS}/sweeps")),
     script:
         "../scripts/plot_sweep.py"
 

@@ -3,7 +3,9 @@ point kept, numbered in `replicate`), its parameter values, its status (ok, or u
 stopped by the solver, no results) and every scalar of its summary.json (final state,
 fracture metrics, timing)."""
 
+import shutil
 import sys
+from pathlib import Path
 
 sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
 import pandas as pd  # noqa: E402
@@ -22,3 +24,30 @@ table = pd.DataFrame(rows)
 if "replicate" in table:
     table["replicate"] = table["replicate"].astype(int)
 table.to_csv(snakemake.output[0], index=False)  # noqa: F821
+
+# Stale points: a run under the sweep's folder that is none of its points now (a value
+# since dropped, or a point run before the sweep had replicates, whose files stayed in
+# <key>=<value>/ beside the new <key>=<value>/perturb.seed=<k>/). Its run files go; a
+# folder left empty goes too. What went is in the log.
+RUN_FILES = ("summary.json", "stopped.json", "series.csv", "frames.csv", "breaks.csv",
+             "metrics.csv", "cdes.csv", "elements.csv", "pore_springs.csv", "contacts.csv",
+             "frames.h5", "scene.resolved.yaml", "vtk", "checkpoint", "previous",
+             "previous.old")
+root = Path(snakemake.input.summaries[0]).parents[  # noqa: F821
+    len(snakemake.params.points[0].split("/"))] if snakemake.params.points else None  # noqa: F821
+current = {Path(s).parent.resolve() for s in snakemake.input.summaries}  # noqa: F821
+with open(snakemake.log[0], "w") as log:  # noqa: F821
+    for summary in sorted(root.rglob("summary.json")) if root else []:
+        folder = summary.parent.resolve()
+        if folder in current:
+            continue
+        for name in RUN_FILES:
+            p = folder / name
+            if p.is_dir():
+                shutil.rmtree(p)
+            elif p.exists():
+                p.unlink()
+        print(f"removed the stale point {folder.relative_to(root.resolve())}", file=log)
+        while folder != root.resolve() and not any(folder.iterdir()):
+            folder.rmdir()
+            folder = folder.parent
