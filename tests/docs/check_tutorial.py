@@ -24,6 +24,53 @@ def blocks(text):
     return [(m[1], m[2]) for m in re.finditer(r"^```(\w*)\n(.*?)^```$", text, re.M | re.S)]
 
 
+def number(pattern, text):
+    m = re.search(pattern, text, re.S)
+    if not m:
+        raise ValueError(f"docs/tutorial.md no longer says /{pattern}/")
+    return [float(g) for g in m.groups()]
+
+
+def check_numbers(tutorial):
+    """The numbers the tutorial's text gives, against what its commands made; a message
+    where one is off, else None."""
+    import json
+    import pandas as pd
+    text = re.sub(r"\s+", " ", tutorial)
+    summary = json.loads((ROOT / "results/tutorial_wall/summary.json").read_text())
+    breaks = pd.read_csv(ROOT / "results/tutorial_wall/breaks.csv")
+    final = summary["final"]
+    broken, total, tension, shear = number(
+        r"(\d+) of its (\d+) pore-springs break: (\d+) in tension, (\d+) in shear", text)
+    modes = breaks[breaks["set"] == "mortar"].groupby("mode").size()
+    got = [final["broken_mortar"], final["broken_mortar"] + final["intact_mortar"],
+           modes.get("tension", 0), modes.get("shear", 0)]
+    if [broken, total, tension, shear] != got:
+        return f"the run broke {got} (broken, of, tension, shear), the text says so otherwise"
+    (bodies,) = number(r"which ends in (\d+) bodies", text)
+    if bodies != final["bodies"]:
+        return f"the run ends in {final['bodies']} bodies, the text says {bodies:g}"
+    table = pd.read_csv(ROOT / "results/sweeps/mortar_cohesion.csv")
+    key = "pore_spring_sets.mortar.cohesion"
+    by = table.groupby(key)
+    weak, weak_bodies = number(r"at a cohesion of 5e4 N about (\d+) of the 135 mortar "
+                               r"pore-springs break and the wall falls into about (\d+) bodies",
+                               text)
+    low = table[table[key] == table[key].min()]
+    if abs(low["broken_mortar"].mean() - weak) > 1 or abs(low["bodies"].mean() - weak_bodies) > 1:
+        return (f"at the lowest cohesion {low['broken_mortar'].mean():.0f} broke into "
+                f"{low['bodies'].mean():.0f} bodies (the text: {weak:g}, {weak_bodies:g})")
+    if low["broken_mortar"].std() == 0:
+        return "the replicates at the lowest cohesion do not part, as the text says they do"
+    (strong,) = number(r"from 4e5 N on, only (\d+) break, all in tension", text)
+    high = table[table[key] >= 4e5]
+    if set(high["broken_mortar"]) != {strong}:
+        return f"from 4e5 N on {sorted(set(high['broken_mortar']))} broke, the text says {strong:g}"
+    if by["broken_mortar"].mean().is_monotonic_decreasing is False:
+        return "the broken mortar does not fall with the cohesion"
+    return None
+
+
 def main():
     tutorial = (ROOT / "docs" / "tutorial.md").read_text()
     readme = (ROOT / "README.md").read_text()
@@ -55,6 +102,10 @@ def main():
             # A user's sweep figure is not among the paper's.
             if (ROOT / "paper-figures/sweep_mortar_cohesion.png").exists():
                 print("the tutorial's sweep figure landed in paper-figures/")
+                return 1
+            bad = check_numbers(tutorial)
+            if bad:
+                print(bad)
                 return 1
             for path in ("results/sweeps/mortar_cohesion.csv",
                          "results/sweeps/sweep_mortar_cohesion.png",
