@@ -50,6 +50,11 @@ gtest_discover_tests(edem_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE"
 # matplotlib live), from the repository root.
 find_program(DEBIAN_PYTHON /usr/bin/python3 NO_DEFAULT_PATH)
 find_program(SNAKEMAKE snakemake)
+# The Python (scripts, the run reader, tests, tools) against the repository's .flake8.
+find_program(FLAKE8 flake8)
+if(FLAKE8)
+  add_test(NAME lint.flake8 COMMAND ${FLAKE8} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
 if(DEBIAN_PYTHON)
   # The folders are libraries whose includes and links run one way (solver/CMakeLists.txt).
   add_test(NAME layout.layers

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The scene reference's (docs/scene-reference.md) table of the laws' parameters is `edem keys`'s, to the byte: a law's
+"""The scene reference's (docs/scene-reference.md) table of the laws' parameters is `edem
+keys`'s, to the byte: a law's
 declaration (model/laws/) and what the reference says of it cannot drift apart.
 Usage: check_key_table.py EDEM docs/scene-reference.md"""
 import subprocess
@@ -24,7 +25,7 @@ def main():
                 print("edem:  ", b)
                 break
         return 1
-    rows = [l for l in table.splitlines()[2:] if l.startswith("| `")]
+    rows = [line for line in table.splitlines()[2:] if line.startswith("| `")]
     print(f"{len(rows)} keys, as in {readme}")
     return 0 if rows else 1
 

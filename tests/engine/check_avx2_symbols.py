@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""The AVX2 and AVX-512 units (solver/engine/simd/) are compiled with -mavx2 and -mavx512f; the rest of the program
-for the baseline x86-64. An inline function that unit emits out of line, shared by name
-with another unit (a law instantiated on doubles, an Eigen or std helper), could be the
+"""The AVX2 and AVX-512 units (solver/engine/simd/) are compiled with -mavx2 and -mavx512f;
+the rest of the program for the baseline x86-64. An inline function that unit emits out of
+line, shared by name with another unit (a law instantiated on doubles, an Eigen or std helper), could be the
 copy the linker keeps, and the baseline code would then run AVX2 instructions on a
 processor without them. So the unit may define, with external linkage, only its entry
-points (edem::simd::*_avx2, *_avx512, avx2_available and avx512_available): no weak, unique or other global symbol.
+points (edem::simd::*_avx2, *_avx512, avx2_available and avx512_available): no weak,
+unique or other global symbol.
 The one exception is the compiler's DW.ref.<personality> word (a pointer the unwind tables
 use, emitted by every unit that can throw, e.g. under the sanitizers): it holds data, no
 code, so whichever copy the linker keeps is the same eight bytes.

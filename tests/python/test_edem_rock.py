@@ -16,10 +16,10 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "python"))
-import edem_lab  # noqa: E402
-import edem_rock  # noqa: E402
-import edem_run  # noqa: E402
-import yaml  # noqa: E402
+import edem_lab
+import edem_rock
+import edem_run
+import yaml
 
 SOLVER = sys.argv.pop(1) if len(sys.argv) > 1 else str(ROOT / "build/release/solver/edem")
 
@@ -70,8 +70,8 @@ class FakeTest:
             "time": e / 0.1, "top_stress": q, "top_force": q * 0.03, "strain_axial": e,
             "fit_strain_xx": lat, "stress_xx": 1e6, "stress_yy": 1e6, "porosity": 0.18,
             "coordination": 4.1, "region_elements": 100, "intact_inside": 60,
-            "intact_cement": 140, **{f"cracks_{m}": (cracks if m == "tension" else 0 * cracks)
-                                      for m in edem_lab.MODES}})
+            "intact_cement": 140,
+            **{f"cracks_{m}": (cracks if m == "tension" else 0 * cracks) for m in edem_lab.MODES}})
         self.ev = e + lat
         self.q = q
         self.summary = {"timing": {"wall_time_s": 2.0}}

@@ -10,8 +10,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "python"))
-import edem_run  # noqa: E402
-import pandas as pd  # noqa: E402
+import edem_run
+import pandas as pd
 
 SOLVER = sys.argv.pop(1) if len(sys.argv) > 1 else str(ROOT / "build/release/solver/edem")
 
@@ -83,7 +83,6 @@ class Reader(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             with self.assertRaises(FileNotFoundError):
                 edem_run.Run(d)
-
 
 
 class Hdf5Tables(unittest.TestCase):

@@ -21,7 +21,7 @@ def _get(url, *args, **kwargs):
 
 requests.get = _get
 
-import snakemake  # noqa: E402
+import snakemake
 
 sys.argv[0] = "snakemake"
 snakemake.main()

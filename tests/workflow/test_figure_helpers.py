@@ -14,8 +14,8 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
-import edem_plot  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
+import edem_plot
+import matplotlib.pyplot as plt
 
 
 def smk_functions(*names):

@@ -142,7 +142,6 @@ sweeps:
             folders |= set(re.findall(r"point=materials\.table3\.k_en=([^\s,/]+)", r.stdout))
         self.assertEqual(folders, {"1000", "2000"})
 
-
     def test_a_sweep_takes_any_scene_file(self):
         mine = Path(self.tmp.name) / "my_slope.yaml"
         shutil.copy(ROOT / "configs" / "scenes" / "fig8_model1.yaml", mine)
@@ -155,7 +154,6 @@ sweeps:
         self.assertNotIn("configs/scenes/my_slope.yaml", r.stdout)
         self.assertIn(f"{self.results}/sweeps/my_mu/materials.table3.mu=0.4/summary.json",
                       r.stdout)
-
 
     def test_a_users_sweep_has_its_own_home_and_no_stale_points(self):
         sweeps = ROOT / self.results / "sweeps"
@@ -195,7 +193,8 @@ sweeps:
                       r.stdout + r.stderr)
 
     def test_an_ensemble_count_for_no_scene_is_named(self):
-        text = Path(self.sweep()).read_text() + "ensemble:\n  replicates: 2\n  amplitude: 1.0e-5\n  scenes: {fig3_cse1: 4}\n"
+        text = Path(self.sweep()).read_text() + (
+            "ensemble:\n  replicates: 2\n  amplitude: 1.0e-5\n  scenes: {fig3_cse1: 4}\n")
         r = snakemake("-n", "-c2", "--configfile", self.config_file(text))
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("ensemble.scenes.fig3_cse1: not a scene of `scenes` (there are: ",

@@ -9,12 +9,12 @@ laboratory (quasi-static only when loaded slowly)."""
 import math
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-import edem_plot  # noqa: E402
+import edem_plot
 
 STYLE = {"half_step": "-", "second_order": "--"}
 MARKER = {"half_step": "o", "second_order": "s"}
@@ -39,12 +39,12 @@ def largest_within(part, tol):
     return largest
 
 
-table = pd.read_csv(snakemake.input[0])  # noqa: F821
+table = pd.read_csv(snakemake.input[0])
 if "scheme" not in table:
     table["scheme"] = "half_step"
-tol = snakemake.params.tolerance  # noqa: F821
+tol = snakemake.params.tolerance
 rows = []
-lab_rate = snakemake.input.get("lab_rate") if hasattr(snakemake.input, "get") else None  # noqa: F821
+lab_rate = snakemake.input.get("lab_rate") if hasattr(snakemake.input, "get") else None
 if isinstance(lab_rate, list):
     lab_rate = lab_rate[0] if lab_rate else None
 if lab_rate:
@@ -105,5 +105,5 @@ if lab_rate:
                   fontsize=9)
     lab.legend(fontsize=7)
 fig.tight_layout()
-edem_plot.save(fig, snakemake.output.figures)  # noqa: F821
-pd.DataFrame(rows).to_csv(snakemake.output.table, index=False)  # noqa: F821
+edem_plot.save(fig, snakemake.output.figures)
+pd.DataFrame(rows).to_csv(snakemake.output.table, index=False)

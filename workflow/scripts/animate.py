@@ -5,13 +5,13 @@ dashed), the time on every frame. Written with matplotlib's Pillow writer."""
 
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+from matplotlib.animation import FuncAnimation, PillowWriter
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-p = snakemake.params  # noqa: F821
+p = snakemake.params
 run = edem_plot.Run(p.run)
 times = list(run.times())
 if len(times) > p.max_frames:
@@ -41,5 +41,5 @@ def frame(k):
 
 
 anim = FuncAnimation(fig, frame, frames=len(times), blit=False)
-anim.save(snakemake.output[0], writer=PillowWriter(fps=p.fps), dpi=p.dpi)  # noqa: F821
+anim.save(snakemake.output[0], writer=PillowWriter(fps=p.fps), dpi=p.dpi)
 plt.close(fig)

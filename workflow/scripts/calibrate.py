@@ -14,21 +14,21 @@ import subprocess
 import sys
 from pathlib import Path
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-import yaml  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import yaml
 
-import edem_plot  # noqa: E402  (also puts python/ on the path)
-from edem_calibrate import Search  # noqa: E402
-from edem_rock import rock_properties  # noqa: E402
-from edem_run import Run  # noqa: E402
+import edem_plot  # (also puts python/ on the path)
+from edem_calibrate import Search
+from edem_rock import rock_properties
+from edem_run import Run
 
-sm = snakemake  # noqa: F821
+sm = snakemake
 material_name = sm.wildcards.material
 with open(sm.input.material) as f:
     material = yaml.safe_load(f)
@@ -64,10 +64,10 @@ def evaluate(params, label):
     ucs = [rock_properties(Run(str(folder / "ucs" / f"seed={s}"))) for s in seeds]
     braz = [rock_properties(Run(str(folder / "brazilian" / f"seed={s}"))) for s in seeds]
     got = {"E": float(np.mean([p["E"] for p in ucs])),
-            "nu": float(np.mean([p["nu"] for p in ucs])),
-            "ucs": float(np.mean([p["peak"] for p in ucs])),
-            "tensile_strength": float(np.mean([p["tensile_strength"] for p in braz])),
-            "split": all(p["split"] for p in braz)}
+           "nu": float(np.mean([p["nu"] for p in ucs])),
+           "ucs": float(np.mean([p["peak"] for p in ucs])),
+           "tensile_strength": float(np.mean([p["tensile_strength"] for p in braz])),
+           "split": all(p["split"] for p in braz)}
     print("   ", " ".join(f"{k}={v:.5g}" for k, v in got.items()), file=log, flush=True)
     return got
 
@@ -108,8 +108,8 @@ out.pop("known", None)
 # The parameters exactly as checked: a specimen's strength is chaotic in them (rounded to
 # four digits, the granite's three-specimen mean UCS moved from 195 to 174 MPa).
 out["parameters"] = {k: float(v) for k, v in final.items()}
-out["calibrated"] = {"evaluations": len(search.history), "method": search.search.get("method",
-                                                                                      "nelder-mead"),
+out["calibrated"] = {"evaluations": len(search.history),
+                     "method": search.search.get("method", "nelder-mead"),
                      "achieved": {k: float(f"{checked[k]:.4g}") for k in
                                   ("E", "nu", "ucs", "tensile_strength")}}
 Path(sm.output.calibrated).write_text(yaml.safe_dump(out, sort_keys=False))

@@ -7,8 +7,8 @@ import sys
 
 problems = []
 checked = []
-for sweep, scene, sets in snakemake.params.points:  # noqa: F821
-    r = subprocess.run([snakemake.config["solver"], "check", scene, *sets],  # noqa: F821
+for sweep, scene, sets in snakemake.params.points:
+    r = subprocess.run([snakemake.config["solver"], "check", scene, *sets],
                        capture_output=True, text=True)
     if r.returncode != 0:
         lines = [line for line in r.stderr.splitlines() if line.startswith("error:")]
@@ -18,5 +18,5 @@ for sweep, scene, sets in snakemake.params.points:  # noqa: F821
 if problems:
     sys.stderr.write("\n".join(sorted(set(problems))) + "\n")
     sys.exit(1)
-with open(snakemake.output[0], "w") as f:  # noqa: F821
+with open(snakemake.output[0], "w") as f:
     f.write("\n".join(checked) + "\n")

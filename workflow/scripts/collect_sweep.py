@@ -7,14 +7,14 @@ import shutil
 import sys
 from pathlib import Path
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import pandas as pd
 
-from summary_row import summary_row  # noqa: E402
+from summary_row import summary_row
 
 rows = []
-for point, path in zip(snakemake.params.points, snakemake.input.summaries):  # noqa: F821
-    row = {"sweep": snakemake.wildcards.sweep, "scene": snakemake.params.scene}  # noqa: F821
+for point, path in zip(snakemake.params.points, snakemake.input.summaries):
+    row = {"sweep": snakemake.wildcards.sweep, "scene": snakemake.params.scene}
     for item in point.split("/"):
         key, value = item.split("=", 1)
         row["replicate" if key == "perturb.seed" else key] = float(value)
@@ -23,7 +23,7 @@ for point, path in zip(snakemake.params.points, snakemake.input.summaries):  # n
 table = pd.DataFrame(rows)
 if "replicate" in table:
     table["replicate"] = table["replicate"].astype(int)
-table.to_csv(snakemake.output[0], index=False)  # noqa: F821
+table.to_csv(snakemake.output[0], index=False)
 
 # Stale points: a run under the sweep's folder that is none of its points now (a value
 # since dropped, or a point run before the sweep had replicates, whose files stayed in
@@ -33,10 +33,10 @@ RUN_FILES = ("summary.json", "stopped.json", "series.csv", "frames.csv", "breaks
              "metrics.csv", "cdes.csv", "elements.csv", "pore_springs.csv", "contacts.csv",
              "frames.h5", "scene.resolved.yaml", "vtk", "checkpoint", "previous",
              "previous.old")
-root = Path(snakemake.input.summaries[0]).parents[  # noqa: F821
-    len(snakemake.params.points[0].split("/"))] if snakemake.params.points else None  # noqa: F821
-current = {Path(s).parent.resolve() for s in snakemake.input.summaries}  # noqa: F821
-with open(snakemake.log[0], "w") as log:  # noqa: F821
+root = Path(snakemake.input.summaries[0]).parents[
+    len(snakemake.params.points[0].split("/"))] if snakemake.params.points else None
+current = {Path(s).parent.resolve() for s in snakemake.input.summaries}
+with open(snakemake.log[0], "w") as log:
     for summary in sorted(root.rglob("summary.json")) if root else []:
         folder = summary.parent.resolve()
         if folder in current:

@@ -10,14 +10,14 @@ distance from 2/3."""
 
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import numpy as np
+import pandas as pd
 
-from collapse_run import read_run  # noqa: E402
+from collapse_run import read_run
 
 rows = []
-for summary in snakemake.input.summaries:  # noqa: F821
+for summary in snakemake.input.summaries:
     run = read_run(summary)
     meta, grains, floor_top, up = run.meta, run.grains, run.floor_top, run.up
     a, seed, mu_r = run.a, run.seed, run.mu_r
@@ -98,6 +98,6 @@ anchors = pd.DataFrame(anchors)
 anchors["meets_goal"] = ((anchors.exponent_minus_two_thirds.abs() <= 0.05)
                          & (anchors.runout_max_deviation <= 0.15)
                          & (anchors.height_max_deviation <= 0.15))
-table.to_csv(snakemake.output.table, index=False)  # noqa: F821
-pd.DataFrame(fits).to_csv(snakemake.output.fits, index=False)  # noqa: F821
-anchors.to_csv(snakemake.output.anchors, index=False)  # noqa: F821
+table.to_csv(snakemake.output.table, index=False)
+pd.DataFrame(fits).to_csv(snakemake.output.fits, index=False)
+anchors.to_csv(snakemake.output.anchors, index=False)

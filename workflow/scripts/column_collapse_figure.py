@@ -14,17 +14,17 @@ same axes as the anchors, each labelled with what it is:
 
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-table = pd.read_csv(snakemake.input.table)  # noqa: F821
-fits = pd.read_csv(snakemake.input.fits)  # noqa: F821
-anchors = pd.read_csv(snakemake.input.anchors).set_index("mu_r")  # noqa: F821
-three_d = "3d" in snakemake.output.figures[0]  # noqa: F821
+table = pd.read_csv(snakemake.input.table)
+fits = pd.read_csv(snakemake.input.fits)
+anchors = pd.read_csv(snakemake.input.anchors).set_index("mu_r")
+three_d = "3d" in snakemake.output.figures[0]
 fig, (left, right) = plt.subplots(1, 2, figsize=(12, 4.8))
 a = np.geomspace(0.3, 15, 200)
 small, large = a[a <= 1.8], a[a >= 2.8]
@@ -80,4 +80,4 @@ fig.suptitle(f"Granular column collapse ({what}; mu 0.5, e about 0.6; settled, t
              f"{grains} grains, L0 = {table.L0.iloc[0] * 100:.0f} cm. Open symbols: still moving.",
              fontsize=8)
 fig.tight_layout()
-edem_plot.save(fig, snakemake.output.figures)  # noqa: F821
+edem_plot.save(fig, snakemake.output.figures)

@@ -15,11 +15,11 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-study = snakemake.params.study  # noqa: F821
-a = float(snakemake.wildcards.a)  # noqa: F821
-seed = int(snakemake.wildcards.seed)  # noqa: F821
-mu_r = float(snakemake.wildcards.mu_r)  # noqa: F821
-scene = yaml.safe_load(open(snakemake.input.scene))  # noqa: F821
+study = snakemake.params.study
+a = float(snakemake.wildcards.a)
+seed = int(snakemake.wildcards.seed)
+mu_r = float(snakemake.wildcards.mu_r)
+scene = yaml.safe_load(open(snakemake.input.scene))
 dim = int(scene.get("dimension", 2))
 generators = scene["generators"]
 packing = next(g["random_packing"] for g in generators if "random_packing" in g)
@@ -66,14 +66,14 @@ if mu_r > 0:
 gravity = scene["gravity"]
 g = float(gravity["magnitude"]) if "magnitude" in gravity else math.hypot(*gravity["vector"])
 settle = float(study.get("settle", 0.3))
-out = Path(snakemake.output.summary).parent  # noqa: F821
+out = Path(snakemake.output.summary).parent
 out.mkdir(parents=True, exist_ok=True)
-log = open(snakemake.log[0], "w")  # noqa: F821
+log = open(snakemake.log[0], "w")
 
 
 def run(path, directory):
     log.flush()
-    subprocess.run([snakemake.config["solver"], "run", str(path), "--out", str(directory), "--overwrite"],  # noqa: F821
+    subprocess.run([snakemake.config["solver"], "run", str(path), "--out", str(directory), "--overwrite"],
                    stdout=log, stderr=subprocess.STDOUT, check=True)
 
 

@@ -14,15 +14,14 @@ import matplotlib.colors
 import matplotlib.patches
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.collections import EllipseCollection, LineCollection
 
 
 # The run reader lives in python/ (for users and for these scripts alike).
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
-import edem_run  # noqa: E402
+import edem_run
 
 
 # The model axes a 3-D view draws (perspective: all three, in matplotlib's 3-D axes).
@@ -426,5 +425,6 @@ def save(fig, outputs):
     check_framing(fig)
     for path in outputs:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(path, dpi=150, bbox_inches="tight", metadata={"CreationDate": None} if str(path).endswith(".pdf") else {"Software": None})
+        stamp = {"CreationDate": None} if str(path).endswith(".pdf") else {"Software": None}
+        fig.savefig(path, dpi=150, bbox_inches="tight", metadata=stamp)
     plt.close(fig)

@@ -4,12 +4,12 @@ time, above snapshots of the model at the same times."""
 import sys
 from pathlib import Path
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-run = edem_plot.Run(Path(snakemake.input[0]).parent)  # noqa: F821
+run = edem_plot.Run(Path(snakemake.input[0]).parent)
 series = run.series
 intact = series.filter(like="intact_").sum(axis=1)
 total = intact.iloc[0] if intact.iloc[0] > 0 else 1
@@ -35,4 +35,4 @@ axes = [fig.add_subplot(grid[1 + k // 2, k % 2]) for k in range(4)]
 for ax, t in zip(axes, stages):
     edem_plot.draw(ax, run, t, colour_by="body", springs="kinds")
 edem_plot.common_extent(axes)
-edem_plot.save(fig, snakemake.output)  # noqa: F821
+edem_plot.save(fig, snakemake.output)

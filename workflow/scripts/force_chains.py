@@ -5,16 +5,16 @@ pore-springs dashed. Elements are drawn faint to scale underneath."""
 
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.collections import EllipseCollection, LineCollection
+from matplotlib.lines import Line2D
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-p = snakemake.params  # noqa: F821
+p = snakemake.params
 run = edem_plot.Run(p.run)
 contacts = pd.read_csv(run.directory / "contacts.csv")
 if contacts.empty:
@@ -67,4 +67,4 @@ panels[0].legend(handles=[
     Line2D([], [], color="tab:purple", lw=2, ls="--", label="pore-spring, tension"),
 ], fontsize=7, loc="lower left")
 fig.suptitle(f"{p.title} (line width: normal force, widest {f_max:.3g} N)", fontsize=11)
-edem_plot.save(fig, snakemake.output)  # noqa: F821
+edem_plot.save(fig, snakemake.output)

@@ -6,12 +6,12 @@ import math
 import sys
 from pathlib import Path
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import pandas as pd
 
 import edem_plot  # noqa: E402,F401  (puts python/ on the path)
-from edem_lab import properties  # noqa: E402
-from edem_run import Run  # noqa: E402
+from edem_lab import properties
+from edem_run import Run
 
 
 def lattice_constants(run):
@@ -39,7 +39,7 @@ def lattice_constants(run):
 
 
 rows = []
-for directory in snakemake.params.runs:  # noqa: F821
+for directory in snakemake.params.runs:
     run = Run(directory)
     test, variant = Path(directory).parts[-2:]
     row = {"test": test, "variant": variant}
@@ -50,6 +50,6 @@ for directory in snakemake.params.runs:  # noqa: F821
         row.update(lattice_constants(run))
         row["wall_seconds"] = float(run.summary["timing"]["wall_time_s"])
     else:
-        row.update(properties(run, elastic=tuple(snakemake.params.elastic)))  # noqa: F821
+        row.update(properties(run, elastic=tuple(snakemake.params.elastic)))
     rows.append(row)
-pd.DataFrame(rows).to_csv(snakemake.output.table, index=False)  # noqa: F821
+pd.DataFrame(rows).to_csv(snakemake.output.table, index=False)

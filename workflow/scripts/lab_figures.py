@@ -14,17 +14,17 @@ import math
 import sys
 from pathlib import Path
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.collections import EllipseCollection  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.collections import EllipseCollection
 
-import edem_plot  # noqa: E402
-from edem_lab import curve, failure_plane  # noqa: E402
-from edem_run import Run  # noqa: E402
+import edem_plot
+from edem_lab import curve, failure_plane
+from edem_run import Run
 
-sm = snakemake  # noqa: F821
+sm = snakemake
 table = pd.read_csv(sm.input.table)
 # The runs' folder, laboratory/<test>/<variant>/, from the summaries the rule reads.
 results = Path(sm.input.summaries[0]).parents[2]

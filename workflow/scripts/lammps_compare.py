@@ -16,14 +16,14 @@ from pathlib import Path
 
 import pandas as pd
 
-deck = Path(snakemake.input.deck).resolve()  # noqa: F821
-bench = Path(snakemake.params.bench_tool).resolve()  # noqa: F821
+deck = Path(snakemake.input.deck).resolve()
+bench = Path(snakemake.params.bench_tool).resolve()
 rows = []
 lmp = shutil.which("lmp")
-log = open(snakemake.log[0], "w")  # noqa: F821
-dimension = snakemake.params.dimension  # noqa: F821
-benchmark = snakemake.params.benchmark  # noqa: F821
-for n in snakemake.params.sizes:  # noqa: F821
+log = open(snakemake.log[0], "w")
+dimension = snakemake.params.dimension
+benchmark = snakemake.params.benchmark
+for n in snakemake.params.sizes:
     side = round(n ** (1 / dimension))
     row = {"elements": side ** dimension, "steps": 200}
     # Lattice cells: the 2-D hexagonal cell holds two disks a row pair; the cubic one, one.
@@ -38,7 +38,7 @@ for n in snakemake.params.sizes:  # noqa: F821
     # Serial LAMMPS: one MPI task, one OpenMP thread (Snakemake sets OMP_NUM_THREADS).
     env = dict(os.environ, OMP_NUM_THREADS="1")
     rates = {"lammps": [], 1: [], 2: []}
-    for _ in range(snakemake.params.rounds):  # noqa: F821
+    for _ in range(snakemake.params.rounds):
         with tempfile.TemporaryDirectory() as work:
             out = subprocess.run([lmp, "-in", str(deck), *variables, "-log", "none"], cwd=work,
                                  capture_output=True, text=True, check=True, env=env).stdout
@@ -64,7 +64,7 @@ for n in snakemake.params.sizes:  # noqa: F821
                 raise SystemExit(f"lammps_compare: LAMMPS lists {neighbors} neighbour pairs, "
                                  f"edem {round(b['neighbor_pairs'])}: not the same scene")
         row["neighbor_pairs"] = neighbors
-    row["rounds"] = snakemake.params.rounds  # noqa: F821
+    row["rounds"] = snakemake.params.rounds
     row["lammps_element_steps_per_s"] = statistics.median(rates["lammps"])
     row["lammps_best_element_steps_per_s"] = max(rates["lammps"])
     for threads in (1, 2):
@@ -78,4 +78,4 @@ for n in snakemake.params.sizes:  # noqa: F821
         row[f"ratio_{threads}_thread_best"] = max(rates[threads]) / max(rates["lammps"])
     row["status"] = "ok"
     rows.append(row)
-pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821
+pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)

@@ -7,24 +7,24 @@ deviation, and every replicate is drawn as a faint dot."""
 import sys
 import textwrap
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
-from matplotlib.ticker import MaxNLocator  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import pandas as pd
+from matplotlib.ticker import MaxNLocator
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-table = pd.read_csv(snakemake.input[0])  # noqa: F821
-params = snakemake.params.parameters  # noqa: F821
-metrics = snakemake.params.metrics  # noqa: F821
-x = snakemake.params.x  # noqa: F821
-linked = set(snakemake.params.linked)  # noqa: F821
-labels = snakemake.params.labels  # noqa: F821
-log_x = snakemake.params.log_x  # noqa: F821
+table = pd.read_csv(snakemake.input[0])
+params = snakemake.params.parameters
+metrics = snakemake.params.metrics
+x = snakemake.params.x
+linked = set(snakemake.params.linked)
+labels = snakemake.params.labels
+log_x = snakemake.params.log_x
 others = [p for p in params if p != x and p not in linked]
 # x_scale: rank puts the x values at even spacing, labelled by value (for values such as
 # beta = 1.001, 1.005, 1.02, 1.1 that a linear or log axis crowds together).
-x_scale = snakemake.params.x_scale  # noqa: F821
+x_scale = snakemake.params.x_scale
 x_values = sorted(table[x].dropna().unique()) if x_scale == "rank" else []
 if x_scale == "rank":
     table[x] = table[x].map({v: k for k, v in enumerate(x_values)})
@@ -32,7 +32,7 @@ unstable = table[table["status"] != "ok"] if "status" in table else table.iloc[0
 table = table[table["status"] == "ok"] if "status" in table else table
 fig, axes = plt.subplots(1, len(metrics), figsize=(4.2 * len(metrics), 3.4), squeeze=False)
 groups = table.groupby(others) if others else [((), table)]
-replicates = snakemake.params.replicates  # noqa: F821
+replicates = snakemake.params.replicates
 ratio_key = next(iter(sorted(linked, key=params.index)), None) if x not in params else None
 # A point is its parameter values: its replicates (and, against wall time, their
 # differing times) are pooled into one mean and spread.
@@ -101,12 +101,12 @@ for ax, metric in zip(axes[0], metrics):
     ax.grid(alpha=0.3)
     if others or len(empty):
         ax.legend(fontsize=7)
-title = f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}"  # noqa: F821
+title = f"sweep {snakemake.wildcards.sweep} on scene {snakemake.params.scene}"
 if replicates > 1:
     title += f", {replicates} perturbed replicates a point (band: +- 1 sd)"
 # A config that changes the scene for every point (the quick variant cuts runs short).
-if snakemake.params.scene_overrides:  # noqa: F821
-    title += "; every run with " + ", ".join(snakemake.params.scene_overrides)  # noqa: F821
+if snakemake.params.scene_overrides:
+    title += "; every run with " + ", ".join(snakemake.params.scene_overrides)
 if len(unstable):
     # Linked parameters move together: the first of them names the point; a point's
     # stopped replicates are counted, not listed one by one.
@@ -130,4 +130,4 @@ if len(unstable):
 else:
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
-edem_plot.save(fig, snakemake.output)  # noqa: F821
+edem_plot.save(fig, snakemake.output)

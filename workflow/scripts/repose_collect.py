@@ -7,14 +7,14 @@ on each side of its summit."""
 
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import numpy as np
+import pandas as pd
 
-from collapse_run import read_run  # noqa: E402
+from collapse_run import read_run
 
 rows = []
-for summary in snakemake.input.summaries:  # noqa: F821
+for summary in snakemake.input.summaries:
     run = read_run(summary)
     meta, grains, floor_top, end = run.meta, run.grains, run.floor_top, run.end
     a, seed, mu_r = run.a, run.seed, run.mu_r
@@ -40,4 +40,4 @@ for summary in snakemake.input.summaries:  # noqa: F821
                  "summit_height": summit, "angle_left_deg": angles[0], "angle_right_deg": angles[1],
                  "angle_deg": float(np.nanmean(angles)),
                  "at_rest": bool((speed > 0.01).mean() < 0.01), "t_end": meta["t_end"]})
-pd.DataFrame(rows).sort_values(["mu_r", "seed"]).to_csv(snakemake.output.table, index=False)  # noqa: F821
+pd.DataFrame(rows).sort_values(["mu_r", "seed"]).to_csv(snakemake.output.table, index=False)

@@ -5,14 +5,14 @@ angle atan(mu_r), drawn for reference, not as an anchor for a heap)."""
 
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-table = pd.read_csv(snakemake.input.table)  # noqa: F821
+table = pd.read_csv(snakemake.input.table)
 fig, ax = plt.subplots(figsize=(5.5, 4))
 for column, marker in (("angle_left_deg", "<"), ("angle_right_deg", ">")):
     ax.plot(table.mu_r, table[column], marker, color="C0", alpha=0.6, ls="none",
@@ -28,4 +28,4 @@ ax.set_title(f"2-D heap of {table.grains.iloc[0]} disks (mu 0.5), released to bo
 ax.grid(alpha=0.3)
 ax.legend(fontsize=7)
 fig.tight_layout()
-edem_plot.save(fig, snakemake.output.figures)  # noqa: F821
+edem_plot.save(fig, snakemake.output.figures)

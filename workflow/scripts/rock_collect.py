@@ -8,24 +8,25 @@ that did not split drawn open: a lower bound, not a strength)."""
 import math
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-import yaml  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import yaml
 
-import edem_plot  # noqa: E402  (also puts python/ on the path)
-from edem_lab import curve  # noqa: E402
-from edem_rock import hoek_brown, mohr_coulomb, rock_properties  # noqa: E402
-from edem_run import Run  # noqa: E402
+import edem_plot  # (also puts python/ on the path)
+from edem_lab import curve
+from edem_rock import hoek_brown, mohr_coulomb, rock_properties
+from edem_run import Run
 
-sm = snakemake  # noqa: F821
+sm = snakemake
 with open(sm.input.material) as f:
     material = yaml.safe_load(f)
 target = material["target"]
+
 
 def _width(run):
     first = run.state(run.times()[0])
@@ -122,8 +123,8 @@ for key, (mean, sd, n) in achieved.items():
     out.append(row)
 out.append({"property": "brazilian_unsplit", "achieved": int(len(braz) - len(split)),
             "n": len(braz)})
-out.append({"property": "compression_failed", "achieved": int(compression["reached_peak"]
-                                                             .astype(bool).sum()),
+out.append({"property": "compression_failed",
+            "achieved": int(compression["reached_peak"].astype(bool).sum()),
             "n": len(compression)})
 if len(tension):
     out.append({"property": "tension_failed_at_grip",
@@ -255,6 +256,8 @@ a.set(xlabel="diametral strain (%)", ylabel="load (kN per m of thickness)",
 
 name = material.get("name", "")
 mean = {k: v[0] for k, v in achieved.items()}
+
+
 def against(key, scale, unit, digits):
     t = target.get(key, {}).get("value")
     got = f"{mean[key] * scale:.{digits}f}"

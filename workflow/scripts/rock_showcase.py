@@ -6,13 +6,13 @@ model (the study's table of target against achieved)."""
 
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import pandas as pd
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-sm = snakemake  # noqa: F821
+sm = snakemake
 table = pd.read_csv(sm.input.table).set_index("property")
 
 

@@ -2,9 +2,9 @@
 hexagonal, 3-D simple cubic, touching r = 0.1 m elements on a floor, the benchmark's
 materials) of each size, `steps` steps with a frame every `frame_every` steps (the
 frames in frames.h5, the ParaView files on: elements, pore-springs and every pair force;
-as a large run writes them), run by `edem run` on one thread. summary.json's timing splits the run loop into its steps and its
-outputs; the set-up is the process's wall time before and after the loop. One table row
-per run."""
+as a large run writes them), run by `edem run` on one thread. summary.json's timing splits
+the run loop into its steps and its outputs; the set-up is the process's wall time before
+and after the loop. One table row per run."""
 
 import json
 import subprocess
@@ -14,9 +14,9 @@ from pathlib import Path
 
 import pandas as pd
 
-solver = str(Path(snakemake.config["solver"]).resolve())  # noqa: F821
-p = snakemake.params  # noqa: F821
-log = open(snakemake.log[0], "w")  # noqa: F821
+solver = str(Path(snakemake.config["solver"]).resolve())
+p = snakemake.params
+log = open(snakemake.log[0], "w")
 dt = 1.0e-4
 HEAD = """time: {{dt: {dt}, end: {end}}}
 output: {{series_interval: {frame}, frame_interval: {frame}, vtk: true, tables: hdf5}}
@@ -71,4 +71,4 @@ for dimension, sizes in ((2, p.sizes_2d), (3, p.sizes_3d)):
             "vtk_bytes_per_element_frame": disk["vtk"] / (elements * frames),
         })
         print(rows[-1], file=log, flush=True)
-pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821
+pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)

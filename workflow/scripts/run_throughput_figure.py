@@ -5,13 +5,13 @@ the 1.2x goal."""
 
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import pandas as pd
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-rows = pd.read_csv(snakemake.input[0])  # noqa: F821
+rows = pd.read_csv(snakemake.input[0])
 fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4))
 colours = {"2-D": "tab:blue", "3-D": "tab:red"}
 for dimension, g in rows.groupby("dimension"):
@@ -40,4 +40,4 @@ right.set_title("set-up: " + ", ".join(
     f"{d} {r['setup_us_per_element']:.1f} us/element at {int(r['elements']):,}"
     for d, r in rows.sort_values("elements").groupby("dimension").last().iterrows()), fontsize=8)
 fig.tight_layout()
-edem_plot.save(fig, snakemake.output.figures)  # noqa: F821
+edem_plot.save(fig, snakemake.output.figures)

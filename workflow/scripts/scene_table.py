@@ -4,14 +4,14 @@ each fracture metric its mean and standard deviation over the scene's ensemble
 
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import pandas as pd
 
-from summary_row import metric_names, summary_row  # noqa: E402
+from summary_row import metric_names, summary_row
 
-ensembles = pd.read_csv(snakemake.input.ensembles)  # noqa: F821
+ensembles = pd.read_csv(snakemake.input.ensembles)
 rows = []
-for scene, path in zip(snakemake.params.scenes, snakemake.input.summaries):  # noqa: F821
+for scene, path in zip(snakemake.params.scenes, snakemake.input.summaries):
     row = {"scene": scene, **summary_row(path)}
     del row["status"]
     members = ensembles[ensembles["scene"] == scene]
@@ -23,4 +23,4 @@ for scene, path in zip(snakemake.params.scenes, snakemake.input.summaries):  # n
             row[f"{metric}_mean"] = ok[metric].mean()
             row[f"{metric}_std"] = ok[metric].std(ddof=1) if len(ok) > 1 else float("nan")
     rows.append(row)
-pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821
+pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)

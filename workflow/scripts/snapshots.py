@@ -8,13 +8,13 @@ than once, from each)."""
 import math
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import numpy as np
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-p = snakemake.params  # noqa: F821
+p = snakemake.params
 views = p.views or ["side"] * len(p.runs)
 runs = [edem_plot.Run(d, view) for d, view in zip(p.runs, views)]
 wrap = p.wrap
@@ -65,4 +65,4 @@ for k, (run, label) in enumerate(zip(runs, p.labels)):
     if mappable is not None:
         fig.colorbar(mappable, ax=panels, shrink=0.8, label="speed (m/s)")
 fig.suptitle(p.title, fontsize=11)
-edem_plot.save(fig, snakemake.output)  # noqa: F821
+edem_plot.save(fig, snakemake.output)

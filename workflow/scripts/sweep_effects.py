@@ -7,9 +7,9 @@ most. z > 2 (about 95 % for normal noise) marks the effect as exceeding the spre
 import pandas as pd
 
 rows = []
-for sweep, path, columns, metrics in zip(snakemake.params.sweeps, snakemake.input,  # noqa: F821
-                                         snakemake.params.columns,  # noqa: F821
-                                         snakemake.params.metrics):  # noqa: F821
+for sweep, path, columns, metrics in zip(snakemake.params.sweeps, snakemake.input,
+                                         snakemake.params.columns,
+                                         snakemake.params.metrics):
     table = pd.read_csv(path)
     if "replicate" not in table:
         continue
@@ -28,4 +28,4 @@ for sweep, path, columns, metrics in zip(snakemake.params.sweeps, snakemake.inpu
                      "max_mean": stats["mean"].max(), "effect": effect,
                      "mean_sd": stats["std"].mean(), "max_sd": stats["std"].max(), "z": z,
                      "exceeds_spread": bool(z > 2)})
-pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821
+pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)

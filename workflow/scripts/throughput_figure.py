@@ -6,13 +6,13 @@ bytes per element and per pore-spring."""
 import json
 import sys
 
-sys.path.insert(0, snakemake.params.scripts)  # noqa: F821
-import matplotlib.pyplot as plt  # noqa: E402
-import pandas as pd  # noqa: E402
+sys.path.insert(0, snakemake.params.scripts)
+import matplotlib.pyplot as plt
+import pandas as pd
 
-import edem_plot  # noqa: E402
+import edem_plot
 
-runs = [b for path in snakemake.input for b in json.loads(open(path).read())["benchmarks"]]  # noqa: F821
+runs = [b for path in snakemake.input for b in json.loads(open(path).read())["benchmarks"]]
 rows = []
 for b in runs:
     if b.get("run_type", "iteration") != "iteration":
@@ -56,7 +56,7 @@ for dimension in table["dimension"].unique():
                   * both / bonded.loc[both, "pore_springs"])
     rows_of = (table["case"] == f"{dimension}, with pore-springs") & (table["threads"] == 1)
     table.loc[rows_of, "bytes_per_pore_spring"] = table.loc[rows_of, "elements"].map(per_spring)
-table.to_csv(snakemake.output.table, index=False)  # noqa: F821
+table.to_csv(snakemake.output.table, index=False)
 
 fig, (a, b, c) = plt.subplots(1, 3, figsize=(16, 4.5))
 colours = {case: f"C{k}" for k, case in enumerate(sorted(table["case"].unique()))}
@@ -99,4 +99,4 @@ fig.suptitle("throughput of a dense lattice settling under gravity on a floor (2
              + (f" (median of {reps} interleaved runs, bars: their range)" if reps > 1 else ""),
              fontsize=10)
 fig.tight_layout()
-edem_plot.save(fig, snakemake.output.figures)  # noqa: F821
+edem_plot.save(fig, snakemake.output.figures)

@@ -16,14 +16,14 @@ from pathlib import Path
 
 import pandas as pd
 
-script = Path(snakemake.input.script).resolve()  # noqa: F821
-bench = Path(snakemake.params.bench_tool).resolve()  # noqa: F821
+script = Path(snakemake.input.script).resolve()
+bench = Path(snakemake.params.bench_tool).resolve()
 yade = shutil.which("yade")
 rows = []
-log = open(snakemake.log[0], "w")  # noqa: F821
-dimension = snakemake.params.dimension  # noqa: F821
-benchmark = snakemake.params.benchmark  # noqa: F821
-for n in snakemake.params.sizes:  # noqa: F821
+log = open(snakemake.log[0], "w")
+dimension = snakemake.params.dimension
+benchmark = snakemake.params.benchmark
+for n in snakemake.params.sizes:
     side = round(n ** (1 / dimension))
     row = {"elements": side ** dimension, "steps": 200}
     if yade is None:
@@ -33,7 +33,7 @@ for n in snakemake.params.sizes:  # noqa: F821
         continue
     env = dict(os.environ, OMP_NUM_THREADS="1")
     rates = {"yade": [], "edem": []}
-    for _ in range(snakemake.params.rounds):  # noqa: F821
+    for _ in range(snakemake.params.rounds):
         with tempfile.TemporaryDirectory() as work:
             out = subprocess.run([yade, "-n", "-j", "1", "-x", str(script), str(side),
                                   str(dimension)], cwd=work,
@@ -41,7 +41,7 @@ for n in snakemake.params.sizes:  # noqa: F821
         print(out, file=log)
         found = re.findall(r"YADE_RATE ([0-9.eE+-]+) (\d+) (\d+)", out)
         if not found:
-            raise RuntimeError(f"yade printed no rate for side {side}; see {snakemake.log[0]}")  # noqa: F821
+            raise RuntimeError(f"yade printed no rate for side {side}; see {snakemake.log[0]}")
         rates["yade"].append(float(found[-1][0]))
         row["yade_bonds"] = int(found[-1][2])
         res = subprocess.run([str(bench), f"--benchmark_filter=^{benchmark}/{n}/1/",
@@ -55,7 +55,7 @@ for n in snakemake.params.sizes:  # noqa: F821
             raise SystemExit(f"yade_compare: YADE has {found[-1][1]} elements and "
                              f"{row['yade_bonds']} bonds, edem {round(b['elements'])} and "
                              f"{row['edem_pore_springs']}: not the same scene")
-    row["rounds"] = snakemake.params.rounds  # noqa: F821
+    row["rounds"] = snakemake.params.rounds
     row["yade_element_steps_per_s"] = statistics.median(rates["yade"])
     row["edem_element_steps_per_s"] = statistics.median(rates["edem"])
     row["ratio"] = row["edem_element_steps_per_s"] / row["yade_element_steps_per_s"]
@@ -63,4 +63,4 @@ for n in snakemake.params.sizes:  # noqa: F821
     row["ratio_best"] = max(rates["edem"]) / max(rates["yade"])
     row["status"] = "ok"
     rows.append(row)
-pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)  # noqa: F821
+pd.DataFrame(rows).to_csv(snakemake.output[0], index=False)

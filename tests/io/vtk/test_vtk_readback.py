@@ -228,7 +228,9 @@ class VtkReadBack(unittest.TestCase):
             xyz, ends = sec["Points"]["position"][2], sec["Lines"]["connectivity"][2]
             at = {int(r["id"]): (float(r["x"]), float(r["y"]))
                   for r in rows(self.out / "frames.csv") if float(r["time"]) == t}
-            point = lambda q: (xyz[3 * q], xyz[3 * q + 1])
+
+            def point(q):
+                return (xyz[3 * q], xyz[3 * q + 1])
             self.assertEqual(int(piece.get("NumberOfPoints")),
                              len(at) + sum(r["kind"] == "planar_wall" for r in now))
             for k, r in enumerate(now):
@@ -271,7 +273,9 @@ class VtkReadBack(unittest.TestCase):
             a, b = read_piece(self.out / "vtk" / name), read_piece(self.ascii / "vtk" / name)
             self.assertEqual(a[0].attrib, b[0].attrib, name)
             self.assertEqual(a[1], b[1], name)
-        size = lambda d: sum(p.stat().st_size for p in (d / "vtk").glob("*.vtp"))
+
+        def size(d):
+            return sum(p.stat().st_size for p in (d / "vtk").glob("*.vtp"))
         self.assertLess(size(self.out), 0.6 * size(self.ascii))
         self.assertEqual((self.out / "vtk/frames.pvd").read_bytes(),
                          (self.ascii / "vtk/frames.pvd").read_bytes())
