@@ -45,6 +45,16 @@ class Figures(unittest.TestCase):
         edem_plot.check_framing(fig)  # everything in view
         plt.close(fig)
 
+    def test_a_scale_bar_is_a_round_length_near_a_fifth_of_the_panel(self):
+        for width, expected in ((37.0, 5.0), (10.0, 2.0), (0.9, 0.1), (4.0e-2, 5e-3)):
+            fig, ax = plt.subplots()
+            ax.set_xlim(0, width)
+            ax.set_ylim(0, width / 2)
+            self.assertAlmostEqual(edem_plot.scale_bar(ax), expected, places=12)
+            label = [tx.get_text() for tx in ax.texts]
+            self.assertEqual(label, [f"{expected:g} m"])
+            plt.close(fig)
+
     def test_touching_cdes_get_different_colours(self):
         # A row of 40 touching elements, each CDE two of them: 20 CDEs in a chain.
         n = 40

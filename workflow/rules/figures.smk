@@ -29,8 +29,9 @@ SNAPSHOT_FIGURES = {
         springs="inside", at="start", width=14, height=4.2,
         title="Fig. 9: Model 2 on the slope (8-element CDEs in running bond, Table 3): no pore-spring breaks"),
     "fig10_irregular": dict(
-        runs=["fig10_irregular"], labels=["model"], stages=1, wrap=1, colour_by="cde",
-        springs="kinds", at="start", width=10, height=4.5,
+        runs=["fig10_irregular"], labels=["the medium (inset: the whole model)"], stages=1,
+        wrap=1, colour_by="cde", springs="kinds", at="start", width=10, height=4.5,
+        zoom=True, scale_bar=True,
         title="Fig. 10: 130 elements and 48 wall elements: 22 irregular CDEs and 19 single elements"),
     "fig10_voronoi": dict(
         runs=["fig10_irregular", "fig10_voronoi"],
@@ -114,6 +115,7 @@ rule snapshot_figure:
         title=lambda w: SNAPSHOT_FIGURES[w.figure]["title"],
         views=lambda w: SNAPSHOT_FIGURES[w.figure].get("views", []),
         zoom=lambda w: SNAPSHOT_FIGURES[w.figure].get("zoom", False),
+        scale_bar=lambda w: SNAPSHOT_FIGURES[w.figure].get("scale_bar", False),
     log:
         f"{RESULTS}/logs/figures/{{figure}}.log",
     wildcard_constraints:

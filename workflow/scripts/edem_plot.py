@@ -376,13 +376,15 @@ def frame_perspective(panels):
         ax.set_ylim(lo[1] - pad, hi[1] + pad)
 
 
-def zoom_to_medium(panels, runs_states, pad=0.08):
+def zoom_to_medium(panels, runs_states, pad=0.08, inset=(0.62, 0.6, 0.37, 0.39)):
     """Frame each panel on its stage's mobile elements (the medium, wall elements aside),
     at one scale for every panel (the largest stage's window, at the whole model's
     aspect), and draw the whole model small in an inset with the window outlined: a
     medium that covers a small part of a long slope can then be read. `runs_states` holds
-    (run, state, xy, r) per panel. The medium is checked by save() not to be cut off."""
-    windows = []
+    (run, state, xy, r) per panel; `inset` the inset's bounds in the panel's axes fraction
+    (a single panel puts it beside itself, where it hides none of the medium). The medium
+    is checked by save() not to be cut off."""
+    inset_bounds, windows = inset, []
     for ax, (run, state, xy, r) in zip(panels, runs_states):
         mobile = state["wall"].to_numpy() == 0
         m_xy, m_r = xy[mobile], r[mobile]
@@ -404,7 +406,7 @@ def zoom_to_medium(panels, runs_states, pad=0.08):
         cy = min(max(cy, full[1][0] + h / 2), full[1][1] - h / 2) if h < full[1][1] - full[1][0] else cy
         ax.set_xlim(cx - w / 2, cx + w / 2)
         ax.set_ylim(cy - h / 2, cy + h / 2)
-        inset = ax.inset_axes([0.62, 0.6, 0.37, 0.39])
+        inset = ax.inset_axes(list(inset_bounds))
         colours = np.where(state["wall"].to_numpy() == 1, "0.35", "tab:blue")
         inset.scatter(xy[:, 0], xy[:, 1], s=0.4, c=colours, linewidths=0)
         draw_planar_walls(inset, run, full)
@@ -419,6 +421,20 @@ def zoom_to_medium(panels, runs_states, pad=0.08):
         for spine in inset.spines.values():
             spine.set_edgecolor("0.5")
             spine.set_linewidth(0.5)
+
+
+def scale_bar(ax, fraction=0.2):
+    """A bar of a round length (1, 2 or 5 times a power of ten, m) near a fifth of the
+    panel's width, at its lower left, labelled: a drawing to scale says its scale."""
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    target = fraction * (x1 - x0)
+    power = 10.0 ** math.floor(math.log10(target))
+    length = max((m * power for m in (1, 2, 5) if m * power <= target), default=power)
+    x, y = x0 + 0.04 * (x1 - x0), y0 + 0.06 * (y1 - y0)
+    ax.plot([x, x + length], [y, y], color="k", lw=2.5, solid_capstyle="butt")
+    ax.text(x + 0.5 * length, y + 0.02 * (y1 - y0), f"{length:g} m", ha="center", va="bottom",
+            fontsize=8)
+    return length
 
 
 def save(fig, outputs):

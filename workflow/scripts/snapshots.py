@@ -60,7 +60,13 @@ for k, (run, label) in enumerate(zip(runs, p.labels)):
         ax.axis("off")
     edem_plot.common_extent(panels[: len(times)])
     if p.zoom:
-        edem_plot.zoom_to_medium(panels[: len(times)], [ax._edem_drawn for ax in panels[: len(times)]])
+        # One panel: the inset beside it, where it hides none of the medium.
+        beside = {"inset": (1.03, 0.55, 0.45, 0.45)} if wrap == 1 and len(times) == 1 else {}
+        edem_plot.zoom_to_medium(panels[: len(times)], [ax._edem_drawn for ax in panels[: len(times)]],
+                                 **beside)
+    if p.scale_bar:
+        for ax in panels[: len(times)]:
+            edem_plot.scale_bar(ax)
     panels[0].set_ylabel(label, fontsize=9)
     if mappable is not None:
         fig.colorbar(mappable, ax=panels, shrink=0.8, label="speed (m/s)")
