@@ -15,6 +15,7 @@ add_executable(edem_tests
   scene/test_random_media.cpp
   scene/test_scenes.cpp
   scene/test_scenes_3d.cpp
+  scene/test_scene_keys.cpp
   engine/test_advance.cpp
   engine/test_bond_kernel.cpp
   engine/test_energy.cpp

@@ -364,7 +364,8 @@ int main(int argc, char** argv) {
   auto* keys_cmd = app.add_subcommand(
       "keys",
       "Print every parameter of the laws a scene's materials and pore_spring_sets take: key,\n"
-      "unit, default, the dimensions that take it and what it is (a Markdown table).");
+      "unit, default, the dimensions that take it and what it is (a Markdown table); then\n"
+      "the keys of each of the scene's own sections (time, output, moving_walls[], ...).");
 
   RunArgs ra;
   auto* run_cmd = app.add_subcommand(
@@ -426,6 +427,7 @@ int main(int argc, char** argv) {
   try {
     if (*keys_cmd) {
       edem::write_key_table(std::cout);
+      edem::write_scene_keys(std::cout);
       return 0;
     }
     if (*check_cmd) {

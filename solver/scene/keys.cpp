@@ -52,4 +52,44 @@ void write_key_table(std::ostream& out) {
   rows(out, "pore_spring_sets.NAME.", kPoreSpringSetKeys);
 }
 
+const std::vector<SceneKeySection>& scene_key_sections() {
+  static const std::vector<SceneKeySection> sections{
+      {"",
+       {"description", "dimension", "time", "output", "gravity", "damping", "contact_law",
+        "materials", "pore_spring_sets", "elements", "generators", "planar_walls", "pore_springs",
+        "loads", "neighbor", "stability", "perturb", "moving_walls", "measure"}},
+      {"time", {"dt", "end", "safety", "force_dt", "dashpots", "stop_at_rest"}},
+      {"time.stop_at_rest", {"speed", "fraction", "after"}},
+      {"output",
+       {"series_interval", "frame_interval", "vtk", "vtk_format", "vtk_contacts", "tables",
+        "contacts"}},
+      {"gravity", {"vector", "magnitude", "slope_deg"}},
+      {"damping", {"translational", "rotational"}},
+      {"contact_law", {"normal", "rolling", "twisting", "expected_overlap"}},
+      {"elements[]", {"id", "x", "r", "material", "group", "cde", "wall", "v", "omega"}},
+      {"planar_walls[] (2-D)", {"type", "point", "normal", "from", "to", "material", "mu"}},
+      {"planar_walls[] (3-D)",
+       {"type", "point", "normal", "corner", "edges", "vertices", "material", "mu"}},
+      {"pore_springs[]", {"pairs", "groups", "gap", "set", "list"}},
+      {"loads[]", {"group", "acceleration", "from", "until"}},
+      {"moving_walls[]",
+       {"name", "planar_wall", "group", "direction", "velocity", "servo", "area", "span"}},
+      {"moving_walls[].servo", {"stress", "gain_factor", "gain", "max_speed"}},
+      {"measure", {"region", "strains"}},
+      {"neighbor", {"skin"}},
+      {"perturb", {"seed", "amplitude"}},
+  };
+  return sections;
+}
+
+void write_scene_keys(std::ostream& out) {
+  out << "\n| scene section | its keys (each explained in docs/scene-reference.md) |\n|---|---|\n";
+  for (const auto& s : scene_key_sections()) {
+    out << "| " << (*s.path ? "`" + std::string(s.path) + "`" : std::string("(top level)"))
+        << " | ";
+    for (std::size_t k = 0; k < s.keys.size(); ++k) out << (k ? ", " : "") << s.keys[k];
+    out << " |\n";
+  }
+}
+
 }  // namespace edem

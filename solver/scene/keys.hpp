@@ -4,10 +4,21 @@
 #pragma once
 
 #include <ostream>
+#include <vector>
 
 namespace edem {
 
 // A Markdown table: key, unit, default, the dimensions that take it, what it is.
 void write_key_table(std::ostream& out);
+
+// The scene's own sections and the keys each takes (docs/scene-reference.md says what
+// they mean): `edem keys` lists them after the laws' table, and a test holds each list
+// to the one the reader refuses an unknown key with.
+struct SceneKeySection {
+  const char* path;  // as --set names it: "" (the top level), "time", "elements[]", ...
+  std::vector<const char*> keys;
+};
+const std::vector<SceneKeySection>& scene_key_sections();
+void write_scene_keys(std::ostream& out);
 
 }  // namespace edem
