@@ -65,6 +65,23 @@ class Figures(unittest.TestCase):
             self.assertNotEqual(colour[k], colour[k + 1], k)
         self.assertGreater(len(set(colour.values())), 5)  # the palette, not two colours
 
+    def test_spheres_a_column_apart_are_no_neighbours(self):
+        # 3-D: 30 CDEs, one sphere each, stacked in a column 2 diameters apart, all at the
+        # same drawing place (a plan view). Seen in the drawing's plane every pair would
+        # touch, and 30 labels on a 20-colour palette must repeat between "neighbours";
+        # by their model places none touch, and a chain along the column does.
+        n = 30
+        column = pd.DataFrame({"x": 0.0, "y": 0.0, "x3": 0.0, "y3": 0.0,
+                               "z3": np.arange(n) * 2.0, "r": 0.5, "wall": 0, "cde": np.arange(n)})
+        colour = edem_plot.distinct_colours(column, "cde")
+        # No label has a neighbour: each keeps its own place in the palette.
+        palette = len(edem_plot.CDE_COLOURS)
+        self.assertEqual(colour, {k: (7 * k) % palette for k in range(n)})
+        chain = column.assign(z3=np.arange(n) * 1.0)  # now each touches the next
+        colour = edem_plot.distinct_colours(chain, "cde")
+        for k in range(n - 1):
+            self.assertNotEqual(colour[k], colour[k + 1], k)
+
     def test_frame_times_keep_their_digits(self):
         self.assertEqual(edem_plot.time_label(0.005, [0.0, 0.005]), "t = 0.005 s")
         self.assertEqual(edem_plot.time_label(0.5, [0.0, 0.25, 0.5]), "t = 0.50 s")

@@ -92,12 +92,15 @@ def distinct_colours(state, label):
     different colours: greedy colouring of the touching graph, largest groups first (a
     label's index modulo the palette would give neighbours the same colour)."""
     mobile = state[(state["wall"] == 0) & (state[label] >= 0)]
-    xy = mobile[["x", "y"]].to_numpy()
+    # In 3-D the model's own places (x3, y3, z3, kept by Run.state): touching in a
+    # drawing's plane would join spheres a column apart, and the palette would run out.
+    cols = ["x3", "y3", "z3"] if "z3" in mobile else ["x", "y", "z"] if "z" in mobile else ["x", "y"]
+    xy = mobile[cols].to_numpy()
     r = mobile["r"].to_numpy()
     labels = mobile[label].to_numpy().astype(int)
     neighbours = {int(k): set() for k in np.unique(labels)}
     for i in range(len(xy)):
-        d = np.hypot(*(xy[i + 1:] - xy[i]).T)
+        d = np.linalg.norm(xy[i + 1:] - xy[i], axis=1)
         for j in np.nonzero(d <= (r[i + 1:] + r[i]) * 1.05)[0] + i + 1:
             if labels[i] != labels[j]:
                 neighbours[labels[i]].add(labels[j])
