@@ -456,51 +456,33 @@ TEST(CrashSafety, SigintAndSigtermCheckpointExitNonZeroAndResumeExactly) {
 // checkpoint at t = 0, and leaves nothing. The set-up alone takes over 3 s (release; far
 // longer under sanitizers), so waiting for the first step would miss the deadline below.
 TEST(CrashSafety, ASignalDuringALongSetUpStopsAtOnce) {
-  const auto d = fresh_dir("sig_setup1");
-  const auto scene = d.parent_path() / "sig_setup1.yaml";
-  std::ofstream(scene) << "time: {dt: 1.0e-5, end: 0.001}\n"
-                          "materials:\n  m: {rho: 2500, k_en: 1.0e6, k_es: 5.0e5, mu: 0.5}\n"
-                          "generators:\n  - random_packing: {box: [[0, 0], [12, 12]], "
-                          "radii: {range: [0.05, 0.1]}, fraction: 0.8, material: m}\n";
-  const pid_t pid = spawn_edem({"run", scene.string(), "--out", d.string(), "-q"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const auto sent = std::chrono::steady_clock::now();
-  kill(pid, SIGINT);
-  const int code = wait_exit(pid);
-  const double after =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-  EXPECT_EQ(code, 128 + SIGINT);
-  EXPECT_LT(after, 1.0);
-  EXPECT_FALSE(fs::exists(d / "summary.json"));
-  EXPECT_FALSE(fs::exists(d / "stopped.json"));
-  EXPECT_FALSE(fs::exists(d / "checkpoint"));
-  fs::remove_all(d);
-  fs::remove(scene);
-}
-
-// And a second signal: stops at once too.
-TEST(CrashSafety, SecondSignalDuringALongSetUpStopsAtOnce) {
-  const auto d = fresh_dir("sig_setup");
-  const auto scene = d.parent_path() / "sig_setup.yaml";
-  std::ofstream(scene) << "time: {dt: 1.0e-5, end: 0.001}\n"
-                          "materials:\n  m: {rho: 2500, k_en: 1.0e6, k_es: 5.0e5, mu: 0.5}\n"
-                          "generators:\n  - random_packing: {box: [[0, 0], [12, 12]], "
-                          "radii: {range: [0.05, 0.1]}, fraction: 0.8, material: m}\n";
-  const pid_t pid = spawn_edem({"run", scene.string(), "--out", d.string(), "-q"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  kill(pid, SIGINT);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  const auto second = std::chrono::steady_clock::now();
-  kill(pid, SIGINT);
-  const int code = wait_exit(pid);
-  const double after =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - second).count();
-  EXPECT_EQ(code, 128 + SIGINT);
-  EXPECT_LT(after, 1.0);
-  EXPECT_FALSE(fs::exists(d / "summary.json"));
-  EXPECT_FALSE(fs::exists(d / "checkpoint"));
-  fs::remove_all(d);
-  fs::remove(scene);
+  // One signal, and two in a row (the second as the first is acted on): each stops it.
+  for (const int signals : {1, 2}) {
+    SCOPED_TRACE(std::to_string(signals) + " signal(s)");
+    const auto d = fresh_dir("sig_setup");
+    const auto scene = d.parent_path() / "sig_setup.yaml";
+    std::ofstream(scene) << "time: {dt: 1.0e-5, end: 0.001}\n"
+                            "materials:\n  m: {rho: 2500, k_en: 1.0e6, k_es: 5.0e5, mu: 0.5}\n"
+                            "generators:\n  - random_packing: {box: [[0, 0], [12, 12]], "
+                            "radii: {range: [0.05, 0.1]}, fraction: 0.8, material: m}\n";
+    const pid_t pid = spawn_edem({"run", scene.string(), "--out", d.string(), "-q"});
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const auto sent = std::chrono::steady_clock::now();
+    for (int k = 0; k < signals; ++k) {
+      if (k) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      kill(pid, SIGINT);
+    }
+    const int code = wait_exit(pid);
+    const double after =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    EXPECT_EQ(code, 128 + SIGINT);
+    EXPECT_LT(after, 1.0);
+    EXPECT_FALSE(fs::exists(d / "summary.json"));
+    EXPECT_FALSE(fs::exists(d / "stopped.json"));
+    EXPECT_FALSE(fs::exists(d / "checkpoint"));
+    fs::remove_all(d);
+    fs::remove(scene);
+  }
 }
 
 // SIGKILL at any moment, into a directory holding an earlier complete run. The run first

@@ -169,30 +169,14 @@ class Similarity(unittest.TestCase):
     stresses. Checked on the small UCS specimen up to its first cracks (after them a run
     is chaotic, and round-off alone parts the two)."""
 
-    def run_at(self, k, folder):
-        scene_file = ROOT / "configs/rock/small/ucs.yaml"
-        scene = yaml.safe_load(scene_file.read_text())
-        params = {"stiffness": k, "shear_ratio": 0.8, "tension_strain": 3e-4,
-                  "cohesion": 1e5 * k / 6e10, "friction": 1.0}
-        sets = edem_rock.micro_overrides(params, scene)
-        sets.append(f"time.end={0.0008 * math.sqrt(6e10 / k):.10g}")
-        args = [a for s in sets for a in ("--set", s)]
-        subprocess.run([SOLVER, "run", str(scene_file), "--out", folder, "--overwrite", *args],
-                       check=True, capture_output=True)
-        return edem_run.Run(folder).series
-
     def test_four_times_as_stiff_is_four_times_the_stress_at_the_same_strain(self):
-        with tempfile.TemporaryDirectory() as tmp:
-            a = self.run_at(6e10, f"{tmp}/a")
-            b = self.run_at(2.4e11, f"{tmp}/b")
-        self.assertEqual(len(a), len(b))
-        intact = (a["cracks_tension"] + a["cracks_shear"] == 0).to_numpy()
-        self.assertGreater(intact.sum(), 10)
-        ea, eb = a["strain_axial"].to_numpy()[intact], b["strain_axial"].to_numpy()[intact]
-        np.testing.assert_allclose(eb, ea, rtol=1e-9, atol=1e-15)
-        sa, sb = a["top_stress"].to_numpy()[intact], b["top_stress"].to_numpy()[intact]
-        np.testing.assert_allclose(sb, 4 * sa, rtol=1e-6, atol=1e-6 * np.abs(sa).max())
-        self.assertGreater(np.abs(sa).max(), 1e6)  # the specimen was loaded
+        def sets(k):
+            params = {"stiffness": k, "shear_ratio": 0.8, "tension_strain": 3e-4,
+                      "cohesion": 1e5 * k / 6e10, "friction": 1.0}
+            return edem_rock.micro_overrides(params, small_ucs()) + [
+                f"time.end={0.0008 * math.sqrt(6e10 / k):.10g}"]
+        a, b = run_small_ucs(sets(6e10)), run_small_ucs(sets(2.4e11))
+        assert_same_until_cracks(self, a, b, stress_ratio=4)
 
 
 class SizeSimilarity(unittest.TestCase):
@@ -201,34 +185,47 @@ class SizeSimilarity(unittest.TestCase):
     at its speed) has the same E and strength: the same stress at the same strain, step
     by step. Checked on the small UCS specimen up to its first cracks."""
 
-    def run_at(self, scale, folder):
-        scene_file = ROOT / "configs/rock/small/ucs.yaml"
-        scene = yaml.safe_load(scene_file.read_text())
-        params = {"stiffness": 6e10, "shear_ratio": 0.8, "tension_strain": 3e-4,
-                  "cohesion": 1e5, "friction": 1.0}
-        sets = edem_rock.scaled_overrides(params, scene, scene, scale, gravity=False)
-        sets.append(f"time.end={0.0008 * scale:.10g}")
-        args = [a for s in sets for a in ("--set", s)]
-        subprocess.run([SOLVER, "run", str(scene_file), "--out", folder, "--overwrite", *args],
-                       check=True, capture_output=True)
-        return edem_run.Run(folder).series
-
     def test_ten_times_the_grain_is_the_same_stress_at_the_same_strain(self):
-        with tempfile.TemporaryDirectory() as tmp:
-            a = self.run_at(1.0, f"{tmp}/a")
-            b = self.run_at(10.0, f"{tmp}/b")
-        self.assertEqual(len(a), len(b))
-        intact = (a["cracks_tension"] + a["cracks_shear"] == 0).to_numpy()
-        self.assertGreater(intact.sum(), 10)
-        ea, eb = a["strain_axial"].to_numpy()[intact], b["strain_axial"].to_numpy()[intact]
-        np.testing.assert_allclose(eb, ea, rtol=1e-9, atol=1e-15)
-        sa, sb = a["top_stress"].to_numpy()[intact], b["top_stress"].to_numpy()[intact]
-        np.testing.assert_allclose(sb, sa, rtol=1e-6, atol=1e-6 * np.abs(sa).max())
-        self.assertGreater(np.abs(sa).max(), 1e6)  # the specimen was loaded
+        def sets(scale):
+            params = {"stiffness": 6e10, "shear_ratio": 0.8, "tension_strain": 3e-4,
+                      "cohesion": 1e5, "friction": 1.0}
+            return edem_rock.scaled_overrides(params, small_ucs(), small_ucs(), scale,
+                                              gravity=False) + [f"time.end={0.0008 * scale:.10g}"]
+        a, b = run_small_ucs(sets(1.0)), run_small_ucs(sets(10.0))
+        assert_same_until_cracks(self, a, b, stress_ratio=1)
         # And it cracks at the same strain: the first break in the same series row.
         cracks = [(s["cracks_tension"] + s["cracks_shear"]).to_numpy() for s in (a, b)]
         self.assertGreater(cracks[0][-1], 0)  # it cracked within the run
         self.assertEqual(int(np.argmax(cracks[0] > 0)), int(np.argmax(cracks[1] > 0)))
+
+
+SMALL_UCS = ROOT / "configs/rock/small/ucs.yaml"
+
+
+def small_ucs():
+    return yaml.safe_load(SMALL_UCS.read_text())
+
+
+def run_small_ucs(sets):
+    """The small UCS specimen run with these --set overrides; its series."""
+    with tempfile.TemporaryDirectory() as tmp:
+        args = [a for s in sets for a in ("--set", s)]
+        subprocess.run([SOLVER, "run", str(SMALL_UCS), "--out", f"{tmp}/run", "--overwrite", *args],
+                       check=True, capture_output=True)
+        return edem_run.Run(f"{tmp}/run").series
+
+
+def assert_same_until_cracks(test, a, b, stress_ratio):
+    """Two runs of a similarity: row by row the same axial strain, and b's stress
+    `stress_ratio` times a's, while nothing has cracked."""
+    test.assertEqual(len(a), len(b))
+    intact = (a["cracks_tension"] + a["cracks_shear"] == 0).to_numpy()
+    test.assertGreater(intact.sum(), 10)
+    ea, eb = a["strain_axial"].to_numpy()[intact], b["strain_axial"].to_numpy()[intact]
+    np.testing.assert_allclose(eb, ea, rtol=1e-9, atol=1e-15)
+    sa, sb = a["top_stress"].to_numpy()[intact], b["top_stress"].to_numpy()[intact]
+    np.testing.assert_allclose(sb, stress_ratio * sa, rtol=1e-6, atol=1e-6 * np.abs(sa).max())
+    test.assertGreater(np.abs(sa).max(), 1e6)  # the specimen was loaded
 
 
 if __name__ == "__main__":
