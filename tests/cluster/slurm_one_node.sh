@@ -59,8 +59,17 @@ CONF
   exit 1
   ;;
 stop)
+  # SIGTERM, then wait for each daemon to be gone: slurmctld saves its state as it stops,
+  # and a caller that removes $dir at once raced it ("Directory not empty: 'state'").
   for pid in "$dir"/slurmd.pid "$dir"/slurmctld.pid; do
-    [ -f "$pid" ] && kill "$(cat "$pid")" 2>/dev/null || true
+    [ -f "$pid" ] || continue
+    p=$(cat "$pid")
+    kill "$p" 2>/dev/null || continue
+    for _ in $(seq 100); do
+      kill -0 "$p" 2>/dev/null || break
+      sleep 0.1
+    done
+    kill -9 "$p" 2>/dev/null || true
   done
   ;;
 *)
