@@ -95,13 +95,7 @@ SceneTree load_tree(const std::string& yaml_text, const std::string& name,
     if (invalid_utf8(o)) throw ConfigError(name, {}, "--set", "the override is not valid UTF-8");
   YAML::Node root;
   try {
-    // Every document, so that a second one is refused rather than ignored.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(yaml_text);
-    if (docs.size() > 1)
-      throw ConfigError(name, mark_of(docs[1]), "",
-                        "a second YAML document (after '---'): a scene file holds one, and "
-                        "the rest would be ignored");
-    if (!docs.empty()) root = docs.front();
+    root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
     // YAML indents with spaces only: a tab in a line's indentation at or before the error
     // is the likely cause, and is named where it is.
@@ -116,6 +110,25 @@ SceneTree load_tree(const std::string& yaml_text, const std::string& name,
                           "only)");
     }
     throw ConfigError(name, {e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg);
+  }
+  // A second document is refused rather than ignored. Found by its marker, a line that
+  // begins with "---" after the first document's content (at column 1 it always starts a
+  // document), not by YAML::LoadAll, which loops for ever on some malformed input (a
+  // fuzzer's, tests/fuzz/regressions/loadall_hang.yaml).
+  {
+    std::istringstream lines(yaml_text);
+    std::string line;
+    bool content = false;
+    for (int k = 1; std::getline(lines, line); ++k) {
+      const bool marker = line.rfind("---", 0) == 0 && (line.size() == 3 || line[3] == ' ' ||
+                                                        line[3] == '\t' || line[3] == '\r');
+      if (marker && content)
+        throw ConfigError(name, {k, 1}, "",
+                          "a second YAML document (after '---'): a scene file holds one, and "
+                          "the rest would be ignored");
+      const auto first = line.find_first_not_of(" \t\r");
+      content |= !marker && first != std::string::npos && line[first] != '#';
+    }
   }
   if (!root.IsMap()) throw ConfigError(name, mark_of(root), "", "a scene must be a YAML mapping");
   refuse_ambiguous_keys(root, name);

@@ -61,7 +61,7 @@ TEST(ConfigErrors, AFileThatCouldMeanTwoThingsIsRefused) {
                               "  m: &m {rho: 100, k_en: 3.0e5, k_es: 1.5e5, mu: 1.0}\n  n: *m")),
             "(no error)");
   EXPECT_EQ(error_of(std::string(kGood) + "---\ntime: {dt: 1.0e-4, end: 0.2}\n"),
-            "test.yaml:12:1: a second YAML document (after '---'): a scene file holds one, and "
+            "test.yaml:11:1: a second YAML document (after '---'): a scene file holds one, and "
             "the rest would be ignored");
 }
 
