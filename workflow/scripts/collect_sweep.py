@@ -27,27 +27,22 @@ table.to_csv(snakemake.output[0], index=False)
 
 # Stale points: a run under the sweep's folder that is none of its points now (a value
 # since dropped, or a point run before the sweep had replicates, whose files stayed in
-# <key>=<value>/ beside the new <key>=<value>/perturb.seed=<k>/). Its run files go; a
-# folder left empty goes too. What went is in the log.
-RUN_FILES = ("summary.json", "stopped.json", "series.csv", "frames.csv", "breaks.csv",
-             "metrics.csv", "cdes.csv", "elements.csv", "pore_springs.csv", "contacts.csv",
-             "frames.h5", "scene.resolved.yaml", "vtk", "checkpoint", "previous",
-             "previous.old")
+# <key>=<value>/ beside the new <key>=<value>/perturb.seed=<k>/). Everything in its folder
+# goes but the folders that hold a current point (no list of a run's outputs to keep in
+# step with the solver's); a folder left empty goes too. What went is in the log.
 root = Path(snakemake.input.summaries[0]).parents[
-    len(snakemake.params.points[0].split("/"))] if snakemake.params.points else None
+    len(snakemake.params.points[0].split("/"))].resolve() if snakemake.params.points else None
 current = {Path(s).parent.resolve() for s in snakemake.input.summaries}
 with open(snakemake.log[0], "w") as log:
     for summary in sorted(root.rglob("summary.json")) if root else []:
         folder = summary.parent.resolve()
         if folder in current:
             continue
-        for name in RUN_FILES:
-            p = folder / name
-            if p.is_dir():
-                shutil.rmtree(p)
-            elif p.exists():
-                p.unlink()
-        print(f"removed the stale point {folder.relative_to(root.resolve())}", file=log)
-        while folder != root.resolve() and not any(folder.iterdir()):
+        for entry in folder.iterdir():
+            if entry.is_dir() and any(c.is_relative_to(entry) for c in current):
+                continue
+            shutil.rmtree(entry) if entry.is_dir() else entry.unlink()
+        print(f"removed the stale point {folder.relative_to(root)}", file=log)
+        while folder != root and not any(folder.iterdir()):
             folder.rmdir()
             folder = folder.parent
