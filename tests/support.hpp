@@ -76,6 +76,8 @@ void expect_identical(const Simulation<D>& a, const Simulation<D>& b) {
   EXPECT_EQ(ea.elastic_element, eb.elastic_element);
   EXPECT_EQ(ea.elastic_pore, eb.elastic_pore);
   EXPECT_EQ(ea.dissipated, eb.dissipated);
+  EXPECT_EQ(ea.dissipated_rolling, eb.dissipated_rolling);
+  EXPECT_EQ(ea.dissipated_twisting, eb.dissipated_twisting);
   EXPECT_EQ(ea.external_work, eb.external_work);
   ASSERT_EQ(a.breaks().size(), b.breaks().size());
   for (std::size_t k = 0; k < a.breaks().size(); ++k)

@@ -105,6 +105,7 @@ void ContactsOf<D, M>::contacts_2d(std::size_t lo, std::size_t hi, const Target<
   auto* entries = neighbors_.entries().data();
   const Target<D> out = t;  // a local copy: its pointers stay in registers
   double elastic = 0, dissipated = 0;
+  CoupleLoss couples;
   // A 2-D pair's force -fn n + ft t on i at the common point, and its dashpot share (when
   // `dash`), onto both elements: i turns by l_i ft and j by l_j ft (n x t = 1).
   // (Generic, so that a 3-D instance never compiles its body.)
@@ -145,11 +146,8 @@ void ContactsOf<D, M>::contacts_2d(std::size_t lo, std::size_t hi, const Target<
     const double d2 = dx.squaredNorm();
     const Coef& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
     if (d2 >= reach * reach) {
-      if (M::holds(e.history)) {
-        // Contact lost: the springs' stored energy is released.
-        dissipated += M::released(law, e.history);
-        e.history = History::zero();
-      }
+      // Contact lost: the springs' stored energy is released.
+      if (M::holds(e.history)) release<M, D>(law, e.history, dissipated, couples);
       if constexpr (SecondOrder && D == 2) {
         // Apart now, but in contact for part of the time cell (just before the contact
         // begins, just after it ends): the dashpots' share of that part.
@@ -165,7 +163,7 @@ void ContactsOf<D, M>::contacts_2d(std::size_t lo, std::size_t hi, const Target<
         law::ContactMotion<double, D> m{0.0, g.vn, g.vt, 0.0, g.n};
         if constexpr (M::kinematics) fill_inertia(m, inertia(i, j, omega_dash));
         const auto f = M::evaluate(law, m, dt, law::Fractions<double>{cell, 0.0}, none);
-        book<true, M, D>(f, elastic, dissipated);
+        book<true, M, D>(f, elastic, dissipated, couples);
         add_2d(i, j, g, f, true);
       }
       continue;
@@ -197,12 +195,13 @@ void ContactsOf<D, M>::contacts_2d(std::size_t lo, std::size_t hi, const Target<
         if constexpr (M::kinematics) fill_inertia(m, inertia(i, j, omega));
         f = M::evaluate(law, m, dt, law::Whole{}, e.history);
       }
-      book<true, M, D>(f, elastic, dissipated);
+      book<true, M, D>(f, elastic, dissipated, couples);
       add_2d(i, j, g, f, dashpots);
     }
   }
   if constexpr (Energy) t.tally->elastic_element += elastic;
   t.tally->dissipated += dissipated;
+  if constexpr (M::couples) t.tally->couples.add(couples);
   if (deep_at != hi && !t.deep->hit)
     *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
 }
@@ -235,6 +234,7 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     auto* entries = neighbors_.entries().data();
     const Target<D> out = t;
     double elastic = 0, dissipated = 0, released = 0;
+    CoupleLoss couples;
     std::size_t deep_at = hi;
     double deep_overlap = 0;
     // Entry indices fit 32 bits: 2^32 entries would be 128 GiB of list.
@@ -254,8 +254,7 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     const auto release = [&](auto& e) {
       // Contact lost: the springs' stored energy is released.
       const Coef& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
-      released += M::released(law, e.history);
-      e.history = History::zero();
+      edem::release<M, D>(law, e.history, released, couples);
     };
     for (std::size_t k = lo; k < hi;) {
       std::size_t n = 0;
@@ -305,7 +304,7 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
                        pair_inertia<D>(omega[i], omega[j], radius[i], radius[j], s.inv_mass[i],
                                        s.inv_mass[j], s.inv_inertia[i], s.inv_inertia[j]));
         const auto f = M::evaluate(law, motion, dt, law::Whole{}, e.history);
-        book<true, M, D>(f, elastic, dissipated);
+        book<true, M, D>(f, elastic, dissipated, couples);
         const PairFrame<D> frame{g.n, g.d, g.li, g.lj, g.vn, g.vt};
         apply_pair(out, i, j, frame, force_on_i<double, D>(f, g.n));
         if (dashpots) apply_dashpot(out, i, j, frame, dashpot_on_i<double, D>(f, g.n));
@@ -319,6 +318,7 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     if constexpr (Energy) t.tally->elastic_element += elastic;
     t.tally->dissipated += dissipated;
     t.tally->dissipated += released;
+    if constexpr (M::couples) t.tally->couples.add(couples);
     if (deep_at != hi && !t.deep->hit)
       *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
   }
@@ -349,10 +349,7 @@ void ContactsOf<D, M>::with_walls(std::size_t e0, std::size_t e1, const Target<D
       const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i], gap);
       const auto& law = wall_laws_[w * nm + s.material[i]];
       if (!hit || hit->second <= 0) {
-        if (M::holds(hist[i])) {
-          t.tally->dissipated += M::released(law, hist[i]);
-          hist[i] = History::zero();
-        }
+        if (M::holds(hist[i])) release<M, D>(law, hist[i], t.tally->dissipated, t.tally->couples);
         if (!hit) continue;
       }
       const auto& [f, overlap] = *hit;
@@ -375,12 +372,10 @@ void ContactsOf<D, M>::with_walls(std::size_t e0, std::size_t e1, const Target<D
         auto none = History::zero();
         on_wall = element_spring_force<M, D>(law, overlap, f, full->first, fr, dt,
                                              overlap > 0 ? hist[i] : none, inertia(c.omega_full[i]),
-                                             t.tally->elastic_element, t.tally->dissipated, dashpot,
-                                             couple, dash_couple);
+                                             *t.tally, dashpot, couple, dash_couple);
       } else {
         on_wall = element_spring_force<M, D>(law, overlap, f, dt, hist[i], inertia(s.omega[i]),
-                                             t.tally->elastic_element, t.tally->dissipated, dashpot,
-                                             couple, dash_couple);
+                                             *t.tally, dashpot, couple, dash_couple);
       }
       t.sum[i].force -= on_wall;
       t.sum[i].moment += cross(Vec<D>(f.lj * f.n), on_wall);
@@ -455,7 +450,7 @@ void ContactsOf<D, M>::pair_forces(const PairContext<D>& c, std::vector<PairForc
   const auto& s = *c.state;
   const auto& scene = *c.scene;
   const std::size_t nm = scene.materials.size();
-  double elastic = 0, dissipated = 0;  // not booked: the state is only read
+  SpringTally unbooked;  // the state is only read
   // The law at the current state with dt = 0: the force of the history as it stands.
   for (const auto& e : neighbors_.entries()) {
     const int i = e.i, j = e.j;
@@ -470,7 +465,7 @@ void ContactsOf<D, M>::pair_forces(const PairContext<D>& c, std::vector<PairForc
                                    s.inv_mass[j], s.inv_inertia[i], s.inv_inertia[j]);
     const Vec<D> on_i =
         element_spring_force<M, D>(laws_[s.material[i] * nm + s.material[j]], overlap, f, 0.0, h, p,
-                                   elastic, dissipated, dashpot, couple, dash_couple);
+                                   unbooked, dashpot, couple, dash_couple);
     out.push_back({PairForce<D>::Kind::ElementSpring, i, j, Vec<D>(s.x[i] + f.li * f.n),
                    -on_i.dot(f.n), (on_i - on_i.dot(f.n) * f.n).norm(), on_i});
   }
@@ -486,7 +481,7 @@ void ContactsOf<D, M>::pair_forces(const PairContext<D>& c, std::vector<PairForc
       const auto p = wall_inertia<D>(s.omega[i], s.radius[i], s.inv_mass[i], s.inv_inertia[i]);
       const Vec<D> on_wall =
           element_spring_force<M, D>(wall_laws_[w * nm + s.material[i]], overlap, f, 0.0, h, p,
-                                     elastic, dissipated, dashpot, couple, dash_couple);
+                                     unbooked, dashpot, couple, dash_couple);
       out.push_back({PairForce<D>::Kind::PlanarWall, i, static_cast<int>(w),
                      Vec<D>(s.x[i] - f.lj * f.n), -on_wall.dot(f.n),
                      (on_wall - on_wall.dot(f.n) * f.n).norm(), Vec<D>(-on_wall)});

@@ -319,6 +319,7 @@ void Simulation<D>::compute_forces(bool energy, const Opening* next) {
       tally_.elastic_element += k.tally.elastic_element;
       tally_.elastic_pore += k.tally.elastic_pore;
       tally_.dissipated += k.tally.dissipated;
+      tally_.couples.add(k.tally.couples);
       breaks_.insert(breaks_.end(), k.breaks.begin(), k.breaks.end());
       for (std::size_t w = 0; w < wall_loads_.size(); ++w) wall_loads_[w].add(k.walls[w]);
       if (k.deep.hit && !deep.hit) deep = k.deep;
@@ -578,6 +579,8 @@ void Simulation<D>::step_once(bool whole, bool check) {
   compute_forces(whole, fuse ? &next : nullptr);
   measure_walls(true);
   energy_.dissipated += tally_.dissipated;
+  energy_.dissipated_rolling += tally_.couples.rolling;
+  energy_.dissipated_twisting += tally_.couples.twisting;
   if (!whole) {
     pending_close_ = true;
     opened_ = fuse;

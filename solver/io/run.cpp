@@ -48,6 +48,10 @@ template <int D>
 void write_series_header(std::ostream& o, const Scene<D>& scene) {
   o << "time,step,ke_translational,ke_rotational,pe_gravity,elastic_element,elastic_pore,"
        "external_work,dissipated,energy_error";
+  // Of `dissipated`, the couples' share: only for a law that has them.
+  const auto& law = scene.contact_law.options;
+  if (law.rolling != law::LawOptions::Rolling::Off) o << ",dissipated_rolling";
+  if (law.twisting) o << ",dissipated_twisting";
   for (const auto& s : scene.pore_spring_sets) o << ",intact_" << s.name;
   for (const auto& s : scene.pore_spring_sets) o << ",broken_" << s.name;
   o << ",bodies,max_speed";
@@ -81,6 +85,9 @@ void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& b
     << num(e.kinetic_translational) << ',' << num(e.kinetic_rotational) << ','
     << num(e.gravitational) << ',' << num(e.elastic_element) << ',' << num(e.elastic_pore) << ','
     << num(e.external_work) << ',' << num(e.dissipated) << ',' << num(sim.balance_error());
+  const auto& law = sim.scene().contact_law.options;
+  if (law.rolling != law::LawOptions::Rolling::Off) o << ',' << num(e.dissipated_rolling);
+  if (law.twisting) o << ',' << num(e.dissipated_twisting);
   const auto c = count_springs(sim);
   for (long k : c.intact) o << ',' << k;
   for (long k : c.broken) o << ',' << k;
@@ -195,8 +202,9 @@ extern "C" void on_stop_signal(int sig) {
   g_stop_signal = sig;
 }
 
-// 2: the time in the steps; 3: the set-up's element order (renumbering).
-constexpr char kCheckpointTag[] = "edem-checkpoint-3";
+// 2: the time in the steps; 3: the set-up's element order (renumbering); 4: the ledger's
+// account of the rolling and twisting couples.
+constexpr char kCheckpointTag[] = "edem-checkpoint-4";
 
 // The outputs that grow during a run (contacts.csv only with output.contacts), by name:
 // what a checkpoint keeps of them.
@@ -749,7 +757,15 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
      << ",\n  \"steps\": " << result.steps
      << ",\n  \"neighbor_list_builds\": " << sim.neighbors().builds() << ",\n  \"final\": {"
      << "\n    \"bodies\": " << result.bodies << ",\n    \"breaks\": " << result.breaks
-     << ",\n    \"max_energy_error\": " << num(result.max_balance_error);
+     << ",\n    \"max_energy_error\": " << num(result.max_balance_error)
+     << ",\n    \"dissipated\": " << num(sim.energy().dissipated);
+  {
+    const auto& law = scene.contact_law.options;
+    if (law.rolling != law::LawOptions::Rolling::Off)
+      js << ",\n    \"dissipated_rolling\": " << num(sim.energy().dissipated_rolling);
+    if (law.twisting)
+      js << ",\n    \"dissipated_twisting\": " << num(sim.energy().dissipated_twisting);
+  }
   for (std::size_t k = 0; k < scene.pore_spring_sets.size(); ++k)
     js << ",\n    \"intact_" << scene.pore_spring_sets[k].name << "\": " << counts.intact[k]
        << ",\n    \"broken_" << scene.pore_spring_sets[k].name << "\": " << counts.broken[k];

@@ -461,6 +461,37 @@ TEST(Cli, SameSceneGivesByteIdenticalOutputs) {
   fs::remove_all(b);
 }
 
+// A law with a rolling slot adds its share of the dissipation to the series and the
+// summary (only then: the header above has none); the last row is the summary's.
+TEST(Cli, RollingSlotAddsItsDissipationToSeriesAndSummary) {
+  const auto out = fresh_dir("rolling_ledger");
+  ASSERT_EQ(test::run_edem("run -q " + kData + "/two_disks.yaml --out " + out.string() +
+                           " --set contact_law.rolling=elastic_plastic --set materials.m.mu_r=0.3 "
+                           "--set time.end=0.2")
+                .exit_code,
+            0);
+  const auto series = slurp(out / "series.csv");
+  const std::string header = series.substr(0, series.find('\n'));
+  EXPECT_NE(header.find(",energy_error,dissipated_rolling,intact_bond,"), std::string::npos)
+      << header;
+  EXPECT_EQ(header.find("dissipated_twisting"), std::string::npos) << header;
+  // The last row's dissipated and dissipated_rolling (columns 9 and 11).
+  std::string last = series.substr(0, series.size() - 1);
+  last = last.substr(last.rfind('\n') + 1);
+  std::vector<std::string> cells;
+  for (std::size_t p = 0, q; p != std::string::npos; p = q == std::string::npos ? q : q + 1)
+    cells.push_back(last.substr(p, (q = last.find(',', p)) - p));
+  ASSERT_GT(cells.size(), 11u);
+  const double dissipated = std::stod(cells[8]), rolling = std::stod(cells[10]);
+  EXPECT_GT(rolling, 0.0);  // disk 0 arrives spinning: the pair rolls against its couple
+  EXPECT_LT(rolling, dissipated);
+  const auto summary = slurp(out / "summary.json");
+  const auto at = summary.find("\"dissipated_rolling\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(std::stod(summary.substr(at + 22)), rolling);
+  fs::remove_all(out);
+}
+
 // Threads: the same count gives the same bytes (static chunks, sums in thread order).
 TEST(Cli, TwoThreadsGiveByteIdenticalOutputsRunToRun) {
   const auto a = fresh_dir("thr_a"), b = fresh_dir("thr_b");

@@ -118,7 +118,10 @@ TEST(RollingResistance, DiskOnInclineStaysBelowMuRAndRollsAbove) { incline<2>();
 TEST(RollingResistance, SphereOnInclineStaysBelowMuRAndRollsAbove) { incline<3>(); }
 
 // Rolling on a level floor at v0 (no slip), the element stops after v0^2 / (2 a),
-// a = mu_r g / (1 + I / (m R^2)).
+// a = mu_r g / (1 + I / (m R^2)). The material has no dashpot but the rolling one, and
+// the contact sticks: all the kinetic energy, m v0^2 (1 + I / (m R^2)) / 2, goes to the
+// rolling couple (its slider and dashpot), but the rolling spring's energy at the stop,
+// at most (m g)^2 / (4.5 k_n), 2e-4 of it.
 template <int D>
 void level_roll(bool second_order = false, const std::string& law = "rolling: elastic_plastic") {
   const double v0 = 0.5;
@@ -134,6 +137,12 @@ void level_roll(bool second_order = false, const std::string& law = "rolling: el
   EXPECT_NEAR(run, exact, 0.01 * exact) << D << "-D";
   std::printf("[ exact ] %d-D level roll: stops after %.6f m against %.6f (%.3f %%)\n", D, run,
               exact, 100 * (run / exact - 1));
+  const double ke0 = 0.5 * element_mass<D>() * v0 * v0 * (1 + inertia_ratio<D>());
+  const auto& e = sim.energy();
+  EXPECT_NEAR(e.dissipated_rolling, ke0, 0.01 * ke0) << D << "-D " << law;
+  EXPECT_EQ(e.dissipated_twisting, 0.0);
+  std::printf("[ exact ] %d-D %s: rolling dissipated %.6f J against %.6f (%.3f %%)\n", D,
+              law.c_str(), e.dissipated_rolling, ke0, 100 * (e.dissipated_rolling / ke0 - 1));
 }
 TEST(RollingResistance, DiskRollingOnLevelPlaneStopsAfterV0SquaredOver2a) { level_roll<2>(); }
 TEST(RollingResistance, SphereRollingOnLevelPlaneStopsAfterV0SquaredOver2a) { level_roll<3>(); }
@@ -198,6 +207,14 @@ TEST(TwistingResistance, SphereSpinningAboutTheNormalStopsInTheTimeTheLimitGives
   EXPECT_NEAR(stop, exact, 0.01 * exact);
   std::printf("[ exact ] twisting stop %.6f s against %.6f (%.3f %%)\n", stop, exact,
               100 * (stop / exact - 1));
+  // Its spin energy I w0^2 / 2 goes to the twisting couple (nothing else moves), but what
+  // the twisting spring holds at the stop.
+  const double spin_energy = 0.5 * inertia * w0 * w0;
+  const auto& e = sim.energy();
+  EXPECT_NEAR(e.dissipated_twisting, spin_energy, 0.01 * spin_energy);
+  EXPECT_EQ(e.dissipated_rolling, 0.0);
+  std::printf("[ exact ] twisting dissipated %.6f J against %.6f (%.3f %%)\n",
+              e.dissipated_twisting, spin_energy, 100 * (e.dissipated_twisting / spin_energy - 1));
 }
 
 // Two spheres (E = 1e8 Pa, nu = 0.3) meet head on at 1 m/s relative.
@@ -368,7 +385,7 @@ TEST(RollingResistance, RigidRotationOfAPairLoadsNoCouple) {
 // Energy with the new slots on: a heap of disks (rolling, linear) and of spheres
 // (Hertz-Mindlin, rolling and twisting) poured into a box and settling: the balance
 // (stored + kinetic + potential + dissipated - work) holds to 1e-3 of the budget, and
-// the rolling springs did hold and dissipate energy.
+// the rolling (and twisting) couples took a share of the dissipation, booked apart.
 template <int D>
 void ledger(const std::string& law, const std::string& material) {
   std::string yaml = "dimension: " + std::to_string(D) + R"(
@@ -405,7 +422,13 @@ elements:
   auto sim = Simulation<D>(parse_scene<D>(yaml, "test.yaml", {}));
   sim.advance(100000);
   EXPECT_LT(std::abs(sim.balance_error()), 1e-3) << D << "-D " << law;
-  EXPECT_GT(sim.energy().dissipated, 0.0);
+  // The rolling (and in 3-D the twisting) couples took their share, and no more than all.
+  const auto& e = sim.energy();
+  EXPECT_GT(e.dissipated_rolling, 0.0) << D << "-D";
+  if (D == 3) EXPECT_GT(e.dissipated_twisting, 0.0);
+  EXPECT_LT(e.dissipated_rolling + e.dissipated_twisting, e.dissipated) << D << "-D";
+  std::printf("[ exact ] %d-D: rolling %.4g J and twisting %.4g J of %.4g J dissipated\n", D,
+              e.dissipated_rolling, e.dissipated_twisting, e.dissipated);
   std::printf("[ exact ] %d-D %s: balance error %.3e\n", D, law.c_str(), sim.balance_error());
 }
 TEST(GranularEnergy, RollingDisksSettleWithTheBalanceKept) {

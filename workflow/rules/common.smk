@@ -148,6 +148,7 @@ METRIC_UNITS = {
     "cdes_rotated_over_45deg": "count", "max_runout": "m", "max_shape_misfit": "m",
     "max_spin_deviation": "rad", "wall_time_s": "s", "element_steps_per_second": "1/s",
     "steps": "count", "dt": "s", "critical_dt": "s",
+    "dissipated": "J", "dissipated_rolling": "J", "dissipated_twisting": "J",
 }
 # The unit of a swept scene key, by its last part.
 PARAMETER_UNITS = {

@@ -94,6 +94,11 @@ struct ContactForce {
   // this step.
   Tan<T, D> couple, dash_couple;
   T stored_couple, couple_slipped;
+  // J: each couple's loss this step, for the ledger's account of it: its slider's share of
+  // couple_slipped and its dashpot's work -M_d . omega_rel dt (the couple M_d on i, -M_d
+  // on j, at the dashpots' spins). Part of the ledger's dissipated, not added to it: the
+  // kicks book the dashpot's work exactly (element_step.hpp), this is its share to O(dt^2).
+  T rolling_lost, twisting_lost;
 };
 
 // The scale of a pair for its stiffness at set-up (the critical step): R*, and the
@@ -169,6 +174,7 @@ struct ContactModel {
     if constexpr (couples) {
       out.couple = out.dash_couple = TangentAlgebra<D>::template zero<T>();
       out.stored_couple = out.couple_slipped = T(0.0);
+      out.rolling_lost = out.twisting_lost = T(0.0);
     }
     out.dash_n = Damping::force(c.damping, c.normal, k, w);
     out.fn = Normal::force(c.normal, k) - out.dash_n;
@@ -199,6 +205,15 @@ struct ContactModel {
              Twisting::template released<T, D>(h.twisting);
     else
       return Tangential::released(c.tangential, h.tangential);
+  }
+  // Of that, the rolling and the twisting springs' (the ledger's account of the couples).
+  template <class T, int D>
+  static std::array<T, 2> released_couples(const History<T, D>& h) {
+    if constexpr (couples)
+      return {Rolling::template released<T, D>(h.rolling),
+              Twisting::template released<T, D>(h.twisting)};
+    else
+      return {T(0.0), T(0.0)};
   }
 
   // The normal spring's tangent stiffness at an overlap (a servo wall's gain, walls.hpp).

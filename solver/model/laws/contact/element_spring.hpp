@@ -15,6 +15,7 @@
 #include <type_traits>
 
 #include "core/geometry.hpp"
+#include "model/energy.hpp"
 #include "model/laws/contact/contact_model.hpp"
 #include "model/laws/contact/coulomb_friction.hpp"
 #include "model/laws/contact/hertz_mindlin.hpp"
@@ -178,13 +179,14 @@ inline void fill_inertia(law::ContactMotion<T, D>& k, const PairInertia<D>& p) {
 }
 
 // A contact's ledger terms, in the order every loop books them: stored (normal), slipped,
-// stored (tangential), then the couples' (models with couples). Without `Energy` the
-// stored energy is left out (the compiler drops its sum); dissipation is always booked.
-// The paper's model books its slip only while slipping (its bits); the others book what
-// their softening springs gave up too (spring_slider.hpp).
+// stored (tangential), then the couples' (models with couples), and their account of
+// their loss in `couples`. Without `Energy` the stored energy is left out (the compiler
+// drops its sum); dissipation is always booked. The paper's model books its slip only
+// while slipping (its bits); the others book what their softening springs gave up too
+// (spring_slider.hpp).
 template <bool Energy, class M, int D>
 [[gnu::always_inline]] inline void book(const law::ContactForce<double, D>& f, double& elastic,
-                                        double& dissipated) {
+                                        double& dissipated, CoupleLoss& couples) {
   if constexpr (Energy) elastic += f.stored_normal;
   if constexpr (M::kinematics)
     dissipated += f.slipped;
@@ -194,7 +196,21 @@ template <bool Energy, class M, int D>
   if constexpr (M::couples) {
     if constexpr (Energy) elastic += f.stored_couple;
     dissipated += f.couple_slipped;
+    couples.rolling += f.rolling_lost, couples.twisting += f.twisting_lost;
   }
+}
+// A contact lost: what its springs held is dissipated, and the couples' share of it
+// accounted for; the history cleared.
+template <class M, int D>
+inline void release(const typename M::template Coef<double>& law,
+                    typename M::template History<double, D>& h, double& dissipated,
+                    CoupleLoss& couples) {
+  dissipated += M::released(law, h);
+  if constexpr (M::couples) {
+    const auto [rolling, twisting] = M::released_couples(h);
+    couples.rolling += rolling, couples.twisting += twisting;
+  }
+  h = M::template History<double, D>::zero();
 }
 
 // The law on PairFrames, as vectors (planar walls, outputs and tests): the tangential
@@ -202,15 +218,14 @@ template <bool Energy, class M, int D>
 // contact fractions `c` (2-D; 3-D runs the half-step scheme, f's velocities whole).
 // Returns the force on i and sets `dashpot` to the dashpots' share, `couple` and
 // `dash_couple` to the couple on i and its dashpots' share (models with couples; on j
-// their opposites); adds the stored energy to `elastic` and the dissipation to
-// `dissipated`; `h` is the contact's history, `p` the pair's spins and inertias (models
-// with kinematics).
+// their opposites); adds the stored energy and the dissipation to `tally`; `h` is the
+// contact's history, `p` the pair's spins and inertias (models with kinematics).
 template <class M, int D>
 [[gnu::always_inline]] inline Vec<D> element_spring_force(
     const typename M::template Coef<double>& law, double overlap, const PairFrame<D>& f,
     const PairFrame<D>& dash, ContactFractions c, double dt,
-    typename M::template History<double, D>& h, const PairInertia<D>& p, double& elastic,
-    double& dissipated, Vec<D>& dashpot, Spin<D>& couple, Spin<D>& dash_couple) {
+    typename M::template History<double, D>& h, const PairInertia<D>& p, SpringTally& tally,
+    Vec<D>& dashpot, Spin<D>& couple, Spin<D>& dash_couple) {
   law::ContactMotion<double, D> k;
   law::ContactForce<double, D> out;
   k.n = f.n;
@@ -224,7 +239,7 @@ template <class M, int D>
     k.overlap = overlap, k.vn = f.vn, k.vt = f.vt, k.vt_spring = f.vt;
     out = M::evaluate(law, k, dt, law::Whole{}, h);
   }
-  book<true, M, D>(out, elastic, dissipated);
+  book<true, M, D>(out, tally.elastic_element, tally.dissipated, tally.couples);
   dashpot = dashpot_on_i<double, D>(out, f.n);
   if constexpr (M::couples) couple = out.couple, dash_couple = out.dash_couple;
   return force_on_i<double, D>(out, f.n);
@@ -233,10 +248,10 @@ template <class M, int D>
 template <class M, int D>
 [[gnu::always_inline]] inline Vec<D> element_spring_force(
     const typename M::template Coef<double>& law, double overlap, const PairFrame<D>& f, double dt,
-    typename M::template History<double, D>& h, const PairInertia<D>& p, double& elastic,
-    double& dissipated, Vec<D>& dashpot, Spin<D>& couple, Spin<D>& dash_couple) {
-  return element_spring_force<M, D>(law, overlap, f, f, ContactFractions{}, dt, h, p, elastic,
-                                    dissipated, dashpot, couple, dash_couple);
+    typename M::template History<double, D>& h, const PairInertia<D>& p, SpringTally& tally,
+    Vec<D>& dashpot, Spin<D>& couple, Spin<D>& dash_couple) {
+  return element_spring_force<M, D>(law, overlap, f, f, ContactFractions{}, dt, h, p, tally,
+                                    dashpot, couple, dash_couple);
 }
 
 // The paper's model, without couples (tests).
@@ -245,8 +260,11 @@ inline Vec<D> element_spring_force(const ContactCoef& law, double overlap, const
                                    double dt, ContactHistory<D>& h, double& elastic,
                                    double& dissipated, Vec<D>& dashpot) {
   Spin<D> couple, dash_couple;
-  return element_spring_force<ElementSpring, D>(law, overlap, f, dt, h, PairInertia<D>{}, elastic,
-                                                dissipated, dashpot, couple, dash_couple);
+  SpringTally tally;
+  const Vec<D> on_i = element_spring_force<ElementSpring, D>(
+      law, overlap, f, dt, h, PairInertia<D>{}, tally, dashpot, couple, dash_couple);
+  elastic += tally.elastic_element, dissipated += tally.dissipated;
+  return on_i;
 }
 
 }  // namespace edem

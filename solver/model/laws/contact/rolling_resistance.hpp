@@ -98,6 +98,7 @@ struct RollingResistance {
         const Tan<T, D> m = Tan<T, D>(rate * (-w.cell(limit) / speed));
         out.couple = Tan<T, D>(out.couple + m);
         out.dash_couple = Tan<T, D>(out.dash_couple + m);
+        out.rolling_lost -= A::template inner<T>(m, rate) * dt;
       }
       return;
     }
@@ -115,10 +116,12 @@ struct RollingResistance {
         dash = Tan<T, D>(A::template cap<T>(total, limit) - m);
       m = Tan<T, D>(m + dash);
       out.dash_couple = Tan<T, D>(out.dash_couple + dash);
+      out.rolling_lost -= A::template inner<T>(dash, rate) * dt;
     }
     out.couple = Tan<T, D>(out.couple + m);
     out.stored_couple += s.stored;
     out.couple_slipped += s.lost;
+    out.rolling_lost += s.lost;
   }
   template <class T, int D>
   static Mask<T> holds(const History<T, D>& h) {

@@ -9,8 +9,8 @@ namespace edem::law {
 
 // The tangential quantities' arithmetic in each dimension, as the scalar code has summed
 // it (the 2-D and 3-D forms of a product or a bound round differently, so each keeps its
-// own): whether a spring force t exceeds `limit`, t held at the limit, half a dot product,
-// the squared magnitude, and the history moved into the current tangent plane.
+// own): whether a spring force t exceeds `limit`, t held at the limit, half a dot product and a
+// whole one, the squared magnitude, and the history moved into the current tangent plane.
 template <int D>
 struct TangentAlgebra;
 template <>
@@ -26,6 +26,10 @@ struct TangentAlgebra<2> {
   template <class T>
   static T half_dot(const T& a, const T& b) {
     return T(0.5) * a * b;
+  }
+  template <class T>
+  static T inner(const T& a, const T& b) {
+    return a * b;
   }
   template <class T>
   static T norm2(const T& a) {
@@ -55,6 +59,10 @@ struct TangentAlgebra<3> {
   template <class T>
   static T half_dot(const V<T, 3>& a, const V<T, 3>& b) {
     return T(0.5) * dot(a, b);
+  }
+  template <class T>
+  static T inner(const V<T, 3>& a, const V<T, 3>& b) {
+    return law::dot(a, b);
   }
   template <class T>
   static T norm2(const V<T, 3>& a) {

@@ -68,10 +68,12 @@ struct TwistingResistance {
         const T dash = std::clamp(-w.cell(eta_tw) * spin, -limit - m, limit - m);
         m += dash;
         out.dash_couple = V<T, 3>(out.dash_couple + dash * k.n);
+        out.twisting_lost -= dash * spin * dt;
       }
       out.couple = V<T, 3>(out.couple + m * k.n);
       out.stored_couple += s.stored;
       out.couple_slipped += s.lost;
+      out.twisting_lost += s.lost;
     }
   }
   template <class T, int D>
