@@ -4,6 +4,7 @@ add_executable(edem_tests
   core/test_huge_pages.cpp
   core/test_neighbors.cpp
   model/test_contact.cpp
+  model/test_coulomb.cpp
   model/test_critical_step.cpp
   model/test_granular.cpp
   model/test_pore_spring.cpp
@@ -96,6 +97,12 @@ if(DEBIAN_PYTHON)
   add_test(NAME python.rock_properties
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_edem_rock.py
                    $<TARGET_FILE:edem>)
+  # edem's contact forces against LAMMPS's, pair by pair and sphere by sphere (a skip,
+  # exit 77, without lmp; a failure then with EDEM_REQUIRE_PEERS=1, as CI sets).
+  add_test(NAME peers.lammps_forces
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/peers/test_lammps_forces.py
+                   $<TARGET_FILE:edem>)
+  set_tests_properties(peers.lammps_forces PROPERTIES SKIP_RETURN_CODE 77)
   # A scene of 1e6 elements: loads, validates, runs three steps; prints its peak memory.
   add_test(NAME large.million_elements
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/large/test_million_elements.py

@@ -237,7 +237,9 @@ void write_contacts(std::ostream& o, const FrameSnapshot<D>& s) {
                                                      : "element_spring")
       << ',' << s.id[f.i] << ',' << (wall ? -1 - f.j : s.id[f.j]);
     for (int k = 0; k < D; ++k) o << ',' << num(f.point[k]);
-    o << ',' << num(f.fn) << ',' << num(f.ft) << '\n';
+    o << ',' << num(f.fn) << ',' << num(f.ft);
+    for (int k = 0; k < D; ++k) o << ',' << num(f.on_i[k]);
+    o << '\n';
   }
 }
 
@@ -267,6 +269,8 @@ std::vector<Hdf5Tables::Column> contact_columns() {
   if (D == 3) out.push_back({"z", T::Real, {}});
   out.push_back({"fn", T::Real, {}});
   out.push_back({"ft", T::Real, {}});
+  for (const char* c : {"fx", "fy", "fz"})
+    if (c[1] != 'z' || D == 3) out.push_back({c, T::Real, {}});
   return out;
 }
 const std::vector<Hdf5Tables::Column> kFrameIndex{
@@ -311,20 +315,21 @@ void append_frame(Hdf5Tables& h, const FrameSnapshot<D>& s, bool contacts) {
     const auto& forces = s.forces;
     const std::size_t m = forces.size();
     std::vector<double> ct(m, t), fn(m), ft(m);
-    std::vector<std::vector<double>> at(D, std::vector<double>(m));
+    std::vector<std::vector<double>> at(D, std::vector<double>(m)), on(D, std::vector<double>(m));
     std::vector<std::int64_t> kind(m), id_i(m), id_j(m);
     for (std::size_t k = 0; k < m; ++k) {
       const auto& f = forces[k];
       const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
       kind[k] = wall ? 1 : f.kind == PairForce<D>::Kind::PoreSpring ? 2 : 0;
       id_i[k] = s.id[f.i], id_j[k] = wall ? -1 - f.j : s.id[f.j];
-      for (int a = 0; a < D; ++a) at[a][k] = f.point[a];
+      for (int a = 0; a < D; ++a) at[a][k] = f.point[a], on[a][k] = f.on_i[a];
       fn[k] = f.fn, ft[k] = f.ft;
     }
     std::vector<const void*> cc{ct.data(), kind.data(), id_i.data(), id_j.data()};
     for (const auto& a : at) cc.push_back(a.data());
     cc.push_back(fn.data());
     cc.push_back(ft.data());
+    for (const auto& a : on) cc.push_back(a.data());
     h.append("contacts", m, cc);
   }
   h.append("frame_index", 1, {&t, &first, &first_contact});
@@ -483,8 +488,8 @@ struct RunFiles {
   }
   // id_j of a planar wall is -1 - its index in planar_walls.
   void write_contacts_header() {
-    contacts_csv->out() << (D == 2 ? "time,kind,id_i,id_j,x,y,fn,ft\n"
-                                   : "time,kind,id_i,id_j,x,y,z,fn,ft\n");
+    contacts_csv->out() << (D == 2 ? "time,kind,id_i,id_j,x,y,fn,ft,fx,fy\n"
+                                   : "time,kind,id_i,id_j,x,y,z,fn,ft,fx,fy,fz\n");
   }
 
   // One sample of the state: a row of the series and the metrics, and at frame times the

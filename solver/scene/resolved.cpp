@@ -61,11 +61,12 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<D>& s) {
   output["tables"] = s.tables_hdf5 ? "hdf5" : "csv";
   output["contacts"] = s.contacts;
   // The contact law when it is not the paper's (whose scenes resolve as they always have).
-  if (!s.contact_law.paper()) {
+  if (!s.contact_law.paper() || s.contact_law.options.no_tension) {
     YAML::Node cl = tree["contact_law"];
     const auto& l = s.contact_law;
     using Rolling = law::LawOptions::Rolling;
     cl["normal"] = l.normal == ContactLaw::Normal::Hertz ? "hertz" : "linear";
+    cl["normal_damping"] = l.options.no_tension ? "no_tension" : "full";
     cl["rolling"] = l.options.rolling == Rolling::Off        ? "off"
                     : l.options.rolling == Rolling::Constant ? "constant"
                                                              : "elastic_plastic";

@@ -94,7 +94,8 @@ template <int D>
 void SceneBuilder<D>::read_contact_law() {
   const YAML::Node n = root_["contact_law"];
   if (!n) return;
-  in.only_keys(n, "contact_law", {"normal", "rolling", "twisting", "expected_overlap"});
+  in.only_keys(n, "contact_law",
+               {"normal", "normal_damping", "rolling", "twisting", "expected_overlap"});
   auto& cl = scene.contact_law;
   auto choice = [&](const char* key, std::initializer_list<const char*> options) {
     const YAML::Node v = n[key];
@@ -116,6 +117,7 @@ void SceneBuilder<D>::read_contact_law() {
       Rolling::Off, Rolling::Constant,
       Rolling::ElasticPlastic}[choice("rolling", {"off", "constant", "elastic_plastic"})];
   cl.options.twisting = choice("twisting", {"off", "marshall"}) == 1;
+  cl.options.no_tension = choice("normal_damping", {"full", "no_tension"}) == 1;
   if (D == 2 && cl.options.twisting)
     in.fail(n["twisting"], "contact_law.twisting", "a 2-D contact has no twisting (3-D only)");
   if (const auto v = n["expected_overlap"]) {

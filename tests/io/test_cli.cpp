@@ -288,7 +288,7 @@ planar_walls:
   std::istringstream in(slurp(out / "contacts.csv"));
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "time,kind,id_i,id_j,x,y,fn,ft");
+  EXPECT_EQ(line, "time,kind,id_i,id_j,x,y,fn,ft,fx,fy");
   const double weight = 1000 * 3.14159265358979 * 0.25 * 10;
   bool floor = false, bond = false;
   while (std::getline(in, line)) {
@@ -301,8 +301,15 @@ planar_walls:
       EXPECT_EQ(c[3], "-1");
       EXPECT_NEAR(std::stod(c[6]), weight, 1e-3 * weight) << line;
       EXPECT_NEAR(std::stod(c[5]), 0.0, 1e-3) << "acts at the floor";
+      // The force on the element (i): the floor pushes it up, fy = fn.
+      EXPECT_NEAR(std::stod(c[9]), std::stod(c[6]), 1e-9 * weight) << line;
     }
     if (c[1] == "pore_spring") bond = true;
+    // The vector (on i) has the magnitude of its normal and tangential parts.
+    const double fn = std::stod(c[6]), ft = std::stod(c[7]);
+    EXPECT_NEAR(std::hypot(std::stod(c[8]), std::stod(c[9])), std::hypot(fn, ft),
+                1e-9 * (std::abs(fn) + ft + 1))
+        << line;
   }
   EXPECT_TRUE(floor);
   EXPECT_TRUE(bond);

@@ -108,10 +108,15 @@ struct PairScale {
 };
 
 // The law's options a scene chooses (contact_law), for the slots that have several forms.
+// `no_tension` (contact_law.normal_damping): the normal dashpot pulls no harder than the
+// spring pushes, so that F_n >= 0 (LAMMPS's limit_damping, PFC's dashpot mode 1); by
+// default (`full`) the Voigt element acts for as long as the elements overlap and its
+// dashpot may pull near the contact's end (the linear oscillator's exact restitution).
 struct LawOptions {
   enum class Rolling { Off, Constant, ElasticPlastic };
   Rolling rolling = Rolling::Off;
   bool twisting = false;
+  bool no_tension = false;
 };
 
 // Plain data of one number type: a slot's coefficients or history, all fields T.
@@ -142,6 +147,7 @@ struct ContactModel {
     [[no_unique_address]] typename Tangential::template Coef<T> tangential;
     [[no_unique_address]] typename Rolling::template Coef<T> rolling;
     [[no_unique_address]] typename Twisting::template Coef<T> twisting;
+    T pull;  // 1: the normal dashpot may pull (full), 0: no tension (LawOptions)
   };
   template <class T, int D>
   struct History {
@@ -158,13 +164,16 @@ struct ContactModel {
   // holding each slot's parameters (a model's Params, or a Material).
   template <class P>
   static Coef<double> between(const P& a, const P& b, const LawOptions& o = {}) {
-    return {Normal::between(a, b), Damping::between(a, b), Tangential::between(a, b),
-            Rolling::between(a, b, o), Twisting::between(a, b, o)};
+    return {Normal::between(a, b),     Damping::between(a, b),     Tangential::between(a, b),
+            Rolling::between(a, b, o), Twisting::between(a, b, o), o.no_tension ? 0.0 : 1.0};
   }
 
   // The law at one contact (or W at once): the normal spring and its dashpot, then the
   // tangential spring limited by the slider (it needs the normal force), then rolling and
-  // twisting. `h` is updated in place; `dt` is the step.
+  // twisting. Every slot with a slider keeps its limit with its dashpot included
+  // (TangentAlgebra::within): the tangential force never exceeds mu max(F_n, 0), nor a
+  // couple its own limit, and a pair with F_n <= 0 carries none. `h` is updated in place; `dt` is
+  // the step.
   template <class T, int D, class W>
   [[gnu::always_inline]] static ContactForce<T, D> evaluate(const Coef<T>& c,
                                                             const ContactMotion<T, D>& k,
@@ -176,8 +185,11 @@ struct ContactModel {
       out.stored_couple = out.couple_slipped = T(0.0);
       out.rolling_lost = out.twisting_lost = T(0.0);
     }
+    const T spring = Normal::force(c.normal, k);
     out.dash_n = Damping::force(c.damping, c.normal, k, w);
-    out.fn = Normal::force(c.normal, k) - out.dash_n;
+    // No tension: the dashpot's pull is clipped at the spring's push (F_n >= 0).
+    out.dash_n = select(c.pull == T(0.0), min(out.dash_n, spring), out.dash_n);
+    out.fn = spring - out.dash_n;
     out.stored_normal = Normal::energy(c.normal, k);
     if constexpr (couples) Normal::tangent(c.normal, k, out);
     Tangential::evaluate(c.tangential, k, out.fn, dt, w, h.tangential, out);

@@ -31,7 +31,8 @@ struct CoulombFriction {
        .kind = Key::Kind::Number,
        .number = &Params::eta_es,
        .unit = "N s/m",
-       .doc = "element-spring tangential dashpot (none while sliding)",
+       .doc =
+           "element-spring tangential dashpot (none while sliding; within mu F_n with the spring)",
        .rank = 2,
        .law = kLawLinear},
       {.name = "mu",
@@ -59,9 +60,10 @@ struct CoulombFriction {
 
   // The spring grows by k_es dt vt (weighted by the scheme's increment), from its history
   // turned into the tangent plane; past mu max(F_n, 0) the slider holds it at the limit
-  // and there is no dashpot. The slider dissipates the work put into the spring over the
-  // step (by the trapezoid rule, as the integrator applies it) less the change of its
-  // stored energy: (F_cap + F_before) . (F_trial - F_cap) / (2 k_es); zero while sticking.
+  // and there is no dashpot; below, the dashpot adds at most what the limit leaves. The slider
+  // dissipates the work put into the spring over the step (by the trapezoid rule, as the integrator
+  // applies it) less the change of its stored energy: (F_cap + F_before) . (F_trial - F_cap) / (2
+  // k_es); zero while sticking.
   template <class T, int D, class W>
   [[gnu::always_inline]] static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k,
                                               const T& fn, const T& dt, const W& w,
@@ -81,7 +83,10 @@ struct CoulombFriction {
           T(0.0));
     }
     h.ft = select(out.slip, capped, trial);
-    out.dash_t = w.cell(c.eta_s) * k.vt;
+    // Coulomb's inequality on the whole tangential force: the dashpot adds at most what
+    // the limit leaves (at the onset of sliding, or with F_n <= 0, eta_es v_t alone can
+    // be far above mu F_n), as the rolling and twisting slots cap theirs.
+    out.dash_t = A::template within<T>(h.ft, Tan<T, D>(w.cell(c.eta_s) * k.vt), limit);
     out.ft = select(out.slip, h.ft, Tan<T, D>(h.ft + out.dash_t));
     out.stored_tangential = A::template half_dot<T>(h.ft, h.ft) * c.inv_ks;
   }

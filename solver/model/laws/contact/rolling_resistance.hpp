@@ -107,13 +107,11 @@ struct RollingResistance {
                                             Tan<T, D>(spring_rate * (-w.step(kr * dt))), limit);
     Tan<T, D> m = h.spring.s;
     if (!s.slip && kr > T(0.0)) {
-      Tan<T, D> dash = Tan<T, D>(rate * (-w.cell(c.eta_r * T(2.0) * sqrt(k.i_roll * kr))));
       // The dashpot adds at most what the plastic limit leaves: the contact never carries
       // more than mu_r R* |F_n| (at the onset of rolling C_r omega_r alone can be many
       // times the limit).
-      const Tan<T, D> total = Tan<T, D>(m + dash);
-      if (A::template exceeds<T>(total, limit))
-        dash = Tan<T, D>(A::template cap<T>(total, limit) - m);
+      const Tan<T, D> dash = A::template within<T>(
+          m, Tan<T, D>(rate * (-w.cell(c.eta_r * T(2.0) * sqrt(k.i_roll * kr)))), limit);
       m = Tan<T, D>(m + dash);
       out.dash_couple = Tan<T, D>(out.dash_couple + dash);
       out.rolling_lost -= A::template inner<T>(dash, rate) * dt;

@@ -23,6 +23,13 @@ struct TangentAlgebra<2> {
   static T cap(const T& t, const T& limit) {
     return copysign(limit, t);
   }
+  // A dashpot's share `dash` beside a spring held within `limit` (|spring| <= limit): at
+  // most what the limit leaves, so that |spring + dash| <= limit (to round-off).
+  template <class T>
+  static T within(const T& spring, const T& dash, const T& limit) {
+    const T total = spring + dash;
+    return select(abs(total) > limit, T(copysign(limit, total) - spring), dash);
+  }
   template <class T>
   static T half_dot(const T& a, const T& b) {
     return T(0.5) * a * b;
@@ -55,6 +62,14 @@ struct TangentAlgebra<3> {
   template <class T>
   static V<T, 3> cap(const V<T, 3>& t, const T& limit) {
     return t * (limit / sqrt(squared_norm(t)));
+  }
+  // As in 2-D: the total capped along itself (3-D: at a total of zero nothing exceeds).
+  template <class T>
+  static V<T, 3> within(const V<T, 3>& spring, const V<T, 3>& dash, const T& limit) {
+    const V<T, 3> total = spring + dash;
+    const Mask<T> over = exceeds<T>(total, limit);
+    if (!maybe(over)) return dash;
+    return select(over, V<T, 3>(cap<T>(total, limit) - spring), dash);
   }
   template <class T>
   static T half_dot(const V<T, 3>& a, const V<T, 3>& b) {

@@ -65,7 +65,7 @@ struct TwistingResistance {
       T m = h.spring.s;
       if (!s.slip) {
         // At most what the limit leaves, as the rolling dashpot (rolling_resistance.hpp).
-        const T dash = std::clamp(-w.cell(eta_tw) * spin, -limit - m, limit - m);
+        const T dash = TangentAlgebra<2>::within<T>(m, T(-w.cell(eta_tw) * spin), limit);
         m += dash;
         out.dash_couple = V<T, 3>(out.dash_couple + dash * k.n);
         out.twisting_lost -= dash * spin * dt;
