@@ -39,7 +39,7 @@ void run(benchmark::State& state, edem::Simulation<D>& sim, int threads) {
   state.counters["threads"] = static_cast<double>(sim.threads());
   state.counters["pore_springs"] = static_cast<double>(sim.pore_springs().size());
   state.counters["bytes_per_element"] = static_cast<double>(sim.memory_bytes()) / n;
-  state.counters["neighbor_pairs"] = static_cast<double>(sim.neighbors().pair_count());
+  state.counters["neighbor_pairs"] = static_cast<double>(sim.contacts().pair_count());
   state.counters["lanes"] = sim.lanes();
   state.counters["element_steps_per_s"] = benchmark::Counter(
       n * kSteps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

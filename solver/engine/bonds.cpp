@@ -215,8 +215,8 @@ void Bonds<D>::short_kernel(std::size_t lo, std::size_t hi, const Target<D>& t,
 
 // The scalar bond loop's instances.
 template <int D>
-void Bonds<D>::scalar(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_set,
-                      const PairContext<D>& c) {
+void Bonds<D>::forces_scalar(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
+                             bool one_set, const PairContext<D>& c) {
   if (energy)
     one_set ? short_kernel<true, true>(lo, hi, t, c) : short_kernel<true, false>(lo, hi, t, c);
   else
@@ -228,8 +228,8 @@ void Bonds<D>::scalar(std::size_t lo, std::size_t hi, const Target<D>& t, bool e
 // direction to move) go to the scalar kernel, and springs not lean or near a break to the
 // reference law, in spring order.
 template <int D>
-void Bonds<D>::vector(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_set,
-                      const PairContext<D>& c) {
+void Bonds<D>::forces_on_lanes(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
+                               bool one_set, const PairContext<D>& c) {
   struct Callback {
     Bonds* bonds;
     Target<D> target;  // with the loop's own tally
@@ -265,7 +265,7 @@ void Bonds<D>::vector(std::size_t lo, std::size_t hi, const Target<D>& t, bool e
   loop.context = &cb;
   loop.scalar = [](void* p, std::size_t a, std::size_t b) {
     auto& cb = *static_cast<Callback*>(p);
-    cb.bonds->scalar(a, b, cb.target, cb.energy, cb.one_set, *cb.context);
+    cb.bonds->forces_scalar(a, b, cb.target, cb.energy, cb.one_set, *cb.context);
   };
   loop.reference = [](void* p, std::size_t k, double turn) {
     auto& cb = *static_cast<Callback*>(p);
@@ -288,9 +288,9 @@ void Bonds<D>::forces(std::size_t lo, std::size_t hi, const Target<D>& t, bool e
   // One set whose springs the short kernel takes: no per-spring set lookup.
   const bool one = c.scene->pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
   if (c.simd)
-    vector(lo, hi, t, energy, one, c);
+    forces_on_lanes(lo, hi, t, energy, one, c);
   else
-    scalar(lo, hi, t, energy, one, c);
+    forces_scalar(lo, hi, t, energy, one, c);
 }
 
 template <int D>

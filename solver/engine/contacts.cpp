@@ -42,9 +42,7 @@ void ContactsOf<D, M>::rebuild(const PairContext<D>& c, double skin,
     near.clear();
     for (int i : mobile) {
       const double reach = s.radius[i] + skin;
-      const double d = wall.kind == PlanarWall<D>::Kind::Plane
-                           ? (s.x[i] - wall.a).dot(wall.normal)
-                           : (s.x[i] - nearest_point(wall, s.x[i])).norm();
+      const double d = wall_distance(wall, s.x[i]);
       if (d < reach) near.push_back(i);
     }
   }
@@ -210,10 +208,10 @@ void ContactsOf<D, M>::contacts_2d(std::size_t lo, std::size_t hi, const Target<
 // [lo, hi), a block at a time: first the screen, which lists the entries in contact and
 // releases the tangential spring of a contact lost; then the law over the block's
 // touching entries, one at a time or, with the vector loops, four at a time
-// (simd_kernels.hpp: the same operations and sums in the same order, so the same bits).
-// Most entries of a packing are not in contact (in the settled simple cubic lattice of
-// the benchmark, three in five): screened first, every lane of the law is a contact.
-// The slip and the release dissipation are summed apart, added at the end.
+// (engine/simd/contact_loops.hpp: the same operations and sums in the same order, so the same
+// bits). Most entries of a packing are not in contact (in the settled simple cubic lattice of the
+// benchmark, three in five): screened first, every lane of the law is a contact. The slip and the
+// release dissipation are summed apart, added at the end.
 template <int D, class M>
 template <bool Energy, bool OneLaw>
 void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<D>& t,
@@ -396,8 +394,9 @@ void ContactsOf<D, M>::with_walls(std::size_t e0, std::size_t e1, const Target<D
   }
 }
 
-// The 2-D contact loop four entries at a time (simd_kernels.hpp; the half-step scheme):
-// the scalar loop's operations and sums in its order, so the same bits. (3-D: contacts_3d.)
+// The 2-D contact loop four entries at a time (engine/simd/contact_loops.hpp; the half-step
+// scheme): the scalar loop's operations and sums in its order, so the same bits. (3-D:
+// contacts_3d.)
 template <int D, class M>
 void ContactsOf<D, M>::contacts_avx2(std::size_t lo, std::size_t hi, const Target<D>& t,
                                      bool energy, bool one_law, const PairContext<D>& c) {
@@ -499,7 +498,7 @@ std::pair<int, double> ContactsOf<D, M>::touching_stiffness(const std::vector<st
     if (member[e.i] == member[e.j]) continue;
     const double overlap = s.radius[e.i] + s.radius[e.j] - (s.x[e.j] - s.x[e.i]).norm();
     if (overlap <= 0) continue;
-    const double r_eff = s.radius[e.i] * s.radius[e.j] / (s.radius[e.i] + s.radius[e.j]);
+    const double r_eff = reduced_radius(s.radius[e.i], s.radius[e.j]);
     k += M::normal_stiffness(laws_[s.material[e.i] * nm + s.material[e.j]], r_eff, overlap);
     ++count;
   }

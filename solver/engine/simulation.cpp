@@ -673,7 +673,7 @@ void Simulation<D>::stop_deep_overlap(int i, int j, double overlap) const {
 template <int D>
 std::vector<PairForce<D>> Simulation<D>::pair_forces() const {
   std::vector<PairForce<D>> out;
-  out.reserve(neighbors().pair_count() + bonds_->springs().size());  // walls beyond
+  out.reserve(contacts().pair_count() + bonds_->springs().size());  // walls beyond
   contacts_->pair_forces(context(), out);
   bonds_->pair_forces(context(), out);
   return out;
@@ -690,7 +690,7 @@ const HugeVector<PoreSpring<D>>& Simulation<D>::pore_springs() const {
 }
 
 template <int D>
-const Contacts<D>& Simulation<D>::neighbors() const {
+const Contacts<D>& Simulation<D>::contacts() const {
   return *contacts_;
 }
 

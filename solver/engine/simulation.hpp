@@ -74,7 +74,7 @@ class Simulation {
   const HugeVector<PoreSpring<D>>& pore_springs() const;
   const std::vector<BreakEvent>& breaks() const { return breaks_; }
   // The element-springs: their Verlet list's size (pair_count) and builds (builds).
-  const Contacts<D>& neighbors() const;
+  const Contacts<D>& contacts() const;
   double skin() const { return skin_; }
   // The moving walls (moving_walls): what each is doing now.
   const Walls<D>& walls() const { return walls_; }
@@ -187,7 +187,7 @@ class Simulation {
   double max_disp2_ = 0;  // since the last neighbour-list build
   bool opened_ = false;   // the step's first pass was made in the last step's bond loop
   int lanes_ = 4;
-  bool simd_ = false;          // the vector loops (simd_kernels.hpp), where the processor has them
+  bool simd_ = false;  // the vector loops (engine/simd/kernels.hpp), where the processor has them
   bool windows_stale_ = true;  // the threads' windows, after a rebuild, restore or set_threads
   bool rebuild_pending_ = false;
   double r_min_ = 0;  // smallest element radius: the tunnelling and overlap scale

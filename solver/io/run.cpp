@@ -760,7 +760,7 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
      << ",\n  \"t_end_requested\": " << num(scene.t_end)
      << ",\n  \"ended_at_rest\": " << (result.at_rest ? "true" : "false")
      << ",\n  \"steps\": " << result.steps
-     << ",\n  \"neighbor_list_builds\": " << sim.neighbors().builds() << ",\n  \"final\": {"
+     << ",\n  \"neighbor_list_builds\": " << sim.contacts().builds() << ",\n  \"final\": {"
      << "\n    \"bodies\": " << result.bodies << ",\n    \"breaks\": " << result.breaks
      << ",\n    \"max_energy_error\": " << num(result.max_balance_error)
      << ",\n    \"dissipated\": " << num(sim.energy().dissipated);

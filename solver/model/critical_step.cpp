@@ -45,7 +45,7 @@ class ContactStiffness {
   // largest overlap the scene expects.
   PairScale scale(double ri, double rj) const {
     PairScale p;
-    p.r_eff = std::isinf(rj) ? ri : ri * rj / (ri + rj);
+    p.r_eff = std::isinf(rj) ? ri : reduced_radius(ri, rj);
     p.overlap = scene_.contact_law.expected_overlap * std::min(ri, rj);
     return p;
   }
@@ -217,11 +217,10 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
   for (const auto& w : scene.planar_walls)
     for (std::size_t e = 0; e < s.size(); ++e) {
       if (s.wall[e]) continue;
-      const Vec<D> c = nearest_point(w, s.x[e]);
-      const bool plane = w.kind == PlanarWall<D>::Kind::Plane;
-      const double d = plane ? (s.x[e] - w.a).dot(w.normal) : (s.x[e] - c).norm();
+      const double d = wall_distance(w, s.x[e]);
       if (d >= s.radius[e] + touch || d <= 0) continue;
-      const Vec<D> nv = plane ? w.normal : Vec<D>((s.x[e] - c) / d);
+      const bool plane = w.kind == PlanarWall<D>::Kind::Plane;
+      const Vec<D> nv = plane ? w.normal : Vec<D>((s.x[e] - nearest_point(w, s.x[e])) / d);
       PairScale p = contact.scale(s.radius[e], kInf);
       const auto in = wall_inertia<D>(zero_spin<D>(), s.radius[e], s.inv_mass[e], s.inv_inertia[e]);
       p.m_eff = in.m_eff, p.i_roll = in.i_roll;

@@ -54,6 +54,14 @@ inline Vec<D> nearest_point(const PlanarWall<D>& w, const Vec<D>& x) {
   return w.a + t * ab;
 }
 
+// The distance of a centre x from the wall: signed for a plane (negative behind it: the
+// element is pushed out), to the nearest point for the other kinds.
+template <int D>
+inline double wall_distance(const PlanarWall<D>& w, const Vec<D>& x) {
+  if (w.kind == PlanarWall<D>::Kind::Plane) return (x - w.a).dot(w.normal);
+  return (x - nearest_point(w, x)).norm();
+}
+
 // The pair frame of an element touching a wall, with the element as "j" so that the
 // normal points from the wall into the element, and the overlap; nullopt when apart by
 // `gap` or more (a gap of 0: when not touching).

@@ -542,9 +542,7 @@ void SceneBuilder<D>::check_overlaps() {
       const auto& e = scene.elements[i];
       if (e.wall) continue;
       const Vec<D>& x = state.x[i];
-      const double d = wall.kind == PlanarWall<D>::Kind::Plane
-                           ? (x - wall.a).dot(wall.normal)
-                           : (x - nearest_point(wall, x)).norm();
+      const double d = wall_distance(wall, x);
       const double overlap = e.r - d;
       if (overlap > scene.overlap_tolerance * e.r) {
         std::ostringstream msg;

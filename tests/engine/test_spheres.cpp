@@ -185,8 +185,8 @@ TEST(Spheres, FallingClusterKeepsItsEnergyBalance) {
     worst = std::max(worst, std::abs(sim.balance_error()));
   }
   std::printf("[ measured ] 64 spheres, %d neighbour-list builds: largest balance error %.2e\n",
-              sim.neighbors().builds(), worst);
-  EXPECT_GT(sim.neighbors().builds(), 2);
+              sim.contacts().builds(), worst);
+  EXPECT_GT(sim.contacts().builds(), 2);
   EXPECT_LT(worst, 1e-4);
   EXPECT_GT(sim.energy().dissipated, 0);  // the sliders slipped
   double lowest = 1;

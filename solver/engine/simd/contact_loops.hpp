@@ -1,7 +1,7 @@
 // The contact loops on lanes (L: a lane type, engine/simd/lanes_*.hpp, L::width pairs at
 // once): they gather each lane's pair, run the contact law (element_spring.hpp) and the
 // pair frame on the lanes, and add the results into the sums lane by lane in entry
-// order, as the scalar loops (Simulation::contacts, contacts_3d) add them. They hold no
+// order, as the scalar loops (ContactsOf::contacts_2d, contacts_3d) add them. They hold no
 // arithmetic of their own: what they compute is the laws', in the laws' operation order,
 // so the bits are the scalar loops'. Included by a unit compiled for L's instructions.
 #pragma once

@@ -95,7 +95,7 @@ struct ContactInputs {
   bool one_law, energy, dashpots;
 };
 
-// The 2-D contact loop over entries [lo, hi) (Simulation::contacts).
+// The 2-D contact loop over entries [lo, hi) (ContactsOf::contacts_2d).
 struct ContactLoop : ContactInputs<2> {
   double deep_screen;
   // Out: the stored and slipped energy added (elastic only with `energy`), and the first
@@ -107,7 +107,7 @@ struct ContactLoop : ContactInputs<2> {
 
 void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop);
 
-// The 3-D contact law over one block of touching entries (Simulation::contacts_3d has
+// The 3-D contact law over one block of touching entries (ContactsOf::contacts_3d has
 // screened the block: the entries listed touch, and the others' histories are released).
 struct ContactLoop3 : ContactInputs<3> {
   const std::uint32_t* touching;  // the block's touching entries, in entry order
@@ -120,7 +120,7 @@ struct ContactLoop3 : ContactInputs<3> {
   double deep_overlap;
 };
 
-// The 3-D screen (Simulation::contacts_3d's first pass over a block of entries): from
+// The 3-D screen (ContactsOf::contacts_3d's first pass over a block of entries): from
 // entry `from` on, a group of lanes at a time, it lists the entries in contact (d^2 <
 // reach^2, or a NaN distance) in `touching`, and those apart whose history is not all
 // zero bits in `held` (among them every spring the law's `holds`), both in entry order,

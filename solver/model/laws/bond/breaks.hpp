@@ -38,11 +38,18 @@ struct BreakEvent {
   std::size_t spring = 0;
   int i = 0, j = 0, set = 0;
   BreakMode mode = BreakMode::Tension;
-  double ratio = 0;  // d / d0 at the break
-  double fn = 0;     // normal force, compression positive, N
-  double fs = 0;     // tangential force magnitude, N
+  double ratio = 0;          // d / d0 at the break
+  double fn = 0;             // normal force, compression positive, N
+  double fs = 0;             // tangential force magnitude, N
   double at[3] = {0, 0, 0};  // where: the midpoint of the two centres (x, y; z in 3-D), m
 };
+
+// The Coulomb line of a pore-spring, C + mu F_n (F_n compressive positive): the largest
+// |F_s| it holds. One number type or lanes (the short kernels).
+template <class T>
+[[gnu::always_inline]] inline T coulomb_line(const T& cohesion, const T& mu, const T& fn) {
+  return cohesion + mu * fn;
+}
 
 // The Coulomb criterion on the bond's own line C + mu F_n (F_n compressive positive):
 // `exceeds(line)` says whether |F_s| passes it; where it does, past the apex (line < 0)

@@ -110,7 +110,7 @@ template <class T>
 template <class T>
 [[gnu::always_inline]] inline Mask<T> clear_of_breaks(const BondCoef<T>& c, const BondRest<T>& s,
                                                       const BondSprings<T>& f, const T& d) {
-  const T line = c.cohesion + c.mu * (-c.k_pn * f.stretch);
+  const T line = coulomb_line(c.cohesion, c.mu, T(-c.k_pn * f.stretch));
   return !((d > c.beta * s.d0) || (abs(f.ft) * T(1 + kBreakScreen) > line));
 }
 
@@ -185,7 +185,7 @@ inline std::optional<BreakMode> break_mode(const PoreSpringSet& p, const PoreSpr
   if (ratio > p.beta) return BreakMode::Tension;
   if (p.beta_bending && (l.stretch + R * std::abs(l.delta)) > (p.beta - 1) * s.d0)
     return BreakMode::Bending;
-  return coulomb_break(p.cohesion + p.mu * l.fn,
+  return coulomb_break(coulomb_line(p.cohesion, p.mu, l.fn),
                        [&](double line) { return l.tangential.norm() > line; });
 }
 

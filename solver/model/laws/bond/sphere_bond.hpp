@@ -137,7 +137,7 @@ template <class T>
 [[gnu::always_inline]] inline Mask<T> sphere_bond_clear(const BondCoef<T>& c, const T& d0,
                                                         const SphereBondSprings<T>& f) {
   constexpr double m2 = (1 + kBreakScreen) * (1 + kBreakScreen);
-  const T line = c.cohesion + c.mu * f.fn;
+  const T line = coulomb_line(c.cohesion, c.mu, f.fn);
   return f.d <= c.beta * d0 && line > T(0.0) && f.fs2 * T(m2) < line * line;
 }
 
@@ -194,7 +194,7 @@ inline std::optional<BreakMode> sphere_bond_break(const PoreSpringSet& p, const 
                                                   const SphereBondLoad& l) {
   if (l.d > p.beta * s.d0) return BreakMode::Tension;
   // |F_s| > line, without the square root: always past a negative line (the apex).
-  return coulomb_break(p.cohesion + p.mu * l.fn,
+  return coulomb_break(coulomb_line(p.cohesion, p.mu, l.fn),
                        [&](double line) { return line < 0 || l.fs2 > line * line; });
 }
 

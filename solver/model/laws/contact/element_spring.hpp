@@ -156,7 +156,7 @@ inline PairInertia<D> pair_inertia(const Spin<D>& wi, const Spin<D>& wj, double 
                                    double inv_mi, double inv_mj, double inv_ii, double inv_ij) {
   PairInertia<D> p;
   p.w_rel = p.w_spring = wi - wj;
-  p.r_eff = ri * rj / (ri + rj);
+  p.r_eff = reduced_radius(ri, rj);
   p.m_eff = 1 / (inv_mi + inv_mj);
   p.i_roll = 1 / (inverse_inertia_about_contact(ri, inv_mi, inv_ii) +
                   inverse_inertia_about_contact(rj, inv_mj, inv_ij));

@@ -8,6 +8,9 @@
 
 namespace edem {
 
+// A pair's reduced radius R* = r_i r_j / (r_i + r_j) (a planar wall's pair: r_i alone).
+inline double reduced_radius(double ri, double rj) { return ri * rj / (ri + rj); }
+
 namespace law {
 
 // The frame of a pair of elements in number type T: n from i to j, the centre distance
