@@ -65,7 +65,7 @@ const std::vector<SceneKeySection>& scene_key_sections() {
         "contacts"}},
       {"gravity", {"vector", "magnitude", "slope_deg"}},
       {"damping", {"translational", "rotational"}},
-      {"contact_law", {"normal", "normal_damping", "rolling", "twisting", "expected_overlap"}},
+      {"contact_law", contact_law_keys()},
       {"elements[]", {"id", "x", "r", "material", "group", "cde", "wall", "v", "omega"}},
       {"planar_walls[] (2-D)", {"type", "point", "normal", "from", "to", "material", "mu"}},
       {"planar_walls[] (3-D)",

@@ -64,13 +64,7 @@ YAML::Node resolved_tree(YAML::Node tree, const Scene<D>& s) {
   if (!s.contact_law.paper() || s.contact_law.options.no_tension) {
     YAML::Node cl = tree["contact_law"];
     const auto& l = s.contact_law;
-    using Rolling = law::LawOptions::Rolling;
-    cl["normal"] = l.normal == ContactLaw::Normal::Hertz ? "hertz" : "linear";
-    cl["normal_damping"] = l.options.no_tension ? "no_tension" : "full";
-    cl["rolling"] = l.options.rolling == Rolling::Off        ? "off"
-                    : l.options.rolling == Rolling::Constant ? "constant"
-                                                             : "elastic_plastic";
-    cl["twisting"] = l.options.twisting ? "marshall" : "off";
+    for (const auto& c : kLawChoices) cl[c.key] = c.names[c.get(l)];
     cl["expected_overlap"] = num(l.expected_overlap);
   }
   for (const auto& m : s.materials)

@@ -94,30 +94,21 @@ template <int D>
 void SceneBuilder<D>::read_contact_law() {
   const YAML::Node n = root_["contact_law"];
   if (!n) return;
-  in.only_keys(n, "contact_law",
-               {"normal", "normal_damping", "rolling", "twisting", "expected_overlap"});
+  in.only_keys(n, "contact_law", contact_law_keys());
   auto& cl = scene.contact_law;
-  auto choice = [&](const char* key, std::initializer_list<const char*> options) {
-    const YAML::Node v = n[key];
-    if (!v) return 0;
-    const std::string where = std::string("contact_law.") + key;
+  // Each choice by its declaration (kLawChoices): absent, its first name.
+  for (const auto& c : kLawChoices) {
+    const YAML::Node v = n[c.key];
+    if (!v) continue;
+    const std::string where = std::string("contact_law.") + c.key;
     const std::string got = in.text(v, where);
-    int k = 0;
     std::string list;
-    for (const char* o : options) {
-      if (got == o) return k;
-      list += (k++ ? ", " : "") + std::string(o);
-    }
-    in.fail(v, where, "must be one of: " + list + " (got '" + got + "')");
-  };
-  cl.normal = choice("normal", {"linear", "hertz"}) == 1 ? ContactLaw::Normal::Hertz
-                                                         : ContactLaw::Normal::Linear;
-  using Rolling = law::LawOptions::Rolling;
-  cl.options.rolling = std::array{
-      Rolling::Off, Rolling::Constant,
-      Rolling::ElasticPlastic}[choice("rolling", {"off", "constant", "elastic_plastic"})];
-  cl.options.twisting = choice("twisting", {"off", "marshall"}) == 1;
-  cl.options.no_tension = choice("normal_damping", {"full", "no_tension"}) == 1;
+    int k = 0;
+    for (; k < c.count() && got != c.names[k]; ++k)
+      list += (k ? ", " : "") + std::string(c.names[k]);
+    if (k == c.count()) in.fail(v, where, "must be one of: " + list + " (got '" + got + "')");
+    c.set(cl, k);
+  }
   if (D == 2 && cl.options.twisting)
     in.fail(n["twisting"], "contact_law.twisting", "a 2-D contact has no twisting (3-D only)");
   if (const auto v = n["expected_overlap"]) {

@@ -11,8 +11,10 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <type_traits>
+#include <vector>
 
 #include "core/geometry.hpp"
 #include "model/energy.hpp"
@@ -80,6 +82,46 @@ struct ContactLaw {
     return m.eta_en > 0 || m.eta_es > 0;
   }
 };
+
+// contact_law's choices, each declared once: its key, its names in the order of its
+// values, and where in ContactLaw the value lives. The scene reader, the resolved scene
+// and the key list read them from here (the one other key, expected_overlap, is a number).
+struct LawChoice {
+  const char* key;
+  std::array<const char*, 3> names;  // nullptr past the last
+  int (*get)(const ContactLaw&);
+  void (*set)(ContactLaw&, int);
+  int count() const {
+    int n = 0;
+    while (n < static_cast<int>(names.size()) && names[n] != nullptr) ++n;
+    return n;
+  }
+};
+inline constexpr std::array<LawChoice, 4> kLawChoices{{
+    {"normal",
+     {"linear", "hertz", nullptr},
+     [](const ContactLaw& l) { return static_cast<int>(l.normal); },
+     [](ContactLaw& l, int k) { l.normal = static_cast<ContactLaw::Normal>(k); }},
+    {"normal_damping",
+     {"full", "no_tension", nullptr},
+     [](const ContactLaw& l) { return l.options.no_tension ? 1 : 0; },
+     [](ContactLaw& l, int k) { l.options.no_tension = k == 1; }},
+    {"rolling",
+     {"off", "constant", "elastic_plastic"},
+     [](const ContactLaw& l) { return static_cast<int>(l.options.rolling); },
+     [](ContactLaw& l, int k) { l.options.rolling = static_cast<law::LawOptions::Rolling>(k); }},
+    {"twisting",
+     {"off", "marshall", nullptr},
+     [](const ContactLaw& l) { return l.options.twisting ? 1 : 0; },
+     [](ContactLaw& l, int k) { l.options.twisting = k == 1; }},
+}};
+// contact_law's keys: the choices', then expected_overlap.
+inline std::vector<const char*> contact_law_keys() {
+  std::vector<const char*> keys;
+  for (const auto& c : kLawChoices) keys.push_back(c.key);
+  keys.push_back("expected_overlap");
+  return keys;
+}
 
 // f(std::type_identity<Model>{}) with the scene's model.
 template <class F>
