@@ -228,6 +228,14 @@ struct ContactModel {
       return {T(0.0), T(0.0)};
   }
 
+  // Whether a material's contacts have a dashpot (or a couple booked as one), whose work
+  // the kicks then book: any slot's, as each declares (damps).
+  template <class P>
+  static bool damped(const P& m, const LawOptions& o) {
+    return Damping::damps(m, o) || Tangential::damps(m, o) || Rolling::damps(m, o) ||
+           Twisting::damps(m, o);
+  }
+
   // The normal spring's tangent stiffness at an overlap (a servo wall's gain, walls.hpp).
   static double normal_stiffness(const Coef<double>& c, double r_eff, double overlap) {
     PairStiffness s;

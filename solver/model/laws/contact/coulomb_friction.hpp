@@ -112,6 +112,11 @@ struct CoulombFriction {
   static void stiffness(const Coef<double>& c, const N&, const PairScale&, PairStiffness& s) {
     s.shear = {c.ks, c.eta_s};
   }
+  // (The twisting slot's dashpot follows this one: eta_tw = eta_es a^2 / 2.)
+  template <class P, class O>
+  static bool damps(const P& m, const O&) {
+    return m.eta_es > 0;
+  }
 };
 
 }  // namespace edem::law

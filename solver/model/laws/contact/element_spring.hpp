@@ -72,15 +72,9 @@ struct ContactLaw {
   // The paper's model: nothing beyond it asked for.
   bool paper() const { return features() == kLawLinear; }
   // Whether a material's contacts have a dashpot (or a couple booked as one, type A
-  // rolling), whose work the kicks then book.
+  // rolling), whose work the kicks then book: the scene's model's slots say (damps).
   template <class P>
-  bool damped(const P& m) const {
-    const bool rolling = options.rolling != law::LawOptions::Rolling::Off && m.mu_r > 0;
-    if (rolling && (options.rolling == law::LawOptions::Rolling::Constant || m.eta_r > 0))
-      return true;
-    if (normal == Normal::Hertz) return m.restitution < 1;
-    return m.eta_en > 0 || m.eta_es > 0;
-  }
+  bool damped(const P& m) const;
 };
 
 // contact_law's choices, each declared once: its key, its names in the order of its
@@ -129,6 +123,12 @@ decltype(auto) with_contact_model(const ContactLaw& law, F&& f) {
   if (law.normal == ContactLaw::Normal::Hertz) return f(std::type_identity<HertzSpring>{});
   if (!law.paper()) return f(std::type_identity<RollingSpring>{});
   return f(std::type_identity<ElementSpring>{});
+}
+
+template <class P>
+bool ContactLaw::damped(const P& m) const {
+  return with_contact_model(*this,
+                            [&]<class M>(std::type_identity<M>) { return M::damped(m, options); });
 }
 
 // The force on i of a contact's law as a vector: the tangential force less the normal

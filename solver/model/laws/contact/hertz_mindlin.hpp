@@ -147,6 +147,10 @@ struct TsujiDamping {
     s.normal.c = c.alpha * std::sqrt(p.m_eff * HertzNormal::k_hertz(cn, p.r_eff)) *
                  std::sqrt(std::sqrt(p.overlap));
   }
+  template <class P, class O>
+  static bool damps(const P& m, const O&) {
+    return m.restitution < 1;
+  }
 };
 
 // Mindlin's tangential spring 8 G* a, with a Coulomb slider; no tangential dashpot.
@@ -199,6 +203,10 @@ struct MindlinFriction {
   template <class N>
   static void stiffness(const Coef<double>& c, const N&, const PairScale& p, PairStiffness& s) {
     s.shear = {spring_stiffness(c, std::sqrt(p.r_eff * p.overlap)), 0};
+  }
+  template <class P, class O>
+  static bool damps(const P&, const O&) {
+    return false;  // no tangential dashpot (nor, so, a twisting one)
   }
 };
 

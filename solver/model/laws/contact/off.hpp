@@ -38,6 +38,11 @@ struct SlotOff {
                        History<T, D>&, ContactForce<T, D>&) {}
   template <class... A>
   static void stiffness(const A&...) {}
+  // Whether a material's contacts have this slot's dashpot (ContactModel::damped).
+  template <class P, class O>
+  static bool damps(const P&, const O&) {
+    return false;
+  }
   template <class T, int D>
   static Mask<T> holds(const History<T, D>&) {
     return Mask<T>(false);

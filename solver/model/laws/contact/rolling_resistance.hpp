@@ -129,6 +129,12 @@ struct RollingResistance {
   static T released(const History<T, D>& h) {
     return SpringSlider<D>::released(h.spring);
   }
+  // Its dashpot, or type A's couple (booked as one: the kicks book its work).
+  template <class P>
+  static bool damps(const P& m, const LawOptions& o) {
+    if (o.rolling == LawOptions::Rolling::Off || !(m.mu_r > 0)) return false;
+    return o.rolling == LawOptions::Rolling::Constant || m.eta_r > 0;
+  }
   // The rolling mode (PairStiffness::rotation): k_r at the normal stiffness of the scale,
   // and its dashpot.
   static void stiffness(const Coef<double>& c, const PairScale& p, PairStiffness& s) {

@@ -90,6 +90,11 @@ struct TwistingResistance {
     else
       return T(0.0);
   }
+  // Its dashpot is the tangential one's, scaled (from_tangential): that slot says.
+  template <class P>
+  static bool damps(const P&, const LawOptions&) {
+    return false;
+  }
   // The twisting mode at the scale's contact radius.
   template <class C>
   static void stiffness(const Coef<double>& c, const C&, const PairScale& p, PairStiffness& s) {

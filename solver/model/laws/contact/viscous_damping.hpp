@@ -43,6 +43,10 @@ struct ViscousDamping {
   static void stiffness(const Coef<double>& c, const N&, const PairScale&, PairStiffness& s) {
     s.normal.c = c.eta_n;
   }
+  template <class P, class O>
+  static bool damps(const P& m, const O&) {
+    return m.eta_en > 0;
+  }
 };
 
 }  // namespace edem::law
