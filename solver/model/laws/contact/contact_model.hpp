@@ -131,15 +131,6 @@ struct ContactModel {
   static constexpr bool couples = Rolling::couples || Twisting::couples;
   static constexpr bool kinematics = couples || Normal::kinematics || Damping::kinematics;
 
-  // The slots' parameters, as one material holds them, and their keys.
-  struct Params : Normal::Params,
-                  Damping::Params,
-                  Tangential::Params,
-                  Rolling::Params,
-                  Twisting::Params {};
-  static constexpr auto keys = parameter_table<Params>(
-      Normal::keys, Damping::keys, Tangential::keys, Rolling::keys, Twisting::keys);
-
   template <class T>
   struct Coef {
     [[no_unique_address]] typename Normal::template Coef<T> normal;

@@ -42,17 +42,28 @@ using ContactCoef = ElementSpring::Coef<double>;
 template <int D>
 using ContactHistory = ElementSpring::History<double, D>;
 
-// Every slot's parameters, as a material holds them, and their keys (each key says which
-// contact-law options take it: parameters.hpp).
-struct ContactParams : law::LinearNormal::Params,
-                       law::ViscousDamping::Params,
-                       law::CoulombFriction::Params,
-                       law::HertzNormal::Params,
-                       law::TsujiDamping::Params,
-                       law::RollingResistance::Params {};
-inline constexpr auto kContactKeys = parameter_table<ContactParams>(
-    law::LinearNormal::keys, law::ViscousDamping::keys, law::CoulombFriction::keys,
-    law::HertzNormal::keys, law::TsujiDamping::keys, law::RollingResistance::keys);
+// Every contact slot a model holds, each once: a material carries all their parameters,
+// and their keys are the material's (each key says which contact-law options take it:
+// parameters.hpp).
+template <class... S>
+struct SlotSet {
+  struct Params : S::Params... {};
+  static constexpr auto keys = parameter_table<Params>(S::keys...);
+  template <class T>
+  static constexpr bool holds = (std::is_same_v<T, S> || ...);
+};
+using ContactSlots = SlotSet<law::LinearNormal, law::ViscousDamping, law::CoulombFriction,
+                             law::HertzNormal, law::TsujiDamping, law::MindlinFriction,
+                             law::RollingResistance, law::TwistingResistance>;
+using ContactParams = ContactSlots::Params;
+inline constexpr auto kContactKeys = ContactSlots::keys;
+// Every model's slots are in the set (or off).
+template <class M>
+inline constexpr bool kSlotsDeclared = []<class... S>(std::tuple<S...>*) {
+  return ((ContactSlots::holds<S> || std::is_base_of_v<law::SlotOff<S>, S>)&&...);
+}(static_cast<typename M::Slots*>(nullptr));
+static_assert(kSlotsDeclared<ElementSpring> && kSlotsDeclared<RollingSpring> &&
+              kSlotsDeclared<HertzSpring>);
 
 // A scene's contact law (its `contact_law` section): the normal-tangential pair (the
 // paper's linear springs, or Hertz-Mindlin), the rolling and twisting slots, and the
