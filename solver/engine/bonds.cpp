@@ -58,6 +58,19 @@ std::vector<std::pair<int, int>> Bonds<D>::bonded_only(const Scene<D>& scene) co
 // The reference law for spring k (2-D: whose line has turned by `turn`): a damped spring,
 // one of a set with the bending criterion, or one near a break. Out of line, so that the
 // short kernel's loop keeps its values in registers.
+// A break as the run logs it, in both dimensions: the law's account of it, when, which
+// spring, and where (the midpoint of the two centres).
+template <int D>
+BreakEvent break_event(const PairContext<D>& c, std::size_t k, const PoreSpring<D>& p,
+                       const BreakLoad& load) {
+  BreakEvent e;
+  static_cast<BreakLoad&>(e) = load;
+  e.time = c.time, e.step = c.steps, e.spring = k;
+  e.i = p.i, e.j = p.j, e.set = p.set;
+  for (int a = 0; a < D; ++a) e.at[a] = 0.5 * (c.state->x[p.i][a] + c.state->x[p.j][a]);
+  return e;
+}
+
 template <int D>
 template <bool Energy>
 [[gnu::noinline]] void Bonds<D>::reference(std::size_t k, double turn, const Target<D>& t,
@@ -77,11 +90,7 @@ template <bool Energy>
     auto load = pore_spring_evaluate<D, Energy>(set, p, f, turn, s.rotation[i], s.rotation[j],
                                                 omega[i], omega[j], R, c.scene->dt, tally);
     if (load.broke) {
-      load.broke->time = c.time;
-      load.broke->step = c.steps;
-      load.broke->spring = k;
-      for (int a = 0; a < D; ++a) load.broke->at[a] = 0.5 * (s.x[i][a] + s.x[j][a]);
-      t.breaks->push_back(*load.broke);
+      t.breaks->push_back(break_event(c, k, p, *load.broke));
       return;
     }
     t.sum[i].force += load.force_on_i;
@@ -111,12 +120,7 @@ template <bool Energy>
           sphere_bond_released(set, p, l, s.x[i], s.x[j], s.rotation[i], s.rotation[j], s.v[i],
                                s.v[j], s.omega[i], s.omega[j], c.scene->dt);
       p.intact = false;
-      BreakEvent e;
-      e.time = c.time, e.step = c.steps, e.spring = k;
-      e.i = i, e.j = j, e.set = p.set, e.mode = *mode;
-      e.ratio = l.d / p.d0, e.fn = l.fn, e.fs = l.fs();
-      for (int a = 0; a < 3; ++a) e.at[a] = 0.5 * (s.x[i][a] + s.x[j][a]);
-      t.breaks->push_back(e);
+      t.breaks->push_back(break_event(c, k, p, BreakLoad{*mode, l.d / p.d0, l.fn, l.fs()}));
       return;
     }
     if constexpr (Energy) tally.elastic_pore += l.elastic;

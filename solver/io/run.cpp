@@ -203,8 +203,9 @@ extern "C" void on_stop_signal(int sig) {
 }
 
 // 2: the time in the steps; 3: the set-up's element order (renumbering); 4: the ledger's
-// account of the rolling and twisting couples.
-constexpr char kCheckpointTag[] = "edem-checkpoint-4";
+// account of the rolling and twisting couples; 5: a break's fields in a new order
+// (BreakLoad, then when and where).
+constexpr char kCheckpointTag[] = "edem-checkpoint-5";
 
 // The outputs that grow during a run (contacts.csv only with output.contacts), by name:
 // what a checkpoint keeps of them.

@@ -256,7 +256,7 @@ TEST(RotationalBond, PurePullBreaksAtTheSmallerOfBetaAndTheCoulombApex) {
                                             0.0, 0.0, 0.0, 0.0, 0.5, 1.0, tally);
       if (out.broke) return *out.broke;
     }
-    return BreakEvent{};
+    return BreakLoad{};
   };
   const auto apex = pull_until_break(1.0e6, 1.5);
   EXPECT_EQ(apex.mode, BreakMode::Apex);

@@ -32,15 +32,19 @@ inline const char* to_string(BreakMode m) {
 inline constexpr BreakMode kBreakModes[] = {BreakMode::Tension, BreakMode::Shear, BreakMode::Apex,
                                             BreakMode::Bending};
 
-struct BreakEvent {
+// What a bond law says of a break: its mode, d / d0 and the forces then.
+struct BreakLoad {
+  BreakMode mode = BreakMode::Tension;
+  double ratio = 0;  // d / d0 at the break
+  double fn = 0;     // normal force, compression positive, N
+  double fs = 0;     // tangential force magnitude, N
+};
+// A break as a run logs it: when, which spring, the law's account, and where.
+struct BreakEvent : BreakLoad {
   double time = 0;
   std::int64_t step = 0;
   std::size_t spring = 0;
   int i = 0, j = 0, set = 0;
-  BreakMode mode = BreakMode::Tension;
-  double ratio = 0;          // d / d0 at the break
-  double fn = 0;             // normal force, compression positive, N
-  double fs = 0;             // tangential force magnitude, N
   double at[3] = {0, 0, 0};  // where: the midpoint of the two centres (x, y; z in 3-D), m
 };
 

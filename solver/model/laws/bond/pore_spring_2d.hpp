@@ -198,7 +198,7 @@ struct PoreSpringOutcome {
   Spin<D> moment_i = zero_spin<D>(), moment_j = zero_spin<D>();
   Vec<D> dashpot_on_i = Vec<D>::Zero();
   Spin<D> dashpot_moment_i = zero_spin<D>();
-  std::optional<BreakEvent> broke;
+  std::optional<BreakLoad> broke;
 };
 
 // The reference law (every part, every set): a spring in the frame f, its line turned by
@@ -226,15 +226,7 @@ inline PoreSpringOutcome<D> pore_spring_evaluate(const PoreSpringSet& p, PoreSpr
                          load.u - f.vt.dot(load.t) * dt, load.delta - (w_j - w_i) * dt);
     tally.dissipated += 0.5 * (before + elastic);
     s.intact = false;
-    BreakEvent e;
-    e.i = s.i;
-    e.j = s.j;
-    e.set = s.set;
-    e.mode = *mode;
-    e.ratio = ratio;
-    e.fn = load.fn;
-    e.fs = load.tangential.norm();
-    out.broke = e;
+    out.broke = BreakLoad{*mode, ratio, load.fn, load.tangential.norm()};
     return out;
   }
   if constexpr (Energy) tally.elastic_pore += elastic;
