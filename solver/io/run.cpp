@@ -15,6 +15,9 @@
 #include <optional>
 #include <ostream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "analysis/bodies.hpp"
 #include "analysis/laboratory.hpp"
@@ -44,14 +47,23 @@ SpringCounts count_springs(const Simulation<D>& sim) {
   return c;
 }
 
+// The ledger's couple entries a scene's law has (of `dissipated`; series.csv and
+// summary.json): one for each of the rolling and twisting slots it holds.
+template <int D>
+std::vector<std::pair<const char*, double EnergyLedger::*>> couple_entries(const Scene<D>& scene) {
+  const auto& law = scene.contact_law.options;
+  std::vector<std::pair<const char*, double EnergyLedger::*>> out;
+  if (law.rolling != law::LawOptions::Rolling::Off)
+    out.emplace_back("dissipated_rolling", &EnergyLedger::dissipated_rolling);
+  if (law.twisting) out.emplace_back("dissipated_twisting", &EnergyLedger::dissipated_twisting);
+  return out;
+}
+
 template <int D>
 void write_series_header(std::ostream& o, const Scene<D>& scene) {
   o << "time,step,ke_translational,ke_rotational,pe_gravity,elastic_element,elastic_pore,"
        "external_work,dissipated,energy_error";
-  // Of `dissipated`, the couples' share: only for a law that has them.
-  const auto& law = scene.contact_law.options;
-  if (law.rolling != law::LawOptions::Rolling::Off) o << ",dissipated_rolling";
-  if (law.twisting) o << ",dissipated_twisting";
+  for (const auto& [name, entry] : couple_entries(scene)) o << ',' << name;
   for (const auto& s : scene.pore_spring_sets) o << ",intact_" << s.name;
   for (const auto& s : scene.pore_spring_sets) o << ",broken_" << s.name;
   o << ",bodies,max_speed";
@@ -85,9 +97,7 @@ void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& b
     << num(e.kinetic_translational) << ',' << num(e.kinetic_rotational) << ','
     << num(e.gravitational) << ',' << num(e.elastic_element) << ',' << num(e.elastic_pore) << ','
     << num(e.external_work) << ',' << num(e.dissipated) << ',' << num(sim.balance_error());
-  const auto& law = sim.scene().contact_law.options;
-  if (law.rolling != law::LawOptions::Rolling::Off) o << ',' << num(e.dissipated_rolling);
-  if (law.twisting) o << ',' << num(e.dissipated_twisting);
+  for (const auto& [name, entry] : couple_entries(sim.scene())) o << ',' << num(e.*entry);
   const auto c = count_springs(sim);
   for (long k : c.intact) o << ',' << k;
   for (long k : c.broken) o << ',' << k;
@@ -489,8 +499,10 @@ struct RunFiles {
   }
   // id_j of a planar wall is -1 - its index in planar_walls.
   void write_contacts_header() {
-    contacts_csv->out() << (D == 2 ? "time,kind,id_i,id_j,x,y,fn,ft,fx,fy\n"
-                                   : "time,kind,id_i,id_j,x,y,z,fn,ft,fx,fy,fz\n");
+    // The HDF5 table's columns (contact_columns), one list for both forms.
+    std::string header;
+    for (const auto& c : contact_columns<D>()) header += (header.empty() ? "" : ",") + c.name;
+    contacts_csv->out() << header << '\n';
   }
 
   // One sample of the state: a row of the series and the metrics, and at frame times the
@@ -765,13 +777,8 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
      << "\n    \"bodies\": " << result.bodies << ",\n    \"breaks\": " << result.breaks
      << ",\n    \"max_energy_error\": " << num(result.max_balance_error)
      << ",\n    \"dissipated\": " << num(sim.energy().dissipated);
-  {
-    const auto& law = scene.contact_law.options;
-    if (law.rolling != law::LawOptions::Rolling::Off)
-      js << ",\n    \"dissipated_rolling\": " << num(sim.energy().dissipated_rolling);
-    if (law.twisting)
-      js << ",\n    \"dissipated_twisting\": " << num(sim.energy().dissipated_twisting);
-  }
+  for (const auto& [name, entry] : couple_entries(scene))
+    js << ",\n    \"" << name << "\": " << num(sim.energy().*entry);
   for (std::size_t k = 0; k < scene.pore_spring_sets.size(); ++k)
     js << ",\n    \"intact_" << scene.pore_spring_sets[k].name << "\": " << counts.intact[k]
        << ",\n    \"broken_" << scene.pore_spring_sets[k].name << "\": " << counts.broken[k];

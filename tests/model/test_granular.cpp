@@ -492,6 +492,10 @@ elements:
   EXPECT_EQ(granular_error_of(with("rolling: elastic_plastic", "rolling: sticky")),
             "test.yaml:2:24: key 'contact_law.rolling': must be one of: off, constant, "
             "elastic_plastic (got 'sticky')");
+  EXPECT_EQ(granular_error_of(with("{rolling: elastic_plastic}",
+                                   "{rolling: elastic_plastic, normal_damping: none}")),
+            "test.yaml:2:57: key 'contact_law.normal_damping': must be one of: full, no_tension "
+            "(got 'none')");
 }
 
 }  // namespace granular

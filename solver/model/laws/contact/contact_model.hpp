@@ -200,16 +200,7 @@ struct ContactModel {
     else
       return Tangential::holds(h.tangential);
   }
-  template <class T, int D>
-  static T released(const Coef<T>& c, const History<T, D>& h) {
-    if constexpr (couples)
-      return Tangential::released(c.tangential, h.tangential) +
-             Rolling::template released<T, D>(h.rolling) +
-             Twisting::template released<T, D>(h.twisting);
-    else
-      return Tangential::released(c.tangential, h.tangential);
-  }
-  // Of that, the rolling and the twisting springs' (the ledger's account of the couples).
+  // The rolling and the twisting springs' part (the ledger's account of the couples).
   template <class T, int D>
   static std::array<T, 2> released_couples(const History<T, D>& h) {
     if constexpr (couples)
@@ -217,6 +208,15 @@ struct ContactModel {
               Twisting::template released<T, D>(h.twisting)};
     else
       return {T(0.0), T(0.0)};
+  }
+  template <class T, int D>
+  static T released(const Coef<T>& c, const History<T, D>& h) {
+    if constexpr (couples) {
+      const auto [rolling, twisting] = released_couples<T, D>(h);
+      return Tangential::released(c.tangential, h.tangential) + rolling + twisting;
+    } else {
+      return Tangential::released(c.tangential, h.tangential);
+    }
   }
 
   // Whether a material's contacts have a dashpot (or a couple booked as one), whose work

@@ -260,7 +260,7 @@ inline void release(const typename M::template Coef<double>& law,
                     CoupleLoss& couples) {
   dissipated += M::released(law, h);
   if constexpr (M::couples) {
-    const auto [rolling, twisting] = M::released_couples(h);
+    const auto [rolling, twisting] = M::template released_couples<double, D>(h);
     couples.rolling += rolling, couples.twisting += twisting;
   }
   h = M::template History<double, D>::zero();
