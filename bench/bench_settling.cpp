@@ -126,11 +126,11 @@ void BM_Settling3DShuffled(benchmark::State& state) {
 }
 
 // The cost of each contact slot (issue 29) against none: the unbonded lattices above
-// (1e4 elements, one thread) with the scene's contact_law set to each variant. 0: the
-// paper's law on the vector loops (every scene's default); 1: the same on the scalar
-// loops, the loops every other variant runs; 2: rolling, elastic-plastic; 3: rolling,
-// constant; 4: Hertz-Mindlin; 5: Hertz-Mindlin with rolling (3-D: 2 and 5 with twisting
-// too). Run with --benchmark_repetitions and --benchmark_enable_random_interleaving.
+// (1e4 elements, one thread) with the scene's contact_law set to each variant, on the
+// vector loops (every scene's default) but 1. 0: the paper's law; 1: the same on the
+// scalar loops; 2: rolling, elastic-plastic; 3: rolling, constant; 4: Hertz-Mindlin;
+// 5: Hertz-Mindlin with rolling (3-D: 2 and 5 with twisting too). Run with --benchmark_repetitions
+// and --benchmark_enable_random_interleaving.
 template <int D>
 void set_slots(edem::Scene<D>& scene, int variant) {
   using Rolling = edem::law::LawOptions::Rolling;
@@ -155,7 +155,7 @@ void run_slots(benchmark::State& state) {
     scene = cube_scene(10000, false);
   set_slots<D>(scene, variant);
   edem::Simulation<D> sim(std::move(scene));
-  sim.use_simd_kernels(variant == 0);
+  sim.use_simd_kernels(variant != 1);
   const auto n = static_cast<double>(sim.state().size());
   constexpr int kSteps = 200;
   sim.advance(300);

@@ -19,6 +19,7 @@ add_executable(edem_tests
   scene/test_scene_keys.cpp
   engine/test_advance.cpp
   engine/test_bond_kernel.cpp
+  engine/test_contact_lanes.cpp
   engine/test_energy.cpp
   engine/test_extremes.cpp
   engine/test_guards.cpp

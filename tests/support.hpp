@@ -84,6 +84,25 @@ void expect_identical(const Simulation<D>& a, const Simulation<D>& b) {
     EXPECT_EQ(a.breaks()[k].spring, b.breaks()[k].spring);
 }
 
+// `scene` run `steps` steps with the vector loops and with the scalar ones, on `threads`:
+// the same bits are expected. Returns the vector run's energies.
+template <int D>
+inline EnergyLedger expect_vector_loops_match(const Scene<D>& scene, int steps, int threads,
+                                              int lanes = 4) {
+  Simulation<D> vector(scene), scalar(scene);
+  scalar.use_simd_kernels(false);
+  vector.use_lanes(lanes);
+  EXPECT_TRUE(vector.simd_kernels());
+  EXPECT_EQ(vector.lanes(), lanes);
+  EXPECT_FALSE(scalar.simd_kernels());
+  vector.set_threads(threads);
+  scalar.set_threads(threads);
+  vector.advance(steps);
+  scalar.advance(steps);
+  expect_identical(vector, scalar);
+  return vector.energy();
+}
+
 // The discrete beam of a cantilever chain of n bonds of length d under a tip load P
 // (test_rotational_bond.cpp derives it): each bond carries the shear P through its
 // tangential spring and the moment P d (n - k + 1/2) at its common point through its

@@ -148,6 +148,12 @@ struct VecOf<double, D> {
 template <class T, int D>
 using V = typename VecOf<T, D>::type;
 
+// A mask that holds nowhere (a slot that never holds a spring).
+template <class T>
+Mask<T> never() {
+  return T(0.0) != T(0.0);
+}
+
 // Eigen's vectors in the same vocabulary.
 template <int D>
 double dot(const Eigen::Matrix<double, D, 1>& a, const Eigen::Matrix<double, D, 1>& b) {

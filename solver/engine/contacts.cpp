@@ -50,23 +50,24 @@ void ContactsOf<D, M>::rebuild(const PairContext<D>& c, double skin,
 
 // The vector contact loops' inputs (engine/simd/kernels.hpp), for the sums of `t`.
 template <int D, class M>
-void ContactsOf<D, M>::contact_inputs(simd::ContactInputs<D>& in, const Target<D>& t, bool energy,
-                                      bool one_law, const PairContext<D>& c) {
-  if constexpr (kLanes) {
-    const auto& s = *c.state;
-    in.x = s.x.data()->data(), in.v = s.v.data()->data();
-    if constexpr (D == 3)
-      in.omega = s.omega.data()->data();
-    else
-      in.omega = s.omega.data();
-    in.radius = s.radius.data(), in.material = s.material.data();
-    in.n_materials = static_cast<int>(c.scene->materials.size());
-    in.laws = laws_.data();
-    in.entries = neighbors_.entries().data();
-    in.sum = t.sum;
-    in.dt = c.scene->dt, in.max_overlap = c.scene->max_overlap;
-    in.one_law = one_law, in.energy = energy, in.dashpots = c.dashpots;
-  }
+void ContactsOf<D, M>::contact_inputs(simd::ContactInputs<D, M>& in, const Target<D>& t,
+                                      bool energy, bool one_law, const PairContext<D>& c) {
+  const auto& s = *c.state;
+  in.x = s.x.data()->data(), in.v = s.v.data()->data();
+  if constexpr (D == 3)
+    in.omega = s.omega.data()->data();
+  else
+    in.omega = s.omega.data();
+  in.radius = s.radius.data(), in.material = s.material.data();
+  in.inv_mass = s.inv_mass.data(), in.inv_inertia = s.inv_inertia.data();
+  in.n_materials = static_cast<int>(c.scene->materials.size());
+  in.laws = laws_.data();
+  in.entries = neighbors_.entries().data();
+  in.sum = t.sum;
+  in.dt = c.scene->dt, in.max_overlap = c.scene->max_overlap;
+  in.one_law = one_law, in.energy = energy, in.dashpots = c.dashpots;
+  in.elastic = in.dissipated = 0, in.couples = {};
+  in.deep_overlap = 0;
 }
 
 // 2-D element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
@@ -228,7 +229,9 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     const Coef* laws = laws_.data();
     const Coef law0 = laws_[0];
     const bool dashpots = c.dashpots;
-    const bool lanes = kLanes && c.simd;
+    const bool lanes = c.simd;
+    // The screen on lanes reads the paper's model's entries (one record of 4 doubles).
+    constexpr bool kScreenLanes = std::is_same_v<M, ElementSpring>;
     auto* entries = neighbors_.entries().data();
     const Target<D> out = t;
     double elastic = 0, dissipated = 0, released = 0;
@@ -238,13 +241,13 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     // Entry indices fit 32 bits: 2^32 entries would be 128 GiB of list.
     constexpr std::size_t kBlock = 256;
     std::uint32_t touching[kBlock], held[kBlock];
-    simd::ContactLoop3 loop{};
+    simd::ContactLoop3<M> loop{};
     simd::Screen3 screen{};
     if (lanes) {
       contact_inputs(loop, out, Energy, OneLaw, c);
       loop.touching = touching;
       loop.none = hi;
-      if constexpr (kLanes) {
+      if constexpr (kScreenLanes) {
         screen.x = s.x.data()->data(), screen.radius = radius, screen.entries = entries;
         screen.to = hi, screen.touching = touching, screen.held = held, screen.capacity = kBlock;
       }
@@ -256,12 +259,12 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     };
     for (std::size_t k = lo; k < hi;) {
       std::size_t n = 0;
-      if (lanes) {
+      if (lanes && kScreenLanes) {
         // The screen on lanes as far as it goes, then the one below to the block's end;
         // the springs of the entries it found apart that hold are released in entry
         // order first.
         screen.from = k, screen.count = 0, screen.held_count = 0;
-        if constexpr (kLanes)
+        if constexpr (kScreenLanes)
           c.lanes == 8 ? simd::screen_3d_avx512(screen) : simd::screen_3d_avx2(screen);
         for (std::size_t q = 0; q < screen.held_count; ++q)
           if (auto& e = entries[held[q]]; M::holds(e.history)) release(e);
@@ -278,11 +281,10 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
       }
       if (lanes) {
         loop.count = n;
-        loop.elastic = elastic, loop.dissipated = dissipated;
+        loop.elastic = elastic, loop.dissipated = dissipated, loop.couples = couples;
         loop.deep_at = deep_at, loop.deep_overlap = deep_overlap;
-        if constexpr (kLanes)
-          c.lanes == 8 ? simd::contacts_3d_avx512(loop) : simd::contacts_3d_avx2(loop);
-        elastic = loop.elastic, dissipated = loop.dissipated;
+        c.lanes == 8 ? simd::contacts_3d_avx512(loop) : simd::contacts_3d_avx2(loop);
+        elastic = loop.elastic, dissipated = loop.dissipated, couples = loop.couples;
         deep_at = loop.deep_at, deep_overlap = loop.deep_overlap;
         continue;
       }
@@ -400,14 +402,16 @@ void ContactsOf<D, M>::with_walls(std::size_t e0, std::size_t e1, const Target<D
 template <int D, class M>
 void ContactsOf<D, M>::contacts_avx2(std::size_t lo, std::size_t hi, const Target<D>& t,
                                      bool energy, bool one_law, const PairContext<D>& c) {
-  if constexpr (D == 2 && kLanes) {
+  if constexpr (D == 2) {
     if (lo == hi) return;
-    simd::ContactLoop loop;
+    simd::ContactLoop<M> loop;
     contact_inputs(loop, t, energy, one_law, c);
     loop.deep_screen = c.scene->max_overlap * c.r_min;
+    loop.none = hi;
     simd::contacts_avx2(lo, hi, loop);
     if (energy) t.tally->elastic_element += loop.elastic;
     t.tally->dissipated += loop.dissipated;
+    if constexpr (M::couples) t.tally->couples.add(loop.couples);
     if (loop.deep_at != hi && !t.deep->hit) {
       const auto& e = neighbors_.entries()[loop.deep_at];
       *t.deep = {true, e.i, e.j, loop.deep_overlap};
@@ -426,7 +430,7 @@ void ContactsOf<D, M>::between_elements(std::size_t lo, std::size_t hi, const Ta
       one ? contacts_3d<true, true>(lo, hi, t, c) : contacts_3d<true, false>(lo, hi, t, c);
     else
       one ? contacts_3d<false, true>(lo, hi, t, c) : contacts_3d<false, false>(lo, hi, t, c);
-  } else if (kLanes && c.simd && !c.second_order) {
+  } else if (c.simd && !c.second_order) {
     contacts_avx2(lo, hi, t, energy, one, c);
   } else if (c.second_order) {
     if (energy)

@@ -5,8 +5,7 @@
 // in the half-step and the second-order dashpot schemes, scalar or on lanes
 // (engine/simd/contact_loops.hpp; the same bits). The loops are written once over the
 // scene's contact model (ContactsOf<D, Model>); `Contacts` holds the one the scene's
-// contact_law names. Only the paper's model runs on lanes: the others add couples, whose
-// histories the vector loops do not carry.
+// contact_law names. Every model runs on lanes too (2-D: the half-step scheme).
 #pragma once
 
 #include <cstddef>
@@ -22,7 +21,7 @@
 #include "model/scene.hpp"
 
 namespace edem::simd {
-template <int D>
+template <int D, class M>
 struct ContactInputs;
 }  // namespace edem::simd
 
@@ -34,8 +33,6 @@ class ContactsOf {
   using Coef = typename Model::template Coef<double>;
   using History = typename Model::template History<double, D>;
   using Neighbors = NeighborList<D, History>;
-  // The vector loops run the paper's model only.
-  static constexpr bool kLanes = std::is_same_v<Model, ElementSpring>;
 
   ContactsOf(const Scene<D>& scene, std::size_t elements);
 
@@ -71,8 +68,8 @@ class ContactsOf {
   void contacts_3d(std::size_t lo, std::size_t hi, const Target<D>& t, const PairContext<D>& c);
   void contacts_avx2(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_law,
                      const PairContext<D>& c);
-  void contact_inputs(simd::ContactInputs<D>& in, const Target<D>& t, bool energy, bool one_law,
-                      const PairContext<D>& c);
+  void contact_inputs(simd::ContactInputs<D, Model>& in, const Target<D>& t, bool energy,
+                      bool one_law, const PairContext<D>& c);
 
   std::vector<Coef> laws_;       // materials x materials
   std::vector<Coef> wall_laws_;  // per planar wall x materials

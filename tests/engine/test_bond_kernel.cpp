@@ -195,25 +195,6 @@ TEST(BondKernel, ShortKernelGivesTheReferenceLawsStateToTheBitBetweenSpheres) {
   }
 }
 
-// `scene` run `steps` steps with the vector loops and with the scalar ones, on `threads`:
-// the same bits are expected. Returns the vector run's energies.
-template <int D>
-EnergyLedger expect_vector_loops_match(const Scene<D>& scene, int steps, int threads,
-                                       int lanes = 4) {
-  Simulation<D> vector(scene), scalar(scene);
-  scalar.use_simd_kernels(false);
-  vector.use_lanes(lanes);
-  EXPECT_TRUE(vector.simd_kernels());
-  EXPECT_EQ(vector.lanes(), lanes);
-  EXPECT_FALSE(scalar.simd_kernels());
-  vector.set_threads(threads);
-  scalar.set_threads(threads);
-  vector.advance(steps);
-  scalar.advance(steps);
-  test::expect_identical(vector, scalar);
-  return vector.energy();
-}
-
 TEST(BondKernel, VectorLoopGivesTheScalarLoopsStateToTheBit) {
   // The AVX2 contact and bond loops (four pairs a lane each) against the scalar ones: the
   // same bits, breaks and energies included, on one thread and on two (kKernelCases).
@@ -222,7 +203,7 @@ TEST(BondKernel, VectorLoopGivesTheScalarLoopsStateToTheBit) {
   for (const auto& c : kKernelCases) {
     for (int threads : {1, 2}) {
       SCOPED_TRACE(std::string(c.scene) + ", threads " + std::to_string(threads));
-      expect_vector_loops_match(kernel_case_scene(c), c.steps, threads);
+      test::expect_vector_loops_match(kernel_case_scene(c), c.steps, threads);
       if (HasFatalFailure()) return;
     }
   }
@@ -291,7 +272,7 @@ void expect_3d_vector_loops_match(int lanes) {
       SCOPED_TRACE(c.name + ", threads " + std::to_string(threads) + ", lanes " +
                    std::to_string(lanes));
       const int steps = std::max(20, static_cast<int>(scale * c.steps));
-      const auto vector = expect_vector_loops_match(c.scene, steps, threads, lanes);
+      const auto vector = test::expect_vector_loops_match(c.scene, steps, threads, lanes);
       if (::testing::Test::HasFatalFailure()) return;
       // Not a vacuous comparison: contacts were loaded and slid.
       EXPECT_GT(vector.elastic_element, 0.0);

@@ -1,13 +1,15 @@
 // The contact loops on lanes (L: a lane type, engine/simd/lanes_*.hpp, L::width pairs at
-// once): they gather each lane's pair, run the contact law (element_spring.hpp) and the
-// pair frame on the lanes, and add the results into the sums lane by lane in entry
-// order, as the scalar loops (ContactsOf::contacts_2d, contacts_3d) add them. They hold no
-// arithmetic of their own: what they compute is the laws', in the laws' operation order,
-// so the bits are the scalar loops'. Included by a unit compiled for L's instructions.
+// once), for every contact model M (element_spring.hpp): they gather each lane's pair,
+// run M and the pair frame on the lanes, and add the results into the sums lane by lane
+// in entry order, as the scalar loops (ContactsOf::contacts_2d, contacts_3d) add them.
+// They hold no arithmetic of their own: what they compute is the laws', in the laws'
+// operation order, so the bits are the scalar loops'. Included by a unit compiled for L's
+// instructions.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "engine/simd/kernels.hpp"
@@ -18,53 +20,135 @@ namespace {
 
 // The contact law's coefficients a lane each: the one law's in every lane, or each
 // lane's pair's (laws[material[i] x n + material[j]]).
-template <class L, int D>
-[[gnu::always_inline]] inline ElementSpring::Coef<L> one_law(const ContactInputs<D>& in) {
+template <class L, class M, int D>
+[[gnu::always_inline]] inline typename M::template Coef<L> one_law(const ContactInputs<D, M>& in) {
   const double* c = reinterpret_cast<const double*>(in.laws);
-  return law::gather_fields<L, ElementSpring::Coef<L>>([c](std::size_t k) { return L(c[k]); });
+  return law::gather_fields<L, typename M::template Coef<L>>(
+      [c](std::size_t k) { return L(c[k]); });
 }
-template <class L, int D>
-[[gnu::always_inline]] inline ElementSpring::Coef<L> lane_laws(const ContactInputs<D>& in,
-                                                               const int* is, const int* js) {
+template <class L, class M, int D>
+[[gnu::always_inline]] inline typename M::template Coef<L> lane_laws(const ContactInputs<D, M>& in,
+                                                                     const int* is, const int* js) {
   const double* p[L::width];
   for (int m = 0; m < L::width; ++m)
     p[m] = reinterpret_cast<const double*>(
         in.laws + (in.material[is[m]] * in.n_materials + in.material[js[m]]));
-  return law::gather_fields<L, ElementSpring::Coef<L>>(
+  return law::gather_fields<L, typename M::template Coef<L>>(
       [&p](std::size_t k) { return L::Move::gather_field(p, k); });
 }
 
-// The contact history of W entries as lanes, and lane m of it back into entry m: field k
-// of the history is double k after the entry's pair indices.
-template <int D>
-[[gnu::always_inline]] inline double* history_of(typename NeighborList<D>::Entry* e) {
-  return reinterpret_cast<double*>(reinterpret_cast<unsigned char*>(e) +
-                                   offsetof(typename NeighborList<D>::Entry, history));
+// The contact history of W entries as lanes: field k of the history is double k after
+// the entry's pair indices.
+template <class Entry>
+[[gnu::always_inline]] inline double* history_of(Entry* e) {
+  return reinterpret_cast<double*>(reinterpret_cast<unsigned char*>(e) + offsetof(Entry, history));
 }
-template <class L, int D>
-[[gnu::always_inline]] inline ElementSpring::History<L, D> gather_history(double* const* h) {
-  return law::gather_fields<L, ElementSpring::History<L, D>>(
-      [h](std::size_t k) { return L::Move::gather_field(h, k); });
+template <class L, class H>
+[[gnu::always_inline]] inline H gather_history(double* const* h) {
+  return law::gather_fields<L, H>([h](std::size_t k) { return L::Move::gather_field(h, k); });
 }
-template <class L, int D>
-[[gnu::always_inline]] inline void store_history(const ElementSpring::History<L, D>& lanes, int m,
-                                                 double* h) {
-  constexpr std::size_t n = sizeof(lanes) / sizeof(L);
-  const L* f = reinterpret_cast<const L*>(&lanes);
-  alignas(64) double v[L::width];
-  for (std::size_t k = 0; k < n; ++k) {
-    L::Move::store(v, f[k]);
-    h[k] = v[m];
+// A lane struct's fields (a history, a ledger term's lanes) stored once, to be read lane
+// by lane: put(m, h) writes lane m's fields to h.
+template <class L, class S>
+struct LaneFields {
+  static constexpr std::size_t n = sizeof(S) / sizeof(L);
+  alignas(64) double v[n == 0 ? 1 : n][L::width];
+  [[gnu::always_inline]] void store(const S& lanes) {
+    const L* f = reinterpret_cast<const L*>(&lanes);
+    for (std::size_t k = 0; k < n; ++k) L::Move::store(v[k], f[k]);
   }
+  [[gnu::always_inline]] void put(int m, double* h) const {
+    for (std::size_t k = 0; k < n; ++k) h[k] = v[k][m];
+  }
+};
+template <class H>
+[[gnu::always_inline]] inline void clear_history(double* h) {
+  for (std::size_t k = 0; k < sizeof(H) / sizeof(double); ++k) h[k] = 0.0;
 }
+
+// The spins, R*, m* and rolling inertia of each lane's pair, for a model with kinematics.
+template <class L, class M, int D>
+[[gnu::always_inline]] inline void fill_kinematics(law::ContactMotion<L, D>& motion,
+                                                   const ContactInputs<D, M>& in, const int* is,
+                                                   const int* js, const law::Tan<L, D>& wi,
+                                                   const law::Tan<L, D>& wj, const L& ri,
+                                                   const L& rj) {
+  using Mv = typename L::Move;
+  if constexpr (M::kinematics)
+    fill_pair_kinematics<L, D>(motion, wi, wj, ri, rj, Mv::gather(in.inv_mass, is),
+                               Mv::gather(in.inv_mass, js), Mv::gather(in.inv_inertia, is),
+                               Mv::gather(in.inv_inertia, js));
+}
+
+// A model's couple terms of a group, stored for the lane-by-lane pass (models with
+// couples): the couple on i and its dashpots' share as rows of ElementSum (2-D: the
+// moment and the dashpot moment as one pair; 3-D: moment x, y, z and dashpot moment x,
+// then dashpot moment y, z), and the ledger's couple terms.
+template <class L, int D, bool Couples>
+struct CoupleLanes {
+  template <class F>
+  void store(const F&, bool) {}
+};
+template <class L, int D>
+struct CoupleLanes<L, D, true> {
+  using Mv = typename L::Move;
+  typename Mv::Row4 wide[L::width];
+  typename Mv::Row2 pair[L::width];
+  alignas(64) double stored[L::width], slipped[L::width], rolling[L::width], twisting[L::width];
+  alignas(64) double moment[L::width];  // 2-D without dashpots: the couple alone
+  template <class F>
+  [[gnu::always_inline]] void store(const F& f, bool dashpots) {
+    Mv::store(stored, f.stored_couple), Mv::store(slipped, f.couple_slipped);
+    Mv::store(rolling, f.rolling_lost), Mv::store(twisting, f.twisting_lost);
+    if constexpr (D == 2) {
+      if (dashpots)
+        Mv::records2(f.couple, f.dash_couple, pair);
+      else
+        Mv::store(moment, f.couple);
+    } else {
+      const auto dash =
+          select(L(dashpots ? 0.0 : 1.0) == L(0.0), f.dash_couple, law::LaneVec<L, 3>::Zero());
+      Mv::records4(f.couple.x(), f.couple.y(), f.couple.z(), dash.x(), wide);
+      Mv::records2(dash.y(), dash.z(), pair);
+    }
+  }
+  // Lane m's couple onto the sums of i (si) and j (sj), after its force's turns.
+  template <class S>
+  [[gnu::always_inline]] void scatter(int m, double* si, double* sj, bool dashpots) const {
+    if constexpr (D == 2) {
+      if (dashpots) {
+        Mv::add(si + S::moment, pair[m]);
+        Mv::sub(sj + S::moment, pair[m]);
+      } else {
+        si[S::moment] += moment[m];
+        sj[S::moment] -= moment[m];
+      }
+    } else {
+      Mv::add(si + S::moment, wide[m]);
+      Mv::add(si + S::dashpot_moment + 1, pair[m]);
+      Mv::sub(sj + S::moment, wide[m]);
+      Mv::sub(sj + S::dashpot_moment + 1, pair[m]);
+    }
+  }
+  // Lane m's ledger terms, in book()'s order after the tangential spring's.
+  template <bool Energy>
+  [[gnu::always_inline]] void book(int m, double& elastic, double& dissipated,
+                                   CoupleLoss& couples) const {
+    if constexpr (Energy) elastic += stored[m];
+    dissipated += slipped[m];
+    couples.rolling += rolling[m], couples.twisting += twisting[m];
+  }
+};
 
 // Element-springs at entries [lo, hi), L::width a group (the 2-D half-step scheme). A last
 // group of fewer repeats its first entry in the lanes beyond, which are neither stored
 // nor scattered. Lanes apart release their springs' stored energy (and history), as the
 // scalar loop does, in entry order.
-template <class L, bool Energy, bool OneLaw>
-void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
-  using Entry = typename NeighborList<2>::Entry;
+template <class L, class M, bool Energy, bool OneLaw>
+void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
+  using Entry = typename ContactInputs<2, M>::Entry;
+  using History = typename M::template History<L, 2>;
+  using HistoryD = typename M::template History<double, 2>;
   using S = SumLayout<2>;
   using Mv = typename L::Move;
   constexpr int W = L::width;
@@ -76,6 +160,7 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
   const bool dashpots = in.dashpots;
   auto coef = one_law<L>(in);
   double elastic = 0, dissipated = 0;
+  CoupleLoss couples;
   std::size_t deep_at = hi;
   double deep_overlap = 0;
   auto group = [&](std::size_t k, auto full) __attribute__((always_inline)) {
@@ -86,27 +171,32 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
     double* h[W];
     for (int m = 0; m < W; ++m) {
       Entry* e = base + (m < lanes ? m : 0);
-      is[m] = e->i, js[m] = e->j, h[m] = history_of<2>(e);
+      is[m] = e->i, js[m] = e->j, h[m] = history_of(e);
     }
     const L ri = Mv::gather(radius, is), rj = Mv::gather(radius, js);
-    const auto before = gather_history<L, 2>(h);
+    const auto before = gather_history<L, History>(h);
     const law::LaneVec<L, 2> dx = Mv::template row_differences<2>(x, is, js);
     const L reach = ri + rj;
     const L d2 = law::dot(dx, dx);
     // In contact unless d2 >= reach^2 (a NaN distance counts as in contact, as there).
     const int lane_mask = (1 << lanes) - 1;
     const int touching = bits(!(d2 >= reach * reach)) & lane_mask;
-    // Lanes apart that held a spring: its stored energy released, its history cleared.
-    const int held = bits(ElementSpring::holds(before)) & lane_mask & ~touching;
+    // Lanes apart that held a spring: its stored energy released, its history cleared
+    // (release<M, D>'s sums, lane by lane).
+    const int held = bits(M::holds(before)) & lane_mask & ~touching;
     auto release = [&](int lanes_held) {
       if constexpr (!OneLaw) coef = lane_laws<L>(in, is, js);
-      alignas(64) double released[W];
-      Mv::store(released, ElementSpring::released(coef, before));
-      const auto zero = ElementSpring::History<L, 2>::zero();
+      alignas(64) double released[W], rolling[W], twisting[W];
+      Mv::store(released, M::released(coef, before));
+      if constexpr (M::couples) {
+        const auto [r, t] = M::template released_couples<L, 2>(before);
+        Mv::store(rolling, r), Mv::store(twisting, t);
+      }
       for (int m = 0; m < lanes; ++m) {
         if (!(lanes_held >> m & 1)) continue;
         dissipated += released[m];
-        store_history<L, 2>(zero, m, h[m]);
+        if constexpr (M::couples) couples.rolling += rolling[m], couples.twisting += twisting[m];
+        clear_history<HistoryD>(h[m]);
       }
     };
     if (touching == 0) {
@@ -115,8 +205,8 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
     }
     if constexpr (!OneLaw) coef = lane_laws<L>(in, is, js);
     const law::LaneVec<L, 2> dv = Mv::template row_differences<2>(v, is, js);
-    const auto g =
-        law::frame_of<L, 2>(dx, d2, dv, Mv::gather(omega, is), Mv::gather(omega, js), ri, rj);
+    const L wi = Mv::gather(omega, is), wj = Mv::gather(omega, js);
+    const auto g = law::frame_of<L, 2>(dx, d2, dv, wi, wj, ri, rj);
     const L overlap = reach - g.d;
     if (deep_at == hi) {
       const int deep =
@@ -129,11 +219,16 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
       }
     }
     auto history = before;
-    const law::ContactMotion<L, 2> motion{overlap, g.vn, g.vt, g.vt, g.n};
-    const auto f = ElementSpring::evaluate(coef, motion, dt, law::Whole{}, history);
+    law::ContactMotion<L, 2> motion{overlap, g.vn, g.vt, g.vt, g.n};
+    fill_kinematics<L>(motion, in, is, js, wi, wj, ri, rj);
+    const auto f = M::evaluate(coef, motion, dt, law::Whole{}, history);
     alignas(64) double ea[W], eb[W], slipped[W], mi[W], mj[W];
     Mv::store(slipped, f.slipped);
     if constexpr (Energy) Mv::store(ea, f.stored_normal), Mv::store(eb, f.stored_tangential);
+    LaneFields<L, History> after;
+    after.store(history);
+    CoupleLanes<L, 2, M::couples> couple;
+    couple.store(f, dashpots);
     const law::LaneVec<L, 2> on = force_on_i<L, 2>(f, g.n);
     const auto turns = law::turns_at_common_point<L>(g, f.ft);
     // With dashpots, each lane's (force, dashpot force) as one row and (moment, dashpot
@@ -152,7 +247,7 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
       Mv::store(mi, turns.i);
       Mv::store(mj, turns.j);
     }
-    // Lane by lane in entry order, as the scalar loop adds them.
+    // Lane by lane in entry order, as the scalar loop adds them (book, add_2d).
     for (int m = 0; m < lanes; ++m) {
       if (!(touching >> m & 1)) {
         if (held >> m & 1) release(1 << m);
@@ -161,7 +256,8 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
       if constexpr (Energy) elastic += ea[m];
       dissipated += slipped[m];  // +0 while sticking: the sum's bits are unchanged
       if constexpr (Energy) elastic += eb[m];
-      store_history<L, 2>(history, m, h[m]);
+      if constexpr (M::couples) couple.template book<Energy>(m, elastic, dissipated, couples);
+      after.put(m, h[m]);
       double* si = sum + S::size * is[m];
       double* sj = sum + S::size * js[m];
       if (dashpots) {
@@ -169,18 +265,19 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
         Mv::add(si + S::moment, turn_i[m]);
         Mv::sub(sj + S::force, row[m]);
         Mv::add(sj + S::moment, turn_j[m]);
-        continue;
+      } else {
+        Mv::add(si + S::force, pair[m]);
+        Mv::sub(sj + S::force, pair[m]);
+        si[S::moment] += mi[m];
+        sj[S::moment] += mj[m];
       }
-      Mv::add(si + S::force, pair[m]);
-      Mv::sub(sj + S::force, pair[m]);
-      si[S::moment] += mi[m];
-      sj[S::moment] += mj[m];
+      if constexpr (M::couples) couple.template scatter<S>(m, si, sj, dashpots);
     }
   };
   const std::size_t end = lo + (hi - lo) / W * W;
   for (std::size_t k = lo; k < end; k += W) group(k, std::true_type{});
   if (end < hi) group(end, std::false_type{});
-  in.elastic = elastic, in.dissipated = dissipated;
+  in.elastic = elastic, in.dissipated = dissipated, in.couples = couples;
   in.deep_at = deep_at, in.deep_overlap = deep_overlap;
 }
 
@@ -191,25 +288,32 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop& in) {
 // spilled registers, and ran 8-10 % slower on 8 lanes and 3 % on 4 (BM_Settling3D,
 // BM_Settling3DLanes, 2026-12-24; it had been the same speed on 4 lanes before the
 // loads and scatter were trimmed). Its instructions bound it, not its chains of square
-// roots and divisions: gathers, transposes and the scatter with the rows it builds.
-template <class L, bool Energy, bool OneLaw>
-void contact_loop_3d(ContactLoop3& in) {
-  using Entry = typename NeighborList<3>::Entry;
+// roots and divisions: gathers, transposes and the scatter with the rows it builds. The
+// paper's model's entry is one record of 4 doubles (i and j, the tangential spring),
+// moved whole; a larger history is gathered and stored field by field.
+template <class L, class M, bool Energy, bool OneLaw>
+void contact_loop_3d(ContactLoop3<M>& in) {
+  using Entry = typename ContactInputs<3, M>::Entry;
+  using History = typename M::template History<L, 3>;
   using S = SumLayout<3>;
   using Mv = typename L::Move;
   constexpr int W = L::width;
-  static_assert(sizeof(Entry) == 4 * sizeof(double) && S::size == 12 && S::force == 0 &&
-                    S::dashpot_force == 3 && S::moment == 6 && S::dashpot_moment == 9,
-                "an entry is one record of 4 doubles; a sum three");
+  constexpr bool kRecord = sizeof(Entry) == 4 * sizeof(double);
+  static_assert(S::size == 12 && S::force == 0 && S::dashpot_force == 3 && S::moment == 6 &&
+                    S::dashpot_moment == 9,
+                "a sum is three records of 4 doubles");
+  static_assert(!kRecord || sizeof(History) == 3 * sizeof(L), "a record's history is ft");
   const double *x = in.x, *v = in.v, *omega = in.omega, *radius = in.radius;
   double* sum = reinterpret_cast<double*>(in.sum);
   const L dt(in.dt), max_overlap(in.max_overlap);
   auto coef = one_law<L>(in);
   double elastic = in.elastic, dissipated = in.dissipated;
+  CoupleLoss couples = in.couples;
   std::size_t deep_at = in.deep_at;
   double deep_overlap = in.deep_overlap;
   const std::size_t n = in.count;
-  const auto dash_on = L(0.0) == L(in.dashpots ? 0.0 : 1.0);  // all lanes, or none
+  const bool dashpots = in.dashpots;
+  const auto dash_on = L(0.0) == L(dashpots ? 0.0 : 1.0);  // all lanes, or none
   struct Group {
     int lanes, deep;
     int is[W], js[W];
@@ -217,6 +321,9 @@ void contact_loop_3d(ContactLoop3& in) {
     double* ent[W];
     typename Mv::Row4 ai[W], bi[W], ci[W], bj[W], cj[W], out[W];
     alignas(64) double slipped[W], ea[W], eb[W], overlap[W];
+    [[no_unique_address]] std::conditional_t<kRecord, std::false_type, LaneFields<L, History>>
+        after;
+    [[no_unique_address]] CoupleLanes<L, 3, M::couples> couple;
   };
   auto compute = [&](std::size_t first, Group & r) __attribute__((always_inline)) {
     const int lanes = n - first < W ? static_cast<int>(n - first) : W;
@@ -232,23 +339,32 @@ void contact_loop_3d(ContactLoop3& in) {
     if constexpr (!OneLaw) coef = lane_laws<L>(in, is, js);
     const law::LaneVec<L, 3> dx = Mv::template row_differences<3>(x, is, js);
     const law::LaneVec<L, 3> dv = Mv::template row_differences<3>(v, is, js);
-    // The entries whole: (i and j, the history); the first lane passes i and j through
+    // A record whole: (i and j, the history); the first lane passes i and j through
     // untouched.
     L rows[4];
-    Mv::load_records4(r.ent, rows);
-    ElementSpring::History<L, 3> history;
-    history.tangential.ft = {rows[1], rows[2], rows[3]};
+    History history;
+    if constexpr (kRecord) {
+      Mv::load_records4(r.ent, rows);
+      std::memcpy(&history, rows + 1, sizeof(history));
+    } else {
+      double* h[W];
+      for (int m = 0; m < W; ++m) h[m] = history_of(in.entries + r.ks[m]);
+      history = gather_history<L, History>(h);
+    }
     const L ri = Mv::gather(radius, is), rj = Mv::gather(radius, js);
     const L reach = ri + rj;
-    const auto g = law::frame_of<L, 3>(dx, law::dot(dx, dx), dv, Mv::template rows_of<3>(omega, is),
-                                       Mv::template rows_of<3>(omega, js), ri, rj);
+    const law::LaneVec<L, 3> wi = Mv::template rows_of<3>(omega, is);
+    const law::LaneVec<L, 3> wj = Mv::template rows_of<3>(omega, js);
+    const auto g = law::frame_of<L, 3>(dx, law::dot(dx, dx), dv, wi, wj, ri, rj);
     const L overlap = reach - g.d;
     r.deep = bits(overlap > max_overlap * min(ri, rj)) & ((1 << lanes) - 1);
     Mv::store(r.overlap, overlap);
-    const law::ContactMotion<L, 3> motion{overlap, g.vn, g.vt, g.vt, g.n};
-    const auto f = ElementSpring::evaluate(coef, motion, dt, law::Whole{}, history);
+    law::ContactMotion<L, 3> motion{overlap, g.vn, g.vt, g.vt, g.n};
+    fill_kinematics<L>(motion, in, is, js, wi, wj, ri, rj);
+    const auto f = M::evaluate(coef, motion, dt, law::Whole{}, history);
     Mv::store(r.slipped, f.slipped);
     if constexpr (Energy) Mv::store(r.ea, f.stored_normal), Mv::store(r.eb, f.stored_tangential);
+    if constexpr (M::couples) r.couple.store(f, dashpots);
     // On i: the force at the common point, and the dashpots' share (without dashpots
     // their sums stay zero: the kicks do not read them).
     const law::LaneVec<L, 3> o = force_on_i<L, 3>(f, g.n);
@@ -263,21 +379,31 @@ void contact_loop_3d(ContactLoop3& in) {
     Mv::records4(turn.i.z(), dash.i.x(), dash.i.y(), dash.i.z(), r.ci);
     Mv::records4(-q.y(), -q.z(), turn.j.x(), turn.j.y(), r.bj);
     Mv::records4(turn.j.z(), dash.j.x(), dash.j.y(), dash.j.z(), r.cj);
-    // The new histories with each entry's i and j.
-    Mv::records4(rows[0], history.tangential.ft.x(), history.tangential.ft.y(),
-                 history.tangential.ft.z(), r.out);
+    // The new histories: a record with each entry's i and j, or the fields.
+    if constexpr (kRecord) {
+      L fields[3];
+      std::memcpy(fields, &history, sizeof(fields));
+      Mv::records4(rows[0], fields[0], fields[1], fields[2], r.out);
+    } else {
+      r.after.store(history);
+    }
   };
   auto scatter = [&](const Group& r) __attribute__((always_inline)) {
     if (r.deep != 0 && deep_at == in.none) {
       const int m = __builtin_ctz(static_cast<unsigned>(r.deep));
       deep_at = r.ks[m], deep_overlap = r.overlap[m];
     }
-    // Lane by lane in entry order, as the scalar loop adds them.
+    // Lane by lane in entry order, as the scalar loop adds them (book, apply_pair,
+    // apply_dashpot, the couple).
     for (int m = 0; m < r.lanes; ++m) {
       if constexpr (Energy) elastic += r.ea[m];
       dissipated += r.slipped[m];  // +0 while sticking: the sum's bits are unchanged
       if constexpr (Energy) elastic += r.eb[m];
-      Mv::put(r.ent[m], r.out[m]);
+      if constexpr (M::couples) r.couple.template book<Energy>(m, elastic, dissipated, couples);
+      if constexpr (kRecord)
+        Mv::put(r.ent[m], r.out[m]);
+      else
+        r.after.put(m, history_of(in.entries + r.ks[m]));
       double* si = sum + S::size * r.is[m];
       double* sj = sum + S::size * r.js[m];
       Mv::add(si, r.ai[m]);
@@ -286,6 +412,7 @@ void contact_loop_3d(ContactLoop3& in) {
       Mv::sub(sj, r.ai[m]);
       Mv::add(sj + 4, r.bj[m]);
       Mv::add(sj + 8, r.cj[m]);
+      if constexpr (M::couples) r.couple.template scatter<S>(m, si, sj, dashpots);
     }
   };
   Group a;
@@ -293,7 +420,7 @@ void contact_loop_3d(ContactLoop3& in) {
     compute(first, a);
     scatter(a);
   }
-  in.elastic = elastic, in.dissipated = dissipated;
+  in.elastic = elastic, in.dissipated = dissipated, in.couples = couples;
   in.deep_at = deep_at, in.deep_overlap = deep_overlap;
 }
 
@@ -326,12 +453,24 @@ void screen_3d_on(Screen3& in) {
 }
 
 // The 3-D loop for the run's flags, on lane type L (each unit's entry point calls it).
-template <class L>
-void contacts_3d_on(ContactLoop3& loop) {
+template <class L, class M>
+void contacts_3d_on(ContactLoop3<M>& loop) {
   if (loop.energy)
-    loop.one_law ? contact_loop_3d<L, true, true>(loop) : contact_loop_3d<L, true, false>(loop);
+    loop.one_law ? contact_loop_3d<L, M, true, true>(loop)
+                 : contact_loop_3d<L, M, true, false>(loop);
   else
-    loop.one_law ? contact_loop_3d<L, false, true>(loop) : contact_loop_3d<L, false, false>(loop);
+    loop.one_law ? contact_loop_3d<L, M, false, true>(loop)
+                 : contact_loop_3d<L, M, false, false>(loop);
+}
+// The 2-D loop for the run's flags.
+template <class L, class M>
+void contacts_2d_on(std::size_t lo, std::size_t hi, ContactLoop<M>& loop) {
+  if (loop.energy)
+    loop.one_law ? contact_loop_2d<L, M, true, true>(lo, hi, loop)
+                 : contact_loop_2d<L, M, true, false>(lo, hi, loop);
+  else
+    loop.one_law ? contact_loop_2d<L, M, false, true>(lo, hi, loop)
+                 : contact_loop_2d<L, M, false, false>(lo, hi, loop);
 }
 
 }  // namespace

@@ -78,47 +78,56 @@ void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop<2>& loop);
 void pore_springs_3d_avx2(std::size_t lo, std::size_t hi, const BondLoop<3>& loop);
 void pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& loop);
 
-// The contact loops' inputs in dimension D (the half-step dashpot scheme): the state as
-// arrays of doubles (x, v: D an element; omega: 1 in 2-D, 3 in 3-D), the contact law's
-// coefficients per material pair (material[i] x n_materials + material[j]), the
-// neighbour entries and the sums. The loops run the contact law (element_spring.hpp) on
-// lanes: its operations in the scalar loops' order, so the same bits.
-template <int D>
+// The contact loops' inputs in dimension D for contact model M (element_spring.hpp; the
+// half-step dashpot scheme): the state as arrays of doubles (x, v: D an element; omega: 1
+// in 2-D, 3 in 3-D; the inverse masses and inertias, which a model with kinematics reads),
+// the law's coefficients per material pair (material[i] x n_materials + material[j]), the
+// neighbour entries and the sums. The loops run M on lanes: its operations in the scalar
+// loops' order, so the same bits.
+template <int D, class M>
 struct ContactInputs {
-  const double *x, *v, *omega, *radius;
+  using Coef = typename M::template Coef<double>;
+  using Entry = typename NeighborList<D, typename M::template History<double, D>>::Entry;
+  const double *x, *v, *omega, *radius, *inv_mass, *inv_inertia;
   const int* material;
   int n_materials;
-  const ContactCoef* laws;
-  typename NeighborList<D>::Entry* entries;
+  const Coef* laws;
+  Entry* entries;
   ElementSum<D>* sum;
   double dt, max_overlap;
   bool one_law, energy, dashpots;
-};
-
-// The 2-D contact loop over entries [lo, hi) (ContactsOf::contacts_2d).
-struct ContactLoop : ContactInputs<2> {
-  double deep_screen;
-  // Out: the stored and slipped energy added (elastic only with `energy`), and the first
-  // entry too deep (hi: none) with its overlap.
-  double elastic, dissipated;
-  std::size_t deep_at;
-  double deep_overlap;
-};
-
-void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop);
-
-// The 3-D contact law over one block of touching entries (ContactsOf::contacts_3d has
-// screened the block: the entries listed touch, and the others' histories are released).
-struct ContactLoop3 : ContactInputs<3> {
-  const std::uint32_t* touching;  // the block's touching entries, in entry order
-  std::size_t count;
   // In and out: the running sums, added to in the scalar loop's order (elastic only with
-  // `energy`; dissipated: slip), and the first entry too deep (`none` while there is
-  // none) with its overlap.
+  // `energy`; dissipated: slip and released springs; the couples' account of their loss,
+  // models with couples), and the first entry too deep (`none` while there is none) with
+  // its overlap.
   double elastic, dissipated;
+  CoupleLoss couples;
   std::size_t deep_at, none;
   double deep_overlap;
 };
+
+// The 2-D contact loop over entries [lo, hi) (ContactsOf::contacts_2d).
+template <class M>
+struct ContactLoop : ContactInputs<2, M> {
+  double deep_screen;
+};
+
+// The 3-D contact law over one block of touching entries (ContactsOf::contacts_3d has
+// screened the block: the entries listed touch, and the others' histories are released).
+template <class M>
+struct ContactLoop3 : ContactInputs<3, M> {
+  const std::uint32_t* touching;  // the block's touching entries, in entry order
+  std::size_t count;
+};
+
+// The entry points, one overload a contact model (EDEM_FOR_EACH_CONTACT_MODEL): plain
+// functions, so that each unit defines them once with strong linkage.
+#define EDEM_CONTACT_ENTRIES(M)                                             \
+  void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop<M>& loop); \
+  void contacts_3d_avx2(ContactLoop3<M>& loop);                             \
+  void contacts_3d_avx512(ContactLoop3<M>& loop);
+EDEM_FOR_EACH_CONTACT_MODEL(EDEM_CONTACT_ENTRIES)
+#undef EDEM_CONTACT_ENTRIES
 
 // The 3-D screen (ContactsOf::contacts_3d's first pass over a block of entries): from
 // entry `from` on, a group of lanes at a time, it lists the entries in contact (d^2 <
@@ -138,9 +147,6 @@ struct Screen3 {
 
 void screen_3d_avx2(Screen3& screen);
 void screen_3d_avx512(Screen3& screen);
-
-void contacts_3d_avx2(ContactLoop3& loop);
-void contacts_3d_avx512(ContactLoop3& loop);
 
 // The 3-D first pass over the elements (Simulation::open_elements, undamped, every element
 // mobile): the last step's closing half-kick (`close`), the half-kick, the drift and the

@@ -14,16 +14,13 @@ namespace edem::simd {
 
 bool avx2_available() { return __builtin_cpu_supports("avx2"); }
 
-void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop& loop) {
-  if (loop.energy)
-    loop.one_law ? contact_loop_2d<F4, true, true>(lo, hi, loop)
-                 : contact_loop_2d<F4, true, false>(lo, hi, loop);
-  else
-    loop.one_law ? contact_loop_2d<F4, false, true>(lo, hi, loop)
-                 : contact_loop_2d<F4, false, false>(lo, hi, loop);
-}
-
-void contacts_3d_avx2(ContactLoop3& loop) { contacts_3d_on<F4>(loop); }
+#define EDEM_LOOPS(M)                                                        \
+  void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop<M>& loop) { \
+    contacts_2d_on<F4>(lo, hi, loop);                                        \
+  }                                                                          \
+  void contacts_3d_avx2(ContactLoop3<M>& loop) { contacts_3d_on<F4>(loop); }
+EDEM_FOR_EACH_CONTACT_MODEL(EDEM_LOOPS)
+#undef EDEM_LOOPS
 
 void screen_3d_avx2(Screen3& screen) { screen_3d_on<F4>(screen); }
 
@@ -54,8 +51,11 @@ namespace edem::simd {
 bool avx2_available() { return false; }
 void pore_springs_avx2(std::size_t, std::size_t, const BondLoop<2>&) { std::abort(); }
 void pore_springs_3d_avx2(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
-void contacts_avx2(std::size_t, std::size_t, ContactLoop&) { std::abort(); }
-void contacts_3d_avx2(ContactLoop3&) { std::abort(); }
+#define EDEM_LOOPS(M)                                                             \
+  void contacts_avx2(std::size_t, std::size_t, ContactLoop<M>&) { std::abort(); } \
+  void contacts_3d_avx2(ContactLoop3<M>&) { std::abort(); }
+EDEM_FOR_EACH_CONTACT_MODEL(EDEM_LOOPS)
+#undef EDEM_LOOPS
 void screen_3d_avx2(Screen3&) { std::abort(); }
 std::size_t open_elements_3d_avx2(std::size_t, std::size_t, ElementPass3&) { std::abort(); }
 }  // namespace edem::simd

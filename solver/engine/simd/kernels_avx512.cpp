@@ -21,7 +21,10 @@ bool avx512_available() {
          __builtin_cpu_supports("avx512vl");
 }
 
-void contacts_3d_avx512(ContactLoop3& loop) { contacts_3d_on<F8>(loop); }
+#define EDEM_LOOPS(M) \
+  void contacts_3d_avx512(ContactLoop3<M>& loop) { contacts_3d_on<F8>(loop); }
+EDEM_FOR_EACH_CONTACT_MODEL(EDEM_LOOPS)
+#undef EDEM_LOOPS
 
 void screen_3d_avx512(Screen3& screen) { screen_3d_on<F8>(screen); }
 
@@ -41,7 +44,10 @@ void pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& l
 
 namespace edem::simd {
 bool avx512_available() { return false; }
-void contacts_3d_avx512(ContactLoop3&) { std::abort(); }
+#define EDEM_LOOPS(M) \
+  void contacts_3d_avx512(ContactLoop3<M>&) { std::abort(); }
+EDEM_FOR_EACH_CONTACT_MODEL(EDEM_LOOPS)
+#undef EDEM_LOOPS
 void screen_3d_avx512(Screen3&) { std::abort(); }
 std::size_t open_elements_3d_avx512(std::size_t, std::size_t, ElementPass3&) { std::abort(); }
 void pore_springs_3d_avx512(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }

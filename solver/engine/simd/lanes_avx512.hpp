@@ -162,6 +162,15 @@ struct Move8 {
     transpose8x4(in, z);
     for (int m = 0; m < 4; ++m) rows[m] = low(z[m]), rows[m + 4] = high(z[m]);
   }
+  // Two lanes (a, b) as each lane's record of 2 doubles.
+  [[gnu::always_inline]] static void records2(F8 a, F8 b, Row2 (&rows)[8]) {
+    const __m512d even = _mm512_unpacklo_pd(a.v, b.v);  // a0 b0 a2 b2 a4 b4 a6 b6
+    const __m512d odd = _mm512_unpackhi_pd(a.v, b.v);   // a1 b1 a3 b3 ...
+    rows[0] = _mm512_castpd512_pd128(even), rows[1] = _mm512_castpd512_pd128(odd);
+    rows[2] = _mm512_extractf64x2_pd(even, 1), rows[3] = _mm512_extractf64x2_pd(odd, 1);
+    rows[4] = _mm512_extractf64x2_pd(even, 2), rows[5] = _mm512_extractf64x2_pd(odd, 2);
+    rows[6] = _mm512_extractf64x2_pd(even, 3), rows[7] = _mm512_extractf64x2_pd(odd, 3);
+  }
   // Eight consecutive 3-vectors (24 doubles at p) as a vector of lanes, and back: two
   // groups of four, as Move4 moves them.
   [[gnu::always_inline]] static law::LaneVec<F8, 3> vectors3(const double* p) {
@@ -182,6 +191,8 @@ struct Move8 {
   }
   [[gnu::always_inline]] static void add(double* p, Row4 r) { Move4::add(p, r); }
   [[gnu::always_inline]] static void sub(double* p, Row4 r) { Move4::sub(p, r); }
+  [[gnu::always_inline]] static void add(double* p, Row2 r) { Move4::add(p, r); }
+  [[gnu::always_inline]] static void sub(double* p, Row2 r) { Move4::sub(p, r); }
   [[gnu::always_inline]] static void put(double* p, Row4 r) { Move4::put(p, r); }
   // Of eight consecutive records of 4 doubles at p: bit m set where record m's doubles 1
   // to 3 are not all zero bits (two records a register, the first double of each masked

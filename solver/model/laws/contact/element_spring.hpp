@@ -37,6 +37,9 @@ using RollingSpring =
                       law::RollingResistance, law::TwistingResistance>;
 using HertzSpring = law::ContactModel<law::HertzNormal, law::TsujiDamping, law::MindlinFriction,
                                       law::RollingResistance, law::TwistingResistance>;
+// X(model) for each model above: where every model is instantiated (the pair loops, the
+// vector units), the list is this one.
+#define EDEM_FOR_EACH_CONTACT_MODEL(X) X(ElementSpring) X(RollingSpring) X(HertzSpring)
 // A pair of materials' coefficients, and a contact's history (the paper's model).
 using ContactCoef = ElementSpring::Coef<double>;
 template <int D>
@@ -199,21 +202,32 @@ struct PairInertia {
 };
 // An element's 1 / (I + m r^2), its inertia about its contact point, from its inverse
 // mass and inertia (0 for a body that never moves): one term of the rolling inertia.
-inline double inverse_inertia_about_contact(double r, double inv_m, double inv_i) {
-  return inv_m > 0 && inv_i > 0 ? inv_m * inv_i / (inv_m + r * r * inv_i) : 0.0;
+template <class T>
+[[gnu::always_inline]] inline T inverse_inertia_about_contact(const T& r, const T& inv_m,
+                                                              const T& inv_i) {
+  using law::select;
+  return select(inv_m > T(0.0) && inv_i > T(0.0), T(inv_m * inv_i / (inv_m + r * r * inv_i)),
+                T(0.0));
 }
-// Of elements i and j (j a wall element: inverse mass and inertia 0), from their radii,
-// inverse masses and inverse inertias; w_rel = omega_i - omega_j.
+// The motion's spins, R*, m* and rolling inertia of elements i and j (j a wall element:
+// inverse mass and inertia 0), from their spins, radii, inverse masses and inverse
+// inertias; w_rel = omega_i - omega_j. One number or lanes.
+template <class T, int D>
+[[gnu::always_inline]] inline void fill_pair_kinematics(
+    law::ContactMotion<T, D>& k, const law::Tan<T, D>& wi, const law::Tan<T, D>& wj, const T& ri,
+    const T& rj, const T& inv_mi, const T& inv_mj, const T& inv_ii, const T& inv_ij) {
+  k.w_rel = k.w_spring = law::Tan<T, D>(wi - wj);
+  k.r_eff = reduced_radius(ri, rj);
+  k.m_eff = T(1.0) / (inv_mi + inv_mj);
+  k.i_roll = T(1.0) / (inverse_inertia_about_contact(ri, inv_mi, inv_ii) +
+                       inverse_inertia_about_contact(rj, inv_mj, inv_ij));
+}
 template <int D>
 inline PairInertia<D> pair_inertia(const Spin<D>& wi, const Spin<D>& wj, double ri, double rj,
                                    double inv_mi, double inv_mj, double inv_ii, double inv_ij) {
-  PairInertia<D> p;
-  p.w_rel = p.w_spring = wi - wj;
-  p.r_eff = reduced_radius(ri, rj);
-  p.m_eff = 1 / (inv_mi + inv_mj);
-  p.i_roll = 1 / (inverse_inertia_about_contact(ri, inv_mi, inv_ii) +
-                  inverse_inertia_about_contact(rj, inv_mj, inv_ij));
-  return p;
+  law::ContactMotion<double, D> k;
+  fill_pair_kinematics<double, D>(k, wi, wj, ri, rj, inv_mi, inv_mj, inv_ii, inv_ij);
+  return {k.w_rel, k.w_spring, k.r_eff, k.m_eff, k.i_roll};
 }
 // Of a planar wall (body i of the law: fixed, R* the element's radius) and element j.
 template <int D>

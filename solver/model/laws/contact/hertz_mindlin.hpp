@@ -135,10 +135,12 @@ struct TsujiDamping {
   }
   template <class T, class N, class K, class W>
   static T force(const Coef<T>& c, const N& cn, const K& k, const W& w) {
-    if (!(c.alpha > T(0.0))) return T(0.0);
+    // No dashpot where alpha is 0 (a restitution of 1): the pair's, so masked on lanes.
+    const Mask<T> damped = c.alpha > T(0.0);
+    if (!maybe(damped)) return T(0.0);
     const T d = max(k.overlap, T(0.0));
     const T eta = c.alpha * sqrt(k.m_eff * HertzNormal::k_hertz(cn, k.r_eff)) * sqrt(sqrt(d));
-    return w.cell(eta) * k.vn;
+    return select(damped, T(w.cell(eta) * k.vn), T(0.0));
   }
   // The dashpot's coefficient at the largest overlap expected, for an element pair of the
   // lightest mass (the critical step passes it as m*; see critical_step.cpp).

@@ -45,7 +45,7 @@ struct SlotOff {
   }
   template <class T, int D>
   static Mask<T> holds(const History<T, D>&) {
-    return Mask<T>(false);
+    return never<T>();
   }
   template <class T, int D>
   static T released(const History<T, D>&) {

@@ -9,7 +9,10 @@
 namespace edem {
 
 // A pair's reduced radius R* = r_i r_j / (r_i + r_j) (a planar wall's pair: r_i alone).
-inline double reduced_radius(double ri, double rj) { return ri * rj / (ri + rj); }
+template <class T>
+[[gnu::always_inline]] inline T reduced_radius(const T& ri, const T& rj) {
+  return ri * rj / (ri + rj);
+}
 
 namespace law {
 

@@ -83,43 +83,51 @@ struct RollingResistance {
     else
       return Tan<T, D>(w - dot(w, n) * n);
   }
+  // One number or lanes (core/lanes.hpp). The form (`kind`) is the scene's, the same in
+  // every lane; mu_r is the pair's, so a lane without rolling friction is masked (`on`).
   template <class T, int D, class W>
   static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k, const T& fn, const T& dt,
                        const W& w, History<T, D>& h, ContactForce<T, D>& out) {
     using A = TangentAlgebra<D>;
-    if (c.kind == T(0.0) || !(c.mu_r > T(0.0))) return;
+    const Mask<T> on = c.kind != T(0.0) && c.mu_r > T(0.0);
+    if (!any(on)) return;
     // The dashpots' rate, and the spring's (the half-step one in the second-order scheme).
     const Tan<T, D> rate = rolling_rate<T, D>(k.w_rel, k.n);
     const Tan<T, D> spring_rate = rolling_rate<T, D>(k.w_spring, k.n);
     const T limit = c.mu_r * k.r_eff * max(fn, T(0.0));
-    if (c.kind == T(1.0)) {
+    if (all(c.kind == T(1.0))) {
       const T speed = sqrt(A::template norm2<T>(rate));
-      if (speed > T(0.0)) {
+      const Mask<T> rolls = on && speed > T(0.0);
+      if (maybe(rolls)) {
         const Tan<T, D> m = Tan<T, D>(rate * (-w.cell(limit) / speed));
-        out.couple = Tan<T, D>(out.couple + m);
-        out.dash_couple = Tan<T, D>(out.dash_couple + m);
-        out.rolling_lost -= A::template inner<T>(m, rate) * dt;
+        out.couple = select(rolls, Tan<T, D>(out.couple + m), out.couple);
+        out.dash_couple = select(rolls, Tan<T, D>(out.dash_couple + m), out.dash_couple);
+        out.rolling_lost = select(rolls, T(out.rolling_lost - A::template inner<T>(m, rate) * dt),
+                                  out.rolling_lost);
       }
       return;
     }
+    // kr is 0 where mu_r is: the spring is then gone, and holds and gives nothing.
     const T kr = spring_stiffness(c, out.kn, k.r_eff);
     const auto s = SpringSlider<D>::advance(h.spring, k.n, kr,
                                             Tan<T, D>(spring_rate * (-w.step(kr * dt))), limit);
     Tan<T, D> m = h.spring.s;
-    if (!s.slip && kr > T(0.0)) {
+    const Mask<T> sticks = on && !s.slip && kr > T(0.0);
+    if (maybe(sticks)) {
       // The dashpot adds at most what the plastic limit leaves: the contact never carries
       // more than mu_r R* |F_n| (at the onset of rolling C_r omega_r alone can be many
       // times the limit).
       const Tan<T, D> dash = A::template within<T>(
           m, Tan<T, D>(rate * (-w.cell(c.eta_r * T(2.0) * sqrt(k.i_roll * kr)))), limit);
-      m = Tan<T, D>(m + dash);
-      out.dash_couple = Tan<T, D>(out.dash_couple + dash);
-      out.rolling_lost -= A::template inner<T>(dash, rate) * dt;
+      m = select(sticks, Tan<T, D>(m + dash), m);
+      out.dash_couple = select(sticks, Tan<T, D>(out.dash_couple + dash), out.dash_couple);
+      out.rolling_lost = select(sticks, T(out.rolling_lost - A::template inner<T>(dash, rate) * dt),
+                                out.rolling_lost);
     }
-    out.couple = Tan<T, D>(out.couple + m);
-    out.stored_couple += s.stored;
-    out.couple_slipped += s.lost;
-    out.rolling_lost += s.lost;
+    out.couple = select(on, Tan<T, D>(out.couple + m), out.couple);
+    out.stored_couple = select(on, T(out.stored_couple + s.stored), out.stored_couple);
+    out.couple_slipped = select(on, T(out.couple_slipped + s.lost), out.couple_slipped);
+    out.rolling_lost = select(on, T(out.rolling_lost + s.lost), out.rolling_lost);
   }
   template <class T, int D>
   static Mask<T> holds(const History<T, D>& h) {

@@ -32,42 +32,49 @@ struct SpringSlider {
     T lost, stored;
   };
   // `n` the contact normal (3-D: s is turned into its plane), `increment` the trial
-  // change of s this step (k dt times the rate), `limit` the slider's (>= 0).
+  // change of s this step (k dt times the rate), `limit` the slider's (>= 0). Written for
+  // one number or lanes (core/lanes.hpp): each branch is a select of the scalar branch's
+  // values, taken only where some lane needs it (maybe), so a lane rounds as one number.
   template <class S, class T, class N>
   static Step<S, T> advance(SpringHistory<S, T>& h, const N& n, const T& k, const S& increment,
                             const T& limit) {
     using A = TangentAlgebra<Dim>;
-    static_assert(!is_lanes<T>, "written for the scalar loops");
     S before = A::template turned<T>(h.s, n);
     T lost = T(0.0);
-    if (h.k > T(0.0)) {
+    const Mask<T> held_before = h.k > T(0.0);
+    if (maybe(held_before)) {
       const T held = A::template half_dot<T>(before, before) / h.k;
-      if (k < h.k) before = S(before * (k / h.k));
-      lost = held - (k > T(0.0) ? A::template half_dot<T>(before, before) / k : T(0.0));
+      before = select(held_before && k < h.k, S(before * (k / h.k)), before);
+      const T kept = select(k > T(0.0), T(A::template half_dot<T>(before, before) / k), T(0.0));
+      lost = select(held_before, T(held - kept), lost);
     }
-    Step<S, T> out{false, lost, T(0.0)};
-    if (!(k > T(0.0))) {
-      h = {A::template zero<T>(), T(0.0)};
+    const Mask<T> live = k > T(0.0);
+    Step<S, T> out{live, lost, T(0.0)};  // slip: false where the spring is gone, set below
+    const S zero = A::template zero<T>();
+    if (!maybe(live)) {
+      h = {zero, T(0.0)};
       return out;
     }
     const S trial = S(before + increment);
-    out.slip = A::template exceeds<T>(trial, limit);
+    out.slip = A::template exceeds<T>(trial, limit) && live;
     S now = trial;
-    if (out.slip) {
-      now = A::template cap<T>(trial, limit);
-      out.lost += A::template half_dot<T>(S(now + before), S(trial - now)) / k;
+    if (maybe(out.slip)) {
+      now = select(out.slip, S(A::template cap<T>(trial, limit)), trial);
+      const T slipped = A::template half_dot<T>(S(now + before), S(trial - now)) / k;
+      out.lost = select(out.slip, T(out.lost + slipped), out.lost);
     }
-    h = {now, k};
-    out.stored = A::template half_dot<T>(now, now) / k;
+    h = {select(live, now, zero), select(live, k, T(0.0))};
+    out.stored = select(live, T(A::template half_dot<T>(now, now) / k), T(0.0));
     return out;
   }
   template <class S, class T>
-  static bool holds(const SpringHistory<S, T>& h) {
+  static Mask<T> holds(const SpringHistory<S, T>& h) {
     return h.k > T(0.0);
   }
   template <class S, class T>
   static T released(const SpringHistory<S, T>& h) {
-    return h.k > T(0.0) ? TangentAlgebra<Dim>::template half_dot<T>(h.s, h.s) / h.k : T(0.0);
+    return select(h.k > T(0.0), T(TangentAlgebra<Dim>::template half_dot<T>(h.s, h.s) / h.k),
+                  T(0.0));
   }
 };
 

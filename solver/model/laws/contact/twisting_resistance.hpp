@@ -55,7 +55,8 @@ struct TwistingResistance {
   static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k, const T& fn, const T& dt,
                        const W& w, History<T, D>& h, ContactForce<T, D>& out) {
     if constexpr (D == 3) {
-      if (c.on == T(0.0)) return;
+      // On or off is the scene's (the same in every lane).
+      if (all(c.on == T(0.0))) return;
       const T a2 = out.a * out.a;
       const T k_tw = from_tangential(out.kt, a2), eta_tw = from_tangential(out.eta_t, a2);
       const T spin = dot(k.w_rel, k.n), spring_spin = dot(k.w_spring, k.n);
@@ -63,12 +64,14 @@ struct TwistingResistance {
       const auto s =
           SpringSlider<2>::advance(h.spring, k.n, k_tw, T(-w.step(k_tw * dt) * spring_spin), limit);
       T m = h.spring.s;
-      if (!s.slip) {
+      const Mask<T> sticks = !s.slip;
+      if (maybe(sticks)) {
         // At most what the limit leaves, as the rolling dashpot (rolling_resistance.hpp).
         const T dash = TangentAlgebra<2>::within<T>(m, T(-w.cell(eta_tw) * spin), limit);
-        m += dash;
-        out.dash_couple = V<T, 3>(out.dash_couple + dash * k.n);
-        out.twisting_lost -= dash * spin * dt;
+        m = select(sticks, T(m + dash), m);
+        out.dash_couple = select(sticks, V<T, 3>(out.dash_couple + dash * k.n), out.dash_couple);
+        out.twisting_lost =
+            select(sticks, T(out.twisting_lost - dash * spin * dt), out.twisting_lost);
       }
       out.couple = V<T, 3>(out.couple + m * k.n);
       out.stored_couple += s.stored;
@@ -81,7 +84,7 @@ struct TwistingResistance {
     if constexpr (D == 3)
       return SpringSlider<2>::holds(h.spring);
     else
-      return false;
+      return never<T>();
   }
   template <class T, int D>
   static T released(const History<T, D>& h) {
