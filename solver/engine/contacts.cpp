@@ -230,8 +230,6 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     const Coef law0 = laws_[0];
     const bool dashpots = c.dashpots;
     const bool lanes = c.simd;
-    // The screen on lanes reads the paper's model's entries (one record of 4 doubles).
-    constexpr bool kScreenLanes = std::is_same_v<M, ElementSpring>;
     auto* entries = neighbors_.entries().data();
     const Target<D> out = t;
     double elastic = 0, dissipated = 0, released = 0;
@@ -242,15 +240,13 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     constexpr std::size_t kBlock = 256;
     std::uint32_t touching[kBlock], held[kBlock];
     simd::ContactLoop3<M> loop{};
-    simd::Screen3 screen{};
+    simd::Screen3<M> screen{};
     if (lanes) {
       contact_inputs(loop, out, Energy, OneLaw, c);
       loop.touching = touching;
       loop.none = hi;
-      if constexpr (kScreenLanes) {
-        screen.x = s.x.data()->data(), screen.radius = radius, screen.entries = entries;
-        screen.to = hi, screen.touching = touching, screen.held = held, screen.capacity = kBlock;
-      }
+      screen.x = s.x.data()->data(), screen.radius = radius, screen.entries = entries;
+      screen.to = hi, screen.touching = touching, screen.held = held, screen.capacity = kBlock;
     }
     const auto release = [&](auto& e) {
       // Contact lost: the springs' stored energy is released.
@@ -259,13 +255,12 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     };
     for (std::size_t k = lo; k < hi;) {
       std::size_t n = 0;
-      if (lanes && kScreenLanes) {
+      if (lanes) {
         // The screen on lanes as far as it goes, then the one below to the block's end;
         // the springs of the entries it found apart that hold are released in entry
         // order first.
         screen.from = k, screen.count = 0, screen.held_count = 0;
-        if constexpr (kScreenLanes)
-          c.lanes == 8 ? simd::screen_3d_avx512(screen) : simd::screen_3d_avx2(screen);
+        c.lanes == 8 ? simd::screen_3d_avx512(screen) : simd::screen_3d_avx2(screen);
         for (std::size_t q = 0; q < screen.held_count; ++q)
           if (auto& e = entries[held[q]]; M::holds(e.history)) release(e);
         k = screen.from, n = screen.count;

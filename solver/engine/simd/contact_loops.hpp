@@ -426,16 +426,28 @@ void contact_loop_3d(ContactLoop3<M>& in) {
 
 // The 3-D screen on lanes (Screen3): the scalar screen's test, d^2 >= reach^2 for apart.
 // Of the entries apart, those whose history is not all zero bits are listed for the
-// caller, who releases the ones whose springs hold (the law's `holds`: |ft|^2 != 0, so
-// every such spring is listed). In a packing most entries apart have no history, and
-// this test reads the entries' own cache lines without moving them into lanes.
-template <class L>
-void screen_3d_on(Screen3& in) {
-  using Entry = typename NeighborList<3>::Entry;
+// caller, who releases the ones whose springs hold (the law's `holds`: a spring held has
+// a nonzero field, so every such spring is listed). In a packing most entries apart have
+// no history, and this test reads the entries' own cache lines without moving them into
+// lanes: the paper's model's records of 4 doubles a group at once, a larger history
+// entry by entry.
+template <class Entry>
+[[gnu::always_inline]] inline bool history_nonzero(const Entry& e) {
+  constexpr std::size_t n = sizeof(e.history) / sizeof(std::uint64_t);
+  std::uint64_t w[n];
+  std::memcpy(w, &e.history, sizeof(w));
+  std::uint64_t any = 0;
+  for (std::size_t k = 0; k < n; ++k) any |= w[k];
+  return any != 0;
+}
+template <class L, class M>
+void screen_3d_on(Screen3<M>& in) {
+  using Entry = typename ContactInputs<3, M>::Entry;
   using Mv = typename L::Move;
   constexpr int W = L::width;
-  static_assert(sizeof(Entry) == 4 * sizeof(double) && offsetof(Entry, history) == 8,
-                "an entry is one record of 4 doubles: i and j, then the history");
+  constexpr bool kRecord = sizeof(Entry) == 4 * sizeof(double);
+  static_assert(offsetof(Entry, history) == 8 && sizeof(Entry) % sizeof(double) == 0,
+                "an entry is i and j, then the history, in doubles");
   const double *x = in.x, *radius = in.radius;
   std::size_t k = in.from, n = in.count, held = in.held_count;
   for (; k + W <= in.to && n + W <= in.capacity && held + W <= in.capacity; k += W) {
@@ -445,7 +457,13 @@ void screen_3d_on(Screen3& in) {
     const L reach = Mv::gather(radius, is) + Mv::gather(radius, js);
     const law::LaneVec<L, 3> dx = Mv::template row_differences<3>(x, is, js);
     const int apart = bits(law::dot(dx, dx) >= reach * reach);
-    const int with_history = Mv::nonzero_tails(reinterpret_cast<const double*>(e));
+    int with_history = 0;
+    if constexpr (kRecord) {
+      with_history = Mv::nonzero_tails(reinterpret_cast<const double*>(e));
+    } else {
+      for (int m = 0; m < W; ++m)
+        if (apart >> m & 1) with_history |= history_nonzero(e[m]) << m;
+    }
     n = Mv::append_lanes(in.touching, n, ~apart & ((1 << W) - 1), k);
     held = Mv::append_lanes(in.held, held, apart & with_history, k);
   }

@@ -120,15 +120,6 @@ struct ContactLoop3 : ContactInputs<3, M> {
   std::size_t count;
 };
 
-// The entry points, one overload a contact model (EDEM_FOR_EACH_CONTACT_MODEL): plain
-// functions, so that each unit defines them once with strong linkage.
-#define EDEM_CONTACT_ENTRIES(M)                                             \
-  void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop<M>& loop); \
-  void contacts_3d_avx2(ContactLoop3<M>& loop);                             \
-  void contacts_3d_avx512(ContactLoop3<M>& loop);
-EDEM_FOR_EACH_CONTACT_MODEL(EDEM_CONTACT_ENTRIES)
-#undef EDEM_CONTACT_ENTRIES
-
 // The 3-D screen (ContactsOf::contacts_3d's first pass over a block of entries): from
 // entry `from` on, a group of lanes at a time, it lists the entries in contact (d^2 <
 // reach^2, or a NaN distance) in `touching`, and those apart whose history is not all
@@ -136,17 +127,26 @@ EDEM_FOR_EACH_CONTACT_MODEL(EDEM_CONTACT_ENTRIES)
 // for the caller to release those that hold. It stops
 // before `to`, or before a group could overfill either list (`capacity` each), and
 // leaves `from` where it stopped: the rest is the scalar screen's.
+template <class M>
 struct Screen3 {
   const double *x, *radius;
-  const typename NeighborList<3>::Entry* entries;
+  const typename ContactInputs<3, M>::Entry* entries;
   std::size_t from, to;
   std::uint32_t *touching, *held;
   std::size_t capacity;
   std::size_t count, held_count;  // in and out: the lists' lengths
 };
 
-void screen_3d_avx2(Screen3& screen);
-void screen_3d_avx512(Screen3& screen);
+// The entry points, one overload a contact model (EDEM_FOR_EACH_CONTACT_MODEL): plain
+// functions, so that each unit defines them once with strong linkage.
+#define EDEM_CONTACT_ENTRIES(M)                                             \
+  void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop<M>& loop); \
+  void contacts_3d_avx2(ContactLoop3<M>& loop);                             \
+  void contacts_3d_avx512(ContactLoop3<M>& loop);                           \
+  void screen_3d_avx2(Screen3<M>& screen);                                  \
+  void screen_3d_avx512(Screen3<M>& screen);
+EDEM_FOR_EACH_CONTACT_MODEL(EDEM_CONTACT_ENTRIES)
+#undef EDEM_CONTACT_ENTRIES
 
 // The 3-D first pass over the elements (Simulation::open_elements, undamped, every element
 // mobile): the last step's closing half-kick (`close`), the half-kick, the drift and the

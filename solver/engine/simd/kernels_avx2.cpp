@@ -18,11 +18,10 @@ bool avx2_available() { return __builtin_cpu_supports("avx2"); }
   void contacts_avx2(std::size_t lo, std::size_t hi, ContactLoop<M>& loop) { \
     contacts_2d_on<F4>(lo, hi, loop);                                        \
   }                                                                          \
-  void contacts_3d_avx2(ContactLoop3<M>& loop) { contacts_3d_on<F4>(loop); }
+  void contacts_3d_avx2(ContactLoop3<M>& loop) { contacts_3d_on<F4>(loop); } \
+  void screen_3d_avx2(Screen3<M>& screen) { screen_3d_on<F4>(screen); }
 EDEM_FOR_EACH_CONTACT_MODEL(EDEM_LOOPS)
 #undef EDEM_LOOPS
-
-void screen_3d_avx2(Screen3& screen) { screen_3d_on<F4>(screen); }
 
 std::size_t open_elements_3d_avx2(std::size_t k, std::size_t end, ElementPass3& pass) {
   return open_elements_3d_on<F4>(k, end, pass);
@@ -53,10 +52,10 @@ void pore_springs_avx2(std::size_t, std::size_t, const BondLoop<2>&) { std::abor
 void pore_springs_3d_avx2(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
 #define EDEM_LOOPS(M)                                                             \
   void contacts_avx2(std::size_t, std::size_t, ContactLoop<M>&) { std::abort(); } \
-  void contacts_3d_avx2(ContactLoop3<M>&) { std::abort(); }
+  void contacts_3d_avx2(ContactLoop3<M>&) { std::abort(); }                       \
+  void screen_3d_avx2(Screen3<M>&) { std::abort(); }
 EDEM_FOR_EACH_CONTACT_MODEL(EDEM_LOOPS)
 #undef EDEM_LOOPS
-void screen_3d_avx2(Screen3&) { std::abort(); }
 std::size_t open_elements_3d_avx2(std::size_t, std::size_t, ElementPass3&) { std::abort(); }
 }  // namespace edem::simd
 

@@ -21,12 +21,11 @@ bool avx512_available() {
          __builtin_cpu_supports("avx512vl");
 }
 
-#define EDEM_LOOPS(M) \
-  void contacts_3d_avx512(ContactLoop3<M>& loop) { contacts_3d_on<F8>(loop); }
+#define EDEM_LOOPS(M)                                                          \
+  void contacts_3d_avx512(ContactLoop3<M>& loop) { contacts_3d_on<F8>(loop); } \
+  void screen_3d_avx512(Screen3<M>& screen) { screen_3d_on<F8>(screen); }
 EDEM_FOR_EACH_CONTACT_MODEL(EDEM_LOOPS)
 #undef EDEM_LOOPS
-
-void screen_3d_avx512(Screen3& screen) { screen_3d_on<F8>(screen); }
 
 std::size_t open_elements_3d_avx512(std::size_t k, std::size_t end, ElementPass3& pass) {
   return open_elements_3d_on<F8>(k, end, pass);
@@ -44,11 +43,11 @@ void pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& l
 
 namespace edem::simd {
 bool avx512_available() { return false; }
-#define EDEM_LOOPS(M) \
-  void contacts_3d_avx512(ContactLoop3<M>&) { std::abort(); }
+#define EDEM_LOOPS(M)                                         \
+  void contacts_3d_avx512(ContactLoop3<M>&) { std::abort(); } \
+  void screen_3d_avx512(Screen3<M>&) { std::abort(); }
 EDEM_FOR_EACH_CONTACT_MODEL(EDEM_LOOPS)
 #undef EDEM_LOOPS
-void screen_3d_avx512(Screen3&) { std::abort(); }
 std::size_t open_elements_3d_avx512(std::size_t, std::size_t, ElementPass3&) { std::abort(); }
 void pore_springs_3d_avx512(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
 }  // namespace edem::simd

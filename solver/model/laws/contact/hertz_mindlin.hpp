@@ -84,7 +84,7 @@ struct HertzNormal {
     return T(4.0 / 3.0) * c.e_star * sqrt(r_eff);
   }
   template <class T, class K>
-  static T force(const Coef<T>& c, const K& k) {
+  [[gnu::always_inline]] static T force(const Coef<T>& c, const K& k) {
     const T d = max(k.overlap, T(0.0));
     return k_hertz(c, k.r_eff) * d * sqrt(d);
   }
@@ -134,7 +134,7 @@ struct TsujiDamping {
     return {tsuji_alpha(0.5 * (a.restitution + b.restitution))};
   }
   template <class T, class N, class K, class W>
-  static T force(const Coef<T>& c, const N& cn, const K& k, const W& w) {
+  [[gnu::always_inline]] static T force(const Coef<T>& c, const N& cn, const K& k, const W& w) {
     // No dashpot where alpha is 0 (a restitution of 1): the pair's, so masked on lanes.
     const Mask<T> damped = c.alpha > T(0.0);
     if (!maybe(damped)) return T(0.0);
@@ -178,8 +178,9 @@ struct MindlinFriction {
     return T(8.0) * c.g_star * a;
   }
   template <class T, int D, class W>
-  static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k, const T& fn, const T& dt,
-                       const W& w, History<T, D>& h, ContactForce<T, D>& out) {
+  [[gnu::always_inline]] static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k,
+                                              const T& fn, const T& dt, const W& w,
+                                              History<T, D>& h, ContactForce<T, D>& out) {
     const T a = sqrt(k.r_eff * max(k.overlap, T(0.0)));
     const T kt = spring_stiffness(c, a);
     const auto s = SpringSlider<D>::advance(

@@ -86,8 +86,9 @@ struct RollingResistance {
   // One number or lanes (core/lanes.hpp). The form (`kind`) is the scene's, the same in
   // every lane; mu_r is the pair's, so a lane without rolling friction is masked (`on`).
   template <class T, int D, class W>
-  static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k, const T& fn, const T& dt,
-                       const W& w, History<T, D>& h, ContactForce<T, D>& out) {
+  [[gnu::always_inline]] static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k,
+                                              const T& fn, const T& dt, const W& w,
+                                              History<T, D>& h, ContactForce<T, D>& out) {
     using A = TangentAlgebra<D>;
     const Mask<T> on = c.kind != T(0.0) && c.mu_r > T(0.0);
     if (!any(on)) return;

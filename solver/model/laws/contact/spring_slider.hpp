@@ -36,8 +36,8 @@ struct SpringSlider {
   // one number or lanes (core/lanes.hpp): each branch is a select of the scalar branch's
   // values, taken only where some lane needs it (maybe), so a lane rounds as one number.
   template <class S, class T, class N>
-  static Step<S, T> advance(SpringHistory<S, T>& h, const N& n, const T& k, const S& increment,
-                            const T& limit) {
+  [[gnu::always_inline]] static Step<S, T> advance(SpringHistory<S, T>& h, const N& n, const T& k,
+                                                   const S& increment, const T& limit) {
     using A = TangentAlgebra<Dim>;
     S before = A::template turned<T>(h.s, n);
     T lost = T(0.0);

@@ -26,7 +26,7 @@ struct TangentAlgebra<2> {
   // A dashpot's share `dash` beside a spring held within `limit` (|spring| <= limit): at
   // most what the limit leaves, so that |spring + dash| <= limit (to round-off).
   template <class T>
-  static T within(const T& spring, const T& dash, const T& limit) {
+  [[gnu::always_inline]] static T within(const T& spring, const T& dash, const T& limit) {
     const T total = spring + dash;
     return select(abs(total) > limit, T(copysign(limit, total) - spring), dash);
   }
@@ -60,12 +60,13 @@ struct TangentAlgebra<3> {
   // The spring held at the limit, along itself: only ever taken past the limit, where
   // |t| > limit >= 0.
   template <class T>
-  static V<T, 3> cap(const V<T, 3>& t, const T& limit) {
+  [[gnu::always_inline]] static V<T, 3> cap(const V<T, 3>& t, const T& limit) {
     return t * (limit / sqrt(squared_norm(t)));
   }
   // As in 2-D: the total capped along itself (3-D: at a total of zero nothing exceeds).
   template <class T>
-  static V<T, 3> within(const V<T, 3>& spring, const V<T, 3>& dash, const T& limit) {
+  [[gnu::always_inline]] static V<T, 3> within(const V<T, 3>& spring, const V<T, 3>& dash,
+                                               const T& limit) {
     const V<T, 3> total = spring + dash;
     const Mask<T> over = exceeds<T>(total, limit);
     if (!maybe(over)) return dash;
@@ -86,7 +87,7 @@ struct TangentAlgebra<3> {
   // The pair has turned since the last step: the history's normal part dropped and its
   // magnitude kept (zero stays zero; a history along the normal becomes zero).
   template <class T>
-  static V<T, 3> turned(const V<T, 3>& ft, const V<T, 3>& n) {
+  [[gnu::always_inline]] static V<T, 3> turned(const V<T, 3>& ft, const V<T, 3>& n) {
     const T before = squared_norm(ft);
     if (!maybe(before != T(0.0))) return ft;
     const V<T, 3> projected = ft - dot(ft, n) * n;

@@ -52,8 +52,9 @@ struct TwistingResistance {
     return T(0.5) * tangential * a2;
   }
   template <class T, int D, class W>
-  static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k, const T& fn, const T& dt,
-                       const W& w, History<T, D>& h, ContactForce<T, D>& out) {
+  [[gnu::always_inline]] static void evaluate(const Coef<T>& c, const ContactMotion<T, D>& k,
+                                              const T& fn, const T& dt, const W& w,
+                                              History<T, D>& h, ContactForce<T, D>& out) {
     if constexpr (D == 3) {
       // On or off is the scene's (the same in every lane).
       if (all(c.on == T(0.0))) return;
