@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "engine/simd/contact_loops.hpp"
 #include "engine/simd/kernels.hpp"
 #include "model/planar_wall.hpp"
 
@@ -70,141 +71,6 @@ void ContactsOf<D, M>::contact_inputs(simd::ContactInputs<D, M>& in, const Targe
   in.deep_overlap = 0;
 }
 
-// 2-D element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
-// act on a pair at once, eq. 3), for neighbour-list entries [lo, hi). The hot loop: the
-// inputs are read through local pointers and the sums kept in locals, so that the
-// compiler need not reload them after every force write.
-template <int D, class M>
-template <bool Energy, bool OneLaw, bool SecondOrder>
-void ContactsOf<D, M>::contacts_2d(std::size_t lo, std::size_t hi, const Target<D>& t,
-                                   const PairContext<D>& c) {
-  const auto& s = *c.state;
-  const double dt = c.scene->dt, max_overlap = c.scene->max_overlap;
-  // No pair can overlap by more than max_overlap x its smaller radius without exceeding
-  // max_overlap x the smallest radius: one comparison screens almost every pair.
-  const double deep_screen = max_overlap * c.r_min;
-  const std::size_t nm = c.scene->materials.size();
-  const Vec<D>* x = s.x.data();
-  const Vec<D>* v = s.v.data();
-  const Spin<D>* omega = s.omega.data();
-  // The dashpots' velocities: predicted at the full step in the second-order scheme.
-  const Vec<D>* v_dash = SecondOrder ? c.v_full : v;
-  const Spin<D>* omega_dash = SecondOrder ? c.omega_full : omega;
-  // Pairs apart by less than this may come into contact within the step's time cell.
-  const double reach_screen = SecondOrder ? c.gap_screen : 0.0;
-  const double* radius = s.radius.data();
-  const double* inv_mass = s.inv_mass.data();
-  const double* inv_inertia = s.inv_inertia.data();
-  const int* material = s.material.data();
-  const Coef* laws = laws_.data();
-  // One parameter set (the common case, `OneLaw`): its law in a local, which no force
-  // write can alias, so it stays in registers.
-  const Coef law0 = laws_[0];
-  const bool dashpots = c.dashpots;
-  auto* entries = neighbors_.entries().data();
-  const Target<D> out = t;  // a local copy: its pointers stay in registers
-  double elastic = 0, dissipated = 0;
-  CoupleLoss couples;
-  // A 2-D pair's force -fn n + ft t on i at the common point, and its dashpot share (when
-  // `dash`), onto both elements: i turns by l_i ft and j by l_j ft (n x t = 1).
-  // (Generic, so that a 3-D instance never compiles its body.)
-  auto add_2d = [&out](int i, int j, const auto& g, const auto& f, bool dash) {
-    const Vec<D> on_i = force_on_i<double, D>(f, g.n);
-    auto& si = out.sum[i];
-    auto& sj = out.sum[j];
-    si.force += on_i;
-    sj.force -= on_i;
-    si.moment += g.li * f.ft;
-    sj.moment += g.lj * f.ft;
-    if constexpr (M::couples) si.moment += f.couple, sj.moment -= f.couple;
-    if (dash) {
-      const Vec<D> d = dashpot_on_i<double, D>(f, g.n);
-      const double dash_t = f.slip ? 0.0 : f.dash_t;
-      si.dashpot_force += d;
-      sj.dashpot_force -= d;
-      si.dashpot_moment += g.li * dash_t;
-      sj.dashpot_moment += g.lj * dash_t;
-      if constexpr (M::couples)
-        si.dashpot_moment += f.dash_couple, sj.dashpot_moment -= f.dash_couple;
-    }
-  };
-  // The spins, R*, m* and rolling inertia a model with kinematics reads.
-  auto inertia = [&](int i, int j, const Spin<D>* w) {
-    return pair_inertia<D>(w[i], w[j], radius[i], radius[j], inv_mass[i], inv_mass[j],
-                           inv_inertia[i], inv_inertia[j]);
-  };
-  // The first pair too deep (hi: none), named after the loop: keeping the entry index
-  // rather than the pair keeps i and j in plain integer registers.
-  std::size_t deep_at = hi;
-  double deep_overlap = 0;
-  for (std::size_t k = lo; k < hi; ++k) {
-    auto& e = entries[k];
-    const int i = e.i, j = e.j;
-    const double reach = radius[i] + radius[j];
-    const Vec<D> dx = x[j] - x[i];
-    const double d2 = dx.squaredNorm();
-    const Coef& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
-    if (d2 >= reach * reach) {
-      // Contact lost: the springs' stored energy is released.
-      if (M::holds(e.history)) release<M, D>(law, e.history, dissipated, couples);
-      if constexpr (SecondOrder && D == 2) {
-        // Apart now, but in contact for part of the time cell (just before the contact
-        // begins, just after it ends): the dashpots' share of that part.
-        const double outer = reach + reach_screen;
-        if (!dashpots || d2 >= outer * outer) continue;
-        auto g = law::frame_geometry<double, D>(dx, d2, radius[i], radius[j]);
-        const Vec<D> dvf = v_dash[j] - v_dash[i];
-        const double vnf = dvf.dot(g.n);
-        const double cell = contact_fractions(reach - g.d, vnf, 0.0, dt).cell;
-        if (cell == 0) continue;
-        law::relative_velocity(g, dvf, omega_dash[i], omega_dash[j]);
-        auto none = History::zero();
-        law::ContactMotion<double, D> m{0.0, g.vn, g.vt, 0.0, g.n};
-        if constexpr (M::kinematics) fill_inertia(m, inertia(i, j, omega_dash));
-        const auto f = M::evaluate(law, m, dt, law::Fractions<double>{cell, 0.0}, none);
-        book<true, M, D>(f, elastic, dissipated, couples);
-        add_2d(i, j, g, f, true);
-      }
-      continue;
-    }
-    {
-      // The pair frame: t = perp(n); the relative velocity at the common point is
-      // (v_j - v_i) - (w_j l_j + w_i l_i) t (law::relative_velocity).
-      const auto g = law::frame_of<double, D>(dx, d2, Vec<D>(v[j] - v[i]), omega[i], omega[j],
-                                              radius[i], radius[j]);
-      const double overlap = reach - g.d;
-      if (overlap > deep_screen && overlap > max_overlap * std::min(radius[i], radius[j]) &&
-          deep_at == hi)
-        deep_at = k, deep_overlap = overlap;
-      law::ContactForce<double, D> f;
-      if constexpr (SecondOrder) {
-        auto full = g;
-        law::relative_velocity(full, Vec<D>(v_dash[j] - v_dash[i]), omega_dash[i], omega_dash[j]);
-        // The onset within the step from the full-step normal velocity too: its O(dt^2)
-        // difference from the half-step one moves only a first increment, by O(dt^3).
-        const auto fr = contact_fractions(overlap, full.vn, full.vn, dt);
-        law::ContactMotion<double, D> m{overlap, full.vn, full.vt, g.vt, g.n};
-        if constexpr (M::kinematics) {
-          fill_inertia(m, inertia(i, j, omega_dash));
-          m.w_spring = omega[i] - omega[j];  // the springs grow at the half-step spins
-        }
-        f = M::evaluate(law, m, dt, law::Fractions<double>{fr.cell, fr.step}, e.history);
-      } else {
-        law::ContactMotion<double, D> m{overlap, g.vn, g.vt, g.vt, g.n};
-        if constexpr (M::kinematics) fill_inertia(m, inertia(i, j, omega));
-        f = M::evaluate(law, m, dt, law::Whole{}, e.history);
-      }
-      book<true, M, D>(f, elastic, dissipated, couples);
-      add_2d(i, j, g, f, dashpots);
-    }
-  }
-  if constexpr (Energy) t.tally->elastic_element += elastic;
-  t.tally->dissipated += dissipated;
-  if constexpr (M::couples) t.tally->couples.add(couples);
-  if (deep_at != hi && !t.deep->hit)
-    *t.deep = {true, entries[deep_at].i, entries[deep_at].j, deep_overlap};
-}
-
 // 3-D element-springs at contacts (the half-step scheme) for neighbour-list entries
 // [lo, hi), a block at a time: first the screen, which lists the entries in contact and
 // releases the tangential spring of a contact lost; then the law over the block's
@@ -219,16 +85,10 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
                                    const PairContext<D>& c) {
   if constexpr (D == 3) {
     const auto& s = *c.state;
-    const double dt = c.scene->dt, max_overlap = c.scene->max_overlap;
     const std::size_t nm = c.scene->materials.size();
-    const Vec<D>* x = s.x.data();
-    const Vec<D>* v = s.v.data();
-    const Spin<D>* omega = s.omega.data();
-    const double* radius = s.radius.data();
     const int* material = s.material.data();
     const Coef* laws = laws_.data();
     const Coef law0 = laws_[0];
-    const bool dashpots = c.dashpots;
     const bool lanes = c.simd;
     auto* entries = neighbors_.entries().data();
     const Target<D> out = t;
@@ -241,74 +101,48 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     std::uint32_t touching[kBlock], held[kBlock];
     simd::ContactLoop3<M> loop{};
     simd::Screen3<M> screen{};
-    if (lanes) {
-      contact_inputs(loop, out, Energy, OneLaw, c);
-      loop.touching = touching;
-      loop.none = hi;
-      screen.x = s.x.data()->data(), screen.radius = radius, screen.entries = entries;
-      screen.to = hi, screen.touching = touching, screen.held = held, screen.capacity = kBlock;
-    }
+    contact_inputs(loop, out, Energy, OneLaw, c);
+    loop.touching = touching;
+    loop.none = hi;
+    screen.x = s.x.data()->data(), screen.radius = s.radius.data(), screen.entries = entries;
+    screen.to = hi, screen.touching = touching, screen.held = held, screen.capacity = kBlock;
     const auto release = [&](auto& e) {
-      // Contact lost: the springs' stored energy is released.
+      // Contact lost: the springs' stored energy is released (summed apart, added at
+      // the end).
       const Coef& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
       edem::release<M, D>(law, e.history, released, couples);
     };
-    for (std::size_t k = lo; k < hi;) {
-      std::size_t n = 0;
+    // The springs of the entries the screen found apart that hold are released, in entry
+    // order.
+    const auto release_held = [&] {
+      for (std::size_t q = 0; q < screen.held_count; ++q)
+        if (auto& e = entries[held[q]]; M::holds(e.history)) release(e);
+      screen.held_count = 0;
+    };
+    for (screen.from = lo; screen.from < hi;) {
+      // A block: the screen on lanes as far as it goes, then on the lane of one to the
+      // block's end (kBlock entries in contact, or the list's end).
+      screen.count = 0, screen.held_count = 0;
       if (lanes) {
-        // The screen on lanes as far as it goes, then the one below to the block's end;
-        // the springs of the entries it found apart that hold are released in entry
-        // order first.
-        screen.from = k, screen.count = 0, screen.held_count = 0;
         c.lanes == 8 ? simd::screen_3d_avx512(screen) : simd::screen_3d_avx2(screen);
-        for (std::size_t q = 0; q < screen.held_count; ++q)
-          if (auto& e = entries[held[q]]; M::holds(e.history)) release(e);
-        k = screen.from, n = screen.count;
+        release_held();
       }
-      for (; k < hi && n < kBlock; ++k) {
-        auto& e = entries[k];
-        const double reach = radius[e.i] + radius[e.j];
-        // In contact unless d^2 >= reach^2 (a NaN distance counts as in contact).
-        const bool apart = (x[e.j] - x[e.i]).squaredNorm() >= reach * reach;
-        touching[n] = static_cast<std::uint32_t>(k);
-        n += apart ? 0 : 1;
-        if (apart && M::holds(e.history)) release(e);
+      while (screen.count < kBlock && screen.from < hi) {
+        simd::screen_3d_on<double>(screen);
+        release_held();
       }
-      if (lanes) {
-        loop.count = n;
-        loop.elastic = elastic, loop.dissipated = dissipated, loop.couples = couples;
-        loop.deep_at = deep_at, loop.deep_overlap = deep_overlap;
+      const std::size_t n = screen.count;
+      // The law over the block's touching entries: on lanes, or one at a time (the same
+      // loop on the lane of one).
+      loop.count = n;
+      loop.elastic = elastic, loop.dissipated = dissipated, loop.couples = couples;
+      loop.deep_at = deep_at, loop.deep_overlap = deep_overlap;
+      if (!lanes)
+        simd::contacts_3d_on<double>(loop);
+      else
         c.lanes == 8 ? simd::contacts_3d_avx512(loop) : simd::contacts_3d_avx2(loop);
-        elastic = loop.elastic, dissipated = loop.dissipated, couples = loop.couples;
-        deep_at = loop.deep_at, deep_overlap = loop.deep_overlap;
-        continue;
-      }
-      for (std::size_t m = 0; m < n; ++m) {
-        auto& e = entries[touching[m]];
-        const int i = e.i, j = e.j;
-        const Coef& law = OneLaw ? law0 : laws[material[i] * nm + material[j]];
-        const Vec<D> dx = x[j] - x[i];
-        const auto g = law::frame_of<double, D>(dx, dx.squaredNorm(), Vec<D>(v[j] - v[i]), omega[i],
-                                                omega[j], radius[i], radius[j]);
-        const double overlap = radius[i] + radius[j] - g.d;
-        if (overlap > max_overlap * std::min(radius[i], radius[j]) && deep_at == hi)
-          deep_at = touching[m], deep_overlap = overlap;
-        law::ContactMotion<double, D> motion{overlap, g.vn, g.vt, g.vt, g.n};
-        if constexpr (M::kinematics)
-          fill_inertia(motion,
-                       pair_inertia<D>(omega[i], omega[j], radius[i], radius[j], s.inv_mass[i],
-                                       s.inv_mass[j], s.inv_inertia[i], s.inv_inertia[j]));
-        const auto f = M::evaluate(law, motion, dt, law::Whole{}, e.history);
-        book<true, M, D>(f, elastic, dissipated, couples);
-        const PairFrame<D> frame{g.n, g.d, g.li, g.lj, g.vn, g.vt};
-        apply_pair(out, i, j, frame, force_on_i<double, D>(f, g.n));
-        if (dashpots) apply_dashpot(out, i, j, frame, dashpot_on_i<double, D>(f, g.n));
-        if constexpr (M::couples) {
-          out.sum[i].moment += f.couple, out.sum[j].moment -= f.couple;
-          if (dashpots)
-            out.sum[i].dashpot_moment += f.dash_couple, out.sum[j].dashpot_moment -= f.dash_couple;
-        }
-      }
+      elastic = loop.elastic, dissipated = loop.dissipated, couples = loop.couples;
+      deep_at = loop.deep_at, deep_overlap = loop.deep_overlap;
     }
     if constexpr (Energy) t.tally->elastic_element += elastic;
     t.tally->dissipated += dissipated;
@@ -391,19 +225,31 @@ void ContactsOf<D, M>::with_walls(std::size_t e0, std::size_t e1, const Target<D
   }
 }
 
-// The 2-D contact loop four entries at a time (engine/simd/contact_loops.hpp; the half-step
-// scheme): the scalar loop's operations and sums in its order, so the same bits. (3-D:
+// 2-D element-springs at contacts (every pair in reach, bonded or not: both kinds of spring
+// act on a pair at once, eq. 3), for neighbour-list entries [lo, hi), in the scene's
+// dashpot scheme (engine/simd/contact_loops.hpp): four entries at a time with the vector
+// loops, or one (the same loop on the lane of one), the same bits either way. (3-D:
 // contacts_3d.)
 template <int D, class M>
-void ContactsOf<D, M>::contacts_avx2(std::size_t lo, std::size_t hi, const Target<D>& t,
-                                     bool energy, bool one_law, const PairContext<D>& c) {
+void ContactsOf<D, M>::contacts_2d(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
+                                   bool one_law, const PairContext<D>& c) {
   if constexpr (D == 2) {
     if (lo == hi) return;
     simd::ContactLoop<M> loop;
     contact_inputs(loop, t, energy, one_law, c);
+    // No pair can overlap by more than max_overlap x its smaller radius without exceeding
+    // max_overlap x the smallest radius: one comparison screens almost every pair.
     loop.deep_screen = c.scene->max_overlap * c.r_min;
     loop.none = hi;
-    simd::contacts_avx2(lo, hi, loop);
+    loop.second_order = c.second_order;
+    if (c.second_order) {
+      loop.v_full = c.v_full->data(), loop.omega_full = c.omega_full;
+      loop.gap_screen = c.gap_screen;
+    }
+    if (c.simd)
+      simd::contacts_avx2(lo, hi, loop);
+    else
+      simd::contacts_2d_on<double>(lo, hi, loop);
     if (energy) t.tally->elastic_element += loop.elastic;
     t.tally->dissipated += loop.dissipated;
     if constexpr (M::couples) t.tally->couples.add(loop.couples);
@@ -425,21 +271,8 @@ void ContactsOf<D, M>::between_elements(std::size_t lo, std::size_t hi, const Ta
       one ? contacts_3d<true, true>(lo, hi, t, c) : contacts_3d<true, false>(lo, hi, t, c);
     else
       one ? contacts_3d<false, true>(lo, hi, t, c) : contacts_3d<false, false>(lo, hi, t, c);
-  } else if (c.simd && !c.second_order) {
-    contacts_avx2(lo, hi, t, energy, one, c);
-  } else if (c.second_order) {
-    if (energy)
-      one ? contacts_2d<true, true, true>(lo, hi, t, c)
-          : contacts_2d<true, false, true>(lo, hi, t, c);
-    else
-      one ? contacts_2d<false, true, true>(lo, hi, t, c)
-          : contacts_2d<false, false, true>(lo, hi, t, c);
-  } else if (energy) {
-    one ? contacts_2d<true, true, false>(lo, hi, t, c)
-        : contacts_2d<true, false, false>(lo, hi, t, c);
   } else {
-    one ? contacts_2d<false, true, false>(lo, hi, t, c)
-        : contacts_2d<false, false, false>(lo, hi, t, c);
+    contacts_2d(lo, hi, t, energy, one, c);
   }
 }
 

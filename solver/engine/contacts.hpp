@@ -2,10 +2,10 @@
 // coefficients per pair of materials, the Verlet list of pairs in reach with each
 // contact's history, the planar walls' histories and near lists, and the loops that
 // evaluate the contact law (model/laws/contact/element_spring.hpp) over them: 2-D and 3-D,
-// in the half-step and the second-order dashpot schemes, scalar or on lanes
-// (engine/simd/contact_loops.hpp; the same bits). The loops are written once over the
-// scene's contact model (ContactsOf<D, Model>); `Contacts` holds the one the scene's
-// contact_law names. Every model runs on lanes too (2-D: the half-step scheme).
+// in the half-step scheme the loops over lanes (engine/simd/contact_loops.hpp: one pair at
+// a time, or four or eight, the same bits), and the 2-D second-order scheme's loop. The
+// loops are written once over the scene's contact model (ContactsOf<D, Model>);
+// `Contacts` holds the one the scene's contact_law names.
 #pragma once
 
 #include <cstddef>
@@ -62,12 +62,11 @@ class ContactsOf {
   void restore(CheckpointReader& in, std::size_t elements);
 
  private:
-  template <bool Energy, bool OneLaw, bool SecondOrder>
-  void contacts_2d(std::size_t lo, std::size_t hi, const Target<D>& t, const PairContext<D>& c);
+  // The loops over lanes (of one, or the vector loops').
+  void contacts_2d(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_law,
+                   const PairContext<D>& c);
   template <bool Energy, bool OneLaw>
   void contacts_3d(std::size_t lo, std::size_t hi, const Target<D>& t, const PairContext<D>& c);
-  void contacts_avx2(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_law,
-                     const PairContext<D>& c);
   void contact_inputs(simd::ContactInputs<D, Model>& in, const Target<D>& t, bool energy,
                       bool one_law, const PairContext<D>& c);
 

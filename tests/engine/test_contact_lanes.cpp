@@ -1,5 +1,6 @@
-// Every contact model on lanes against the same model one pair at a time: the paper's law,
-// rolling resistance (elastic-plastic and constant), twisting (3-D) and Hertz-Mindlin,
+// Every contact model on lanes against the same model one pair at a time (the loop on the
+// lane of one): the paper's law, rolling resistance (elastic-plastic and constant),
+// twisting (3-D) and Hertz-Mindlin, in 2-D in both dashpot schemes,
 // with one law and with a law per lane (two materials, one without rolling friction or a
 // dashpot, so that the slots' masks split a group), 4 lanes and (3-D, where the processor
 // has AVX-512) 8, on one thread and two. The same bits are expected, the ledger's couple
@@ -98,6 +99,21 @@ bool has_lanes(int lanes) {
 TEST(ContactLanes, EveryModelOnFourLanesIsTheScalarLoopToTheBit2D) {
   if (!has_lanes(4)) GTEST_SKIP() << "this processor (or build) has no AVX2 kernels";
   expect_models_match(lattice_2d(), 400, 4);
+}
+
+TEST(ContactLanes, SecondOrderSchemeOnFourLanesIsTheScalarLoopToTheBit2D) {
+  // The second-order dashpot scheme: the dashpots at the full step, the contact's part of
+  // the time cell, and pairs just apart taking their dashpots' share.
+  if (!has_lanes(4)) GTEST_SKIP() << "this processor (or build) has no AVX2 kernels";
+  auto scene = lattice_2d();
+  scene.dashpots = Scene<2>::DashpotScheme::SecondOrder;
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE("paper's law, threads " + std::to_string(threads));
+    const auto e = test::expect_vector_loops_match(scene, 400, threads);
+    if (HasFatalFailure()) return;
+    EXPECT_GT(e.dissipated, 0.0);
+  }
+  expect_models_match(scene, 400, 4);
 }
 
 TEST(ContactLanes, EveryModelOnFourLanesIsTheScalarLoopToTheBit3D) {

@@ -1,10 +1,12 @@
-// The contact loops on lanes (L: a lane type, engine/simd/lanes_*.hpp, L::width pairs at
-// once), for every contact model M (element_spring.hpp): they gather each lane's pair,
-// run M and the pair frame on the lanes, and add the results into the sums lane by lane
-// in entry order, as the scalar loops (ContactsOf::contacts_2d, contacts_3d) add them.
+// The contact loops, written once over the lane type L (kWidth<L> pairs at once: F4 and F8,
+// engine/simd/lanes_avx2.hpp and lanes_avx512.hpp, in the vector units; `double`, the lane
+// of one, lanes_scalar.hpp, in the baseline unit, as the scalar loops), for every contact
+// model M (element_spring.hpp): the screen, the release of a contact lost, the deep-overlap
+// guard, the law, the couple and the scatter. They gather each lane's pair, run M and the
+// pair frame on the lanes, and add the results into the sums lane by lane in entry order.
 // They hold no arithmetic of their own: what they compute is the laws', in the laws'
-// operation order, so the bits are the scalar loops'. Included by a unit compiled for L's
-// instructions.
+// operation order, so every width gives the same bits. (The 2-D second-order scheme has
+// its own loop, ContactsOf::contacts_2d: pairs apart within the time cell take part.)
 #pragma once
 
 #include <cstddef>
@@ -13,6 +15,7 @@
 #include <type_traits>
 
 #include "engine/simd/kernels.hpp"
+#include "engine/simd/lanes_scalar.hpp"
 #include "model/laws/contact/element_spring.hpp"
 
 namespace edem::simd {
@@ -29,12 +32,12 @@ template <class L, class M, int D>
 template <class L, class M, int D>
 [[gnu::always_inline]] inline typename M::template Coef<L> lane_laws(const ContactInputs<D, M>& in,
                                                                      const int* is, const int* js) {
-  const double* p[L::width];
-  for (int m = 0; m < L::width; ++m)
+  const double* p[kWidth<L>];
+  for (int m = 0; m < kWidth<L>; ++m)
     p[m] = reinterpret_cast<const double*>(
         in.laws + (in.material[is[m]] * in.n_materials + in.material[js[m]]));
   return law::gather_fields<L, typename M::template Coef<L>>(
-      [&p](std::size_t k) { return L::Move::gather_field(p, k); });
+      [&p](std::size_t k) { return MoveOf<L>::gather_field(p, k); });
 }
 
 // The contact history of W entries as lanes: field k of the history is double k after
@@ -45,17 +48,20 @@ template <class Entry>
 }
 template <class L, class H>
 [[gnu::always_inline]] inline H gather_history(double* const* h) {
-  return law::gather_fields<L, H>([h](std::size_t k) { return L::Move::gather_field(h, k); });
+  if constexpr (kWidth<L> == 1)
+    return *reinterpret_cast<const H*>(h[0]);  // the entry's own history
+  else
+    return law::gather_fields<L, H>([h](std::size_t k) { return MoveOf<L>::gather_field(h, k); });
 }
 // A lane struct's fields (a history, a ledger term's lanes) stored once, to be read lane
 // by lane: put(m, h) writes lane m's fields to h.
 template <class L, class S>
 struct LaneFields {
   static constexpr std::size_t n = sizeof(S) / sizeof(L);
-  alignas(64) double v[n == 0 ? 1 : n][L::width];
+  alignas(64) double v[n == 0 ? 1 : n][kWidth<L>];
   [[gnu::always_inline]] void store(const S& lanes) {
     const L* f = reinterpret_cast<const L*>(&lanes);
-    for (std::size_t k = 0; k < n; ++k) L::Move::store(v[k], f[k]);
+    for (std::size_t k = 0; k < n; ++k) MoveOf<L>::store(v[k], f[k]);
   }
   [[gnu::always_inline]] void put(int m, double* h) const {
     for (std::size_t k = 0; k < n; ++k) h[k] = v[k][m];
@@ -73,7 +79,7 @@ template <class L, class M, int D>
                                                    const int* js, const law::Tan<L, D>& wi,
                                                    const law::Tan<L, D>& wj, const L& ri,
                                                    const L& rj) {
-  using Mv = typename L::Move;
+  using Mv = MoveOf<L>;
   if constexpr (M::kinematics)
     fill_pair_kinematics<L, D>(motion, wi, wj, ri, rj, Mv::gather(in.inv_mass, is),
                                Mv::gather(in.inv_mass, js), Mv::gather(in.inv_inertia, is),
@@ -91,11 +97,11 @@ struct CoupleLanes {
 };
 template <class L, int D>
 struct CoupleLanes<L, D, true> {
-  using Mv = typename L::Move;
-  typename Mv::Row4 wide[L::width];
-  typename Mv::Row2 pair[L::width];
-  alignas(64) double stored[L::width], slipped[L::width], rolling[L::width], twisting[L::width];
-  alignas(64) double moment[L::width];  // 2-D without dashpots: the couple alone
+  using Mv = MoveOf<L>;
+  typename Mv::Row4 wide[kWidth<L>]{};  // (set in one branch, read in the same one)
+  typename Mv::Row2 pair[kWidth<L>]{};
+  alignas(64) double stored[kWidth<L>], slipped[kWidth<L>], rolling[kWidth<L>], twisting[kWidth<L>];
+  alignas(64) double moment[kWidth<L>];  // 2-D without dashpots: the couple alone
   template <class F>
   [[gnu::always_inline]] void store(const F& f, bool dashpots) {
     Mv::store(stored, f.stored_couple), Mv::store(slipped, f.couple_slipped);
@@ -106,8 +112,8 @@ struct CoupleLanes<L, D, true> {
       else
         Mv::store(moment, f.couple);
     } else {
-      const auto dash =
-          select(L(dashpots ? 0.0 : 1.0) == L(0.0), f.dash_couple, law::LaneVec<L, 3>::Zero());
+      const auto dash = select(L(dashpots ? 0.0 : 1.0) == L(0.0), f.dash_couple,
+                               law::V<L, 3>(law::V<L, 3>::Zero()));
       Mv::records4(f.couple.x(), f.couple.y(), f.couple.z(), dash.x(), wide);
       Mv::records2(dash.y(), dash.z(), pair);
     }
@@ -140,24 +146,41 @@ struct CoupleLanes<L, D, true> {
   }
 };
 
-// Element-springs at entries [lo, hi), L::width a group (the 2-D half-step scheme). A last
-// group of fewer repeats its first entry in the lanes beyond, which are neither stored
-// nor scattered. Lanes apart release their springs' stored energy (and history), as the
-// scalar loop does, in entry order.
-template <class L, class M, bool Energy, bool OneLaw>
+// A history where m holds, zero elsewhere.
+template <class L, class H>
+[[gnu::always_inline]] inline H history_where(const law::Mask<L>& m, const H& h) {
+  if constexpr (kWidth<L> == 1) {
+    return m ? h : H::zero();
+  } else {
+    const L* f = reinterpret_cast<const L*>(&h);
+    return law::gather_fields<L, H>([&](std::size_t k) { return select(m, f[k], L(0.0)); });
+  }
+}
+
+// Element-springs at entries [lo, hi), L::width a group (2-D). A last group of fewer
+// repeats its first entry in the lanes beyond, which are neither stored nor scattered.
+// Lanes apart release their springs' stored energy (and history), in entry order. In the
+// second-order scheme (`SecondOrder`, eq. 3's dashpots at the full step) each dashpot is
+// weighted by the part of the step's time cell its contact spans (step_fractions), the
+// tangential spring's first increment by the part of the step, and a pair apart by less
+// than the gap screen but in contact within the cell has its dashpots' share of it (its
+// law at zero overlap and no history).
+template <class L, class M, bool Energy, bool OneLaw, bool SecondOrder>
 void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
   using Entry = typename ContactInputs<2, M>::Entry;
   using History = typename M::template History<L, 2>;
   using HistoryD = typename M::template History<double, 2>;
   using S = SumLayout<2>;
-  using Mv = typename L::Move;
-  constexpr int W = L::width;
+  using Mv = MoveOf<L>;
+  constexpr int W = kWidth<L>;
   static_assert(S::dashpot_force == S::force + 2 && S::dashpot_moment == S::moment + 1,
                 "a lane's force and dashpot force are one row, its moments a pair");
   const double *x = in.x, *v = in.v, *omega = in.omega, *radius = in.radius;
   double* sum = reinterpret_cast<double*>(in.sum);
   const L dt(in.dt), max_overlap(in.max_overlap), deep_screen(in.deep_screen);
   const bool dashpots = in.dashpots;
+  // Pairs apart by less than this may come into contact within the step's time cell.
+  const L reach_screen(SecondOrder ? in.gap_screen : 0.0);
   auto coef = one_law<L>(in);
   double elastic = 0, dissipated = 0;
   CoupleLoss couples;
@@ -166,7 +189,7 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
   auto group = [&](std::size_t k, auto full) __attribute__((always_inline)) {
     const int lanes = decltype(full)::value ? W : static_cast<int>(hi - k);
     Entry* base = in.entries + k;
-    __builtin_prefetch(base + 32, 0);
+    if constexpr (W > 1) __builtin_prefetch(base + 32, 0);
     int is[W], js[W];
     double* h[W];
     for (int m = 0; m < W; ++m) {
@@ -175,12 +198,20 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
     }
     const L ri = Mv::gather(radius, is), rj = Mv::gather(radius, js);
     const auto before = gather_history<L, History>(h);
-    const law::LaneVec<L, 2> dx = Mv::template row_differences<2>(x, is, js);
+    const law::V<L, 2> dx = Mv::template row_differences<2>(x, is, js);
     const L reach = ri + rj;
     const L d2 = law::dot(dx, dx);
     // In contact unless d2 >= reach^2 (a NaN distance counts as in contact, as there).
     const int lane_mask = (1 << lanes) - 1;
-    const int touching = bits(!(d2 >= reach * reach)) & lane_mask;
+    const auto touch = !(d2 >= reach * reach);
+    const int touching = bits(touch) & lane_mask;
+    // Second-order: lanes apart that may touch within the time cell (those whose cell
+    // fraction is 0 dropped below).
+    int near = 0;
+    if constexpr (SecondOrder) {
+      const L outer = reach + reach_screen;
+      if (dashpots) near = bits(!(d2 >= outer * outer)) & lane_mask & ~touching;
+    }
     // Lanes apart that held a spring: its stored energy released, its history cleared
     // (release<M, D>'s sums, lane by lane).
     const int held = bits(M::holds(before)) & lane_mask & ~touching;
@@ -199,12 +230,12 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
         clear_history<HistoryD>(h[m]);
       }
     };
-    if (touching == 0) {
+    if (touching == 0 && near == 0) {
       if (held != 0) release(held);
       return;
     }
     if constexpr (!OneLaw) coef = lane_laws<L>(in, is, js);
-    const law::LaneVec<L, 2> dv = Mv::template row_differences<2>(v, is, js);
+    const law::V<L, 2> dv = Mv::template row_differences<2>(v, is, js);
     const L wi = Mv::gather(omega, is), wj = Mv::gather(omega, js);
     const auto g = law::frame_of<L, 2>(dx, d2, dv, wi, wj, ri, rj);
     const L overlap = reach - g.d;
@@ -218,10 +249,31 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
         deep_at = k + m, deep_overlap = o[m];
       }
     }
-    auto history = before;
-    law::ContactMotion<L, 2> motion{overlap, g.vn, g.vt, g.vt, g.n};
-    fill_kinematics<L>(motion, in, is, js, wi, wj, ri, rj);
-    const auto f = M::evaluate(coef, motion, dt, law::Whole{}, history);
+    History history = before;
+    law::ContactForce<L, 2> f;
+    if constexpr (SecondOrder) {
+      // The dashpots at the full-step velocities; the springs at the half-step ones.
+      auto full = g;
+      const law::V<L, 2> dvf = Mv::template row_differences<2>(in.v_full, is, js);
+      const L wfi = Mv::gather(in.omega_full, is), wfj = Mv::gather(in.omega_full, js);
+      law::relative_velocity(full, dvf, wfi, wfj);
+      // The onset within the step from the full-step normal velocity too: its O(dt^2)
+      // difference from the half-step one moves only a first increment, by O(dt^3).
+      const auto fr = step_fractions<L>(overlap, full.vn, full.vn, dt);
+      near &= bits(fr.cell_ != L(0.0));
+      law::ContactMotion<L, 2> motion{select(touch, overlap, L(0.0)), full.vn, full.vt,
+                                      select(touch, g.vt, L(0.0)), g.n};
+      fill_kinematics<L>(motion, in, is, js, wfi, wfj, ri, rj);
+      if constexpr (M::kinematics)  // the springs grow at the half-step spins
+        motion.w_spring = select(touch, L(wi - wj), motion.w_spring);
+      history = history_where<L>(touch, before);
+      const law::Fractions<L> w{fr.cell_, select(touch, fr.step_, L(0.0))};
+      f = M::evaluate(coef, motion, dt, w, history);
+    } else {
+      law::ContactMotion<L, 2> motion{overlap, g.vn, g.vt, g.vt, g.n};
+      fill_kinematics<L>(motion, in, is, js, wi, wj, ri, rj);
+      f = M::evaluate(coef, motion, dt, law::Whole{}, history);
+    }
     alignas(64) double ea[W], eb[W], slipped[W], mi[W], mj[W];
     Mv::store(slipped, f.slipped);
     if constexpr (Energy) Mv::store(ea, f.stored_normal), Mv::store(eb, f.stored_tangential);
@@ -229,15 +281,15 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
     after.store(history);
     CoupleLanes<L, 2, M::couples> couple;
     couple.store(f, dashpots);
-    const law::LaneVec<L, 2> on = force_on_i<L, 2>(f, g.n);
+    const law::V<L, 2> on = force_on_i<L, 2>(f, g.n);
     const auto turns = law::turns_at_common_point<L>(g, f.ft);
     // With dashpots, each lane's (force, dashpot force) as one row and (moment, dashpot
     // moment) as a pair: ElementSum's layout, so a side takes two adds. Without, the force
     // as a pair and the moments alone.
-    typename Mv::Row4 row[W];
-    typename Mv::Row2 pair[W], turn_i[W], turn_j[W];
-    if (dashpots) {
-      const law::LaneVec<L, 2> q = dashpot_on_i<L, 2>(f, g.n);
+    typename Mv::Row4 row[W]{};  // (set in one branch, read in the same one)
+    typename Mv::Row2 pair[W]{}, turn_i[W]{}, turn_j[W]{};
+    if (dashpots) {  // (a pair near but apart has only its dashpots: with dashpots on)
+      const law::V<L, 2> q = dashpot_on_i<L, 2>(f, g.n);
       const auto dash = law::turns_at_common_point<L>(g, select(f.slip, L(0.0), f.dash_t));
       Mv::records4(on.x(), on.y(), q.x(), q.y(), row);
       Mv::records2(turns.i, dash.i, turn_i);
@@ -249,15 +301,16 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
     }
     // Lane by lane in entry order, as the scalar loop adds them (book, add_2d).
     for (int m = 0; m < lanes; ++m) {
-      if (!(touching >> m & 1)) {
+      const bool touches = touching >> m & 1;
+      if (!touches) {
         if (held >> m & 1) release(1 << m);
-        continue;
+        if (!(near >> m & 1)) continue;
       }
       if constexpr (Energy) elastic += ea[m];
       dissipated += slipped[m];  // +0 while sticking: the sum's bits are unchanged
       if constexpr (Energy) elastic += eb[m];
       if constexpr (M::couples) couple.template book<Energy>(m, elastic, dissipated, couples);
-      after.put(m, h[m]);
+      if (touches) after.put(m, h[m]);
       double* si = sum + S::size * is[m];
       double* sj = sum + S::size * js[m];
       if (dashpots) {
@@ -296,9 +349,10 @@ void contact_loop_3d(ContactLoop3<M>& in) {
   using Entry = typename ContactInputs<3, M>::Entry;
   using History = typename M::template History<L, 3>;
   using S = SumLayout<3>;
-  using Mv = typename L::Move;
-  constexpr int W = L::width;
-  constexpr bool kRecord = sizeof(Entry) == 4 * sizeof(double);
+  using Mv = MoveOf<L>;
+  constexpr int W = kWidth<L>;
+  // (On the lane of one, every history is moved as it is.)
+  constexpr bool kRecord = kWidth < L >> 1 && sizeof(Entry) == 4 * sizeof(double);
   static_assert(S::size == 12 && S::force == 0 && S::dashpot_force == 3 && S::moment == 6 &&
                     S::dashpot_moment == 9,
                 "a sum is three records of 4 doubles");
@@ -337,24 +391,26 @@ void contact_loop_3d(ContactLoop3<M>& in) {
       is[m] = e->i, js[m] = e->j;
     }
     if constexpr (!OneLaw) coef = lane_laws<L>(in, is, js);
-    const law::LaneVec<L, 3> dx = Mv::template row_differences<3>(x, is, js);
-    const law::LaneVec<L, 3> dv = Mv::template row_differences<3>(v, is, js);
+    const law::V<L, 3> dx = Mv::template row_differences<3>(x, is, js);
+    const law::V<L, 3> dv = Mv::template row_differences<3>(v, is, js);
     // A record whole: (i and j, the history); the first lane passes i and j through
     // untouched.
     L rows[4];
-    History history;
+    History copy;
+    History& history =
+        kWidth<L> == 1 ? *reinterpret_cast<History*>(history_of(in.entries + r.ks[0])) : copy;
     if constexpr (kRecord) {
       Mv::load_records4(r.ent, rows);
-      std::memcpy(&history, rows + 1, sizeof(history));
+      std::memcpy(static_cast<void*>(&history), rows + 1, sizeof(history));
     } else {
       double* h[W];
       for (int m = 0; m < W; ++m) h[m] = history_of(in.entries + r.ks[m]);
-      history = gather_history<L, History>(h);
+      if constexpr (kWidth < L >> 1) history = gather_history<L, History>(h);
     }
     const L ri = Mv::gather(radius, is), rj = Mv::gather(radius, js);
     const L reach = ri + rj;
-    const law::LaneVec<L, 3> wi = Mv::template rows_of<3>(omega, is);
-    const law::LaneVec<L, 3> wj = Mv::template rows_of<3>(omega, js);
+    const law::V<L, 3> wi = Mv::template rows_of<3>(omega, is);
+    const law::V<L, 3> wj = Mv::template rows_of<3>(omega, js);
     const auto g = law::frame_of<L, 3>(dx, law::dot(dx, dx), dv, wi, wj, ri, rj);
     const L overlap = reach - g.d;
     r.deep = bits(overlap > max_overlap * min(ri, rj)) & ((1 << lanes) - 1);
@@ -367,9 +423,9 @@ void contact_loop_3d(ContactLoop3<M>& in) {
     if constexpr (M::couples) r.couple.store(f, dashpots);
     // On i: the force at the common point, and the dashpots' share (without dashpots
     // their sums stay zero: the kicks do not read them).
-    const law::LaneVec<L, 3> o = force_on_i<L, 3>(f, g.n);
-    const law::LaneVec<L, 3> q =
-        select(dash_on, dashpot_on_i<L, 3>(f, g.n), law::LaneVec<L, 3>::Zero());
+    const law::V<L, 3> o = force_on_i<L, 3>(f, g.n);
+    const law::V<L, 3> q =
+        select(dash_on, dashpot_on_i<L, 3>(f, g.n), law::V<L, 3>(law::V<L, 3>::Zero()));
     const auto turn = law::turns_at_common_point<L>(g, o);
     const auto dash = law::turns_at_common_point<L>(g, q);
     // Each lane's rows of ElementSum<3> (force, dashpot force, moment, dashpot moment):
@@ -385,7 +441,7 @@ void contact_loop_3d(ContactLoop3<M>& in) {
       std::memcpy(fields, &history, sizeof(fields));
       Mv::records4(rows[0], fields[0], fields[1], fields[2], r.out);
     } else {
-      r.after.store(history);
+      if constexpr (kWidth < L >> 1) r.after.store(history);
     }
   };
   auto scatter = [&](const Group& r) __attribute__((always_inline)) {
@@ -402,7 +458,7 @@ void contact_loop_3d(ContactLoop3<M>& in) {
       if constexpr (M::couples) r.couple.template book<Energy>(m, elastic, dissipated, couples);
       if constexpr (kRecord)
         Mv::put(r.ent[m], r.out[m]);
-      else
+      else if constexpr (kWidth<L> > 1)
         r.after.put(m, history_of(in.entries + r.ks[m]));
       double* si = sum + S::size * r.is[m];
       double* sj = sum + S::size * r.js[m];
@@ -443,8 +499,8 @@ template <class Entry>
 template <class L, class M>
 void screen_3d_on(Screen3<M>& in) {
   using Entry = typename ContactInputs<3, M>::Entry;
-  using Mv = typename L::Move;
-  constexpr int W = L::width;
+  using Mv = MoveOf<L>;
+  constexpr int W = kWidth<L>;
   constexpr bool kRecord = sizeof(Entry) == 4 * sizeof(double);
   static_assert(offsetof(Entry, history) == 8 && sizeof(Entry) % sizeof(double) == 0,
                 "an entry is i and j, then the history, in doubles");
@@ -455,7 +511,7 @@ void screen_3d_on(Screen3<M>& in) {
     int is[W], js[W];
     for (int m = 0; m < W; ++m) is[m] = e[m].i, js[m] = e[m].j;
     const L reach = Mv::gather(radius, is) + Mv::gather(radius, js);
-    const law::LaneVec<L, 3> dx = Mv::template row_differences<3>(x, is, js);
+    const law::V<L, 3> dx = Mv::template row_differences<3>(x, is, js);
     const int apart = bits(law::dot(dx, dx) >= reach * reach);
     int with_history = 0;
     if constexpr (kRecord) {
@@ -481,14 +537,19 @@ void contacts_3d_on(ContactLoop3<M>& loop) {
                  : contact_loop_3d<L, M, false, false>(loop);
 }
 // The 2-D loop for the run's flags.
+template <class L, class M, bool SecondOrder>
+void contacts_2d_in(std::size_t lo, std::size_t hi, ContactLoop<M>& loop) {
+  if (loop.energy)
+    loop.one_law ? contact_loop_2d<L, M, true, true, SecondOrder>(lo, hi, loop)
+                 : contact_loop_2d<L, M, true, false, SecondOrder>(lo, hi, loop);
+  else
+    loop.one_law ? contact_loop_2d<L, M, false, true, SecondOrder>(lo, hi, loop)
+                 : contact_loop_2d<L, M, false, false, SecondOrder>(lo, hi, loop);
+}
 template <class L, class M>
 void contacts_2d_on(std::size_t lo, std::size_t hi, ContactLoop<M>& loop) {
-  if (loop.energy)
-    loop.one_law ? contact_loop_2d<L, M, true, true>(lo, hi, loop)
-                 : contact_loop_2d<L, M, true, false>(lo, hi, loop);
-  else
-    loop.one_law ? contact_loop_2d<L, M, false, true>(lo, hi, loop)
-                 : contact_loop_2d<L, M, false, false>(lo, hi, loop);
+  loop.second_order ? contacts_2d_in<L, M, true>(lo, hi, loop)
+                    : contacts_2d_in<L, M, false>(lo, hi, loop);
 }
 
 }  // namespace

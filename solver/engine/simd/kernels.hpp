@@ -106,10 +106,15 @@ struct ContactInputs {
   double deep_overlap;
 };
 
-// The 2-D contact loop over entries [lo, hi) (ContactsOf::contacts_2d).
+// The 2-D contact loop over entries [lo, hi) (ContactsOf::contacts_2d), in either dashpot
+// scheme: the second-order one reads the full-step velocities (v_full: 2 an element,
+// omega_full: 1) and takes in the pairs apart by less than gap_screen.
 template <class M>
 struct ContactLoop : ContactInputs<2, M> {
   double deep_screen;
+  bool second_order;
+  const double *v_full, *omega_full;
+  double gap_screen;
 };
 
 // The 3-D contact law over one block of touching entries (ContactsOf::contacts_3d has

@@ -182,14 +182,23 @@ template <class T, int D>
 struct ContactFractions {
   double cell = 1, step = 1;
 };
+// One number or lanes (a select of each branch's value: std::clamp's order).
+template <class T>
+[[gnu::always_inline]] inline law::Fractions<T> step_fractions(const T& overlap, const T& vn_full,
+                                                               const T& vn_half, const T& dt) {
+  using law::abs, law::max, law::min, law::select;
+  const T rate = abs(vn_full) * dt;  // overlap change over one step
+  const T cell = select(overlap < T(0.5) * rate,
+                        T(min(max(T(T(0.5) + overlap / rate), T(0.0)), T(1.0))), T(1.0));
+  const T before = overlap + vn_half * dt;  // the overlap at t - dt
+  const T step = select(before < T(0.0),
+                        select(overlap > T(0.0), T(overlap / (overlap - before)), T(0.0)), T(1.0));
+  return {cell, step};
+}
 inline ContactFractions contact_fractions(double overlap, double vn_full, double vn_half,
                                           double dt) {
-  ContactFractions c;
-  const double rate = std::abs(vn_full) * dt;  // overlap change over one step
-  if (overlap < 0.5 * rate) c.cell = std::clamp(0.5 + overlap / rate, 0.0, 1.0);
-  const double before = overlap + vn_half * dt;  // the overlap at t - dt
-  if (before < 0) c.step = overlap > 0 ? overlap / (overlap - before) : 0.0;
-  return c;
+  const auto f = step_fractions(overlap, vn_full, vn_half, dt);
+  return {f.cell_, f.step_};
 }
 
 // What the law on PairFrames reads besides them, for a model with kinematics
