@@ -98,19 +98,17 @@ struct CoupleLanes {
 template <class L, int D>
 struct CoupleLanes<L, D, true> {
   using Mv = MoveOf<L>;
-  typename Mv::Row4 wide[kWidth<L>]{};  // (set in one branch, read in the same one)
-  typename Mv::Row2 pair[kWidth<L>]{};
+  typename Mv::Row4 wide[kWidth<L>];
+  typename Mv::Row2 pair[kWidth<L>];
   alignas(64) double stored[kWidth<L>], slipped[kWidth<L>], rolling[kWidth<L>], twisting[kWidth<L>];
-  alignas(64) double moment[kWidth<L>];  // 2-D without dashpots: the couple alone
+  alignas(64) double moment[kWidth<L>];  // 2-D: the couple alone (without dashpots)
   template <class F>
   [[gnu::always_inline]] void store(const F& f, bool dashpots) {
     Mv::store(stored, f.stored_couple), Mv::store(slipped, f.couple_slipped);
     Mv::store(rolling, f.rolling_lost), Mv::store(twisting, f.twisting_lost);
     if constexpr (D == 2) {
-      if (dashpots)
-        Mv::records2(f.couple, f.dash_couple, pair);
-      else
-        Mv::store(moment, f.couple);
+      Mv::records2(f.couple, f.dash_couple, pair);
+      Mv::store(moment, f.couple);
     } else {
       const auto dash = select(L(dashpots ? 0.0 : 1.0) == L(0.0), f.dash_couple,
                                law::V<L, 3>(law::V<L, 3>::Zero()));
@@ -118,11 +116,12 @@ struct CoupleLanes<L, D, true> {
       Mv::records2(dash.y(), dash.z(), pair);
     }
   }
-  // Lane m's couple onto the sums of i (si) and j (sj), after its force's turns.
-  template <class S>
-  [[gnu::always_inline]] void scatter(int m, double* si, double* sj, bool dashpots) const {
+  // Lane m's couple onto the sums of i (si) and j (sj), after its force's turns (2-D: with
+  // the dashpots' share when `Dash`; 3-D always, zero without dashpots).
+  template <class S, bool Dash = true>
+  [[gnu::always_inline]] void scatter(int m, double* si, double* sj) const {
     if constexpr (D == 2) {
-      if (dashpots) {
+      if constexpr (Dash) {
         Mv::add(si + S::moment, pair[m]);
         Mv::sub(sj + S::moment, pair[m]);
       } else {
@@ -283,48 +282,58 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
     couple.store(f, dashpots);
     const law::V<L, 2> on = force_on_i<L, 2>(f, g.n);
     const auto turns = law::turns_at_common_point<L>(g, f.ft);
-    // With dashpots, each lane's (force, dashpot force) as one row and (moment, dashpot
-    // moment) as a pair: ElementSum's layout, so a side takes two adds. Without, the force
-    // as a pair and the moments alone.
-    typename Mv::Row4 row[W]{};  // (set in one branch, read in the same one)
-    typename Mv::Row2 pair[W]{}, turn_i[W]{}, turn_j[W]{};
-    if (dashpots) {  // (a pair near but apart has only its dashpots: with dashpots on)
-      const law::V<L, 2> q = dashpot_on_i<L, 2>(f, g.n);
-      const auto dash = law::turns_at_common_point<L>(g, select(f.slip, L(0.0), f.dash_t));
-      Mv::records4(on.x(), on.y(), q.x(), q.y(), row);
-      Mv::records2(turns.i, dash.i, turn_i);
-      Mv::records2(turns.j, dash.j, turn_j);
-    } else {
-      Mv::records2(on.x(), on.y(), pair);
-      Mv::store(mi, turns.i);
-      Mv::store(mj, turns.j);
-    }
-    // Lane by lane in entry order, as the scalar loop adds them (book, add_2d).
-    for (int m = 0; m < lanes; ++m) {
+    // Lane m's ledger terms and history, in entry order as the scalar loop books them
+    // (book); false for a lane that takes no part (apart, its spring released).
+    auto lane_terms = [&](int m) __attribute__((always_inline)) {
       const bool touches = touching >> m & 1;
       if (!touches) {
         if (held >> m & 1) release(1 << m);
-        if (!(near >> m & 1)) continue;
+        if (!(near >> m & 1)) return false;
       }
       if constexpr (Energy) elastic += ea[m];
       dissipated += slipped[m];  // +0 while sticking: the sum's bits are unchanged
       if constexpr (Energy) elastic += eb[m];
       if constexpr (M::couples) couple.template book<Energy>(m, elastic, dissipated, couples);
       if (touches) after.put(m, h[m]);
-      double* si = sum + S::size * is[m];
-      double* sj = sum + S::size * js[m];
-      if (dashpots) {
+      return true;
+    };
+    if (dashpots) {
+      // Each lane's (force, dashpot force) as one row and (moment, dashpot moment) as a
+      // pair: ElementSum's layout, so a side takes two adds. (A pair near but apart has
+      // its dashpots only: the second-order scheme with dashpots on.)
+      const law::V<L, 2> q = dashpot_on_i<L, 2>(f, g.n);
+      const auto dash = law::turns_at_common_point<L>(g, select(f.slip, L(0.0), f.dash_t));
+      typename Mv::Row4 row[W];
+      typename Mv::Row2 turn_i[W], turn_j[W];
+      Mv::records4(on.x(), on.y(), q.x(), q.y(), row);
+      Mv::records2(turns.i, dash.i, turn_i);
+      Mv::records2(turns.j, dash.j, turn_j);
+      for (int m = 0; m < lanes; ++m) {
+        if (!lane_terms(m)) continue;
+        double* si = sum + S::size * is[m];
+        double* sj = sum + S::size * js[m];
         Mv::add(si + S::force, row[m]);
         Mv::add(si + S::moment, turn_i[m]);
         Mv::sub(sj + S::force, row[m]);
         Mv::add(sj + S::moment, turn_j[m]);
-      } else {
+        if constexpr (M::couples) couple.template scatter<S, true>(m, si, sj);
+      }
+    } else {
+      // The force as a pair, the moments alone.
+      typename Mv::Row2 pair[W];
+      Mv::records2(on.x(), on.y(), pair);
+      Mv::store(mi, turns.i);
+      Mv::store(mj, turns.j);
+      for (int m = 0; m < lanes; ++m) {
+        if (!lane_terms(m)) continue;
+        double* si = sum + S::size * is[m];
+        double* sj = sum + S::size * js[m];
         Mv::add(si + S::force, pair[m]);
         Mv::sub(sj + S::force, pair[m]);
         si[S::moment] += mi[m];
         sj[S::moment] += mj[m];
+        if constexpr (M::couples) couple.template scatter<S, false>(m, si, sj);
       }
-      if constexpr (M::couples) couple.template scatter<S>(m, si, sj, dashpots);
     }
   };
   const std::size_t end = lo + (hi - lo) / W * W;
@@ -401,7 +410,7 @@ void contact_loop_3d(ContactLoop3<M>& in) {
         kWidth<L> == 1 ? *reinterpret_cast<History*>(history_of(in.entries + r.ks[0])) : copy;
     if constexpr (kRecord) {
       Mv::load_records4(r.ent, rows);
-      std::memcpy(static_cast<void*>(&history), rows + 1, sizeof(history));
+      history.tangential.ft = {rows[1], rows[2], rows[3]};
     } else {
       double* h[W];
       for (int m = 0; m < W; ++m) h[m] = history_of(in.entries + r.ks[m]);
@@ -437,9 +446,8 @@ void contact_loop_3d(ContactLoop3<M>& in) {
     Mv::records4(turn.j.z(), dash.j.x(), dash.j.y(), dash.j.z(), r.cj);
     // The new histories: a record with each entry's i and j, or the fields.
     if constexpr (kRecord) {
-      L fields[3];
-      std::memcpy(fields, &history, sizeof(fields));
-      Mv::records4(rows[0], fields[0], fields[1], fields[2], r.out);
+      const auto& ft = history.tangential.ft;
+      Mv::records4(rows[0], ft.x(), ft.y(), ft.z(), r.out);
     } else {
       if constexpr (kWidth < L >> 1) r.after.store(history);
     }
@@ -468,7 +476,7 @@ void contact_loop_3d(ContactLoop3<M>& in) {
       Mv::sub(sj, r.ai[m]);
       Mv::add(sj + 4, r.bj[m]);
       Mv::add(sj + 8, r.cj[m]);
-      if constexpr (M::couples) r.couple.template scatter<S>(m, si, sj, dashpots);
+      if constexpr (M::couples) r.couple.template scatter<S>(m, si, sj);
     }
   };
   Group a;
