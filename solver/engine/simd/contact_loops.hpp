@@ -297,6 +297,11 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
       if (touches) after.put(m, h[m]);
       return true;
     };
+    // Each lane taking part, in entry order: add(m, lane m's sums of i and of j).
+    auto each_lane = [&](auto&& add) __attribute__((always_inline)) {
+      for (int m = 0; m < lanes; ++m)
+        if (lane_terms(m)) add(m, sum + S::size * is[m], sum + S::size * js[m]);
+    };
     if (dashpots) {
       // Each lane's (force, dashpot force) as one row and (moment, dashpot moment) as a
       // pair: ElementSum's layout, so a side takes two adds. (A pair near but apart has
@@ -308,32 +313,26 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
       Mv::records4(on.x(), on.y(), q.x(), q.y(), row);
       Mv::records2(turns.i, dash.i, turn_i);
       Mv::records2(turns.j, dash.j, turn_j);
-      for (int m = 0; m < lanes; ++m) {
-        if (!lane_terms(m)) continue;
-        double* si = sum + S::size * is[m];
-        double* sj = sum + S::size * js[m];
+      each_lane([&](int m, double* si, double* sj) __attribute__((always_inline)) {
         Mv::add(si + S::force, row[m]);
         Mv::add(si + S::moment, turn_i[m]);
         Mv::sub(sj + S::force, row[m]);
         Mv::add(sj + S::moment, turn_j[m]);
         if constexpr (M::couples) couple.template scatter<S, true>(m, si, sj);
-      }
+      });
     } else {
       // The force as a pair, the moments alone.
       typename Mv::Row2 pair[W];
       Mv::records2(on.x(), on.y(), pair);
       Mv::store(mi, turns.i);
       Mv::store(mj, turns.j);
-      for (int m = 0; m < lanes; ++m) {
-        if (!lane_terms(m)) continue;
-        double* si = sum + S::size * is[m];
-        double* sj = sum + S::size * js[m];
+      each_lane([&](int m, double* si, double* sj) __attribute__((always_inline)) {
         Mv::add(si + S::force, pair[m]);
         Mv::sub(sj + S::force, pair[m]);
         si[S::moment] += mi[m];
         sj[S::moment] += mj[m];
         if constexpr (M::couples) couple.template scatter<S, false>(m, si, sj);
-      }
+      });
     }
   };
   const std::size_t end = lo + (hi - lo) / W * W;
