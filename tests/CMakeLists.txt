@@ -6,6 +6,7 @@ add_executable(edem_tests
   model/test_contact.cpp
   model/test_coulomb.cpp
   model/test_critical_step.cpp
+  model/test_adhesion.cpp
   model/test_granular.cpp
   model/test_pore_spring.cpp
   model/test_rotational_bond.cpp

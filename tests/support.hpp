@@ -40,6 +40,13 @@ inline Scene<2> scene_from(const std::string& yaml, const std::vector<std::strin
   return parse_scene(yaml, "test.yaml", set);
 }
 
+// A number as YAML, to the last bit.
+inline std::string yaml_number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;

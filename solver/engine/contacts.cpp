@@ -364,11 +364,10 @@ void ContactsOf<D, M>::restore(CheckpointReader& in, std::size_t n) {
   for (auto& near : wall_near_) in.vec(near, n);
 }
 
-template class ContactsOf<2, ElementSpring>;
-template class ContactsOf<3, ElementSpring>;
-template class ContactsOf<2, RollingSpring>;
-template class ContactsOf<3, RollingSpring>;
-template class ContactsOf<2, HertzSpring>;
-template class ContactsOf<3, HertzSpring>;
+#define EDEM_CONTACTS(M)           \
+  template class ContactsOf<2, M>; \
+  template class ContactsOf<3, M>;
+EDEM_FOR_EACH_CONTACT_MODEL(EDEM_CONTACTS)
+#undef EDEM_CONTACTS
 
 }  // namespace edem

@@ -144,7 +144,7 @@ class Contacts {
 
  private:
   using Impl = std::variant<ContactsOf<D, ElementSpring>, ContactsOf<D, RollingSpring>,
-                            ContactsOf<D, HertzSpring>>;
+                            ContactsOf<D, HertzSpring>, ContactsOf<D, AdhesiveHertzSpring>>;
   Impl impl_;
 };
 

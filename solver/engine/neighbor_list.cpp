@@ -24,11 +24,11 @@ void NeighborList<D, History>::build(const State<D>& s, double skin,
   ++builds_;
 }
 
-template class NeighborList<2>;
-template class NeighborList<3>;
-template class NeighborList<2, RollingSpring::History<double, 2>>;
-template class NeighborList<3, RollingSpring::History<double, 3>>;
-template class NeighborList<2, HertzSpring::History<double, 2>>;
-template class NeighborList<3, HertzSpring::History<double, 3>>;
+// Each contact model's history (element_spring.hpp).
+#define EDEM_NEIGHBORS(M)                                \
+  template class NeighborList<2, M::History<double, 2>>; \
+  template class NeighborList<3, M::History<double, 3>>;
+EDEM_FOR_EACH_CONTACT_MODEL(EDEM_NEIGHBORS)
+#undef EDEM_NEIGHBORS
 
 }  // namespace edem

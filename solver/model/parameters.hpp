@@ -18,8 +18,9 @@ enum class ParameterKind { Number, Flag, NumberOrAuto };
 // The contact-law options a key belongs to (Scene::ContactLaw::features): a key with
 // `law` 0 belongs to every law; otherwise only a scene whose law has one of its bits takes
 // it (a rolling key on a scene without a rolling slot is an error).
-inline constexpr int kLawLinear = 1, kLawHertz = 2, kLawRolling = 4, kLawTwisting = 8;
-inline constexpr int kLawAll = kLawLinear | kLawHertz | kLawRolling | kLawTwisting;
+inline constexpr int kLawLinear = 1, kLawHertz = 2, kLawRolling = 4, kLawTwisting = 8,
+                     kLawAdhesion = 16;
+inline constexpr int kLawAll = kLawLinear | kLawHertz | kLawRolling | kLawTwisting | kLawAdhesion;
 
 template <class T>
 struct ParameterKey {

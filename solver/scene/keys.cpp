@@ -37,6 +37,7 @@ void rows(std::ostream& out, const std::string& prefix,
                       : k.law == kLawHertz    ? "hertz"
                       : k.law == kLawRolling  ? "rolling"
                       : k.law == kLawTwisting ? "twisting"
+                      : k.law == kLawAdhesion ? "adhesion"
                                               : "any";
     out << "| `" << prefix << k.name << "` | " << (*k.unit ? k.unit : "-") << " | " << allowed
         << " | " << value << " | " << dims << " | " << law << " | " << doc << " |\n";

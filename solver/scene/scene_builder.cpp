@@ -111,6 +111,10 @@ void SceneBuilder<D>::read_contact_law() {
   }
   if (D == 2 && cl.options.twisting)
     in.fail(n["twisting"], "contact_law.twisting", "a 2-D contact has no twisting (3-D only)");
+  if (cl.options.adhesion != law::LawOptions::Adhesion::Off &&
+      cl.normal != ContactLaw::Normal::Hertz)
+    in.fail(n["adhesion"], "contact_law.adhesion",
+            "dmt and sjkr are adhesion on the Hertz contact: they need contact_law.normal: hertz");
   if (const auto v = n["expected_overlap"]) {
     cl.expected_overlap = in.number(v, "contact_law.expected_overlap");
     if (!(cl.expected_overlap > 0 && cl.expected_overlap < 1))

@@ -21,7 +21,7 @@ using test::kScenes;
 
 // The model variants of the slots benchmark (bench_settling.cpp's set_slots): 1 rolling
 // elastic-plastic (3-D: with twisting), 2 rolling constant, 3 Hertz-Mindlin, 4 Hertz with
-// rolling (3-D: and twisting).
+// rolling (3-D: and twisting); 5 and 6 Hertz with adhesion, dmt and sjkr.
 template <int D>
 void set_model(Scene<D>& scene, int variant, bool mixed) {
   using Rolling = law::LawOptions::Rolling;
@@ -31,9 +31,12 @@ void set_model(Scene<D>& scene, int variant, bool mixed) {
                                                        : Rolling::Off;
   law.options.twisting = D == 3 && (variant == 1 || variant == 4);
   if (variant >= 3) law.normal = ContactLaw::Normal::Hertz;
+  if (variant == 5) law.options.adhesion = law::LawOptions::Adhesion::Dmt;
+  if (variant == 6) law.options.adhesion = law::LawOptions::Adhesion::Sjkr;
   for (auto& m : scene.materials) {
     m.mu_r = 0.1;
     m.youngs_modulus = 1.0e8, m.poisson_ratio = 0.3, m.restitution = 0.5;
+    m.gamma = 0.05, m.k_c = 1.0e3;
   }
   if (!mixed) return;
   // A second material on every third element: no rolling friction, no Hertz dashpot
@@ -41,12 +44,13 @@ void set_model(Scene<D>& scene, int variant, bool mixed) {
   Material other = scene.materials[0];
   other.name = "other";
   other.mu_r = 0, other.restitution = 1, other.mu = 0.3, other.k_en *= 0.7, other.k_es *= 0.7;
-  other.youngs_modulus = 0.6e8;
+  other.youngs_modulus = 0.6e8, other.gamma = 0, other.k_c = 0;
   scene.materials.push_back(other);
   const int id = static_cast<int>(scene.materials.size()) - 1;
   for (std::size_t k = 0; k < scene.elements.size(); k += 3) scene.elements[k].material = id;
 }
-const char* kVariant[] = {"paper", "rolling", "rolling constant", "hertz", "hertz rolling"};
+const char* kVariant[] = {"paper",         "rolling",     "rolling constant", "hertz",
+                          "hertz rolling", "hertz + dmt", "hertz + sjkr"};
 
 // A lattice thrown sideways and spun element by element: contacts made, lost, sliding
 // and rolling.
@@ -72,7 +76,7 @@ Scene<3> lattice_3d() {
 
 template <int D>
 void expect_models_match(const Scene<D>& base, int steps, int lanes) {
-  for (int variant = 1; variant <= 4; ++variant)
+  for (int variant = 1; variant <= 6; ++variant)
     for (bool mixed : {false, true})
       for (int threads : {1, 2}) {
         SCOPED_TRACE(std::string(kVariant[variant]) + (mixed ? ", two materials" : "") +
@@ -85,7 +89,7 @@ void expect_models_match(const Scene<D>& base, int steps, int lanes) {
         // energy.
         EXPECT_GT(e.elastic_element, 0.0);
         EXPECT_GT(e.dissipated, 0.0);
-        if (variant != 3) EXPECT_GT(e.dissipated_rolling, 0.0);
+        if (variant != 3 && variant < 5) EXPECT_GT(e.dissipated_rolling, 0.0);
         if (D == 3 && (variant == 1 || variant == 4)) EXPECT_GT(e.dissipated_twisting, 0.0);
       }
 }

@@ -35,7 +35,7 @@ constexpr double inertia_ratio() {
   return D == 2 ? 0.5 : 0.4;
 }
 
-std::string yaml_number(double x);
+using test::yaml_number;
 
 // One element resting on the floor (y = 0 in 2-D, z = 0 in 3-D) under gravity tilted by
 // theta (downslope +x), at its static overlap, with the rolling slot elastic_plastic.
@@ -68,13 +68,6 @@ materials:
          "}\n";
   }
   return s;
-}
-
-// A number as YAML, to the last bit.
-std::string yaml_number(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
 }
 
 template <int D>

@@ -116,6 +116,8 @@ struct LawOptions {
   enum class Rolling { Off, Constant, ElasticPlastic };
   Rolling rolling = Rolling::Off;
   bool twisting = false;
+  enum class Adhesion { Off, Dmt, Sjkr };
+  Adhesion adhesion = Adhesion::Off;
   bool no_tension = false;
 };
 
@@ -123,13 +125,17 @@ struct LawOptions {
 template <class S, class T>
 inline constexpr std::size_t fields_of = sizeof(S) / sizeof(T);
 
-template <class Normal, class Damping, class Tangential, class Rolling, class Twisting>
+struct NoAdhesion;
+template <class Normal, class Damping, class Tangential, class Rolling, class Twisting,
+          class Adhesion = NoAdhesion>
 struct ContactModel {
-  using Slots = std::tuple<Normal, Damping, Tangential, Rolling, Twisting>;
+  using Slots = std::tuple<Normal, Damping, Tangential, Rolling, Twisting, Adhesion>;
   // Whether the pair carries couples (the loops apply them), and whether the slots read
   // the motion's R*, m*, spins and rolling inertia (the loops fill them).
   static constexpr bool couples = Rolling::couples || Twisting::couples;
-  static constexpr bool kinematics = couples || Normal::kinematics || Damping::kinematics;
+  static constexpr bool adheres = !std::is_same_v<Adhesion, NoAdhesion>;
+  static constexpr bool kinematics =
+      couples || Normal::kinematics || Damping::kinematics || adheres;
 
   template <class T>
   struct Coef {
@@ -138,6 +144,7 @@ struct ContactModel {
     [[no_unique_address]] typename Tangential::template Coef<T> tangential;
     [[no_unique_address]] typename Rolling::template Coef<T> rolling;
     [[no_unique_address]] typename Twisting::template Coef<T> twisting;
+    [[no_unique_address]] typename Adhesion::template Coef<T> adhesion;
     T pull;  // 1: the normal dashpot may pull (full), 0: no tension (LawOptions)
   };
   template <class T, int D>
@@ -156,7 +163,8 @@ struct ContactModel {
   template <class P>
   static Coef<double> between(const P& a, const P& b, const LawOptions& o = {}) {
     return {Normal::between(a, b),     Damping::between(a, b),     Tangential::between(a, b),
-            Rolling::between(a, b, o), Twisting::between(a, b, o), o.no_tension ? 0.0 : 1.0};
+            Rolling::between(a, b, o), Twisting::between(a, b, o), Adhesion::between(a, b, o),
+            o.no_tension ? 0.0 : 1.0};
   }
 
   // The law at one contact (or W at once): the normal spring and its dashpot, then the
@@ -182,6 +190,10 @@ struct ContactModel {
     out.dash_n = select(c.pull == T(0.0), min(out.dash_n, spring), out.dash_n);
     out.fn = spring - out.dash_n;
     out.stored_normal = Normal::energy(c.normal, k);
+    if constexpr (adheres) {  // the pull, and its potential with the spring's energy
+      out.fn = out.fn - Adhesion::force(c.adhesion, k);
+      out.stored_normal = out.stored_normal + Adhesion::energy(c.adhesion, k);
+    }
     if constexpr (couples) Normal::tangent(c.normal, k, out);
     Tangential::evaluate(c.tangential, k, out.fn, dt, w, h.tangential, out);
     if constexpr (couples) Tangential::tangent(c.tangential, out);
@@ -224,7 +236,7 @@ struct ContactModel {
   template <class P>
   static bool damped(const P& m, const LawOptions& o) {
     return Damping::damps(m, o) || Tangential::damps(m, o) || Rolling::damps(m, o) ||
-           Twisting::damps(m, o);
+           Twisting::damps(m, o) || Adhesion::damps(m, o);
   }
 
   // The normal spring's tangent stiffness at an overlap (a servo wall's gain, walls.hpp).

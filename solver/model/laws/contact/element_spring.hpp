@@ -18,6 +18,7 @@
 
 #include "core/geometry.hpp"
 #include "model/energy.hpp"
+#include "model/laws/contact/adhesion.hpp"
 #include "model/laws/contact/contact_model.hpp"
 #include "model/laws/contact/coulomb_friction.hpp"
 #include "model/laws/contact/hertz_mindlin.hpp"
@@ -37,9 +38,14 @@ using RollingSpring =
                       law::RollingResistance, law::TwistingResistance>;
 using HertzSpring = law::ContactModel<law::HertzNormal, law::TsujiDamping, law::MindlinFriction,
                                       law::RollingResistance, law::TwistingResistance>;
+// Hertz-Mindlin with adhesion (contact_law.adhesion: dmt or sjkr).
+using AdhesiveHertzSpring =
+    law::ContactModel<law::HertzNormal, law::TsujiDamping, law::MindlinFriction,
+                      law::RollingResistance, law::TwistingResistance, law::Adhesion>;
 // X(model) for each model above: where every model is instantiated (the pair loops, the
 // vector units), the list is this one.
-#define EDEM_FOR_EACH_CONTACT_MODEL(X) X(ElementSpring) X(RollingSpring) X(HertzSpring)
+#define EDEM_FOR_EACH_CONTACT_MODEL(X) \
+  X(ElementSpring) X(RollingSpring) X(HertzSpring) X(AdhesiveHertzSpring)
 // A pair of materials' coefficients, and a contact's history (the paper's model).
 using ContactCoef = ElementSpring::Coef<double>;
 template <int D>
@@ -57,7 +63,7 @@ struct SlotSet {
 };
 using ContactSlots = SlotSet<law::LinearNormal, law::ViscousDamping, law::CoulombFriction,
                              law::HertzNormal, law::TsujiDamping, law::MindlinFriction,
-                             law::RollingResistance, law::TwistingResistance>;
+                             law::RollingResistance, law::TwistingResistance, law::Adhesion>;
 using ContactParams = ContactSlots::Params;
 inline constexpr auto kContactKeys = ContactSlots::keys;
 // Every model's slots are in the set (or off).
@@ -66,7 +72,7 @@ inline constexpr bool kSlotsDeclared = []<class... S>(std::tuple<S...>*) {
   return ((ContactSlots::holds<S> || std::is_base_of_v<law::SlotOff<S>, S>)&&...);
 }(static_cast<typename M::Slots*>(nullptr));
 static_assert(kSlotsDeclared<ElementSpring> && kSlotsDeclared<RollingSpring> &&
-              kSlotsDeclared<HertzSpring>);
+              kSlotsDeclared<HertzSpring> && kSlotsDeclared<AdhesiveHertzSpring>);
 
 // A scene's contact law (its `contact_law` section): the normal-tangential pair (the
 // paper's linear springs, or Hertz-Mindlin), the rolling and twisting slots, and the
@@ -81,7 +87,8 @@ struct ContactLaw {
   int features() const {
     return (normal == Normal::Hertz ? kLawHertz : kLawLinear) |
            (options.rolling != law::LawOptions::Rolling::Off ? kLawRolling : 0) |
-           (options.twisting ? kLawTwisting : 0);
+           (options.twisting ? kLawTwisting : 0) |
+           (options.adhesion != law::LawOptions::Adhesion::Off ? kLawAdhesion : 0);
   }
   // The paper's model: nothing beyond it asked for.
   bool paper() const { return features() == kLawLinear; }
@@ -105,7 +112,7 @@ struct LawChoice {
     return n;
   }
 };
-inline constexpr std::array<LawChoice, 4> kLawChoices{{
+inline constexpr std::array<LawChoice, 5> kLawChoices{{
     {"normal",
      {"linear", "hertz", nullptr},
      [](const ContactLaw& l) { return static_cast<int>(l.normal); },
@@ -122,6 +129,10 @@ inline constexpr std::array<LawChoice, 4> kLawChoices{{
      {"off", "marshall", nullptr},
      [](const ContactLaw& l) { return l.options.twisting ? 1 : 0; },
      [](ContactLaw& l, int k) { l.options.twisting = k == 1; }},
+    {"adhesion",
+     {"off", "dmt", "sjkr"},
+     [](const ContactLaw& l) { return static_cast<int>(l.options.adhesion); },
+     [](ContactLaw& l, int k) { l.options.adhesion = static_cast<law::LawOptions::Adhesion>(k); }},
 }};
 // contact_law's keys: the choices', then expected_overlap.
 inline std::vector<const char*> contact_law_keys() {
@@ -134,7 +145,11 @@ inline std::vector<const char*> contact_law_keys() {
 // f(std::type_identity<Model>{}) with the scene's model.
 template <class F>
 decltype(auto) with_contact_model(const ContactLaw& law, F&& f) {
-  if (law.normal == ContactLaw::Normal::Hertz) return f(std::type_identity<HertzSpring>{});
+  if (law.normal == ContactLaw::Normal::Hertz) {
+    if (law.options.adhesion != law::LawOptions::Adhesion::Off)
+      return f(std::type_identity<AdhesiveHertzSpring>{});
+    return f(std::type_identity<HertzSpring>{});
+  }
   if (!law.paper()) return f(std::type_identity<RollingSpring>{});
   return f(std::type_identity<ElementSpring>{});
 }

@@ -54,5 +54,6 @@ struct SlotOff {
 };
 struct NoRolling : SlotOff<NoRolling> {};
 struct NoTwisting : SlotOff<NoTwisting> {};
+struct NoAdhesion : SlotOff<NoAdhesion> {};
 
 }  // namespace edem::law
