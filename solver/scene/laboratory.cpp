@@ -32,96 +32,8 @@ void SceneBuilder<D>::read_moving_walls() {
       in.fail(n["name"], key + ".name", "another moving wall is named '" + w.name + "'");
     if (w.name.empty() || w.name.find_first_of(", \t\"") != std::string::npos)
       in.fail(n["name"], key + ".name", "must be a non-empty name without commas or spaces");
-    if (bool(n["planar_wall"]) == bool(n["group"]))
-      in.fail(n, key, "must name either 'planar_wall' (an index) or 'group' (of wall elements)");
-    if (const auto p = n["planar_wall"]) {
-      const auto k = in.integer(p, key + ".planar_wall");
-      if (k < 0 || k >= static_cast<std::int64_t>(scene.planar_walls.size()))
-        in.fail(p, key + ".planar_wall",
-                "must be an index into planar_walls (0 to " +
-                    std::to_string(static_cast<long>(scene.planar_walls.size()) - 1) + ")");
-      w.planar_wall = static_cast<int>(k);
-      for (const auto& other : walls)
-        if (other.planar_wall == w.planar_wall)
-          in.fail(p, key + ".planar_wall", "planar wall already moved by '" + other.name + "'");
-    } else {
-      w.group = group_ref(n["group"], key + ".group");
-      int members = 0;
-      for (const auto& e : scene.elements) {
-        if (e.group != w.group) continue;
-        ++members;
-        if (!e.wall)
-          in.fail(n["group"], key + ".group",
-                  "element " + std::to_string(e.id) +
-                      " of the group is not a wall element (wall: true): a moving wall moves "
-                      "wall elements only");
-      }
-      if (members == 0) in.fail(n["group"], key + ".group", "the group has no elements");
-      for (const auto& other : walls)
-        if (other.group == w.group)
-          in.fail(n["group"], key + ".group", "group already moved by '" + other.name + "'");
-    }
-    if (const auto d = n["direction"]) {
-      w.direction = in.template vec<D>(d, key + ".direction");
-      if (w.direction.norm() == 0) in.fail(d, key + ".direction", "must not be zero");
-      w.direction.normalize();
-    } else if (w.planar_wall >= 0 &&
-               scene.planar_walls[w.planar_wall].kind == PlanarWall<D>::Kind::Plane) {
-      w.direction = scene.planar_walls[w.planar_wall].normal;
-    } else {
-      in.fail(n, key + ".direction",
-              "is required (the unit vector from the wall into the sample; a plane's default "
-              "is its normal)");
-    }
-    if (bool(n["velocity"]) == bool(n["servo"]))
-      in.fail(n, key, "must give either 'velocity' (m/s, or a table [[t, v], ...]) or 'servo'");
-    if (const auto v = n["velocity"]) {
-      if (v.IsScalar()) {
-        w.drive = MovingWall<D>::Drive::Velocity;
-        w.velocity = in.number(v, key + ".velocity");
-      } else {
-        in.expect_list(v, key + ".velocity");
-        if (v.size() == 0) in.fail(v, key + ".velocity", "a table needs at least one [t, v] row");
-        w.drive = MovingWall<D>::Drive::Table;
-        for (std::size_t q = 0; q < v.size(); ++q) {
-          const std::string rk = key + ".velocity[" + std::to_string(q) + "]";
-          if (!v[q].IsSequence() || v[q].size() != 2) in.fail(v[q], rk, "must be [t, v]");
-          const double t = in.number(v[q][0], rk + "[0]");
-          if (!w.table.empty() && t <= w.table.back().first)
-            in.fail(v[q][0], rk + "[0]", "times must increase down the table");
-          w.table.emplace_back(t, in.number(v[q][1], rk + "[1]"));
-        }
-      }
-    } else {
-      const auto s = n["servo"];
-      const std::string sk = key + ".servo";
-      in.only_keys(s, sk, {"stress", "gain_factor", "gain", "max_speed"});
-      w.drive = MovingWall<D>::Drive::Servo;
-      if (!s["stress"])
-        in.fail(s, sk + ".stress", "is required (the target stress, Pa, compression positive)");
-      w.stress = in.number(s["stress"], sk + ".stress");
-      // A planar wall only pushes (a contact): it cannot hold a tension, and its servo
-      // would chase the target away from the sample without a word.
-      if (w.stress < 0 && w.planar_wall >= 0)
-        in.fail(s["stress"], sk + ".stress",
-                "is a tension (< 0), which a planar wall cannot hold: it only pushes; pull "
-                "through a group of wall elements bonded to the sample (pore_springs)");
-      if (s["gain"] && s["gain_factor"])
-        in.fail(s, sk, "give either 'gain' (m/(s Pa)) or 'gain_factor', not both");
-      if (s["gain"]) {
-        w.gain = in.positive(s, sk, "gain");
-        w.gain_factor = 0;
-      } else {
-        w.gain_factor = in.number_or(s, sk, "gain_factor", 0.5);
-        if (w.gain_factor <= 0 || w.gain_factor > kMaxGainFactor) {
-          std::ostringstream msg;
-          msg << "must be in (0, " << kMaxGainFactor
-              << "]: above 1 the servo overshoots its target every step, above 2 it diverges";
-          in.fail(s["gain_factor"], sk + ".gain_factor", msg.str());
-        }
-      }
-      w.max_speed = in.positive(s, sk, "max_speed");
-    }
+    read_wall_body(n, key, w);
+    read_wall_drive(n, key, w);
     if (bool(n["area"]) == bool(n["span"]))
       in.fail(n, key,
               std::string("must give either 'area' (") +
@@ -131,7 +43,117 @@ void SceneBuilder<D>::read_moving_walls() {
     spans.push_back(n["span"]);
     walls.push_back(w);
   });
-  // Spans: D - 1 pairs of opposite moving walls.
+  read_wall_spans(spans);
+}
+
+// What a moving wall moves (a planar wall, or a group of wall elements), and its direction.
+template <int D>
+void SceneBuilder<D>::read_wall_body(const YAML::Node& n, const std::string& key,
+                                     MovingWall<D>& w) {
+  const auto& walls = scene.moving_walls;
+  if (bool(n["planar_wall"]) == bool(n["group"]))
+    in.fail(n, key, "must name either 'planar_wall' (an index) or 'group' (of wall elements)");
+  if (const auto p = n["planar_wall"]) {
+    const auto k = in.integer(p, key + ".planar_wall");
+    if (k < 0 || k >= static_cast<std::int64_t>(scene.planar_walls.size()))
+      in.fail(p, key + ".planar_wall",
+              "must be an index into planar_walls (0 to " +
+                  std::to_string(static_cast<long>(scene.planar_walls.size()) - 1) + ")");
+    w.planar_wall = static_cast<int>(k);
+    for (const auto& other : walls)
+      if (other.planar_wall == w.planar_wall)
+        in.fail(p, key + ".planar_wall", "planar wall already moved by '" + other.name + "'");
+  } else {
+    w.group = group_ref(n["group"], key + ".group");
+    int members = 0;
+    for (const auto& e : scene.elements) {
+      if (e.group != w.group) continue;
+      ++members;
+      if (!e.wall)
+        in.fail(n["group"], key + ".group",
+                "element " + std::to_string(e.id) +
+                    " of the group is not a wall element (wall: true): a moving wall moves "
+                    "wall elements only");
+    }
+    if (members == 0) in.fail(n["group"], key + ".group", "the group has no elements");
+    for (const auto& other : walls)
+      if (other.group == w.group)
+        in.fail(n["group"], key + ".group", "group already moved by '" + other.name + "'");
+  }
+  if (const auto d = n["direction"]) {
+    w.direction = in.template vec<D>(d, key + ".direction");
+    if (w.direction.norm() == 0) in.fail(d, key + ".direction", "must not be zero");
+    w.direction.normalize();
+  } else if (w.planar_wall >= 0 &&
+             scene.planar_walls[w.planar_wall].kind == PlanarWall<D>::Kind::Plane) {
+    w.direction = scene.planar_walls[w.planar_wall].normal;
+  } else {
+    in.fail(n, key + ".direction",
+            "is required (the unit vector from the wall into the sample; a plane's default "
+            "is its normal)");
+  }
+}
+
+// How it moves: a velocity, a table of velocities, or a servo on a stress.
+template <int D>
+void SceneBuilder<D>::read_wall_drive(const YAML::Node& n, const std::string& key,
+                                      MovingWall<D>& w) {
+  if (bool(n["velocity"]) == bool(n["servo"]))
+    in.fail(n, key, "must give either 'velocity' (m/s, or a table [[t, v], ...]) or 'servo'");
+  if (const auto v = n["velocity"]) {
+    if (v.IsScalar()) {
+      w.drive = MovingWall<D>::Drive::Velocity;
+      w.velocity = in.number(v, key + ".velocity");
+    } else {
+      in.expect_list(v, key + ".velocity");
+      if (v.size() == 0) in.fail(v, key + ".velocity", "a table needs at least one [t, v] row");
+      w.drive = MovingWall<D>::Drive::Table;
+      for (std::size_t q = 0; q < v.size(); ++q) {
+        const std::string rk = key + ".velocity[" + std::to_string(q) + "]";
+        if (!v[q].IsSequence() || v[q].size() != 2) in.fail(v[q], rk, "must be [t, v]");
+        const double t = in.number(v[q][0], rk + "[0]");
+        if (!w.table.empty() && t <= w.table.back().first)
+          in.fail(v[q][0], rk + "[0]", "times must increase down the table");
+        w.table.emplace_back(t, in.number(v[q][1], rk + "[1]"));
+      }
+    }
+  } else {
+    const auto s = n["servo"];
+    const std::string sk = key + ".servo";
+    in.only_keys(s, sk, {"stress", "gain_factor", "gain", "max_speed"});
+    w.drive = MovingWall<D>::Drive::Servo;
+    if (!s["stress"])
+      in.fail(s, sk + ".stress", "is required (the target stress, Pa, compression positive)");
+    w.stress = in.number(s["stress"], sk + ".stress");
+    // A planar wall only pushes (a contact): it cannot hold a tension, and its servo
+    // would chase the target away from the sample without a word.
+    if (w.stress < 0 && w.planar_wall >= 0)
+      in.fail(s["stress"], sk + ".stress",
+              "is a tension (< 0), which a planar wall cannot hold: it only pushes; pull "
+              "through a group of wall elements bonded to the sample (pore_springs)");
+    if (s["gain"] && s["gain_factor"])
+      in.fail(s, sk, "give either 'gain' (m/(s Pa)) or 'gain_factor', not both");
+    if (s["gain"]) {
+      w.gain = in.positive(s, sk, "gain");
+      w.gain_factor = 0;
+    } else {
+      w.gain_factor = in.number_or(s, sk, "gain_factor", 0.5);
+      if (w.gain_factor <= 0 || w.gain_factor > kMaxGainFactor) {
+        std::ostringstream msg;
+        msg << "must be in (0, " << kMaxGainFactor
+            << "]: above 1 the servo overshoots its target every step, above 2 it diverges";
+        in.fail(s["gain_factor"], sk + ".gain_factor", msg.str());
+      }
+    }
+    w.max_speed = in.positive(s, sk, "max_speed");
+  }
+}
+
+// Each wall's spans: D - 1 pairs of opposite moving walls across it, read once every
+// wall's name is known.
+template <int D>
+void SceneBuilder<D>::read_wall_spans(const std::vector<YAML::Node>& spans) {
+  auto& walls = scene.moving_walls;
   auto wall_ref = [&](const YAML::Node& n, const std::string& key) {
     const int k = index_by_name(walls, in.text(n, key));
     if (k < 0) in.fail(n, key, "no moving wall named '" + n.Scalar() + "'" + there_are(walls));

@@ -293,6 +293,9 @@ class SceneBuilder {
   void check_elements();
   void read_planar_walls();
   void read_moving_walls();  // laboratory.cpp
+  void read_wall_body(const YAML::Node& n, const std::string& key, MovingWall<D>& w);
+  void read_wall_drive(const YAML::Node& n, const std::string& key, MovingWall<D>& w);
+  void read_wall_spans(const std::vector<YAML::Node>& spans);
   void read_measurement();
   void read_pore_spring_rules();
   void read_loads();
