@@ -320,6 +320,117 @@ int run_any(const RunArgs& a, bool threads_given) {
       edem::resolve_any_scene_text(c.options.resolved_yaml, c.options.scene_path, a.overrides));
 }
 
+// A positive simulated time, said in words (CLI11's PositiveNumber prints the range of a
+// double).
+CLI::Validator positive_time() {
+  return CLI::Validator(
+      [](std::string& s) {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(s, &used);
+          if (used == s.size() && v > 0 && std::isfinite(v)) return std::string();
+        } catch (const std::exception&) {
+        }
+        return "must be a positive time in simulated seconds (got '" + s + "')";
+      },
+      "SECONDS > 0");
+}
+
+// `edem check`'s arguments and options.
+struct CheckArgs {
+  std::string scene;
+  std::vector<std::string> overrides;
+  bool exact_step = false;
+};
+CLI::App* add_check(CLI::App& app, CheckArgs& a) {
+  auto* cmd = app.add_subcommand(
+      "check",
+      "Validate a scene; print element, wall and pore-spring counts, masses and the "
+      "critical time step.\nExample: edem check configs/examples/settling.yaml");
+  cmd->add_option("scene", a.scene, "Scene YAML file")->required();
+  cmd->add_option("--set", a.overrides, "Override a scene value: key.path=value (YAML)");
+  cmd->add_flag("--exact-step", a.exact_step,
+                "Also compute the exact critical step of the linearised set-up system "
+                "(dense eigenvalues; up to 4,000 degrees of freedom)");
+  return cmd;
+}
+
+// `edem run`'s arguments and options; `threads_opt` is --threads (given or not).
+CLI::App* add_run(CLI::App& app, RunArgs& ra, CLI::Option*& threads_opt) {
+  auto* run_cmd = app.add_subcommand(
+      "run",
+      "Run a scene and write its outputs (series.csv, frames.csv, breaks.csv, metrics.csv,\n"
+      "cdes.csv, elements.csv, pore_springs.csv, scene.resolved.yaml, summary.json) into\n"
+      "--out. SIGINT/SIGTERM write a checkpoint and the outputs so far (stopped.json) and\n"
+      "stop; --resume continues.\n"
+      "Examples:\n"
+      "  edem run configs/examples/settling.yaml --out results/settling\n"
+      "  edem run configs/scenes/fig10_irregular.yaml --out r/f10 --checkpoint-every 0.5\n"
+      "  edem run --resume r/f10");
+  run_cmd->add_option("scene", ra.scene, "Scene YAML file");
+  auto* out_opt = run_cmd->add_option("--out", ra.out, "Output directory (created if absent)");
+  run_cmd->add_option("--set", ra.overrides,
+                      "Override a scene value: key.path=value, value in YAML, e.g. "
+                      "--set pore_spring_sets.inside.beta=1.2 (repeatable)");
+  run_cmd->add_flag("--quiet,-q", ra.quiet, "Print nothing but errors");
+  threads_opt =
+      run_cmd
+          ->add_option("--threads,-t", ra.threads,
+                       "Threads for the force and integration loops (outputs are identical for "
+                       "a given count; they differ in the last bits between counts)")
+          ->check(CLI::Range(1, 256));
+  run_cmd
+      ->add_option("--checkpoint-every", ra.checkpoint_every,
+                   "Write a checkpoint (DIR/checkpoint/) every this many simulated seconds")
+      ->check(positive_time());
+  run_cmd
+      ->add_option("--stop-at", ra.stop_at,
+                   "Stop at this simulated time: a checkpoint, and the outputs so far with "
+                   "stopped.json in place of summary.json")
+      ->check(positive_time());
+  run_cmd->add_flag("--final-checkpoint", ra.final_checkpoint,
+                    "Keep the finished run's state in DIR/checkpoint/, so that a later stage can "
+                    "continue it (--resume DIR --set time.end=...)");
+  run_cmd->add_flag("--overwrite", ra.overwrite,
+                    "Remove an earlier run's outputs from DIR (default: move them to "
+                    "DIR/previous/)");
+  auto* resume_opt = run_cmd->add_option(
+      "--resume", ra.resume,
+      "Continue the run checkpointed in this output directory (scene, overrides and thread "
+      "count come from the checkpoint; --set changes what may change between stages: a later "
+      "time.end, loads, coefficients, outputs)");
+  resume_opt->excludes(out_opt);
+  run_cmd->callback([&] {
+    if (ra.resume.empty() && (ra.scene.empty() || ra.out.empty()))
+      throw CLI::ValidationError("run", "needs SCENE and --out DIR, or --resume DIR");
+    if (!ra.resume.empty() && !ra.scene.empty())
+      throw CLI::ValidationError("--resume", "takes no SCENE: it comes from the checkpoint");
+  });
+
+  return run_cmd;
+}
+
+// f() with the exit codes of its failures: bad input 2, a signal 128 + its number, an
+// unstable run 3 (no outputs written), anything else 1.
+template <class F>
+int with_exit_codes(F&& f) {
+  try {
+    return f();
+  } catch (const edem::ConfigError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return edem::kExitBadInput;
+  } catch (const edem::Interrupted& e) {
+    std::cerr << "edem: " << e.what() << "\n";
+    return 128 + e.signal();
+  } catch (const edem::StabilityError& e) {
+    std::cerr << "error: " << e.what() << " (no outputs written)\n";
+    return edem::kExitUnstable;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -340,34 +451,8 @@ int main(int argc, char** argv) {
                                         (edem::kBuildInfo.git_dirty ? ", modified" : "") + "; " +
                                         edem::kBuildInfo.compiler + ", " +
                                         edem::kBuildInfo.build_type + ")");
-  // A positive simulated time, said in words (CLI11's PositiveNumber prints the range of a
-  // double).
-  const CLI::Validator positive_time(
-      [](std::string& s) {
-        try {
-          std::size_t used = 0;
-          const double v = std::stod(s, &used);
-          if (used == s.size() && v > 0 && std::isfinite(v)) return std::string();
-        } catch (const std::exception&) {
-        }
-        return "must be a positive time in simulated seconds (got '" + s + "')";
-      },
-      "SECONDS > 0");
-
-  std::string scene_path;
-  std::vector<std::string> overrides;
-
-  auto* check_cmd = app.add_subcommand(
-      "check",
-      "Validate a scene; print element, wall and pore-spring counts, masses and the "
-      "critical time step.\nExample: edem check configs/examples/settling.yaml");
-  check_cmd->add_option("scene", scene_path, "Scene YAML file")->required();
-  check_cmd->add_option("--set", overrides, "Override a scene value: key.path=value (YAML)");
-  bool exact_step = false;
-  check_cmd->add_flag("--exact-step", exact_step,
-                      "Also compute the exact critical step of the linearised set-up system "
-                      "(dense eigenvalues; up to 4,000 degrees of freedom)");
-
+  CheckArgs ca;
+  auto* check_cmd = add_check(app, ca);
   auto* keys_cmd = app.add_subcommand(
       "keys",
       "Print every parameter of the laws a scene's materials and pore_spring_sets take: key,\n"
@@ -375,55 +460,8 @@ int main(int argc, char** argv) {
       "the keys of each of the scene's own sections (time, output, moving_walls[], ...).");
 
   RunArgs ra;
-  auto* run_cmd = app.add_subcommand(
-      "run",
-      "Run a scene and write its outputs (series.csv, frames.csv, breaks.csv, metrics.csv,\n"
-      "cdes.csv, elements.csv, pore_springs.csv, scene.resolved.yaml, summary.json) into\n"
-      "--out. SIGINT/SIGTERM write a checkpoint and the outputs so far (stopped.json) and\n"
-      "stop; --resume continues.\n"
-      "Examples:\n"
-      "  edem run configs/examples/settling.yaml --out results/settling\n"
-      "  edem run configs/scenes/fig10_irregular.yaml --out r/f10 --checkpoint-every 0.5\n"
-      "  edem run --resume r/f10");
-  run_cmd->add_option("scene", ra.scene, "Scene YAML file");
-  auto* out_opt = run_cmd->add_option("--out", ra.out, "Output directory (created if absent)");
-  run_cmd->add_option("--set", ra.overrides,
-                      "Override a scene value: key.path=value, value in YAML, e.g. "
-                      "--set pore_spring_sets.inside.beta=1.2 (repeatable)");
-  run_cmd->add_flag("--quiet,-q", ra.quiet, "Print nothing but errors");
-  auto* threads_opt =
-      run_cmd
-          ->add_option("--threads,-t", ra.threads,
-                       "Threads for the force and integration loops (outputs are identical for "
-                       "a given count; they differ in the last bits between counts)")
-          ->check(CLI::Range(1, 256));
-  run_cmd
-      ->add_option("--checkpoint-every", ra.checkpoint_every,
-                   "Write a checkpoint (DIR/checkpoint/) every this many simulated seconds")
-      ->check(positive_time);
-  run_cmd
-      ->add_option("--stop-at", ra.stop_at,
-                   "Stop at this simulated time: a checkpoint, and the outputs so far with "
-                   "stopped.json in place of summary.json")
-      ->check(positive_time);
-  run_cmd->add_flag("--final-checkpoint", ra.final_checkpoint,
-                    "Keep the finished run's state in DIR/checkpoint/, so that a later stage can "
-                    "continue it (--resume DIR --set time.end=...)");
-  run_cmd->add_flag("--overwrite", ra.overwrite,
-                    "Remove an earlier run's outputs from DIR (default: move them to "
-                    "DIR/previous/)");
-  auto* resume_opt = run_cmd->add_option(
-      "--resume", ra.resume,
-      "Continue the run checkpointed in this output directory (scene, overrides and thread "
-      "count come from the checkpoint; --set changes what may change between stages: a later "
-      "time.end, loads, coefficients, outputs)");
-  resume_opt->excludes(out_opt);
-  run_cmd->callback([&] {
-    if (ra.resume.empty() && (ra.scene.empty() || ra.out.empty()))
-      throw CLI::ValidationError("run", "needs SCENE and --out DIR, or --resume DIR");
-    if (!ra.resume.empty() && !ra.scene.empty())
-      throw CLI::ValidationError("--resume", "takes no SCENE: it comes from the checkpoint");
-  });
+  CLI::Option* threads_opt = nullptr;
+  add_run(app, ra, threads_opt);
 
   try {
     app.parse(argc, argv);
@@ -431,7 +469,7 @@ int main(int argc, char** argv) {
     // --help is a ParseError that exits 0; every real one is bad input: exit 2.
     return app.exit(e) == 0 ? 0 : edem::kExitBadInput;
   }
-  try {
+  return with_exit_codes([&] {
     if (*keys_cmd) {
       edem::write_key_table(std::cout);
       edem::write_scene_keys(std::cout);
@@ -441,21 +479,9 @@ int main(int argc, char** argv) {
       // Nothing to checkpoint: a signal stops a check at once.
       std::signal(SIGINT, SIG_DFL);
       std::signal(SIGTERM, SIG_DFL);
-      return std::visit([&](const auto& r) { return check(scene_path, r.scene, exact_step); },
-                        edem::resolve_any_scene(scene_path, overrides));
+      return std::visit([&](const auto& r) { return check(ca.scene, r.scene, ca.exact_step); },
+                        edem::resolve_any_scene(ca.scene, ca.overrides));
     }
     return run_any(ra, threads_opt->count() > 0);
-  } catch (const edem::ConfigError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return edem::kExitBadInput;
-  } catch (const edem::Interrupted& e) {
-    std::cerr << "edem: " << e.what() << "\n";
-    return 128 + e.signal();
-  } catch (const edem::StabilityError& e) {
-    std::cerr << "error: " << e.what() << " (no outputs written)\n";
-    return edem::kExitUnstable;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
