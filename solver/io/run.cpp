@@ -793,21 +793,58 @@ void write_summary(std::ostream& js, const Simulation<D>& sim, const RunOptions&
      << "\n  }\n}\n";
 }
 
+// When a run does what, in steps: its end, its output intervals, its checkpoints (0:
+// none) and its stop (-1: none), and the next step at which the state is read.
+struct Schedule {
+  std::int64_t n_steps, series_every, frame_every, checkpoint_every, stop_step, check_every;
+  template <int D>
+  static Schedule of(const Scene<D>& scene, const RunOptions& opt) {
+    auto steps_of = [&](double interval) {
+      return std::max<std::int64_t>(1, std::llround(interval / scene.dt));
+    };
+    return {step_count(scene),
+            steps_of(scene.series_interval),
+            steps_of(scene.frame_interval),
+            opt.checkpoint_every > 0 ? steps_of(opt.checkpoint_every) : 0,
+            opt.stop_at > 0 ? std::llround(opt.stop_at / scene.dt) : -1,
+            scene.check_every};
+  }
+  // The next moment after step `now` that the state is read (an output, a checkpoint, a
+  // stop, or a stability check, so that a signal waits at most check_every steps).
+  std::int64_t next(std::int64_t now) const {
+    auto next_multiple = [now](std::int64_t every) { return (now / every + 1) * every; };
+    std::int64_t next = std::min({n_steps, next_multiple(series_every), next_multiple(frame_every),
+                                  next_multiple(check_every)});
+    if (checkpoint_every) next = std::min(next, next_multiple(checkpoint_every));
+    if (stop_step > now) next = std::min(next, stop_step);
+    return next;
+  }
+};
+
+// What the log says at a run's end: whether it came to rest before time.end, and its
+// steps, time, bodies, breaks and worst energy error.
+template <int D>
+void log_run_end(std::ostream& log, const Simulation<D>& sim, const RunResult& result) {
+  const auto& scene = sim.scene();
+  if (result.at_rest)
+    log << "edem: at rest at t = " << num_time(sim.time(), scene.dt) << " s (fewer than "
+        << scene.stop_at_rest.fraction << " of the elements faster than "
+        << scene.stop_at_rest.speed << " m/s): the run ends before time.end = " << scene.t_end
+        << " s\n";
+  log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "
+      << result.bodies << " bodies, " << result.breaks << " breaks, max energy error "
+      << result.max_balance_error << "\n";
+}
+
 // The run loop: from the start (or a checkpoint) to time.end, recording at the output
 // intervals, checkpointing when asked, stopping at --stop-at or on a signal.
 template <int D>
 RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log) {
   const auto& scene = sim.scene();
-  const std::int64_t n_steps = step_count(scene);
-  const std::int64_t series_every =
-      std::max<std::int64_t>(1, std::llround(scene.series_interval / scene.dt));
-  const std::int64_t frame_every =
-      std::max<std::int64_t>(1, std::llround(scene.frame_interval / scene.dt));
-  const std::int64_t checkpoint_every =
-      opt.checkpoint_every > 0
-          ? std::max<std::int64_t>(1, std::llround(opt.checkpoint_every / scene.dt))
-          : 0;
-  const std::int64_t stop_step = opt.stop_at > 0 ? std::llround(opt.stop_at / scene.dt) : -1;
+  const Schedule when = Schedule::of(scene, opt);
+  const std::int64_t n_steps = when.n_steps, series_every = when.series_every,
+                     frame_every = when.frame_every, checkpoint_every = when.checkpoint_every,
+                     stop_step = when.stop_step;
 
   RunFiles<D> files(sim, opt);
   FractureMetrics<D> metrics(sim);
@@ -883,15 +920,10 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
             << "\n";
       return result;
     }
-    // Steps up to the next moment the state is read (an output, a checkpoint, a stop) run
-    // as one advance(), whose inner steps fuse their half-kicks; it also ends at every
-    // stability check, so that a signal waits at most check_every steps.
+    // Steps up to the next moment the state is read run as one advance(), whose inner
+    // steps fuse their half-kicks.
     const std::int64_t now = sim.steps();
-    auto next_multiple = [now](std::int64_t every) { return (now / every + 1) * every; };
-    std::int64_t next = std::min({n_steps, next_multiple(series_every), next_multiple(frame_every),
-                                  next_multiple(scene.check_every)});
-    if (checkpoint_every) next = std::min(next, next_multiple(checkpoint_every));
-    if (stop_step > now) next = std::min(next, stop_step);
+    const std::int64_t next = when.next(now);
     const auto stepping = std::chrono::steady_clock::now();
     sim.advance(next - now);
     result.step_seconds +=
@@ -924,15 +956,7 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
   write_breaks(files.breaks.out(), sim);
   write_summary(files.summary.out(), sim, opt, result, metrics);
   files.commit(opt.out_dir);
-  if (result.at_rest && !opt.quiet)
-    log << "edem: at rest at t = " << num_time(sim.time(), scene.dt) << " s (fewer than "
-        << scene.stop_at_rest.fraction << " of the elements faster than "
-        << scene.stop_at_rest.speed << " m/s): the run ends before time.end = " << scene.t_end
-        << " s\n";
-  if (!opt.quiet)
-    log << "edem: " << result.steps << " steps, " << result.wall_seconds << " s wall, "
-        << result.bodies << " bodies, " << result.breaks << " breaks, max energy error "
-        << result.max_balance_error << "\n";
+  if (!opt.quiet) log_run_end(log, sim, result);
   return result;
 }
 
