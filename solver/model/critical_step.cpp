@@ -133,58 +133,87 @@ CriticalStep pair_estimate(const Scene<D>& scene) {
 template <int D>
 constexpr int kDofs = D == 2 ? 3 : 6;
 
-// Calls f(dof, g, k, c) for each rank-one spring term k g g^T (dashpot c g g^T) of the
-// linearised system at set-up, dof the global degrees of freedom g is over (3 per element
-// in 2-D: x, y, rotation): every intact pore-spring's normal, tangential and rotational
-// parts and, with `contacts`, the element-springs of the pairs touching now (to
-// round-off) and of the elements touching a planar wall. Returns the numbers of
-// pore-springs and element-springs visited.
-template <int D, class F0>
-std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const State<D>& s,
-                                                 PoreSpringView<D> springs, bool contacts,
-                                                 F0&& f0) {
-  // Each term with its mode's tag (kOtherMode unless given).
-  auto f = [&f0](const auto& dof, const auto& g, double k, double c, int mode = kOtherMode) {
-    f0(dof, g, k, c, mode);
-  };
+// The rank-one spring terms k g g^T (dashpot c g g^T) of one pair of elements i and j,
+// f(dof, g, k, c, mode): normal along n; tangential along t with the lever arms (the
+// common point's displacement t.(u_j - u_i) - li theta_i - lj theta_j in 2-D; in 3-D a
+// turn theta moves it by theta x (l n), along t by theta.(n x t) l); rotational on the two
+// rotations (3-D: bending across the line, twisting about it). A term's overall sign does
+// not matter (k g g^T); the signs within it do, for the block bound and the dense one. An
+// element-spring's (`contact`) moment modes are tagged rolling and twisting.
+template <int D, class F>
+void pair_spring_terms(F&& f, int i, int j, const Vec<D>& nv, double li, double lj,
+                       const PairStiffness& law, bool contact) {
   constexpr int N = kDofs<D>;
-  // A pair's terms: normal along n; tangential along t with the lever arms (the common
-  // point's displacement t.(u_j - u_i) - li theta_i - lj theta_j in 2-D; in 3-D a turn
-  // theta moves it by theta x (l n), along t by theta.(n x t) l); rotational on the two
-  // rotations (3-D: bending across the line, twisting about it). A term's overall sign
-  // does not matter (k g g^T); the signs within it do, for the block bound and the dense
-  // one.
-  auto pair_terms = [&](int i, int j, const Vec<D>& nv, double li, double lj,
-                        const PairStiffness& law, bool contact) {
-    // The moment modes' tags: an element-spring's are rolling and twisting.
-    const int rolling = contact ? kRollingMode : kOtherMode;
-    const int twisting = contact ? kTwistingMode : kOtherMode;
-    const auto [kn, cn] = law.normal;
-    const auto [ks, cs] = law.shear;
-    std::array<int, 2 * N> dof{};
-    for (int c = 0; c < N; ++c) dof[c] = N * i + c, dof[N + c] = N * j + c;
-    if constexpr (D == 2) {
-      const Vec<D> t(-nv.y(), nv.x());
-      f(dof, std::array<double, 6>{-nv.x(), -nv.y(), 0, nv.x(), nv.y(), 0}, kn, cn);
-      f(dof, std::array<double, 6>{-t.x(), -t.y(), -li, t.x(), t.y(), -lj}, ks, cs);
-      if (law.rotational())
-        f(dof, std::array<double, 6>{0, 0, -1, 0, 0, 1}, law.rotation.k, law.rotation.c, rolling);
-    } else {
-      auto g = [](const Vec<D>& a, const Vec<D>& b, const Vec<D>& c, const Vec<D>& d) {
-        return std::array<double, 12>{a.x(), a.y(), a.z(), b.x(), b.y(), b.z(),
-                                      c.x(), c.y(), c.z(), d.x(), d.y(), d.z()};
-      };
-      const Vec<D> zero = Vec<D>::Zero();
-      const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
-      f(dof, g(-nv, zero, nv, zero), kn, cn);
-      for (const Vec<D>& t : {t1, t2}) {
-        const Vec<D> c = nv.cross(t);
-        f(dof, g(-t, Vec<D>(-li * c), t, Vec<D>(-lj * c)), ks, cs);
-        if (law.rotational()) f(dof, g(zero, -t, zero, t), law.rotation.k, law.rotation.c, rolling);
-      }
-      if (law.twisting()) f(dof, g(zero, -nv, zero, nv), law.twist.k, law.twist.c, twisting);
+  const int rolling = contact ? kRollingMode : kOtherMode;
+  const int twisting = contact ? kTwistingMode : kOtherMode;
+  const auto [kn, cn] = law.normal;
+  const auto [ks, cs] = law.shear;
+  std::array<int, 2 * N> dof{};
+  for (int c = 0; c < N; ++c) dof[c] = N * i + c, dof[N + c] = N * j + c;
+  if constexpr (D == 2) {
+    const Vec<D> t(-nv.y(), nv.x());
+    f(dof, std::array<double, 6>{-nv.x(), -nv.y(), 0, nv.x(), nv.y(), 0}, kn, cn, kOtherMode);
+    f(dof, std::array<double, 6>{-t.x(), -t.y(), -li, t.x(), t.y(), -lj}, ks, cs, kOtherMode);
+    if (law.rotational())
+      f(dof, std::array<double, 6>{0, 0, -1, 0, 0, 1}, law.rotation.k, law.rotation.c, rolling);
+  } else {
+    auto g = [](const Vec<D>& a, const Vec<D>& b, const Vec<D>& c, const Vec<D>& d) {
+      return std::array<double, 12>{a.x(), a.y(), a.z(), b.x(), b.y(), b.z(),
+                                    c.x(), c.y(), c.z(), d.x(), d.y(), d.z()};
+    };
+    const Vec<D> zero = Vec<D>::Zero();
+    const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
+    f(dof, g(-nv, zero, nv, zero), kn, cn, kOtherMode);
+    for (const Vec<D>& t : {t1, t2}) {
+      const Vec<D> c = nv.cross(t);
+      f(dof, g(-t, Vec<D>(-li * c), t, Vec<D>(-lj * c)), ks, cs, kOtherMode);
+      if (law.rotational()) f(dof, g(zero, -t, zero, t), law.rotation.k, law.rotation.c, rolling);
     }
-  };
+    if (law.twisting()) f(dof, g(zero, -nv, zero, nv), law.twist.k, law.twist.c, twisting);
+  }
+}
+
+// The terms of element e's element-spring with a planar wall at distance d along nv: a
+// pair's with the wall fixed (normal, shear with the lever arm d, and a contact law's
+// moment modes on the element's rotation alone).
+template <int D, class F>
+void wall_spring_terms(F&& f, int e, const Vec<D>& nv, double d, const PairStiffness& law) {
+  constexpr int N = kDofs<D>;
+  const auto [kn, cn] = law.normal;
+  const auto [ks, cs] = law.shear;
+  std::array<int, N> dof{};
+  for (int q = 0; q < N; ++q) dof[q] = N * e + q;
+  if constexpr (D == 2) {
+    const Vec<D> t(-nv.y(), nv.x());
+    f(dof, std::array<double, 3>{nv.x(), nv.y(), 0}, kn, cn, kOtherMode);
+    f(dof, std::array<double, 3>{t.x(), t.y(), -d}, ks, cs, kOtherMode);
+    if (law.rotational())
+      f(dof, std::array<double, 3>{0, 0, 1}, law.rotation.k, law.rotation.c, kRollingMode);
+  } else {
+    f(dof, std::array<double, 6>{nv.x(), nv.y(), nv.z(), 0, 0, 0}, kn, cn, kOtherMode);
+    const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
+    for (const Vec<D>& t : {t1, t2}) {
+      const Vec<D> r = -d * nv.cross(t);
+      f(dof, std::array<double, 6>{t.x(), t.y(), t.z(), r.x(), r.y(), r.z()}, ks, cs, kOtherMode);
+      if (law.rotational())
+        f(dof, std::array<double, 6>{0, 0, 0, t.x(), t.y(), t.z()}, law.rotation.k, law.rotation.c,
+          kRollingMode);
+    }
+    if (law.twisting())
+      f(dof, std::array<double, 6>{0, 0, 0, nv.x(), nv.y(), nv.z()}, law.twist.k, law.twist.c,
+        kTwistingMode);
+  }
+}
+
+// Calls f(dof, g, k, c, mode) for each rank-one spring term k g g^T of the linearised
+// system at set-up, dof the global degrees of freedom g is over (3 per element in 2-D: x,
+// y, rotation): every intact pore-spring's normal, tangential and rotational parts and,
+// with `contacts`, the element-springs of the pairs touching now (to round-off) and of the
+// elements touching a planar wall. Returns the numbers of pore-springs and element-springs
+// visited.
+template <int D, class F>
+std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const State<D>& s,
+                                                 PoreSpringView<D> springs, bool contacts, F&& f) {
   std::size_t bonds = 0, touching = 0;
   const ContactStiffness<D> contact(scene);
   std::set<std::pair<int, int>> bonded_without_contact;
@@ -193,7 +222,7 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
     const auto& set = scene.pore_spring_sets[p.set];
     // The bond's line in the state given (at set-up, its rest direction).
     const Vec<D> n = (s.x[p.j] - s.x[p.i]).normalized();
-    pair_terms(p.i, p.j, n, p.li0, p.lj0(), pore_spring_stiffness(set, p), false);
+    pair_spring_terms<D>(f, p.i, p.j, n, p.li0, p.lj0(), pore_spring_stiffness(set, p), false);
     ++bonds;
     if (!set.element_springs) bonded_without_contact.emplace(p.i, p.j);
   }
@@ -211,7 +240,7 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
     p.m_eff = in.m_eff, p.i_roll = in.i_roll;
     const PairStiffness law = contact(s.material[i], s.material[j], p);
     const double li = 0.5 * (d + s.radius[i] - s.radius[j]);
-    pair_terms(i, j, Vec<D>(dx / d), li, d - li, law, true);
+    pair_spring_terms<D>(f, i, j, Vec<D>(dx / d), li, d - li, law, true);
     ++touching;
   }
   for (const auto& w : scene.planar_walls)
@@ -224,34 +253,7 @@ std::pair<std::size_t, std::size_t> spring_terms(const Scene<D>& scene, const St
       PairScale p = contact.scale(s.radius[e], kInf);
       const auto in = wall_inertia<D>(zero_spin<D>(), s.radius[e], s.inv_mass[e], s.inv_inertia[e]);
       p.m_eff = in.m_eff, p.i_roll = in.i_roll;
-      const PairStiffness law = contact(w.material, s.material[e], p);
-      const auto [kn, cn] = law.normal;
-      const auto [ks, cs] = law.shear;
-      const int k = static_cast<int>(e);
-      std::array<int, N> dof{};
-      for (int q = 0; q < N; ++q) dof[q] = N * k + q;
-      // As a pair's terms with the wall fixed: normal, shear with the lever arm d, and
-      // a contact law's moment modes (rolling, twisting) on the element's rotation alone.
-      if constexpr (D == 2) {
-        const Vec<D> t(-nv.y(), nv.x());
-        f(dof, std::array<double, 3>{nv.x(), nv.y(), 0}, kn, cn);
-        f(dof, std::array<double, 3>{t.x(), t.y(), -d}, ks, cs);
-        if (law.rotational())
-          f(dof, std::array<double, 3>{0, 0, 1}, law.rotation.k, law.rotation.c, kRollingMode);
-      } else {
-        f(dof, std::array<double, 6>{nv.x(), nv.y(), nv.z(), 0, 0, 0}, kn, cn);
-        const Vec<D> t1 = nv.unitOrthogonal(), t2 = nv.cross(t1);
-        for (const Vec<D>& t : {t1, t2}) {
-          const Vec<D> r = -d * nv.cross(t);
-          f(dof, std::array<double, 6>{t.x(), t.y(), t.z(), r.x(), r.y(), r.z()}, ks, cs);
-          if (law.rotational())
-            f(dof, std::array<double, 6>{0, 0, 0, t.x(), t.y(), t.z()}, law.rotation.k,
-              law.rotation.c, kRollingMode);
-        }
-        if (law.twisting())
-          f(dof, std::array<double, 6>{0, 0, 0, nv.x(), nv.y(), nv.z()}, law.twist.k, law.twist.c,
-            kTwistingMode);
-      }
+      wall_spring_terms<D>(f, static_cast<int>(e), nv, d, contact(w.material, s.material[e], p));
       ++touching;
     }
   return {bonds, touching};
