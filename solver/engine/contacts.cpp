@@ -7,27 +7,16 @@
 
 #include "engine/simd/contact_loops.hpp"
 #include "engine/simd/kernels.hpp"
+#include "model/contact_table.hpp"
 #include "model/planar_wall.hpp"
 
 namespace edem {
 
 template <int D, class M>
 ContactsOf<D, M>::ContactsOf(const Scene<D>& scene, std::size_t elements) {
-  const std::size_t nm = scene.materials.size();
-  laws_.resize(nm * nm);
-  for (std::size_t a = 0; a < nm; ++a)
-    for (std::size_t b = 0; b < nm; ++b)
-      laws_[a * nm + b] =
-          M::between(scene.materials[a], scene.materials[b], scene.contact_law.options);
-  for (const auto& w : scene.planar_walls) {
-    for (std::size_t b = 0; b < nm; ++b) {
-      // A wall's own friction (planar_walls[].mu): both sides' mu set to it, so their mean is.
-      Material mw = scene.materials[w.material], mb = scene.materials[b];
-      if (w.mu >= 0) mw.mu = mb.mu = w.mu;
-      wall_laws_.push_back(M::between(mw, mb, scene.contact_law.options));
-    }
-    wall_history_.emplace_back(elements, History::zero());
-  }
+  ContactTable<M, D> table(scene);
+  laws_ = std::move(table.pairs), wall_laws_ = std::move(table.walls);
+  wall_history_.assign(scene.planar_walls.size(), std::vector<History>(elements, History::zero()));
   wall_near_.resize(scene.planar_walls.size());
 }
 
@@ -80,7 +69,7 @@ void ContactsOf<D, M>::contact_inputs(simd::ContactInputs<D, M>& in, const Targe
 // benchmark, three in five): screened first, every lane of the law is a contact. The slip and the
 // release dissipation are summed apart, added at the end.
 template <int D, class M>
-template <bool Energy, bool OneLaw>
+template <bool Energy>
 void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<D>& t,
                                    const PairContext<D>& c) {
   if constexpr (D == 3) {
@@ -101,7 +90,8 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     std::uint32_t touching[kBlock], held[kBlock];
     simd::ContactLoop3<M> loop{};
     simd::Screen3<M> screen{};
-    contact_inputs(loop, out, Energy, OneLaw, c);
+    const bool one = laws_.size() == 1;
+    contact_inputs(loop, out, Energy, one, c);
     loop.touching = touching;
     loop.none = hi;
     screen.x = s.x.data()->data(), screen.radius = s.radius.data(), screen.entries = entries;
@@ -109,7 +99,7 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     const auto release = [&](auto& e) {
       // Contact lost: the springs' stored energy is released (summed apart, added at
       // the end).
-      const Coef& law = OneLaw ? law0 : laws[material[e.i] * nm + material[e.j]];
+      const Coef& law = one ? law0 : laws[material[e.i] * nm + material[e.j]];
       edem::release<M, D>(law, e.history, released, couples);
     };
     // The springs of the entries the screen found apart that hold are released, in entry
@@ -267,10 +257,7 @@ void ContactsOf<D, M>::between_elements(std::size_t lo, std::size_t hi, const Ta
   const bool one = laws_.size() == 1;
   if constexpr (D == 3) {
     // 3-D runs the half-step scheme only.
-    if (energy)
-      one ? contacts_3d<true, true>(lo, hi, t, c) : contacts_3d<true, false>(lo, hi, t, c);
-    else
-      one ? contacts_3d<false, true>(lo, hi, t, c) : contacts_3d<false, false>(lo, hi, t, c);
+    energy ? contacts_3d<true>(lo, hi, t, c) : contacts_3d<false>(lo, hi, t, c);
   } else {
     contacts_2d(lo, hi, t, energy, one, c);
   }

@@ -65,7 +65,7 @@ class ContactsOf {
   // The loops over lanes (of one, or the vector loops').
   void contacts_2d(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_law,
                    const PairContext<D>& c);
-  template <bool Energy, bool OneLaw>
+  template <bool Energy>
   void contacts_3d(std::size_t lo, std::size_t hi, const Target<D>& t, const PairContext<D>& c);
   void contact_inputs(simd::ContactInputs<D, Model>& in, const Target<D>& t, bool energy,
                       bool one_law, const PairContext<D>& c);

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/grid.hpp"
+#include "model/contact_table.hpp"
 #include "model/laws/contact/element_spring.hpp"
 #include "model/planar_wall.hpp"
 #include "model/setup.hpp"
@@ -29,11 +30,9 @@ class ContactStiffness {
   explicit ContactStiffness(const Scene<D>& scene) : scene_(scene), nm_(scene.materials.size()) {
     with_contact_model(scene.contact_law, [&](auto model) {
       using M = typename decltype(model)::type;
-      std::vector<typename M::template Coef<double>> coefs;
-      for (const auto& a : scene.materials)
-        for (const auto& b : scene.materials)
-          coefs.push_back(M::between(a, b, scene.contact_law.options));
-      of_ = [coefs](std::size_t a, std::size_t b, std::size_t nm, const PairScale& p) {
+      // The pair loops' table (its pairs: a planar wall's own friction moves no mode).
+      of_ = [coefs = ContactTable<M, D>(scene).pairs](std::size_t a, std::size_t b, std::size_t nm,
+                                                      const PairScale& p) {
         return M::stiffness(coefs[a * nm + b], p);
       };
     });

@@ -33,12 +33,7 @@ void rows(std::ostream& out, const std::string& prefix,
     for (const char* c = k.doc; *c; ++c) doc += *c == '|' ? std::string("\\|") : std::string(1, *c);
     const char* dims = k.dimensions == (4 | 8) ? "2, 3" : k.dimensions == 4 ? "2" : "3";
     // The contact laws that take it (contact_law): any, or the option it belongs to.
-    const char* law = k.law == kLawLinear     ? "linear"
-                      : k.law == kLawHertz    ? "hertz"
-                      : k.law == kLawRolling  ? "rolling"
-                      : k.law == kLawTwisting ? "twisting"
-                      : k.law == kLawAdhesion ? "adhesion"
-                                              : "any";
+    const char* law = law_bit_name(k.law);
     out << "| `" << prefix << k.name << "` | " << (*k.unit ? k.unit : "-") << " | " << allowed
         << " | " << value << " | " << dims << " | " << law << " | " << doc << " |\n";
   }

@@ -164,7 +164,7 @@ template <class L, class H>
 // tangential spring's first increment by the part of the step, and a pair apart by less
 // than the gap screen but in contact within the cell has its dashpots' share of it (its
 // law at zero overlap and no history).
-template <class L, class M, bool Energy, bool OneLaw, bool SecondOrder>
+template <class L, class M, bool Energy, bool SecondOrder>
 void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
   using Entry = typename ContactInputs<2, M>::Entry;
   using History = typename M::template History<L, 2>;
@@ -180,6 +180,9 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
   const bool dashpots = in.dashpots;
   // Pairs apart by less than this may come into contact within the step's time cell.
   const L reach_screen(SecondOrder ? in.gap_screen : 0.0);
+  // One parameter set (the common case): its coefficients once, in every lane; else each
+  // group gathers its lanes' (a branch the whole run takes one way).
+  const bool one = in.one_law;
   auto coef = one_law<L>(in);
   double elastic = 0, dissipated = 0;
   CoupleLoss couples;
@@ -215,7 +218,7 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
     // (release<M, D>'s sums, lane by lane).
     const int held = bits(M::holds(before)) & lane_mask & ~touching;
     auto release = [&](int lanes_held) {
-      if constexpr (!OneLaw) coef = lane_laws<L>(in, is, js);
+      if (!one) coef = lane_laws<L>(in, is, js);
       alignas(64) double released[W], rolling[W], twisting[W];
       Mv::store(released, M::released(coef, before));
       if constexpr (M::couples) {
@@ -233,7 +236,7 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
       if (held != 0) release(held);
       return;
     }
-    if constexpr (!OneLaw) coef = lane_laws<L>(in, is, js);
+    if (!one) coef = lane_laws<L>(in, is, js);
     const law::V<L, 2> dv = Mv::template row_differences<2>(v, is, js);
     const L wi = Mv::gather(omega, is), wj = Mv::gather(omega, js);
     const auto g = law::frame_of<L, 2>(dx, d2, dv, wi, wj, ri, rj);
@@ -352,7 +355,7 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
 // roots and divisions: gathers, transposes and the scatter with the rows it builds. The
 // paper's model's entry is one record of 4 doubles (i and j, the tangential spring),
 // moved whole; a larger history is gathered and stored field by field.
-template <class L, class M, bool Energy, bool OneLaw>
+template <class L, class M, bool Energy>
 void contact_loop_3d(ContactLoop3<M>& in) {
   using Entry = typename ContactInputs<3, M>::Entry;
   using History = typename M::template History<L, 3>;
@@ -368,6 +371,7 @@ void contact_loop_3d(ContactLoop3<M>& in) {
   const double *x = in.x, *v = in.v, *omega = in.omega, *radius = in.radius;
   double* sum = reinterpret_cast<double*>(in.sum);
   const L dt(in.dt), max_overlap(in.max_overlap);
+  const bool one = in.one_law;  // as in the 2-D loop
   auto coef = one_law<L>(in);
   double elastic = in.elastic, dissipated = in.dissipated;
   CoupleLoss couples = in.couples;
@@ -398,7 +402,7 @@ void contact_loop_3d(ContactLoop3<M>& in) {
       r.ent[m] = reinterpret_cast<double*>(e);
       is[m] = e->i, js[m] = e->j;
     }
-    if constexpr (!OneLaw) coef = lane_laws<L>(in, is, js);
+    if (!one) coef = lane_laws<L>(in, is, js);
     const law::V<L, 3> dx = Mv::template row_differences<3>(x, is, js);
     const law::V<L, 3> dv = Mv::template row_differences<3>(v, is, js);
     // A record whole: (i and j, the history); the first lane passes i and j through
@@ -536,22 +540,13 @@ void screen_3d_on(Screen3<M>& in) {
 // The 3-D loop for the run's flags, on lane type L (each unit's entry point calls it).
 template <class L, class M>
 void contacts_3d_on(ContactLoop3<M>& loop) {
-  if (loop.energy)
-    loop.one_law ? contact_loop_3d<L, M, true, true>(loop)
-                 : contact_loop_3d<L, M, true, false>(loop);
-  else
-    loop.one_law ? contact_loop_3d<L, M, false, true>(loop)
-                 : contact_loop_3d<L, M, false, false>(loop);
+  loop.energy ? contact_loop_3d<L, M, true>(loop) : contact_loop_3d<L, M, false>(loop);
 }
 // The 2-D loop for the run's flags.
 template <class L, class M, bool SecondOrder>
 void contacts_2d_in(std::size_t lo, std::size_t hi, ContactLoop<M>& loop) {
-  if (loop.energy)
-    loop.one_law ? contact_loop_2d<L, M, true, true, SecondOrder>(lo, hi, loop)
-                 : contact_loop_2d<L, M, true, false, SecondOrder>(lo, hi, loop);
-  else
-    loop.one_law ? contact_loop_2d<L, M, false, true, SecondOrder>(lo, hi, loop)
-                 : contact_loop_2d<L, M, false, false, SecondOrder>(lo, hi, loop);
+  loop.energy ? contact_loop_2d<L, M, true, SecondOrder>(lo, hi, loop)
+              : contact_loop_2d<L, M, false, SecondOrder>(lo, hi, loop);
 }
 template <class L, class M>
 void contacts_2d_on(std::size_t lo, std::size_t hi, ContactLoop<M>& loop) {

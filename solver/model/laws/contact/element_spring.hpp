@@ -83,13 +83,8 @@ struct ContactLaw {
   Normal normal = Normal::Linear;
   law::LawOptions options;
   double expected_overlap = 0.02;
-  // The kLaw* bits of the keys it takes.
-  int features() const {
-    return (normal == Normal::Hertz ? kLawHertz : kLawLinear) |
-           (options.rolling != law::LawOptions::Rolling::Off ? kLawRolling : 0) |
-           (options.twisting ? kLawTwisting : 0) |
-           (options.adhesion != law::LawOptions::Adhesion::Off ? kLawAdhesion : 0);
-  }
+  // The kLaw* bits of the keys it takes (its choices', kLawChoices).
+  int features() const;
   // The paper's model: nothing beyond it asked for.
   bool paper() const { return features() == kLawLinear; }
   // Whether a material's contacts have a dashpot (or a couple booked as one, type A
@@ -104,6 +99,7 @@ struct ContactLaw {
 struct LawChoice {
   const char* key;
   std::array<const char*, 3> names;  // nullptr past the last
+  std::array<int, 3> bits;           // each value's kLaw* bit: the keys it takes (0: none)
   int (*get)(const ContactLaw&);
   void (*set)(ContactLaw&, int);
   int count() const {
@@ -115,25 +111,45 @@ struct LawChoice {
 inline constexpr std::array<LawChoice, 5> kLawChoices{{
     {"normal",
      {"linear", "hertz", nullptr},
+     {kLawLinear, kLawHertz, 0},
      [](const ContactLaw& l) { return static_cast<int>(l.normal); },
      [](ContactLaw& l, int k) { l.normal = static_cast<ContactLaw::Normal>(k); }},
     {"normal_damping",
      {"full", "no_tension", nullptr},
+     {0, 0, 0},
      [](const ContactLaw& l) { return l.options.no_tension ? 1 : 0; },
      [](ContactLaw& l, int k) { l.options.no_tension = k == 1; }},
     {"rolling",
      {"off", "constant", "elastic_plastic"},
+     {0, kLawRolling, kLawRolling},
      [](const ContactLaw& l) { return static_cast<int>(l.options.rolling); },
      [](ContactLaw& l, int k) { l.options.rolling = static_cast<law::LawOptions::Rolling>(k); }},
     {"twisting",
      {"off", "marshall", nullptr},
+     {0, kLawTwisting, 0},
      [](const ContactLaw& l) { return l.options.twisting ? 1 : 0; },
      [](ContactLaw& l, int k) { l.options.twisting = k == 1; }},
     {"adhesion",
      {"off", "dmt", "sjkr"},
+     {0, kLawAdhesion, kLawAdhesion},
      [](const ContactLaw& l) { return static_cast<int>(l.options.adhesion); },
      [](ContactLaw& l, int k) { l.options.adhesion = static_cast<law::LawOptions::Adhesion>(k); }},
 }};
+inline int ContactLaw::features() const {
+  int bits = 0;
+  for (const auto& c : kLawChoices) bits |= c.bits[c.get(*this)];
+  return bits;
+}
+// The name a kLaw* bit goes by (edem keys' column `law`): the value's where a choice's
+// every value has one (normal: linear, hertz), else the choice's key (rolling, ...).
+inline const char* law_bit_name(int bit) {
+  if (bit == 0) return "any";
+  for (const auto& c : kLawChoices)
+    for (int k = 0; k < c.count(); ++k)
+      if (c.bits[k] == bit) return c.bits[0] != 0 ? c.names[k] : c.key;
+  return "any";
+}
+
 // contact_law's keys: the choices', then expected_overlap.
 inline std::vector<const char*> contact_law_keys() {
   std::vector<const char*> keys;
