@@ -67,6 +67,12 @@ if(DEBIAN_PYTHON)
   add_test(NAME docs.key_table
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_key_table.py
                    $<TARGET_FILE:edem> ${PROJECT_SOURCE_DIR}/docs/scene-reference.md)
+  # The output tables' schema: python/edem/outputs.json and the reference's table of the
+  # outputs' columns are `edem outputs`'s.
+  add_test(NAME docs.output_tables
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_outputs.py
+                   $<TARGET_FILE:edem> ${PROJECT_SOURCE_DIR}/python/edem/outputs.json
+                   ${PROJECT_SOURCE_DIR}/docs/scene-reference.md)
   # Nothing the AVX2 unit compiles can stand in for baseline code at link time.
   add_test(NAME simd.avx2_symbols
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_avx2_symbols.py

@@ -20,7 +20,10 @@ import math
 import numpy as np
 import pandas as pd
 
-MODES = ("tension", "shear", "apex", "bending")
+from . import outputs
+
+# The break modes (breaks.csv's mode, series.csv's cracks_MODE), as the solver names them.
+MODES = tuple(outputs.break_modes())
 
 
 def _lateral_walls(series):

@@ -9,8 +9,10 @@
     run.intact_bonds(last.time.iloc[0])           # the pore-springs intact at that time
     run.breaks.groupby(["set", "mode"]).size()    # breaks by set and mode
 
-Tables (each read when first used): series, frames, breaks, metrics, cdes, elements,
-bonds (pore_springs.csv), contacts (contacts.csv, with output.contacts). A run with
+Tables (each read when first used): every table the solver declares (edem.outputs:
+series, metrics, cdes, frames, contacts with output.contacts, breaks, elements,
+pore_springs, also read as bonds), by its name; run.columns(name) the columns the solver
+writes for this run, run.unit(name, column) their units. A run with
 output.tables: hdf5 has its frames and contacts in frames.h5 instead, read here into the
 same columns (with h5py: Debian python3-h5py); state(t) then reads that frame alone. It needs pandas:
 run it with Debian's Python (/usr/bin/python3, with python3-pandas), not another python3
@@ -20,22 +22,17 @@ Run(DIR, partial=True): its outputs up to the stop.
 """
 
 import json
-from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-TABLES = {
-    "series": "series.csv",
-    "frames": "frames.csv",
-    "breaks": "breaks.csv",
-    "metrics": "metrics.csv",
-    "cdes": "cdes.csv",
-    "elements": "elements.csv",
-    "bonds": "pore_springs.csv",
-    "contacts": "contacts.csv",
-}
+from . import outputs
+
+# Each table's file, from the solver's schema (edem.outputs).
+TABLES = {name: outputs.file_of(name) for name in outputs.tables()}
+# Tables of frames.h5 (output.tables: hdf5) in place of their CSVs.
+H5_TABLES = {t["name"] for t in outputs.schema()["tables"] if t["hdf5"]}
 
 
 class Run:
@@ -48,6 +45,7 @@ class Run:
         stopped = self.directory / "stopped.json"
         if not path.is_file() and partial and stopped.is_file():
             self.summary = json.loads(stopped.read_text())
+            self.dimension = int(self.summary.get("dimension", 2))
             return
         if not path.is_file():
             if stopped.is_file():
@@ -56,23 +54,36 @@ class Run:
                                         "Run(DIR, partial=True) reads its outputs so far")
             raise FileNotFoundError(f"{self.directory}: no summary.json, so not a complete edem run")
         self.summary = json.loads(path.read_text())
+        self.dimension = int(self.summary.get("dimension", 2))
         if self.summary.get("status", "ok") != "ok":
             raise ValueError(f"{self.directory}: the run was {self.summary['status']} (no results)")
 
     def _table(self, name):
         h5 = self.directory / "frames.h5"
-        if name in ("frames", "contacts") and h5.is_file():
+        if name in H5_TABLES and h5.is_file():
             return read_h5_table(h5, name)
         return pd.read_csv(self.directory / TABLES[name])
 
-    series = cached_property(lambda self: self._table("series"))
-    frames = cached_property(lambda self: self._table("frames"))
-    breaks = cached_property(lambda self: self._table("breaks"))
-    metrics = cached_property(lambda self: self._table("metrics"))
-    cdes = cached_property(lambda self: self._table("cdes"))
-    elements = cached_property(lambda self: self._table("elements"))
-    bonds = cached_property(lambda self: self._table("bonds"))
-    contacts = cached_property(lambda self: self._table("contacts"))
+    def __getattr__(self, name):
+        # A table by its name (run.series, run.pore_springs, ...), read once.
+        if name not in TABLES:
+            raise AttributeError(f"{type(self).__name__} has no attribute or table {name!r}")
+        value = self._table(name)
+        self.__dict__[name] = value
+        return value
+
+    @property
+    def bonds(self):
+        """pore_springs.csv (its older name here)."""
+        return self.pore_springs
+
+    def columns(self, name):
+        """The columns the solver writes into table `name` for this run's scene."""
+        return outputs.columns(name, self.dimension, self.resolved_scene)
+
+    def unit(self, name, column):
+        """A column's unit ('-' for none)."""
+        return outputs.unit(name, column, self.dimension, self.resolved_scene)
 
     @property
     def resolved_scene(self):

@@ -135,17 +135,6 @@ typename FractureMetrics<D>::RigidFit FractureMetrics<D>::rigid_fit(
 }
 
 template <int D>
-void FractureMetrics<D>::write_header(std::ostream& metrics, std::ostream& cdes) {
-  metrics << "time,bodies";
-  for (const char* where : {"inside", "between"})
-    for (BreakMode m : kBreakModes) metrics << ",broken_" << where << '_' << to_string(m);
-  metrics << ",split_cdes,runout,max_cde_rotation,max_shape_misfit,max_spin_deviation,"
-             "energy_error\n";
-  cdes << (D == 2 ? "time,cde,elements,x,y,rotation,parts,shape_misfit,spin_deviation\n"
-                  : "time,cde,elements,x,y,z,rotation,parts,shape_misfit,spin_deviation\n");
-}
-
-template <int D>
 void FractureMetrics<D>::sample(const Simulation<D>& sim, const Bodies& bodies, std::ostream& m,
                                 std::ostream* cdes) {
   constexpr std::size_t modes = std::size(kBreakModes);

@@ -20,8 +20,8 @@ class FractureMetrics {
  public:
   explicit FractureMetrics(const Simulation<D>& sim);
 
-  static void write_header(std::ostream& metrics, std::ostream& cdes);
-  // One row of metrics.csv; with `cdes`, also one row per CDE of cdes.csv.
+  // One row of metrics.csv; with `cdes`, also one row per CDE of cdes.csv (their columns:
+  // io/output_tables.cpp).
   void sample(const Simulation<D>& sim, const Bodies& bodies, std::ostream& metrics,
               std::ostream* cdes);
   // The "metrics" object of summary.json.

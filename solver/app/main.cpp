@@ -24,6 +24,7 @@
 #include "core/errors.hpp"
 #include "engine/simulation.hpp"
 #include "io/build_info.hpp"
+#include "io/output_tables.hpp"
 #include "io/run.hpp"
 #include "scene/keys.hpp"
 #include "scene/reader.hpp"
@@ -459,6 +460,14 @@ int main(int argc, char** argv) {
       "unit, default, the dimensions that take it and what it is (a Markdown table); then\n"
       "the keys of each of the scene's own sections (time, output, moving_walls[], ...).");
 
+  bool outputs_json = false;
+  auto* outputs_cmd = app.add_subcommand(
+      "outputs",
+      "Print the output tables a run writes: each table's file and columns, their units, "
+      "kinds,\nthe dimensions that have them and when they are written (a Markdown table; "
+      "--json: the schema\nthat python/edem/outputs.json holds).");
+  outputs_cmd->add_flag("--json", outputs_json, "The schema as JSON");
+
   RunArgs ra;
   CLI::Option* threads_opt = nullptr;
   add_run(app, ra, threads_opt);
@@ -473,6 +482,10 @@ int main(int argc, char** argv) {
     if (*keys_cmd) {
       edem::write_key_table(std::cout);
       edem::write_scene_keys(std::cout);
+      return 0;
+    }
+    if (*outputs_cmd) {
+      outputs_json ? edem::table::write_json(std::cout) : edem::table::write_markdown(std::cout);
       return 0;
     }
     if (*check_cmd) {

@@ -70,6 +70,7 @@ struct PairContext {
 // intact pore-spring. Normal force compression positive, dashpots included.
 template <int D>
 struct PairForce {
+  // In the order of contacts.csv's kind labels (io/output_tables.cpp), its HDF5 codes.
   enum class Kind { ElementSpring, PlanarWall, PoreSpring };
   Kind kind = Kind::ElementSpring;
   int i = 0;

@@ -15,7 +15,8 @@ add_custom_target(edem_build_info
   BYPRODUCTS ${build_info_cpp}
   COMMENT "Recording the git commit and compiler flags"
   VERBATIM)
-edem_library(edem_io ${build_info_cpp} progress.cpp vtk_output.cpp hdf5_tables.cpp run.cpp)
+edem_library(edem_io ${build_info_cpp} progress.cpp vtk_output.cpp hdf5_tables.cpp output_tables.cpp
+  run.cpp)
 add_dependencies(edem_io edem_build_info)
 find_package(ZLIB REQUIRED)
 # FindHDF5 probes with the C compiler (g++ brings gcc).

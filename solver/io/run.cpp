@@ -28,6 +28,7 @@
 #include "io/build_info.hpp"
 #include "io/frame_snapshot.hpp"
 #include "io/hdf5_tables.hpp"
+#include "io/output_tables.hpp"
 #include "io/progress.hpp"
 #include "io/vtk_output.hpp"
 
@@ -59,34 +60,10 @@ std::vector<std::pair<const char*, double EnergyLedger::*>> couple_entries(const
   return out;
 }
 
+// A table's CSV header for the run's scene (io/output_tables.cpp declares the columns).
 template <int D>
-void write_series_header(std::ostream& o, const Scene<D>& scene) {
-  o << "time,step,ke_translational,ke_rotational,pe_gravity,elastic_element,elastic_pore,"
-       "external_work,dissipated,energy_error";
-  for (const auto& [name, entry] : couple_entries(scene)) o << ',' << name;
-  for (const auto& s : scene.pore_spring_sets) o << ",intact_" << s.name;
-  for (const auto& s : scene.pore_spring_sets) o << ",broken_" << s.name;
-  o << ",bodies,max_speed";
-  // The virtual laboratory (model/laboratory.hpp): each moving wall, then the measurements.
-  const char* axes = "xyz";
-  for (const auto& w : scene.moving_walls) {
-    for (int k = 0; k < D; ++k) o << ',' << w.name << '_' << axes[k];
-    for (const char* c : {"u", "v", "force", "stress", "area", "contacts"})
-      o << ',' << w.name << '_' << c;
-  }
-  if (scene.measure.on) {
-    for (int a = 0; a < D; ++a)
-      for (int b = 0; b < D; ++b) o << ",stress_" << axes[a] << axes[b];
-    o << ",region_elements,porosity,coordination,rattlers";
-    for (int a = 0; a < D; ++a)
-      for (int b = a; b < D; ++b) o << ",fabric_" << axes[a] << axes[b];
-    for (const auto& e : scene.measure.strains) o << ",strain_" << e.name;
-    for (int a = 0; a < D; ++a)
-      for (int b = a; b < D; ++b) o << ",fit_strain_" << axes[a] << axes[b];
-    for (auto mode : {BreakMode::Tension, BreakMode::Shear, BreakMode::Apex, BreakMode::Bending})
-      o << ",cracks_" << to_string(mode);
-  }
-  o << '\n';
+void write_header(std::ostream& o, std::string_view table, const Scene<D>& scene) {
+  o << table::csv_header(table::find(table), table::context_of(scene));
 }
 
 template <int D>
@@ -128,15 +105,6 @@ void write_series_row(std::ostream& o, const Simulation<D>& sim, const Bodies& b
   o << '\n';
 }
 
-// frames.csv's columns: 2-D time,id,x,y,rotation,vx,vy,omega,body; 3-D the position, the
-// orientation quaternion (qw, qx, qy, qz: from the set-up frame), the velocity and the
-// spin as 3-vectors.
-template <int D>
-const char* frame_header() {
-  return D == 2 ? "time,id,x,y,rotation,vx,vy,omega,body\n"
-                : "time,id,x,y,z,qw,qx,qy,qz,vx,vy,vz,omega_x,omega_y,omega_z,body\n";
-}
-
 template <int D>
 void write_frame(std::ostream& o, const FrameSnapshot<D>& s) {
   const auto& bodies = s;  // body_of
@@ -172,7 +140,7 @@ template <int D>
 void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<D>& sim) {
   const auto& s = sim.state();
   const auto& scene = sim.scene();
-  el << "id,r,mass,material,group,cde,wall\n";
+  write_header(el, "elements", scene);
   const auto& order = sim.input_order();  // the elements as the scene gave them
   for (std::size_t k = 0; k < s.size(); ++k) {
     const std::size_t i = order.empty() ? k : static_cast<std::size_t>(order[k]);
@@ -181,7 +149,7 @@ void write_static_tables(std::ostream& el, std::ostream& ps, const Simulation<D>
        << (s.group[i] >= 0 ? scene.groups[s.group[i]] : std::string()) << ',' << s.cde[i] << ','
        << int(s.wall[i]) << '\n';
   }
-  ps << "spring,id_i,id_j,set,inside_cde,d0\n";
+  write_header(ps, "pore_springs", scene);
   const auto& springs = sim.pore_springs();
   for (std::size_t k = 0; k < springs.size(); ++k) {
     const auto& p = springs[k];
@@ -226,27 +194,16 @@ struct GrowingOutputs {
 // A table of frames.h5 in a checkpoint's lengths, beside the files.
 constexpr const char* kTablesPrefix = "frames.h5/";
 
-// Every name a run writes into its directory, temporary names aside: what a fresh run
-// moves out of the way (retire_earlier_outputs), the two that mark a set first.
-constexpr std::array<const char*, 17> kRunOutputs{
-    "summary.json",        "stopped.json", "series.csv",     "frames.csv",
-    "breaks.csv",          "metrics.csv",  "cdes.csv",       "elements.csv",
-    "pore_springs.csv",    "contacts.csv", "frames.h5",      "vtk",
-    "scene.resolved.yaml", "checkpoint",   "checkpoint.old", "checkpoint.final",
-    "checkpoint.partial"};
-
 // Every pair force at a frame time (output.contacts): element-springs at contacts, with
 // planar walls, and intact pore-springs; one row each.
 template <int D>
 void write_contacts(std::ostream& o, const FrameSnapshot<D>& s) {
   const std::string t = num_time(s.time, s.dt);
+  const auto& kinds = table::labels("contacts", "kind");  // in PairForce::Kind's order
   for (const auto& f : s.forces) {
     const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
-    o << t << ','
-      << (wall                                       ? "planar_wall"
-          : f.kind == PairForce<D>::Kind::PoreSpring ? "pore_spring"
-                                                     : "element_spring")
-      << ',' << s.id[f.i] << ',' << (wall ? -1 - f.j : s.id[f.j]);
+    o << t << ',' << kinds[static_cast<int>(f.kind)] << ',' << s.id[f.i] << ','
+      << (wall ? -1 - f.j : s.id[f.j]);
     for (int k = 0; k < D; ++k) o << ',' << num(f.point[k]);
     o << ',' << num(f.fn) << ',' << num(f.ft);
     for (int k = 0; k < D; ++k) o << ',' << num(f.on_i[k]);
@@ -254,40 +211,21 @@ void write_contacts(std::ostream& o, const FrameSnapshot<D>& s) {
   }
 }
 
-// frames.csv's and contacts.csv's columns as HDF5 tables (output.tables: hdf5), and an
-// index of the frames: each frame's time and first rows.
-template <int D>
-std::vector<Hdf5Tables::Column> frame_columns() {
+// A table's columns as HDF5 datasets (output.tables: hdf5: frames, contacts and the
+// frames' index).
+std::vector<Hdf5Tables::Column> hdf5_columns(std::string_view name, int dims) {
   using T = Hdf5Tables::Column::Type;
+  table::Context c;
+  c.dims = dims;
   std::vector<Hdf5Tables::Column> out;
-  std::string header = frame_header<D>();
-  header.pop_back();  // the newline
-  for (std::size_t at = 0; at <= header.size();) {
-    const auto end = std::min(header.find(',', at), header.size());
-    const std::string name = header.substr(at, end - at);
-    out.push_back({name, name == "id" || name == "body" ? T::Integer : T::Real, {}});
-    at = end + 1;
-  }
+  for (const auto& n : table::columns(table::find(name), c))
+    out.push_back({n.name,
+                   n.column->kind == table::Kind::Label     ? T::Label
+                   : n.column->kind == table::Kind::Integer ? T::Integer
+                                                            : T::Real,
+                   n.column->labels});
   return out;
 }
-inline const std::vector<std::string> kContactKinds{"element_spring", "planar_wall", "pore_spring"};
-template <int D>
-std::vector<Hdf5Tables::Column> contact_columns() {
-  using T = Hdf5Tables::Column::Type;
-  std::vector<Hdf5Tables::Column> out{{"time", T::Real, {}},    {"kind", T::Label, kContactKinds},
-                                      {"id_i", T::Integer, {}}, {"id_j", T::Integer, {}},
-                                      {"x", T::Real, {}},       {"y", T::Real, {}}};
-  if (D == 3) out.push_back({"z", T::Real, {}});
-  out.push_back({"fn", T::Real, {}});
-  out.push_back({"ft", T::Real, {}});
-  for (const char* c : {"fx", "fy", "fz"})
-    if (c[1] != 'z' || D == 3) out.push_back({c, T::Real, {}});
-  return out;
-}
-const std::vector<Hdf5Tables::Column> kFrameIndex{
-    {"time", Hdf5Tables::Column::Type::Real, {}},
-    {"frames_row", Hdf5Tables::Column::Type::Integer, {}},
-    {"contacts_row", Hdf5Tables::Column::Type::Integer, {}}};
 
 // One frame's rows (and contacts', with output.contacts) into the tables. The time is the
 // CSV's (num_time) as read back, so both forms give a reader the same numbers.
@@ -331,7 +269,7 @@ void append_frame(Hdf5Tables& h, const FrameSnapshot<D>& s, bool contacts) {
     for (std::size_t k = 0; k < m; ++k) {
       const auto& f = forces[k];
       const bool wall = f.kind == PairForce<D>::Kind::PlanarWall;
-      kind[k] = wall ? 1 : f.kind == PairForce<D>::Kind::PoreSpring ? 2 : 0;
+      kind[k] = static_cast<int>(f.kind);  // the code of its label (contacts.kind)
       id_i[k] = s.id[f.i], id_j[k] = wall ? -1 - f.j : s.id[f.j];
       for (int a = 0; a < D; ++a) at[a][k] = f.point[a], on[a][k] = f.on_i[a];
       fn[k] = f.fn, ft[k] = f.ft;
@@ -462,23 +400,29 @@ struct RunFiles {
         cdes_csv(opt.out_dir / "cdes.csv"),
         elements_csv(opt.out_dir / "elements.csv"),
         springs_csv(opt.out_dir / "pore_springs.csv") {
-    growing.files = {
-        {"series.csv", &series}, {"metrics.csv", &metrics_csv}, {"cdes.csv", &cdes_csv}};
     if (sim.scene().tables_hdf5) {
       // frames.h5 in place of frames.csv and contacts.csv (its frames.csv.partial stays
       // empty and is removed).
       tables.emplace(opt.out_dir / "frames.h5");
       const std::size_t n = sim.state().size();
-      tables->define("frames", frame_columns<D>(), n);
-      if (sim.scene().contacts) tables->define("contacts", contact_columns<D>(), 3 * n);
-      tables->define("frame_index", kFrameIndex, 64);
+      tables->define("frames", hdf5_columns("frames", D), n);
+      if (sim.scene().contacts) tables->define("contacts", hdf5_columns("contacts", D), 3 * n);
+      tables->define("frame_index", hdf5_columns("frame_index", D), 64);
       growing.tables = &*tables;
-    } else {
-      growing.files.emplace_back("frames.csv", &frames);
-      if (sim.scene().contacts) {
-        contacts_csv.emplace(opt.out_dir / "contacts.csv");
-        growing.files.emplace_back("contacts.csv", &*contacts_csv);
-      }
+    } else if (sim.scene().contacts) {
+      contacts_csv.emplace(opt.out_dir / "contacts.csv");
+    }
+    // The growing tables' files a checkpoint keeps, in the schema's order (those in
+    // frames.h5 kept with it).
+    for (const auto& t : table::tables()) {
+      if (!t.grows || (t.hdf5 && tables)) continue;
+      AtomicFile* f = t.name == "series"                     ? &series
+                      : t.name == "metrics"                  ? &metrics_csv
+                      : t.name == "cdes"                     ? &cdes_csv
+                      : t.name == "frames"                   ? &frames
+                      : t.name == "contacts" && contacts_csv ? &*contacts_csv
+                                                             : nullptr;
+      if (f) growing.files.emplace_back(std::string(t.file), f);
     }
     if (!opt.resolved_yaml.empty()) {
       resolved.emplace(opt.out_dir / "scene.resolved.yaml");
@@ -492,17 +436,15 @@ struct RunFiles {
 
   // The growing outputs' headers, for a run from its start.
   void write_headers(const Scene<D>& scene) {
-    write_series_header(series.out(), scene);
-    FractureMetrics<D>::write_header(metrics_csv.out(), cdes_csv.out());
-    if (!tables) frames.out() << frame_header<D>();
-    if (contacts_csv) write_contacts_header();
+    write_header(series.out(), "series", scene);
+    write_header(metrics_csv.out(), "metrics", scene);
+    write_header(cdes_csv.out(), "cdes", scene);
+    if (!tables) write_header(frames.out(), "frames", scene);
+    if (contacts_csv) write_contacts_header(scene);
   }
   // id_j of a planar wall is -1 - its index in planar_walls.
-  void write_contacts_header() {
-    // The HDF5 table's columns (contact_columns), one list for both forms.
-    std::string header;
-    for (const auto& c : contact_columns<D>()) header += (header.empty() ? "" : ",") + c.name;
-    contacts_csv->out() << header << '\n';
+  void write_contacts_header(const Scene<D>& scene) {
+    write_header(contacts_csv->out(), "contacts", scene);
   }
 
   // One sample of the state: a row of the series and the metrics, and at frame times the
@@ -638,7 +580,7 @@ bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, 
     if (files.tables) files.tables->restore(dir / "frames.h5");
     for (auto& [name, f] : growing) {
       if (name == "contacts.csv" && !std::filesystem::exists(dir / name))
-        files.write_contacts_header();
+        files.write_contacts_header(scene);
       else
         append_file(f->out(), dir / name);
     }
@@ -670,7 +612,7 @@ bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, 
   }
   for (auto& [name, f] : growing) {
     if (!length.count(name)) {
-      files.write_contacts_header();  // the one output a stage can turn on
+      files.write_contacts_header(scene);  // the one output a stage can turn on
       continue;
     }
     std::ifstream in(opt.out_dir / name, std::ios::binary);
@@ -686,8 +628,7 @@ bool resume(Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result, 
 // breaks.csv: every break of the run, in the order they happened.
 template <int D>
 void write_breaks(std::ostream& bo, const Simulation<D>& sim) {
-  bo << (D == 2 ? "time,step,id_i,id_j,set,mode,ratio,fn,fs,x,y\n"
-                : "time,step,id_i,id_j,set,mode,ratio,fn,fs,x,y,z\n");
+  write_header(bo, "breaks", sim.scene());
   for (const auto& e : sim.breaks()) {
     bo << num_time(e.time, sim.scene().dt) << ',' << e.step << ',' << sim.state().id[e.i] << ','
        << sim.state().id[e.j] << ',' << sim.scene().pore_spring_sets[e.set].name << ','
@@ -1009,7 +950,7 @@ void retire_earlier_outputs(const RunOptions& opt, std::ostream& log) {
   const fs::path previous = opt.out_dir / "previous", older = opt.out_dir / "previous.old",
                  staging = opt.out_dir / "previous.partial";
   std::vector<fs::path> found;
-  for (const char* name : kRunOutputs)
+  for (const std::string& name : table::run_outputs())
     for (const std::string suffix : {"", ".partial"}) {
       const fs::path p = opt.out_dir / (name + suffix);
       if (fs::exists(fs::symlink_status(p))) found.push_back(p);
@@ -1031,7 +972,7 @@ void retire_earlier_outputs(const RunOptions& opt, std::ostream& log) {
   const char* what = finished                                   ? "a finished run"
                      : fs::exists(opt.out_dir / "stopped.json") ? "a stopped run"
                                                                 : "an unfinished run";
-  // summary.json and stopped.json come first (kRunOutputs' order): a kill part-way leaves
+  // summary.json and stopped.json come first (table::run_outputs()' order): a kill part-way leaves
   // no complete-looking set.
   fs::remove_all(staging);
   fs::create_directory(staging);

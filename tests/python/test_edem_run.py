@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from edem import outputs
 from edem import run as edem_run
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -53,6 +54,52 @@ class Reader(unittest.TestCase):
         for name in ("metrics", "cdes"):
             self.assertGreater(len(getattr(r, name)), 0, name)
         self.assertEqual(r.resolved_scene["time"]["end"], 2.0)
+
+    def test_the_reader_knows_every_table_and_column(self):
+        """Every table of the solver's schema is read by its name, with the columns the
+        schema expands for the run's scene, each with a unit: over runs in 2-D and 3-D
+        that between them write every table and every group of columns (pore-spring sets,
+        moving walls, measured strains and the laboratory's measurements, the rolling and
+        twisting ledger entries, contacts, frames.h5)."""
+        runs = {"fig10": self.out}
+        for name, scene, extra in (
+                ("biaxial", "lab_biaxial.yaml", ()),
+                ("triaxial", "lab_triaxial_3d.yaml",
+                 ("contact_law.rolling=elastic_plastic", "materials.table4.mu_r=0.2",
+                  "contact_law.twisting=marshall", "output.contacts=true",
+                  "output.tables=hdf5"))):
+            d = Path(self.tmp.name) / name
+            sets = [a for x in ("time.end=0.01",) + extra for a in ("--set", x)]
+            subprocess.run([SOLVER, "run", str(ROOT / "configs/scenes" / scene), "--out", str(d),
+                            "-q", *sets], check=True)
+            runs[name] = edem_run.Run(d)
+        read = set()
+        for label, r in runs.items():
+            files = {p.name for p in r.directory.iterdir()}
+            for name in outputs.tables():
+                t = outputs.table(name)
+                in_h5 = t["hdf5"] and "frames.h5" in files
+                if t["file"] not in files or (t["file"] == "frames.h5" and not in_h5):
+                    continue
+                with self.subTest(run=label, table=name):
+                    self.assertEqual(list(getattr(r, name).columns), r.columns(name))
+                    for c in r.columns(name):
+                        self.assertTrue(r.unit(name, c))
+                read.add(name)
+        self.assertEqual(read, set(outputs.tables()), "a table no run here reads")
+        self.assertEqual({r.dimension for r in runs.values()}, {2, 3})
+        series = {label: r.series.columns for label, r in runs.items()}
+        for column in ("dissipated_rolling", "dissipated_twisting", "stress_zz", "fabric_xz",
+                       "top_z", "cracks_tension"):
+            self.assertIn(column, series["triaxial"])
+        self.assertIn("porosity", series["biaxial"])
+        self.assertTrue(any(c.startswith("strain_") for c in series["biaxial"]))
+        self.assertEqual(outputs.labels("contacts", "kind"),
+                         ["element_spring", "planar_wall", "pore_spring"])
+        self.assertLessEqual(set(self.out.contacts["kind"]), set(outputs.labels("contacts", "kind")))
+        self.assertLessEqual(set(self.out.breaks["mode"]), set(outputs.break_modes()))
+        with self.assertRaises(AttributeError):
+            self.out.no_such_table
 
     def test_state_refuses_a_time_that_is_no_frames(self):
         r = self.out

@@ -13,6 +13,7 @@ import yaml
 # (one place, instead of each script putting it on its path).
 PYTHON_PACKAGE = str(Path(workflow.basedir).parent / "python")
 sys.path.insert(0, PYTHON_PACKAGE)
+from edem import outputs  # noqa: E402  (the solver's output tables)
 os.environ["PYTHONPATH"] = os.pathsep.join(
     p for p in (PYTHON_PACKAGE, os.environ.get("PYTHONPATH")) if p)
 # Figures are files: matplotlib's file backend, whatever display the machine has.
@@ -143,7 +144,7 @@ METRIC_UNITS = {
     "max_energy_error": "fraction of the energy budget",
     "broken_inside": "count", "broken_between": "count",
     **{f"broken_{where}_{mode}": "count" for where in ("inside", "between")
-       for mode in ("tension", "shear", "apex", "bending")},
+       for mode in outputs.break_modes()},
     "first_inside_break_time": "s", "first_cde_split_time": "s", "max_split_cdes": "count",
     "cdes_rotated_over_45deg": "count", "max_runout": "m", "max_shape_misfit": "m",
     "max_spin_deviation": "rad", "wall_time_s": "s", "element_steps_per_second": "1/s",
@@ -270,10 +271,11 @@ def point_overrides(sweep, point):
     return f"{overrides(config['sweeps'][sweep]['scene'])} {sets}"
 
 
-# A run's outputs (contacts.csv too where its scene has output.contacts: fig10_irregular,
-# read by the force-chain figure).
-RUN_FILES = ["summary.json", "series.csv", "frames.csv", "breaks.csv", "metrics.csv",
-             "cdes.csv", "elements.csv", "pore_springs.csv"]
+# A run's outputs: summary.json and the tables every run writes as CSV (the solver's
+# schema, edem.outputs; contacts.csv too where its scene has output.contacts:
+# fig10_irregular, read by the force-chain figure).
+RUN_FILES = ["summary.json"] + [
+    t["file"] for t in outputs.schema()["tables"] if not t["only_with"]]
 
 
 def run_inputs(runs):

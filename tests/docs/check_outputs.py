@@ -1,0 +1,41 @@
+#!/usr/bin/env python3
+"""The output tables' schema as the solver declares it (solver/io/output_tables.cpp) is what
+the readers take: python/edem/outputs.json is `edem outputs --json` to the byte, and the
+scene reference's (docs/scene-reference.md) table of the outputs' columns is `edem
+outputs`'s.
+Usage: check_outputs.py EDEM python/edem/outputs.json docs/scene-reference.md"""
+import subprocess
+import sys
+
+
+def main():
+    edem, schema, reference = sys.argv[1:4]
+    printed = subprocess.run([edem, "outputs", "--json"], capture_output=True, text=True,
+                             check=True).stdout
+    if open(schema, encoding="utf-8").read() != printed:
+        print(f"{schema} differs from `edem outputs --json`: regenerate it "
+              f"(edem outputs --json > {schema})")
+        return 1
+    table = subprocess.run([edem, "outputs"], capture_output=True, text=True, check=True).stdout
+    text = open(reference, encoding="utf-8").read()
+    start, end = text.find("<!-- output-table:"), text.find("<!-- end output-table -->")
+    if start < 0 or end < 0:
+        print(f"{reference} has no output-table block")
+        return 1
+    block = text[text.index("\n", start) + 1:end]
+    if block != table:
+        print(f"{reference}'s output table differs from `edem outputs`; paste its output "
+              "between the markers")
+        for a, b in zip(block.splitlines(), table.splitlines()):
+            if a != b:
+                print("docs:  ", a)
+                print("edem:  ", b)
+                break
+        return 1
+    rows = [line for line in table.splitlines()[2:] if line.startswith("| ")]
+    print(f"{len(rows)} columns, as in {schema} and {reference}")
+    return 0 if rows else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
