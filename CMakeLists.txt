@@ -8,6 +8,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# A static library's objects compile without waiting for the libraries it links (static
+# libraries link nothing): the build runs its heavy units side by side from the start
+# instead of library by library (the sanitizer build in CI waited minutes on that order).
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
+
 option(EDEM_FUZZ "Build only the libFuzzer target on the scene parser (clang; preset fuzz)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -39,7 +39,9 @@ target_compile_definitions(edem_tests PRIVATE EDEM_BINARY="$<TARGET_FILE:edem>"
                                               EDEM_CONFIGS="${PROJECT_SOURCE_DIR}/configs"
                                               EDEM_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 target_include_directories(edem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-add_dependencies(edem_tests edem)
+# The tests run the binary: it is linked before them, but their objects compile without
+# waiting for it (add_dependencies would hold every test unit back until edem links).
+set_property(TARGET edem_tests APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:edem>)
 # Unity units of eight test files: each file parses GoogleTest, Eigen and the engine, and
 # instantiates the engine's templates, once a unit (270 s of CPU as 24 units in a release
 # build, 114 s as three). The files' helpers share a namespace within a unit, so two files
