@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <stdexcept>
 
+#include "engine/simd/bond_loops.hpp"
 #include "engine/simd/kernels.hpp"
 #include "model/setup.hpp"
 
@@ -55,9 +56,6 @@ std::vector<std::pair<int, int>> Bonds<D>::bonded_only(const Scene<D>& scene) co
   return out;
 }
 
-// The reference law for spring k (2-D: whose line has turned by `turn`): a damped spring,
-// one of a set with the bending criterion, or one near a break. Out of line, so that the
-// short kernel's loop keeps its values in registers.
 // A break as the run logs it, in both dimensions: the law's account of it, when, which
 // spring, and where (the midpoint of the two centres).
 template <int D>
@@ -71,6 +69,9 @@ BreakEvent break_event(const PairContext<D>& c, std::size_t k, const PoreSpring<
   return e;
 }
 
+// The reference law for spring k (2-D: whose line has turned by `turn`): a damped spring,
+// one of a set with the bending criterion, or one near a break. Out of line, where the bond
+// loop stops (Bonds::forces).
 template <int D>
 template <bool Energy>
 [[gnu::noinline]] void Bonds<D>::reference(std::size_t k, double turn, const Target<D>& t,
@@ -146,103 +147,23 @@ template <bool Energy>
   }
 }
 
-// Springs [lo, hi), with their fracture checks. The state is read through
-// local pointers and the tallies kept in a local copy (the same additions in the same order), so
-// that nothing is reloaded after each force write. Without `Energy` the stored energy is left out,
-// as in the contact loops. `OneSet`: every spring is of set 0, one the short kernel takes, whose
+// Springs [lo, hi), with their fracture checks: the bond loop (engine/simd/bond_loops.hpp)
+// on lanes, or on the lane of one, and where it stops the reference law or the lane of
+// one, in spring order. The tallies are kept in a local copy (the same additions in the
+// same order). `one`: every spring is of set 0, one the short law takes, whose
 // coefficients stay in registers.
 //
 // Each spring's turn is found first (advance_turn, which moves its reference only when
 // the line has left the series' range). An undamped spring of a set without the bending
-// criterion, clear of both break criteria by a relative 1e-12, is then evaluated here by
-// the law's springs alone (pore_spring_2d.hpp: the reference law's operations, without
-// the dashpots, which are zero, and the break event, which cannot happen), so its forces
-// are the reference's to the bit. Every other spring goes through the reference law.
+// criterion, clear of both break criteria by a relative 1e-12, is then evaluated by the
+// loop with the law's springs alone (pore_spring_2d.hpp: the reference law's operations,
+// without the dashpots, which are zero, and the break event, which cannot happen), so its
+// forces are the reference's to the bit. Every other spring goes through the reference law.
 template <int D>
-template <bool Energy, bool OneSet>
-void Bonds<D>::short_kernel(std::size_t lo, std::size_t hi, const Target<D>& t,
-                            const PairContext<D>& c) {
-  const auto& s = *c.state;
-  const Vec<D>* x = s.x.data();
-  const Rotation<D>* rotation = s.rotation.data();
-  const std::uint8_t* lean = lean_sets_.data();
-  const law::BondCoef<double>* coefs = coefs_.data();
-  const law::BondCoef<double> coef0 = coefs_[0];
-  PoreSpring<D>* springs = springs_.data();
-  ElementSum<D>* sum = t.sum;
+void Bonds<D>::forces(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
+                      const PairContext<D>& c) {
+  if (lo == hi) return;
   SpringTally tally = *t.tally;
-  // The springs are read in order: ask for them well ahead (the hardware prefetcher alone
-  // leaves the loop waiting on them from 1e5 elements), about 1.3 kB.
-  constexpr std::size_t ahead = D == 2 ? 16 : 8;
-  for (std::size_t k = lo; k < hi; ++k) {
-    __builtin_prefetch(springs + k + ahead, 0);
-    auto& p = springs[k];
-    if (!p.intact) continue;
-    const int i = p.i, j = p.j;
-    const Vec<D> dx = x[j] - x[i];
-    double turn = 0;  // 2-D: the line's turn, its reference moved on first
-    [[maybe_unused]] law::Line<double, D> line;
-    if constexpr (D == 2) {
-      line = law::line_of<double, D>(dx, dx.squaredNorm());
-      turn = advance_turn(p, line.n);
-    }
-    if (OneSet || lean[p.set] != 0) {
-      const law::BondCoef<double>& coef = OneSet ? coef0 : coefs[p.set];
-      const auto add = [&](const auto& f) {
-        if constexpr (Energy) tally.elastic_pore += f.elastic;
-        sum[i].force += f.on_i;
-        sum[j].force -= f.on_i;
-        sum[i].moment += f.moment_i;
-        sum[j].moment += f.moment_j;
-      };
-      if constexpr (D == 2) {
-        const law::BondRest<double> rest = law::bond_rest(p);
-        const auto f =
-            law::bond_springs<double>(coef, rest, line.d, line.n, turn, rotation[i], rotation[j]);
-        if (law::clear_of_breaks<double>(coef, rest, f, line.d)) {
-          add(f);
-          continue;
-        }
-      } else {
-        const auto f = law::sphere_bond_springs<double>(
-            coef, law::sphere_bond_rest(p), dx, law::quat(rotation[i]), law::quat(rotation[j]));
-        if (law::sphere_bond_clear<double>(coef, p.d0, f)) {
-          add(f);
-          continue;
-        }
-      }
-    }
-    reference<Energy>(k, turn, t, tally, c);
-  }
-  *t.tally = tally;
-}
-
-// The scalar bond loop's instances.
-template <int D>
-void Bonds<D>::forces_scalar(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
-                             bool one_set, const PairContext<D>& c) {
-  if (energy)
-    one_set ? short_kernel<true, true>(lo, hi, t, c) : short_kernel<true, false>(lo, hi, t, c);
-  else
-    one_set ? short_kernel<false, true>(lo, hi, t, c) : short_kernel<false, false>(lo, hi, t, c);
-}
-
-// The 2-D bond loop on lanes (engine/simd/bond_loops.hpp): the scalar kernel's operations
-// in its order, so the same bits. Groups it does not take (a broken spring, a reference
-// direction to move) go to the scalar kernel, and springs not lean or near a break to the
-// reference law, in spring order.
-template <int D>
-void Bonds<D>::forces_on_lanes(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
-                               bool one_set, const PairContext<D>& c) {
-  struct Callback {
-    Bonds* bonds;
-    Target<D> target;  // with the loop's own tally
-    bool energy, one_set;
-    const PairContext<D>* context;
-  };
-  SpringTally tally = *t.tally;
-  Callback cb{this, t, energy, one_set, &c};
-  cb.target.tally = &tally;
   simd::BondLoop<D> loop;
   loop.x = c.state->x.data()->data();
   if constexpr (D == 2)
@@ -264,37 +185,46 @@ void Bonds<D>::forces_on_lanes(std::size_t lo, std::size_t hi, const Target<D>& 
   loop.sum = t.sum;
   loop.coefs = coefs_.data();
   loop.lean = lean_sets_.data();
-  loop.one_set = one_set, loop.energy = energy;
+  // One set whose springs the short law takes: no per-spring set lookup.
+  loop.one_set = c.scene->pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
+  loop.energy = energy;
   loop.elastic_pore = &tally.elastic_pore;
-  loop.context = &cb;
-  loop.scalar = [](void* p, std::size_t a, std::size_t b) {
-    auto& cb = *static_cast<Callback*>(p);
-    cb.bonds->forces_scalar(a, b, cb.target, cb.energy, cb.one_set, *cb.context);
+  Target<D> target = t;  // with the loop's own tally
+  target.tally = &tally;
+  const auto reference_at = [&](const simd::BondStop& s) {
+    energy ? reference<true>(s.at, s.turn, target, tally, c)
+           : reference<false>(s.at, s.turn, target, tally, c);
   };
-  loop.reference = [](void* p, std::size_t k, double turn) {
-    auto& cb = *static_cast<Callback*>(p);
-    cb.energy
-        ? cb.bonds->template reference<true>(k, turn, cb.target, *cb.target.tally, *cb.context)
-        : cb.bonds->template reference<false>(k, turn, cb.target, *cb.target.tally, *cb.context);
+  // The loop on the lane of one over [from, to), the reference law where it stops.
+  const auto one_lane = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from; k < to;) {
+      const auto s = simd::pore_springs_on<double>(k, to, loop);
+      if (s.kind == simd::BondStop::Done) break;
+      reference_at(s);
+      k = s.at + 1;
+    }
   };
-  if constexpr (D == 2)
-    simd::pore_springs_avx2(lo, hi, loop);
-  else
-    c.lanes == 8 ? simd::pore_springs_3d_avx512(lo, hi, loop)
-                 : simd::pore_springs_3d_avx2(lo, hi, loop);
+  if (!c.simd) {
+    one_lane(lo, hi);
+  } else {
+    for (std::size_t k = lo; k < hi;) {
+      simd::BondStop s;
+      if constexpr (D == 2)
+        s = simd::pore_springs_avx2(k, hi, loop);
+      else
+        s = c.lanes == 8 ? simd::pore_springs_3d_avx512(k, hi, loop)
+                         : simd::pore_springs_3d_avx2(k, hi, loop);
+      if (s.kind == simd::BondStop::Done) break;
+      if (s.kind == simd::BondStop::Reference) {
+        reference_at(s);
+        k = s.at + 1;
+      } else {
+        one_lane(s.at, s.at + s.count);
+        k = s.at + s.count;
+      }
+    }
+  }
   *t.tally = tally;
-}
-
-template <int D>
-void Bonds<D>::forces(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
-                      const PairContext<D>& c) {
-  if (lo == hi) return;
-  // One set whose springs the short kernel takes: no per-spring set lookup.
-  const bool one = c.scene->pore_spring_sets.size() == 1 && lean_sets_[0] != 0;
-  if (c.simd)
-    forces_on_lanes(lo, hi, t, energy, one, c);
-  else
-    forces_scalar(lo, hi, t, energy, one, c);
 }
 
 template <int D>

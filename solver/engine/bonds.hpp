@@ -63,15 +63,9 @@ class Bonds {
   void restore(CheckpointReader& in);
 
  private:
-  template <bool Energy, bool OneSet>
-  void short_kernel(std::size_t lo, std::size_t hi, const Target<D>& t, const PairContext<D>& c);
   template <bool Energy>
   void reference(std::size_t k, double turn, const Target<D>& t, SpringTally& tally,
                  const PairContext<D>& c);
-  void forces_scalar(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy, bool one_set,
-                     const PairContext<D>& c);
-  void forces_on_lanes(std::size_t lo, std::size_t hi, const Target<D>& t, bool energy,
-                       bool one_set, const PairContext<D>& c);
 
   HugeVector<PoreSpring<D>> springs_;
   bool without_contacts_ = false;

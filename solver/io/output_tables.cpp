@@ -149,59 +149,23 @@ std::vector<Table> declare() {
   return t;
 }
 
+// The enums' names in the JSON, in their declarations' order.
 const char* name_of(Kind k) {
-  switch (k) {
-    case Kind::Real:
-      return "real";
-    case Kind::Integer:
-      return "integer";
-    case Kind::Text:
-      return "text";
-    case Kind::Label:
-      return "label";
-  }
-  return "";
+  static constexpr const char* names[] = {"real", "integer", "text", "label"};
+  return names[static_cast<int>(k)];
 }
 const char* name_of(Axes a) {
-  switch (a) {
-    case Axes::None:
-      return "none";
-    case Axes::Vector:
-      return "vector";
-    case Axes::Tensor:
-      return "tensor";
-    case Axes::Symmetric:
-      return "symmetric";
-  }
-  return "";
+  static constexpr const char* names[] = {"none", "vector", "tensor", "symmetric"};
+  return names[static_cast<int>(a)];
 }
 const char* name_of(Repeat r) {
-  switch (r) {
-    case Repeat::Once:
-      return "once";
-    case Repeat::PoreSpringSet:
-      return "pore_spring_set";
-    case Repeat::MovingWall:
-      return "moving_wall";
-    case Repeat::Strain:
-      return "strain";
-    case Repeat::BreakMode:
-      return "break_mode";
-  }
-  return "";
+  static constexpr const char* names[] = {"once", "pore_spring_set", "moving_wall", "strain",
+                                          "break_mode"};
+  return names[static_cast<int>(r)];
 }
 const char* name_of(When w) {
-  switch (w) {
-    case When::Always:
-      return "always";
-    case When::Rolling:
-      return "rolling";
-    case When::Twisting:
-      return "twisting";
-    case When::Measure:
-      return "measure";
-  }
-  return "";
+  static constexpr const char* names[] = {"always", "rolling", "twisting", "measure"};
+  return names[static_cast<int>(w)];
 }
 
 // s with each `key` replaced by `by` (built anew: GCC 12 warns falsely on
@@ -216,17 +180,8 @@ std::string replaced(std::string_view s, std::string_view key, std::string_view 
 }
 
 bool holds(When w, const Context& c) {
-  switch (w) {
-    case When::Always:
-      return true;
-    case When::Rolling:
-      return c.rolling;
-    case When::Twisting:
-      return c.twisting;
-    case When::Measure:
-      return c.measure;
-  }
-  return false;
+  return w == When::Always || (w == When::Rolling && c.rolling) ||
+         (w == When::Twisting && c.twisting) || (w == When::Measure && c.measure);
 }
 
 }  // namespace

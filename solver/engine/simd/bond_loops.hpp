@@ -1,18 +1,20 @@
-// The 2-D bond loop on lanes (L: a lane type, L::width springs at once): it gathers each
-// lane's spring, runs the pore-spring's springs and its break screen (pore_spring_2d.hpp)
-// on the lanes, and adds the forces lane by lane in spring order, as the scalar short
-// kernel (Simulation::pore_springs) adds them. A group with a broken spring, or one whose
-// line has turned beyond the turn's series (its reference moves), goes to the scalar
-// kernel; a lane the short kernel may not take (a set not lean, or near a break) to the
-// reference law, in spring order. No arithmetic of its own: the same bits as the scalar
-// kernel. The 3-D loop (bond_loop_3d) is the same for the law between spheres
-// (sphere_bond.hpp), whose springs keep no reference to move.
+// The bond loops, over a lane type L (kWidth<L> springs at once; double is the lane of
+// one, the baseline's loop): each gathers its lanes' springs, runs the pore-spring's
+// springs and its break screen (pore_spring_2d.hpp; between spheres sphere_bond.hpp) on
+// the lanes, and adds the forces lane by lane in spring order. What the lanes do not take
+// stops the loop, which returns where and why (BondStop) to its caller (Bonds::forces,
+// in the baseline), who goes on in spring order: a spring the short law may not take (a
+// set not lean, or near a break) through the reference law; on lanes of more than one, a
+// group with a broken spring, a 2-D group whose line has turned beyond the turn's series
+// (its reference moves), or the last group of fewer, on the lane of one. No arithmetic of
+// its own: the same bits on every lane width.
 #pragma once
 
 #include <cstddef>
 #include <cstring>
 
 #include "engine/simd/kernels.hpp"
+#include "engine/simd/lanes_scalar.hpp"
 #include "model/laws/bond/pore_spring_2d.hpp"
 #include "model/laws/bond/sphere_bond.hpp"
 
@@ -20,10 +22,10 @@ namespace edem::simd {
 namespace {
 
 template <class L, bool Energy, bool OneSet>
-void bond_loop_2d(std::size_t lo, std::size_t hi, const BondLoop<2>& in) {
-  using Mv = typename L::Move;
+BondStop bond_loop_2d(std::size_t lo, std::size_t hi, const BondLoop<2>& in) {
+  using Mv = MoveOf<L>;
   using P = PoreSpring<2>;
-  constexpr int W = L::width;
+  constexpr int W = kWidth<L>;
   // The spring's doubles from n_ref on are two records of four: (n_ref, d0, li0) and
   // (k_r, rot_i0, rot_j0, turn_ref).
   constexpr std::size_t a = offsetof(P, n_ref), b = offsetof(P, k_r);
@@ -37,23 +39,23 @@ void bond_loop_2d(std::size_t lo, std::size_t hi, const BondLoop<2>& in) {
   const double* c0 = reinterpret_cast<const double*>(in.coefs);
   auto coef = law::gather_fields<L, law::BondCoef<L>>([c0](std::size_t k) { return L(c0[k]); });
   double elastic = Energy ? *in.elastic_pore : 0.0;
-  // A callback adds to the tally itself: hand it the running sum and take it back.
-  auto scalar = [&](std::size_t from, std::size_t to) {
+  // The caller adds to the tally itself: the running sum is handed back at a stop.
+  auto stop = [&](std::size_t at, BondStop::Kind kind, double turn = 0.0) {
     if constexpr (Energy) *in.elastic_pore = elastic;
-    in.scalar(in.context, from, to);
-    if constexpr (Energy) elastic = *in.elastic_pore;
+    return BondStop{at, kind == BondStop::Group ? static_cast<std::size_t>(W) : 1, turn, kind};
   };
   const std::size_t end = lo + (hi - lo) / W * W;
   for (std::size_t k = lo; k < end; k += W) {
     P* sp = in.springs + k;
-    // Read in order: ask for the springs ahead, as the scalar loop does.
+    // Read in order: ask for the springs ahead (the hardware prefetcher alone leaves the
+    // loop waiting on them from 1e5 elements).
     for (std::size_t c = 0; c < (W * sizeof(P) + 63) / 64; ++c)
       __builtin_prefetch(reinterpret_cast<const char*>(sp + 16) + 64 * c, 0);
     bool intact = true;
     for (int m = 0; m < W; ++m) intact &= sp[m].intact;
     if (!intact) {
-      scalar(k, k + W);  // a broken spring among them
-      continue;
+      if constexpr (W == 1) continue;
+      return stop(k, BondStop::Group);  // a broken spring among them
     }
     int is[W], js[W];
     double *ra[W], *rb[W];
@@ -62,17 +64,22 @@ void bond_loop_2d(std::size_t lo, std::size_t hi, const BondLoop<2>& in) {
       ra[m] = reinterpret_cast<double*>(reinterpret_cast<unsigned char*>(sp + m) + a);
       rb[m] = reinterpret_cast<double*>(reinterpret_cast<unsigned char*>(sp + m) + b);
     }
-    const law::LaneVec<L, 2> dx = Mv::template row_differences<2>(x, is, js);
+    const law::V<L, 2> dx = Mv::template row_differences<2>(x, is, js);
     const auto line = law::line_of<L, 2>(dx, law::dot(dx, dx));
     L ref[4], rest4[4];
+    L turn;
+    if constexpr (W == 1) {
+      // The turn, its reference moved on first where the line has left the series' range.
+      turn = advance_turn(sp[0], line.n);
+      if (!OneSet && !in.lean[sp[0].set]) return stop(k, BondStop::Reference, turn);
+    }
     Mv::load_records4(ra, ref);
     Mv::load_records4(rb, rest4);
-    const auto step = law::turn_step<L>(law::LaneVec<L, 2>(ref[0], ref[1]), line.n);
-    if (!all(step.series)) {
-      scalar(k, k + W);  // a reference to move
-      continue;
+    if constexpr (W > 1) {
+      const auto step = law::turn_step<L>(law::V<L, 2>(ref[0], ref[1]), line.n);
+      if (!all(step.series)) return stop(k, BondStop::Group);  // a reference to move
+      turn = rest4[3] + step.angle;
     }
-    const L turn = rest4[3] + step.angle;
     if constexpr (!OneSet) {
       const double* p[W];
       for (int m = 0; m < W; ++m) p[m] = reinterpret_cast<const double*>(in.coefs + sp[m].set);
@@ -83,7 +90,7 @@ void bond_loop_2d(std::size_t lo, std::size_t hi, const BondLoop<2>& in) {
     const auto f = law::bond_springs<L>(coef, rest, line.d, line.n, turn, Mv::gather(rotation, is),
                                         Mv::gather(rotation, js));
     int take = bits(law::clear_of_breaks<L>(coef, rest, f, line.d));  // lanes the short law takes
-    if constexpr (!OneSet)
+    if constexpr (!OneSet && W > 1)
       for (int m = 0; m < W; ++m) take &= in.lean[sp[m].set] ? ~0 : ~(1 << m);
     alignas(64) double mi[W], mj[W], e[W], turns[W];
     Mv::store(mi, f.moment_i);
@@ -94,11 +101,8 @@ void bond_loop_2d(std::size_t lo, std::size_t hi, const BondLoop<2>& in) {
     // The scatter, a lane at a time in spring order (as the scalar loop adds them).
     for (int m = 0; m < W; ++m) {
       if (!(take >> m & 1)) {
-        if constexpr (Energy) *in.elastic_pore = elastic;
         Mv::store(turns, turn);
-        in.reference(in.context, k + m, turns[m]);
-        if constexpr (Energy) elastic = *in.elastic_pore;
-        continue;
+        return stop(k + m, BondStop::Reference, turns[m]);
       }
       if constexpr (Energy) elastic += e[m];
       double* si = sum + S::size * is[m];
@@ -110,18 +114,17 @@ void bond_loop_2d(std::size_t lo, std::size_t hi, const BondLoop<2>& in) {
     }
   }
   if constexpr (Energy) *in.elastic_pore = elastic;
-  if (end < hi) in.scalar(in.context, end, hi);
+  if (end < hi) return {end, hi - end, 0.0, BondStop::Group};  // fewer than W
+  return {hi, 0, 0.0, BondStop::Done};
 }
 
-// The 3-D bond loop: L::width springs between spheres at once, the scalar kernel's
-// operations (law::sphere_bond_springs and its screen), the forces and moments added lane
-// by lane in spring order. A group with a broken spring goes to the scalar kernel, a lane
-// the short kernel may not take to the reference law, in spring order.
+// The 3-D bond loop: the same for springs between spheres (law::sphere_bond_springs and
+// its screen), whose springs keep no reference to move.
 template <class L, bool Energy, bool OneSet>
-void bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
-  using Mv = typename L::Move;
+BondStop bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
+  using Mv = MoveOf<L>;
   using S = SumLayout<3>;
-  constexpr int W = L::width;
+  constexpr int W = kWidth<L>;
   static_assert(S::size == 12 && S::force == 0 && S::moment == 6);
   // The springs as bytes in the baseline's layout (SpringLayout): from `rest` on, the
   // rest record and the two frames (x, y, z, w) are records of four doubles, as is a
@@ -134,11 +137,9 @@ void bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
   const double* c0 = reinterpret_cast<const double*>(in.coefs);
   auto coef = law::gather_fields<L, law::BondCoef<L>>([c0](std::size_t k) { return L(c0[k]); });
   double elastic = Energy ? *in.elastic_pore : 0.0;
-  // A callback adds to the tally itself: hand it the running sum and take it back.
-  auto call = [&](auto&& f) {
+  auto stop = [&](std::size_t at, BondStop::Kind kind) {  // as in the 2-D loop
     if constexpr (Energy) *in.elastic_pore = elastic;
-    f();
-    if constexpr (Energy) elastic = *in.elastic_pore;
+    return BondStop{at, kind == BondStop::Group ? static_cast<std::size_t>(W) : 1, 0.0, kind};
   };
   const std::size_t end = lo + (hi - lo) / W * W;
   for (std::size_t k = lo; k < end; k += W) {
@@ -152,9 +153,11 @@ void bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
       intact &= head[m].intact;
     }
     if (!intact) {
-      call([&] { in.scalar(in.context, k, k + W); });  // a broken spring among them
-      continue;
+      if constexpr (W == 1) continue;
+      return stop(k, BondStop::Group);  // a broken spring among them
     }
+    if constexpr (W == 1 && !OneSet)
+      if (!in.lean[head[0].set]) return stop(k, BondStop::Reference);
     int is[W], js[W];
     double *rest[W], *fi[W], *fj[W], *qi[W], *qj[W];
     for (int m = 0; m < W; ++m) {
@@ -171,7 +174,7 @@ void bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
       coef = law::gather_fields<L, law::BondCoef<L>>(
           [&p](std::size_t f) { return Mv::gather_field(p, f); });
     }
-    const law::LaneVec<L, 3> dx = Mv::template row_differences<3>(x, is, js);
+    const law::V<L, 3> dx = Mv::template row_differences<3>(x, is, js);
     L r[4], ei[4], ej[4], ri[4], rj[4];
     Mv::load_records4(rest, r);
     Mv::load_records4(fi, ei);
@@ -183,7 +186,7 @@ void bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
     const auto f = law::sphere_bond_springs<L>(coef, s, dx, {ri[0], ri[1], ri[2], ri[3]},
                                                {rj[0], rj[1], rj[2], rj[3]});
     int take = bits(law::sphere_bond_clear<L>(coef, r[0], f));  // lanes the short law takes
-    if constexpr (!OneSet)
+    if constexpr (!OneSet && W > 1)
       for (int m = 0; m < W; ++m) take &= in.lean[head[m].set] ? ~0 : ~(1 << m);
     // Each lane's rows of force and moment, a fourth double -0 (x + -0 is x for every x,
     // signed zeros too), so that four doubles are added where three belong; j's force is
@@ -198,10 +201,7 @@ void bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
     if constexpr (Energy) Mv::store(e, f.elastic);
     // The scatter, a lane at a time in spring order (as the scalar loop adds them).
     for (int m = 0; m < W; ++m) {
-      if (!(take >> m & 1)) {
-        call([&] { in.reference(in.context, k + m, 0.0); });
-        continue;
-      }
+      if (!(take >> m & 1)) return stop(k + m, BondStop::Reference);
       if constexpr (Energy) elastic += e[m];
       double* si = sum + S::size * is[m];
       double* sj = sum + S::size * js[m];
@@ -212,18 +212,24 @@ void bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
     }
   }
   if constexpr (Energy) *in.elastic_pore = elastic;
-  if (end < hi) in.scalar(in.context, end, hi);
+  if (end < hi) return {end, hi - end, 0.0, BondStop::Group};  // fewer than W
+  return {hi, 0, 0.0, BondStop::Done};
 }
 
-// The 3-D bond loop for the run's flags, on lane type L (each unit's entry point calls it).
-template <class L>
-void pore_springs_3d_on(std::size_t lo, std::size_t hi, const BondLoop<3>& loop) {
+// The bond loop for the run's flags, on lane type L (each unit's entry points call it).
+template <class L, int D>
+BondStop pore_springs_on(std::size_t lo, std::size_t hi, const BondLoop<D>& loop) {
+  auto run = [&]<bool Energy, bool OneSet>() {
+    if constexpr (D == 2)
+      return bond_loop_2d<L, Energy, OneSet>(lo, hi, loop);
+    else
+      return bond_loop_3d<L, Energy, OneSet>(lo, hi, loop);
+  };
   if (loop.energy)
-    loop.one_set ? bond_loop_3d<L, true, true>(lo, hi, loop)
-                 : bond_loop_3d<L, true, false>(lo, hi, loop);
-  else
-    loop.one_set ? bond_loop_3d<L, false, true>(lo, hi, loop)
-                 : bond_loop_3d<L, false, false>(lo, hi, loop);
+    return loop.one_set ? run.template operator()<true, true>()
+                        : run.template operator()<true, false>();
+  return loop.one_set ? run.template operator()<false, true>()
+                      : run.template operator()<false, false>();
 }
 
 }  // namespace

@@ -66,17 +66,21 @@ struct BondLoop {
   bool one_set;  // every spring is of set 0, a lean one
   bool energy;   // add the stored energy to *elastic_pore
   double* elastic_pore;
-  // The scalar kernel for springs [lo, hi) (a group with a broken spring; 2-D: or a turn
-  // step beyond the series), and the reference law for spring k (not lean, or near a
-  // break; 2-D: its line turned by `turn`). Both add to *elastic_pore themselves.
-  void* context;
-  void (*scalar)(void* context, std::size_t lo, std::size_t hi);
-  void (*reference)(void* context, std::size_t k, double turn);
+};
+// Where a bond loop stopped (bond_loops.hpp): at spring `at` for the reference law (not
+// lean, or near a break; 2-D: its line turned by `turn`), at a group of `count` springs
+// for the lane of one (a broken spring among them; 2-D: a turn beyond the series; or the
+// last group of fewer), or done. *elastic_pore holds the loop's sum so far.
+struct BondStop {
+  enum Kind { Done, Reference, Group };
+  std::size_t at, count;
+  double turn;
+  Kind kind;
 };
 
-void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop<2>& loop);
-void pore_springs_3d_avx2(std::size_t lo, std::size_t hi, const BondLoop<3>& loop);
-void pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& loop);
+BondStop pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop<2>& loop);
+BondStop pore_springs_3d_avx2(std::size_t lo, std::size_t hi, const BondLoop<3>& loop);
+BondStop pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& loop);
 
 // The contact loops' inputs in dimension D for contact model M (element_spring.hpp; the
 // half-step dashpot scheme): the state as arrays of doubles (x, v: D an element; omega: 1

@@ -27,17 +27,12 @@ std::size_t open_elements_3d_avx2(std::size_t k, std::size_t end, ElementPass3& 
   return open_elements_3d_on<F4>(k, end, pass);
 }
 
-void pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop<2>& loop) {
-  if (loop.energy)
-    loop.one_set ? bond_loop_2d<F4, true, true>(lo, hi, loop)
-                 : bond_loop_2d<F4, true, false>(lo, hi, loop);
-  else
-    loop.one_set ? bond_loop_2d<F4, false, true>(lo, hi, loop)
-                 : bond_loop_2d<F4, false, false>(lo, hi, loop);
+BondStop pore_springs_avx2(std::size_t lo, std::size_t hi, const BondLoop<2>& loop) {
+  return pore_springs_on<F4>(lo, hi, loop);
 }
 
-void pore_springs_3d_avx2(std::size_t lo, std::size_t hi, const BondLoop<3>& loop) {
-  pore_springs_3d_on<F4>(lo, hi, loop);
+BondStop pore_springs_3d_avx2(std::size_t lo, std::size_t hi, const BondLoop<3>& loop) {
+  return pore_springs_on<F4>(lo, hi, loop);
 }
 
 }  // namespace edem::simd
@@ -48,8 +43,8 @@ void pore_springs_3d_avx2(std::size_t lo, std::size_t hi, const BondLoop<3>& loo
 
 namespace edem::simd {
 bool avx2_available() { return false; }
-void pore_springs_avx2(std::size_t, std::size_t, const BondLoop<2>&) { std::abort(); }
-void pore_springs_3d_avx2(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
+BondStop pore_springs_avx2(std::size_t, std::size_t, const BondLoop<2>&) { std::abort(); }
+BondStop pore_springs_3d_avx2(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
 #define EDEM_LOOPS(M)                                                             \
   void contacts_avx2(std::size_t, std::size_t, ContactLoop<M>&) { std::abort(); } \
   void contacts_3d_avx2(ContactLoop3<M>&) { std::abort(); }                       \

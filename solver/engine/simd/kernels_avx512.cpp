@@ -31,8 +31,8 @@ std::size_t open_elements_3d_avx512(std::size_t k, std::size_t end, ElementPass3
   return open_elements_3d_on<F8>(k, end, pass);
 }
 
-void pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& loop) {
-  pore_springs_3d_on<F8>(lo, hi, loop);
+BondStop pore_springs_3d_avx512(std::size_t lo, std::size_t hi, const BondLoop<3>& loop) {
+  return pore_springs_on<F8>(lo, hi, loop);
 }
 
 }  // namespace edem::simd
@@ -49,7 +49,7 @@ bool avx512_available() { return false; }
 EDEM_FOR_EACH_CONTACT_MODEL(EDEM_LOOPS)
 #undef EDEM_LOOPS
 std::size_t open_elements_3d_avx512(std::size_t, std::size_t, ElementPass3&) { std::abort(); }
-void pore_springs_3d_avx512(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
+BondStop pore_springs_3d_avx512(std::size_t, std::size_t, const BondLoop<3>&) { std::abort(); }
 }  // namespace edem::simd
 
 #endif
