@@ -107,7 +107,7 @@ std::vector<Table> declare() {
                  When::Always,
                  {time, kind, integer("id_i"), integer("id_j"), real("{a}", "m", Vector),
                   real("fn", "N"), real("ft", "N"), real("f{a}", "N", Vector)}}},
-               "output.contacts"});
+               Only::Contacts});
   Column mode{"mode", "-", Kind::Label};
   mode.labels = break_modes();
   t.push_back(
@@ -145,7 +145,7 @@ std::vector<Table> declare() {
        true,
        "each frame's time and first rows of frames and contacts (output.tables: hdf5)",
        {{Repeat::Once, When::Always, {time, integer("frames_row"), integer("contacts_row")}}},
-       "output.tables: hdf5"});
+       Only::Hdf5});
   return t;
 }
 
@@ -166,6 +166,12 @@ const char* name_of(Repeat r) {
 const char* name_of(When w) {
   static constexpr const char* names[] = {"always", "rolling", "twisting", "measure"};
   return names[static_cast<int>(w)];
+}
+
+// The scene key that turns a table on, in the JSON ("": every run writes it).
+const char* only_with(Only o) {
+  static constexpr const char* names[] = {"", "output.contacts", "output.tables: hdf5"};
+  return names[static_cast<int>(o)];
 }
 
 // s with each `key` replaced by `by` (built anew: GCC 12 warns falsely on
@@ -250,6 +256,12 @@ std::vector<Named> columns(const Table& t, const Context& c) {
   return out;
 }
 
+bool written_as_csv(const Table& t, bool contacts, bool hdf5) {
+  const bool csv = t.file.size() > 4 && t.file.substr(t.file.size() - 4) == ".csv";
+  return csv && !(t.hdf5 && hdf5) &&
+         (t.only == Only::Always || (t.only == Only::Contacts && contacts));
+}
+
 std::string csv_header(const Table& t, const Context& c) {
   std::string out;
   for (const auto& n : columns(t, c)) out += (out.empty() ? "" : ",") + n.name;
@@ -282,8 +294,9 @@ void write_json(std::ostream& o) {
   for (const auto& t : tables()) {
     o << (first_table ? "" : ",") << "\n    {\"name\": " << quoted(t.name)
       << ", \"file\": " << quoted(t.file) << ", \"grows\": " << (t.grows ? "true" : "false")
-      << ", \"hdf5\": " << (t.hdf5 ? "true" : "false") << ", \"only_with\": " << quoted(t.only_with)
-      << ", \"about\": " << quoted(t.about) << ",\n     \"groups\": [";
+      << ", \"hdf5\": " << (t.hdf5 ? "true" : "false")
+      << ", \"only_with\": " << quoted(only_with(t.only)) << ", \"about\": " << quoted(t.about)
+      << ",\n     \"groups\": [";
     first_table = false;
     for (std::size_t g = 0; g < t.groups.size(); ++g) {
       const auto& gr = t.groups[g];

@@ -45,6 +45,9 @@ struct Group {
   std::vector<Column> columns;
 };
 
+// What turns a table on, beyond every run: output.contacts, or output.tables: hdf5.
+enum class Only { Always, Contacts, Hdf5 };
+
 struct Table {
   std::string_view name;
   std::string_view file;
@@ -54,7 +57,7 @@ struct Table {
   bool hdf5 = false;
   std::string_view about;
   std::vector<Group> groups;
-  std::string_view only_with{};  // the scene key that turns it on ("": every run writes it)
+  Only only = Only::Always;
 };
 
 // Every table, in the order a run opens its growing files (a checkpoint's lists).
@@ -78,6 +81,9 @@ struct Named {
 };
 // A table's columns for a run, in order.
 std::vector<Named> columns(const Table& t, const Context& c);
+// Whether a run writes the table as a CSV file of its own (with `contacts`: output.contacts;
+// `hdf5`: output.tables: hdf5, whose frames.h5 holds the tables marked hdf5).
+bool written_as_csv(const Table& t, bool contacts, bool hdf5);
 // Its CSV header line, with the newline.
 std::string csv_header(const Table& t, const Context& c);
 // A column's unit in that dimension.

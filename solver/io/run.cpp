@@ -381,8 +381,9 @@ template <int D>
 struct RunFiles {
   // Read before any file is made: a bad EDEM_FRAME_THREAD_FROM is bad input (exit 2).
   const std::size_t frame_thread_from = environment_count("EDEM_FRAME_THREAD_FROM", 50000);
-  AtomicFile series, frames, breaks, summary, metrics_csv, cdes_csv, elements_csv, springs_csv;
-  std::optional<AtomicFile> contacts_csv;  // output.contacts
+  // The tables this run writes as CSV files, by name (io/output_tables.cpp).
+  std::map<std::string, AtomicFile, std::less<>> csv;
+  AtomicFile summary;
   std::optional<AtomicFile> resolved;
   std::optional<VtkSeries> vtk;
   std::optional<Hdf5Tables> tables;         // output.tables: hdf5, in place of frames.csv
@@ -392,37 +393,23 @@ struct RunFiles {
   FrameWriter writer;
 
   RunFiles(const Simulation<D>& sim, const RunOptions& opt)
-      : series(opt.out_dir / "series.csv"),
-        frames(opt.out_dir / "frames.csv"),
-        breaks(opt.out_dir / "breaks.csv"),
-        summary(opt.out_dir / "summary.json"),
-        metrics_csv(opt.out_dir / "metrics.csv"),
-        cdes_csv(opt.out_dir / "cdes.csv"),
-        elements_csv(opt.out_dir / "elements.csv"),
-        springs_csv(opt.out_dir / "pore_springs.csv") {
-    if (sim.scene().tables_hdf5) {
-      // frames.h5 in place of frames.csv and contacts.csv (its frames.csv.partial stays
-      // empty and is removed).
+      : summary(opt.out_dir / "summary.json") {
+    const auto& scene = sim.scene();
+    if (scene.tables_hdf5) {
+      // frames.h5 in place of frames.csv and contacts.csv.
       tables.emplace(opt.out_dir / "frames.h5");
       const std::size_t n = sim.state().size();
       tables->define("frames", hdf5_columns("frames", D), n);
-      if (sim.scene().contacts) tables->define("contacts", hdf5_columns("contacts", D), 3 * n);
+      if (scene.contacts) tables->define("contacts", hdf5_columns("contacts", D), 3 * n);
       tables->define("frame_index", hdf5_columns("frame_index", D), 64);
       growing.tables = &*tables;
-    } else if (sim.scene().contacts) {
-      contacts_csv.emplace(opt.out_dir / "contacts.csv");
     }
-    // The growing tables' files a checkpoint keeps, in the schema's order (those in
-    // frames.h5 kept with it).
+    // Each CSV table's file; the growing ones a checkpoint keeps, in the schema's order
+    // (those in frames.h5 kept with it).
     for (const auto& t : table::tables()) {
-      if (!t.grows || (t.hdf5 && tables)) continue;
-      AtomicFile* f = t.name == "series"                     ? &series
-                      : t.name == "metrics"                  ? &metrics_csv
-                      : t.name == "cdes"                     ? &cdes_csv
-                      : t.name == "frames"                   ? &frames
-                      : t.name == "contacts" && contacts_csv ? &*contacts_csv
-                                                             : nullptr;
-      if (f) growing.files.emplace_back(std::string(t.file), f);
+      if (!table::written_as_csv(t, scene.contacts, scene.tables_hdf5)) continue;
+      auto& f = csv.try_emplace(std::string(t.name), opt.out_dir / t.file).first->second;
+      if (t.grows) growing.files.emplace_back(std::string(t.file), &f);
     }
     if (!opt.resolved_yaml.empty()) {
       resolved.emplace(opt.out_dir / "scene.resolved.yaml");
@@ -431,20 +418,23 @@ struct RunFiles {
     if (sim.scene().vtk)
       vtk.emplace(opt.out_dir / "vtk", sim.scene().vtk_binary, sim.scene().vtk_contacts);
     if (sim.scene().measure.on) laboratory.emplace(sim);
-    write_static_tables(elements_csv.out(), springs_csv.out(), sim);
+    write_static_tables(file("elements").out(), file("pore_springs").out(), sim);
+  }
+
+  AtomicFile& file(std::string_view table) { return csv.find(table)->second; }
+  AtomicFile* file_if(std::string_view table) {
+    const auto it = csv.find(table);
+    return it == csv.end() ? nullptr : &it->second;
   }
 
   // The growing outputs' headers, for a run from its start.
   void write_headers(const Scene<D>& scene) {
-    write_header(series.out(), "series", scene);
-    write_header(metrics_csv.out(), "metrics", scene);
-    write_header(cdes_csv.out(), "cdes", scene);
-    if (!tables) write_header(frames.out(), "frames", scene);
-    if (contacts_csv) write_contacts_header(scene);
+    for (const auto& t : table::tables())
+      if (AtomicFile* f = file_if(t.name); f && t.grows) write_header(f->out(), t.name, scene);
   }
   // id_j of a planar wall is -1 - its index in planar_walls.
   void write_contacts_header(const Scene<D>& scene) {
-    write_header(contacts_csv->out(), "contacts", scene);
+    write_header(file("contacts").out(), "contacts", scene);
   }
 
   // One sample of the state: a row of the series and the metrics, and at frame times the
@@ -452,9 +442,9 @@ struct RunFiles {
   void record(const Simulation<D>& sim, FractureMetrics<D>& metrics, RunResult& result,
               bool frame) {
     const Bodies b = find_bodies(sim);
-    write_series_row(series.out(), sim, b, laboratory ? &*laboratory : nullptr);
+    write_series_row(file("series").out(), sim, b, laboratory ? &*laboratory : nullptr);
     if (frame) write_frame_files(sim, b);
-    metrics.sample(sim, b, metrics_csv.out(), frame ? &cdes_csv.out() : nullptr);
+    metrics.sample(sim, b, file("metrics").out(), frame ? &file("cdes").out() : nullptr);
     result.max_balance_error = std::max(result.max_balance_error, sim.balance_error());
     result.bodies = b.count;
   }
@@ -470,8 +460,8 @@ struct RunFiles {
       if (tables) {
         append_frame(*tables, *frame, contacts);
       } else {
-        write_frame(frames.out(), *frame);
-        if (contacts_csv) write_contacts(contacts_csv->out(), *frame);
+        write_frame(file("frames").out(), *frame);
+        if (AtomicFile* c = file_if("contacts")) write_contacts(c->out(), *frame);
       }
       if (vtk) vtk->write_frame(*frame);
     };
@@ -521,21 +511,15 @@ struct RunFiles {
     namespace fs = std::filesystem;
     fs::remove(out_dir / "summary.json");
     fs::remove(out_dir / "stopped.json");
-    if (!contacts_csv) fs::remove(out_dir / "contacts.csv");
-    series.commit();
-    if (tables) {
+    // An earlier stage's file of a table this one does not write (contacts.csv; frames.csv
+    // or frames.h5 where the form changed) goes.
+    for (const auto& t : table::tables())
+      if (t.file != "frames.h5" && !csv.count(t.name)) fs::remove(out_dir / t.file);
+    if (tables)
       tables->commit();
-      fs::remove(out_dir / "frames.csv");
-    } else {
-      frames.commit();
+    else
       fs::remove(out_dir / "frames.h5");
-    }
-    breaks.commit();
-    metrics_csv.commit();
-    elements_csv.commit();
-    springs_csv.commit();
-    cdes_csv.commit();
-    if (contacts_csv) contacts_csv->commit();
+    for (auto& [name, f] : csv) f.commit();
     if (resolved) resolved->commit();
     if (vtk) vtk->commit();
   }
@@ -827,7 +811,7 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
       else
         files.record(sim, metrics, result, true);
     }
-    write_breaks(files.breaks.out(), sim);
+    write_breaks(files.file("breaks").out(), sim);
     std::ostringstream js;
     write_summary(js, sim, opt, result, metrics);
     files.commit_stopped(opt.out_dir, js.str());
@@ -894,7 +878,7 @@ RunResult run_into(Simulation<D>& sim, const RunOptions& opt, std::ostream& log)
   result.wall_seconds = wall_now();
   result.steps = sim.steps();
   result.breaks = sim.breaks().size();
-  write_breaks(files.breaks.out(), sim);
+  write_breaks(files.file("breaks").out(), sim);
   write_summary(files.summary.out(), sim, opt, result, metrics);
   files.commit(opt.out_dir);
   if (!opt.quiet) log_run_end(log, sim, result);

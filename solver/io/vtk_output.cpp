@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/output.hpp"
+#include "model/planar_wall.hpp"
 
 namespace edem {
 
@@ -339,7 +340,7 @@ void VtkSeries::write_planar_walls(const FrameSnapshot<D>& frame) {
     } else {
       if (wall.kind == Kind::Plane) {
         const Vec<3> centre = 0.5 * (lo + hi);
-        const Vec<3> foot = centre - (centre - wall.a).dot(wall.normal) * wall.normal;
+        const Vec<3> foot = nearest_point(wall, centre);
         const Vec<3> e1 = wall.normal.unitOrthogonal(), e2 = wall.normal.cross(e1);
         for (const auto& [p, q] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
           outline.push_back(foot + reach * (p * e1 + q * e2));

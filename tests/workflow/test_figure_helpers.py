@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 import matplotlib.pyplot as plt
 
+from edem import outputs
 from edem import plot as edem_plot
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -20,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def smk_functions(*names):
     """Functions of workflow/rules/common.smk that need no workflow, by name."""
     src = (ROOT / "workflow/rules/common.smk").read_text()
-    ns = {}
+    ns = {"outputs": outputs}  # the solver's output tables, as common.smk imports them
     start = src.index("METRIC_UNITS = {")
     exec(src[start:src.index("def sweep_metric_names")], ns)
     for name in names:
