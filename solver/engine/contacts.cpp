@@ -96,17 +96,14 @@ void ContactsOf<D, M>::contacts_3d(std::size_t lo, std::size_t hi, const Target<
     loop.none = hi;
     screen.x = s.x.data()->data(), screen.radius = s.radius.data(), screen.entries = entries;
     screen.to = hi, screen.touching = touching, screen.held = held, screen.capacity = kBlock;
-    const auto release = [&](auto& e) {
-      // Contact lost: the springs' stored energy is released (summed apart, added at
-      // the end).
-      const Coef& law = one ? law0 : laws[material[e.i] * nm + material[e.j]];
-      edem::release<M, D>(law, e.history, released, couples);
-    };
     // The springs of the entries the screen found apart that hold are released, in entry
-    // order.
+    // order: their stored energy summed apart, added at the end.
     const auto release_held = [&] {
-      for (std::size_t q = 0; q < screen.held_count; ++q)
-        if (auto& e = entries[held[q]]; M::holds(e.history)) release(e);
+      for (std::size_t q = 0; q < screen.held_count; ++q) {
+        auto& e = entries[held[q]];
+        const Coef& law = one ? law0 : laws[material[e.i] * nm + material[e.j]];
+        release_if_held<M, D>(law, e.history, released, couples);
+      }
       screen.held_count = 0;
     };
     for (screen.from = lo; screen.from < hi;) {
@@ -168,7 +165,7 @@ void ContactsOf<D, M>::with_walls(std::size_t e0, std::size_t e1, const Target<D
       const auto hit = wall_frame<D>(wall, s.x[i], s.v[i], s.omega[i], s.radius[i], gap);
       const auto& law = wall_laws_[w * nm + s.material[i]];
       if (!hit || hit->second <= 0) {
-        if (M::holds(hist[i])) release<M, D>(law, hist[i], t.tally->dissipated, t.tally->couples);
+        release_if_held<M, D>(law, hist[i], t.tally->dissipated, t.tally->couples);
         if (!hit) continue;
       }
       const auto& [f, overlap] = *hit;

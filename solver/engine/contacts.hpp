@@ -143,8 +143,10 @@ class Contacts {
   }
 
  private:
-  using Impl = std::variant<ContactsOf<D, ElementSpring>, ContactsOf<D, RollingSpring>,
-                            ContactsOf<D, HertzSpring>, ContactsOf<D, AdhesiveHertzSpring>>;
+  template <class... M>
+  static std::variant<ContactsOf<D, M>...> variant_of(ContactModels<M...>);
+  // One ContactsOf for each model (AllContactModels).
+  using Impl = decltype(variant_of(AllContactModels{}));
   Impl impl_;
 };
 

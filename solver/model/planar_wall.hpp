@@ -37,11 +37,17 @@ inline Vec<D> nearest_on_triangle(const Vec<D>& a, const Vec<D>& b, const Vec<D>
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
+// The signed distance of x from a plane wall's plane (negative behind it).
+template <int D>
+inline double plane_distance(const PlanarWall<D>& w, const Vec<D>& x) {
+  return (x - w.a).dot(w.normal);
+}
+
 // Nearest point of the wall to x, and whether x is on the wall's active side.
 template <int D>
 inline Vec<D> nearest_point(const PlanarWall<D>& w, const Vec<D>& x) {
   using Kind = typename PlanarWall<D>::Kind;
-  if (w.kind == Kind::Plane) return x - (x - w.a).dot(w.normal) * w.normal;
+  if (w.kind == Kind::Plane) return x - plane_distance(w, x) * w.normal;
   if (w.kind == Kind::Rectangle) {
     // Perpendicular edges: the clamped coordinates along each are the nearest point.
     const Vec<D> d = x - w.a;
@@ -58,7 +64,7 @@ inline Vec<D> nearest_point(const PlanarWall<D>& w, const Vec<D>& x) {
 // element is pushed out), to the nearest point for the other kinds.
 template <int D>
 inline double wall_distance(const PlanarWall<D>& w, const Vec<D>& x) {
-  if (w.kind == PlanarWall<D>::Kind::Plane) return (x - w.a).dot(w.normal);
+  if (w.kind == PlanarWall<D>::Kind::Plane) return plane_distance(w, x);
   return (x - nearest_point(w, x)).norm();
 }
 
@@ -74,7 +80,7 @@ inline std::optional<std::pair<PairFrame<D>, double>> wall_frame(const PlanarWal
   Vec<D> n;
   double d;
   if (w.kind == PlanarWall<D>::Kind::Plane) {
-    d = (x - w.a).dot(w.normal);  // signed: an element behind the plane is pushed out
+    d = plane_distance(w, x);  // signed: an element behind the plane is pushed out
     n = w.normal;
   } else {
     d = (x - c).norm();

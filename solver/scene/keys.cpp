@@ -81,8 +81,13 @@ const std::vector<SceneKeySection>& scene_key_sections() {
 void write_scene_keys(std::ostream& out) {
   out << "\n| scene section | its keys (each explained in docs/scene-reference.md) |\n|---|---|\n";
   for (const auto& s : scene_key_sections()) {
-    out << "| " << (*s.path ? "`" + std::string(s.path) + "`" : std::string("(top level)"))
-        << " | ";
+    // (Streamed piece by piece: "`" + path + "`" trips GCC 12's false -Wrestrict.)
+    out << "| ";
+    if (*s.path)
+      out << '`' << s.path << '`';
+    else
+      out << "(top level)";
+    out << " | ";
     for (std::size_t k = 0; k < s.keys.size(); ++k) out << (k ? ", " : "") << s.keys[k];
     out << " |\n";
   }

@@ -215,7 +215,7 @@ void contact_loop_2d(std::size_t lo, std::size_t hi, ContactLoop<M>& in) {
       if (dashpots) near = bits(!(d2 >= outer * outer)) & lane_mask & ~touching;
     }
     // Lanes apart that held a spring: its stored energy released, its history cleared
-    // (release<M, D>'s sums, lane by lane).
+    // (release_if_held<M, D>'s sums, lane by lane).
     const int held = bits(M::holds(before)) & lane_mask & ~touching;
     auto release = [&](int lanes_held) {
       if (!one) coef = lane_laws<L>(in, is, js);

@@ -2,12 +2,12 @@
 // acting while the elements overlap, and an incremental tangential spring and dashpot
 // limited by a Coulomb slider (Cundall-Strack). The lines below compose it from its slots
 // (contact_model.hpp): the paper's model (`ElementSpring`, no rolling or twisting
-// resistance: what every scene runs unless its contact_law asks for more, on the scalar
-// and the vector loops), and the two a scene's contact_law can ask for, which add the
-// rolling and twisting slots and run on the scalar loops: `RollingSpring` (linear) and
-// `HertzSpring` (Hertz-Mindlin). Everything that evaluates an element-spring (the pair
-// loops, the planar walls, the outputs, the critical step) runs the scene's model, chosen
-// once by with_contact_model.
+// resistance: what every scene runs unless its contact_law asks for more), and those a
+// scene's contact_law can ask for, which add the rolling and twisting slots:
+// `RollingSpring` (linear), `HertzSpring` (Hertz-Mindlin) and `AdhesiveHertzSpring`. Every
+// model runs on the lane of one and on 4 and 8 lanes. Everything that evaluates an
+// element-spring (the pair loops, the planar walls, the outputs, the critical step) runs
+// the scene's model, chosen once by with_contact_model.
 #pragma once
 
 #include <algorithm>
@@ -46,6 +46,19 @@ using AdhesiveHertzSpring =
 // vector units), the list is this one.
 #define EDEM_FOR_EACH_CONTACT_MODEL(X) \
   X(ElementSpring) X(RollingSpring) X(HertzSpring) X(AdhesiveHertzSpring)
+// The same list as types (what holds one model of them: Contacts' variant).
+template <class... M>
+struct ContactModels {};
+namespace detail {
+template <class Void, class... M>
+struct ModelsAfter {
+  using type = ContactModels<M...>;
+};
+}  // namespace detail
+#define EDEM_MODEL_TYPE(M) , M
+using AllContactModels =
+    detail::ModelsAfter<void EDEM_FOR_EACH_CONTACT_MODEL(EDEM_MODEL_TYPE)>::type;
+#undef EDEM_MODEL_TYPE
 // A pair of materials' coefficients, and a contact's history (the paper's model).
 using ContactCoef = ElementSpring::Coef<double>;
 template <int D>
@@ -306,12 +319,13 @@ template <bool Energy, class M, int D>
     couples.rolling += f.rolling_lost, couples.twisting += f.twisting_lost;
   }
 }
-// A contact lost: what its springs held is dissipated, and the couples' share of it
-// accounted for; the history cleared.
+// A contact lost: if its springs hold anything (M::holds), it is dissipated, and the
+// couples' share of it accounted for; the history cleared.
 template <class M, int D>
-inline void release(const typename M::template Coef<double>& law,
-                    typename M::template History<double, D>& h, double& dissipated,
-                    CoupleLoss& couples) {
+inline void release_if_held(const typename M::template Coef<double>& law,
+                            typename M::template History<double, D>& h, double& dissipated,
+                            CoupleLoss& couples) {
+  if (!M::holds(h)) return;
   dissipated += M::released(law, h);
   if constexpr (M::couples) {
     const auto [rolling, twisting] = M::template released_couples<double, D>(h);
