@@ -6,24 +6,15 @@ Usage: check_key_table.py EDEM docs/scene-reference.md"""
 import subprocess
 import sys
 
+from doc_block import differs
+
 
 def main():
     edem, readme = sys.argv[1], sys.argv[2]
     table = subprocess.run([edem, "keys"], capture_output=True, text=True, check=True).stdout
-    text = open(readme, encoding="utf-8").read()
-    start = text.find("<!-- key-table:")
-    end = text.find("<!-- end key-table -->")
-    if start < 0 or end < 0:
-        print(f"{readme} has no key-table block")
-        return 1
-    block = text[text.index("\n", start) + 1:end]
-    if block != table:
-        print(f"{readme}'s key table differs from `edem keys`; paste its output between the markers")
-        for a, b in zip(block.splitlines(), table.splitlines()):
-            if a != b:
-                print("docs:  ", a)
-                print("edem:  ", b)
-                break
+    wrong = differs(readme, "key-table", table, "edem keys")
+    if wrong:
+        print(wrong)
         return 1
     rows = [line for line in table.splitlines()[2:] if line.startswith("| `")]
     print(f"{len(rows)} keys, as in {readme}")

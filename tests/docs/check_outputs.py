@@ -7,6 +7,8 @@ Usage: check_outputs.py EDEM python/edem/outputs.json docs/scene-reference.md"""
 import subprocess
 import sys
 
+from doc_block import differs
+
 
 def main():
     edem, schema, reference = sys.argv[1:4]
@@ -17,20 +19,9 @@ def main():
               f"(edem outputs --json > {schema})")
         return 1
     table = subprocess.run([edem, "outputs"], capture_output=True, text=True, check=True).stdout
-    text = open(reference, encoding="utf-8").read()
-    start, end = text.find("<!-- output-table:"), text.find("<!-- end output-table -->")
-    if start < 0 or end < 0:
-        print(f"{reference} has no output-table block")
-        return 1
-    block = text[text.index("\n", start) + 1:end]
-    if block != table:
-        print(f"{reference}'s output table differs from `edem outputs`; paste its output "
-              "between the markers")
-        for a, b in zip(block.splitlines(), table.splitlines()):
-            if a != b:
-                print("docs:  ", a)
-                print("edem:  ", b)
-                break
+    wrong = differs(reference, "output-table", table, "edem outputs")
+    if wrong:
+        print(wrong)
         return 1
     rows = [line for line in table.splitlines()[2:] if line.startswith("| ")]
     print(f"{len(rows)} columns, as in {schema} and {reference}")
