@@ -11,13 +11,18 @@ function(edem_library name)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic)
 endfunction()
 
+# The engine first: its loop units take the longest to compile (minutes each under the
+# sanitizers), and ninja starts the jobs that are ready in the order the build file lists
+# them, so they start first and the short units fill the other cores around them.
+if(NOT EDEM_FUZZ)
+  add_subdirectory(engine)
+endif()
 add_subdirectory(core)
 add_subdirectory(model)
 add_subdirectory(scene)
 if(EDEM_FUZZ)
   return()
 endif()
-add_subdirectory(engine)
 add_subdirectory(analysis)
 add_subdirectory(io)
 

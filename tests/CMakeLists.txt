@@ -142,7 +142,9 @@ if(DEBIAN_PYTHON AND SNAKEMAKE)
     add_test(NAME workflow.slurm_cluster
              COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py SlurmCluster
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(workflow.slurm_cluster PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+    # Held to the quick study's tables (workflow.quick's results): the same targets, run locally.
+    set_tests_properties(workflow.slurm_cluster PROPERTIES RUN_SERIAL TRUE TIMEOUT 900
+                         FIXTURES_REQUIRED quick_study)
   else()
     message(STATUS "slurm-wlm or munge not found: workflow.slurm_cluster skipped")
   endif()

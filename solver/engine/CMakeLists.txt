@@ -37,7 +37,8 @@ if(EDEM_HAS_AVX512_FLAG AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   endif()
 endif()
 
-edem_library(edem_engine simulation.cpp contacts.cpp bonds.cpp neighbor_list.cpp stability_guard.cpp walls.cpp
+# contacts.cpp first: the baseline unit of the contact loops, the longest to compile.
+edem_library(edem_engine contacts.cpp simulation.cpp bonds.cpp neighbor_list.cpp stability_guard.cpp walls.cpp
              $<TARGET_OBJECTS:edem_simd_avx2> $<TARGET_OBJECTS:edem_simd_avx512>)
 target_link_libraries(edem_engine PUBLIC edem_model PRIVATE OpenMP::OpenMP_CXX)
 # sqrt without the errno branch: nothing here reads errno.

@@ -367,34 +367,34 @@ class SlurmCluster(unittest.TestCase):
         cls.env = {**os.environ, "SLURM_CONF": started.stdout.strip()}
         config = yaml.safe_load(QUICK.read_text())
         cls.sweep = next(iter(config["sweeps"]))
-        cls.dirs = {how: f"results-{how}-{os.getpid()}" for how in ("slurm", "local")}
-        targets = lambda d: [f"{d}/scenes.csv", f"{d}/sweeps/{cls.sweep}.csv"]
-        cls.outcome = {}
-        for how, d in cls.dirs.items():
-            how_args = ["--profile", "profiles/slurm"] if how == "slurm" else ["-c2"]
-            # The targets first: a profile's options are appended to the command line, so
-            # after a `--` they would be read as targets.
-            cls.outcome[how] = subprocess.run(
-                ["snakemake", *targets(d), *how_args, "--configfile", str(QUICK), "--config",
-                 f"results={d}"], cwd=ROOT, capture_output=True, text=True, env=cls.env)
+        # The local run is the quick study's own (workflow.quick, this test's fixture):
+        # the same targets of the same config, run with -c2 into config["results"].
+        cls.dirs = {"slurm": f"results-slurm-{os.getpid()}", "local": config["results"]}
+        targets = [f"{cls.dirs['slurm']}/scenes.csv", f"{cls.dirs['slurm']}/sweeps/{cls.sweep}.csv"]
+        # The targets first: a profile's options are appended to the command line, so after
+        # a `--` they would be read as targets.
+        cls.outcome = {"slurm": subprocess.run(
+            ["snakemake", *targets, "--profile", "profiles/slurm", "--configfile", str(QUICK),
+             "--config", f"results={cls.dirs['slurm']}"],
+            cwd=ROOT, capture_output=True, text=True, env=cls.env)}
 
     @classmethod
     def tearDownClass(cls):
         subprocess.run([str(ROOT / "tests" / "cluster" / "slurm_one_node.sh"), "stop",
                         str(cls.state)])
-        for d in cls.dirs.values():
-            shutil.rmtree(ROOT / d, ignore_errors=True)
+        shutil.rmtree(ROOT / cls.dirs["slurm"], ignore_errors=True)
         shutil.rmtree(ROOT / "results" / "logs" / "slurm", ignore_errors=True)
         cls.tmp.cleanup()
 
-    def test_both_runs_finish(self):
-        for how, r in self.outcome.items():
-            self.assertEqual(r.returncode, 0, f"{how}: " + (r.stderr + r.stdout)[-3000:])
+    def test_the_slurm_run_finishes(self):
+        r = self.outcome["slurm"]
+        self.assertEqual(r.returncode, 0, "slurm: " + (r.stderr + r.stdout)[-3000:])
 
     def test_the_jobs_ran_in_slurm(self):
         r = self.outcome["slurm"]
         self.assertIn("Submitted job", r.stdout + r.stderr)
-        self.assertNotIn("Submitted job", self.outcome["local"].stdout + self.outcome["local"].stderr)
+        self.assertTrue((ROOT / self.dirs["local"] / "scenes.csv").is_file(),
+                        "the quick study (workflow.quick) has not run")
 
     def test_the_tables_are_the_same(self):
         for name in ("scenes.csv", f"sweeps/{self.sweep}.csv"):
