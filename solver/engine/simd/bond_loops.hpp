@@ -57,6 +57,16 @@ BondStop bond_loop_2d(std::size_t lo, std::size_t hi, const BondLoop<2>& in) {
       if constexpr (W == 1) continue;
       return stop(k, BondStop::Group);  // a broken spring among them
     }
+    if constexpr (W > 1 && !OneSet) {
+      // A spring of a set the short law never takes (damped, or with the bending
+      // criterion) among them: the group goes to the lane of one, which sends each such
+      // spring to the reference law before its springs are computed (a stop at each such
+      // lane here cost a whole group's law per spring: 941 against 578 M instructions in
+      // Bonds::forces on fig4_3d with its set damped, 0.01 s).
+      bool lean = true;
+      for (int m = 0; m < W; ++m) lean &= in.lean[sp[m].set] != 0;
+      if (!lean) return stop(k, BondStop::Group);
+    }
     int is[W], js[W];
     double *ra[W], *rb[W];
     for (int m = 0; m < W; ++m) {
@@ -89,9 +99,7 @@ BondStop bond_loop_2d(std::size_t lo, std::size_t hi, const BondLoop<2>& in) {
     const law::BondRest<L> rest{ref[2], ref[3], rest4[0], rest4[1], rest4[2]};
     const auto f = law::bond_springs<L>(coef, rest, line.d, line.n, turn, Mv::gather(rotation, is),
                                         Mv::gather(rotation, js));
-    int take = bits(law::clear_of_breaks<L>(coef, rest, f, line.d));  // lanes the short law takes
-    if constexpr (!OneSet && W > 1)
-      for (int m = 0; m < W; ++m) take &= in.lean[sp[m].set] ? ~0 : ~(1 << m);
+    const int take = bits(law::clear_of_breaks<L>(coef, rest, f, line.d));  // lanes it takes
     alignas(64) double mi[W], mj[W], e[W], turns[W];
     Mv::store(mi, f.moment_i);
     Mv::store(mj, f.moment_j);
@@ -156,8 +164,11 @@ BondStop bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
       if constexpr (W == 1) continue;
       return stop(k, BondStop::Group);  // a broken spring among them
     }
-    if constexpr (W == 1 && !OneSet)
-      if (!in.lean[head[0].set]) return stop(k, BondStop::Reference);
+    if constexpr (!OneSet) {  // a set the short law never takes: as in the 2-D loop
+      bool lean = true;
+      for (int m = 0; m < W; ++m) lean &= in.lean[head[m].set] != 0;
+      if (!lean) return stop(k, W == 1 ? BondStop::Reference : BondStop::Group);
+    }
     int is[W], js[W];
     double *rest[W], *fi[W], *fj[W], *qi[W], *qj[W];
     for (int m = 0; m < W; ++m) {
@@ -185,9 +196,7 @@ BondStop bond_loop_3d(std::size_t lo, std::size_t hi, const BondLoop<3>& in) {
         r[0], r[1], r[2], r[3], {ei[0], ei[1], ei[2], ei[3]}, {ej[0], ej[1], ej[2], ej[3]}};
     const auto f = law::sphere_bond_springs<L>(coef, s, dx, {ri[0], ri[1], ri[2], ri[3]},
                                                {rj[0], rj[1], rj[2], rj[3]});
-    int take = bits(law::sphere_bond_clear<L>(coef, r[0], f));  // lanes the short law takes
-    if constexpr (!OneSet && W > 1)
-      for (int m = 0; m < W; ++m) take &= in.lean[head[m].set] ? ~0 : ~(1 << m);
+    const int take = bits(law::sphere_bond_clear<L>(coef, r[0], f));  // lanes it takes
     // Each lane's rows of force and moment, a fourth double -0 (x + -0 is x for every x,
     // signed zeros too), so that four doubles are added where three belong; j's force is
     // added negated (x - f is x + -f).
