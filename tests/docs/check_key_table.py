@@ -3,15 +3,14 @@
 keys`'s, to the byte: a law's
 declaration (model/laws/) and what the reference says of it cannot drift apart.
 Usage: check_key_table.py EDEM docs/scene-reference.md"""
-import subprocess
 import sys
 
-from doc_block import differs
+from doc_block import differs, printed
 
 
 def main():
     edem, readme = sys.argv[1], sys.argv[2]
-    table = subprocess.run([edem, "keys"], capture_output=True, text=True, check=True).stdout
+    table = printed(edem, "keys")
     wrong = differs(readme, "key-table", table, "edem keys")
     if wrong:
         print(wrong)

@@ -4,21 +4,18 @@ the readers take: python/edem/outputs.json is `edem outputs --json` to the byte,
 scene reference's (docs/scene-reference.md) table of the outputs' columns is `edem
 outputs`'s.
 Usage: check_outputs.py EDEM python/edem/outputs.json docs/scene-reference.md"""
-import subprocess
 import sys
 
-from doc_block import differs
+from doc_block import differs, printed
 
 
 def main():
     edem, schema, reference = sys.argv[1:4]
-    printed = subprocess.run([edem, "outputs", "--json"], capture_output=True, text=True,
-                             check=True).stdout
-    if open(schema, encoding="utf-8").read() != printed:
+    if open(schema, encoding="utf-8").read() != printed(edem, "outputs", "--json"):
         print(f"{schema} differs from `edem outputs --json`: regenerate it "
               f"(edem outputs --json > {schema})")
         return 1
-    table = subprocess.run([edem, "outputs"], capture_output=True, text=True, check=True).stdout
+    table = printed(edem, "outputs")
     wrong = differs(reference, "output-table", table, "edem outputs")
     if wrong:
         print(wrong)
